@@ -22,43 +22,15 @@
 
 #include <algorithm>
 
-#include "blending_renderer.h"
-#include "colour_bar.h"
 #include "fxaa.h"
 #include "gl_context.h"
-#include "vtk_scene.h"
+#include "seaway/render/scene_painter.h"
 
 namespace seaway::render {
 
 namespace {
 
 constexpr int kMaxSize = 16384;
-
-// One mesh of the scene and its VTK pipeline, kept between frames.
-struct MeshSlot {
-  vtkSmartPointer<vtkPolyData> data;
-  vtkSmartPointer<vtkPolyDataMapper> mapper;
-  vtkSmartPointer<vtkActor> actor;
-};
-
-// Surface appearance by role: ambient, diffuse, specular, specular power. One headlight
-// (VTK's default) lights the scene; the ambient part keeps grazing surfaces readable (each
-// further light costs about a third of a software-GL frame).
-void applyMaterial(vtkProperty* property, scene::MeshRole role) {
-  property->SetInterpolationToFlat();
-  property->SetAmbient(0.3);
-  property->SetDiffuse(0.7);
-  property->SetSpecular(role == scene::MeshRole::kWaveSurface ? 0.35 : 0.12);
-  property->SetSpecularPower(role == scene::MeshRole::kWaveSurface ? 40.0 : 20.0);
-}
-
-// Joins overlay lines with newlines.
-std::string joinLines(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const std::string& l : lines)
-    out += (out.empty() ? "" : "\n") + l;
-  return out;
-}
 
 }  // namespace
 
@@ -108,12 +80,7 @@ struct Renderer::Impl {
   std::unique_ptr<detail::GlContext> context;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window;
   vtkSmartPointer<vtkRenderer> renderer;
-  vtkSmartPointer<vtkLookupTable> lut;
-  scene::ColourMap lutMap = scene::ColourMap::kAuto;
-  std::unique_ptr<detail::ColourBar> bar;
-  vtkSmartPointer<vtkTextActor> text;
-  std::vector<MeshSlot> meshes;
-  std::vector<vtkSmartPointer<vtkActor>> extras;
+  std::unique_ptr<ScenePainter> painter;
   vtkSmartPointer<vtkUnsignedCharArray> pixels;
   std::string glRenderer;
   std::string vtkError;
@@ -122,15 +89,7 @@ struct Renderer::Impl {
   int width = 0;
   int height = 0;
 
-  // Font size in pixels for text at this picture height.
-  int fontSize() const { return std::max(12, height / 40); }
-
   void setUpWindow(const RenderOptions& options);
-  void syncMeshes(const scene::Scene& scene, const std::string& coloured,
-                  const std::optional<scene::ScalarRange>& range);
-  void syncExtras(const scene::Scene& scene);
-  void syncAnnotations(const scene::Scene& scene, const std::string& coloured,
-                       const std::optional<scene::ScalarRange>& range, const detail::Ticks& ticks);
   void draw(Image& image);
 };
 
@@ -162,151 +121,13 @@ void Renderer::Impl::setUpWindow(const RenderOptions& options) {
   });
   window->AddObserver(vtkCommand::ErrorEvent, onError);
 
-  // The renderer: gradient sky, plain blending of translucent geometry; FXAA is chosen once
-  // the GL implementation is known.
-  renderer = vtkSmartPointer<detail::BlendingRenderer>::New();
-  renderer->GradientBackgroundOn();
-  renderer->SetBackground(0.60, 0.66, 0.74);
-  renderer->SetBackground2(0.93, 0.95, 0.98);
-  renderer->SetUseFXAA(false);
-  renderer->SetUseDepthPeeling(false);
+  // The renderer (gradient sky, plain blending of translucent geometry; FXAA is chosen once
+  // the GL implementation is known) and the scene's actors in it.
+  renderer = makeSceneRenderer();
   window->AddRenderer(renderer);
-
-  // The colour bar and the text overlay, hidden until a scene needs them.
-  lut = vtkSmartPointer<vtkLookupTable>::New();
-  bar = std::make_unique<detail::ColourBar>(renderer, lut);
-
-  text = vtkSmartPointer<vtkTextActor>::New();
-  text->SetTextScaleModeToNone();
-  text->GetTextProperty()->SetColor(0.05, 0.05, 0.08);
-  text->GetTextProperty()->SetFontFamilyToArial();
-  text->GetTextProperty()->SetFontSize(fontSize());
-  text->GetTextProperty()->SetJustificationToLeft();
-  text->GetTextProperty()->SetVerticalJustificationToTop();
-  text->GetTextProperty()->SetLineSpacing(1.15);
-  text->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
-  text->GetTextProperty()->SetBackgroundOpacity(0.55);
-  text->SetDisplayPosition(fontSize() / 2, height - fontSize() / 2);
-  text->VisibilityOff();
-  renderer->AddViewProp(text);
+  painter = std::make_unique<ScenePainter>(renderer);
 
   pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  // Lines on surfaces are drawn with a depth offset (a process-wide VTK setting).
-  vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
-}
-
-void Renderer::Impl::syncMeshes(const scene::Scene& scene, const std::string& coloured,
-                                const std::optional<scene::ScalarRange>& range) {
-  // One slot per mesh; slots are made or dropped as the scene's mesh count changes.
-  while (meshes.size() < scene.meshes.size()) {
-    MeshSlot slot;
-    slot.data = vtkSmartPointer<vtkPolyData>::New();
-    slot.mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    slot.mapper->SetInputData(slot.data);
-    slot.mapper->SetLookupTable(lut);
-    slot.mapper->SetColorModeToMapScalars();
-    slot.mapper->InterpolateScalarsBeforeMappingOn();
-    slot.actor = vtkSmartPointer<vtkActor>::New();
-    slot.actor->SetMapper(slot.mapper);
-    renderer->AddActor(slot.actor);
-    meshes.push_back(slot);
-  }
-  while (meshes.size() > scene.meshes.size()) {
-    renderer->RemoveActor(meshes.back().actor);
-    meshes.pop_back();
-  }
-  // Data, colouring and material of each mesh.
-  for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
-    const scene::SceneMesh& mesh = scene.meshes[i];
-    MeshSlot& slot = meshes[i];
-    detail::fillPolyData(mesh, coloured, slot.data);
-    const bool mapped = range && !mesh.scalar.empty() && mesh.scalar.name == coloured;
-    slot.mapper->SetScalarVisibility(mapped);
-    if (mapped) {
-      slot.mapper->SetScalarRange(range->min, range->max);
-      if (mesh.scalar.location == scene::ScalarLocation::kVertex) {
-        slot.mapper->SetScalarModeToUsePointData();
-      } else {
-        slot.mapper->SetScalarModeToUseCellData();
-      }
-    }
-    vtkProperty* property = slot.actor->GetProperty();
-    applyMaterial(property, mesh.role);
-    property->SetColor(mesh.colour.r, mesh.colour.g, mesh.colour.b);
-    property->SetOpacity(mesh.opacity);
-    property->SetEdgeVisibility(mesh.showEdges);
-    property->SetEdgeColor(0.15, 0.15, 0.15);
-    slot.data->Modified();
-  }
-}
-
-void Renderer::Impl::syncExtras(const scene::Scene& scene) {
-  // Lines and markers are small: rebuilt each frame.
-  for (const auto& actor : extras)
-    renderer->RemoveActor(actor);
-  extras.clear();
-  auto add = [&](vtkSmartPointer<vtkPolyData> data, const scene::Colour& colour) {
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(data);
-    mapper->ScalarVisibilityOff();
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(colour.r, colour.g, colour.b);
-    actor->GetProperty()->LightingOff();
-    renderer->AddActor(actor);
-    extras.push_back(actor);
-    return actor;
-  };
-  for (const scene::LineSet& lines : scene.lines) {
-    auto actor = add(detail::linesPolyData(lines), lines.colour);
-    actor->GetProperty()->SetLineWidth(static_cast<float>(lines.width));
-    // Lines lie on surfaces (a waterline on the hull and the water): drawn in front of them.
-    actor->GetMapper()->SetRelativeCoincidentTopologyLineOffsetParameters(0.0, -4.0);
-  }
-  for (const scene::MarkerSet& markers : scene.markers) {
-    auto actor = add(detail::markersPolyData(markers), markers.colour);
-    actor->GetProperty()->SetPointSize(static_cast<float>(markers.size));
-    actor->GetProperty()->RenderPointsAsSpheresOn();
-    actor->GetProperty()->LightingOn();
-  }
-}
-
-void Renderer::Impl::syncAnnotations(const scene::Scene& scene, const std::string& coloured,
-                                     const std::optional<scene::ScalarRange>& range,
-                                     const detail::Ticks& ticks) {
-  // Colour bar: the resolved map, titled with the scalar's name and unit, at round ticks.
-  if (range) {
-    const scene::ColourMap map = scene::effectiveColourMap(scene);
-    if (map != lutMap) {
-      detail::fillLookupTable(map, lut);
-      lutMap = map;
-    }
-    lut->SetTableRange(range->min, range->max);
-    const std::string unit = scene::colouredScalarUnit(scene);
-    const std::string title = unit.empty() ? coloured : coloured + " (" + unit + ")";
-    bar->show(ticks, title, width, height, fontSize());
-  } else {
-    bar->hide();
-  }
-  // Text overlay in the top-left corner.
-  if (scene.overlay.empty()) {
-    text->VisibilityOff();
-  } else {
-    text->SetInput(joinLines(scene.overlay).c_str());
-    text->VisibilityOn();
-  }
-  // Camera on the fit box, clear of the colour bar and the overlay.
-  detail::Reserved reserved;
-  reserved.right = bar->reservedWidth();
-  if (!scene.overlay.empty()) {
-    const double lineHeight = fontSize() * 1.4;
-    reserved.top = std::min(
-        0.4, (static_cast<double>(scene.overlay.size()) * lineHeight + fontSize()) / height);
-  }
-  detail::placeCamera(renderer->GetActiveCamera(), scene::fitBounds(scene),
-                      detail::fitPoints(scene), scene.camera, static_cast<double>(width) / height,
-                      reserved);
-  renderer->ResetCameraClippingRange();
 }
 
 void Renderer::Impl::draw(Image& image) {
@@ -393,19 +214,8 @@ Image Renderer::render(const scene::Scene& scene) {
 }
 
 void Renderer::render(const scene::Scene& scene, Image& out) {
-  scene::validate(scene);
   m_impl->context->makeCurrent();
-  // The colour range: an automatic one widened to round ticks.
-  const std::string coloured = scene::colouredScalar(scene);
-  auto range = scene::effectiveScalarRange(scene);
-  detail::Ticks ticks;
-  if (range) {
-    ticks = detail::niceTicks(*range, !scene.scalarRange);
-    range = ticks.range;
-  }
-  m_impl->syncMeshes(scene, coloured, range);
-  m_impl->syncExtras(scene);
-  m_impl->syncAnnotations(scene, coloured, range, ticks);
+  m_impl->painter->update(scene, m_impl->width, m_impl->height);
   m_impl->draw(out);
   if (!m_impl->vtkError.empty()) {
     const std::string message = m_impl->vtkError;
