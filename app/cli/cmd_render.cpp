@@ -21,6 +21,7 @@
 #include "seaway/render/renderer.h"
 #include "seaway/render/video_writer.h"
 #include "seaway/scene/builders.h"
+#include "seaway/scene/run_frames.h"
 #include "seaway/scene/run_scene.h"
 #include "seaway/units.h"
 
@@ -132,27 +133,9 @@ int renderCase(Args& args) {
     }
     return true;
   };
-  // The camera box and colour range stay fixed through a video: the hull at rest, grown.
-  scene::Scene first = scene::sceneOfRun(*runPtr);
-  geometry::BoundingBox box = first.fitBox.value_or(scene::fitBounds(first));
-  const Vec3 grow = 0.15 * box.extent();
-  box.min -= grow;
-  box.max += grow;
-  const double keelPressure = c.hydro.rho * c.hydro.g * std::max(1.0, -box.min.z()) / 1000.0;
-  const Eigen::Vector2d start = runPtr->state().x.head<2>();
-  auto frame = [&]() {
-    scene::Scene s = scene::sceneOfRun(*runPtr);
-    s.camera = camera;
-    // The camera follows the ship's horizontal motion (forward speed, drift).
-    geometry::BoundingBox moved = box;
-    const Eigen::Vector2d shift = runPtr->state().x.head<2>() - start;
-    moved.min.head<2>() += shift;
-    moved.max.head<2>() += shift;
-    s.fitBox = moved;
-    s.scalarRange = scene::ScalarRange{0.0, keelPressure};
-    s.overlay.insert(s.overlay.begin(), c.name);
-    return s;
-  };
+  // The framing (camera box, colour range) stays fixed through a video.
+  const scene::RunFramer framer(*runPtr, camera);
+  auto frame = [&]() { return framer.frame(*runPtr); };
   if (png) {
     const bool ok = advanceTo(tPicture);
     render::Renderer renderer(render::RenderOptions{width, height, backend, true});

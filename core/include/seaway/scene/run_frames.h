@@ -1,0 +1,33 @@
+#pragma once
+// Frames of a run for pictures, videos and interactive playback: the scene of the run's
+// current state framed the same way through the whole run. The camera box is the hull at
+// rest grown by 15 % and follows the ship's horizontal motion (forward speed, drift); the
+// pressure colour range is fixed from zero to the hydrostatic pressure at the keel; the case
+// name heads the text overlay.
+
+#include <Eigen/Dense>
+
+#include "seaway/dynamics/run.h"
+#include "seaway/scene/run_scene.h"
+#include "seaway/scene/scene.h"
+
+namespace seaway::scene {
+
+class RunFramer {
+ public:
+  // Takes the framing from the run's present state (its start, for a run not yet stepped).
+  explicit RunFramer(dynamics::Run& run, CameraPreset camera = CameraPreset::kThreeQuarter,
+                     const RunSceneOptions& options = {});
+  // The framed scene of the run's present state (the run is not advanced).
+  Scene frame(dynamics::Run& run) const;
+  CameraPreset camera() const { return m_camera; }
+
+ private:
+  CameraPreset m_camera;
+  RunSceneOptions m_options;
+  geometry::BoundingBox m_box;
+  double m_keelPressure = 0.0;  // kPa
+  Eigen::Vector2d m_start = Eigen::Vector2d::Zero();
+};
+
+}  // namespace seaway::scene

@@ -1,0 +1,34 @@
+#include "seaway/scene/run_frames.h"
+
+#include <algorithm>
+
+namespace seaway::scene {
+
+RunFramer::RunFramer(dynamics::Run& run, CameraPreset camera, const RunSceneOptions& options)
+    : m_camera(camera), m_options(options) {
+  // The camera box and colour range stay fixed through the run: the hull at rest, grown.
+  const Scene first = sceneOfRun(run, m_options);
+  m_box = first.fitBox.value_or(fitBounds(first));
+  const Vec3 grow = 0.15 * m_box.extent();
+  m_box.min -= grow;
+  m_box.max += grow;
+  const Case& c = run.spec();
+  m_keelPressure = c.hydro.rho * c.hydro.g * std::max(1.0, -m_box.min.z()) / 1000.0;
+  m_start = run.state().x.head<2>();
+}
+
+Scene RunFramer::frame(dynamics::Run& run) const {
+  Scene s = sceneOfRun(run, m_options);
+  s.camera = m_camera;
+  // The camera follows the ship's horizontal motion (forward speed, drift).
+  geometry::BoundingBox moved = m_box;
+  const Eigen::Vector2d shift = run.state().x.head<2>() - m_start;
+  moved.min.head<2>() += shift;
+  moved.max.head<2>() += shift;
+  s.fitBox = moved;
+  s.scalarRange = ScalarRange{0.0, m_keelPressure};
+  s.overlay.insert(s.overlay.begin(), run.spec().name);
+  return s;
+}
+
+}  // namespace seaway::scene
