@@ -11,20 +11,28 @@
 namespace seaway::forces {
 namespace {
 
-// Whicker & Fehlner's slope lies below Helmbold's for every aspect ratio (their section
-// efficiency 0.9), within 8 % for A = 1..6 and within 6 % at small A.
+// Whicker & Fehlner's slope with the default section efficiency (0.95) lies below Helmbold's
+// for every aspect ratio and within 5 % of it for A = 1..6; the gap closes towards the
+// slender-wing limit at small A, and the model-scale efficiency 0.9 lies further below.
 TEST(LiftSlope, WhickerFehlnerAgainstHelmbold) {
   for (double a = 0.25; a <= 6.0 + 1e-9; a += 0.25) {
-    const double wf = whickerFehlnerLiftSlope(a, 0.0, 0.9);
+    const double wf = whickerFehlnerLiftSlope(a, 0.0);
     const double h = helmboldLiftSlope(a);
     EXPECT_LT(wf, h) << "A = " << a;
     if (a >= 1.0) {
-      EXPECT_REL_NEAR(wf, h, 0.08);
+      EXPECT_REL_NEAR(wf, h, 0.05);
     }
-    if (a <= 1.0) {
-      EXPECT_REL_NEAR(wf, h, 0.06);
+    EXPECT_LT(whickerFehlnerLiftSlope(a, 0.0, 0.9), wf) << "A = " << a;
+    if (a > 0.25) {
+      EXPECT_GT(1.0 - wf / h, 1.0 - whickerFehlnerLiftSlope(a - 0.25, 0.0) /
+                                        helmboldLiftSlope(a - 0.25))
+          << "A = " << a;
     }
   }
+  // The default lift curve of a surface uses that slope.
+  const LiftCurve c = LiftCurve::lowAspectRatio(3.0, 0.0, deg2rad(25.0), 0.9, 0.01,
+                                                LiftingSurfaceSpec{}.sectionEfficiency);
+  EXPECT_REL_NEAR(c.liftSlope(), whickerFehlnerLiftSlope(3.0, 0.0), 1e-12);
   // Unit section efficiency and no sweep is Helmbold's formula itself (the limit check).
   for (double a : {0.5, 1.0, 3.0, 6.0})
     EXPECT_REL_NEAR(whickerFehlnerLiftSlope(a, 0.0, 1.0), helmboldLiftSlope(a), 1e-12);

@@ -54,7 +54,7 @@ struct LiftingSurfaceSpec {
   double stallAngle = deg2rad(25.0);  // rad, end of the attached-flow lift curve
   double crossFlowDrag = 0.9;         // Hoerner's cross-flow drag coefficient C_Dc
   double zeroLiftDrag = 0.01;         // C_D0 (section friction and form drag)
-  double sectionEfficiency = 0.9;     // section lift slope / 2 pi (Whicker & Fehlner: 0.9)
+  double sectionEfficiency = 0.95;    // section lift slope / 2 pi (model scale: 0.9)
   LiftTable table;
   double fixedAngle = 0.0;  // rad, deflection set when no law commands the surface
   ServoSpec servo;

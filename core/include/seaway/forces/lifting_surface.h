@@ -22,10 +22,12 @@ namespace seaway::forces {
 double helmboldLiftSlope(double aspectRatio);
 
 // Whicker & Fehlner (1958) lift slope of a low-aspect-ratio control surface with quarter-chord
-// sweep Lambda and section efficiency kappa (their 0.9):
+// sweep Lambda and section efficiency kappa = a0 / 2 pi (a0 the section's 2-D lift slope):
 //   dC_L/dalpha = 2 pi kappa A / (cos(Lambda) sqrt(A^2 / cos^4(Lambda) + 4) + 2 kappa),
-// which is Helmbold's formula for kappa = 1 and no sweep.
-double whickerFehlnerLiftSlope(double aspectRatio, double sweep, double sectionEfficiency = 0.9);
+// which is Helmbold's formula for kappa = 1 and no sweep. The default kappa 0.95 (a0 about
+// 6.0 per rad) is that of NACA 00xx sections at full-scale Reynolds numbers; Whicker &
+// Fehlner's own 0.9 reflects their model-scale tests.
+double whickerFehlnerLiftSlope(double aspectRatio, double sweep, double sectionEfficiency = 0.95);
 
 struct LiftDrag {
   double cl = 0.0;
@@ -57,7 +59,7 @@ class LiftCurve {
  private:
   LiftDrag lowAspectRatioAt(double alpha) const;
   LiftModelKind m_kind = LiftModelKind::kLowAspectRatio;
-  double m_slope = 0.0, m_aspect = 1.0, m_stall = 0.4, m_cdc = 0.9, m_cd0 = 0.01, m_kappa = 0.9;
+  double m_slope = 0.0, m_aspect = 1.0, m_stall = 0.4, m_cdc = 0.9, m_cd0 = 0.01, m_kappa = 0.95;
   std::vector<double> m_alpha, m_cl, m_cd;
 };
 
