@@ -109,8 +109,68 @@ Mat6 parseMatrix6(const YamlReader& r) {
   return m;
 }
 
+// radiation: none | bem | {bem: {omegas | omega_min, omega_max, count, heading_step, lid}}
+//            | {wamit: PREFIX, length: L}
+void parseRadiation(const YamlReader& r, Case& c) {
+  RadiationSpec& rad = c.hydro.radiation;
+  if (r.isScalar()) {
+    rad.source = r.choice({"none", "bem"}) == 0 ? RadiationSource::kNone : RadiationSource::kBem;
+    return;
+  }
+  r.requireMap();
+  r.allowKeys({"bem", "wamit", "length"});
+  if (r.has("bem") == r.has("wamit"))
+    throw r.error("give one of 'bem' or 'wamit'");
+  if (r.has("wamit")) {
+    rad.source = RadiationSource::kWamit;
+    std::string prefix = r["wamit"].text();
+    if (std::filesystem::path(prefix).is_relative())
+      prefix = (std::filesystem::path(c.folder) / prefix).string();
+    rad.wamitPrefix = prefix;
+    if (r.has("length"))
+      rad.wamitLength = r["length"].positive(Quantity::kLength);
+    return;
+  }
+  if (r.has("length"))
+    throw r["length"].error("'length' belongs to 'wamit'");
+  rad.source = RadiationSource::kBem;
+  const YamlReader b = r["bem"];
+  if (b.isScalar() && b.text().empty())
+    return;
+  b.requireMap();
+  b.allowKeys({"omegas", "omega_min", "omega_max", "count", "heading_step", "lid"});
+  if (b.has("omegas")) {
+    const YamlReader w = b["omegas"];
+    if (!w.isSequence() || w.size() < 3)
+      throw w.error("expected a list of three or more frequencies");
+    rad.omegas = w.quantities(Quantity::kAngularRate, w.size());
+    for (std::size_t i = 0; i < rad.omegas.size(); ++i) {
+      if (!(rad.omegas[i] > 0.0) || (i > 0 && !(rad.omegas[i] > rad.omegas[i - 1])))
+        throw w.error("the frequencies must be positive and ascending");
+    }
+    if (b.has("omega_min") || b.has("omega_max") || b.has("count"))
+      throw b.error("give 'omegas' or 'omega_min'/'omega_max'/'count', not both");
+  }
+  if (b.has("omega_min"))
+    rad.omegaMin = b["omega_min"].positive(Quantity::kAngularRate);
+  if (b.has("omega_max"))
+    rad.omegaMax = b["omega_max"].positive(Quantity::kAngularRate);
+  if (rad.omegaMax > 0.0 && rad.omegaMin >= rad.omegaMax)
+    throw b["omega_min"].error("must be below omega_max");
+  if (b.has("count"))
+    rad.count = b["count"].integer(3, 400);
+  if (b.has("heading_step")) {
+    rad.headingStep = b["heading_step"].positive(Quantity::kAngle);
+    if (rad.headingStep > deg2rad(45.0) + 1e-12)
+      throw b["heading_step"].error("must be 45 deg or less");
+  }
+  if (b.has("lid"))
+    rad.lid = b["lid"].boolean();
+}
+
 void parseHydro(const YamlReader& r, Case& c) {
-  r.allowKeys({"level", "rho", "g", "added_mass", "damping"});
+  r.allowKeys({"level", "rho", "g", "added_mass", "damping", "radiation", "memory",
+               "diffraction"});
   if (r.has("level")) {
     c.hydro.level = r["level"].choice({"body-linear", "body-nonlinear-fk"}) == 0
                         ? HydroLevel::kBodyLinear
@@ -124,6 +184,15 @@ void parseHydro(const YamlReader& r, Case& c) {
     c.hydro.addedMass = parseMatrix6(r["added_mass"]);
   if (r.has("damping"))
     c.hydro.damping = parseMatrix6(r["damping"]);
+  if (r.has("radiation"))
+    parseRadiation(r["radiation"], c);
+  if (r.has("memory"))
+    c.hydro.radiation.memory = r["memory"].positive(Quantity::kTime);
+  if (r.has("diffraction"))
+    c.hydro.radiation.diffraction = r["diffraction"].boolean();
+  if ((r.has("memory") || r.has("diffraction")) &&
+      c.hydro.radiation.source == RadiationSource::kNone)
+    throw r.error("'memory' and 'diffraction' need 'radiation: bem' or 'radiation: {wamit: ...}'");
 }
 
 void parseDamping(const YamlReader& r, Case& c) {

@@ -11,6 +11,7 @@
 #include "seaway/geometry/hull_spec.h"
 #include "seaway/geometry/hydrostatics.h"
 #include "seaway/hydro/pressure_forces.h"
+#include "seaway/hydro/rao.h"
 #include "seaway/waves/wave_factory.h"
 
 namespace seaway::dynamics {
@@ -161,8 +162,26 @@ BuiltModel buildModel(const Case& c) {
                      c.path, 0, "ship.kg");
   }
 
-  // Natural periods from the generalized eigenproblem of (M_RB + A, C), heave-roll-pitch.
-  const Mat6 Mtot = body.massMatrix() + c.hydro.addedMass;
+  // Frequency-dependent coefficients (panel method or WAMIT files) when asked for.
+  loadRadiationCoefficients(c, out);
+
+  // Natural periods from the generalized eigenproblem of (M_RB + A, C), heave-roll-pitch. With
+  // frequency-dependent coefficients, A_inf off the diagonal and A_ii at each mode's own
+  // natural frequency (fixed point of omega = sqrt(C_ii / (M_ii + A_ii(omega)))).
+  Mat6 Mtot = body.massMatrix() + c.hydro.addedMass;
+  if (out.coefficients) {
+    const hydro::CoefficientDatabase& db = *out.coefficients;
+    const Mat6 Mrb = Mtot;
+    Mtot += db.addedMassInfinite.value_or(db.addedMass.back());
+    for (int d = kHeave; d <= kPitch; ++d) {
+      double a = Mtot(d, d) - Mrb(d, d);
+      for (int it = 0; it < 30 && out.restoring(d, d) > 0.0; ++it) {
+        const double w = std::sqrt(out.restoring(d, d) / (Mrb(d, d) + a));
+        a = hydro::interpolateAddedMass(db, w)(d, d);
+      }
+      Mtot(d, d) = Mrb(d, d) + a;
+    }
+  }
   const Mat3 M3 = Mtot.block<3, 3>(2, 2);
   const Mat3 C3 = out.restoring.block<3, 3>(2, 2);
   Eigen::GeneralizedSelfAdjointEigenSolver<Mat3> eig(0.5 * (C3 + C3.transpose()),
@@ -198,6 +217,8 @@ BuiltModel buildModel(const Case& c) {
   if (!c.hydro.addedMass.isZero() || !c.hydro.damping.isZero()) {
     m.add(std::make_unique<hydro::ConstantRadiationForce>(c.hydro.addedMass, c.hydro.damping));
   }
+  // Radiation memory (impulse responses) and linear scattering.
+  addRadiationModels(c, out);
   // Appendages, propulsion, controllers and internal devices.
   addAppendageModels(c, out);
   addDeviceModels(c, out);

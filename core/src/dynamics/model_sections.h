@@ -8,6 +8,13 @@
 
 namespace seaway::dynamics {
 
+// Frequency-dependent radiation: the coefficient database (panel method with its cache, or
+// WAMIT files) for the hull at equilibrium (core/src/hydro/radiation_build.cpp). Fills
+// built.coefficients; call after the equilibrium is known.
+void loadRadiationCoefficients(const Case& c, BuiltModel& built);
+// The impulse-response memory and, with waves, the linear scattering force.
+void addRadiationModels(const Case& c, BuiltModel& built);
+
 // Appendages, propulsion and controllers (core/src/forces/appendage_build.cpp).
 void addAppendageModels(const Case& c, BuiltModel& built);
 // Internal devices: tanks, moving masses (core/src/devices/device_build.cpp).

@@ -83,6 +83,7 @@ CoefficientDatabase makeDatabase(const BemResult& result, const Mat6& restoring,
     db.addedMass.push_back(f.addedMass);
     db.damping.push_back(f.damping);
     db.excitation.push_back(f.excitation);
+    db.scattering.push_back(f.scattering);
   }
   db.addedMassZero = result.addedMassZero;
   db.addedMassInfinite = result.addedMassInfinite;

@@ -27,7 +27,29 @@ struct HullSpec {
 // Hydrodynamic level, named as in the paper (LAMP-1, LAMP-2).
 enum class HydroLevel { kBodyLinear, kBodyNonlinearFk };
 
+// Where frequency-dependent radiation comes from (Cummins' equation with impulse responses).
+enum class RadiationSource { kNone, kBem, kWamit };
+
+struct RadiationSpec {
+  RadiationSource source = RadiationSource::kNone;
+  // Panel method: frequencies (rad/s) given, or count from omegaMin to omegaMax (0: from the
+  // panel size, shortest wave six panels long), headings every headingStep over the circle.
+  std::vector<double> omegas;
+  double omegaMin = 0.0, omegaMax = 0.0;
+  int count = 40;
+  double headingStep = deg2rad(15.0);
+  bool lid = true;
+  // WAMIT-format files PREFIX.1 / .3 (resolved against the case folder), their length scale.
+  std::string wamitPrefix;
+  double wamitLength = 1.0;
+  // Truncation of the impulse responses (0: automatic).
+  double memory = 0.0;
+  // Linear scattering excitation alongside the Froude-Krylov force.
+  bool diffraction = true;
+};
+
 struct HydroSpec {
+  RadiationSpec radiation;
   HydroLevel level = HydroLevel::kBodyNonlinearFk;
   double rho = kRhoSeaWater;
   double g = kGravity;

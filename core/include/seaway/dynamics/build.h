@@ -9,6 +9,7 @@
 
 #include "seaway/case/case.h"
 #include "seaway/dynamics/model.h"
+#include "seaway/hydro/wamit.h"
 
 namespace seaway::dynamics {
 
@@ -28,6 +29,13 @@ struct BuiltModel {
   // Undamped natural periods of heave, roll and pitch from (M_RB + A, C) (generalized
   // eigenproblem of the heave-roll-pitch block), s; 0 when that mode has no stiffness.
   Vec3 naturalPeriods = Vec3::Zero();
+  // Frequency-dependent radiation (hydrodynamics.radiation), when the case asks for it: the
+  // coefficients about the body origin at equilibrium, where they came from, and the
+  // truncation of the impulse responses.
+  std::shared_ptr<const hydro::CoefficientDatabase> coefficients;
+  std::string coefficientsSource;
+  double bemSeconds = 0.0;  // panel-method wall time (0 when read from a cache or files)
+  double memoryDuration = 0.0;
 };
 
 // Throws InputError for inconsistent input (a hull that cannot float at the given loading).

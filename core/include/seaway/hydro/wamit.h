@@ -29,6 +29,9 @@ struct CoefficientDatabase {
   std::vector<Mat6> damping;     // per omega
   // excitation[omega][heading]
   std::vector<std::vector<Vec6c>> excitation;
+  // Its scattering (diffraction) part, same layout; empty when only totals are known (WAMIT
+  // .3 files hold totals: the time domain then takes X - X_FK of the case's own mesh).
+  std::vector<std::vector<Vec6c>> scattering;
   std::optional<Mat6> addedMassZero;
   std::optional<Mat6> addedMassInfinite;
   Mat6 restoring = Mat6::Zero();

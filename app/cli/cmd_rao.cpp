@@ -1,0 +1,119 @@
+// seaway rao: motion response amplitude operators of a case's ship from its frequency-domain
+// coefficients (hydrodynamics.radiation: bem or wamit), mass, restoring and extra damping.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "seaway/case/case.h"
+#include "seaway/dynamics/build.h"
+#include "seaway/error.h"
+#include "seaway/hydro/rao.h"
+
+namespace seaway::cli {
+namespace {
+
+const char* kHelp =
+    "usage: seaway rao CASE.yaml [--headings deg,...] [--out FILE.csv] [--set key=value ...]\n"
+    "\n"
+    "Motion RAOs of the case's ship at the frequencies of its coefficient database (the\n"
+    "case needs hydrodynamics.radiation: bem, or {wamit: PREFIX}): for each heading (relative\n"
+    "to the ship, 180 = head seas; default the case's wave heading, else 180) and frequency,\n"
+    "[-w_e^2 (M + A) + i w_e (B + B_extra) + C] xi = X, with the case's mass matrix, the\n"
+    "linearised restoring at equilibrium, B_extra the case's constant damping and linear roll\n"
+    "damping, the speed corrections of Salvesen, Tuck & Faltinsen at forward speed, and the\n"
+    "case's simulation.dofs (locked ones stay zero).\n"
+    "Writes CSV (stdout unless --out): omega_rad_s, omega_e_rad_s, heading_deg, then for\n"
+    "surge sway heave (m/m) and roll pitch yaw (deg/m) the amplitude and the phase (deg,\n"
+    "motion e^{i w_e t} against the wave crest at the body origin).\n"
+    "Exit status: 0 success, 2 bad input.\n";
+
+std::vector<double> parseDegrees(const std::string& text) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, end - start);
+    try {
+      std::size_t used = 0;
+      out.push_back(deg2rad(std::stod(item, &used)));
+      if (used != item.size())
+        throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError("not a number: '" + item + "'", "", 0, "--headings");
+    }
+    start = end + 1;
+  }
+  return out;
+}
+
+int runRao(Args& args) {
+  const std::string path = args.positional(0, "case file");
+  const auto headingText = args.value("headings");
+  const auto outPath = args.value("out");
+  const std::vector<std::string> sets = args.values("set");
+  args.finish();
+  const Case c = loadCase(path, sets);
+  if (c.hydro.radiation.source == RadiationSource::kNone)
+    throw InputError("RAOs need frequency-domain coefficients: set hydrodynamics.radiation", c.path,
+                     0, "hydrodynamics.radiation");
+  std::vector<double> headings;
+  if (headingText)
+    headings = parseDegrees(*headingText);
+  else
+    headings = {c.waves.type != waves::WaveType::kCalm ? c.waves.heading : kPi};
+
+  const dynamics::BuiltModel built = dynamics::buildModel(c);
+  const dynamics::Model& m = *built.model;
+  hydro::RaoSpec spec;
+  spec.mass = m.body.massMatrix() + c.hydro.addedMass;
+  spec.restoring = built.restoring;
+  spec.extraDamping = c.hydro.damping;
+  spec.extraDamping(kRoll, kRoll) += built.rollDampingB1;
+  spec.speed = m.speed;
+  spec.freeDofs = c.simulation.freeDofs;
+  const auto raos = hydro::motionRaos(*built.coefficients, spec, headings);
+
+  std::string text =
+      "omega_rad_s,omega_e_rad_s,heading_deg,surge_m_per_m,surge_phase_deg,sway_m_per_m,"
+      "sway_phase_deg,heave_m_per_m,heave_phase_deg,roll_deg_per_m,roll_phase_deg,"
+      "pitch_deg_per_m,pitch_phase_deg,yaw_deg_per_m,yaw_phase_deg\n";
+  char buf[128];
+  for (const hydro::RaoPoint& p : raos) {
+    std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.6g", p.omega, p.omegaE, rad2deg(p.heading));
+    text += buf;
+    for (int d = 0; d < 6; ++d) {
+      const double scale = d >= 3 ? rad2deg(1.0) : 1.0;
+      std::snprintf(buf, sizeof buf, ",%.8g,%.6g", scale * std::abs(p.motion[d]),
+                    rad2deg(std::arg(p.motion[d])));
+      text += buf;
+    }
+    text += '\n';
+  }
+  std::cerr << "seaway rao: " << built.coefficientsSource << "\n";
+  if (!outPath) {
+    std::cout << text;
+    return 0;
+  }
+  const std::string tmp = *outPath + ".partial";
+  {
+    std::ofstream o(tmp, std::ios::trunc);
+    o << text;
+    if (!o)
+      throw Error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, *outPath);
+  return 0;
+}
+
+}  // namespace
+
+SEAWAY_COMMAND(Command{"rao", "motion RAOs of a case's ship from its panel-method coefficients",
+                       kHelp, runRao});
+
+}  // namespace seaway::cli

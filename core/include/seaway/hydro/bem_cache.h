@@ -1,0 +1,34 @@
+#pragma once
+// Panel-method coefficients of a ship, cached by mesh and frequency set so a case does not
+// recompute them. The key is a 64-bit FNV-1a hash of the wetted mesh (vertex coordinates and
+// faces), the frequencies, headings, density, gravity, reference point, lid settings and a
+// format version. Files go to $SEAWAY_CACHE_DIR, else $XDG_CACHE_HOME/seaway, else
+// ~/.cache/seaway, as bem-<key>.txt (all values at 17 significant digits, written under a
+// temporary name and renamed); a folder that cannot be written just means no cache.
+
+#include <string>
+#include <vector>
+
+#include "seaway/geometry/mesh.h"
+#include "seaway/hydro/bem.h"
+#include "seaway/hydro/wamit.h"
+
+namespace seaway::hydro {
+
+struct CachedCoefficients {
+  CoefficientDatabase database;  // with the scattering part
+  std::string cacheFile;         // empty when no cache folder could be used
+  bool fromCache = false;
+  double solveSeconds = 0.0;     // wall time of the solve (0 when read from the cache)
+};
+
+std::string bemCacheFolder();
+std::string bemCacheKey(const geometry::Mesh& wetted, const std::vector<double>& omegas,
+                        const std::vector<double>& headings, const BemOptions& options);
+
+// Reads the cached coefficients or solves and caches them. The restoring matrix is not part
+// of the panel solve and is left zero.
+CachedCoefficients cachedBem(const geometry::Mesh& wetted, const std::vector<double>& omegas,
+                             const std::vector<double>& headings, const BemOptions& options);
+
+}  // namespace seaway::hydro

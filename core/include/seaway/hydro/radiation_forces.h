@@ -1,0 +1,72 @@
+#pragma once
+// Frequency-dependent radiation and linear diffraction in the time domain.
+//
+// RadiationMemoryForce: Cummins' equation. A_inf joins the augmented mass matrix at every
+// stage and the memory force -int_0^Tc K(tau) nu(t - tau) dtau acts on the perturbation
+// velocities (about the body origin, in B). The velocity history is kept at the accepted
+// steps (afterStep) in a ring buffer and the integral is the trapezoidal rule on the step
+// grid, with the stretch from the last accepted step to the stage time as its first piece; the
+// body is at rest before t = 0.
+//
+// LinearScatteringForce: the scattering (diffraction) part of the first-order excitation,
+// X_S(omega, beta) a e^{i eps} per wave component at its encounter frequency, alongside the
+// Froude-Krylov force of the chosen level (body-linear or body-nonlinear).
+
+#include <complex>
+#include <vector>
+
+#include "seaway/dynamics/force_model.h"
+#include "seaway/hydro/irf.h"
+#include "seaway/hydro/wamit.h"
+
+namespace seaway::waves {
+class WaveField;
+}
+
+namespace seaway::hydro {
+
+class RadiationMemoryForce : public dynamics::ForceModel {
+ public:
+  // dt: the simulation's fixed step (the history is kept on it).
+  RadiationMemoryForce(const ImpulseResponse& irf, double dt);
+  std::string name() const override { return "radiation (impulse response memory)"; }
+  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  void afterStep(const dynamics::StageContext& ctx, double dt) override;
+  std::vector<std::string> outputNames() const override;
+  void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
+
+  // The memory force at time t for the current velocity nu (perturbation), from the history.
+  Vec6 memoryForce(double t, const Vec6& nu) const;
+  const Mat6& addedMassInfinite() const { return m_Ainf; }
+
+ private:
+  Mat6 m_Ainf;
+  double m_dt;
+  std::vector<Mat6> m_kHalf;   // K(j dt / 2), j = 0..2N+1
+  std::vector<Vec6> m_history; // ring buffer of nu at accepted steps
+  std::size_t m_head = 0;      // index of the newest sample
+  std::size_t m_count = 0;     // samples stored
+  double m_tLast = 0.0;        // time of the newest sample
+  std::size_t m_steps = 0;     // N: history steps inside the truncation
+};
+
+class LinearScatteringForce : public dynamics::ForceModel {
+ public:
+  // Scattering per unit wave amplitude from the database (its `scattering` table, or, when
+  // that is empty, excitation minus `froudeKrylov` of the same layout).
+  LinearScatteringForce(const CoefficientDatabase& db,
+                        const std::vector<std::vector<Vec6c>>* froudeKrylov,
+                        const waves::WaveField& waves, double speed, double course);
+  std::string name() const override { return "diffraction (linear scattering)"; }
+  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  Vec6 force(double t) const;
+
+ private:
+  struct Component {
+    Vec6c x;
+    double omegaE;
+  };
+  std::vector<Component> m_components;
+};
+
+}  // namespace seaway::hydro

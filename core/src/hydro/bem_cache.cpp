@@ -1,0 +1,211 @@
+#include "seaway/hydro/bem_cache.h"
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "seaway/error.h"
+
+namespace seaway::hydro {
+namespace {
+
+constexpr const char* kMagic = "seaway-bem-cache 1";
+
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void bytes(const void* p, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= c[i];
+      h *= 1099511628211ull;
+    }
+  }
+  void num(double v) { bytes(&v, sizeof v); }
+  void num(int v) { bytes(&v, sizeof v); }
+};
+
+void writeMat(std::ostream& o, const Mat6& m) {
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      o << ' ' << m(i, j);
+  o << '\n';
+}
+void writeVec(std::ostream& o, const Vec6c& v) {
+  for (int i = 0; i < 6; ++i)
+    o << ' ' << v[i].real() << ' ' << v[i].imag();
+  o << '\n';
+}
+bool readMat(std::istream& in, Mat6& m) {
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      if (!(in >> m(i, j)))
+        return false;
+  return true;
+}
+bool readVec(std::istream& in, Vec6c& v) {
+  for (int i = 0; i < 6; ++i) {
+    double re = 0.0, im = 0.0;
+    if (!(in >> re >> im))
+      return false;
+    v[i] = {re, im};
+  }
+  return true;
+}
+
+bool readCache(const std::string& path, const std::string& key, CoefficientDatabase& db) {
+  std::ifstream in(path);
+  if (!in)
+    return false;
+  std::string line;
+  std::getline(in, line);
+  if (line != kMagic)
+    return false;
+  std::string word, k;
+  in >> word >> k;
+  if (word != "key" || k != key)
+    return false;
+  std::size_t nw = 0, nh = 0;
+  in >> word >> nw;
+  db.omegas.resize(nw);
+  for (double& w : db.omegas)
+    in >> w;
+  in >> word >> nh;
+  db.headings.resize(nh);
+  for (double& h : db.headings)
+    in >> h;
+  Mat6 a0, ainf;
+  if (!readMat(in, a0) || !readMat(in, ainf))
+    return false;
+  db.addedMassZero = a0;
+  db.addedMassInfinite = ainf;
+  db.addedMass.resize(nw);
+  db.damping.resize(nw);
+  db.excitation.assign(nw, std::vector<Vec6c>(nh));
+  db.scattering.assign(nw, std::vector<Vec6c>(nh));
+  for (std::size_t i = 0; i < nw; ++i) {
+    if (!readMat(in, db.addedMass[i]) || !readMat(in, db.damping[i]))
+      return false;
+    for (std::size_t j = 0; j < nh; ++j)
+      if (!readVec(in, db.excitation[i][j]) || !readVec(in, db.scattering[i][j]))
+        return false;
+  }
+  return static_cast<bool>(in);
+}
+
+void writeCache(const std::string& path, const std::string& key, const CoefficientDatabase& db) {
+  std::ostringstream o;
+  o.precision(17);
+  o << kMagic << "\nkey " << key << "\nomegas " << db.omegas.size();
+  for (double w : db.omegas)
+    o << ' ' << w;
+  o << "\nheadings " << db.headings.size();
+  for (double h : db.headings)
+    o << ' ' << h;
+  o << '\n';
+  writeMat(o, db.addedMassZero.value_or(Mat6::Zero()));
+  writeMat(o, db.addedMassInfinite.value_or(Mat6::Zero()));
+  for (std::size_t i = 0; i < db.omegas.size(); ++i) {
+    writeMat(o, db.addedMass[i]);
+    writeMat(o, db.damping[i]);
+    for (std::size_t j = 0; j < db.headings.size(); ++j) {
+      writeVec(o, db.excitation[i][j]);
+      writeVec(o, db.scattering[i][j]);
+    }
+  }
+  const std::string tmp = path + ".partial";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    if (!out)
+      return;
+    out << o.str();
+    if (!out)
+      return;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec)
+    std::filesystem::remove(tmp, ec);
+}
+
+}  // namespace
+
+std::string bemCacheFolder() {
+  if (const char* d = std::getenv("SEAWAY_CACHE_DIR"); d && *d)
+    return d;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+    return std::string(x) + "/seaway";
+  if (const char* h = std::getenv("HOME"); h && *h)
+    return std::string(h) + "/.cache/seaway";
+  return {};
+}
+
+std::string bemCacheKey(const geometry::Mesh& wetted, const std::vector<double>& omegas,
+                        const std::vector<double>& headings, const BemOptions& o) {
+  Fnv f;
+  f.bytes(kMagic, std::strlen(kMagic));
+  for (const Vec3& v : wetted.vertices()) {
+    f.num(v.x());
+    f.num(v.y());
+    f.num(v.z());
+  }
+  for (const geometry::Face& face : wetted.faces()) {
+    for (int i = 0; i < 4; ++i)
+      f.num(face.v[static_cast<std::size_t>(i)]);
+  }
+  f.num(static_cast<int>(omegas.size()));
+  for (double w : omegas)
+    f.num(w);
+  f.num(static_cast<int>(headings.size()));
+  for (double h : headings)
+    f.num(h);
+  f.num(o.rho);
+  f.num(o.g);
+  f.num(o.depth);
+  f.num(o.referencePoint.x());
+  f.num(o.referencePoint.y());
+  f.num(o.referencePoint.z());
+  f.num(o.useSymmetry ? 1 : 0);
+  f.num(o.lid ? 1 : 0);
+  f.num(o.lidDepth);
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(f.h));
+  return buf;
+}
+
+CachedCoefficients cachedBem(const geometry::Mesh& wetted, const std::vector<double>& omegas,
+                             const std::vector<double>& headings, const BemOptions& options) {
+  CachedCoefficients out;
+  const std::string key = bemCacheKey(wetted, omegas, headings, options);
+  const std::string folder = bemCacheFolder();
+  if (!folder.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (!ec && std::filesystem::is_directory(folder, ec))
+      out.cacheFile = folder + "/bem-" + key + ".txt";
+  }
+  if (!out.cacheFile.empty()) {
+    CoefficientDatabase db;
+    if (readCache(out.cacheFile, key, db)) {
+      db.rho = options.rho;
+      db.g = options.g;
+      out.database = std::move(db);
+      out.fromCache = true;
+      return out;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const BemResult r = solveBem(wetted, omegas, headings, options);
+  out.solveSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.database = makeDatabase(r, Mat6::Zero(), options.rho, options.g, 1.0);
+  if (!out.cacheFile.empty())
+    writeCache(out.cacheFile, key, out.database);
+  return out;
+}
+
+}  // namespace seaway::hydro

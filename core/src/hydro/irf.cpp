@@ -1,0 +1,197 @@
+#include "seaway/hydro/irf.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "seaway/check.h"
+#include "seaway/error.h"
+
+namespace seaway::hydro {
+namespace {
+
+struct Node {
+  double omega;
+  Mat6 b;
+};
+
+// B nodes: B(0) = 0, the solved values, then the power-law tail.
+std::vector<Node> dampingNodes(const std::vector<double>& omegas, const std::vector<Mat6>& damping,
+                               const ImpulseResponseOptions& o) {
+  std::vector<Node> nodes;
+  if (omegas.front() > 0.0)
+    nodes.push_back({0.0, Mat6::Zero()});
+  for (std::size_t i = 0; i < omegas.size(); ++i)
+    nodes.push_back({omegas[i], damping[i]});
+  const double wN = omegas.back();
+  const Mat6 bN = damping.back();
+  if (o.tailFactor > 1.0) {
+    // Decay power per term: the log-slope of the last two frequencies where it is steeper
+    // than the floor (the tail then joins B with a continuous slope), else the floor.
+    Mat6 power = Mat6::Constant(o.tailPower);
+    const std::size_t n = omegas.size();
+    const Mat6& bPrev = damping[n - 2];
+    const double lw = std::log(omegas[n - 1] / omegas[n - 2]);
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        if (bN(i, j) * bPrev(i, j) > 0.0) {
+          const double slope = -std::log(bN(i, j) / bPrev(i, j)) / lw;
+          power(i, j) = std::clamp(slope, o.tailPower, 12.0);
+        }
+      }
+    }
+    const int steps = 48;
+    for (int k = 1; k <= steps; ++k) {
+      const double w = wN * std::pow(o.tailFactor, double(k) / steps);
+      Mat6 b;
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j)
+          b(i, j) = bN(i, j) * std::pow(wN / w, power(i, j));
+      nodes.push_back({w, b});
+    }
+  }
+  return nodes;
+}
+
+// int_a^b f(x) cos(x t) dx and int_a^b f(x) sin(x t) dx for f linear from fa to fb.
+template <class T>
+T linearCos(double a, double b, const T& fa, const T& fb, double t) {
+  if (t == 0.0)
+    return 0.5 * (b - a) * (fa + fb);
+  const T s = (fb - fa) / (b - a);
+  return (fb * std::sin(b * t) - fa * std::sin(a * t)) / t +
+         s * ((std::cos(b * t) - std::cos(a * t)) / (t * t));
+}
+template <class T>
+T linearSin(double a, double b, const T& fa, const T& fb, double t) {
+  const T s = (fb - fa) / (b - a);
+  return -(fb * std::cos(b * t) - fa * std::cos(a * t)) / t +
+         s * ((std::sin(b * t) - std::sin(a * t)) / (t * t));
+}
+
+void checkDatabase(const std::vector<double>& omegas, const std::vector<Mat6>& damping) {
+  if (omegas.size() < 3 || damping.size() != omegas.size())
+    throw InputError("an impulse response needs damping at three or more frequencies");
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    if (!(omegas[i] > 0.0) || (i > 0 && !(omegas[i] > omegas[i - 1])))
+      throw InputError("impulse response: the frequencies must be positive and ascending");
+  }
+}
+
+Mat6 sineTransform(const ImpulseResponse& irf, double omega) {
+  Mat6 s = Mat6::Zero();
+  for (std::size_t j = 0; j + 1 < irf.kernel.size(); ++j) {
+    s += linearSin(double(j) * irf.dt, double(j + 1) * irf.dt, irf.kernel[j], irf.kernel[j + 1],
+                   omega);
+  }
+  return s;
+}
+
+}  // namespace
+
+Mat6 ImpulseResponse::at(double t) const {
+  if (kernel.empty() || t < 0.0)
+    return Mat6::Zero();
+  const double x = t / dt;
+  const auto j = static_cast<std::size_t>(x);
+  if (j + 1 >= kernel.size())
+    return j + 1 == kernel.size() && x == double(j) ? kernel.back() : Mat6::Zero();
+  const double s = x - double(j);
+  return (1.0 - s) * kernel[j] + s * kernel[j + 1];
+}
+
+std::vector<Mat6> retardationFunction(const std::vector<double>& omegas,
+                                      const std::vector<Mat6>& damping,
+                                      const std::vector<double>& times,
+                                      const ImpulseResponseOptions& options) {
+  checkDatabase(omegas, damping);
+  const std::vector<Node> nodes = dampingNodes(omegas, damping, options);
+  std::vector<Mat6> k(times.size(), Mat6::Zero());
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    Mat6 sum = Mat6::Zero();
+    for (std::size_t n = 0; n + 1 < nodes.size(); ++n)
+      sum += linearCos(nodes[n].omega, nodes[n + 1].omega, nodes[n].b, nodes[n + 1].b, times[i]);
+    k[i] = (2.0 / kPi) * sum;
+  }
+  return k;
+}
+
+ImpulseResponse impulseResponse(const CoefficientDatabase& db,
+                                const ImpulseResponseOptions& options) {
+  checkDatabase(db.omegas, db.damping);
+  if (db.addedMass.size() != db.omegas.size())
+    throw InputError("impulse response: added mass and damping differ in length");
+  ImpulseResponse irf;
+  irf.omegaMin = db.omegas.front();
+  irf.omegaMax = db.omegas.back();
+  double dwMax = 0.0;
+  for (std::size_t i = 1; i < db.omegas.size(); ++i)
+    dwMax = std::max(dwMax, db.omegas[i] - db.omegas[i - 1]);
+  const double resolvable = 2.0 * kPi / dwMax;
+  const double omegaTail = db.omegas.back() * std::max(options.tailFactor, 1.0);
+
+  double duration = options.duration > 0.0 ? options.duration : resolvable;
+  double dt = options.dt > 0.0 ? options.dt : std::min(kPi / (4.0 * omegaTail), duration / 2000.0);
+  auto sample = [&](double tEnd) {
+    const auto n = static_cast<std::size_t>(std::ceil(tEnd / dt)) + 1;
+    std::vector<double> times(n);
+    for (std::size_t j = 0; j < n; ++j)
+      times[j] = double(j) * dt;
+    return retardationFunction(db.omegas, db.damping, times, options);
+  };
+  std::vector<Mat6> k = sample(duration);
+  if (options.duration <= 0.0) {
+    // Truncate where every diagonal term has decayed below the tolerance of its peak.
+    std::size_t last = 1;
+    for (int d = 0; d < 6; ++d) {
+      double peak = 0.0;
+      for (const Mat6& m : k)
+        peak = std::max(peak, std::abs(m(d, d)));
+      if (peak <= 0.0)
+        continue;
+      for (std::size_t j = k.size(); j-- > 0;) {
+        if (std::abs(k[j](d, d)) > options.tolerance * peak) {
+          last = std::max(last, j);
+          break;
+        }
+      }
+    }
+    const std::size_t keep = std::min(k.size(), last + 1 + last / 10 + 2);
+    k.resize(keep);
+  }
+  irf.dt = dt;
+  irf.kernel = std::move(k);
+
+  // Ogilvie: A_inf = A(omega) + (1/omega) int_0^Tc K(t) sin(omega t) dt, averaged.
+  std::vector<Mat6> est(db.omegas.size());
+  Mat6 sum = Mat6::Zero();
+  for (std::size_t i = 0; i < db.omegas.size(); ++i) {
+    est[i] = db.addedMass[i] + sineTransform(irf, db.omegas[i]) / db.omegas[i];
+    sum += est[i];
+  }
+  irf.addedMassInfiniteOgilvie = sum / double(db.omegas.size());
+  irf.addedMassInfiniteSpread = Mat6::Zero();
+  for (const Mat6& e : est)
+    irf.addedMassInfiniteSpread =
+        irf.addedMassInfiniteSpread.cwiseMax((e - irf.addedMassInfiniteOgilvie).cwiseAbs());
+  irf.addedMassInfiniteDirect = db.addedMassInfinite;
+  irf.addedMassInfinite = options.preferDirectInfinite && db.addedMassInfinite
+                              ? *db.addedMassInfinite
+                              : irf.addedMassInfiniteOgilvie;
+  return irf;
+}
+
+Mat6 dampingFromKernel(const ImpulseResponse& irf, double omega) {
+  Mat6 s = Mat6::Zero();
+  for (std::size_t j = 0; j + 1 < irf.kernel.size(); ++j) {
+    s += linearCos(double(j) * irf.dt, double(j + 1) * irf.dt, irf.kernel[j], irf.kernel[j + 1],
+                   omega);
+  }
+  return s;
+}
+
+Mat6 addedMassFromKernel(const ImpulseResponse& irf, double omega) {
+  SEAWAY_CHECK(omega > 0.0, "added mass from the kernel needs omega > 0");
+  return irf.addedMassInfinite - sineTransform(irf, omega) / omega;
+}
+
+}  // namespace seaway::hydro

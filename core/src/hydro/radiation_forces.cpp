@@ -1,0 +1,125 @@
+#include "seaway/hydro/radiation_forces.h"
+
+#include <cmath>
+
+#include "seaway/dynamics/model.h"
+#include "seaway/error.h"
+#include "seaway/hydro/rao.h"
+#include "seaway/waves/wave_field.h"
+
+namespace seaway::hydro {
+
+RadiationMemoryForce::RadiationMemoryForce(const ImpulseResponse& irf, double dt)
+    : m_Ainf(irf.addedMassInfinite), m_dt(dt) {
+  if (!(dt > 0.0))
+    throw InputError("the radiation memory needs a positive time step");
+  m_steps = static_cast<std::size_t>(std::ceil(irf.duration() / dt));
+  m_kHalf.resize(2 * m_steps + 3);
+  for (std::size_t j = 0; j < m_kHalf.size(); ++j)
+    m_kHalf[j] = irf.at(0.5 * dt * double(j));
+  m_history.assign(m_steps + 2, Vec6::Zero());
+}
+
+Vec6 RadiationMemoryForce::memoryForce(double t, const Vec6& nu) const {
+  if (m_steps == 0)
+    return Vec6::Zero();
+  // Stage offset from the newest stored sample, in half steps (RK4: 0, 1, 2).
+  double c = (t - m_tLast) / m_dt;
+  c = std::clamp(c, 0.0, 1.0);
+  const double h2 = 2.0 * c;
+  const auto i0 = static_cast<std::size_t>(std::floor(h2));
+  const double frac = h2 - double(i0);
+  // K at tau = c dt + j dt, interpolated on the half-step grid.
+  auto kAt = [&](std::size_t j) -> Mat6 {
+    const std::size_t a = i0 + 2 * j;
+    if (a + 1 >= m_kHalf.size())
+      return Mat6::Zero();
+    if (frac == 0.0)
+      return m_kHalf[a];
+    return (1.0 - frac) * m_kHalf[a] + frac * m_kHalf[a + 1];
+  };
+  auto hist = [&](std::size_t j) -> const Vec6& {
+    static const Vec6 zero = Vec6::Zero();
+    if (j >= m_count)
+      return zero;
+    return m_history[(m_head + m_history.size() - j) % m_history.size()];
+  };
+  Vec6 sum = Vec6::Zero();
+  if (c > 0.0)
+    sum += 0.5 * c * m_dt * (m_kHalf[0] * nu + kAt(0) * hist(0));
+  Mat6 kPrev = kAt(0);
+  for (std::size_t j = 0; j + 1 <= m_steps; ++j) {
+    const Mat6 kNext = kAt(j + 1);
+    sum += 0.5 * m_dt * (kPrev * hist(j) + kNext * hist(j + 1));
+    kPrev = kNext;
+  }
+  return -sum;
+}
+
+void RadiationMemoryForce::evaluate(const dynamics::StageContext& ctx,
+                                    dynamics::StageOutput& out) {
+  out.M.topLeftCorner<6, 6>() += m_Ainf;
+  out.f.head<6>() += memoryForce(ctx.ship.t, ctx.ship.nuPerturbation());
+}
+
+void RadiationMemoryForce::afterStep(const dynamics::StageContext& ctx, double /*dt*/) {
+  m_head = (m_head + 1) % m_history.size();
+  m_history[m_head] = ctx.ship.nuPerturbation();
+  m_count = std::min(m_count + 1, m_history.size());
+  m_tLast = ctx.ship.t;
+}
+
+std::vector<std::string> RadiationMemoryForce::outputNames() const {
+  return {"memory_heave_n", "memory_roll_nm", "memory_pitch_nm"};
+}
+
+void RadiationMemoryForce::outputs(const dynamics::StageContext& ctx,
+                                   std::vector<double>& values) const {
+  const Vec6 f = memoryForce(ctx.ship.t, ctx.ship.nuPerturbation());
+  values.push_back(f[kHeave]);
+  values.push_back(f[kRoll]);
+  values.push_back(f[kPitch]);
+}
+
+LinearScatteringForce::LinearScatteringForce(const CoefficientDatabase& db,
+                                             const std::vector<std::vector<Vec6c>>* froudeKrylov,
+                                             const waves::WaveField& waves, double speed,
+                                             double course) {
+  CoefficientDatabase scat = db;
+  if (scat.scattering.empty()) {
+    if (!froudeKrylov || froudeKrylov->size() != db.excitation.size())
+      throw InputError("no scattering forces: the database holds totals and no Froude-Krylov part");
+    scat.scattering = db.excitation;
+    for (std::size_t i = 0; i < db.excitation.size(); ++i) {
+      for (std::size_t j = 0; j < db.excitation[i].size(); ++j)
+        scat.scattering[i][j] -= (*froudeKrylov)[i].at(j);
+    }
+  }
+  for (const waves::WaveComponent& wc : waves.components()) {
+    if (wc.omega < db.omegas.front() || wc.omega > db.omegas.back())
+      continue;  // outside the solved band: scattering neglected there
+    const double beta = wc.direction - course;
+    Component c;
+    c.x = wc.amplitude * std::complex<double>(std::cos(wc.phase), std::sin(wc.phase)) *
+          interpolateExcitation(scat, wc.omega, beta, true);
+    c.omegaE = wc.omega - wc.waveNumber * speed * std::cos(beta);
+    m_components.push_back(c);
+  }
+}
+
+Vec6 LinearScatteringForce::force(double t) const {
+  Vec6 f = Vec6::Zero();
+  for (const Component& c : m_components) {
+    const std::complex<double> e(std::cos(c.omegaE * t), std::sin(c.omegaE * t));
+    for (int d = 0; d < 6; ++d)
+      f[d] += (c.x[d] * e).real();
+  }
+  return f;
+}
+
+void LinearScatteringForce::evaluate(const dynamics::StageContext& ctx,
+                                     dynamics::StageOutput& out) {
+  out.f.head<6>() += ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t);
+}
+
+}  // namespace seaway::hydro

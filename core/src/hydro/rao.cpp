@@ -1,0 +1,198 @@
+#include "seaway/hydro/rao.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "seaway/error.h"
+#include "seaway/waves/dispersion.h"
+
+namespace seaway::hydro {
+namespace {
+
+using cd = std::complex<double>;
+
+// Index i and weight s with omega between omegas[i] and omegas[i + 1].
+std::pair<std::size_t, double> bracket(const std::vector<double>& x, double v) {
+  if (x.empty())
+    throw InputError("coefficient database without frequencies");
+  if (x.size() == 1 || v <= x.front())
+    return {0, 0.0};
+  if (v >= x.back())
+    return {x.size() - 2, 1.0};
+  const auto it = std::upper_bound(x.begin(), x.end(), v);
+  const auto i = static_cast<std::size_t>(it - x.begin()) - 1;
+  return {i, (v - x[i]) / (x[i + 1] - x[i])};
+}
+
+template <class T>
+T lerp(const std::vector<T>& y, std::pair<std::size_t, double> b) {
+  if (y.size() == 1)
+    return y[0];
+  return (1.0 - b.second) * y[b.first] + b.second * y[b.first + 1];
+}
+
+double wrap(double a) {
+  a = std::fmod(a, 2.0 * kPi);
+  return a < 0.0 ? a + 2.0 * kPi : a;
+}
+
+struct HeadingEntry {
+  double heading;
+  std::size_t index;
+  bool mirrored;
+};
+
+std::vector<HeadingEntry> headingTable(const std::vector<double>& headings) {
+  std::vector<HeadingEntry> t;
+  for (std::size_t j = 0; j < headings.size(); ++j)
+    t.push_back({wrap(headings[j]), j, false});
+  auto present = [&](double h) {
+    for (const auto& e : t) {
+      const double d = std::abs(e.heading - h);
+      if (std::min(d, 2.0 * kPi - d) < 1e-6)
+        return true;
+    }
+    return false;
+  };
+  const std::size_t n = t.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const double h = wrap(-t[j].heading);
+    if (!present(h))
+      t.push_back({h, t[j].index, true});
+  }
+  std::sort(t.begin(), t.end(),
+            [](const HeadingEntry& a, const HeadingEntry& b) { return a.heading < b.heading; });
+  return t;
+}
+
+Vec6c mirror(const Vec6c& x) {
+  Vec6c y = x;
+  y[kSway] = -y[kSway];
+  y[kRoll] = -y[kRoll];
+  y[kYaw] = -y[kYaw];
+  return y;
+}
+
+}  // namespace
+
+void applySpeedCorrections(Mat6& A, Mat6& B, double w, double U) {
+  if (U == 0.0)
+    return;
+  const Mat6 A0 = A, B0 = B;
+  const double w2 = w * w;
+  A(2, 4) = A0(2, 4) - U / w2 * B0(2, 2);
+  B(2, 4) = B0(2, 4) + U * A0(2, 2);
+  A(4, 2) = A0(4, 2) + U / w2 * B0(2, 2);
+  B(4, 2) = B0(4, 2) - U * A0(2, 2);
+  A(4, 4) = A0(4, 4) + U * U / w2 * A0(2, 2);
+  B(4, 4) = B0(4, 4) + U * U / w2 * B0(2, 2);
+  A(1, 5) = A0(1, 5) + U / w2 * B0(1, 1);
+  B(1, 5) = B0(1, 5) - U * A0(1, 1);
+  A(5, 1) = A0(5, 1) - U / w2 * B0(1, 1);
+  B(5, 1) = B0(5, 1) + U * A0(1, 1);
+  A(5, 5) = A0(5, 5) + U * U / w2 * A0(1, 1);
+  B(5, 5) = B0(5, 5) + U * U / w2 * B0(1, 1);
+  A(3, 5) = A0(3, 5) + U / w2 * B0(1, 3);
+  B(3, 5) = B0(3, 5) - U * A0(1, 3);
+  A(5, 3) = A0(5, 3) - U / w2 * B0(1, 3);
+  B(5, 3) = B0(5, 3) + U * A0(1, 3);
+}
+
+Vec6c solveMotions(const Mat6& mass, const Mat6& A, const Mat6& B, const Mat6& C,
+                   const Vec6c& X, double w, const std::array<bool, 6>& freeDofs) {
+  std::vector<int> idx;
+  for (int i = 0; i < 6; ++i) {
+    if (freeDofs[static_cast<std::size_t>(i)])
+      idx.push_back(i);
+  }
+  const auto n = static_cast<Eigen::Index>(idx.size());
+  Eigen::MatrixXcd S(n, n);
+  Eigen::VectorXcd rhs(n);
+  for (Eigen::Index r = 0; r < n; ++r) {
+    const int i = idx[static_cast<std::size_t>(r)];
+    rhs[r] = X[i];
+    for (Eigen::Index c = 0; c < n; ++c) {
+      const int j = idx[static_cast<std::size_t>(c)];
+      S(r, c) = cd(-w * w * (mass(i, j) + A(i, j)) + C(i, j), w * B(i, j));
+    }
+  }
+  const Eigen::VectorXcd x = S.fullPivLu().solve(rhs);
+  Vec6c out = Vec6c::Zero();
+  for (Eigen::Index r = 0; r < n; ++r)
+    out[idx[static_cast<std::size_t>(r)]] = x[r];
+  return out;
+}
+
+Mat6 interpolateAddedMass(const CoefficientDatabase& db, double omega) {
+  return lerp(db.addedMass, bracket(db.omegas, omega));
+}
+
+Mat6 interpolateDamping(const CoefficientDatabase& db, double omega) {
+  return lerp(db.damping, bracket(db.omegas, omega));
+}
+
+Vec6c interpolateExcitation(const CoefficientDatabase& db, double omega, double heading,
+                            bool scatteringOnly) {
+  const auto& table = scatteringOnly ? db.scattering : db.excitation;
+  if (table.size() != db.omegas.size() || db.headings.empty())
+    throw InputError(scatteringOnly ? "the coefficient database has no scattering forces"
+                                    : "the coefficient database has no excitation forces");
+  const auto b = bracket(db.omegas, omega);
+  const std::vector<HeadingEntry> t = headingTable(db.headings);
+  const double h = wrap(heading);
+  // Neighbours in the periodic table.
+  std::size_t hi = 0;
+  while (hi < t.size() && t[hi].heading < h)
+    ++hi;
+  const HeadingEntry& e1 = t[hi % t.size()];
+  const HeadingEntry& e0 = t[(hi + t.size() - 1) % t.size()];
+  double gap = e1.heading - e0.heading;
+  if (gap <= 0.0)
+    gap += 2.0 * kPi;
+  double s = 0.0;
+  if (t.size() > 1) {
+    double d = h - e0.heading;
+    if (d < 0.0)
+      d += 2.0 * kPi;
+    s = gap > 0.0 ? d / gap : 0.0;
+    if (gap > deg2rad(45.0) + 1e-9 && s > 1e-9 && s < 1.0 - 1e-9) {
+      throw InputError("the coefficient database has no headings within 45 deg around " +
+                       std::to_string(rad2deg(heading)) + " deg");
+    }
+  }
+  auto value = [&](const HeadingEntry& e) {
+    std::vector<Vec6c> col;
+    col.reserve(db.omegas.size());
+    for (const auto& row : table)
+      col.push_back(row.at(e.index));
+    const Vec6c x = lerp(col, b);
+    return e.mirrored ? mirror(x) : x;
+  };
+  return (1.0 - s) * value(e0) + s * value(e1);
+}
+
+std::vector<RaoPoint> motionRaos(const CoefficientDatabase& db, const RaoSpec& spec,
+                                 const std::vector<double>& headings) {
+  std::vector<RaoPoint> out;
+  for (double beta : headings) {
+    for (double w : db.omegas) {
+      const double k = waves::waveNumber(w, waves::kInfiniteDepth, db.g);
+      const double we = w - k * spec.speed * std::cos(beta);
+      if (we < db.omegas.front() - 1e-12 || we > db.omegas.back() + 1e-12)
+        continue;
+      Mat6 A = interpolateAddedMass(db, we);
+      Mat6 B = interpolateDamping(db, we);
+      applySpeedCorrections(A, B, we, spec.speed);
+      RaoPoint p;
+      p.omega = w;
+      p.omegaE = we;
+      p.heading = beta;
+      p.motion = solveMotions(spec.mass, A, B + spec.extraDamping, spec.restoring,
+                              interpolateExcitation(db, w, beta), we, spec.freeDofs);
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+}  // namespace seaway::hydro

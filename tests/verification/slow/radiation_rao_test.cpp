@@ -1,0 +1,78 @@
+// Frequency-dependent radiation in the time domain (PHYSICS.md section 4): the S175 at zero
+// speed in small regular head seas, with the panel method's impulse-response memory, A_inf
+// and linear scattering at the body-linear level (resources/cases/s175_head_seas_bem.yaml on
+// a coarser hull), reaches steady heave and pitch amplitudes that match the frequency-domain
+// RAOs of the same coefficients within 3 %.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "seaway/case/case.h"
+#include "seaway/dynamics/run.h"
+#include "seaway/hydro/rao.h"
+#include "seaway_test.h"
+
+namespace seaway {
+namespace {
+
+// Half the peak-to-peak of a series over its last `span` seconds.
+double steadyAmplitude(const std::vector<double>& t, const std::vector<double>& x, double span) {
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] >= t.back() - span) {
+      lo = std::min(lo, x[i]);
+      hi = std::max(hi, x[i]);
+    }
+  }
+  return 0.5 * (hi - lo);
+}
+
+TEST(RadiationMemory, TimeDomainMatchesFrequencyDomainRaos) {
+  const auto cache = std::filesystem::temp_directory_path() /
+                     ("seaway_rao_cache_" + std::to_string(::getpid()));
+  setenv("SEAWAY_CACHE_DIR", cache.c_str(), 1);
+  const std::string file = test::sourcePath("resources/cases/s175_head_seas_bem.yaml");
+  const std::vector<std::string> coarse{"ship.hull.panels=500",
+                                        "hydrodynamics.radiation={bem: {omega_max: 1.6 rad/s, "
+                                        "count: 32, heading_step: 45 deg}}"};
+  for (double w : {0.45, 0.6, 0.8}) {
+    std::vector<std::string> sets = coarse;
+    sets.push_back("waves.frequency=" + std::to_string(w) + " rad/s");
+    const Case c = loadCase(file, sets);
+    dynamics::Run run(c);
+    dynamics::MemoryRecorder rec;
+    run.execute(rec);
+    const dynamics::BuiltModel& built = run.built();
+    ASSERT_TRUE(built.coefficients);
+    EXPECT_GT(built.memoryDuration, 10.0);
+
+    hydro::RaoSpec spec;
+    spec.mass = built.model->body.massMatrix();
+    spec.restoring = built.restoring;
+    spec.freeDofs = c.simulation.freeDofs;
+    hydro::CoefficientDatabase db = *built.coefficients;
+    const auto raos = hydro::motionRaos(db, spec, {kPi});
+    // The RAO at exactly w: solve at the interpolated coefficients.
+    const hydro::Vec6c xi = hydro::solveMotions(spec.mass, hydro::interpolateAddedMass(db, w),
+                                         hydro::interpolateDamping(db, w), spec.restoring,
+                                         hydro::interpolateExcitation(db, w, kPi), w,
+                                         spec.freeDofs);
+    EXPECT_FALSE(raos.empty());
+    const double a = c.waves.amplitude;
+    const auto t = rec.series("time_s");
+    const double period = 2.0 * kPi / w;
+    const double heave = steadyAmplitude(t, rec.series("heave_m"), 3.0 * period);
+    const double pitch = deg2rad(steadyAmplitude(t, rec.series("pitch_deg"), 3.0 * period));
+    EXPECT_REL_NEAR(heave, a * std::abs(xi[kHeave]), 0.03) << "omega " << w;
+    EXPECT_REL_NEAR(pitch, a * std::abs(xi[kPitch]), 0.03) << "omega " << w;
+    std::printf("omega %.2f: heave %.5f m (RAO %.5f), pitch %.5f deg (RAO %.5f)\n", w, heave,
+                a * std::abs(xi[kHeave]), rad2deg(pitch), rad2deg(a * std::abs(xi[kPitch])));
+  }
+  std::filesystem::remove_all(cache);
+  unsetenv("SEAWAY_CACHE_DIR");
+}
+
+}  // namespace
+}  // namespace seaway
