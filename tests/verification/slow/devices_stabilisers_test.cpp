@@ -1,10 +1,11 @@
 // Internal stabilisers at ship scale (PHYSICS.md section 6): the paper's Figure 3 U-tube tank
-// sweep in shape, and the active moving mass against the passive one in beam seas. The cases
+// sweep in shape, the sea-state-8 check, and the moving masses in beam seas. Most cases
 // run on a coarser hull (1,000 panels) with dt = 0.2 s, which keeps the parametric-roll band
 // of the ship without a tank (resources/cases/s175_parametric_roll_tank_sweep.yaml).
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 #include <string>
@@ -82,16 +83,46 @@ TEST(DevicesVerification, Figure3TankSweepShape) {
   }
 }
 
-// Beam seas at roll resonance: the active moving mass beats the passive one on roll RMS, within
-// its stroke (8 m, a hair of end-stop contact allowed) and force limit (2 MN).
-TEST(DevicesVerification, ActiveMovingMassBeatsPassiveInBeamSeas) {
+// Beam seas at roll resonance: the passive moving mass (stiff spring, heavy damper; see the
+// case) reduces roll against the ship without it (the paper's Figure 4), and the active one
+// beats the passive one on roll RMS, within its stroke (8 m, a hair of end-stop contact
+// allowed) and force limit (2 MN).
+TEST(DevicesVerification, MovingMassesInBeamSeas) {
+  const auto none = runCase("s175_beam_seas_moving_mass_passive.yaml", {"devices=[]"});
   const auto passive = runCase("s175_beam_seas_moving_mass_passive.yaml", {});
   const auto active = runCase("s175_beam_seas_moving_mass_active.yaml", {});
+  const double rmsNone = none.stats.at("roll_deg").rms();
   const double rmsPassive = passive.stats.at("roll_deg").rms();
   const double rmsActive = active.stats.at("roll_deg").rms();
+  std::printf("roll RMS: none %.3f deg, passive %.3f deg, active %.3f deg\n", rmsNone, rmsPassive,
+              rmsActive);
+  EXPECT_LT(rmsPassive, 0.5 * rmsNone);
   EXPECT_LT(rmsActive, rmsPassive) << "active " << rmsActive << " passive " << rmsPassive;
+  EXPECT_LE(passive.stats.at("mass_position_m").maxAbs, 8.0);
   EXPECT_LE(active.stats.at("mass_position_m").maxAbs, 8.0 * 1.01);
   EXPECT_LE(active.stats.at("mass_force_n").maxAbs, 2e6 * 1.0001);
+}
+
+// The paper's sea-state-8 check (resources/cases/s175_sea_state8_tank.yaml at its own
+// resolution, 2,000 panels and dt 0.1 s, 1,200 s): without the tank the ship capsizes in the
+// parametric roll of the wave groups; the 0.71 % tank keeps it upright and its maximum roll at
+// a third of the no-tank maximum or less.
+TEST(DevicesVerification, SeaState8TankReducesMaximumRollThreefold) {
+  const Case withTank = loadCase(test::sourcePath("resources/cases/s175_sea_state8_tank.yaml"));
+  const Case without = loadCase(test::sourcePath("resources/cases/s175_sea_state8_tank.yaml"),
+                                {"devices.0.mass_fraction=0"});
+  std::ostringstream sink1, sink2;
+  dynamics::CsvRecorder rec1(sink1), rec2(sink2);
+  dynamics::Run r1(withTank);
+  const auto tank = r1.execute(rec1);
+  dynamics::Run r2(without);
+  const auto bare = r2.execute(rec2);
+  const double maxTank = tank.stats.at("roll_deg").maxAbs;
+  const double maxBare = bare.stats.at("roll_deg").maxAbs;
+  std::printf("sea state 8: max roll %.1f deg without the tank (%s at %.0f s), %.1f deg with it\n",
+              maxBare, dynamics::stopReasonName(bare.reason), bare.simulatedTime, maxTank);
+  EXPECT_EQ(tank.reason, dynamics::StopReason::kCompleted);
+  EXPECT_GE(maxBare, 3.0 * maxTank);
 }
 
 }  // namespace
