@@ -103,6 +103,19 @@ TEST(DevicesVerification, MovingMassesInBeamSeas) {
   EXPECT_LE(active.stats.at("mass_force_n").maxAbs, 2e6 * 1.0001);
 }
 
+// The same beam sea with the 0.71 % tank: the pumped tank beats the passive one on roll RMS
+// within its pressure limit, and the fluid stays inside the reservoirs (fill height 2 m).
+TEST(DevicesVerification, ActiveTankBeatsPassiveInBeamSeas) {
+  const auto passive = runCase("s175_beam_seas_tank_passive.yaml", {});
+  const auto active = runCase("s175_beam_seas_tank_active.yaml", {});
+  const double rmsPassive = passive.stats.at("roll_deg").rms();
+  const double rmsActive = active.stats.at("roll_deg").rms();
+  std::printf("tank roll RMS: passive %.3f deg, active %.3f deg\n", rmsPassive, rmsActive);
+  EXPECT_LT(rmsActive, rmsPassive);
+  EXPECT_LE(active.stats.at("tank_pump_pa").maxAbs, 1.0e5 * 1.0001);
+  EXPECT_LT(active.stats.at("tank_level_difference_m").maxAbs, 2.0 * 2.0);
+}
+
 // The paper's sea-state-8 check (resources/cases/s175_sea_state8_tank.yaml at its own
 // resolution, 2,000 panels and dt 0.1 s, 1,200 s): without the tank the ship capsizes in the
 // parametric roll of the wave groups; the 0.71 % tank keeps it upright and its maximum roll at
