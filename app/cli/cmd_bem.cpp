@@ -39,25 +39,6 @@ const char* kHelp =
     "  --no-symmetry    solve the whole mesh even if it is symmetric about y = 0\n"
     "Exit status: 0 success, 2 bad input.\n";
 
-// Comma-separated numbers; InputError names the option.
-std::vector<double> parseList(const std::string& text, const std::string& key) {
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t end = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, end - start);
-    try {
-      std::size_t used = 0;
-      out.push_back(std::stod(item, &used));
-      if (used != item.size())
-        throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw InputError("not a number: '" + item + "'", "", 0, key);
-    }
-    start = end + 1;
-  }
-  return out;
-}
 
 int runBem(Args& args) {
   const std::string spec = args.required("hull");
@@ -83,9 +64,9 @@ int runBem(Args& args) {
     throw InputError("give exactly one of --omega and --periods", "", 0, "--omega");
   std::vector<double> omegas;
   if (omegaText) {
-    omegas = parseList(*omegaText, "--omega");
+    omegas = parseNumberList(*omegaText, "--omega");
   } else {
-    for (double t : parseList(*periodText, "--periods")) {
+    for (double t : parseNumberList(*periodText, "--periods")) {
       if (!(t > 0.0))
         throw InputError("periods must be positive", "", 0, "--periods");
       omegas.push_back(2.0 * std::numbers::pi / t);
@@ -95,7 +76,7 @@ int runBem(Args& args) {
     if (!(w > 0.0) || !std::isfinite(w))
       throw InputError("frequencies must be positive", "", 0, "--omega");
   std::vector<double> headings;
-  for (double b : parseList(headingText, "--headings"))
+  for (double b : parseNumberList(headingText, "--headings"))
     headings.push_back(b * std::numbers::pi / 180.0);
   if (!(length > 0.0))
     throw InputError("the length must be positive", "", 0, "--length");

@@ -33,24 +33,6 @@ const char* kHelp =
     "motion e^{i w_e t} against the wave crest at the body origin).\n"
     "Exit status: 0 success, 2 bad input.\n";
 
-std::vector<double> parseDegrees(const std::string& text) {
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t end = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, end - start);
-    try {
-      std::size_t used = 0;
-      out.push_back(deg2rad(std::stod(item, &used)));
-      if (used != item.size())
-        throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw InputError("not a number: '" + item + "'", "", 0, "--headings");
-    }
-    start = end + 1;
-  }
-  return out;
-}
 
 int runRao(Args& args) {
   const std::string path = args.positional(0, "case file");
@@ -64,7 +46,8 @@ int runRao(Args& args) {
                      0, "hydrodynamics.radiation");
   std::vector<double> headings;
   if (headingText)
-    headings = parseDegrees(*headingText);
+    for (double h : parseNumberList(*headingText, "--headings"))
+      headings.push_back(deg2rad(h));
   else
     headings = {c.waves.type != waves::WaveType::kCalm ? c.waves.heading : kPi};
 

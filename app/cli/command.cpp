@@ -122,4 +122,24 @@ std::map<std::string, Command>& registry() {
   return commands;
 }
 
+// Comma-separated numbers; InputError names the option.
+std::vector<double> parseNumberList(const std::string& text, const std::string& key) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, end - start);
+    try {
+      std::size_t used = 0;
+      out.push_back(std::stod(item, &used));
+      if (used != item.size())
+        throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError("not a number: '" + item + "'", "", 0, key);
+    }
+    start = end + 1;
+  }
+  return out;
+}
+
 }  // namespace seaway::cli

@@ -49,6 +49,9 @@ struct Command {
   std::function<int(Args&)> run;
 };
 
+// Comma-separated numbers ("0.5,1,2"); InputError names the option `key`.
+std::vector<double> parseNumberList(const std::string& text, const std::string& key);
+
 // Registry of subcommands, filled by static registration.
 std::map<std::string, Command>& registry();
 
