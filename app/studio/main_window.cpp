@@ -1,0 +1,757 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QSettings>
+#include <QSlider>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QToolBar>
+#include <QToolButton>
+#include <QTreeView>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+#include <cmath>
+#include <exception>
+
+#include "hull_dialog.h"
+#include "plot_panel.h"
+#include "property_editor.h"
+#include "scene_view.h"
+#include "seaway/case/case.h"
+#include "seaway/render/renderer.h"
+#include "seaway/render/video_writer.h"
+#include "seaway/scene/run_frames.h"
+
+namespace seaway::studio {
+
+namespace {
+
+constexpr int kMaxRecent = 8;
+
+// A YAML length list [x m, y m, z m] of a point.
+QString lengthList(const Vec3& p) {
+  return QStringLiteral("[%1 m, %2 m, %3 m]")
+      .arg(p.x(), 0, 'f', 2)
+      .arg(p.y(), 0, 'f', 2)
+      .arg(p.z(), 0, 'f', 2);
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowIcon(QIcon(QStringLiteral(":/seaway/seaway-studio.svg")));
+  resize(1400, 900);
+  // The 3D view with the playback bar under it.
+  auto* centre = new QWidget(this);
+  auto* centreLayout = new QVBoxLayout(centre);
+  centreLayout->setContentsMargins(0, 0, 0, 0);
+  m_view = new SceneView(centre);
+  centreLayout->addWidget(m_view, 1);
+  auto* bar = new QWidget(centre);
+  auto* barLayout = new QHBoxLayout(bar);
+  barLayout->setContentsMargins(4, 2, 4, 2);
+  m_play = new QToolButton(bar);
+  m_play->setText(tr("Play"));
+  m_play->setCheckable(true);
+  m_slider = new QSlider(Qt::Horizontal, bar);
+  m_slider->setEnabled(false);
+  m_timeLabel = new QLabel(tr("no run"), bar);
+  barLayout->addWidget(m_play);
+  barLayout->addWidget(m_slider, 1);
+  barLayout->addWidget(m_timeLabel);
+  centreLayout->addWidget(bar);
+  setCentralWidget(centre);
+
+  buildDocks();
+  buildActions();
+  m_status = new QLabel(this);
+  m_progress = new QProgressBar(this);
+  m_progress->setRange(0, 1000);
+  m_progress->setMaximumWidth(240);
+  m_progress->setVisible(false);
+  statusBar()->addWidget(m_status, 1);
+  statusBar()->addPermanentWidget(m_progress);
+
+  connect(&m_doc, &CaseDocument::changed, this, &MainWindow::onDocumentChanged);
+  connect(&m_doc, &CaseDocument::pathChanged, this, &MainWindow::updateTitle);
+  connect(m_doc.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  connect(&m_runner, &RunController::started, this, &MainWindow::onRunStarted);
+  connect(&m_runner, &RunController::rows, m_plots, &PlotPanel::appendLive);
+  connect(&m_runner, &RunController::progress, this, [this](double t, double duration) {
+    m_progress->setValue(duration > 0 ? static_cast<int>(1000.0 * t / duration) : 0);
+    m_status->setText(tr("Running: t = %1 s of %2 s").arg(t, 0, 'f', 1).arg(duration));
+  });
+  connect(&m_runner, &RunController::log, this, &MainWindow::appendLog);
+  connect(&m_runner, &RunController::finished, this, &MainWindow::onRunFinished);
+  connect(m_view, &SceneView::pointPicked, this, &MainWindow::onPicked);
+  connect(m_slider, &QSlider::valueChanged, this, &MainWindow::showFrame);
+  connect(m_play, &QToolButton::toggled, this, [this](bool on) {
+    if (on)
+      m_playTimer.start(40);
+    else
+      m_playTimer.stop();
+  });
+  connect(&m_playTimer, &QTimer::timeout, this, [this] {
+    if (frameCount() == 0)
+      return;
+    m_slider->setValue((m_slider->value() + 1) % frameCount());
+  });
+  m_previewTimer.setSingleShot(true);
+  connect(&m_previewTimer, &QTimer::timeout, this, &MainWindow::refreshPreview);
+  connect(&m_previewWatcher, &QFutureWatcherBase::finished, this, [this] {
+    const auto preview = m_previewWatcher.result();
+    if (preview) {
+      m_previewEta = preview->eta;
+      m_view->setScene(preview->scene, m_cameraReset);
+      m_cameraReset = false;
+    }
+    if (m_previewPending) {
+      m_previewPending = false;
+      refreshPreview();
+    }
+  });
+  m_doc.newCase();
+  updateTitle();
+  updateRecentMenu();
+}
+
+MainWindow::~MainWindow() {
+  m_runner.cancel();
+  m_previewWatcher.waitForFinished();
+}
+
+void MainWindow::buildDocks() {
+  // Case tree.
+  m_tree = new QTreeView(this);
+  m_tree->setModel(&m_doc);
+  m_tree->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+  m_tree->setContextMenuPolicy(Qt::CustomContextMenu);
+  m_tree->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  auto* treeDock = new QDockWidget(tr("Case"), this);
+  treeDock->setObjectName(QStringLiteral("caseDock"));
+  treeDock->setWidget(m_tree);
+  addDockWidget(Qt::LeftDockWidgetArea, treeDock);
+  connect(m_tree, &QTreeView::customContextMenuRequested, this, &MainWindow::treeContextMenu);
+  connect(&m_doc, &QAbstractItemModel::modelReset, m_tree, [this] { m_tree->expandToDepth(0); });
+
+  // Property editor.
+  m_editor = new PropertyEditor(&m_doc, this);
+  auto* editorDock = new QDockWidget(tr("Properties"), this);
+  editorDock->setObjectName(QStringLiteral("propertiesDock"));
+  editorDock->setWidget(m_editor);
+  addDockWidget(Qt::RightDockWidgetArea, editorDock);
+  connect(m_tree->selectionModel(), &QItemSelectionModel::currentChanged, this,
+          [this](const QModelIndex& current) { m_editor->showPath(m_doc.pathOf(current)); });
+
+  // Runs: the list (checked runs are overlaid in the plots) and the roll-reduction table.
+  auto* runsWidget = new QWidget(this);
+  auto* runsLayout = new QVBoxLayout(runsWidget);
+  m_runList = new QListWidget(runsWidget);
+  m_table = new QTableWidget(0, 4, runsWidget);
+  m_table->setHorizontalHeaderLabels(
+      {tr("Run"), tr("Max |roll| (deg)"), tr("RMS roll (deg)"), tr("Reduction of RMS roll")});
+  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  runsLayout->addWidget(new QLabel(tr("Runs (checked: overlaid in the plots)"), runsWidget));
+  runsLayout->addWidget(m_runList, 1);
+  runsLayout->addWidget(new QLabel(tr("Roll reduction against the first run"), runsWidget));
+  runsLayout->addWidget(m_table, 1);
+  auto* runsDock = new QDockWidget(tr("Runs"), this);
+  runsDock->setObjectName(QStringLiteral("runsDock"));
+  runsDock->setWidget(runsWidget);
+  addDockWidget(Qt::RightDockWidgetArea, runsDock);
+  connect(m_runList, &QListWidget::itemChanged, this, [this] {
+    std::vector<RunResultPtr> overlays;
+    for (int i = 0; i < m_runList->count(); ++i) {
+      const auto index = static_cast<std::size_t>(i);
+      if (m_runList->item(i)->checkState() == Qt::Checked && index + 1 < m_results.size())
+        overlays.push_back(m_results[index]);
+    }
+    m_plots->setOverlays(overlays);
+  });
+
+  // Plots and log.
+  m_plots = new PlotPanel(this);
+  auto* plotDock = new QDockWidget(tr("Plots"), this);
+  plotDock->setObjectName(QStringLiteral("plotsDock"));
+  plotDock->setWidget(m_plots);
+  addDockWidget(Qt::BottomDockWidgetArea, plotDock);
+  m_log = new QPlainTextEdit(this);
+  m_log->setReadOnly(true);
+  auto* logDock = new QDockWidget(tr("Run log"), this);
+  logDock->setObjectName(QStringLiteral("logDock"));
+  logDock->setWidget(m_log);
+  addDockWidget(Qt::BottomDockWidgetArea, logDock);
+  splitDockWidget(plotDock, logDock, Qt::Horizontal);
+  resizeDocks({plotDock, logDock}, {900, 400}, Qt::Horizontal);
+  resizeDocks({plotDock}, {380}, Qt::Vertical);
+}
+
+void MainWindow::buildActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QToolBar* tools = addToolBar(tr("Main"));
+  tools->setObjectName(QStringLiteral("mainToolBar"));
+  QAction* newAction = file->addAction(tr("&New"), this, [this] {
+    if (maybeSave()) {
+      m_doc.newCase();
+      m_cameraReset = true;
+    }
+  });
+  newAction->setShortcut(QKeySequence::New);
+  QAction* openAction = file->addAction(tr("&Open..."), this, [this] {
+    if (!maybeSave())
+      return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open case"), QString(),
+                                                      tr("Case files (*.yaml *.yml)"));
+    if (!path.isEmpty())
+      openCase(path);
+  });
+  openAction->setShortcut(QKeySequence::Open);
+  m_recentMenu = file->addMenu(tr("Open &recent"));
+  QAction* saveAction = file->addAction(tr("&Save"), this, [this] {
+    if (m_doc.path().isEmpty()) {
+      const QString path = QFileDialog::getSaveFileName(this, tr("Save case"), QString(),
+                                                        tr("Case files (*.yaml *.yml)"));
+      if (!path.isEmpty())
+        saveCase(path);
+    } else {
+      saveCase(m_doc.path());
+    }
+  });
+  saveAction->setShortcut(QKeySequence::Save);
+  file->addAction(tr("Save &as..."), this,
+                  [this] {
+                    const QString path = QFileDialog::getSaveFileName(
+                        this, tr("Save case"), m_doc.path(), tr("Case files (*.yaml *.yml)"));
+                    if (!path.isEmpty())
+                      saveCase(path);
+                  })
+      ->setShortcut(QKeySequence::SaveAs);
+  file->addSeparator();
+  file->addAction(tr("&Hull..."), this, &MainWindow::editHull);
+  file->addSeparator();
+  auto exportWith = [this](const QString& title, const QString& filter,
+                           bool (MainWindow::*fn)(const QString&, QString*)) {
+    const QString path = QFileDialog::getSaveFileName(this, title, QString(), filter);
+    if (path.isEmpty())
+      return;
+    QString error;
+    if (!(this->*fn)(path, &error))
+      QMessageBox::warning(this, title, error);
+    else
+      appendLog(tr("Wrote %1").arg(path));
+  };
+  file->addAction(tr("Export &image..."), this, [=] {
+    exportWith(tr("Export image"), tr("PNG pictures (*.png)"), &MainWindow::exportImage);
+  });
+  file->addAction(tr("Export &video..."), this, [=] {
+    exportWith(tr("Export video"), tr("Videos (*.mp4 *.ogv)"), &MainWindow::exportVideo);
+  });
+  file->addAction(tr("Export &CSV..."), this, [=] {
+    exportWith(tr("Export CSV"), tr("CSV files (*.csv)"), &MainWindow::exportCsv);
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = m_doc.undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = m_doc.undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  QMenu* place = menuBar()->addMenu(tr("&Place"));
+  const std::vector<std::pair<QString, Placement>> placements = {
+      {tr("&Fin pair"), Placement::kFin},
+      {tr("&Rudder"), Placement::kRudder},
+      {tr("&Bilge keels"), Placement::kBilgeKeel},
+      {tr("U-tube &tank"), Placement::kTank},
+      {tr("&Moving mass"), Placement::kMovingMass}};
+  for (const auto& [label, what] : placements) {
+    const Placement w = what;
+    place->addAction(label, this, [this, w] { startPlacement(w); });
+  }
+
+  QMenu* run = menuBar()->addMenu(tr("&Run"));
+  m_runAction = run->addAction(tr("&Run"), this, [this] { startRun(); });
+  m_runAction->setShortcut(QKeySequence(Qt::Key_F5));
+  m_cancelAction = run->addAction(tr("&Cancel"), this, &MainWindow::cancelRun);
+  m_cancelAction->setShortcut(QKeySequence(Qt::Key_Escape));
+  m_cancelAction->setEnabled(false);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About"), this, [this] {
+    QMessageBox::about(this, tr("About Seaway Studio"),
+                       tr("Seaway Studio %1: ship motion control design studio.")
+                           .arg(QApplication::applicationVersion()));
+  });
+
+  tools->addAction(newAction);
+  tools->addAction(openAction);
+  tools->addAction(saveAction);
+  tools->addSeparator();
+  tools->addAction(undo);
+  tools->addAction(redo);
+  tools->addSeparator();
+  tools->addAction(m_runAction);
+  tools->addAction(m_cancelAction);
+}
+
+QString MainWindow::logText() const {
+  return m_log->toPlainText();
+}
+
+void MainWindow::appendLog(const QString& line) {
+  m_log->appendPlainText(line);
+}
+
+void MainWindow::updateTitle() {
+  const QString name = m_doc.path().isEmpty() ? tr("untitled") : QFileInfo(m_doc.path()).fileName();
+  setWindowTitle(tr("%1[*] - Seaway Studio").arg(name));
+  setWindowModified(m_doc.isModified());
+}
+
+void MainWindow::onDocumentChanged() {
+  updateTitle();
+  const QString verdict = m_doc.validate();
+  m_status->setText(verdict.isEmpty() ? tr("The case is valid") : verdict);
+  m_previewTimer.start(300);
+}
+
+void MainWindow::refreshPreview() {
+  if (!m_doc.validate().isEmpty())
+    return;
+  if (m_previewWatcher.isRunning()) {
+    m_previewPending = true;
+    return;
+  }
+  const QString text = m_doc.text();
+  const QString path = m_doc.path().isEmpty()
+                           ? QDir::current().filePath(QStringLiteral("untitled.yaml"))
+                           : m_doc.path();
+  m_previewWatcher.setFuture(QtConcurrent::run([text, path]() -> std::shared_ptr<CasePreview> {
+    try {
+      const Case c = parseCase(text.toStdString(), path.toStdString());
+      dynamics::Run run(c);
+      const scene::RunFramer framer(run);
+      auto preview = std::make_shared<CasePreview>();
+      preview->scene = framer.frame(run);
+      preview->eta = run.state().eta();
+      return preview;
+    } catch (const std::exception&) {
+      return nullptr;
+    }
+  }));
+}
+
+bool MainWindow::openCase(const QString& path) {
+  QString error;
+  if (!m_doc.load(path, &error)) {
+    appendLog(error);
+    if (isVisible())
+      QMessageBox::warning(this, tr("Open case"), error);
+    return false;
+  }
+  addRecent(m_doc.path());
+  m_cameraReset = true;
+  appendLog(tr("Opened %1").arg(m_doc.path()));
+  const QString verdict = m_doc.validate();
+  if (!verdict.isEmpty())
+    appendLog(verdict);
+  return true;
+}
+
+bool MainWindow::saveCase(const QString& path) {
+  QString error;
+  if (!m_doc.save(path, &error)) {
+    appendLog(error);
+    if (isVisible())
+      QMessageBox::warning(this, tr("Save case"), error);
+    return false;
+  }
+  addRecent(m_doc.path());
+  appendLog(tr("Saved %1").arg(m_doc.path()));
+  updateTitle();
+  return true;
+}
+
+bool MainWindow::maybeSave() {
+  if (!m_doc.isModified())
+    return true;
+  const auto answer = QMessageBox::question(
+      this, tr("Unsaved changes"), tr("The case has unsaved changes. Save them?"),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Cancel)
+    return false;
+  if (answer == QMessageBox::Discard)
+    return true;
+  if (m_doc.path().isEmpty()) {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save case"), QString(),
+                                                      tr("Case files (*.yaml *.yml)"));
+    return !path.isEmpty() && saveCase(path);
+  }
+  return saveCase(m_doc.path());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (maybeSave()) {
+    m_runner.cancel();
+    event->accept();
+  } else {
+    event->ignore();
+  }
+}
+
+QStringList MainWindow::recentFiles() const {
+  return QSettings().value(QStringLiteral("recentFiles")).toStringList();
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QStringList files = recentFiles();
+  files.removeAll(path);
+  files.prepend(path);
+  while (files.size() > kMaxRecent)
+    files.removeLast();
+  QSettings().setValue(QStringLiteral("recentFiles"), files);
+  updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+  m_recentMenu->clear();
+  for (const QString& path : recentFiles()) {
+    m_recentMenu->addAction(path, this, [this, path] {
+      if (maybeSave())
+        openCase(path);
+    });
+  }
+  m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
+}
+
+void MainWindow::treeContextMenu(const QPoint& at) {
+  const QModelIndex index = m_tree->indexAt(at);
+  const NodePath path = m_doc.pathOf(index);
+  QMenu menu(this);
+  menu.addAction(tr("Add entry..."), this, [this, path] {
+    const YAML::Node n = m_doc.node(path);
+    const bool sequence = n.IsSequence();
+    QString key;
+    if (!sequence) {
+      key = QInputDialog::getText(this, tr("Add entry"), tr("Key"));
+      if (key.isEmpty())
+        return;
+    }
+    const QString value = QInputDialog::getText(this, tr("Add entry"), tr("Value (YAML)"));
+    if (value.isEmpty())
+      return;
+    NodePath parent = path;
+    if (!n.IsMap() && !sequence)
+      parent.removeLast();
+    if (!m_doc.addEntry(parent, key, value, tr("Add %1").arg(key)))
+      appendLog(tr("Cannot add %1 here").arg(key));
+  });
+  if (!path.isEmpty())
+    menu.addAction(tr("Remove"), this, [this, path] { m_doc.removeEntry(path); });
+  menu.exec(m_tree->viewport()->mapToGlobal(at));
+}
+
+void MainWindow::editHull() {
+  const QString folder =
+      m_doc.path().isEmpty() ? QDir::currentPath() : QFileInfo(m_doc.path()).absolutePath();
+  HullDialog dialog(folder, this);
+  const YAML::Node hull = m_doc.node({QStringLiteral("ship"), QStringLiteral("hull")});
+  if (hull.IsMap() && hull["generate"])
+    dialog.setGenerator(QString::fromStdString(hull["generate"].Scalar()));
+  if (dialog.exec() != QDialog::Accepted)
+    return;
+  YAML::Node root = YAML::Load(m_doc.text().toStdString());
+  root["ship"]["hull"] = YAML::Load(dialog.hullYaml().toStdString());
+  if (!dialog.draft().isEmpty())
+    root["ship"]["draft"] = dialog.draft().toStdString();
+  m_cameraReset = true;
+  m_doc.replaceText(emitYaml(root), tr("Change the hull"));
+}
+
+bool MainWindow::startRun() {
+  const QString verdict = m_doc.validate();
+  if (!verdict.isEmpty()) {
+    appendLog(tr("The case is not valid: %1").arg(verdict));
+    return false;
+  }
+  if (m_runner.busy())
+    return false;
+  const QString name = m_doc.value({QStringLiteral("name")});
+  const QString label = tr("Run %1 (%2)").arg(++m_runCount).arg(name);
+  const QString path = m_doc.path().isEmpty()
+                           ? QDir::current().filePath(QStringLiteral("untitled.yaml"))
+                           : m_doc.path();
+  if (!m_runner.start(m_doc.text(), path, label))
+    return false;
+  m_runAction->setEnabled(false);
+  m_cancelAction->setEnabled(true);
+  m_progress->setValue(0);
+  m_progress->setVisible(true);
+  appendLog(tr("%1 started").arg(label));
+  return true;
+}
+
+void MainWindow::cancelRun() {
+  if (m_runner.busy()) {
+    m_runner.cancel();
+    appendLog(tr("Cancelling the run"));
+  }
+}
+
+void MainWindow::onRunStarted(const QStringList& columns, double duration) {
+  m_plots->beginLive(tr("Run %1").arg(m_runCount), columns, duration);
+}
+
+void MainWindow::onRunFinished(const RunResultPtr& result) {
+  m_runAction->setEnabled(true);
+  m_cancelAction->setEnabled(false);
+  m_progress->setVisible(false);
+  if (!result->error.isEmpty()) {
+    m_status->setText(tr("The run failed"));
+    return;
+  }
+  if (result->cancelled)
+    result->label += tr(" (cancelled)");
+  m_status->setText(result->cancelled ? tr("The run was cancelled") : tr("The run is complete"));
+  m_results.push_back(result);
+  // Playback of this run: framed from its start, shown at its end.
+  if (!result->states.empty() && result->run) {
+    m_playback = result;
+    result->run->state() = result->states.front();
+    m_framer = std::make_unique<scene::RunFramer>(*result->run);
+    const QSignalBlocker block(m_slider);
+    m_slider->setRange(0, static_cast<int>(result->states.size()) - 1);
+    m_slider->setEnabled(true);
+    m_slider->setValue(m_slider->maximum());
+    showFrame(m_slider->maximum());
+  }
+  updateRunList();
+  updateReductionTable();
+}
+
+int MainWindow::frameCount() const {
+  return m_playback ? static_cast<int>(m_playback->states.size()) : 0;
+}
+
+void MainWindow::showFrame(int frame) {
+  if (!m_playback || frame < 0 || frame >= frameCount())
+    return;
+  dynamics::Run& run = *m_playback->run;
+  run.state() = m_playback->states[static_cast<std::size_t>(frame)];
+  try {
+    m_view->setScene(m_framer->frame(run), false);
+  } catch (const std::exception& e) {
+    appendLog(QString::fromStdString(e.what()));
+  }
+  m_timeLabel->setText(tr("t = %1 s").arg(run.state().t, 0, 'f', 1));
+}
+
+void MainWindow::updateRunList() {
+  const QSignalBlocker block(m_runList);
+  while (m_runList->count() < static_cast<int>(m_results.size())) {
+    auto* item = new QListWidgetItem(m_results[static_cast<std::size_t>(m_runList->count())]->label,
+                                     m_runList);
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(Qt::Checked);
+  }
+  std::vector<RunResultPtr> overlays;
+  for (int i = 0; i + 1 < m_runList->count(); ++i) {
+    if (m_runList->item(i)->checkState() == Qt::Checked)
+      overlays.push_back(m_results[static_cast<std::size_t>(i)]);
+  }
+  m_plots->setOverlays(overlays);
+}
+
+void MainWindow::updateReductionTable() {
+  m_table->setRowCount(static_cast<int>(m_results.size()));
+  double baseline = 0.0;
+  for (std::size_t i = 0; i < m_results.size(); ++i) {
+    const RunResult& r = *m_results[i];
+    const auto it = r.summary.stats.find("roll_deg");
+    const double maxRoll = it != r.summary.stats.end() ? it->second.maxAbs : 0.0;
+    const double rmsRoll = it != r.summary.stats.end() ? it->second.rms() : 0.0;
+    if (i == 0)
+      baseline = rmsRoll;
+    const int row = static_cast<int>(i);
+    m_table->setItem(row, 0, new QTableWidgetItem(r.label));
+    m_table->setItem(row, 1, new QTableWidgetItem(QString::number(maxRoll, 'f', 2)));
+    m_table->setItem(row, 2, new QTableWidgetItem(QString::number(rmsRoll, 'f', 2)));
+    const QString reduction =
+        i == 0 || baseline <= 0.0
+            ? tr("baseline")
+            : QStringLiteral("%1 %").arg(100.0 * (1.0 - rmsRoll / baseline), 0, 'f', 1);
+    m_table->setItem(row, 3, new QTableWidgetItem(reduction));
+  }
+}
+
+void MainWindow::startPlacement(Placement what) {
+  m_placing = what;
+  m_view->setPickMode(true);
+  m_status->setText(tr("Click on the hull in the 3D view to place it"));
+}
+
+void MainWindow::onPicked(const Vec3& pointEarth) {
+  // The point in the body frame of the pose shown (the start of the case, or the frame
+  // played back).
+  Vec6 eta = Vec6::Zero();
+  if (m_playback && m_playback->run)
+    eta = m_playback->run->state().eta();
+  else
+    eta = m_previewEta;
+  const Mat3 R = rotationEB(eta[3], eta[4], eta[5]);
+  const Vec3 body = R.transpose() * (pointEarth - eta.head<3>());
+  place(m_placing, body);
+}
+
+void MainWindow::place(Placement what, const Vec3& p) {
+  // A starting entry at the point, to be adjusted in the property editor.
+  const int n = static_cast<int>(m_doc.node({QStringLiteral("appendages")}).size() +
+                                 m_doc.node({QStringLiteral("devices")}).size()) +
+                1;
+  const Vec3 side(p.x(), std::abs(p.y()), p.z());
+  QString list = QStringLiteral("appendages");
+  QString entry;
+  switch (what) {
+    case Placement::kFin:
+      entry = QStringLiteral(
+                  "{name: fin%1, role: fin, position: %2, dihedral: 0 deg, "
+                  "span: 3 m, root_chord: 2.5 m, tip_chord: 2 m, mirrored: true}")
+                  .arg(n)
+                  .arg(lengthList(side));
+      break;
+    case Placement::kRudder:
+      entry = QStringLiteral(
+                  "{name: rudder%1, role: rudder, position: %2, dihedral: 90 deg, "
+                  "span: 6 m, root_chord: 4 m, tip_chord: 3.5 m}")
+                  .arg(n)
+                  .arg(lengthList(Vec3(p.x(), 0.0, p.z())));
+      break;
+    case Placement::kBilgeKeel:
+      entry = QStringLiteral(
+                  "{name: bilge_keel%1, role: keel, position: %2, dihedral: 45 deg, "
+                  "span: 0.6 m, root_chord: 30 m, mirrored: true}")
+                  .arg(n)
+                  .arg(lengthList(side));
+      break;
+    case Placement::kTank:
+      list = QStringLiteral("devices");
+      entry = QStringLiteral(
+                  "{type: u-tube-tank, name: tank%1, position: %2, "
+                  "centre_distance: 16 m, reservoir_width: 3 m, fill_height: 2 m, "
+                  "mass_fraction: 0.5 %, natural_period: 20 s, damping_ratio: 0.25}")
+                  .arg(n)
+                  .arg(lengthList(Vec3(p.x(), 0.0, p.z())));
+      break;
+    case Placement::kMovingMass:
+      list = QStringLiteral("devices");
+      entry = QStringLiteral(
+                  "{type: moving-mass, name: mass%1, mode: passive, "
+                  "mass_fraction: 0.5 %, position: %2, direction: [0, 1, 0], "
+                  "stroke: 5 m, tuning_period: 20 s, damping_ratio: 0.2}")
+                  .arg(n)
+                  .arg(lengthList(Vec3(p.x(), 0.0, p.z())));
+      break;
+  }
+  const YAML::Node existing = m_doc.node({list});
+  if (existing.IsDefined() && !existing.IsNull() && !existing.IsSequence()) {
+    appendLog(tr("Cannot place: %1 is not a list").arg(list));
+    return;
+  }
+  if (m_doc.addEntry({list}, QString(), entry, tr("Place at %1").arg(lengthList(p)))) {
+    const int index = static_cast<int>(m_doc.node({list}).size()) - 1;
+    const QModelIndex added = m_doc.indexOf({list, QString::number(index)});
+    m_tree->setCurrentIndex(added);
+    m_editor->showPath({list, QString::number(index)});
+    appendLog(tr("Placed at %1 (body frame); adjust it in the properties").arg(lengthList(p)));
+  }
+}
+
+bool MainWindow::exportImage(const QString& path, QString* error) {
+  if (!m_view->hasScene()) {
+    if (error)
+      *error = tr("nothing to draw yet");
+    return false;
+  }
+  try {
+    // The scene shown, drawn off-screen at the view's size as seaway render does.
+    scene::Scene s;
+    if (m_playback && m_framer) {
+      s = m_framer->frame(*m_playback->run);
+    } else {
+      const Case c =
+          parseCase(m_doc.text().toStdString(),
+                    m_doc.path().isEmpty()
+                        ? QDir::current().filePath(QStringLiteral("untitled.yaml")).toStdString()
+                        : m_doc.path().toStdString());
+      dynamics::Run run(c);
+      s = scene::RunFramer(run).frame(run);
+    }
+    render::Renderer renderer(render::RenderOptions{1280, 720, render::Backend::kAuto, true});
+    renderer.renderToPng(s, path.toStdString());
+    return true;
+  } catch (const std::exception& e) {
+    if (error)
+      *error = QString::fromStdString(e.what());
+    return false;
+  }
+}
+
+bool MainWindow::exportVideo(const QString& path, QString* error) {
+  if (!m_playback || !m_framer) {
+    if (error)
+      *error = tr("no run to play back: run the case first");
+    return false;
+  }
+  try {
+    // Every recorded frame at the case's output rate (real time), as seaway render --mp4.
+    dynamics::Run& run = *m_playback->run;
+    const auto& states = m_playback->states;
+    const double every = states.size() > 1 ? states[1].t - states[0].t : 0.1;
+    render::VideoWriter writer;
+    writer.open(path.toStdString(), 1280, 720, every > 0.0 ? 1.0 / every : 10.0,
+                render::Backend::kAuto);
+    for (const dynamics::State& s : states) {
+      run.state() = s;
+      writer.addFrame(m_framer->frame(run));
+    }
+    writer.close();
+    showFrame(m_slider->value());
+    return true;
+  } catch (const std::exception& e) {
+    if (error)
+      *error = QString::fromStdString(e.what());
+    return false;
+  }
+}
+
+bool MainWindow::exportCsv(const QString& path, QString* error) {
+  if (m_results.empty()) {
+    if (error)
+      *error = tr("no run to export: run the case first");
+    return false;
+  }
+  const RunResultPtr shown = m_playback ? m_playback : m_results.back();
+  return shown->writeCsv(path, error);
+}
+
+}  // namespace seaway::studio

@@ -1,0 +1,139 @@
+#pragma once
+// The studio's main window: the case tree and the property editor (docks), the 3D view with
+// run playback (centre), plots, the run list with the roll-reduction table, and the run log.
+
+#include <QFutureWatcher>
+#include <QMainWindow>
+#include <QStringList>
+#include <QTimer>
+#include <memory>
+#include <vector>
+
+#include "case_document.h"
+#include "run_worker.h"
+#include "seaway/frames.h"
+#include "seaway/scene/scene.h"
+
+QT_BEGIN_NAMESPACE
+class QAction;
+class QLabel;
+class QListWidget;
+class QMenu;
+class QPlainTextEdit;
+class QProgressBar;
+class QSlider;
+class QTableWidget;
+class QTreeView;
+class QToolButton;
+QT_END_NAMESPACE
+
+namespace seaway::scene {
+class RunFramer;
+}
+
+namespace seaway::studio {
+
+class PlotPanel;
+class PropertyEditor;
+class SceneView;
+
+// The 3D preview of a case: its scene at the start and the ship's pose there (for picking).
+struct CasePreview {
+  scene::Scene scene;
+  Vec6 eta = Vec6::Zero();
+};
+
+// What a placement adds to the case at a picked hull point.
+enum class Placement { kFin, kRudder, kBilgeKeel, kTank, kMovingMass };
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  CaseDocument* document() { return &m_doc; }
+  SceneView* sceneView() { return m_view; }
+  PlotPanel* plots() { return m_plots; }
+  PropertyEditor* propertyEditor() { return m_editor; }
+  RunController* runs() { return &m_runner; }
+  const std::vector<RunResultPtr>& results() const { return m_results; }
+  QTableWidget* reductionTable() { return m_table; }
+  QString logText() const;
+
+  // File operations (false with a message box, or the reason in the log, when they fail).
+  bool openCase(const QString& path);
+  bool saveCase(const QString& path);
+  // Asks whether to save unsaved changes: true when the caller may go on.
+  bool maybeSave();
+  QStringList recentFiles() const;
+
+  // Runs: start (false when one is running or the case is invalid) and cancel.
+  bool startRun();
+  void cancelRun();
+  bool running() const { return m_runner.busy(); }
+  // Shows a recorded frame of the run being played back (the last finished one).
+  void showFrame(int frame);
+  int frameCount() const;
+  // Places a device or appendage at a point in the body frame (as a pick on the hull does).
+  void place(Placement what, const Vec3& pointBody);
+
+  // Exports through the command line's code: PNG of the 3D view's scene, MP4/OGV of the
+  // played-back run, CSV of the recorded rows.
+  bool exportImage(const QString& path, QString* error = nullptr);
+  bool exportVideo(const QString& path, QString* error = nullptr);
+  bool exportCsv(const QString& path, QString* error = nullptr);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildActions();
+  void buildDocks();
+  void updateTitle();
+  void updateRecentMenu();
+  void addRecent(const QString& path);
+  void onDocumentChanged();
+  void refreshPreview();
+  void onRunStarted(const QStringList& columns, double duration);
+  void onRunFinished(const RunResultPtr& result);
+  void updateRunList();
+  void updateReductionTable();
+  void startPlacement(Placement what);
+  void onPicked(const Vec3& pointEarth);
+  void editHull();
+  void appendLog(const QString& line);
+  void treeContextMenu(const QPoint& at);
+
+  CaseDocument m_doc;
+  RunController m_runner;
+  QTreeView* m_tree = nullptr;
+  PropertyEditor* m_editor = nullptr;
+  SceneView* m_view = nullptr;
+  PlotPanel* m_plots = nullptr;
+  QPlainTextEdit* m_log = nullptr;
+  QListWidget* m_runList = nullptr;
+  QTableWidget* m_table = nullptr;
+  QProgressBar* m_progress = nullptr;
+  QLabel* m_status = nullptr;
+  QSlider* m_slider = nullptr;
+  QToolButton* m_play = nullptr;
+  QLabel* m_timeLabel = nullptr;
+  QTimer m_playTimer;
+  QTimer m_previewTimer;
+  QMenu* m_recentMenu = nullptr;
+  QAction* m_runAction = nullptr;
+  QAction* m_cancelAction = nullptr;
+  std::vector<RunResultPtr> m_results;
+  RunResultPtr m_playback;
+  std::unique_ptr<scene::RunFramer> m_framer;
+  QFutureWatcher<std::shared_ptr<CasePreview>> m_previewWatcher;
+  Vec6 m_previewEta = Vec6::Zero();
+  bool m_previewPending = false;
+  bool m_cameraReset = true;
+  Placement m_placing = Placement::kFin;
+  int m_runCount = 0;
+};
+
+}  // namespace seaway::studio

@@ -1,0 +1,168 @@
+#include "property_editor.h"
+
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+#include "unit_hints.h"
+
+namespace seaway::studio {
+
+namespace {
+
+const char* kBadStyle = "QLineEdit { background: #f6d5d5; }";
+const char* kWarnStyle = "QLineEdit { background: #f6edcf; }";
+
+}  // namespace
+
+PropertyEditor::PropertyEditor(CaseDocument* document, QWidget* parent)
+    : QWidget(parent), m_doc(document) {
+  auto* layout = new QVBoxLayout(this);
+  m_title = new QLabel(this);
+  m_title->setWordWrap(true);
+  layout->addWidget(m_title);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  m_form = new QWidget(scroll);
+  m_layout = new QFormLayout(m_form);
+  scroll->setWidget(m_form);
+  layout->addWidget(scroll, 1);
+  m_message = new QLabel(this);
+  m_message->setWordWrap(true);
+  m_message->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  m_message->setStyleSheet(QStringLiteral("color: #a01010;"));
+  layout->addWidget(m_message);
+  connect(m_doc, &QAbstractItemModel::modelReset, this, &PropertyEditor::rebuild);
+  connect(m_doc, &QAbstractItemModel::dataChanged, this, &PropertyEditor::refreshValues);
+  rebuild();
+}
+
+void PropertyEditor::showPath(const NodePath& path) {
+  m_path = path;
+  rebuild();
+}
+
+QLineEdit* PropertyEditor::editorFor(const NodePath& path) const {
+  for (const Row& row : m_rows) {
+    if (row.path == path)
+      return row.edit;
+  }
+  return nullptr;
+}
+
+QString PropertyEditor::message() const {
+  return m_message->text();
+}
+
+void PropertyEditor::rebuild() {
+  // Removes the old rows, then one row per scalar under the shown node.
+  while (m_layout->rowCount() > 0)
+    m_layout->removeRow(0);
+  m_rows.clear();
+  if (!m_doc->hasNode(m_path) && !m_path.isEmpty())
+    m_path.clear();
+  m_title->setText(m_path.isEmpty() ? tr("Case") : m_path.join(QStringLiteral(" / ")));
+  std::vector<NodePath> paths;
+  const YAML::Node node = m_doc->node(m_path);
+  if (node.IsScalar()) {
+    paths.push_back(m_path);
+  } else {
+    const QModelIndex parent = m_doc->indexOf(m_path);
+    for (int r = 0; r < m_doc->rowCount(parent); ++r) {
+      const NodePath child = m_doc->pathOf(m_doc->index(r, 0, parent));
+      if (m_doc->node(child).IsScalar())
+        paths.push_back(child);
+    }
+  }
+  for (const NodePath& p : paths) {
+    Row row;
+    row.path = p;
+    auto* line = new QWidget(m_form);
+    auto* h = new QHBoxLayout(line);
+    h->setContentsMargins(0, 0, 0, 0);
+    row.edit = new QLineEdit(m_doc->value(p), line);
+    row.unit = new QLabel(line);
+    const QString key =
+        m_doc->node(QStringList(p.mid(0, p.size() - 1))).IsSequence() && p.size() >= 2
+            ? p[p.size() - 2]
+            : p.back();
+    if (const auto q = quantityOf(key, row.edit->text())) {
+      row.unit->setText(quantityLabel(*q));
+      row.unit->setToolTip(unitHint(*q));
+      row.edit->setToolTip(unitHint(*q));
+    }
+    h->addWidget(row.edit, 1);
+    h->addWidget(row.unit);
+    const std::size_t index = m_rows.size();
+    connect(row.edit, &QLineEdit::textEdited, this, [this, index] { onEdited(index); });
+    connect(row.edit, &QLineEdit::editingFinished, this, [this, index] { onFinished(index); });
+    const QString label =
+        p.size() >= 2 && m_doc->node(QStringList(p.mid(0, p.size() - 1))).IsSequence()
+            ? QStringLiteral("[%1]").arg(p.back())
+            : p.back();
+    m_layout->addRow(label, line);
+    m_rows.push_back(row);
+  }
+  m_message->setText(m_doc->validate());
+}
+
+void PropertyEditor::refreshValues() {
+  for (const Row& row : m_rows) {
+    const QString v = m_doc->value(row.path);
+    if (row.edit->text() != v && !row.edit->hasFocus()) {
+      row.edit->setText(v);
+      row.edit->setStyleSheet(QString());
+    }
+  }
+  m_message->setText(m_doc->validate());
+}
+
+QString PropertyEditor::check(const Row& row, const QString& text, QString* caseMessage) const {
+  const QString key =
+      row.path.size() >= 2 &&
+              m_doc->node(QStringList(row.path.mid(0, row.path.size() - 1))).IsSequence()
+          ? row.path[row.path.size() - 2]
+          : row.path.back();
+  // The quantity of the value as it was (its unit), then the typed text as that quantity.
+  QString unitMessage;
+  if (const auto q = quantityOf(key, m_doc->value(row.path)))
+    unitMessage = checkQuantity(text, *q);
+  if (caseMessage)
+    *caseMessage = unitMessage.isEmpty() ? m_doc->validateWith(row.path, text) : QString();
+  return unitMessage;
+}
+
+void PropertyEditor::onEdited(std::size_t index) {
+  const Row& row = m_rows[index];
+  QString caseMessage;
+  const QString unitMessage = check(row, row.edit->text(), &caseMessage);
+  if (!unitMessage.isEmpty()) {
+    row.edit->setStyleSheet(QString::fromLatin1(kBadStyle));
+    m_message->setText(unitMessage);
+  } else if (!caseMessage.isEmpty()) {
+    row.edit->setStyleSheet(QString::fromLatin1(kWarnStyle));
+    m_message->setText(caseMessage);
+  } else {
+    row.edit->setStyleSheet(QString());
+    m_message->clear();
+  }
+}
+
+void PropertyEditor::onFinished(std::size_t index) {
+  if (index >= m_rows.size())
+    return;
+  const Row row = m_rows[index];
+  const QString text = row.edit->text().trimmed();
+  if (text == m_doc->value(row.path))
+    return;
+  if (!check(row, text, nullptr).isEmpty())
+    return;  // a wrong unit is not committed; the line stays red with the reason
+  row.edit->setStyleSheet(QString());
+  // The document's change may rebuild the rows: nothing of this row is used after it.
+  m_doc->setValue(row.path, text);
+}
+
+}  // namespace seaway::studio

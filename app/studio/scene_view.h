@@ -1,0 +1,68 @@
+#pragma once
+// The 3D view: VTK drawing the render library's scene in a QOpenGLWidget (a
+// vtkGenericOpenGLRenderWindow on the widget's context). Drag to orbit, wheel to zoom; in
+// pick mode a click on the hull reports the point (earth frame).
+
+#include <QOpenGLWidget>
+#include <QPoint>
+#include <memory>
+#include <optional>
+
+#include <vtkSmartPointer.h>
+
+#include "seaway/frames.h"
+#include "seaway/scene/scene.h"
+
+class vtkGenericOpenGLRenderWindow;
+class vtkRenderer;
+
+namespace seaway::render {
+class ScenePainter;
+}
+
+namespace seaway::studio {
+
+class SceneView : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  explicit SceneView(QWidget* parent = nullptr);
+  ~SceneView() override;
+
+  // Shows the scene; with resetCamera, frames it from its camera preset.
+  void setScene(const scene::Scene& scene, bool resetCamera);
+  bool hasScene() const { return m_hasScene; }
+  const scene::Scene& scene() const { return m_scene; }
+  // In pick mode the next click on the hull emits pointPicked instead of orbiting.
+  void setPickMode(bool on);
+  bool pickMode() const { return m_pickMode; }
+  // The hull point under a widget position, when the hull is there.
+  std::optional<Vec3> pickHull(const QPoint& position);
+
+ signals:
+  void pointPicked(const seaway::Vec3& point);
+
+ protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+ private:
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> m_window;
+  vtkSmartPointer<vtkRenderer> m_renderer;
+  std::unique_ptr<render::ScenePainter> m_painter;
+  scene::Scene m_scene;
+  bool m_hasScene = false;
+  bool m_dirty = false;
+  bool m_resetCamera = true;
+  bool m_pickMode = false;
+  QPoint m_pressAt;
+  QPoint m_lastAt;
+  bool m_dragged = false;
+};
+
+}  // namespace seaway::studio

@@ -1,0 +1,169 @@
+#include "unit_hints.h"
+
+#include <QCoreApplication>
+#include <QHash>
+#include <exception>
+
+namespace seaway::studio {
+
+namespace {
+
+// Case-file keys with a physical quantity (doc/case-file.md), for values written bare.
+const QHash<QString, Quantity>& keyQuantities() {
+  static const QHash<QString, Quantity> table = {
+      {"draft", Quantity::kLength},
+      {"kg", Quantity::kLength},
+      {"lcg", Quantity::kLength},
+      {"gyradius", Quantity::kLength},
+      {"length", Quantity::kLength},
+      {"breadth", Quantity::kLength},
+      {"height", Quantity::kLength},
+      {"hs", Quantity::kLength},
+      {"span", Quantity::kLength},
+      {"root_chord", Quantity::kLength},
+      {"tip_chord", Quantity::kLength},
+      {"chord", Quantity::kLength},
+      {"diameter", Quantity::kLength},
+      {"stroke", Quantity::kLength},
+      {"position", Quantity::kLength},
+      {"centre_distance", Quantity::kLength},
+      {"reservoir_width", Quantity::kLength},
+      {"fill_height", Quantity::kLength},
+      {"duct_height", Quantity::kLength},
+      {"tank_length", Quantity::kLength},
+      {"amplitude", Quantity::kLength},
+      {"depth", Quantity::kLength},
+      {"bilge_keel_length", Quantity::kLength},
+      {"bilge_keel_breadth", Quantity::kLength},
+      {"speed", Quantity::kSpeed},
+      {"heading", Quantity::kAngle},
+      {"dihedral", Quantity::kAngle},
+      {"max_angle", Quantity::kAngle},
+      {"stall_angle", Quantity::kAngle},
+      {"roll", Quantity::kAngle},
+      {"pitch", Quantity::kAngle},
+      {"yaw", Quantity::kAngle},
+      {"duration", Quantity::kTime},
+      {"dt", Quantity::kTime},
+      {"every", Quantity::kTime},
+      {"tp", Quantity::kTime},
+      {"period", Quantity::kTime},
+      {"time_constant", Quantity::kTime},
+      {"wave_ramp", Quantity::kTime},
+      {"natural_period", Quantity::kTime},
+      {"servo_time", Quantity::kTime},
+      {"frequency", Quantity::kAngularRate},
+      {"rate", Quantity::kAngularRate},
+      {"mass", Quantity::kMass},
+      {"rho", Quantity::kDensity},
+      {"max_force", Quantity::kForce},
+      {"mass_fraction", Quantity::kDimensionless},
+  };
+  return table;
+}
+
+// Whether text carries a unit after its number ("10 kn", "5deg", "0.7 %").
+bool hasUnit(const QString& text) {
+  const QString t = text.trimmed();
+  for (qsizetype i = 0; i < t.size(); ++i) {
+    const QChar c = t[i];
+    if (c.isLetter() && c != 'e' && c != 'E')
+      return true;
+    if (c == '%')
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<Quantity> quantityOf(const QString& key, const QString& text) {
+  if (hasUnit(text)) {
+    for (Quantity q : {Quantity::kLength, Quantity::kSpeed, Quantity::kAngle, Quantity::kTime,
+                       Quantity::kAngularRate, Quantity::kMass, Quantity::kForce, Quantity::kMoment,
+                       Quantity::kDensity, Quantity::kArea, Quantity::kVolume,
+                       Quantity::kAcceleration, Quantity::kDimensionless}) {
+      if (checkQuantity(text, q).isEmpty())
+        return q;
+    }
+  }
+  const auto it = keyQuantities().find(key);
+  if (it != keyQuantities().end())
+    return it.value();
+  return std::nullopt;
+}
+
+QString quantityLabel(Quantity q) {
+  switch (q) {
+    case Quantity::kLength:
+      return QCoreApplication::translate("UnitHints", "length");
+    case Quantity::kArea:
+      return QCoreApplication::translate("UnitHints", "area");
+    case Quantity::kVolume:
+      return QCoreApplication::translate("UnitHints", "volume");
+    case Quantity::kTime:
+      return QCoreApplication::translate("UnitHints", "time");
+    case Quantity::kSpeed:
+      return QCoreApplication::translate("UnitHints", "speed");
+    case Quantity::kAngle:
+      return QCoreApplication::translate("UnitHints", "angle");
+    case Quantity::kAngularRate:
+      return QCoreApplication::translate("UnitHints", "angular rate");
+    case Quantity::kMass:
+      return QCoreApplication::translate("UnitHints", "mass");
+    case Quantity::kDensity:
+      return QCoreApplication::translate("UnitHints", "density");
+    case Quantity::kForce:
+      return QCoreApplication::translate("UnitHints", "force");
+    case Quantity::kMoment:
+      return QCoreApplication::translate("UnitHints", "moment");
+    case Quantity::kAcceleration:
+      return QCoreApplication::translate("UnitHints", "acceleration");
+    case Quantity::kDimensionless:
+    default:
+      return QCoreApplication::translate("UnitHints", "number");
+  }
+}
+
+QString unitHint(Quantity q) {
+  switch (q) {
+    case Quantity::kLength:
+      return QCoreApplication::translate("UnitHints", "length: m, mm, cm, km, ft, in, nmi");
+    case Quantity::kArea:
+      return QCoreApplication::translate("UnitHints", "area: m2, mm2, cm2, ft2");
+    case Quantity::kVolume:
+      return QCoreApplication::translate("UnitHints", "volume: m3, l");
+    case Quantity::kTime:
+      return QCoreApplication::translate("UnitHints", "time: s, ms, min, h");
+    case Quantity::kSpeed:
+      return QCoreApplication::translate("UnitHints", "speed: m/s, kn, km/h, ft/s");
+    case Quantity::kAngle:
+      return QCoreApplication::translate("UnitHints", "angle: rad, deg");
+    case Quantity::kAngularRate:
+      return QCoreApplication::translate("UnitHints", "angular rate: rad/s, deg/s, rpm, Hz");
+    case Quantity::kMass:
+      return QCoreApplication::translate("UnitHints", "mass: kg, t");
+    case Quantity::kDensity:
+      return QCoreApplication::translate("UnitHints", "density: kg/m3, t/m3");
+    case Quantity::kForce:
+      return QCoreApplication::translate("UnitHints", "force: N, kN, MN");
+    case Quantity::kMoment:
+      return QCoreApplication::translate("UnitHints", "moment: N m, kN m, MN m");
+    case Quantity::kAcceleration:
+      return QCoreApplication::translate("UnitHints", "acceleration: m/s2");
+    case Quantity::kDimensionless:
+    default:
+      return QCoreApplication::translate("UnitHints", "number or %");
+  }
+}
+
+QString checkQuantity(const QString& text, Quantity q) {
+  try {
+    parseQuantity(text.trimmed().toStdString(), q);
+    return {};
+  } catch (const std::exception& e) {
+    return QString::fromStdString(e.what());
+  }
+}
+
+}  // namespace seaway::studio

@@ -1,0 +1,26 @@
+#pragma once
+// Units of case-file values for the property editor: which quantity a value is (from the unit
+// it is written with, else from its key), and whether a typed text is a value of it.
+
+#include <QString>
+#include <optional>
+
+#include "seaway/units.h"
+
+namespace seaway::studio {
+
+// The quantity of the value at key holding text: the quantity of the unit in text when it has
+// one ("10 kn" is a speed), else the quantity case files use for that key name, else none.
+std::optional<Quantity> quantityOf(const QString& key, const QString& text);
+
+// The quantity's name in the interface language ("length").
+QString quantityLabel(Quantity q);
+
+// The units to show next to a value of that quantity ("m, mm, ft ...").
+QString unitHint(Quantity q);
+
+// Checks text as a value of quantity q: empty when it is, else the reason (from the core's
+// unit parser). A bare number is SI.
+QString checkQuantity(const QString& text, Quantity q);
+
+}  // namespace seaway::studio

@@ -1,0 +1,637 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE">
+<context>
+    <name>CaseDocument</name>
+    <message>
+        <source>Set %1 to %2</source>
+        <translation>%1 auf %2 setzen</translation>
+    </message>
+</context>
+<context>
+    <name>RunResult</name>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+</context>
+<context>
+    <name>UnitHints</name>
+    <message>
+        <source>length: m, mm, cm, km, ft, in, nmi</source>
+        <translation>Länge: m, mm, cm, km, ft, in, nmi</translation>
+    </message>
+    <message>
+        <source>area: m2, mm2, cm2, ft2</source>
+        <translation>Fläche: m2, mm2, cm2, ft2</translation>
+    </message>
+    <message>
+        <source>volume: m3, l</source>
+        <translation>Volumen: m3, l</translation>
+    </message>
+    <message>
+        <source>time: s, ms, min, h</source>
+        <translation>Zeit: s, ms, min, h</translation>
+    </message>
+    <message>
+        <source>speed: m/s, kn, km/h, ft/s</source>
+        <translation>Geschwindigkeit: m/s, kn, km/h, ft/s</translation>
+    </message>
+    <message>
+        <source>angle: rad, deg</source>
+        <translation>Winkel: rad, deg</translation>
+    </message>
+    <message>
+        <source>angular rate: rad/s, deg/s, rpm, Hz</source>
+        <translation>Winkelgeschwindigkeit: rad/s, deg/s, rpm, Hz</translation>
+    </message>
+    <message>
+        <source>mass: kg, t</source>
+        <translation>Masse: kg, t</translation>
+    </message>
+    <message>
+        <source>density: kg/m3, t/m3</source>
+        <translation>Dichte: kg/m3, t/m3</translation>
+    </message>
+    <message>
+        <source>force: N, kN, MN</source>
+        <translation>Kraft: N, kN, MN</translation>
+    </message>
+    <message>
+        <source>moment: N m, kN m, MN m</source>
+        <translation>Moment: N m, kN m, MN m</translation>
+    </message>
+    <message>
+        <source>acceleration: m/s2</source>
+        <translation>Beschleunigung: m/s2</translation>
+    </message>
+    <message>
+        <source>number or %</source>
+        <translation>Zahl oder %</translation>
+    </message>
+    <message>
+        <source>length</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <source>area</source>
+        <translation>Fläche</translation>
+    </message>
+    <message>
+        <source>volume</source>
+        <translation>Volumen</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>speed</source>
+        <translation>Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>angle</source>
+        <translation>Winkel</translation>
+    </message>
+    <message>
+        <source>angular rate</source>
+        <translation>Winkelgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>mass</source>
+        <translation>Masse</translation>
+    </message>
+    <message>
+        <source>density</source>
+        <translation>Dichte</translation>
+    </message>
+    <message>
+        <source>force</source>
+        <translation>Kraft</translation>
+    </message>
+    <message>
+        <source>moment</source>
+        <translation>Moment</translation>
+    </message>
+    <message>
+        <source>acceleration</source>
+        <translation>Beschleunigung</translation>
+    </message>
+    <message>
+        <source>number</source>
+        <translation>Zahl</translation>
+    </message>
+</context>
+<context>
+    <name>seaway::studio::CaseDocument</name>
+    <message>
+        <source>a case file is a YAML mapping (name:, ship:, waves: ...)</source>
+        <translation>Eine Falldatei ist eine YAML-Zuordnung (name:, ship:, waves: ...)</translation>
+    </message>
+    <message>
+        <source>cannot read %1: %2</source>
+        <translation>%1 kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>no key %1</source>
+        <translation>kein Schlüssel %1</translation>
+    </message>
+    <message>
+        <source>%1 is not a single value</source>
+        <translation>%1 ist kein einzelner Wert</translation>
+    </message>
+    <message>
+        <source>Set %1 to %2</source>
+        <translation>%1 auf %2 setzen</translation>
+    </message>
+    <message>
+        <source>Remove %1</source>
+        <translation>%1 entfernen</translation>
+    </message>
+    <message>
+        <source>Key</source>
+        <translation>Schlüssel</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Größe</translation>
+    </message>
+</context>
+<context>
+    <name>seaway::studio::HullDialog</name>
+    <message>
+        <source>Hull</source>
+        <translation>Rumpf</translation>
+    </message>
+    <message>
+        <source>Import a mesh file</source>
+        <translation>Netzdatei importieren</translation>
+    </message>
+    <message>
+        <source>Generate a standard hull</source>
+        <translation>Standardrumpf erzeugen</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <source>file units to metres (0.001 for millimetres)</source>
+        <translation>Dateieinheiten in Meter (0.001 für Millimeter)</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Maßstab</translation>
+    </message>
+    <message>
+        <source>the file axes that become body x (forward), y (port), z (up)</source>
+        <translation>die Dateiachsen, die zu den Schiffsachsen x (voraus), y (Backbord), z (oben) werden</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>Achsen</translation>
+    </message>
+    <message>
+        <source>Generator</source>
+        <translation>Generator</translation>
+    </message>
+    <message>
+        <source>Panels</source>
+        <translation>Paneele</translation>
+    </message>
+    <message>
+        <source>the hull&apos;s own waterline</source>
+        <translation>die eigene Wasserlinie des Rumpfes</translation>
+    </message>
+    <message>
+        <source>Draft</source>
+        <translation>Tiefgang</translation>
+    </message>
+    <message>
+        <source>Preview</source>
+        <translation>Vorschau</translation>
+    </message>
+    <message>
+        <source>Import hull</source>
+        <translation>Rumpf importieren</translation>
+    </message>
+    <message>
+        <source>Meshes (*.stl *.obj *.ply *.gltf *.glb *.off *.3ds *.dae *.fbx);;All files (*)</source>
+        <translation>Netze (*.stl *.obj *.ply *.gltf *.glb *.off *.3ds *.dae *.fbx);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>%1 panels; length %2 m, beam %3 m, depth %4 m
+draft %5 m: volume %6 m3, displacement %7 t, KB %8 m, LCB %9 m, waterplane %10 m2</source>
+        <translation>%1 Paneele; Länge %2 m, Breite %3 m, Höhe %4 m
+Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinienfläche %10 m2</translation>
+    </message>
+    <message>
+        <source>Cannot use this hull: %1</source>
+        <translation>Dieser Rumpf ist nicht verwendbar: %1</translation>
+    </message>
+</context>
+<context>
+    <name>seaway::studio::MainWindow</name>
+    <message>
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <source>no run</source>
+        <translation>kein Lauf</translation>
+    </message>
+    <message>
+        <source>Running: t = %1 s of %2 s</source>
+        <translation>Läuft: t = %1 s von %2 s</translation>
+    </message>
+    <message>
+        <source>Case</source>
+        <translation>Fall</translation>
+    </message>
+    <message>
+        <source>Properties</source>
+        <translation>Eigenschaften</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Lauf</translation>
+    </message>
+    <message>
+        <source>Max |roll| (deg)</source>
+        <translation>Max. |Rollen| (Grad)</translation>
+    </message>
+    <message>
+        <source>RMS roll (deg)</source>
+        <translation>Effektivwert Rollen (Grad)</translation>
+    </message>
+    <message>
+        <source>Reduction of RMS roll</source>
+        <translation>Minderung des Rollens (Effektivwert)</translation>
+    </message>
+    <message>
+        <source>Runs (checked: overlaid in the plots)</source>
+        <translation>Läufe (angehakt: in den Diagrammen überlagert)</translation>
+    </message>
+    <message>
+        <source>Roll reduction against the first run</source>
+        <translation>Rollminderung gegenüber dem ersten Lauf</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Läufe</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Diagramme</translation>
+    </message>
+    <message>
+        <source>Run log</source>
+        <translation>Laufprotokoll</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>Haupt</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;Neu</translation>
+    </message>
+    <message>
+        <source>&amp;Open...</source>
+        <translation>&amp;Öffnen...</translation>
+    </message>
+    <message>
+        <source>Open case</source>
+        <translation>Fall öffnen</translation>
+    </message>
+    <message>
+        <source>Case files (*.yaml *.yml)</source>
+        <translation>Falldateien (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <source>Save case</source>
+        <translation>Fall speichern</translation>
+    </message>
+    <message>
+        <source>Save &amp;as...</source>
+        <translation>Speichern &amp;unter...</translation>
+    </message>
+    <message>
+        <source>&amp;Hull...</source>
+        <translation>&amp;Rumpf...</translation>
+    </message>
+    <message>
+        <source>Wrote %1</source>
+        <translation>%1 geschrieben</translation>
+    </message>
+    <message>
+        <source>Export &amp;image...</source>
+        <translation>&amp;Bild exportieren...</translation>
+    </message>
+    <message>
+        <source>Export image</source>
+        <translation>Bild exportieren</translation>
+    </message>
+    <message>
+        <source>PNG pictures (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <source>Export &amp;video...</source>
+        <translation>&amp;Video exportieren...</translation>
+    </message>
+    <message>
+        <source>Export video</source>
+        <translation>Video exportieren</translation>
+    </message>
+    <message>
+        <source>Videos (*.mp4 *.ogv)</source>
+        <translation>Videos (*.mp4 *.ogv)</translation>
+    </message>
+    <message>
+        <source>Export &amp;CSV...</source>
+        <translation>&amp;CSV exportieren...</translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation>CSV exportieren</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV-Dateien (*.csv)</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <source>&amp;Place</source>
+        <translation>&amp;Platzieren</translation>
+    </message>
+    <message>
+        <source>&amp;Fin pair</source>
+        <translation>&amp;Flossenpaar</translation>
+    </message>
+    <message>
+        <source>&amp;Rudder</source>
+        <translation>&amp;Ruder</translation>
+    </message>
+    <message>
+        <source>&amp;Bilge keels</source>
+        <translation>&amp;Schlingerkiele</translation>
+    </message>
+    <message>
+        <source>U-tube &amp;tank</source>
+        <translation>U-Rohr-&amp;Tank</translation>
+    </message>
+    <message>
+        <source>&amp;Moving mass</source>
+        <translation>&amp;Bewegliche Masse</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Rechnen</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Abbrechen</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;About</source>
+        <translation>&amp;Über</translation>
+    </message>
+    <message>
+        <source>About Seaway Studio</source>
+        <translation>Über Seaway Studio</translation>
+    </message>
+    <message>
+        <source>Seaway Studio %1: ship motion control design studio.</source>
+        <translation>Seaway Studio %1: Entwurfsstudio für Schiffsbewegungsregelungen.</translation>
+    </message>
+    <message>
+        <source>untitled</source>
+        <translation>unbenannt</translation>
+    </message>
+    <message>
+        <source>%1[*] - Seaway Studio</source>
+        <translation>%1[*] - Seaway Studio</translation>
+    </message>
+    <message>
+        <source>The case is valid</source>
+        <translation>Der Fall ist gültig</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>The case has unsaved changes. Save them?</source>
+        <translation>Der Fall hat ungespeicherte Änderungen. Speichern?</translation>
+    </message>
+    <message>
+        <source>Add entry...</source>
+        <translation>Eintrag hinzufügen...</translation>
+    </message>
+    <message>
+        <source>Add entry</source>
+        <translation>Eintrag hinzufügen</translation>
+    </message>
+    <message>
+        <source>Key</source>
+        <translation>Schlüssel</translation>
+    </message>
+    <message>
+        <source>Value (YAML)</source>
+        <translation>Wert (YAML)</translation>
+    </message>
+    <message>
+        <source>Add %1</source>
+        <translation>%1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Cannot add %1 here</source>
+        <translation>%1 kann hier nicht hinzugefügt werden</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Change the hull</source>
+        <translation>Rumpf ändern</translation>
+    </message>
+    <message>
+        <source>The case is not valid: %1</source>
+        <translation>Der Fall ist ungültig: %1</translation>
+    </message>
+    <message>
+        <source>Run %1 (%2)</source>
+        <translation>Lauf %1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 started</source>
+        <translation>%1 gestartet</translation>
+    </message>
+    <message>
+        <source>Cancelling the run</source>
+        <translation>Der Lauf wird abgebrochen</translation>
+    </message>
+    <message>
+        <source>Run %1</source>
+        <translation>Lauf %1</translation>
+    </message>
+    <message>
+        <source>The run failed</source>
+        <translation>Der Lauf ist fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source> (cancelled)</source>
+        <translation> (abgebrochen)</translation>
+    </message>
+    <message>
+        <source>The run was cancelled</source>
+        <translation>Der Lauf wurde abgebrochen</translation>
+    </message>
+    <message>
+        <source>The run is complete</source>
+        <translation>Der Lauf ist abgeschlossen</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <source>baseline</source>
+        <translation>Bezug</translation>
+    </message>
+    <message>
+        <source>Click on the hull in the 3D view to place it</source>
+        <translation>Zum Platzieren auf den Rumpf in der 3D-Ansicht klicken</translation>
+    </message>
+    <message>
+        <source>Cannot place: %1 is not a list</source>
+        <translation>Platzieren nicht möglich: %1 ist keine Liste</translation>
+    </message>
+    <message>
+        <source>Place at %1</source>
+        <translation>Bei %1 platzieren</translation>
+    </message>
+    <message>
+        <source>Placed at %1 (body frame); adjust it in the properties</source>
+        <translation>Bei %1 platziert (schiffsfestes System); in den Eigenschaften anpassen</translation>
+    </message>
+    <message>
+        <source>nothing to draw yet</source>
+        <translation>noch nichts zu zeichnen</translation>
+    </message>
+    <message>
+        <source>no run to play back: run the case first</source>
+        <translation>kein Lauf zum Abspielen: zuerst den Fall rechnen</translation>
+    </message>
+    <message>
+        <source>no run to export: run the case first</source>
+        <translation>kein Lauf zum Exportieren: zuerst den Fall rechnen</translation>
+    </message>
+</context>
+<context>
+    <name>seaway::studio::PlotPanel</name>
+    <message>
+        <source>Roll (deg)</source>
+        <translation>Rollen (Grad)</translation>
+    </message>
+    <message>
+        <source>Pitch (deg)</source>
+        <translation>Stampfen (Grad)</translation>
+    </message>
+    <message>
+        <source>Heave (m)</source>
+        <translation>Tauchen (m)</translation>
+    </message>
+    <message>
+        <source>Actuators</source>
+        <translation>Stellglieder</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+</context>
+<context>
+    <name>seaway::studio::PropertyEditor</name>
+    <message>
+        <source>Case</source>
+        <translation>Fall</translation>
+    </message>
+</context>
+<context>
+    <name>seaway::studio::RunWorker</name>
+    <message>
+        <source>Building the model of %1</source>
+        <translation>Das Modell von %1 wird aufgebaut</translation>
+    </message>
+    <message>
+        <source>Running %1: %2 s of simulated time</source>
+        <translation>%1 läuft: %2 s simulierte Zeit</translation>
+    </message>
+    <message>
+        <source>%1: %2, %3 s simulated in %4 s (%5x real time)</source>
+        <translation>%1: %2, %3 s simuliert in %4 s (%5-fache Echtzeit)</translation>
+    </message>
+    <message>
+        <source>The run failed: %1</source>
+        <translation>Der Lauf ist fehlgeschlagen: %1</translation>
+    </message>
+</context>
+</TS>
