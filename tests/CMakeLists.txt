@@ -45,6 +45,9 @@ endif()
 if(TARGET seaway::render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
+if(TARGET seaway_studio_lib AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
+  add_subdirectory(studio)
+endif()
 
 # Benchmarks (Google Benchmark): each tests/bench/*_bench.cpp is one program, not a ctest test.
 find_package(benchmark QUIET)

@@ -1,0 +1,42 @@
+# Studio tests (QtTest). test_studio_document: the document model, undo/redo, validation,
+# atomic save and the case round-trip, with Qt's offscreen platform (label unit).
+# test_studio_gui: the main window under Xvfb (GL needs an X server): opens a sample case,
+# runs, cancels, exports and saves a screenshot (labels studio and render).
+# studio_translations: lupdate finds no unfinished German entry (label unit).
+find_package(Qt6 COMPONENTS Test REQUIRED)
+set(CMAKE_AUTOMOC ON)
+
+add_executable(test_studio_document document_test.cpp)
+target_link_libraries(test_studio_document PRIVATE seaway_studio_lib Qt6::Test seaway_warnings)
+target_compile_definitions(test_studio_document PRIVATE
+  SEAWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SEAWAY_CLI="$<TARGET_FILE:seaway>")
+seaway_enable_render(test_studio_document)
+add_dependencies(test_studio_document seaway)
+add_test(NAME studio_document COMMAND test_studio_document)
+set_tests_properties(studio_document PROPERTIES LABELS unit TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+find_program(SEAWAY_XVFB_RUN xvfb-run)
+add_executable(test_studio_gui gui_test.cpp)
+target_link_libraries(test_studio_gui PRIVATE seaway_studio_lib Qt6::Test seaway_warnings)
+target_compile_definitions(test_studio_gui PRIVATE
+  SEAWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  SEAWAY_STUDIO_OUTPUT_DIR="${CMAKE_BINARY_DIR}/studio-output")
+seaway_enable_render(test_studio_gui)
+if(SEAWAY_XVFB_RUN)
+  add_test(NAME studio_gui
+    COMMAND ${SEAWAY_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_studio_gui>)
+  set_tests_properties(studio_gui PROPERTIES LABELS "studio;render" TIMEOUT 600
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+else()
+  message(WARNING "xvfb-run not found: the studio GUI test is left out")
+endif()
+
+# The German translation is complete: lupdate over the studio's sources into a copy of the
+# .ts file leaves no unfinished entry.
+add_test(NAME studio_translations
+  COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
+          -DSOURCES=${CMAKE_SOURCE_DIR}/app/studio -DTS_DIR=${CMAKE_SOURCE_DIR}/translations
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/translations-check
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.cmake)
+set_tests_properties(studio_translations PROPERTIES LABELS unit TIMEOUT 120)

@@ -1,0 +1,321 @@
+// The studio's document: the case tree model, undo/redo, validation through the core parser,
+// unit hints, the property editor, atomic saving (also across a crash) and the round-trip of
+// every sample case through the case file that `seaway run` accepts.
+
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QLineEdit>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTranslator>
+#include <QtTest>
+#include <cstdlib>
+#include <cstring>
+
+#include "case_document.h"
+#include "property_editor.h"
+#include "seaway/case/case.h"
+#include "unit_hints.h"
+
+using seaway::studio::CaseDocument;
+using seaway::studio::NodePath;
+
+namespace {
+
+QString samplePath(const QString& name) {
+  return QStringLiteral(SEAWAY_SOURCE_DIR "/resources/cases/") + name;
+}
+
+QString readAll(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly))
+    return {};
+  return QString::fromUtf8(f.readAll());
+}
+
+// The crash half of the atomic-save test: edits a case and dies after writing the new text
+// and before the rename.
+int crashWhileSaving(const char* path) {
+  CaseDocument doc;
+  if (!doc.load(QString::fromLocal8Bit(path)))
+    return 3;
+  doc.setValue({QStringLiteral("ship"), QStringLiteral("kg")}, QStringLiteral("99 m"));
+  doc.save(QString::fromLocal8Bit(path), nullptr, [] { std::abort(); });
+  return 4;  // not reached
+}
+
+}  // namespace
+
+class DocumentTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void treeShowsEveryKey() {
+    CaseDocument doc;
+    QString error;
+    QVERIFY2(doc.load(samplePath(QStringLiteral("s175_parametric_roll.yaml")), &error),
+             qPrintable(error));
+    // Top-level keys in file order.
+    QStringList keys;
+    for (int r = 0; r < doc.rowCount(); ++r)
+      keys << doc.index(r, 0).data().toString();
+    QCOMPARE(keys, (QStringList{"name", "ship", "waves", "hydrodynamics", "damping", "simulation",
+                                "output"}));
+    QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.04 m"));
+    QCOMPARE(doc.value({"ship", "gyradius", "1"}), QStringLiteral("42 m"));
+    // Value and quantity columns of ship.kg, and a flow sequence shown compactly.
+    const QModelIndex kg = doc.indexOf({"ship", "kg"});
+    QVERIFY(kg.isValid());
+    QCOMPARE(doc.pathOf(kg), (NodePath{"ship", "kg"}));
+    QCOMPARE(kg.siblingAtColumn(CaseDocument::kValueColumn).data().toString(),
+             QStringLiteral("10.04 m"));
+    QCOMPARE(kg.siblingAtColumn(CaseDocument::kUnitColumn).data().toString(),
+             QStringLiteral("length"));
+    QVERIFY(doc.flags(kg.siblingAtColumn(CaseDocument::kValueColumn)) & Qt::ItemIsEditable);
+    QVERIFY(!(doc.flags(doc.indexOf({"ship"}, CaseDocument::kValueColumn)) & Qt::ItemIsEditable));
+    QCOMPARE(doc.indexOf({"ship", "gyradius"}, CaseDocument::kValueColumn).data().toString(),
+             QStringLiteral("[8.33 m, 42 m, 42 m]"));
+    QCOMPARE(doc.indexOf({"waves", "frequency"}, CaseDocument::kUnitColumn).data().toString(),
+             QStringLiteral("angular rate"));
+    QVERIFY(doc.validate().isEmpty());
+    QVERIFY(!doc.isModified());
+  }
+
+  void editsThroughTheModel() {
+    CaseDocument doc;
+    QVERIFY(doc.load(samplePath(QStringLiteral("s175_parametric_roll.yaml"))));
+    QSignalSpy changed(&doc, &QAbstractItemModel::dataChanged);
+    const QModelIndex speed = doc.indexOf({"ship", "speed"}, CaseDocument::kValueColumn);
+    QVERIFY(doc.setData(speed, QStringLiteral("12 kn")));
+    QCOMPARE(doc.value({"ship", "speed"}), QStringLiteral("12 kn"));
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(doc.isModified());
+    QVERIFY(doc.text().contains(QStringLiteral("speed: 12 kn")));
+    // Mappings are not edited as values.
+    QVERIFY(!doc.setData(doc.indexOf({"ship"}, CaseDocument::kValueColumn), QStringLiteral("x")));
+  }
+
+  void undoAndRedo() {
+    CaseDocument doc;
+    QVERIFY(doc.load(samplePath(QStringLiteral("s175_parametric_roll.yaml"))));
+    const QString original = doc.text();
+    QUndoStack* undo = doc.undoStack();
+    // A scalar edit.
+    QVERIFY(doc.setValue({"ship", "kg"}, QStringLiteral("10.5 m")));
+    QCOMPARE(undo->count(), 1);
+    QVERIFY(doc.isModified());
+    undo->undo();
+    QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.04 m"));
+    QVERIFY(!doc.isModified());
+    QCOMPARE(doc.text(), original);
+    undo->redo();
+    QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.5 m"));
+    // A new key in an existing mapping (structural) and a list entry that makes its list.
+    QVERIFY(doc.setValue({"ship", "draft"}, QStringLiteral("8 m")));
+    QCOMPARE(doc.value({"ship", "draft"}), QStringLiteral("8 m"));
+    QVERIFY(doc.indexOf({"ship", "draft"}).isValid());
+    QVERIFY(doc.addEntry({"devices"}, QString(),
+                         QStringLiteral("{type: moving-mass, name: m1, mass_fraction: 1 %}"),
+                         QStringLiteral("add")));
+    QCOMPARE(doc.value({"devices", "0", "name"}), QStringLiteral("m1"));
+    QCOMPARE(doc.rowCount(doc.indexOf({"devices"})), 1);
+    QVERIFY(doc.removeEntry({"ship", "kg"}));
+    QVERIFY(!doc.hasNode({"ship", "kg"}));
+    QCOMPARE(undo->count(), 4);
+    // Back through all of it, then forward again.
+    undo->undo();
+    QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.5 m"));
+    undo->undo();
+    QVERIFY(!doc.hasNode({"devices"}) || doc.node({"devices"}).size() == 0);
+    undo->undo();
+    QVERIFY(!doc.hasNode({"ship", "draft"}));
+    undo->undo();
+    QCOMPARE(doc.text(), original);
+    QVERIFY(!doc.isModified());
+    while (undo->canRedo())
+      undo->redo();
+    QVERIFY(!doc.hasNode({"ship", "kg"}));
+    QCOMPARE(doc.value({"devices", "0", "name"}), QStringLiteral("m1"));
+    QCOMPARE(doc.value({"ship", "draft"}), QStringLiteral("8 m"));
+    // Removing a list entry.
+    QVERIFY(doc.addEntry({"devices"}, QString(), QStringLiteral("{type: moving-mass, name: m2}"),
+                         QStringLiteral("add")));
+    QVERIFY(doc.removeEntry({"devices", "0"}));
+    QCOMPARE(doc.node({"devices"}).size(), std::size_t{1});
+    QCOMPARE(doc.value({"devices", "0", "name"}), QStringLiteral("m2"));
+  }
+
+  void validationNamesLineAndKey() {
+    CaseDocument doc;
+    QVERIFY(doc.load(samplePath(QStringLiteral("s175_parametric_roll.yaml"))));
+    // A candidate value is checked without changing the document.
+    const QString message = doc.validateWith({"waves", "heading"}, QStringLiteral("north"));
+    QVERIFY2(message.contains(QStringLiteral("heading")), qPrintable(message));
+    QVERIFY2(message.contains(QStringLiteral(":12")) || message.contains(QStringLiteral("line")),
+             qPrintable(message));
+    QCOMPARE(doc.value({"waves", "heading"}), QStringLiteral("180 deg"));
+    QVERIFY(doc.validateWith({"waves", "heading"}, QStringLiteral("90 deg")).isEmpty());
+    // An unknown key is refused by the core parser.
+    QVERIFY(doc.setValue({"ship", "colour"}, QStringLiteral("red")));
+    QVERIFY2(doc.validate().contains(QStringLiteral("colour")), qPrintable(doc.validate()));
+  }
+
+  void unitHints() {
+    using seaway::Quantity;
+    using seaway::studio::checkQuantity;
+    using seaway::studio::quantityOf;
+    QCOMPARE(quantityOf(QStringLiteral("anything"), QStringLiteral("10 kn")), Quantity::kSpeed);
+    QCOMPARE(quantityOf(QStringLiteral("anything"), QStringLiteral("5 deg")), Quantity::kAngle);
+    QCOMPARE(quantityOf(QStringLiteral("draft"), QStringLiteral("9")), Quantity::kLength);
+    QVERIFY(!quantityOf(QStringLiteral("name"), QStringLiteral("s175")).has_value());
+    QVERIFY(checkQuantity(QStringLiteral("12 kn"), Quantity::kSpeed).isEmpty());
+    QVERIFY(checkQuantity(QStringLiteral("12"), Quantity::kSpeed).isEmpty());
+    QVERIFY(!checkQuantity(QStringLiteral("12 m"), Quantity::kSpeed).isEmpty());
+    QVERIFY(!checkQuantity(QStringLiteral("fast"), Quantity::kSpeed).isEmpty());
+  }
+
+  void propertyEditorChecksAsYouType() {
+    CaseDocument doc;
+    QVERIFY(doc.load(samplePath(QStringLiteral("s175_parametric_roll.yaml"))));
+    seaway::studio::PropertyEditor editor(&doc);
+    editor.showPath({"ship"});
+    QLineEdit* kg = editor.editorFor({"ship", "kg"});
+    QVERIFY(kg != nullptr);
+    QCOMPARE(kg->text(), QStringLiteral("10.04 m"));
+    QVERIFY(editor.editorFor({"ship", "hull"}) == nullptr);  // a mapping, not a value
+    // A wrong unit: marked as typed, not committed.
+    kg->selectAll();
+    QTest::keyClicks(kg, QStringLiteral("10 kn"));
+    QVERIFY2(!editor.message().isEmpty(), "a speed typed for a length is flagged");
+    QVERIFY(kg->styleSheet().contains(QStringLiteral("background")));
+    emit kg->editingFinished();
+    QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.04 m"));
+    QVERIFY(!doc.isModified());
+    // A right one: the message clears; finishing the edit commits an undoable step.
+    kg->selectAll();
+    QTest::keyClicks(kg, QStringLiteral("10.2 m"));
+    QVERIFY2(editor.message().isEmpty(), qPrintable(editor.message()));
+    emit kg->editingFinished();
+    QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.2 m"));
+    doc.undoStack()->undo();
+    QCOMPARE(kg->text(), QStringLiteral("10.04 m"));
+    // A value the unit parser accepts but the case does not (a negative wave height): the core
+    // parser's message is shown while typing.
+    editor.showPath({"waves"});
+    QLineEdit* height = editor.editorFor({"waves", "height"});
+    QVERIFY(height != nullptr);
+    height->selectAll();
+    QTest::keyClicks(height, QStringLiteral("-8 m"));
+    QVERIFY2(editor.message().contains(QStringLiteral("height")), qPrintable(editor.message()));
+  }
+
+  void everySampleRoundTrips() {
+    // Each sample file: read, saved, read again gives the same tree; case files stay valid and
+    // parse to the same case.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QStringList files =
+        QDir(QStringLiteral(SEAWAY_SOURCE_DIR "/resources/cases")).entryList({"*.yaml"});
+    QVERIFY(files.size() >= 5);
+    for (const QString& name : files) {
+      const QString source = samplePath(name);
+      CaseDocument doc;
+      QString error;
+      QVERIFY2(doc.load(source, &error), qPrintable(error));
+      // Saved next to the samples' hull folder layout, so relative paths still resolve.
+      const QString copy = dir.filePath(name);
+      QVERIFY2(doc.save(copy, &error), qPrintable(error));
+      const YAML::Node before = YAML::LoadFile(source.toStdString());
+      const YAML::Node after = YAML::LoadFile(copy.toStdString());
+      QVERIFY2(seaway::studio::sameTree(before, after), qPrintable(name));
+      // The leading comments are kept.
+      const QString original = readAll(source);
+      if (original.startsWith('#'))
+        QVERIFY(readAll(copy).startsWith(original.section('\n', 0, 0)));
+      if (name.contains(QStringLiteral("sweep")))
+        continue;
+      const seaway::Case a = seaway::loadCase(source.toStdString());
+      const seaway::Case b = seaway::loadCase(copy.toStdString());
+      QCOMPARE(b.name, a.name);
+      QCOMPARE(b.simulation.duration, a.simulation.duration);
+      QCOMPARE(b.ship.speed, a.ship.speed);
+      QCOMPARE(b.ship.kg.value_or(-1.0), a.ship.kg.value_or(-1.0));
+      QCOMPARE(b.appendages.surfaces.size(), a.appendages.surfaces.size());
+    }
+  }
+
+  void savedCaseRunsOnTheCommandLine() {
+    // Edited in the document, saved, run by `seaway run`.
+    QTemporaryDir dir;
+    CaseDocument doc;
+    QVERIFY(doc.load(samplePath(QStringLiteral("stabilisers_s175_fins.yaml"))));
+    QVERIFY(doc.setValue({"ship", "speed"}, QStringLiteral("15 kn")));
+    QVERIFY(doc.setValue({"control", "roll_stabiliser", "mode"}, QStringLiteral("active_fins")));
+    QVERIFY(doc.setValue({"simulation", "duration"}, QStringLiteral("3 s")));
+    const QString path = dir.filePath(QStringLiteral("edited.yaml"));
+    QVERIFY(doc.save(path));
+    QVERIFY(!doc.isModified());
+    QCOMPARE(doc.path(), QFileInfo(path).absoluteFilePath());
+    QProcess run;
+    run.start(QStringLiteral(SEAWAY_CLI), {QStringLiteral("run"), path, QStringLiteral("--out"),
+                                           dir.filePath("out"), QStringLiteral("--quiet")});
+    QVERIFY(run.waitForFinished(120000));
+    QVERIFY2(run.exitCode() == 0, run.readAllStandardError().constData());
+    const QString summary = readAll(dir.filePath(QStringLiteral("out/summary.json")));
+    QVERIFY(summary.contains(QStringLiteral("max_abs_roll_deg")));
+    const QString csv = readAll(dir.filePath(QStringLiteral("out/timeseries.csv")));
+    QVERIFY(csv.startsWith(QStringLiteral("time_s")));
+  }
+
+  void saveIsAtomicAcrossACrash() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("case.yaml"));
+    QVERIFY(QFile::copy(samplePath(QStringLiteral("s175_parametric_roll.yaml")), path));
+    const QString before = readAll(path);
+    // A process that dies after writing the new text and before the rename.
+    QProcess child;
+    child.start(QCoreApplication::applicationFilePath(), {QStringLiteral("--crash-save"), path});
+    QVERIFY(child.waitForFinished(60000));
+    QVERIFY2(child.exitStatus() == QProcess::CrashExit,
+             qPrintable(QStringLiteral("exit code %1").arg(child.exitCode())));
+    QCOMPARE(readAll(path), before);
+    // A normal save replaces the file whole and leaves no temporary file behind.
+    CaseDocument doc;
+    QVERIFY(doc.load(path));
+    QVERIFY(doc.setValue({"ship", "kg"}, QStringLiteral("9.9 m")));
+    const QStringList filesBefore = QDir(dir.path()).entryList(QDir::Files);
+    QVERIFY(doc.save(path));
+    CaseDocument reread;
+    QVERIFY(reread.load(path));
+    QCOMPARE(reread.value({"ship", "kg"}), QStringLiteral("9.9 m"));
+    QVERIFY(QDir(dir.path()).entryList(QDir::Files).size() == filesBefore.size());
+  }
+
+  void newCaseIsValid() {
+    CaseDocument doc;
+    doc.newCase();
+    QVERIFY2(doc.validate().isEmpty(), qPrintable(doc.validate()));
+    QVERIFY(doc.path().isEmpty());
+    QVERIFY(!doc.isModified());
+  }
+
+  void germanTranslationLoads() {
+    QTranslator translator;
+    QVERIFY(translator.load(QStringLiteral(":/i18n/seaway_de.qm")));
+    QCOMPARE(translator.translate("seaway::studio::CaseDocument", "Value"), QStringLiteral("Wert"));
+    QCOMPARE(translator.translate("seaway::studio::MainWindow", "&File"), QStringLiteral("&Datei"));
+  }
+};
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "--crash-save") == 0) {
+    QCoreApplication app(argc, argv);
+    return crashWhileSaving(argv[2]);
+  }
+  QApplication app(argc, argv);
+  DocumentTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "document_test.moc"

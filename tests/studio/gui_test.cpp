@@ -1,0 +1,294 @@
+// The studio's main window under an X server (Xvfb): opens a sample case, shows its hull in
+// the 3D view, runs a short simulation with live plots, cancels a long one while the UI keeps
+// running, plays back, places devices, exports through the command line's code, asks about
+// unsaved changes, and saves a screenshot of the window.
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QTimer>
+#include <QtTest>
+#include <cmath>
+
+#include "main_window.h"
+#include "plot_panel.h"
+#include "scene_view.h"
+#include "seaway/render/renderer.h"
+
+using seaway::studio::MainWindow;
+using seaway::studio::Placement;
+
+namespace {
+
+QString samplePath(const QString& name) {
+  return QStringLiteral(SEAWAY_SOURCE_DIR "/resources/cases/") + name;
+}
+
+QString outputPath(const QString& name) {
+  QDir().mkpath(QStringLiteral(SEAWAY_STUDIO_OUTPUT_DIR));
+  return QStringLiteral(SEAWAY_STUDIO_OUTPUT_DIR "/") + name;
+}
+
+// The fraction of pixels whose largest channel difference exceeds tolerance.
+double differingFraction(const QImage& a, const QImage& b, int tolerance) {
+  if (a.size() != b.size() || a.isNull())
+    return 1.0;
+  long differing = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) {
+      const QRgb p = a.pixel(x, y);
+      const QRgb q = b.pixel(x, y);
+      const int d = std::max({std::abs(qRed(p) - qRed(q)), std::abs(qGreen(p) - qGreen(q)),
+                              std::abs(qBlue(p) - qBlue(q))});
+      if (d > tolerance)
+        ++differing;
+    }
+  }
+  return static_cast<double>(differing) / (static_cast<double>(a.width()) * a.height());
+}
+
+// The off-screen renderer's picture of a scene (the command line's code) as a QImage.
+QImage offscreen(const seaway::scene::Scene& scene, int width, int height) {
+  seaway::render::Renderer renderer(
+      seaway::render::RenderOptions{width, height, seaway::render::Backend::kAuto, false});
+  const seaway::render::Image image = renderer.render(scene);
+  QImage out(image.width, image.height, QImage::Format_RGB888);
+  for (int y = 0; y < image.height; ++y) {
+    // GL rows are bottom-up.
+    const auto* row = image.rgb.data() + static_cast<std::size_t>(image.height - 1 - y) *
+                                             static_cast<std::size_t>(image.width) * 3;
+    std::memcpy(out.scanLine(y), row, static_cast<std::size_t>(image.width) * 3);
+  }
+  return out;
+}
+
+// Answers the next message box with the given button.
+void answerNextMessageBox(QMessageBox::StandardButton button) {
+  QTimer::singleShot(300, [button] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (box && box->button(button))
+      box->button(button)->click();
+  });
+}
+
+}  // namespace
+
+class GuiTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    m_window = std::make_unique<MainWindow>();
+    m_window->resize(1400, 900);
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+  }
+
+  void cleanupTestCase() {
+    m_window->document()->undoStack()->setClean();
+    m_window.reset();
+  }
+
+  void opensACaseAndShowsTheHull() {
+    MainWindow& w = *m_window;
+    QVERIFY(w.openCase(samplePath(QStringLiteral("s175_roll_decay.yaml"))));
+    QVERIFY(w.recentFiles().contains(w.document()->path()));
+    QVERIFY(w.windowTitle().contains(QStringLiteral("s175_roll_decay.yaml")));
+    // The preview scene (built off the GUI thread) reaches the 3D view.
+    QTRY_VERIFY_WITH_TIMEOUT(w.sceneView()->hasScene(), 30000);
+    QTest::qWait(300);
+    seaway::studio::SceneView* view = w.sceneView();
+    const QImage shown = view->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+    QVERIFY(!shown.isNull());
+    // The view shows what the off-screen renderer draws for the same scene...
+    const QImage expected = offscreen(view->scene(), shown.width(), shown.height());
+    const double mismatch = differingFraction(shown, expected, 40);
+    QVERIFY2(mismatch < 0.02, qPrintable(QStringLiteral("%1 of the view differs").arg(mismatch)));
+    // ...and the hull is in it: without the hull the picture differs in many pixels.
+    seaway::scene::Scene noHull = view->scene();
+    std::erase_if(noHull.meshes, [](const seaway::scene::SceneMesh& m) {
+      return m.role == seaway::scene::MeshRole::kHull;
+    });
+    noHull.lines.clear();
+    noHull.fitBox = seaway::scene::fitBounds(view->scene());
+    noHull.scalarRange = seaway::scene::effectiveScalarRange(view->scene());
+    const double hullShare =
+        differingFraction(shown, offscreen(noHull, shown.width(), shown.height()), 40);
+    QVERIFY2(hullShare > 0.03, qPrintable(QStringLiteral("hull covers %1").arg(hullShare)));
+    // Points on the hull under the view: picks across the middle of the view find the hull,
+    // within its bounds; the corners (sky) find nothing.
+    const seaway::geometry::BoundingBox hull = seaway::scene::fitBounds(view->scene());
+    int hits = 0;
+    for (int i = 1; i < 10; ++i) {
+      for (int j = 1; j < 10; ++j) {
+        const auto point = view->pickHull(QPoint(view->width() * i / 10, view->height() * j / 10));
+        if (!point)
+          continue;
+        ++hits;
+        QVERIFY(point->x() > hull.min.x() - 1.0 && point->x() < hull.max.x() + 1.0);
+        QVERIFY(point->z() > hull.min.z() - 1.0 && point->z() < hull.max.z() + 1.0);
+      }
+    }
+    QVERIFY2(hits >= 5, qPrintable(QString::number(hits)));
+    QVERIFY(!view->pickHull(QPoint(2, 2)).has_value());
+  }
+
+  void runsWithLivePlots() {
+    MainWindow& w = *m_window;
+    QVERIFY(w.document()->setValue({"simulation", "duration"}, QStringLiteral("20 s")));
+    QVERIFY(w.startRun());
+    QVERIFY(w.running());
+    QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 60000);
+    QCOMPARE(w.results().size(), std::size_t{1});
+    const auto& r = *w.results().front();
+    QVERIFY2(r.error.isEmpty(), qPrintable(r.error));
+    QVERIFY(!r.cancelled);
+    QCOMPARE(r.rows.size(), std::size_t{201});
+    QCOMPARE(r.states.size(), r.rows.size());
+    // Every row reached the live roll, pitch and heave plots.
+    for (int chart = 0; chart < 3; ++chart)
+      QCOMPARE(w.plots()->livePointCount(chart), 201);
+    QCOMPARE(w.reductionTable()->rowCount(), 1);
+    QVERIFY(w.logText().contains(QStringLiteral("completed")));
+    // Playback: the first frame shows the initial 10 deg roll.
+    QCOMPARE(w.frameCount(), 201);
+    w.showFrame(0);
+    QTest::qWait(100);
+    QVERIFY(w.sceneView()->hasScene());
+  }
+
+  void exportsThroughTheCommandLineCode() {
+    MainWindow& w = *m_window;
+    QString error;
+    const QString png = outputPath(QStringLiteral("export.png"));
+    QVERIFY2(w.exportImage(png, &error), qPrintable(error));
+    QVERIFY(QImage(png).width() == 1280);
+    const QString csv = outputPath(QStringLiteral("export.csv"));
+    QVERIFY2(w.exportCsv(csv, &error), qPrintable(error));
+    QFile file(csv);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QVERIFY(file.readLine().startsWith("time_s,"));
+    int lines = 1;
+    while (!file.readLine().isEmpty())
+      ++lines;
+    QCOMPARE(lines, 202);
+    const QString video = outputPath(QStringLiteral("export.mp4"));
+    QFile::remove(video);
+    QVERIFY2(w.exportVideo(video, &error), qPrintable(error));
+    QVERIFY(QFileInfo(video).size() > 10000);
+  }
+
+  void cancelsALongRunWithoutFreezing() {
+    MainWindow& w = *m_window;
+    QVERIFY(w.document()->setValue({"simulation", "duration"}, QStringLiteral("20000 s")));
+    // The event loop keeps turning while the run works: no gap between timer ticks longer
+    // than a quarter of a second.
+    QElapsedTimer clock;
+    qint64 last = 0;
+    qint64 longest = 0;
+    int ticks = 0;
+    QTimer ticker;
+    connect(&ticker, &QTimer::timeout, [&] {
+      const qint64 now = clock.elapsed();
+      if (ticks > 0)
+        longest = std::max(longest, now - last);
+      last = now;
+      ++ticks;
+    });
+    QVERIFY(w.startRun());
+    QTRY_VERIFY_WITH_TIMEOUT(w.plots()->livePointCount(0) > 10, 30000);
+    clock.start();
+    ticker.start(20);
+    QTest::qWait(1500);
+    ticker.stop();
+    QVERIFY(w.running());
+    QVERIFY2(ticks >= 6 && longest < 250,
+             qPrintable(QStringLiteral("%1 ticks, longest gap %2 ms").arg(ticks).arg(longest)));
+    w.cancelRun();
+    QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 10000);
+    QCOMPARE(w.results().size(), std::size_t{2});
+    const auto& r = *w.results().back();
+    QVERIFY(r.cancelled);
+    QVERIFY(r.summary.simulatedTime < 20000.0);
+    QVERIFY(r.summary.simulatedTime > 5.0);
+    QVERIFY(w.logText().contains(QStringLiteral("cancelled")));
+    // Two runs in the roll-reduction table; the second against the first.
+    QCOMPARE(w.reductionTable()->rowCount(), 2);
+    QVERIFY(w.reductionTable()->item(1, 3)->text().endsWith('%'));
+  }
+
+  void placesDevicesAndAppendages() {
+    MainWindow& w = *m_window;
+    auto* doc = w.document();
+    const int steps = doc->undoStack()->index();
+    for (Placement p : {Placement::kFin, Placement::kRudder, Placement::kBilgeKeel,
+                        Placement::kTank, Placement::kMovingMass}) {
+      w.place(p, seaway::Vec3(-10.0, -11.0, -6.0));
+      QVERIFY2(doc->validate().isEmpty(), qPrintable(doc->validate()));
+    }
+    QCOMPARE(doc->node({"appendages"}).size(), std::size_t{3});
+    QCOMPARE(doc->node({"devices"}).size(), std::size_t{2});
+    QCOMPARE(doc->value({"appendages", "0", "position", "1"}), QStringLiteral("11.00 m"));
+    QCOMPARE(doc->value({"devices", "0", "position", "0"}), QStringLiteral("-10.00 m"));
+    // Each placement is one undoable step.
+    QCOMPARE(doc->undoStack()->index(), steps + 5);
+    while (doc->undoStack()->index() > steps)
+      doc->undoStack()->undo();
+    QVERIFY(!doc->hasNode({"appendages"}));
+  }
+
+  void asksAboutUnsavedChanges() {
+    MainWindow& w = *m_window;
+    QVERIFY(w.document()->isModified());
+    answerNextMessageBox(QMessageBox::Cancel);
+    QVERIFY(!w.maybeSave());
+    answerNextMessageBox(QMessageBox::Discard);
+    QVERIFY(w.maybeSave());
+    QVERIFY(w.document()->isModified());
+  }
+
+  void savesAScreenshot() {
+    MainWindow& w = *m_window;
+    w.showFrame(0);
+    QTest::qWait(500);
+    const QImage shot = w.grab().toImage();
+    const QString path = outputPath(QStringLiteral("main_window.png"));
+    QVERIFY(shot.save(path));
+    QVERIFY(QFileInfo(path).size() > 20000);
+    // The 3D view's part of the screenshot is not blank.
+    const QRect area(w.sceneView()->mapTo(&w, QPoint(0, 0)), w.sceneView()->size());
+    const QImage view = shot.copy(area).convertToFormat(QImage::Format_RGB888);
+    QImage flat(view.size(), QImage::Format_RGB888);
+    flat.fill(view.pixel(view.width() - 2, view.height() - 2));
+    QVERIFY(differingFraction(view, flat, 40) > 0.05);
+  }
+
+ private:
+  std::unique_ptr<MainWindow> m_window;
+};
+
+int main(int argc, char** argv) {
+  // VTK needs a 3.2 core profile with depth and stencil, set before the application.
+  QSurfaceFormat format;
+  format.setRenderableType(QSurfaceFormat::OpenGL);
+  format.setVersion(3, 2);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setStencilBufferSize(8);
+  format.setSamples(0);
+  QSurfaceFormat::setDefaultFormat(format);
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("Seaway"));
+  QApplication::setApplicationName(QStringLiteral("seaway-studio-test"));
+  GuiTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "gui_test.moc"
