@@ -1,12 +1,40 @@
-# CPack: DEB and TGZ packages with the command line, the studio, sample hulls and cases.
+# CPack: DEB and TGZ packages with the command line, the studio, sample hulls and cases, and
+# the desktop integration (desktop entry, icon, AppStream metadata).
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/resources/cases ${CMAKE_SOURCE_DIR}/resources/hulls
         DESTINATION share/seaway COMPONENT assets OPTIONAL)
+if(TARGET seaway-studio)
+  install(FILES ${CMAKE_SOURCE_DIR}/resources/org.seaway.Studio.desktop
+          DESTINATION share/applications COMPONENT assets)
+  install(FILES ${CMAKE_SOURCE_DIR}/resources/seaway-studio.svg
+          DESTINATION share/icons/hicolor/scalable/apps COMPONENT assets)
+  install(FILES ${CMAKE_SOURCE_DIR}/resources/org.seaway.Studio.metainfo.xml
+          DESTINATION share/metainfo COMPONENT assets)
+endif()
+
 set(CPACK_PACKAGE_NAME "seaway")
 set(CPACK_PACKAGE_VENDOR "Seaway")
 set(CPACK_PACKAGE_CONTACT "Seaway developers <seaway@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Ship motion control design studio")
+set(CPACK_PACKAGE_DESCRIPTION
+    "Time-domain ship motion simulation in waves with roll stabilisers: the seaway command line and the seaway-studio Qt 6 desktop application, sample hulls and cases.")
 set(CPACK_GENERATOR "DEB;TGZ")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+# ffmpeg writes the MP4 videos (seaway render --mp4, the studio's video export).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_PACKAGE_FILE_NAME "seaway-${PROJECT_VERSION}-${CMAKE_SYSTEM_PROCESSOR}")
 include(CPack)
+
+# The package test (labels slow, packaging): builds both packages with cpack into a scratch
+# folder, unpacks the .deb with dpkg-deb -x and runs the programs from it.
+if(SEAWAY_BUILD_TESTS)
+  find_program(SEAWAY_DPKG_DEB dpkg-deb)
+  if(SEAWAY_DPKG_DEB)
+    add_test(NAME package_deb
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_package.sh ${CMAKE_BINARY_DIR}
+              ${PROJECT_VERSION} $<IF:$<TARGET_EXISTS:seaway-studio>,studio,no-studio>)
+    set_tests_properties(package_deb PROPERTIES LABELS "slow;packaging" TIMEOUT 900
+      RUN_SERIAL TRUE)
+  endif()
+endif()

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Builds the DEB and TGZ packages of a build folder with cpack into a scratch folder, unpacks
+# the .deb with dpkg-deb -x (no root needed) and checks its contents: the programs run from
+# it (--version, a short case from the packaged samples), the desktop entry, icon and
+# AppStream metadata are in place and valid where the validators are installed.
+# usage: check_package.sh BUILD_DIR VERSION studio|no-studio
+set -euo pipefail
+build=$1
+version=$2
+studio=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+cd "$build"
+if ! cpack -G "DEB;TGZ" -B "$work/packages" > "$work/cpack.log" 2>&1; then
+  cat "$work/cpack.log"
+  exit 1
+fi
+deb=$(ls "$work"/packages/*.deb)
+tgz=$(ls "$work"/packages/*.tar.gz)
+echo "== $(basename "$deb"), $(basename "$tgz")"
+dpkg-deb -f "$deb" Package Version Depends
+dpkg-deb -x "$deb" "$work/root"
+tar -tzf "$tgz" > "$work/tgz.list"
+root=$work/root/usr
+
+# The programs, from the unpacked package, with no display.
+out=$(env -u DISPLAY "$root/bin/seaway" --version)
+echo "$out"
+[ "$out" = "seaway $version" ]
+env -u DISPLAY "$root/bin/seaway" run "$root/share/seaway/cases/s175_roll_decay.yaml" \
+  --set "simulation.duration=2 s" --out "$work/run" --quiet
+test -s "$work/run/summary.json"
+
+if [ "$studio" = studio ]; then
+  out=$(env -u DISPLAY "$root/bin/seaway-studio" --version)
+  echo "$out"
+  [ "$out" = "seaway-studio $version" ]
+  desktop=$root/share/applications/org.seaway.Studio.desktop
+  metainfo=$root/share/metainfo/org.seaway.Studio.metainfo.xml
+  test -f "$desktop"
+  test -f "$metainfo"
+  test -f "$root/share/icons/hicolor/scalable/apps/seaway-studio.svg"
+  grep -q '^Exec=seaway-studio' "$desktop"
+  if command -v desktop-file-validate > /dev/null; then
+    desktop-file-validate "$desktop"
+  fi
+  if command -v appstreamcli > /dev/null; then
+    appstreamcli validate --no-net "$metainfo"
+  fi
+  grep -q '/bin/seaway-studio$' "$work/tgz.list"
+fi
+grep -q '/bin/seaway$' "$work/tgz.list"
+grep -q '/share/seaway/cases/s175_roll_decay.yaml$' "$work/tgz.list"
+echo "== package OK"
