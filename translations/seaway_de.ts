@@ -289,10 +289,6 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <translation>Läufe (angehakt: in den Diagrammen überlagert)</translation>
     </message>
     <message>
-        <source>Roll reduction against the first run</source>
-        <translation>Rollminderung gegenüber dem ersten Lauf</translation>
-    </message>
-    <message>
         <source>Runs</source>
         <translation>Läufe</translation>
     </message>
@@ -584,28 +580,28 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <source>no run to export: run the case first</source>
         <translation>kein Lauf zum Exportieren: zuerst den Fall rechnen</translation>
     </message>
+    <message>
+        <source>Roll reduction against the first checked run</source>
+        <translation>Rollminderung gegenüber dem ersten angehakten Lauf</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::PlotPanel</name>
     <message>
-        <source>Roll (deg)</source>
-        <translation>Rollen (Grad)</translation>
+        <source>Roll (deg) over time (s)</source>
+        <translation>Rollen (Grad) über der Zeit (s)</translation>
     </message>
     <message>
-        <source>Pitch (deg)</source>
-        <translation>Stampfen (Grad)</translation>
+        <source>Pitch (deg) over time (s)</source>
+        <translation>Stampfen (Grad) über der Zeit (s)</translation>
     </message>
     <message>
-        <source>Heave (m)</source>
-        <translation>Tauchen (m)</translation>
+        <source>Heave (m) over time (s)</source>
+        <translation>Tauchen (m) über der Zeit (s)</translation>
     </message>
     <message>
-        <source>Actuators</source>
-        <translation>Stellglieder</translation>
-    </message>
-    <message>
-        <source>time (s)</source>
-        <translation>Zeit (s)</translation>
+        <source>Actuators over time (s)</source>
+        <translation>Stellglieder über der Zeit (s)</translation>
     </message>
 </context>
 <context>

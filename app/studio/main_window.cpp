@@ -170,7 +170,7 @@ void MainWindow::buildDocks() {
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   runsLayout->addWidget(new QLabel(tr("Runs (checked: overlaid in the plots)"), runsWidget));
   runsLayout->addWidget(m_runList, 1);
-  runsLayout->addWidget(new QLabel(tr("Roll reduction against the first run"), runsWidget));
+  runsLayout->addWidget(new QLabel(tr("Roll reduction against the first checked run"), runsWidget));
   runsLayout->addWidget(m_table, 1);
   auto* runsDock = new QDockWidget(tr("Runs"), this);
   runsDock->setObjectName(QStringLiteral("runsDock"));
@@ -184,6 +184,7 @@ void MainWindow::buildDocks() {
         overlays.push_back(m_results[index]);
     }
     m_plots->setOverlays(overlays);
+    updateReductionTable();
   });
 
   // Plots and log.
@@ -286,7 +287,7 @@ void MainWindow::buildActions() {
       {tr("&Moving mass"), Placement::kMovingMass}};
   for (const auto& [label, what] : placements) {
     const Placement w = what;
-    place->addAction(label, this, [this, w] { startPlacement(w); });
+    place->addAction(label, this, [this, w] { beginPlacement(w); });
   }
 
   QMenu* run = menuBar()->addMenu(tr("&Run"));
@@ -478,14 +479,22 @@ void MainWindow::editHull() {
   const YAML::Node hull = m_doc.node({QStringLiteral("ship"), QStringLiteral("hull")});
   if (hull.IsMap() && hull["generate"])
     dialog.setGenerator(QString::fromStdString(hull["generate"].Scalar()));
-  if (dialog.exec() != QDialog::Accepted)
-    return;
-  YAML::Node root = YAML::Load(m_doc.text().toStdString());
-  root["ship"]["hull"] = YAML::Load(dialog.hullYaml().toStdString());
-  if (!dialog.draft().isEmpty())
-    root["ship"]["draft"] = dialog.draft().toStdString();
-  m_cameraReset = true;
-  m_doc.replaceText(emitYaml(root), tr("Change the hull"));
+  if (dialog.exec() == QDialog::Accepted)
+    applyHull(dialog.hullYaml(), dialog.draft());
+}
+
+bool MainWindow::applyHull(const QString& hullYaml, const QString& draft) {
+  try {
+    YAML::Node root = YAML::Load(m_doc.text().toStdString());
+    root["ship"]["hull"] = YAML::Load(hullYaml.toStdString());
+    if (!draft.isEmpty())
+      root["ship"]["draft"] = draft.toStdString();
+    m_cameraReset = true;
+    return m_doc.replaceText(emitYaml(root), tr("Change the hull"));
+  } catch (const std::exception& e) {
+    appendLog(QString::fromStdString(e.what()));
+    return false;
+  }
 }
 
 bool MainWindow::startRun() {
@@ -583,28 +592,37 @@ void MainWindow::updateRunList() {
 }
 
 void MainWindow::updateReductionTable() {
+  // The baseline is the first checked run (for example the one without a stabiliser).
+  auto rollStats = [](const RunResult& r) {
+    const auto it = r.summary.stats.find("roll_deg");
+    return it != r.summary.stats.end() ? it->second : dynamics::ChannelStats{};
+  };
+  int baselineIndex = -1;
+  for (int i = 0; i < m_runList->count() && baselineIndex < 0; ++i) {
+    if (m_runList->item(i)->checkState() == Qt::Checked)
+      baselineIndex = i;
+  }
+  const double baseline = baselineIndex >= 0
+                              ? rollStats(*m_results[static_cast<std::size_t>(baselineIndex)]).rms()
+                              : 0.0;
   m_table->setRowCount(static_cast<int>(m_results.size()));
-  double baseline = 0.0;
   for (std::size_t i = 0; i < m_results.size(); ++i) {
     const RunResult& r = *m_results[i];
-    const auto it = r.summary.stats.find("roll_deg");
-    const double maxRoll = it != r.summary.stats.end() ? it->second.maxAbs : 0.0;
-    const double rmsRoll = it != r.summary.stats.end() ? it->second.rms() : 0.0;
-    if (i == 0)
-      baseline = rmsRoll;
+    const dynamics::ChannelStats roll = rollStats(r);
     const int row = static_cast<int>(i);
     m_table->setItem(row, 0, new QTableWidgetItem(r.label));
-    m_table->setItem(row, 1, new QTableWidgetItem(QString::number(maxRoll, 'f', 2)));
-    m_table->setItem(row, 2, new QTableWidgetItem(QString::number(rmsRoll, 'f', 2)));
-    const QString reduction =
-        i == 0 || baseline <= 0.0
-            ? tr("baseline")
-            : QStringLiteral("%1 %").arg(100.0 * (1.0 - rmsRoll / baseline), 0, 'f', 1);
+    m_table->setItem(row, 1, new QTableWidgetItem(QString::number(roll.maxAbs, 'f', 2)));
+    m_table->setItem(row, 2, new QTableWidgetItem(QString::number(roll.rms(), 'f', 2)));
+    QString reduction;
+    if (row == baselineIndex)
+      reduction = tr("baseline");
+    else if (baseline > 0.0)
+      reduction = QStringLiteral("%1 %").arg(100.0 * (1.0 - roll.rms() / baseline), 0, 'f', 1);
     m_table->setItem(row, 3, new QTableWidgetItem(reduction));
   }
 }
 
-void MainWindow::startPlacement(Placement what) {
+void MainWindow::beginPlacement(Placement what) {
   m_placing = what;
   m_view->setPickMode(true);
   m_status->setText(tr("Click on the hull in the 3D view to place it"));

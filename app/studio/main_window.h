@@ -60,6 +60,7 @@ class MainWindow : public QMainWindow {
   RunController* runs() { return &m_runner; }
   const std::vector<RunResultPtr>& results() const { return m_results; }
   QTableWidget* reductionTable() { return m_table; }
+  QListWidget* runList() { return m_runList; }
   QString logText() const;
 
   // File operations (false with a message box, or the reason in the log, when they fail).
@@ -76,8 +77,12 @@ class MainWindow : public QMainWindow {
   // Shows a recorded frame of the run being played back (the last finished one).
   void showFrame(int frame);
   int frameCount() const;
-  // Places a device or appendage at a point in the body frame (as a pick on the hull does).
+  // Places a device or appendage at a point in the body frame (as a pick on the hull does);
+  // beginPlacement waits for the pick in the 3D view.
   void place(Placement what, const Vec3& pointBody);
+  void beginPlacement(Placement what);
+  // Sets ship.hull (YAML) and, when given, ship.draft, as one undoable step.
+  bool applyHull(const QString& hullYaml, const QString& draft);
 
   // Exports through the command line's code: PNG of the 3D view's scene, MP4/OGV of the
   // played-back run, CSV of the recorded rows.
@@ -100,7 +105,6 @@ class MainWindow : public QMainWindow {
   void onRunFinished(const RunResultPtr& result);
   void updateRunList();
   void updateReductionTable();
-  void startPlacement(Placement what);
   void onPicked(const Vec3& pointEarth);
   void editHull();
   void appendLog(const QString& line);

@@ -16,11 +16,23 @@ namespace {
 // Points per series at most.
 constexpr double kMaxPoints = 2000.0;
 
-// The actuator and device columns a run records after the standard ones: angles, positions
-// and levels of rudders, fins, tanks and moving masses.
+// The actuator and device states among the columns a run records after the standard ones:
+// deflections of rudders and fins (<name>_deg), tank fluid angles and level differences,
+// moving-mass positions.
 bool isActuatorColumn(const QString& name) {
-  return name.contains(QStringLiteral("angle")) || name.contains(QStringLiteral("position")) ||
-         name.contains(QStringLiteral("level")) || name.contains(QStringLiteral("deflection"));
+  static const QStringList standard = [] {
+    QStringList out;
+    for (const std::string& c : seaway::dynamics::standardColumns())
+      out << QString::fromStdString(c);
+    return out;
+  }();
+  if (standard.contains(name))
+    return false;
+  if (name.endsWith(QStringLiteral("_deg")))
+    return !name.contains(QStringLiteral("alpha")) && !name.contains(QStringLiteral("command")) &&
+           !name.contains(QStringLiteral("error"));
+  return name.endsWith(QStringLiteral("_position_m")) ||
+         name.endsWith(QStringLiteral("_level_difference_m"));
 }
 
 }  // namespace
@@ -28,18 +40,16 @@ bool isActuatorColumn(const QString& name) {
 PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QGridLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  const QStringList titles = {tr("Roll (deg)"), tr("Pitch (deg)"), tr("Heave (m)"),
-                              tr("Actuators")};
+  const QStringList titles = {tr("Roll (deg) over time (s)"), tr("Pitch (deg) over time (s)"),
+                              tr("Heave (m) over time (s)"), tr("Actuators over time (s)")};
   for (int i = 0; i < kCharts; ++i) {
     auto* chart = new QChart();
     chart->setTitle(titles[i]);
-    chart->legend()->setAlignment(Qt::AlignBottom);
+    chart->legend()->setAlignment(Qt::AlignRight);
     chart->setMargins(QMargins(2, 2, 2, 2));
     QFont small = chart->font();
     small.setPointSizeF(7.5);
     auto* x = new QValueAxis();
-    x->setTitleText(tr("time (s)"));
-    x->setTitleFont(small);
     x->setLabelsFont(small);
     x->setLabelFormat(QStringLiteral("%g"));
     x->setRange(0.0, 1.0);
