@@ -14,8 +14,11 @@
 #include <cstring>
 
 #include "case_document.h"
+#include "hull_dialog.h"
 #include "property_editor.h"
 #include "seaway/case/case.h"
+#include "seaway/geometry/hull_spec.h"
+#include "seaway/geometry/mesh_io.h"
 #include "unit_hints.h"
 
 using seaway::studio::CaseDocument;
@@ -298,6 +301,32 @@ class DocumentTest : public QObject {
     QVERIFY2(doc.validate().isEmpty(), qPrintable(doc.validate()));
     QVERIFY(doc.path().isEmpty());
     QVERIFY(!doc.isModified());
+  }
+
+  void hullDialogPreviewsHydrostatics() {
+    QTemporaryDir dir;
+    seaway::studio::HullDialog dialog(dir.path());
+    dialog.setGenerator(QStringLiteral("wigley:100,10,6.25"));
+    QVERIFY2(dialog.preview(), qPrintable(dialog.previewText()));
+    QVERIFY(dialog.previewText().contains(QStringLiteral("displacement")));
+    QCOMPARE(dialog.hullYaml(), QStringLiteral("{generate: \"wigley:100,10,6.25\", panels: 2000}"));
+    // An imported file with scale and axes: a 100 x 20 x 5 m box in millimetres.
+    const QString stl = dir.filePath(QStringLiteral("box.stl"));
+    seaway::geometry::Mesh box = seaway::geometry::loadHull("box:100,20,5");
+    box.transform(seaway::Mat3::Identity() * 1000.0, seaway::Vec3::Zero());
+    seaway::geometry::writeMesh(box, stl.toStdString());
+    dialog.setFile(QStringLiteral("box.stl"), QStringLiteral("0.001"), QStringLiteral("x,y,z"));
+    dialog.setDraft(QStringLiteral("4 m"));
+    QVERIFY2(dialog.preview(), qPrintable(dialog.previewText()));
+    QVERIFY2(dialog.previewText().contains(QStringLiteral("volume 8000.0 m3")),
+             qPrintable(dialog.previewText()));
+    QCOMPARE(dialog.hullYaml(),
+             QStringLiteral("{file: \"box.stl\", scale: 0.001, axes: \"x,y,z\"}"));
+    QCOMPARE(dialog.draft(), QStringLiteral("4 m"));
+    // A wrong axis mapping is refused with the core's reason.
+    dialog.setFile(QStringLiteral("box.stl"), QStringLiteral("0.001"), QStringLiteral("x,y"));
+    QVERIFY(!dialog.preview());
+    QVERIFY(dialog.previewText().contains(QStringLiteral("axes")));
   }
 
   void germanTranslationLoads() {

@@ -7,12 +7,16 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QListWidget>
+#include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTimer>
+#include <QTranslator>
 #include <QtTest>
 #include <cmath>
 
@@ -20,6 +24,7 @@
 #include "plot_panel.h"
 #include "scene_view.h"
 #include "seaway/render/renderer.h"
+#include "seaway/units.h"
 
 using seaway::studio::MainWindow;
 using seaway::studio::Placement;
@@ -252,6 +257,106 @@ class GuiTest : public QObject {
     answerNextMessageBox(QMessageBox::Discard);
     QVERIFY(w.maybeSave());
     QVERIFY(w.document()->isModified());
+  }
+
+  void placesByPickingOnTheHull() {
+    MainWindow& w = *m_window;
+    auto* doc = w.document();
+    const int steps = doc->undoStack()->index();
+    seaway::studio::SceneView* view = w.sceneView();
+    // A widget point over the hull.
+    QPoint over;
+    for (int i = 3; i < 8 && over.isNull(); ++i) {
+      for (int j = 3; j < 8 && over.isNull(); ++j) {
+        const QPoint p(view->width() * i / 10, view->height() * j / 10);
+        if (view->pickHull(p))
+          over = p;
+      }
+    }
+    QVERIFY(!over.isNull());
+    w.beginPlacement(Placement::kRudder);
+    QVERIFY(view->pickMode());
+    QTest::mouseClick(view, Qt::LeftButton, {}, over);
+    QVERIFY(!view->pickMode());
+    QCOMPARE(doc->node({"appendages"}).size(), std::size_t{1});
+    QCOMPARE(doc->value({"appendages", "0", "role"}), QStringLiteral("rudder"));
+    const double x = seaway::parseQuantity(
+        doc->value({"appendages", "0", "position", "0"}).toStdString(), seaway::Quantity::kLength);
+    QVERIFY(std::abs(x) < 100.0);
+    QVERIFY2(doc->validate().isEmpty(), qPrintable(doc->validate()));
+    while (doc->undoStack()->index() > steps)
+      doc->undoStack()->undo();
+  }
+
+  void changesTheHull() {
+    MainWindow& w = *m_window;
+    auto* doc = w.document();
+    QVERIFY(w.applyHull(QStringLiteral("{generate: \"wigley:100,10,6.25\", panels: 800}"),
+                        QStringLiteral("6.25 m")));
+    QCOMPARE(doc->value({"ship", "hull", "generate"}), QStringLiteral("wigley:100,10,6.25"));
+    QCOMPARE(doc->value({"ship", "draft"}), QStringLiteral("6.25 m"));
+    QVERIFY2(doc->validate().isEmpty(), qPrintable(doc->validate()));
+    doc->undoStack()->undo();
+    QCOMPARE(doc->value({"ship", "hull", "generate"}), QStringLiteral("s175:15.4"));
+    QVERIFY(!doc->hasNode({"ship", "draft"}));
+  }
+
+  void overlaysRunsWithAndWithoutAStabiliser() {
+    MainWindow& w = *m_window;
+    auto* doc = w.document();
+    QVERIFY(w.openCase(samplePath(QStringLiteral("stabilisers_s175_fins.yaml"))));
+    QVERIFY(doc->setValue({"simulation", "duration"}, QStringLiteral("150 s")));
+    const std::size_t before = w.results().size();
+    for (const char* mode : {"no_fins", "active_fins"}) {
+      QVERIFY(doc->setValue({"control", "roll_stabiliser", "mode"}, QString::fromLatin1(mode)));
+      QVERIFY(w.startRun());
+      QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 60000);
+    }
+    QCOMPARE(w.results().size(), before + 2);
+    // The fins' deflections are among the actuator states plotted.
+    QVERIFY(w.plots()->livePointCount(3) > 0);
+    // The earlier runs unchecked: the run without fins is the baseline.
+    for (int i = 0; i < static_cast<int>(before); ++i)
+      w.runList()->item(i)->setCheckState(Qt::Unchecked);
+    QTableWidget* table = w.reductionTable();
+    const int last = table->rowCount() - 1;
+    QCOMPARE(table->item(last - 1, 3)->text(), QStringLiteral("baseline"));
+    QString reduction = table->item(last, 3)->text();
+    QVERIFY(reduction.endsWith('%'));
+    reduction.chop(1);
+    const double percent = reduction.trimmed().toDouble();
+    QVERIFY2(percent > 20.0, qPrintable(table->item(last, 3)->text()));
+  }
+
+  void speaksGerman() {
+    // The same window with the German translation: every menu entry is translated.
+    QTranslator german;
+    QVERIFY(german.load(QStringLiteral(":/i18n/seaway_de.qm")));
+    QStringList english;
+    for (QAction* menu : m_window->menuBar()->actions()) {
+      english << menu->text();
+      for (QAction* a : menu->menu()->actions())
+        english << a->text();
+    }
+    QApplication::installTranslator(&german);
+    {
+      MainWindow w;
+      QStringList translated;
+      for (QAction* menu : w.menuBar()->actions()) {
+        translated << menu->text();
+        for (QAction* a : menu->menu()->actions())
+          translated << a->text();
+      }
+      QCOMPARE(translated.size(), english.size());
+      QCOMPARE(translated.front(), QStringLiteral("&Datei"));
+      for (qsizetype i = 0; i < translated.size(); ++i) {
+        if (english[i].isEmpty() || english[i].startsWith('/'))
+          continue;  // separators, recent files
+        QVERIFY2(translated[i] != english[i], qPrintable(english[i]));
+      }
+      w.document()->undoStack()->setClean();
+    }
+    QApplication::removeTranslator(&german);
   }
 
   void savesAScreenshot() {
