@@ -17,13 +17,29 @@ ServoSpec parseServo(const YamlReader& r, ServoSpec s) {
   return s;
 }
 
-// `lift: {model: low-aspect-ratio | table, ...}`.
+// `lift: {model: low-aspect-ratio | table | vortex-lattice, ...}`.
 void parseLift(const YamlReader& r, LiftingSurfaceSpec& s) {
-  r.allowKeys(
-      {"model", "stall_angle", "cross_flow_drag", "zero_lift_drag", "section_efficiency", "table"});
+  r.allowKeys({"model", "stall_angle", "cross_flow_drag", "zero_lift_drag", "section_efficiency",
+               "table", "spanwise", "chordwise", "wake_rows", "reference_speed"});
   if (r.has("model")) {
-    s.model = r["model"].choice({"low-aspect-ratio", "table"}) == 0 ? LiftModelKind::kLowAspectRatio
-                                                                    : LiftModelKind::kTable;
+    const int m = r["model"].choice({"low-aspect-ratio", "table", "vortex-lattice"});
+    s.model = m == 0 ? LiftModelKind::kLowAspectRatio
+                     : (m == 1 ? LiftModelKind::kTable : LiftModelKind::kVortexLattice);
+  }
+  if (s.model == LiftModelKind::kVortexLattice) {
+    if (r.has("spanwise"))
+      s.latticeSpanwise = r["spanwise"].integer(1, 100);
+    if (r.has("chordwise"))
+      s.latticeChordwise = r["chordwise"].integer(1, 40);
+    if (r.has("wake_rows"))
+      s.latticeWakeRows = r["wake_rows"].integer(1, 2000);
+    if (r.has("reference_speed"))
+      s.latticeReferenceSpeed = r["reference_speed"].positive(Quantity::kSpeed);
+  } else {
+    for (const char* key : {"spanwise", "chordwise", "wake_rows", "reference_speed"}) {
+      if (r.has(key))
+        throw r[key].error("read only with model: vortex-lattice");
+    }
   }
   if (r.has("stall_angle"))
     s.stallAngle = r["stall_angle"].positive(Quantity::kAngle);

@@ -54,6 +54,19 @@ AppendageSystem::AppendageSystem(const AppendagesSpec& spec, double heading, dou
       surf.name = s.name + (sides == 2 ? (side == 0 ? "_a" : "_b") : "");
       surf.entry = static_cast<int>(m_entries.size()) - 1;
       surf.geometry = surfaceGeometry(s, side == 0 ? 1 : -1);
+      if (s.model == LiftModelKind::kVortexLattice) {
+        LatticeSurface lat;
+        lat.planform = finPlanform(s);
+        lat.options.spanwise = s.latticeSpanwise;
+        lat.options.chordwise = s.latticeChordwise;
+        lat.options.maxWakeRows = s.latticeWakeRows;
+        lat.options.density = rho;
+        latticeGeometry(lat.planform, lat.options);  // checks the planform and the panels now
+        lat.mount = finMount(surf.geometry, s.rootChord);
+        lat.referenceSpeed = s.latticeReferenceSpeed.value_or(0.0);
+        lat.zeroLiftDrag = s.zeroLiftDrag;
+        surf.lattice = std::move(lat);
+      }
       if (s.model == LiftModelKind::kTable) {
         surf.curve = LiftCurve::fromTable(s.table);
       } else {
@@ -106,19 +119,77 @@ double AppendageSystem::deflection(const Entry& e, const dynamics::StageContext&
   return e.servo ? e.servo->angle(ctx.z[e.state]) : e.fixedAngle;
 }
 
-SurfaceLoad AppendageSystem::load(const Surface& s, const dynamics::StageContext& ctx) const {
-  const Entry& e = m_entries[static_cast<std::size_t>(s.entry)];
+void AppendageSystem::inflow(const Surface& s, const dynamics::StageContext& ctx, Vec3& vSurface,
+                             Vec3& vWater) const {
   const dynamics::ShipKinematics& k = ctx.ship;
-  // Velocity of the surface centre through space, and the wave orbital velocity there, in B.
   const Vec3 r = s.geometry.centre;
-  const Vec3 vSurface = k.nu.head<3>() + k.nu.tail<3>().cross(r);
-  Vec3 vWater = Vec3::Zero();
+  vSurface = k.nu.head<3>() + k.nu.tail<3>().cross(r);
+  vWater = Vec3::Zero();
   if (k.waves) {
     const Vec3 p_E = k.eta.head<3>() + k.R_EB * r;
     const double ramp = k.model ? k.model->rampFactor(k.t) : 1.0;
     vWater = ramp * (k.R_EB.transpose() * k.waves->velocity(k.t, p_E));
   }
+}
+
+SurfaceLoad AppendageSystem::load(const Surface& s, const dynamics::StageContext& ctx) const {
+  // Vortex-lattice surfaces: the load of the last accepted step (a one-step lag).
+  if (s.lattice)
+    return s.lattice->load;
+  const Entry& e = m_entries[static_cast<std::size_t>(s.entry)];
+  Vec3 vSurface, vWater;
+  inflow(s, ctx, vSurface, vWater);
   return surfaceLoad(s.geometry, s.curve, deflection(e, ctx), vSurface, vWater, m_rho);
+}
+
+// Advances a vortex-lattice surface to the state at the end of an accepted step: the same
+// inflow as the quasi-steady model (ship velocity with rotation at the centre, wave orbital
+// velocity there, uniform over the fin), the hull's rotation rate, and the servo's deflection
+// and rate. The first step (or a change of step) builds the lattice and starts it from the
+// steady solution, so a run does not begin with an impulsive start.
+void AppendageSystem::advanceLattice(Surface& s, const dynamics::StageContext& ctx, double dt) {
+  LatticeSurface& lat = *s.lattice;
+  const Entry& e = m_entries[static_cast<std::size_t>(s.entry)];
+  const dynamics::ShipKinematics& k = ctx.ship;
+  Vec3 vSurface, vWater;
+  inflow(s, ctx, vSurface, vWater);
+  const Mat3& rBF = lat.mount.rotation;
+  FinKinematics kin;
+  kin.inflow = rBF.transpose() * (vWater - vSurface);
+  kin.reference = rBF.transpose() * (s.geometry.centre - lat.mount.origin);
+  kin.angularVelocity = rBF.transpose() * k.nu.tail<3>();
+  kin.deflection = deflection(e, ctx);
+  kin.deflectionRate = e.servo ? e.servo->rate(command(e, ctx), ctx.z[e.state]) : 0.0;
+  if (!lat.fin || std::abs(lat.fin->dt() - dt) > 1e-9 * dt) {
+    // U_ref: the given speed, else the steady frame's speed at the surface (the case speed),
+    // else the inflow now; at least 0.1 m/s.
+    double uRef = lat.referenceSpeed;
+    if (!(uRef > 0.0)) {
+      Vec3 v = k.nuSteady.head<3>() + k.nuSteady.tail<3>().cross(s.geometry.centre);
+      v -= v.dot(s.geometry.span) * s.geometry.span;
+      uRef = v.norm();
+      if (uRef < 0.1) {
+        Vec3 w = kin.inflow;
+        w.y() = 0.0;
+        uRef = w.norm();
+      }
+      uRef = std::max(uRef, 0.1);
+    }
+    lat.fin.emplace(lat.planform, lat.options, uRef, dt, lat.zeroLiftDrag);
+    lat.fin->solveSteady(kin);
+  } else {
+    lat.fin->step(kin);
+  }
+  const FinLoads& l = lat.fin->loads();
+  SurfaceLoad& out = lat.load;
+  const Vec3 f = rBF * l.force;
+  out.tau.head<3>() = f;
+  out.tau.tail<3>() = rBF * l.moment + lat.mount.origin.cross(f);
+  out.lift = l.lift;
+  out.drag = l.drag;
+  out.speed = l.speed;
+  // The effective angle as the quasi-steady model defines it (for the output column).
+  out.alpha = surfaceLoad(s.geometry, s.curve, kin.deflection, vSurface, vWater, m_rho).alpha;
 }
 
 void AppendageSystem::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) {
@@ -138,6 +209,14 @@ void AppendageSystem::evaluate(const dynamics::StageContext& ctx, dynamics::Stag
   const double p = ctx.ship.nu[kRoll];
   for (const IdealFin& f : m_idealFins)
     out.f[kRoll] += -m_spec.stabiliser.forceGain * p * f.lever;
+}
+
+void AppendageSystem::afterStep(const dynamics::StageContext& ctx, double dt) {
+  // Vortex-lattice surfaces advance with the accepted step.
+  for (Surface& s : m_surfaces) {
+    if (s.lattice)
+      advanceLattice(s, ctx, dt);
+  }
 }
 
 std::vector<std::string> AppendageSystem::outputNames() const {

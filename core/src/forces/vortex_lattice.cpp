@@ -17,30 +17,6 @@ constexpr double kFourPi = 4.0 * kPi;
 // which lie a fraction of a panel from the nearest vortex: small enough not to smooth them.
 constexpr double kBoundCore = 1e-6;
 
-// Velocity induced at p by a straight vortex segment a -> b of unit strength (K&P eq. 10.115,
-// Biot-Savart), with the denominator |r1 x r2|^2 + (rc |r0|)^2 smoothing the core of radius rc.
-inline Vec3 segmentVelocity(const Vec3& p, const Vec3& a, const Vec3& b, double rc2) {
-  const Vec3 r1 = p - a;
-  const Vec3 r2 = p - b;
-  const Vec3 r0 = b - a;
-  const double n1 = r1.norm();
-  const double n2 = r2.norm();
-  const double l2 = r0.squaredNorm();
-  const Vec3 c = r1.cross(r2);
-  const double den = c.squaredNorm() + rc2 * l2;
-  if (n1 < 1e-12 || n2 < 1e-12 || den < 1e-300)
-    return Vec3::Zero();
-  const double k = r0.dot(r1 / n1 - r2 / n2) / (kFourPi * den);
-  return k * c;
-}
-
-// Velocity induced at p by a unit ring p0 -> p1 -> p2 -> p3 -> p0.
-inline Vec3 ringVelocity(const Vec3& p, const Vec3& p0, const Vec3& p1, const Vec3& p2,
-                         const Vec3& p3, double rc2) {
-  return segmentVelocity(p, p0, p1, rc2) + segmentVelocity(p, p1, p2, rc2) +
-         segmentVelocity(p, p2, p3, rc2) + segmentVelocity(p, p3, p0, rc2);
-}
-
 // NACA four-digit mean line z/c at chord fraction x (from the leading edge).
 double camberLine(double m, double p, double x) {
   if (m <= 0.0)
@@ -106,6 +82,27 @@ double spanMidpoint(int j, int count, Spacing spacing, PlanformLayout layout) {
 
 }  // namespace
 
+Vec3 vortexSegmentVelocity(const Vec3& p, const Vec3& a, const Vec3& b, double rc2) {
+  const Vec3 r1 = p - a;
+  const Vec3 r2 = p - b;
+  const Vec3 r0 = b - a;
+  const double n1 = r1.norm();
+  const double n2 = r2.norm();
+  const double l2 = r0.squaredNorm();
+  const Vec3 c = r1.cross(r2);
+  const double den = c.squaredNorm() + rc2 * l2;
+  if (n1 < 1e-12 || n2 < 1e-12 || den < 1e-300)
+    return Vec3::Zero();
+  const double k = r0.dot(r1 / n1 - r2 / n2) / (kFourPi * den);
+  return k * c;
+}
+
+Vec3 vortexRingVelocity(const Vec3& p, const Vec3& p0, const Vec3& p1, const Vec3& p2,
+                         const Vec3& p3, double rc2) {
+  return vortexSegmentVelocity(p, p0, p1, rc2) + vortexSegmentVelocity(p, p1, p2, rc2) +
+         vortexSegmentVelocity(p, p2, p3, rc2) + vortexSegmentVelocity(p, p3, p0, rc2);
+}
+
 double Planform::area() const {
   return span * 0.5 * (rootChord + tipChord);
 }
@@ -123,7 +120,7 @@ VortexLatticeSurface::VortexLatticeSurface(const Planform& planform,
   configure(planform, lattice);
 }
 
-void VortexLatticeSurface::configure(const Planform& planform, const LatticeOptions& lattice) {
+LatticeGeometry latticeGeometry(const Planform& planform, const LatticeOptions& lattice) {
   // Check the input.
   const auto finitePositive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!finitePositive(planform.span))
@@ -154,63 +151,84 @@ void VortexLatticeSurface::configure(const Planform& planform, const LatticeOpti
   if (!std::isfinite(lattice.hingeChord))
     throw InputError("the hinge position must be finite", "", 0, "hinge");
 
+  LatticeGeometry g;
+  const int n = lattice.spanwise;
+  const int m = lattice.chordwise;
+  const int np = n * m;
+  g.spanwise = n;
+  g.chordwise = m;
+  g.boundCore2 = std::pow(kBoundCore * planform.meanChord(), 2);
+  const std::vector<double> xi = chordStations(m, lattice.chordSpacing);
+  const std::vector<double> eta = spanStations(n, lattice.spanSpacing, planform.layout);
+
+  // Ring vertices a quarter panel behind the panel edges (K&P sec. 12.3).
+  g.rings.assign(static_cast<std::size_t>((m + 1) * (n + 1)), Vec3::Zero());
+  for (int i = 0; i <= m; ++i) {
+    const std::size_t ui = static_cast<std::size_t>(i);
+    const double x =
+        i < m ? xi[ui] + 0.25 * (xi[ui + 1] - xi[ui]) : 1.0 + 0.25 * (xi[ui] - xi[ui - 1]);
+    for (int j = 0; j <= n; ++j)
+      g.rings[static_cast<std::size_t>(i * (n + 1) + j)] =
+          surfacePoint(planform, x, eta[static_cast<std::size_t>(j)]);
+  }
+  // Collocation points at the three-quarter panel points, normals and areas from the panel
+  // corners.
+  g.colloc.assign(static_cast<std::size_t>(np), Vec3::Zero());
+  g.normal.assign(static_cast<std::size_t>(np), Vec3::Zero());
+  g.area.assign(static_cast<std::size_t>(np), 0.0);
+  for (int i = 0; i < m; ++i) {
+    const std::size_t ui = static_cast<std::size_t>(i);
+    for (int j = 0; j < n; ++j) {
+      const std::size_t uj = static_cast<std::size_t>(j);
+      const std::size_t k = static_cast<std::size_t>(i * n + j);
+      const double etaMid = spanMidpoint(j, n, lattice.spanSpacing, planform.layout);
+      g.colloc[k] = surfacePoint(planform, xi[ui] + 0.75 * (xi[ui + 1] - xi[ui]), etaMid);
+      const Vec3 c00 = surfacePoint(planform, xi[ui], eta[uj]);
+      const Vec3 c01 = surfacePoint(planform, xi[ui], eta[uj + 1]);
+      const Vec3 c10 = surfacePoint(planform, xi[ui + 1], eta[uj]);
+      const Vec3 c11 = surfacePoint(planform, xi[ui + 1], eta[uj + 1]);
+      const Vec3 nv = (c01 - c10).cross(c11 - c00);
+      g.area[k] = 0.5 * nv.norm();
+      g.normal[k] = nv.normalized();
+    }
+  }
+  return g;
+}
+
+Eigen::MatrixXd boundInfluenceMatrix(const LatticeGeometry& g) {
+  const int n = g.spanwise;
+  const int m = g.chordwise;
+  const int np = n * m;
+  Eigen::MatrixXd a(np, np);
+  for (int k = 0; k < np; ++k) {
+    const Vec3& p = g.colloc[static_cast<std::size_t>(k)];
+    const Vec3& nk = g.normal[static_cast<std::size_t>(k)];
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < n; ++j)
+        a(k, i * n + j) = vortexRingVelocity(p, g.ringVertex(i, j + 1), g.ringVertex(i, j),
+                                             g.ringVertex(i + 1, j), g.ringVertex(i + 1, j + 1),
+                                             g.boundCore2)
+                              .dot(nk);
+    }
+  }
+  return a;
+}
+
+void VortexLatticeSurface::configure(const Planform& planform, const LatticeOptions& lattice) {
+  LatticeGeometry g = latticeGeometry(planform, lattice);
   m_planform = planform;
   m_lattice = lattice;
   m_n = lattice.spanwise;
   m_m = lattice.chordwise;
   m_core = lattice.coreRadius * planform.meanChord();
-  m_boundCore2 = std::pow(kBoundCore * planform.meanChord(), 2);
-  const double rc2 = m_boundCore2;
+  m_boundCore2 = g.boundCore2;
   const int np = m_n * m_m;
-  const std::vector<double> xi = chordStations(m_m, lattice.chordSpacing);
-  const std::vector<double> eta = spanStations(m_n, lattice.spanSpacing, planform.layout);
-
-  // Ring vertices a quarter panel behind the panel edges (K&P sec. 12.3).
-  m_ring0.assign(static_cast<std::size_t>((m_m + 1) * (m_n + 1)), Vec3::Zero());
-  for (int i = 0; i <= m_m; ++i) {
-    const std::size_t ui = static_cast<std::size_t>(i);
-    const double x =
-        i < m_m ? xi[ui] + 0.25 * (xi[ui + 1] - xi[ui]) : 1.0 + 0.25 * (xi[ui] - xi[ui - 1]);
-    for (int j = 0; j <= m_n; ++j)
-      m_ring0[static_cast<std::size_t>(i * (m_n + 1) + j)] =
-          surfacePoint(planform, x, eta[static_cast<std::size_t>(j)]);
-  }
-  // Collocation points at the three-quarter panel points, normals and areas from the panel
-  // corners.
-  m_colloc0.assign(static_cast<std::size_t>(np), Vec3::Zero());
-  m_normal0.assign(static_cast<std::size_t>(np), Vec3::Zero());
-  m_area.assign(static_cast<std::size_t>(np), 0.0);
-  for (int i = 0; i < m_m; ++i) {
-    const std::size_t ui = static_cast<std::size_t>(i);
-    for (int j = 0; j < m_n; ++j) {
-      const std::size_t uj = static_cast<std::size_t>(j);
-      const std::size_t k = static_cast<std::size_t>(index(i, j));
-      const double etaMid = spanMidpoint(j, m_n, lattice.spanSpacing, planform.layout);
-      m_colloc0[k] = surfacePoint(planform, xi[ui] + 0.75 * (xi[ui + 1] - xi[ui]), etaMid);
-      const Vec3 c00 = surfacePoint(planform, xi[ui], eta[uj]);
-      const Vec3 c01 = surfacePoint(planform, xi[ui], eta[uj + 1]);
-      const Vec3 c10 = surfacePoint(planform, xi[ui + 1], eta[uj]);
-      const Vec3 c11 = surfacePoint(planform, xi[ui + 1], eta[uj + 1]);
-      const Vec3 n = (c01 - c10).cross(c11 - c00);
-      m_area[k] = 0.5 * n.norm();
-      m_normal0[k] = n.normalized();
-    }
-  }
   // Bound influence matrix: normal velocity at collocation point k from unit ring l.
-  m_aBound.resize(np, np);
-  for (int k = 0; k < np; ++k) {
-    const Vec3& p = m_colloc0[static_cast<std::size_t>(k)];
-    const Vec3& n = m_normal0[static_cast<std::size_t>(k)];
-    for (int i = 0; i < m_m; ++i) {
-      for (int j = 0; j < m_n; ++j) {
-        const auto v = [&](int r, int s) {
-          return m_ring0[static_cast<std::size_t>(r * (m_n + 1) + s)];
-        };
-        m_aBound(k, index(i, j)) =
-            ringVelocity(p, v(i, j + 1), v(i, j), v(i + 1, j), v(i + 1, j + 1), rc2).dot(n);
-      }
-    }
-  }
+  m_aBound = boundInfluenceMatrix(g);
+  m_ring0 = std::move(g.rings);
+  m_colloc0 = std::move(g.colloc);
+  m_normal0 = std::move(g.normal);
+  m_area = std::move(g.area);
   // Preallocate the state.
   m_aTotal.resize(np, np);
   m_lu = Eigen::PartialPivLU<Eigen::MatrixXd>(np);
@@ -277,7 +295,7 @@ Vec3 VortexLatticeSurface::inducedByRows(const Vec3& point, int rowBegin, int ro
     for (int j = 0; j < m_n; ++j) {
       const double g = gammaIn(e, j) - gammaIn(e - 1, j);
       if (g != 0.0)
-        v += g * segmentVelocity(point, gridVertex(e, j + 1), gridVertex(e, j), rc2);
+        v += g * vortexSegmentVelocity(point, gridVertex(e, j + 1), gridVertex(e, j), rc2);
     }
     if (e == rowEnd)
       break;
@@ -285,7 +303,7 @@ Vec3 VortexLatticeSurface::inducedByRows(const Vec3& point, int rowBegin, int ro
     for (int j = 0; j <= m_n; ++j) {
       const double g = gammaIn(e, j) - gammaIn(e, j - 1);
       if (g != 0.0)
-        v += g * segmentVelocity(point, gridVertex(e, j), gridVertex(e + 1, j), rc2);
+        v += g * vortexSegmentVelocity(point, gridVertex(e, j), gridVertex(e + 1, j), rc2);
     }
   }
   return v;
@@ -358,7 +376,7 @@ void VortexLatticeSurface::solveCirculation(const Vec3& freeStream, bool implici
     const Vec3& p3 = gridVertex(m_m + m_wakeRows, j + 1);
     for (int k = 0; k < np; ++k) {
       const std::size_t uk = static_cast<std::size_t>(k);
-      m_aTotal(k, col) += ringVelocity(m_colloc[uk], p0, p1, p2, p3, rc2).dot(m_normal[uk]);
+      m_aTotal(k, col) += vortexRingVelocity(m_colloc[uk], p0, p1, p2, p3, rc2).dot(m_normal[uk]);
     }
   }
   m_lu.compute(m_aTotal);

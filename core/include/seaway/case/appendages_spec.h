@@ -15,8 +15,9 @@ namespace seaway {
 // commands, fins the fin roll-stabilisation law, keels (bilge keels, skegs) stay fixed.
 enum class SurfaceRole { kRudder, kFin, kKeel };
 
-// Where the lift and drag coefficients come from.
-enum class LiftModelKind { kLowAspectRatio, kTable };
+// Where the lift and drag come from: a quasi-steady lift curve (low-aspect-ratio formula or a
+// user table), or the unsteady frozen-wake vortex lattice (forces/fin_lattice.h).
+enum class LiftModelKind { kLowAspectRatio, kTable, kVortexLattice };
 
 // A user lift curve: C_L and C_D against the effective angle (rad, ascending). A table that
 // starts at 0 is mirrored to negative angles (C_L odd, C_D even).
@@ -56,6 +57,12 @@ struct LiftingSurfaceSpec {
   double zeroLiftDrag = 0.01;         // C_D0 (section friction and form drag)
   double sectionEfficiency = 0.95;    // section lift slope / 2 pi (model scale: 0.9)
   LiftTable table;
+  // Lift model vortex-lattice: panels along the span and the chord, short wake rows, and the
+  // speed that spaces the frozen wake (U_ref dt per row; default: the case speed).
+  int latticeSpanwise = 8;
+  int latticeChordwise = 4;
+  int latticeWakeRows = 40;
+  std::optional<double> latticeReferenceSpeed;
   double fixedAngle = 0.0;  // rad, deflection set when no law commands the surface
   ServoSpec servo;
 };

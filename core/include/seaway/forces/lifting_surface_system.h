@@ -13,6 +13,7 @@
 #include "seaway/control/autopilot.h"
 #include "seaway/control/servo.h"
 #include "seaway/dynamics/force_model.h"
+#include "seaway/forces/fin_lattice.h"
 #include "seaway/forces/lifting_surface.h"
 
 namespace seaway::forces {
@@ -31,6 +32,7 @@ class AppendageSystem : public dynamics::ForceModel {
   void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
   std::vector<std::string> outputNames() const override;
   void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
+  void afterStep(const dynamics::StageContext& ctx, double dt) override;
 
   // Number of lifting surfaces in the force sum (mirrored pairs count twice).
   int surfaceCount() const { return static_cast<int>(m_surfaces.size()); }
@@ -44,11 +46,25 @@ class AppendageSystem : public dynamics::ForceModel {
     int state = -1;  // index of the servo state in z
     double fixedAngle = 0.0;
   };
+  // A surface with lift model vortex-lattice: its frozen-wake lattice (built at the first
+  // accepted step, which gives the time step, and advanced in afterStep), where its frame F
+  // sits in B, and its load, held from the last accepted step for the stages of the next one
+  // (a one-step lag).
+  struct LatticeSurface {
+    Planform planform;
+    LatticeOptions options;
+    FinMount mount;
+    double referenceSpeed = 0.0;  // m/s; 0: the steady speed at the surface at the first step
+    double zeroLiftDrag = 0.0;
+    std::optional<FinLattice> fin;
+    SurfaceLoad load;
+  };
   struct Surface {
     std::string name;
     int entry = 0;
     SurfaceGeometry geometry;
     LiftCurve curve;
+    std::optional<LatticeSurface> lattice;
   };
   // Ideal force-specified fin: force -gain p along the lift normal, roll moment only.
   struct IdealFin {
@@ -58,6 +74,10 @@ class AppendageSystem : public dynamics::ForceModel {
   double command(const Entry& e, const dynamics::StageContext& ctx) const;
   double deflection(const Entry& e, const dynamics::StageContext& ctx) const;
   SurfaceLoad load(const Surface& s, const dynamics::StageContext& ctx) const;
+  // Velocity of the surface centre through space and the wave orbital velocity there, in B.
+  void inflow(const Surface& s, const dynamics::StageContext& ctx, Vec3& vSurface,
+              Vec3& vWater) const;
+  void advanceLattice(Surface& s, const dynamics::StageContext& ctx, double dt);
 
   AppendagesSpec m_spec;
   double m_rho;

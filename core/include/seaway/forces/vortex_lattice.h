@@ -89,6 +89,37 @@ struct FoilKinematics {
   double surgeRate = 0.0;               // m/s
 };
 
+// Velocity induced at p by a straight vortex segment a -> b of unit strength (K&P eq. 10.115,
+// Biot-Savart), with the denominator |r1 x r2|^2 + rc2 |r0|^2 smoothing a core of radius
+// sqrt(rc2); zero on the segment's line ends.
+Vec3 vortexSegmentVelocity(const Vec3& p, const Vec3& a, const Vec3& b, double rc2);
+// Velocity induced at p by a unit ring p0 -> p1 -> p2 -> p3 -> p0 (its four segments).
+Vec3 vortexRingVelocity(const Vec3& p, const Vec3& p0, const Vec3& p1, const Vec3& p2,
+                        const Vec3& p3, double rc2);
+
+// The undeflected lattice of a planform in F (K&P sec. 12.3): ring vertices a quarter panel
+// behind the panel edges, collocation points at the three-quarter panel points, unit normals
+// and panel areas. Panel (chordwise i, spanwise j) has index i * spanwise + j; its ring runs
+// ringVertex(i, j + 1) -> (i, j) -> (i + 1, j) -> (i + 1, j + 1), so a positive circulation
+// gives lift along +z.
+struct LatticeGeometry {
+  int spanwise = 0;                // N
+  int chordwise = 0;               // M
+  double boundCore2 = 0.0;         // squared core radius at collocation points, m2
+  std::vector<Vec3> rings;         // (M + 1) x (N + 1) ring vertices
+  std::vector<Vec3> colloc;        // M x N collocation points
+  std::vector<Vec3> normal;        // M x N unit normals
+  std::vector<double> area;        // M x N panel areas, m2
+  const Vec3& ringVertex(int i, int j) const {
+    return rings[static_cast<std::size_t>(i * (spanwise + 1) + j)];
+  }
+};
+// Throws InputError if the planform or the lattice is not usable (see VortexLatticeSurface).
+LatticeGeometry latticeGeometry(const Planform& planform, const LatticeOptions& lattice);
+// Normal velocity at collocation point k per unit circulation of bound ring l (row k, column
+// l), with the bound core.
+Eigen::MatrixXd boundInfluenceMatrix(const LatticeGeometry& geometry);
+
 // Loads on the surface from the fluid.
 struct Loads {
   Vec3 force = Vec3::Zero();   // N, in E
