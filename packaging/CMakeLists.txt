@@ -20,21 +20,22 @@ set(CPACK_PACKAGE_DESCRIPTION
 set(CPACK_GENERATOR "DEB;TGZ")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
-# ffmpeg writes the MP4 videos (seaway render --mp4, the studio's video export).
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
+# ffmpeg writes the MP4 videos (seaway render --mp4, the studio's video export); Qt's own
+# translations give the standard dialogs the interface language.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg, qt6-translations-l10n")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_PACKAGE_FILE_NAME "seaway-${PROJECT_VERSION}-${CMAKE_SYSTEM_PROCESSOR}")
 include(CPack)
 
-# The package test (labels slow, packaging): builds both packages with cpack into a scratch
-# folder, unpacks the .deb with dpkg-deb -x and runs the programs from it.
+# The package test (label packaging; run it after a full build): packages the build's install
+# tree with cpack into a scratch folder, unpacks the .deb with dpkg-deb -x and runs the
+# programs from it.
 if(SEAWAY_BUILD_TESTS)
   find_program(SEAWAY_DPKG_DEB dpkg-deb)
   if(SEAWAY_DPKG_DEB)
     add_test(NAME package_deb
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_package.sh ${CMAKE_BINARY_DIR}
               ${PROJECT_VERSION} $<IF:$<TARGET_EXISTS:seaway-studio>,studio,no-studio>)
-    set_tests_properties(package_deb PROPERTIES LABELS "slow;packaging" TIMEOUT 900
-      RUN_SERIAL TRUE)
+    set_tests_properties(package_deb PROPERTIES LABELS packaging TIMEOUT 600)
   endif()
 endif()

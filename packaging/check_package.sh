@@ -11,11 +11,28 @@ studio=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
+# The install tree of the build folder (cmake --install builds nothing), packaged by the
+# folder's CPack configuration from that tree: CPack's own install step would first build
+# the `preinstall` target, touching the build folder.
 cd "$build"
-if ! cpack -G "DEB;TGZ" -B "$work/packages" > "$work/cpack.log" 2>&1; then
-  cat "$work/cpack.log"
-  exit 1
-fi
+# package GENERATOR PREFIX: that package of the install tree at PREFIX (/usr for the .deb, the
+# top of the archive for the .tar.gz, as CPack lays them out).
+package() {
+  local stage=$work/stage-$1
+  cmake --install . --prefix "$stage$2" > "$work/install-$1.log"
+  cp CPackConfig.cmake "$work/CPackConfig-$1.cmake"
+  cat >> "$work/CPackConfig-$1.cmake" <<CONFIG
+set(CPACK_INSTALL_CMAKE_PROJECTS "")
+set(CPACK_INSTALLED_DIRECTORIES "$stage;.")
+CONFIG
+  if ! cpack --config "$work/CPackConfig-$1.cmake" -G "$1" -B "$work/packages" \
+      > "$work/cpack-$1.log" 2>&1; then
+    cat "$work/cpack-$1.log"
+    exit 1
+  fi
+}
+package DEB /usr
+package TGZ ""
 deb=$(ls "$work"/packages/*.deb)
 tgz=$(ls "$work"/packages/*.tar.gz)
 echo "== $(basename "$deb"), $(basename "$tgz")"
