@@ -58,7 +58,9 @@ QString PropertyEditor::message() const {
 }
 
 void PropertyEditor::rebuild() {
-  // Removes the old rows, then one row per scalar under the shown node.
+  // Removes the old rows (their signals first), then one row per scalar under the shown node.
+  for (const Row& row : m_rows)
+    row.edit->disconnect(this);
   while (m_layout->rowCount() > 0)
     m_layout->removeRow(0);
   m_rows.clear();

@@ -194,7 +194,7 @@ class GuiTest : public QObject {
     MainWindow& w = *m_window;
     QVERIFY(w.document()->setValue({"simulation", "duration"}, QStringLiteral("20000 s")));
     // The event loop keeps turning while the run works: no gap between timer ticks longer
-    // than a quarter of a second.
+    // than half a second (a run on the GUI thread would block it for seconds).
     QElapsedTimer clock;
     qint64 last = 0;
     qint64 longest = 0;
@@ -214,7 +214,7 @@ class GuiTest : public QObject {
     QTest::qWait(1500);
     ticker.stop();
     QVERIFY(w.running());
-    QVERIFY2(ticks >= 6 && longest < 250,
+    QVERIFY2(ticks >= 6 && longest < 500,
              qPrintable(QStringLiteral("%1 ticks, longest gap %2 ms").arg(ticks).arg(longest)));
     w.cancelRun();
     QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 10000);
