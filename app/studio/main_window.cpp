@@ -1,6 +1,7 @@
 #include "main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
@@ -298,6 +299,25 @@ void MainWindow::buildActions() {
   m_cancelAction->setEnabled(false);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
+  // The interface language, kept in the settings for the next start (--lang overrides it).
+  QMenu* language = help->addMenu(tr("&Language"));
+  const QString current = QSettings().value(QStringLiteral("language")).toString();
+  const std::vector<std::pair<QString, QString>> languages = {
+      {tr("System default"), QString()},
+      {QStringLiteral("English"), QStringLiteral("en")},
+      {QStringLiteral("Deutsch"), QStringLiteral("de")}};
+  auto* languageGroup = new QActionGroup(this);
+  for (const auto& [label, code] : languages) {
+    QAction* a = language->addAction(label);
+    a->setCheckable(true);
+    a->setChecked(code == current);
+    languageGroup->addAction(a);
+    const QString chosen = code;
+    connect(a, &QAction::triggered, this, [this, chosen] {
+      QSettings().setValue(QStringLiteral("language"), chosen);
+      appendLog(tr("The language changes at the next start"));
+    });
+  }
   help->addAction(tr("&About"), this, [this] {
     QMessageBox::about(this, tr("About Seaway Studio"),
                        tr("Seaway Studio %1: ship motion control design studio.")
@@ -476,9 +496,20 @@ void MainWindow::editHull() {
   const QString folder =
       m_doc.path().isEmpty() ? QDir::currentPath() : QFileInfo(m_doc.path()).absolutePath();
   HullDialog dialog(folder, this);
-  const YAML::Node hull = m_doc.node({QStringLiteral("ship"), QStringLiteral("hull")});
-  if (hull.IsMap() && hull["generate"])
-    dialog.setGenerator(QString::fromStdString(hull["generate"].Scalar()));
+  // The dialog starts from the case's hull.
+  const NodePath hull = {QStringLiteral("ship"), QStringLiteral("hull")};
+  auto hullValue = [&](const QString& key, const QString& fallback) {
+    const QString v = m_doc.value(hull + QStringList{key});
+    return v.isEmpty() ? fallback : v;
+  };
+  if (m_doc.hasNode(hull + QStringList{QStringLiteral("file")})) {
+    dialog.setFile(hullValue(QStringLiteral("file"), QString()),
+                   hullValue(QStringLiteral("scale"), QStringLiteral("1")),
+                   hullValue(QStringLiteral("axes"), QStringLiteral("x,y,z")));
+  } else if (m_doc.hasNode(hull + QStringList{QStringLiteral("generate")})) {
+    dialog.setGenerator(hullValue(QStringLiteral("generate"), QString()));
+  }
+  dialog.setDraft(m_doc.value({QStringLiteral("ship"), QStringLiteral("draft")}));
   if (dialog.exec() == QDialog::Accepted)
     applyHull(dialog.hullYaml(), dialog.draft());
 }
