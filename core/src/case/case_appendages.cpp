@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <string>
 
 #include "case_sections.h"
@@ -177,7 +178,49 @@ void parsePropulsion(const YamlReader& r, AppendagesSpec& a) {
   }
 }
 
-void parseControl(const YamlReader& r, AppendagesSpec& a) {
+
+// network: {hidden: [6], learning_rate, angle_weight, angle_scale, rate_scale, gradient_clip,
+//           initial_scale, seed, learn, weights_in, weights_out}
+void parseNetwork(const YamlReader& r, const std::string& folder, NeuralControllerSpec& n) {
+  r.requireMap();
+  r.allowKeys({"hidden", "learning_rate", "angle_weight", "angle_scale", "rate_scale",
+               "gradient_clip", "initial_scale", "seed", "learn", "weights_in", "weights_out"});
+  if (auto h = r.optional("hidden")) {
+    if (!h->isSequence() || h->size() < 1 || h->size() > 4)
+      throw h->error("expected a list of 1 to 4 layer sizes");
+    n.hidden.clear();
+    for (std::size_t i = 0; i < h->size(); ++i)
+      n.hidden.push_back(h->at(i).integer(1, 256));
+  }
+  if (r.has("learning_rate"))
+    n.learningRate = r["learning_rate"].nonNegative(Quantity::kDimensionless);
+  if (r.has("angle_weight"))
+    n.angleWeight = r["angle_weight"].nonNegative(Quantity::kDimensionless);
+  if (r.has("angle_scale"))
+    n.angleScale = r["angle_scale"].positive(Quantity::kAngle);
+  if (r.has("rate_scale"))
+    n.rateScale = r["rate_scale"].positive(Quantity::kAngularRate);
+  if (r.has("gradient_clip"))
+    n.gradientClip = r["gradient_clip"].positive(Quantity::kDimensionless);
+  if (r.has("initial_scale"))
+    n.initialScale = r["initial_scale"].nonNegative(Quantity::kDimensionless);
+  if (r.has("seed"))
+    n.seed = static_cast<std::uint32_t>(r["seed"].integer(0, 2147483647));
+  if (r.has("learn"))
+    n.learn = r["learn"].boolean();
+  auto resolve = [&](const std::string& key) {
+    std::filesystem::path p = r[key].text();
+    if (p.is_relative())
+      p = std::filesystem::path(folder) / p;
+    return p.string();
+  };
+  if (r.has("weights_in"))
+    n.weightsIn = resolve("weights_in");
+  if (r.has("weights_out"))
+    n.weightsOut = resolve("weights_out");
+}
+
+void parseControl(const YamlReader& r, AppendagesSpec& a, const std::string& folder) {
   r.allowKeys({"autopilot", "roll_stabiliser"});
   if (auto ap = r.optional("autopilot")) {
     ap->allowKeys({"enabled", "heading", "kp", "ki", "kd", "integral_limit"});
@@ -195,13 +238,17 @@ void parseControl(const YamlReader& r, AppendagesSpec& a) {
       s.integralLimit = (*ap)["integral_limit"].nonNegative(Quantity::kAngle);
   }
   if (auto st = r.optional("roll_stabiliser")) {
-    st->allowKeys({"mode", "fin_gain", "force_gain", "rudder_gain"});
+    st->allowKeys({"mode", "fin_gain", "force_gain", "rudder_gain", "network"});
     StabiliserSpec& s = a.stabiliser;
     if (st->has("mode")) {
-      const int m =
-          (*st)["mode"].choice({"no_fins", "fixed_fins", "active_fins", "force_fins", "rudder"});
+      const int m = (*st)["mode"].choice(
+          {"no_fins", "fixed_fins", "active_fins", "force_fins", "rudder", "learning"});
       s.mode = static_cast<StabiliserMode>(m);
     }
+    // The network settings are kept in any mode (used by mode: learning), so one case can
+    // switch modes with --set.
+    if (auto nw = st->optional("network"))
+      parseNetwork(*nw, folder, s.neural);
     if (st->has("fin_gain"))
       s.finGain = (*st)["fin_gain"].nonNegative(Quantity::kTime);
     if (st->has("force_gain"))
@@ -230,7 +277,7 @@ void parseAppendages(const YamlReader& root, Case& c) {
   if (root.has("propulsion"))
     parsePropulsion(root["propulsion"], a);
   if (root.has("control"))
-    parseControl(root["control"], a);
+    parseControl(root["control"], a, c.folder);
   // The rudder-roll-stabilisation and autopilot laws need a rudder to act on.
   bool hasRudder = false;
   for (const LiftingSurfaceSpec& s : a.surfaces)

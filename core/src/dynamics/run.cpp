@@ -170,6 +170,7 @@ RunSummary Run::execute(Recorder& recorder, const RunOptions& options) {
     }
   }
   recorder.end();
+  m_sim->finish(m_state);
   summary.simulatedTime = m_state.t;
   summary.wallTime = std::chrono::duration<double>(Clock::now() - wall0).count();
   summary.realtimeFactor = summary.wallTime > 0.0 ? summary.simulatedTime / summary.wallTime : 0.0;

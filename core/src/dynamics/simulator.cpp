@@ -197,6 +197,11 @@ void Simulator::afterStep(const State& s, double dt) {
                [&](ModelSlot& slot, const StageContext& ctx) { slot.model->afterStep(ctx, dt); });
 }
 
+void Simulator::finish(const State& s) {
+  forEachModel(kinematics(s.t, s.x), s.x,
+               [&](ModelSlot& slot, const StageContext& ctx) { slot.model->finish(ctx); });
+}
+
 Vec6 Simulator::modelForces(const State& s) {
   assemble(s.t, s.x, nullptr);
   // Remove the rigid-body Coriolis terms that assemble() put in first.

@@ -77,6 +77,17 @@ AppendageSystem::AppendageSystem(const AppendagesSpec& spec, double heading, dou
       m_surfaces.push_back(surf);
     }
   }
+  if (mode == StabiliserMode::kLearning) {
+    double finLimit = 0.0;
+    for (const Entry& e : m_entries) {
+      if (e.role == SurfaceRole::kFin && e.servo)
+        finLimit = finLimit > 0.0 ? std::min(finLimit, e.servo->spec().maxAngle)
+                                  : e.servo->spec().maxAngle;
+    }
+    if (finLimit <= 0.0)
+      throw InputError("the learning fin controller needs at least one fin (role: fin)");
+    m_learner.emplace(spec.stabiliser.neural, finLimit);
+  }
   if (spec.autopilot.enabled) {
     if (rudderLimit <= 0.0)
       throw InputError("the autopilot needs an appendage with role rudder");
@@ -111,6 +122,9 @@ double AppendageSystem::command(const Entry& e, const dynamics::StageContext& ct
   } else if (e.role == SurfaceRole::kFin && st.mode == StabiliserMode::kActiveFins) {
     // Deflection-specified fins (the paper's section 3.3): delta_c = -K p.
     c += -st.finGain * p;
+  } else if (e.role == SurfaceRole::kFin && st.mode == StabiliserMode::kLearning) {
+    // The learning controller's command, held over the step (the paper's section 3.5).
+    c += m_learnedCommand;
   }
   return c;
 }
@@ -212,11 +226,21 @@ void AppendageSystem::evaluate(const dynamics::StageContext& ctx, dynamics::Stag
 }
 
 void AppendageSystem::afterStep(const dynamics::StageContext& ctx, double dt) {
+  if (m_learner) {
+    const double phi = ctx.ship.eta[kRoll], p = ctx.ship.nu[kRoll];
+    m_learner->learn(phi, p, dt);
+    m_learnedCommand = m_learner->command(phi, p);
+  }
   // Vortex-lattice surfaces advance with the accepted step.
   for (Surface& s : m_surfaces) {
     if (s.lattice)
       advanceLattice(s, ctx, dt);
   }
+}
+
+void AppendageSystem::finish(const dynamics::StageContext& /*ctx*/) {
+  if (m_learner && !m_spec.stabiliser.neural.weightsOut.empty())
+    m_learner->save(m_spec.stabiliser.neural.weightsOut);
 }
 
 std::vector<std::string> AppendageSystem::outputNames() const {
@@ -235,6 +259,10 @@ std::vector<std::string> AppendageSystem::outputNames() const {
     names.push_back(f.name + "_force_kN");
   if (m_autopilot)
     names.push_back(kHeadingErrorColumn);
+  if (m_learner) {
+    names.emplace_back("learning_command_deg");
+    names.emplace_back("learning_cost");
+  }
   return names;
 }
 
@@ -257,6 +285,10 @@ void AppendageSystem::outputs(const dynamics::StageContext& ctx,
     values.push_back(-m_spec.stabiliser.forceGain * ctx.ship.nu[kRoll] / 1e3);
   if (m_autopilot)
     values.push_back(rad2deg(m_autopilot->headingError(ctx.ship.eta[kYaw])));
+  if (m_learner) {
+    values.push_back(rad2deg(m_learnedCommand));
+    values.push_back(m_learner->lastCost());
+  }
 }
 
 }  // namespace seaway::forces

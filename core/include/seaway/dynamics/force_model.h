@@ -81,6 +81,9 @@ class ForceModel {
   // Called once per accepted step with the state at its end (discrete updates: controller
   // sampling, learning, history for memory integrals).
   virtual void afterStep(const StageContext& /*ctx*/, double /*dt*/) {}
+  // Called once when a run ends, for whatever reason, with the final state (save what was
+  // learned, close files).
+  virtual void finish(const StageContext& /*ctx*/) {}
   // Column names (with units, e.g. "rudder_deg") and values for the time series, evaluated
   // at a recorded instant.
   virtual std::vector<std::string> outputNames() const { return {}; }

@@ -43,6 +43,8 @@ class Simulator {
   double totalEnergy(const State& s);
   // Calls afterStep on every model (done by step(); exposed for drivers that reset states).
   void afterStep(const State& s, double dt);
+  // Calls finish on every model (the end of a run).
+  void finish(const State& s);
 
   // Calls f(slot, ctx) for every force model, ctx holding the model's slices of the device
   // coordinates, device rates and own states of x.

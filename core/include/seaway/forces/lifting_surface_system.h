@@ -11,6 +11,7 @@
 
 #include "seaway/case/appendages_spec.h"
 #include "seaway/control/autopilot.h"
+#include "seaway/control/neural_controller.h"
 #include "seaway/control/servo.h"
 #include "seaway/dynamics/force_model.h"
 #include "seaway/forces/fin_lattice.h"
@@ -32,7 +33,10 @@ class AppendageSystem : public dynamics::ForceModel {
   void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
   std::vector<std::string> outputNames() const override;
   void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
+  // The learning fin controller samples the roll state, learns and sets its command once per
+  // accepted step (sample-and-hold over the next step); it saves its weights at the end.
   void afterStep(const dynamics::StageContext& ctx, double dt) override;
+  void finish(const dynamics::StageContext& ctx) override;
 
   // Number of lifting surfaces in the force sum (mirrored pairs count twice).
   int surfaceCount() const { return static_cast<int>(m_surfaces.size()); }
@@ -85,6 +89,8 @@ class AppendageSystem : public dynamics::ForceModel {
   std::vector<Surface> m_surfaces;
   std::vector<IdealFin> m_idealFins;
   std::optional<control::PidAutopilot> m_autopilot;
+  std::optional<control::NeuralController> m_learner;
+  double m_learnedCommand = 0.0;
   int m_integralState = -1;
   int m_stateCount = 0;
 };
