@@ -23,6 +23,8 @@
 #include "main_window.h"
 #include "plot_panel.h"
 #include "scene_view.h"
+#include "seaway/case/case.h"
+#include "seaway/dynamics/run.h"
 #include "seaway/render/renderer.h"
 #include "seaway/units.h"
 
@@ -242,6 +244,16 @@ class GuiTest : public QObject {
     QCOMPARE(doc->node({"devices"}).size(), std::size_t{2});
     QCOMPARE(doc->value({"appendages", "0", "position", "1"}), QStringLiteral("11.00 m"));
     QCOMPARE(doc->value({"devices", "0", "position", "0"}), QStringLiteral("-10.00 m"));
+    // The placed entries make a model that runs.
+    {
+      const seaway::Case c = seaway::parseCase(doc->text().toStdString(), doc->path().toStdString(),
+                                               {"simulation.duration=2 s"});
+      seaway::dynamics::Run run(c);
+      seaway::dynamics::MemoryRecorder recorder;
+      const auto summary = run.execute(recorder);
+      QVERIFY2(summary.reason == seaway::dynamics::StopReason::kCompleted, summary.message.c_str());
+      QVERIFY(run.columns().size() > seaway::dynamics::standardColumns().size() + 5);
+    }
     // Each placement is one undoable step.
     QCOMPARE(doc->undoStack()->index(), steps + 5);
     while (doc->undoStack()->index() > steps)
