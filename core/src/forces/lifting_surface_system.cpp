@@ -243,6 +243,19 @@ void AppendageSystem::finish(const dynamics::StageContext& /*ctx*/) {
     m_learner->save(m_spec.stabiliser.neural.weightsOut);
 }
 
+std::vector<scene::SceneMesh> AppendageSystem::wakeMeshes(const Vec3& p_EB,
+                                                           const Mat3& R_EB) const {
+  std::vector<scene::SceneMesh> out;
+  for (const Surface& s : m_surfaces) {
+    if (!s.lattice || !s.lattice->fin)
+      continue;
+    const FinMount& mount = s.lattice->mount;
+    out.push_back(wakeSceneMesh(*s.lattice->fin, p_EB + R_EB * mount.origin,
+                                R_EB * mount.rotation, s.name + "_wake"));
+  }
+  return out;
+}
+
 std::vector<std::string> AppendageSystem::outputNames() const {
   std::vector<std::string> names;
   for (const Entry& e : m_entries) {

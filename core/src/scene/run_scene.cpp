@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "seaway/forces/lifting_surface.h"
+#include "seaway/forces/lifting_surface_system.h"
 #include "seaway/hydro/pressure_forces.h"
 #include "seaway/scene/builders.h"
 #include "seaway/waves/wave_field.h"
@@ -95,6 +96,13 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
     }
     if (!fins.faces.empty())
       scene.meshes.push_back(std::move(fins));
+    // Shed wakes of the vortex-lattice fins and rudders, with their circulation.
+    for (const dynamics::ModelSlot& slot : run.built().model->forces) {
+      if (const auto* a = dynamic_cast<const forces::AppendageSystem*>(slot.model.get())) {
+        for (SceneMesh& w : a->wakeMeshes(p0, R))
+          scene.meshes.push_back(std::move(w));
+      }
+    }
   }
   // Devices: the moving masses at their track position, the tanks at their duct centre.
   if (options.showDevices) {

@@ -1,5 +1,8 @@
 #include "seaway/scene/run_scene.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "seaway/case/case.h"
 #include "seaway_test.h"
 
@@ -43,6 +46,39 @@ TEST(RunScene, HullPressureAppendagesAndDevices) {
   for (const auto& a : c.appendages.surfaces)
     sides += a.mirrored ? 2 : 1;
   EXPECT_EQ(fins->faces.size(), sides);
+}
+
+// Fins with the vortex-lattice lift model show their shed wakes, with circulation, trailing
+// aft of the fins.
+TEST(RunScene, VortexLatticeFinWakes) {
+  const Case c = loadCase(test::sourcePath("resources/cases/stabilisers_s175_fins.yaml"),
+                          {"control.roll_stabiliser.mode=active_fins", "ship.hull.panels=400",
+                           "appendages.1.lift={model: vortex-lattice}"});
+  dynamics::Run run(c);
+  for (int i = 0; i < 40; ++i) {
+    ASSERT_TRUE(run.simulator().step(run.state(), 0.05).ok);
+  }
+  const scene::Scene s = scene::sceneOfRun(run);
+  scene::validate(s);
+  int wakes = 0;
+  for (const auto& m : s.meshes) {
+    if (m.role != scene::MeshRole::kWake)
+      continue;
+    ++wakes;
+    ASSERT_FALSE(m.faces.empty());
+    ASSERT_EQ(m.scalar.values.size(), m.faces.size());
+    double largest = 0.0;
+    for (double g : m.scalar.values)
+      largest = std::max(largest, std::abs(g));
+    EXPECT_GT(largest, 0.0) << m.name;
+    // The wake lies aft of the fins (x of the fins 5 m, ship at the origin heading along x).
+    double xMean = 0.0;
+    for (const Vec3& v : m.vertices)
+      xMean += v.x();
+    xMean /= double(m.vertices.size());
+    EXPECT_LT(xMean - run.state().x[0], 5.0) << m.name;
+  }
+  EXPECT_EQ(wakes, 2);  // both mirrored fins
 }
 
 }  // namespace

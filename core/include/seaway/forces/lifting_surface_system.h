@@ -38,6 +38,10 @@ class AppendageSystem : public dynamics::ForceModel {
   void afterStep(const dynamics::StageContext& ctx, double dt) override;
   void finish(const dynamics::StageContext& ctx) override;
 
+  // Wakes of the vortex-lattice surfaces for the ship at (p_EB, R_EB), as render-neutral
+  // meshes in E with their circulation (none before the first accepted step).
+  std::vector<scene::SceneMesh> wakeMeshes(const Vec3& p_EB, const Mat3& R_EB) const;
+
   // Number of lifting surfaces in the force sum (mirrored pairs count twice).
   int surfaceCount() const { return static_cast<int>(m_surfaces.size()); }
 
