@@ -13,9 +13,11 @@
 #include <QVBoxLayout>
 #include <exception>
 
+#include "scene_view.h"
 #include "seaway/geometry/hull_spec.h"
 #include "seaway/geometry/hydrostatics.h"
 #include "seaway/geometry/mesh_io.h"
+#include "seaway/scene/builders.h"
 #include "seaway/units.h"
 
 namespace seaway::studio {
@@ -65,8 +67,11 @@ HullDialog::HullDialog(const QString& caseFolder, QWidget* parent)
   m_preview = new QLabel(this);
   m_preview->setWordWrap(true);
   m_preview->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  m_preview->setMinimumHeight(120);
+  m_preview->setMinimumHeight(60);
   layout->addWidget(m_preview);
+  m_view = new SceneView(this);
+  m_view->setMinimumSize(420, 240);
+  layout->addWidget(m_view, 1);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   layout->addWidget(buttons);
   connect(browseButton, &QPushButton::clicked, this, &HullDialog::browse);
@@ -140,6 +145,16 @@ bool HullDialog::preview() {
                          ? geometry::designDraft(mesh)
                          : parseQuantity(draftText.toStdString(), Quantity::kLength);
     const geometry::Hydrostatics h = geometry::hydrostatics(mesh, position);
+    // The hull floating at the draft (waterline at z = 0) in a calm sea, as seaway render
+    // --hull draws it.
+    geometry::Mesh floating = mesh;
+    floating.transform(Mat3::Identity(), Vec3(0.0, 0.0, -(h.zBaseline + position.draft)));
+    scene::Scene s;
+    s.meshes.push_back(scene::hullWithHydrostaticPressure(floating));
+    s.lines.push_back(scene::waterline(s.meshes.front()));
+    s.meshes.push_back(scene::waveSurfacePatch([](double, double) { return 0.0; },
+                                               scene::surroundingRect(floating.bounds()), 8, 8));
+    m_view->setScene(s, true);
     const geometry::BoundingBox box = mesh.bounds();
     m_preview->setText(tr("%1 panels; length %2 m, beam %3 m, depth %4 m\n"
                           "draft %5 m: volume %6 m3, displacement %7 t, KB %8 m, LCB %9 m, "

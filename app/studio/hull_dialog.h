@@ -1,7 +1,7 @@
 #pragma once
 // Hull set-up: import a mesh file (every format the core imports) with scale, axis mapping
-// and draft, or generate one of the standard hulls; the preview shows the mesh's extents and
-// its hydrostatics at the draft.
+// and draft, or generate one of the standard hulls; the preview draws the hull floating at
+// the draft, coloured with the hydrostatic pressure, and gives its extents and hydrostatics.
 
 #include <QDialog>
 #include <QString>
@@ -14,6 +14,8 @@ class QRadioButton;
 QT_END_NAMESPACE
 
 namespace seaway::studio {
+
+class SceneView;
 
 class HullDialog : public QDialog {
   Q_OBJECT
@@ -29,6 +31,7 @@ class HullDialog : public QDialog {
   // Computes the preview; false with the reason shown when the hull cannot be loaded.
   bool preview();
   QString previewText() const;
+  SceneView* previewView() const { return m_view; }
 
   // Inputs (also for tests).
   void setFile(const QString& path, const QString& scale, const QString& axes);
@@ -48,6 +51,7 @@ class HullDialog : public QDialog {
   QLineEdit* m_panels = nullptr;
   QLineEdit* m_draft = nullptr;
   QLabel* m_preview = nullptr;
+  SceneView* m_view = nullptr;
 };
 
 }  // namespace seaway::studio

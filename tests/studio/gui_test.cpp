@@ -20,6 +20,7 @@
 #include <QtTest>
 #include <cmath>
 
+#include "hull_dialog.h"
 #include "main_window.h"
 #include "plot_panel.h"
 #include "scene_view.h"
@@ -75,6 +76,26 @@ QImage offscreen(const seaway::scene::Scene& scene, int width, int height) {
   return out;
 }
 
+// The view shows what the off-screen renderer (the command line's code) draws for its scene,
+// and the hull is in it: without the hull the picture differs in many pixels.
+void verifyShowsTheHull(seaway::studio::SceneView* view) {
+  const QImage shown = view->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+  QVERIFY(!shown.isNull());
+  const QImage expected = offscreen(view->scene(), shown.width(), shown.height());
+  const double mismatch = differingFraction(shown, expected, 40);
+  QVERIFY2(mismatch < 0.02, qPrintable(QStringLiteral("%1 of the view differs").arg(mismatch)));
+  seaway::scene::Scene noHull = view->scene();
+  std::erase_if(noHull.meshes, [](const seaway::scene::SceneMesh& m) {
+    return m.role == seaway::scene::MeshRole::kHull;
+  });
+  noHull.lines.clear();
+  noHull.fitBox = seaway::scene::fitBounds(view->scene());
+  noHull.scalarRange = seaway::scene::effectiveScalarRange(view->scene());
+  const double hullShare =
+      differingFraction(shown, offscreen(noHull, shown.width(), shown.height()), 40);
+  QVERIFY2(hullShare > 0.03, qPrintable(QStringLiteral("hull covers %1").arg(hullShare)));
+}
+
 // Answers the next message box with the given button.
 void answerNextMessageBox(QMessageBox::StandardButton button) {
   QTimer::singleShot(300, [button] {
@@ -112,23 +133,9 @@ class GuiTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(w.sceneView()->hasScene(), 30000);
     QTest::qWait(300);
     seaway::studio::SceneView* view = w.sceneView();
-    const QImage shown = view->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
-    QVERIFY(!shown.isNull());
-    // The view shows what the off-screen renderer draws for the same scene...
-    const QImage expected = offscreen(view->scene(), shown.width(), shown.height());
-    const double mismatch = differingFraction(shown, expected, 40);
-    QVERIFY2(mismatch < 0.02, qPrintable(QStringLiteral("%1 of the view differs").arg(mismatch)));
-    // ...and the hull is in it: without the hull the picture differs in many pixels.
-    seaway::scene::Scene noHull = view->scene();
-    std::erase_if(noHull.meshes, [](const seaway::scene::SceneMesh& m) {
-      return m.role == seaway::scene::MeshRole::kHull;
-    });
-    noHull.lines.clear();
-    noHull.fitBox = seaway::scene::fitBounds(view->scene());
-    noHull.scalarRange = seaway::scene::effectiveScalarRange(view->scene());
-    const double hullShare =
-        differingFraction(shown, offscreen(noHull, shown.width(), shown.height()), 40);
-    QVERIFY2(hullShare > 0.03, qPrintable(QStringLiteral("hull covers %1").arg(hullShare)));
+    verifyShowsTheHull(view);
+    if (QTest::currentTestFailed())
+      return;
     // Points on the hull under the view: picks across the middle of the view find the hull,
     // within its bounds; the corners (sky) find nothing.
     const seaway::geometry::BoundingBox hull = seaway::scene::fitBounds(view->scene());
@@ -311,6 +318,20 @@ class GuiTest : public QObject {
     doc->undoStack()->undo();
     QCOMPARE(doc->value({"ship", "hull", "generate"}), QStringLiteral("s175:15.4"));
     QVERIFY(!doc->hasNode({"ship", "draft"}));
+  }
+
+  void hullDialogDrawsThePreview() {
+    seaway::studio::HullDialog dialog(QDir::tempPath(), m_window.get());
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    dialog.setGenerator(QStringLiteral("wigley:100,10,6.25"));
+    QVERIFY2(dialog.preview(), qPrintable(dialog.previewText()));
+    QVERIFY(dialog.previewView()->hasScene());
+    QTest::qWait(300);
+    verifyShowsTheHull(dialog.previewView());
+    if (QTest::currentTestFailed())
+      return;
+    dialog.reject();
   }
 
   void overlaysRunsWithAndWithoutAStabiliser() {
