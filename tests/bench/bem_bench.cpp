@@ -47,6 +47,8 @@ BENCHMARK(bmFrequency)
     ->Args({500, 2})
     ->Args({2000, 1})
     ->Args({2000, 2})
+    ->Args({6000, 1})
+    ->Args({6000, 2})
     ->Unit(benchmark::kMillisecond);
 
 // zgetrf alone on a random complex matrix of the same size as the symmetric solve (two
@@ -66,7 +68,7 @@ void bmZgetrf(benchmark::State& state) {
     benchmark::DoNotOptimize(LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, a.data(), n, ipiv.data()));
   }
 }
-BENCHMARK(bmZgetrf)->Arg(242)->Arg(968)->Unit(benchmark::kMillisecond);
+BENCHMARK(bmZgetrf)->Arg(242)->Arg(968)->Arg(3042)->Unit(benchmark::kMillisecond);
 
 // Influence of one panel on one field point (Rankine + image + wave part), ns per pair.
 void bmPanelPair(benchmark::State& state) {
