@@ -41,6 +41,34 @@ TEST_F(ScratchFolderTest, RaoOfABoxBarge) {
   EXPECT_DOUBLE_EQ(t.number(3, "roll_deg_per_m"), 0.0);
 }
 
+// The same barge from WAMIT files written by seaway bem (hydrodynamics.radiation: {wamit:
+// PREFIX}) gives the RAOs of the panel method to the files' precision.
+TEST_F(ScratchFolderTest, RaoFromWamitFilesMatchesThePanelMethod) {
+  setenv("SEAWAY_CACHE_DIR", path("cache").c_str(), 1);
+  RunResult r = runSeaway("bem --hull box:60,12,4,8@300 --omega 0.1,0.3,0.5,0.7,0.9,1.1,1.3,1.5 "
+                          "--headings 0,45,90,135,180,225,270,315 --lid --out " +
+                          path("box") + " 2>&1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::string text = kBarge;
+  const std::size_t at = text.find("  radiation:");
+  text = text.substr(0, at) + "  radiation: {wamit: box}\n" +
+         text.substr(text.find('\n', at) + 1);
+  const std::string fromFiles = write("wamit.yaml", text);
+  const std::string fromBem = write("barge.yaml", kBarge);
+  r = runSeaway("rao " + fromFiles + " --headings 180,135 --out " + path("a.csv") + " 2>&1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("WAMIT"), std::string::npos) << r.output;
+  r = runSeaway("rao " + fromBem + " --headings 180,135 --out " + path("b.csv") + " 2>&1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const CsvTable a = readCsv(path("a.csv")), b = readCsv(path("b.csv"));
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (std::size_t i = 0; i < a.rows.size(); ++i) {
+    for (const char* col : {"heave_m_per_m", "pitch_deg_per_m"})
+      EXPECT_NEAR(a.number(i, col), b.number(i, col), 1e-5 * (1.0 + std::abs(b.number(i, col))))
+          << col << " row " << i;
+  }
+}
+
 TEST_F(ScratchFolderTest, RaoErrors) {
   setenv("SEAWAY_CACHE_DIR", path("cache").c_str(), 1);
   std::string text = kBarge;
