@@ -236,7 +236,9 @@ double repetitionTime(const std::vector<WaveComponent>& components, double horiz
       return tau;
     }
   }
-  return decorrelated ? std::numeric_limits<double>::infinity() : 0.0;
+  // Not back within the horizon (also when a run shorter than the correlation time ends
+  // before the envelope has fallen): no repetition within it.
+  return std::numeric_limits<double>::infinity();
 }
 
 bool repeatsWithin(const std::vector<WaveComponent>& components, double duration) {

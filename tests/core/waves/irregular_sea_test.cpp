@@ -92,6 +92,10 @@ TEST(IrregularSea, RandomFrequenciesDoNotRepeatWithinTheRun) {
   }
   // A single frequency never decorrelates: it repeats every period.
   EXPECT_EQ(repetitionTime({grid[10]}, run), 0.0);
+  // A run shorter than the correlation time does not see a repetition (the envelope has not
+  // even fallen yet).
+  EXPECT_TRUE(std::isinf(repetitionTime(grid, 0.5)));
+  EXPECT_FALSE(repeatsWithin(grid, 0.5));
 }
 
 TEST(IrregularSea, SingleSummationDirectionsFollowTheSpreading) {

@@ -66,7 +66,8 @@ WaveField makeIrregularSea(const Spectrum& spectrum, const IrregularSeaParams& p
 // 2 pi / d omega for a frequency grid of spacing d omega). Returns the first tau after the
 // envelope has fallen below 0.5 at which it is back above kRepeatCorrelation (0.9), scanned
 // with steps of 2 pi / (16 (omega_max - omega_min)); +infinity when that does not happen up to
-// horizon, 0 when the envelope never falls below 0.5 (a single frequency, a regular wave).
+// horizon (a horizon shorter than the correlation time included), 0 for a single frequency
+// (a regular wave repeats every period).
 inline constexpr double kRepeatCorrelation = 0.9;
 double repetitionTime(const std::vector<WaveComponent>& components, double horizon);
 
