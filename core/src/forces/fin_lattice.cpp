@@ -256,29 +256,10 @@ Planform finPlanform(const LiftingSurfaceSpec& spec) {
 
 scene::SceneMesh wakeSceneMesh(const FinLattice& fin, const Vec3& origin_E, const Mat3& R_EF,
                                const std::string& name) {
-  scene::SceneMesh mesh;
-  mesh.name = name;
-  mesh.role = scene::MeshRole::kWake;
-  mesh.opacity = 0.6;
-  mesh.showEdges = true;
-  mesh.scalar.name = "circulation";
-  mesh.scalar.unit = "m2/s";
-  mesh.scalar.location = scene::ScalarLocation::kFace;
-  const int n = fin.spanwise();
-  const int rows = fin.wakeRows();
-  for (int k = 0; k <= rows; ++k)
-    for (int j = 0; j <= n; ++j)
-      mesh.vertices.push_back(origin_E + R_EF * fin.wakeVertex(k, j));
-  for (int k = 0; k < rows; ++k) {
-    for (int j = 0; j < n; ++j) {
-      geometry::Face f;
-      f.v = {k * (n + 1) + j, k * (n + 1) + j + 1, (k + 1) * (n + 1) + j + 1,
-             (k + 1) * (n + 1) + j};
-      mesh.faces.push_back(f);
-      mesh.scalar.values.push_back(fin.wakeCirculation(k, j));
-    }
-  }
-  return mesh;
+  return wakeGridMesh(
+      name, fin.wakeRows(), fin.spanwise(),
+      [&](int k, int j) { return Vec3(origin_E + R_EF * fin.wakeVertex(k, j)); },
+      [&](int k, int j) { return fin.wakeCirculation(k, j); });
 }
 
 }  // namespace seaway::forces

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "seaway/error.h"
@@ -534,7 +535,9 @@ SteadyCoefficients steadyCoefficients(const Planform& planform, const LatticeOpt
   return c;
 }
 
-scene::SceneMesh wakeSceneMesh(const VortexLatticeSurface& surface, const std::string& name) {
+scene::SceneMesh wakeGridMesh(const std::string& name, int rows, int spanwise,
+                              const std::function<Vec3(int, int)>& vertex,
+                              const std::function<double(int, int)>& circulation) {
   scene::SceneMesh mesh;
   mesh.name = name;
   mesh.role = scene::MeshRole::kWake;
@@ -543,23 +546,29 @@ scene::SceneMesh wakeSceneMesh(const VortexLatticeSurface& surface, const std::s
   mesh.scalar.name = "circulation";
   mesh.scalar.unit = "m2/s";
   mesh.scalar.location = scene::ScalarLocation::kFace;
-  const int n = surface.spanwise();
-  const int rows = surface.wakeRows();
+  const int n = spanwise;
   if (rows < 1)
     return mesh;
   for (int k = 0; k <= rows; ++k)
     for (int j = 0; j <= n; ++j)
-      mesh.vertices.push_back(surface.wakeVertex(k, j));
+      mesh.vertices.push_back(vertex(k, j));
   for (int k = 0; k < rows; ++k) {
     for (int j = 0; j < n; ++j) {
       geometry::Face f;
       f.v = {k * (n + 1) + j, k * (n + 1) + j + 1, (k + 1) * (n + 1) + j + 1,
              (k + 1) * (n + 1) + j};
       mesh.faces.push_back(f);
-      mesh.scalar.values.push_back(surface.wakeCirculation(k, j));
+      mesh.scalar.values.push_back(circulation(k, j));
     }
   }
   return mesh;
+}
+
+scene::SceneMesh wakeSceneMesh(const VortexLatticeSurface& surface, const std::string& name) {
+  return wakeGridMesh(
+      name, surface.wakeRows(), surface.spanwise(),
+      [&](int k, int j) { return surface.wakeVertex(k, j); },
+      [&](int k, int j) { return surface.wakeCirculation(k, j); });
 }
 
 }  // namespace seaway::forces

@@ -10,6 +10,7 @@
 // for a positive angle of attack, i.e. a relative flow coming from ahead and from -z.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -235,6 +236,13 @@ struct SteadyCoefficients {
 };
 SteadyCoefficients steadyCoefficients(const Planform& planform, const LatticeOptions& lattice,
                                       double alpha);
+
+// A wake of `rows` x `spanwise` rings as a render-neutral mesh (role kWake): vertex(k, j) for
+// k in 0..rows, j in 0..spanwise, one quad per ring with face scalar circulation(k, j) in m2/s
+// ("circulation"); empty for no rows.
+scene::SceneMesh wakeGridMesh(const std::string& name, int rows, int spanwise,
+                              const std::function<Vec3(int, int)>& vertex,
+                              const std::function<double(int, int)>& circulation);
 
 // The wake as a render-neutral mesh (role kWake): vertices in E, one quad per wake ring, face
 // scalar "circulation" in m2/s.
