@@ -2,27 +2,32 @@
 // --help need no display.
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QSettings>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QTranslator>
 #include <cstdio>
 #include <cstring>
 #include <string>
 
 #include "main_window.h"
+#include "scene_view.h"
 #include "seaway/version.h"
 
 namespace {
 
 const char* kUsage =
-    "usage: seaway-studio [--lang LANG] [CASE.yaml]\n"
+    "usage: seaway-studio [--lang LANG] [--screenshot FILE] [CASE.yaml]\n"
     "       seaway-studio --version | --help\n"
     "\n"
     "The Seaway studio: case tree and property editor, runs with live plots, 3D playback.\n"
-    "--lang LANG  the language of the interface (de, en); default: the 'language' setting,\n"
-    "             else the system locale\n";
+    "--lang LANG        the language of the interface (de, en); default: the 'language'\n"
+    "                   setting, else the system locale\n"
+    "--screenshot FILE  opens the case, waits for its 3D view, saves a picture of the window\n"
+    "                   (PNG) and quits (exit status 1 when the view stays empty for 60 s)\n";
 
 }  // namespace
 
@@ -30,6 +35,7 @@ int main(int argc, char** argv) {
   // Answers that need no display come first.
   std::string lang;
   std::string casePath;
+  std::string screenshot;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--version") == 0 || std::strcmp(argv[i], "-V") == 0) {
       std::printf("seaway-studio %s\n", seaway::kVersion);
@@ -41,6 +47,8 @@ int main(int argc, char** argv) {
     }
     if (std::strcmp(argv[i], "--lang") == 0 && i + 1 < argc) {
       lang = argv[++i];
+    } else if (std::strcmp(argv[i], "--screenshot") == 0 && i + 1 < argc) {
+      screenshot = argv[++i];
     } else if (argv[i][0] != '-') {
       casePath = argv[i];
     }
@@ -79,5 +87,28 @@ int main(int argc, char** argv) {
   window.show();
   if (!casePath.empty())
     window.openCase(QString::fromStdString(casePath));
+  if (!screenshot.empty()) {
+    // Waits for the 3D view's first picture, then saves the window and quits.
+    auto* poll = new QTimer(&window);
+    QElapsedTimer clock;
+    clock.start();
+    QObject::connect(poll, &QTimer::timeout, &window, [&window, &clock, screenshot, poll] {
+      if (window.sceneView()->hasScene() && clock.elapsed() > 1000) {
+        poll->stop();
+        QTimer::singleShot(500, &window, [&window, screenshot] {
+          const QString path = QString::fromStdString(screenshot);
+          const bool ok = window.grab().save(path);
+          std::printf("seaway-studio: %s %s (%s)\n", ok ? "wrote" : "cannot write",
+                      screenshot.c_str(), window.statusText().toUtf8().constData());
+          window.document()->undoStack()->setClean();
+          QApplication::exit(ok ? 0 : 1);
+        });
+      } else if (clock.elapsed() > 60000) {
+        std::printf("seaway-studio: the 3D view stayed empty\n");
+        QApplication::exit(1);
+      }
+    });
+    poll->start(100);
+  }
   return QApplication::exec();
 }

@@ -335,6 +335,10 @@ void MainWindow::buildActions() {
   tools->addAction(m_cancelAction);
 }
 
+QString MainWindow::statusText() const {
+  return m_status->text();
+}
+
 QString MainWindow::logText() const {
   return m_log->toPlainText();
 }

@@ -62,6 +62,7 @@ class MainWindow : public QMainWindow {
   QTableWidget* reductionTable() { return m_table; }
   QListWidget* runList() { return m_runList; }
   QString logText() const;
+  QString statusText() const;
 
   // File operations (false with a message box, or the reason in the log, when they fail).
   bool openCase(const QString& path);

@@ -2,6 +2,7 @@
 # atomic save and the case round-trip, with Qt's offscreen platform (label unit).
 # test_studio_gui: the main window under Xvfb (GL needs an X server): opens a sample case,
 # runs, cancels, exports and saves a screenshot (labels studio and render).
+# studio_program_german: seaway-studio --lang de --screenshot under Xvfb.
 # studio_translations: lupdate finds no unfinished German entry (label unit).
 find_package(Qt6 COMPONENTS Test REQUIRED)
 set(CMAKE_AUTOMOC ON)
@@ -28,8 +29,18 @@ if(SEAWAY_XVFB_RUN)
     COMMAND ${SEAWAY_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_studio_gui>)
   set_tests_properties(studio_gui PROPERTIES LABELS "studio;render" TIMEOUT 600
     ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  # The program itself in German: opens a sample case, waits for the 3D view, saves a
+  # screenshot and reports the (translated) status line.
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/studio-output)
+  add_test(NAME studio_program_german
+    COMMAND ${SEAWAY_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:seaway-studio>
+            --lang de --screenshot ${CMAKE_BINARY_DIR}/studio-output/main_window_de.png
+            ${CMAKE_SOURCE_DIR}/resources/cases/stabilisers_s175_fins.yaml)
+  set_tests_properties(studio_program_german PROPERTIES LABELS "studio;render" TIMEOUT 120
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+    PASS_REGULAR_EXPRESSION "wrote .*main_window_de.png \\(Der Fall ist gültig\\)")
 else()
-  message(WARNING "xvfb-run not found: the studio GUI test is left out")
+  message(WARNING "xvfb-run not found: the studio GUI tests are left out")
 endif()
 
 # The German translation is complete: lupdate over the studio's sources into a copy of the
