@@ -21,7 +21,7 @@ ServoSpec parseServo(const YamlReader& r, ServoSpec s) {
 // `lift: {model: low-aspect-ratio | table | vortex-lattice, ...}`.
 void parseLift(const YamlReader& r, LiftingSurfaceSpec& s) {
   r.allowKeys({"model", "stall_angle", "cross_flow_drag", "zero_lift_drag", "section_efficiency",
-               "table", "spanwise", "chordwise", "wake_rows", "reference_speed"});
+               "table", "spanwise", "chordwise", "wake_rows", "reference_speed", "root"});
   if (r.has("model")) {
     const int m = r["model"].choice({"low-aspect-ratio", "table", "vortex-lattice"});
     s.model = m == 0 ? LiftModelKind::kLowAspectRatio
@@ -36,8 +36,10 @@ void parseLift(const YamlReader& r, LiftingSurfaceSpec& s) {
       s.latticeWakeRows = r["wake_rows"].integer(1, 2000);
     if (r.has("reference_speed"))
       s.latticeReferenceSpeed = r["reference_speed"].positive(Quantity::kSpeed);
+    if (r.has("root"))
+      s.latticeRootWall = r["root"].choice({"wall", "free"}) == 0;
   } else {
-    for (const char* key : {"spanwise", "chordwise", "wake_rows", "reference_speed"}) {
+    for (const char* key : {"spanwise", "chordwise", "wake_rows", "reference_speed", "root"}) {
       if (r.has(key))
         throw r[key].error("read only with model: vortex-lattice");
     }

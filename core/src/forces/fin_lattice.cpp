@@ -19,8 +19,11 @@ constexpr double kClosingSpans = 200.0;
 }  // namespace
 
 FinLattice::FinLattice(const Planform& planform, const LatticeOptions& lattice,
-                       double referenceSpeed, double dt, double zeroLiftDrag)
-    : m_planform(planform), m_lattice(lattice), m_geom(latticeGeometry(planform, lattice)) {
+                       double referenceSpeed, double dt, double zeroLiftDrag, bool rootWall)
+    : m_planform(planform),
+      m_lattice(lattice),
+      m_geom(latticeGeometry(planform, lattice)),
+      m_rootWall(rootWall) {
   if (!(std::isfinite(referenceSpeed) && referenceSpeed > 0.0))
     throw InputError("the reference speed of a fin lattice must be positive", "", 0,
                      "reference_speed");
@@ -65,7 +68,27 @@ FinLattice::FinLattice(const Planform& planform, const LatticeOptions& lattice,
   // segments that are not bound vortices: the chordwise ones and those behind the trailing
   // edge (with the wake's first spanwise segment they form the vortex shed in the last step;
   // in steady flow they cancel).
-  const Eigen::MatrixXd bound = boundInfluenceMatrix(m_geom);
+  // The image in the root wall of a ring A B C D (A = (i, j+1), B = (i, j), C = (i+1, j),
+  // D = (i+1, j+1)) is M(B) M(A) M(D) M(C), M the mirror y -> -y: the same circulation then
+  // gives the symmetric loading, and each segment X -> Y has the image M(Y) -> M(X).
+  const auto mirror = [](const Vec3& v) { return Vec3(v.x(), -v.y(), v.z()); };
+  Eigen::MatrixXd bound = boundInfluenceMatrix(m_geom);
+  if (m_rootWall) {
+    for (int c = 0; c < m_np; ++c) {
+      const Vec3& p = m_geom.colloc[static_cast<std::size_t>(c)];
+      const Vec3& n = m_geom.normal[static_cast<std::size_t>(c)];
+      for (int i = 0; i < m_m; ++i) {
+        for (int j = 0; j < m_n; ++j) {
+          bound(c, i * m_n + j) +=
+              vortexRingVelocity(p, mirror(m_geom.ringVertex(i, j)),
+                                 mirror(m_geom.ringVertex(i, j + 1)),
+                                 mirror(m_geom.ringVertex(i + 1, j + 1)),
+                                 mirror(m_geom.ringVertex(i + 1, j)), rc2)
+                  .dot(n);
+        }
+      }
+    }
+  }
   m_lu.compute(bound);
   m_chordwise.resize(m_np, m_np);
   for (int c = 0; c < m_np; ++c) {
@@ -80,6 +103,15 @@ FinLattice::FinLattice(const Planform& planform, const LatticeOptions& lattice,
         if (i == m_m - 1)
           v += vortexSegmentVelocity(p, m_geom.ringVertex(i + 1, j), m_geom.ringVertex(i + 1, j + 1),
                                      rc2);
+        if (m_rootWall) {
+          v += vortexSegmentVelocity(p, mirror(m_geom.ringVertex(i + 1, j)),
+                                     mirror(m_geom.ringVertex(i, j)), rc2) +
+               vortexSegmentVelocity(p, mirror(m_geom.ringVertex(i, j + 1)),
+                                     mirror(m_geom.ringVertex(i + 1, j + 1)), rc2);
+          if (i == m_m - 1)
+            v += vortexSegmentVelocity(p, mirror(m_geom.ringVertex(i + 1, j + 1)),
+                                       mirror(m_geom.ringVertex(i + 1, j)), rc2);
+        }
         m_chordwise(c, i * m_n + j) = v.dot(n);
       }
     }
@@ -91,11 +123,15 @@ FinLattice::FinLattice(const Planform& planform, const LatticeOptions& lattice,
     const Vec3& p = m_geom.colloc[static_cast<std::size_t>(c)];
     const Vec3& n = m_geom.normal[static_cast<std::size_t>(c)];
     for (int k = 0; k <= m_rows; ++k) {
-      for (int j = 0; j < m_n; ++j)
-        m_wake(c, k * m_n + j) = vortexRingVelocity(p, wakeVertex(k, j + 1), wakeVertex(k, j),
-                                                    wakeVertex(k + 1, j), wakeVertex(k + 1, j + 1),
-                                                    rc2)
-                                     .dot(n);
+      for (int j = 0; j < m_n; ++j) {
+        Vec3 v = vortexRingVelocity(p, wakeVertex(k, j + 1), wakeVertex(k, j), wakeVertex(k + 1, j),
+                                    wakeVertex(k + 1, j + 1), rc2);
+        if (m_rootWall)
+          v += vortexRingVelocity(p, mirror(wakeVertex(k, j)), mirror(wakeVertex(k, j + 1)),
+                                  mirror(wakeVertex(k + 1, j + 1)), mirror(wakeVertex(k + 1, j)),
+                                  rc2);
+        m_wake(c, k * m_n + j) = v.dot(n);
+      }
     }
   }
   // Steady: every wake ring of strip j carries the trailing-edge circulation of strip j.

@@ -65,6 +65,7 @@ AppendageSystem::AppendageSystem(const AppendagesSpec& spec, double heading, dou
         lat.mount = finMount(surf.geometry, s.rootChord);
         lat.referenceSpeed = s.latticeReferenceSpeed.value_or(0.0);
         lat.zeroLiftDrag = s.zeroLiftDrag;
+        lat.rootWall = s.latticeRootWall;
         surf.lattice = std::move(lat);
       }
       if (s.model == LiftModelKind::kTable) {
@@ -189,7 +190,7 @@ void AppendageSystem::advanceLattice(Surface& s, const dynamics::StageContext& c
       }
       uRef = std::max(uRef, 0.1);
     }
-    lat.fin.emplace(lat.planform, lat.options, uRef, dt, lat.zeroLiftDrag);
+    lat.fin.emplace(lat.planform, lat.options, uRef, dt, lat.zeroLiftDrag, lat.rootWall);
     lat.fin->solveSteady(kin);
   } else {
     lat.fin->step(kin);

@@ -107,6 +107,39 @@ TEST(FinLattice, SteadySlopeMatchesFullLattice) {
   }
 }
 
+// With the root against a wall (the hull), the fin is the half of a wing of twice its span:
+// on the same uniform lattice its steady lift slope is the full lattice's for that wing, and
+// it lies well above the free-root fin's.
+TEST(FinLattice, RootWallIsTheHalfOfAWingOfTwiceTheSpan) {
+  Planform fin = stabiliserFin();
+  fin.sweep = deg2rad(10.0);
+  fin.sweepLine = forces::SweepLine::kQuarterChord;
+  LatticeOptions l = finLattice();
+  l.spanSpacing = forces::Spacing::kUniform;
+  Planform wing = fin;
+  wing.layout = forces::PlanformLayout::kSymmetricWing;
+  wing.span = 2.0 * fin.span;
+  LatticeOptions lw = l;
+  lw.spanwise = 2 * l.spanwise;
+  const double full = forces::steadyCoefficients(wing, lw, 0.0).clAlphaPerRad;
+  const double alpha = deg2rad(0.5);
+  FinLattice walled(fin, l, 5.0, 0.02, 0.0, true);
+  walled.solveSteady(inflowAt(5.0, alpha));
+  const double slopeWall = walled.loads().cl / alpha;
+  FinLattice free(fin, l, 5.0, 0.02, 0.0, false);
+  free.solveSteady(inflowAt(5.0, alpha));
+  const double slopeFree = free.loads().cl / alpha;
+  std::printf("root wall %.4f /rad, wing of twice the span %.4f, free root %.4f\n", slopeWall,
+              full, slopeFree);
+  EXPECT_REL_NEAR(slopeWall, full, 0.005);
+  EXPECT_GT(slopeWall, 1.2 * slopeFree);
+  // Stepping to the steady state gives the same.
+  walled.reset();
+  for (int n = 0; n < 400; ++n)
+    walled.step(inflowAt(5.0, alpha));
+  EXPECT_REL_NEAR(walled.loads().cl / alpha, full, 0.02);
+}
+
 // A step in angle on a wing of aspect ratio 1000 (a 2-D section): the lift rises like
 // Wagner's function.
 TEST(FinLattice, IndicialLiftFollowsWagner) {
@@ -283,6 +316,7 @@ TEST(FinLattice, AppendageSystemHoldsTheLatticeLoadOfTheLastStep) {
   qsSpec.surfaces = {fin};
   AppendagesSpec vlmSpec = qsSpec;
   vlmSpec.surfaces[0].model = LiftModelKind::kVortexLattice;
+  vlmSpec.surfaces[0].latticeRootWall = false;  // as the quasi-steady fin's geometric A
   forces::AppendageSystem qs(qsSpec, 0.0, kRhoSeaWater), vlm(vlmSpec, 0.0, kRhoSeaWater);
   EXPECT_EQ(vlm.outputNames(), qs.outputNames());
   dynamics::ShipKinematics ship;
@@ -310,6 +344,15 @@ TEST(FinLattice, AppendageSystemHoldsTheLatticeLoadOfTheLastStep) {
   for (int n = 0; n < 20; ++n)
     vlm.afterStep(ctx, 0.05);
   EXPECT_REL_NEAR(force(vlm)[kRoll], f1[kRoll], 1e-9);
+  // The root against the hull (the default): like the quasi-steady fin given the effective
+  // aspect ratio 2 span^2 / area of a root closed by the hull.
+  AppendagesSpec qsWall = qsSpec, vlmWall = vlmSpec;
+  qsWall.surfaces[0].aspectRatio = 2.0 * fin.span * fin.span / (0.5 * fin.span * 1.4);
+  vlmWall.surfaces[0].latticeRootWall = true;
+  forces::AppendageSystem qs2(qsWall, 0.0, kRhoSeaWater), vlm2(vlmWall, 0.0, kRhoSeaWater);
+  vlm2.afterStep(ctx, 0.05);
+  EXPECT_GT(force(vlm2)[kRoll], 1.2 * f1[kRoll]);
+  EXPECT_REL_NEAR(force(vlm2)[kRoll], force(qs2)[kRoll], 0.35);
   std::vector<double> values;
   vlm.outputs(ctx, values);
   ASSERT_EQ(values.size(), vlm.outputNames().size());

@@ -64,6 +64,9 @@ struct LiftingSurfaceSpec {
   int latticeChordwise = 4;
   int latticeWakeRows = 40;
   std::optional<double> latticeReferenceSpeed;
+  // The root against the hull: a reflection plane through the root (the lattice and its
+  // wake mirrored, as a wing of twice the span), or a free edge.
+  bool latticeRootWall = true;
   double fixedAngle = 0.0;  // rad, deflection set when no law commands the surface
   ServoSpec servo;
 };

@@ -57,9 +57,11 @@ class FinLattice {
   // rows from lattice.maxWakeRows); zeroLiftDrag is C_D0 on the planform area. Uses the
   // lattice's counts, spacings, hinge and density (its wake model and core radius do not
   // apply). Throws InputError for a planform or lattice VortexLatticeSurface rejects, or a
-  // non-positive speed or step.
+  // non-positive speed or step. rootWall: the root plane y = 0 is a wall (the hull): every
+  // ring acts with its mirror image in it, as the half of a wing of twice the span with
+  // symmetric loading; otherwise the root is a free edge.
   FinLattice(const Planform& planform, const LatticeOptions& lattice, double referenceSpeed,
-             double dt, double zeroLiftDrag = 0.0);
+             double dt, double zeroLiftDrag = 0.0, bool rootWall = false);
 
   // Clears the circulations (the next step is an impulsive start).
   void reset();
@@ -95,6 +97,7 @@ class FinLattice {
   LatticeOptions m_lattice;
   LatticeGeometry m_geom;
   int m_n = 0, m_m = 0, m_np = 0, m_rows = 0;
+  bool m_rootWall = false;
   double m_dt = 0.0, m_uRef = 0.0, m_spacing = 0.0, m_closingLength = 0.0, m_cd0 = 0.0;
   Vec3 m_hinge = Vec3::Zero();
   Vec3 m_centroid = Vec3::Zero();  // area centroid, where the zero-lift drag acts

@@ -64,6 +64,7 @@ class AppendageSystem : public dynamics::ForceModel {
     FinMount mount;
     double referenceSpeed = 0.0;  // m/s; 0: the steady speed at the surface at the first step
     double zeroLiftDrag = 0.0;
+    bool rootWall = true;
     std::optional<FinLattice> fin;
     SurfaceLoad load;
   };
