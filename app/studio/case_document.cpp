@@ -568,7 +568,14 @@ bool CaseDocument::setData(const QModelIndex& index, const QVariant& value, int 
   const Item* item = itemOf(index);
   if (item == nullptr || !item->node.IsScalar())
     return false;
-  return setValue(pathOf(index), value.toString());
+  // A value of a quantity must stay one (a speed typed for a length is refused).
+  const QString key =
+      item->parent && item->parent->node.IsSequence() ? item->parent->key : item->key;
+  const QString text = value.toString().trimmed();
+  if (const auto q = quantityOf(key, QString::fromStdString(item->node.Scalar())))
+    if (!checkQuantity(text, *q).isEmpty())
+      return false;
+  return setValue(pathOf(index), text);
 }
 
 Qt::ItemFlags CaseDocument::flags(const QModelIndex& index) const {

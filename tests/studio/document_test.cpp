@@ -95,6 +95,9 @@ class DocumentTest : public QObject {
     QCOMPARE(changed.count(), 1);
     QVERIFY(doc.isModified());
     QVERIFY(doc.text().contains(QStringLiteral("speed: 12 kn")));
+    // A value of another quantity is refused.
+    QVERIFY(!doc.setData(speed, QStringLiteral("12 m")));
+    QCOMPARE(doc.value({"ship", "speed"}), QStringLiteral("12 kn"));
     // Mappings are not edited as values.
     QVERIFY(!doc.setData(doc.indexOf({"ship"}, CaseDocument::kValueColumn), QStringLiteral("x")));
   }
