@@ -642,4 +642,19 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <translation>Der Lauf ist fehlgeschlagen: %1</translation>
     </message>
 </context>
+<context>
+    <name>seaway::studio::SceneView</name>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <source>roll %1 deg  pitch %2 deg  heave %3 m</source>
+        <translation>Rollen %1°  Stampfen %2°  Tauchen %3 m</translation>
+    </message>
+    <message>
+        <source>pressure (kPa)</source>
+        <translation>Druck (kPa)</translation>
+    </message>
+</context>
 </TS>

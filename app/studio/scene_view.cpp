@@ -36,10 +36,30 @@ SceneView::~SceneView() {
 
 void SceneView::setScene(const scene::Scene& scene, bool resetCamera) {
   m_scene = scene;
+  localise(m_scene);
   m_hasScene = true;
   m_dirty = true;
   m_resetCamera = m_resetCamera || resetCamera;
   update();
+}
+
+void SceneView::localise(scene::Scene& s) const {
+  // The overlay and the colour-bar title in the interface language, from the state the core
+  // gives with the scene (in English the same text as the command line's pictures).
+  if (s.state.valid) {
+    std::vector<std::string> lines;
+    if (s.overlay.size() > 2)
+      lines.push_back(s.overlay.front());  // the case name
+    lines.push_back(tr("t = %1 s").arg(s.state.time, 0, 'f', 1).toStdString());
+    lines.push_back(tr("roll %1 deg  pitch %2 deg  heave %3 m")
+                        .arg(rad2deg(s.state.roll), 0, 'f', 1)
+                        .arg(rad2deg(s.state.pitch), 0, 'f', 1)
+                        .arg(s.state.heave, 0, 'f', 2)
+                        .toStdString());
+    s.overlay = std::move(lines);
+  }
+  if (s.colourBy && *s.colourBy == "pressure")
+    s.colourBarTitle = tr("pressure (kPa)").toStdString();
 }
 
 void SceneView::setPickMode(bool on) {

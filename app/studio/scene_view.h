@@ -35,6 +35,8 @@ class SceneView : public QOpenGLWidget {
   const scene::Scene& scene() const { return m_scene; }
   // In pick mode the next click on the hull emits pointPicked instead of orbiting.
   void setPickMode(bool on);
+  // Rewrites the scene's overlay and colour-bar title with tr() (setScene does it).
+  void localise(scene::Scene& scene) const;
   bool pickMode() const { return m_pickMode; }
   // The hull point under a widget position, when the hull is there.
   std::optional<Vec3> pickHull(const QPoint& position);

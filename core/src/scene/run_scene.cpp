@@ -127,6 +127,11 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
                 rad2deg(kin.eta[kRoll]), rad2deg(kin.eta[kPitch]),
                 kin.eta[kHeave] - run.built().equilibrium[kHeave]);
   scene.overlay.emplace_back(line);
+  scene.state.valid = true;
+  scene.state.time = s.t;
+  scene.state.roll = kin.eta[kRoll];
+  scene.state.pitch = kin.eta[kPitch];
+  scene.state.heave = kin.eta[kHeave] - run.built().equilibrium[kHeave];
   scene.colourBy = "pressure";
   return scene;
 }

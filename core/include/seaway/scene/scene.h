@@ -91,6 +91,17 @@ struct Scene {
   std::vector<MarkerSet> markers;
   // Text lines drawn in the top-left corner (time, motions).
   std::vector<std::string> overlay;
+  // The state those lines describe (filled by sceneOfRun), so that a front end can write the
+  // overlay in its own words and language.
+  struct State {
+    bool valid = false;
+    double time = 0.0;   // s
+    double roll = 0.0;   // rad
+    double pitch = 0.0;  // rad
+    double heave = 0.0;  // m from the calm-water equilibrium
+  } state;
+  // Title of the colour bar; empty: the coloured scalar's name and unit, "pressure (kPa)".
+  std::string colourBarTitle;
   CameraPreset camera = CameraPreset::kThreeQuarter;
   // The box the camera frames; by default the bounds of the hull meshes (all meshes when
   // there is no hull).
