@@ -596,6 +596,18 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <source>The language changes at the next start</source>
         <translation>Die Sprache wechselt beim nächsten Start</translation>
     </message>
+    <message>
+        <source>Writing the video...</source>
+        <translation>Das Video wird geschrieben...</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>the video export was cancelled</source>
+        <translation>der Videoexport wurde abgebrochen</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::PlotPanel</name>

@@ -6,6 +6,7 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -18,6 +19,7 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QSlider>
 #include <QStatusBar>
@@ -783,10 +785,26 @@ bool MainWindow::exportVideo(const QString& path, QString* error) {
     render::VideoWriter writer;
     writer.open(path.toStdString(), 1280, 720, every > 0.0 ? 1.0 / every : 10.0,
                 render::Backend::kAuto);
-    for (const dynamics::State& s : states) {
-      run.state() = s;
+    // Frame by frame with a progress dialog that keeps the window responsive (it processes
+    // events at each frame) and can cancel; a cancelled video is removed.
+    QProgressDialog progress(tr("Writing the video..."), tr("Cancel"), 0,
+                             static_cast<int>(states.size()), this);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(500);
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      progress.setValue(static_cast<int>(i));
+      if (progress.wasCanceled()) {
+        writer.close();
+        QFile::remove(path);
+        showFrame(m_slider->value());
+        if (error)
+          *error = tr("the video export was cancelled");
+        return false;
+      }
+      run.state() = states[i];
       writer.addFrame(m_framer->frame(run));
     }
+    progress.setValue(static_cast<int>(states.size()));
     writer.close();
     showFrame(m_slider->value());
     return true;
