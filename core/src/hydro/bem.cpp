@@ -308,9 +308,22 @@ Eigen::MatrixXcd radiationPotentials(const Panels& panels, int hullPanels, const
 }  // namespace
 
 Mat6 BemSolver::addedMassLimit(bool infinite) const {
-  const Influence inf = assemble(infinite ? std::numeric_limits<double>::infinity() : 0.0);
+  // The two limits have no irregular frequencies, so the lid's panels are left out: with
+  // phi = 0 on z = 0 (omega -> infinity) a lid just below the surface nearly cancels its own
+  // image and spoils the solve (S175 A55(inf) 31 % high with it).
+  Influence inf = assemble(infinite ? std::numeric_limits<double>::infinity() : 0.0);
+  const int nb = m_hullPanels;
+  if (nb < unknowns()) {
+    for (int sIdx = 0; sIdx < (m_symmetric ? 2 : 1); ++sIdx) {
+      inf.a[static_cast<std::size_t>(sIdx)] =
+          inf.a[static_cast<std::size_t>(sIdx)].topLeftCorner(nb, nb).eval();
+      inf.s[static_cast<std::size_t>(sIdx)] =
+          inf.s[static_cast<std::size_t>(sIdx)].topLeftCorner(nb, nb).eval();
+    }
+  }
+  const std::vector<Panel> hull(m_panels.begin(), m_panels.begin() + nb);
   const Eigen::MatrixXcd phi =
-      radiationPotentials(m_panels, m_hullPanels, inf, m_symmetric, m_options.referencePoint);
+      radiationPotentials(hull, nb, inf, m_symmetric, m_options.referencePoint);
   Mat6 a = Mat6::Zero();
   for (int i = 0; i < m_hullPanels; ++i) {
     const Panel& p = m_panels[i];

@@ -14,7 +14,7 @@
 namespace seaway::hydro {
 namespace {
 
-constexpr const char* kMagic = "seaway-bem-cache 1";
+constexpr const char* kMagic = "seaway-bem-cache 2";
 
 struct Fnv {
   std::uint64_t h = 1469598103934665603ull;

@@ -11,6 +11,7 @@
 
 #include "seaway/case/case.h"
 #include "seaway/dynamics/run.h"
+#include "seaway/hydro/irf.h"
 #include "seaway/hydro/rao.h"
 #include "seaway_test.h"
 
@@ -47,6 +48,13 @@ TEST(RadiationMemory, TimeDomainMatchesFrequencyDomainRaos) {
     const dynamics::BuiltModel& built = run.built();
     ASSERT_TRUE(built.coefficients);
     EXPECT_GT(built.memoryDuration, 10.0);
+    // A_inf two ways: the direct infinite-frequency solve and Ogilvie's relation over the band.
+    const hydro::ImpulseResponse irf = hydro::impulseResponse(*built.coefficients);
+    ASSERT_TRUE(irf.addedMassInfiniteDirect.has_value());
+    EXPECT_REL_NEAR(irf.addedMassInfiniteOgilvie(kHeave, kHeave),
+                    (*irf.addedMassInfiniteDirect)(kHeave, kHeave), 0.03);
+    EXPECT_REL_NEAR(irf.addedMassInfiniteOgilvie(kPitch, kPitch),
+                    (*irf.addedMassInfiniteDirect)(kPitch, kPitch), 0.05);
 
     hydro::RaoSpec spec;
     spec.mass = built.model->body.massMatrix();
