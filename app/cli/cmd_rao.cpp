@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command.h"
+#include "seaway/atomic_file.h"
 #include "seaway/case/case.h"
 #include "seaway/dynamics/build.h"
 #include "seaway/error.h"
@@ -83,14 +84,9 @@ int runRao(Args& args) {
     std::cout << text;
     return 0;
   }
-  const std::string tmp = *outPath + ".partial";
-  {
-    std::ofstream o(tmp, std::ios::trunc);
-    o << text;
-    if (!o)
-      throw Error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, *outPath);
+  AtomicFile out(*outPath);
+  out.stream() << text;
+  out.commit();
   return 0;
 }
 

@@ -7,6 +7,7 @@
 
 #include "command.h"
 #include "roll_decay_fit.h"
+#include "seaway/atomic_file.h"
 #include "seaway/case/case.h"
 #include "seaway/dynamics/run.h"
 #include "seaway/error.h"
@@ -46,16 +47,10 @@ int simulate(Args& args) {
                                          : std::filesystem::path("out") / c.name / "roll_decay.csv";
   if (file.has_parent_path())
     std::filesystem::create_directories(file.parent_path());
-  const std::string tmp = file.string() + ".partial";
-  dynamics::RunSummary s;
-  {
-    std::ofstream out(tmp);
-    if (!out)
-      throw InputError("cannot write", tmp);
-    dynamics::CsvRecorder rec(out);
-    s = run.execute(rec);
-  }
-  std::filesystem::rename(tmp, file);
+  AtomicFile out(file);
+  dynamics::CsvRecorder rec(out.stream());
+  const dynamics::RunSummary s = run.execute(rec);
+  out.commit();
   std::cout << "seaway roll-decay: " << c.name << ": released from " << rad2deg(roll) << " deg, "
             << s.simulatedTime << " s simulated (" << s.message << "); natural roll "
             << "period " << run.built().naturalPeriods[1] << " s; record: " << file.string()

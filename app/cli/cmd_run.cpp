@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command.h"
+#include "seaway/atomic_file.h"
 #include "seaway/case/case.h"
 #include "seaway/dynamics/run.h"
 #include "seaway/error.h"
@@ -27,26 +28,6 @@ const char* kHelp =
     "never overwrites earlier results. Progress goes to stderr.\n"
     "Exit status: 0 completed (also when the ship capsizes: that is a result), 1 the run\n"
     "diverged (the record up to then is kept), 2 bad input.\n";
-
-// Writes a file through a temporary name so an existing result survives a failure.
-class AtomicFile {
- public:
-  explicit AtomicFile(std::filesystem::path path)
-      : m_path(std::move(path)), m_tmp(m_path.string() + ".partial") {
-    m_out.open(m_tmp, std::ios::binary | std::ios::trunc);
-    if (!m_out)
-      throw InputError("cannot write", m_tmp.string());
-  }
-  std::ostream& stream() { return m_out; }
-  void commit() {
-    m_out.close();
-    std::filesystem::rename(m_tmp, m_path);
-  }
-
- private:
-  std::filesystem::path m_path, m_tmp;
-  std::ofstream m_out;
-};
 
 int runCase(Args& args) {
   const std::string path = args.positional(0, "case file");

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "command.h"
+#include "seaway/atomic_file.h"
 #include "seaway/analysis/sweep.h"
 #include "seaway/error.h"
 
@@ -53,14 +54,9 @@ int runSweepCommand(Args& args) {
   });
   std::cerr << "\n";
   const auto file = dir / "sweep.csv";
-  const auto tmp = file.string() + ".partial";
-  {
-    std::ofstream out(tmp);
-    if (!out)
-      throw InputError("cannot write", tmp);
-    analysis::writeSweepCsv(out, spec, points);
-  }
-  std::filesystem::rename(tmp, file);
+  AtomicFile out(file);
+  analysis::writeSweepCsv(out.stream(), spec, points);
+  out.commit();
   int bad = 0;
   for (const auto& p : points) {
     if (!p.error.empty()) {

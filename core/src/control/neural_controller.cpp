@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "seaway/atomic_file.h"
 #include "seaway/error.h"
 
 namespace seaway::control {
@@ -141,14 +142,9 @@ void NeuralController::save(const std::string& path) const {
       o << (i ? " " : "") << w[i];
     o << '\n';
   }
-  const std::string tmp = path + ".partial";
-  {
-    std::ofstream f(tmp, std::ios::trunc);
-    f << o.str();
-    if (!f)
-      throw Error("cannot write the network weights to " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
+  AtomicFile f(path);
+  f.stream() << o.str();
+  f.commit();
 }
 
 void NeuralController::load(const std::string& path) {

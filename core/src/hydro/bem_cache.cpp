@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "seaway/atomic_file.h"
 #include "seaway/error.h"
 
 namespace seaway::hydro {
@@ -117,19 +118,15 @@ void writeCache(const std::string& path, const std::string& key, const Coefficie
       writeVec(o, db.scattering[i][j]);
     }
   }
-  const std::string tmp = path + ".partial";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out)
-      return;
-    out << o.str();
-    if (!out)
-      return;
+  // A cache that cannot be written is no error: the next run solves again.
+  try {
+    AtomicFile out(path);
+    out.stream() << o.str();
+    out.commit();
+  } catch (const Error&) {
+    std::error_code ec;
+    std::filesystem::remove(path + ".partial", ec);
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec)
-    std::filesystem::remove(tmp, ec);
 }
 
 }  // namespace
