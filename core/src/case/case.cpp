@@ -46,11 +46,8 @@ void parseShip(const YamlReader& r, Case& c) {
       {"hull", "draft", "mass", "kg", "cog", "lcg", "gyradius", "speed", "heading", "initial"});
   ShipSpec& s = c.ship;
   s.hull = parseHull(r["hull"]);
-  if (!s.hull.file.empty()) {
-    const std::filesystem::path p(s.hull.file);
-    if (p.is_relative())
-      s.hull.file = (std::filesystem::path(c.folder) / p).string();
-  }
+  if (!s.hull.file.empty())
+    s.hull.file = casefile::resolvePath(c.folder, s.hull.file);
   if (r.has("draft"))
     s.draft = r["draft"].positive(Quantity::kLength);
   if (r.has("mass"))
@@ -123,10 +120,7 @@ void parseRadiation(const YamlReader& r, Case& c) {
     throw r.error("give one of 'bem' or 'wamit'");
   if (r.has("wamit")) {
     rad.source = RadiationSource::kWamit;
-    std::string prefix = r["wamit"].text();
-    if (std::filesystem::path(prefix).is_relative())
-      prefix = (std::filesystem::path(c.folder) / prefix).string();
-    rad.wamitPrefix = prefix;
+    rad.wamitPrefix = casefile::resolvePath(c.folder, r["wamit"].text());
     if (r.has("length"))
       rad.wamitLength = r["length"].positive(Quantity::kLength);
     return;

@@ -1,4 +1,3 @@
-#include <filesystem>
 #include <string>
 
 #include "case_sections.h"
@@ -210,16 +209,10 @@ void parseNetwork(const YamlReader& r, const std::string& folder, NeuralControll
     n.seed = static_cast<std::uint32_t>(r["seed"].integer(0, 2147483647));
   if (r.has("learn"))
     n.learn = r["learn"].boolean();
-  auto resolve = [&](const std::string& key) {
-    std::filesystem::path p = r[key].text();
-    if (p.is_relative())
-      p = std::filesystem::path(folder) / p;
-    return p.string();
-  };
   if (r.has("weights_in"))
-    n.weightsIn = resolve("weights_in");
+    n.weightsIn = resolvePath(folder, r["weights_in"].text());
   if (r.has("weights_out"))
-    n.weightsOut = resolve("weights_out");
+    n.weightsOut = resolvePath(folder, r["weights_out"].text());
 }
 
 void parseControl(const YamlReader& r, AppendagesSpec& a, const std::string& folder) {

@@ -1,7 +1,6 @@
 #include "case_waves.h"
 
 #include <cmath>
-#include <filesystem>
 
 #include "seaway/waves/dispersion.h"
 
@@ -96,10 +95,7 @@ void parseIrregular(const YamlReader& r, WaveSpec& w) {
 }
 
 void parseMeasured(const YamlReader& r, WaveSpec& w, const Case& c) {
-  std::filesystem::path p(r["file"].text());
-  if (p.is_relative())
-    p = std::filesystem::path(c.folder) / p;
-  w.file = p.string();
+  w.file = resolvePath(c.folder, r["file"].text());
   if (r.has("reference")) {
     const auto ref = r["reference"].quantities(Quantity::kLength, 2);
     w.referenceX = ref[0];

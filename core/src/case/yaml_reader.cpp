@@ -1,6 +1,7 @@
 #include "yaml_reader.h"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace seaway::casefile {
@@ -155,6 +156,11 @@ double YamlReader::quantityOr(const std::string& key, Quantity q, double fallbac
 
 std::string YamlReader::textOr(const std::string& key, const std::string& fallback) const {
   return has(key) ? (*this)[key].text() : fallback;
+}
+
+std::string resolvePath(const std::string& folder, const std::string& path) {
+  const std::filesystem::path p(path);
+  return p.is_relative() ? (std::filesystem::path(folder) / p).string() : path;
 }
 
 YAML::Node parseYaml(const std::string& text, const std::string& file) {

@@ -65,6 +65,9 @@ class YamlReader {
   std::shared_ptr<const std::string> m_file;
 };
 
+// A file path from a case: as given when absolute, else relative to the case's folder.
+std::string resolvePath(const std::string& folder, const std::string& path);
+
 // Parses YAML text, turning yaml-cpp syntax errors into InputError with the line.
 YAML::Node parseYaml(const std::string& text, const std::string& file);
 // Applies "a.b.c=value" overrides to the tree (the value parsed as YAML).
