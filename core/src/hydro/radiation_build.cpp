@@ -144,8 +144,8 @@ void addRadiationModels(const Case& c, BuiltModel& built) {
   built.memoryDuration = irf.duration();
   m.add(std::make_unique<hydro::RadiationMemoryForce>(irf, c.simulation.dt));
   if (m.waves && c.hydro.radiation.diffraction && !built.coefficients->scattering.empty()) {
-    m.add(std::make_unique<hydro::LinearScatteringForce>(*built.coefficients, nullptr, *m.waves,
-                                                         m.speed, m.course));
+    m.add(std::make_unique<hydro::LinearScatteringForce>(*built.coefficients, *m.waves, m.speed,
+                                                         m.course));
   }
 }
 

@@ -82,26 +82,15 @@ void RadiationMemoryForce::outputs(const dynamics::StageContext& ctx,
 }
 
 LinearScatteringForce::LinearScatteringForce(const CoefficientDatabase& db,
-                                             const std::vector<std::vector<Vec6c>>* froudeKrylov,
                                              const waves::WaveField& waves, double speed,
                                              double course) {
-  CoefficientDatabase scat = db;
-  if (scat.scattering.empty()) {
-    if (!froudeKrylov || froudeKrylov->size() != db.excitation.size())
-      throw InputError("no scattering forces: the database holds totals and no Froude-Krylov part");
-    scat.scattering = db.excitation;
-    for (std::size_t i = 0; i < db.excitation.size(); ++i) {
-      for (std::size_t j = 0; j < db.excitation[i].size(); ++j)
-        scat.scattering[i][j] -= (*froudeKrylov)[i].at(j);
-    }
-  }
   for (const waves::WaveComponent& wc : waves.components()) {
     if (wc.omega < db.omegas.front() || wc.omega > db.omegas.back())
       continue;  // outside the solved band: scattering neglected there
     const double beta = wc.direction - course;
     Component c;
     c.x = wc.amplitude * std::complex<double>(std::cos(wc.phase), std::sin(wc.phase)) *
-          interpolateExcitation(scat, wc.omega, beta, true);
+          interpolateExcitation(db, wc.omega, beta, true);
     c.omegaE = wc.omega - wc.waveNumber * speed * std::cos(beta);
     m_components.push_back(c);
   }

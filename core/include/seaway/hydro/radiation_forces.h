@@ -52,11 +52,11 @@ class RadiationMemoryForce : public dynamics::ForceModel {
 
 class LinearScatteringForce : public dynamics::ForceModel {
  public:
-  // Scattering per unit wave amplitude from the database (its `scattering` table, or, when
-  // that is empty, excitation minus `froudeKrylov` of the same layout).
-  LinearScatteringForce(const CoefficientDatabase& db,
-                        const std::vector<std::vector<Vec6c>>* froudeKrylov,
-                        const waves::WaveField& waves, double speed, double course);
+  // Scattering per unit wave amplitude from the database's `scattering` table (for WAMIT
+  // files, which hold totals, the model builder fills it as X - X_FK of the case's mesh).
+  // Throws InputError when the table is missing.
+  LinearScatteringForce(const CoefficientDatabase& db, const waves::WaveField& waves,
+                        double speed, double course);
   std::string name() const override { return "diffraction (linear scattering)"; }
   void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
   Vec6 force(double t) const;
