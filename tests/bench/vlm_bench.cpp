@@ -26,18 +26,29 @@ using seaway::forces::Planform;
 using seaway::forces::VortexLatticeSurface;
 using seaway::forces::WakeModel;
 
-// Two fins stepped together at 5 m/s with roll-driven heave and deflection; the wakes are
-// filled to 40 rows before timing.
-void twoFins(benchmark::State& state, WakeModel wake) {
+// The benchmarks' fin: span 1.2 m, chords 0.8 / 0.6 m, root to tip; 8 x 4 panels, 40 wake rows.
+Planform benchFin() {
   Planform p;
   p.span = 1.2;
   p.rootChord = 0.8;
   p.tipChord = 0.6;
   p.layout = seaway::forces::PlanformLayout::kRootToTip;
+  return p;
+}
+
+LatticeOptions benchLattice() {
   LatticeOptions l;
   l.spanwise = 8;
   l.chordwise = 4;
   l.maxWakeRows = 40;
+  return l;
+}
+
+// Two fins stepped together at 5 m/s with roll-driven heave and deflection; the wakes are
+// filled to 40 rows before timing.
+void twoFins(benchmark::State& state, WakeModel wake) {
+  const Planform p = benchFin();
+  LatticeOptions l = benchLattice();
   l.wake = wake;
   VortexLatticeSurface fins[2] = {VortexLatticeSurface(p, l), VortexLatticeSurface(p, l)};
   const Vec3 flow(-5.0, 0.0, 0.0);
@@ -76,15 +87,8 @@ BENCHMARK(twoFinsFreeWake)->Unit(benchmark::kMicrosecond);
 
 // Frozen-wake lattices of the same fin at 5 m/s, dt 0.05 s, stepped with heave and deflection.
 void finLattices(benchmark::State& state, int count) {
-  Planform p;
-  p.span = 1.2;
-  p.rootChord = 0.8;
-  p.tipChord = 0.6;
-  p.layout = seaway::forces::PlanformLayout::kRootToTip;
-  LatticeOptions l;
-  l.spanwise = 8;
-  l.chordwise = 4;
-  l.maxWakeRows = 40;
+  const Planform p = benchFin();
+  const LatticeOptions l = benchLattice();
   const double dt = 0.05;
   std::vector<seaway::forces::FinLattice> fins(static_cast<std::size_t>(count),
                                                seaway::forces::FinLattice(p, l, 5.0, dt, 0.01));
