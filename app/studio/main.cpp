@@ -6,7 +6,6 @@
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QSettings>
-#include <QSurfaceFormat>
 #include <QTimer>
 #include <QTranslator>
 #include <cstdio>
@@ -54,15 +53,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  // VTK needs a 3.2 core profile with depth and stencil, set before the application.
-  QSurfaceFormat format;
-  format.setRenderableType(QSurfaceFormat::OpenGL);
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setStencilBufferSize(8);
-  format.setSamples(0);
-  QSurfaceFormat::setDefaultFormat(format);
+  seaway::studio::SceneView::setDefaultSurfaceFormat();
 
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("Seaway"));

@@ -27,6 +27,9 @@ class SceneView : public QOpenGLWidget {
 
  public:
   explicit SceneView(QWidget* parent = nullptr);
+  // The default OpenGL format VTK needs (3.2 core profile, depth and stencil, no
+  // multisampling); call before the QApplication is made.
+  static void setDefaultSurfaceFormat();
   ~SceneView() override;
 
   // Shows the scene; with resetCamera, frames it from its camera preset.

@@ -13,7 +13,6 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStandardPaths>
-#include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTimer>
 #include <QTranslator>
@@ -413,15 +412,7 @@ class GuiTest : public QObject {
 };
 
 int main(int argc, char** argv) {
-  // VTK needs a 3.2 core profile with depth and stencil, set before the application.
-  QSurfaceFormat format;
-  format.setRenderableType(QSurfaceFormat::OpenGL);
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setStencilBufferSize(8);
-  format.setSamples(0);
-  QSurfaceFormat::setDefaultFormat(format);
+  seaway::studio::SceneView::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("Seaway"));
   QApplication::setApplicationName(QStringLiteral("seaway-studio-test"));
