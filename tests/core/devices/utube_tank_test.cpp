@@ -6,7 +6,7 @@
 
 #include "seaway/dynamics/simulator.h"
 #include "seaway/error.h"
-#include "seaway/hydro/pressure_forces.h"
+#include "energy_test_ship.h"
 #include "seaway_test.h"
 
 namespace seaway::devices {
@@ -160,15 +160,7 @@ TEST(UTubeTank, SizingHitsMassAndPeriod) {
 // damping and no waves: total energy is conserved within 0.1 % over 100 roll periods.
 TEST(UTubeTank, ShipPlusTankConservesEnergy) {
   Model m;
-  m.body.mass = 2.4e7;
-  m.body.cog = Vec3(0.0, 0.0, 1.0);
-  m.body.inertiaCog = m.body.mass * Vec3(8.33 * 8.33, 42.0 * 42.0, 42.0 * 42.0).asDiagonal();
-  Mat6 C = Mat6::Zero();
-  C(kHeave, kHeave) = 1025.0 * 9.81 * 4000.0;
-  const double c44 = 2.4e7 * 9.81 * 1.0;
-  C(kRoll, kRoll) = c44;
-  C(kPitch, kPitch) = 2.4e7 * 9.81 * 200.0;
-  m.add(std::make_unique<hydro::LinearRestoringForce>(C, Vec6::Zero(), Vec6::Zero()));
+  const double c44 = makeEnergyTestShip(m);
   UTubeGeometry g;
   g.position = Vec3(-20.0, 0.0, -4.0);
   g.centreDistance = 20.0;
