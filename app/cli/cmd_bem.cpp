@@ -39,7 +39,6 @@ const char* kHelp =
     "  --no-symmetry    solve the whole mesh even if it is symmetric about y = 0\n"
     "Exit status: 0 success, 2 bad input.\n";
 
-
 int runBem(Args& args) {
   const std::string spec = args.required("hull");
   const double scale =

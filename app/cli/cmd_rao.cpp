@@ -34,7 +34,6 @@ const char* kHelp =
     "motion e^{i w_e t} against the wave crest at the body origin).\n"
     "Exit status: 0 success, 2 bad input.\n";
 
-
 int runRao(Args& args) {
   const std::string path = args.positional(0, "case file");
   const auto headingText = args.value("headings");

@@ -6,8 +6,8 @@
 #include <thread>
 
 #include "command.h"
-#include "seaway/atomic_file.h"
 #include "seaway/analysis/sweep.h"
+#include "seaway/atomic_file.h"
 #include "seaway/error.h"
 
 namespace seaway::cli {

@@ -182,8 +182,8 @@ void ScenePainter::Impl::syncAnnotations(const scene::Scene& scene, const std::s
     lut->SetTableRange(range->min, range->max);
     const std::string unit = scene::colouredScalarUnit(scene);
     const std::string title = !scene.colourBarTitle.empty() ? scene.colourBarTitle
-                              : unit.empty()                 ? coloured
-                                                             : coloured + " (" + unit + ")";
+                              : unit.empty()                ? coloured
+                                                            : coloured + " (" + unit + ")";
     bar->show(ticks, title, width, height, fontSize());
   } else {
     bar->hide();

@@ -25,8 +25,7 @@ TEST_F(ScratchFolderTest, RaoOfABoxBarge) {
   setenv("SEAWAY_CACHE_DIR", path("cache").c_str(), 1);
   const std::string c = write("barge.yaml", kBarge);
   const std::string out = path("rao.csv");
-  const RunResult r = runSeaway("rao " + c + " --headings 180,90 --out " + out +
-                                " 2>&1");
+  const RunResult r = runSeaway("rao " + c + " --headings 180,90 --out " + out + " 2>&1");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("panel method"), std::string::npos) << r.output;
   const CsvTable t = readCsv(out);
@@ -45,14 +44,14 @@ TEST_F(ScratchFolderTest, RaoOfABoxBarge) {
 // PREFIX}) gives the RAOs of the panel method to the files' precision.
 TEST_F(ScratchFolderTest, RaoFromWamitFilesMatchesThePanelMethod) {
   setenv("SEAWAY_CACHE_DIR", path("cache").c_str(), 1);
-  RunResult r = runSeaway("bem --hull box:60,12,4,8@300 --omega 0.1,0.3,0.5,0.7,0.9,1.1,1.3,1.5 "
-                          "--headings 0,45,90,135,180,225,270,315 --lid --out " +
-                          path("box") + " 2>&1");
+  RunResult r = runSeaway(
+      "bem --hull box:60,12,4,8@300 --omega 0.1,0.3,0.5,0.7,0.9,1.1,1.3,1.5 "
+      "--headings 0,45,90,135,180,225,270,315 --lid --out " +
+      path("box") + " 2>&1");
   ASSERT_EQ(r.status, 0) << r.output;
   std::string text = kBarge;
   const std::size_t at = text.find("  radiation:");
-  text = text.substr(0, at) + "  radiation: {wamit: box}\n" +
-         text.substr(text.find('\n', at) + 1);
+  text = text.substr(0, at) + "  radiation: {wamit: box}\n" + text.substr(text.find('\n', at) + 1);
   const std::string fromFiles = write("wamit.yaml", text);
   const std::string fromBem = write("barge.yaml", kBarge);
   r = runSeaway("rao " + fromFiles + " --headings 180,135 --out " + path("a.csv") + " 2>&1");
@@ -81,8 +80,8 @@ TEST_F(ScratchFolderTest, RaoErrors) {
   r = runSeaway("rao " + c + " --headings 1x0 2>&1");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--headings"), std::string::npos) << r.output;
-  const std::string bad =
-      write("bad.yaml", std::string(kBarge).replace(std::string(kBarge).find("0.3, 0.5"), 8, "0.5, 0.3"));
+  const std::string bad = write(
+      "bad.yaml", std::string(kBarge).replace(std::string(kBarge).find("0.3, 0.5"), 8, "0.5, 0.3"));
   r = runSeaway("rao " + bad + " 2>&1");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("ascending"), std::string::npos) << r.output;

@@ -163,8 +163,7 @@ void parseRadiation(const YamlReader& r, Case& c) {
 }
 
 void parseHydro(const YamlReader& r, Case& c) {
-  r.allowKeys({"level", "rho", "g", "added_mass", "damping", "radiation", "memory",
-               "diffraction"});
+  r.allowKeys({"level", "rho", "g", "added_mass", "damping", "radiation", "memory", "diffraction"});
   if (r.has("level")) {
     c.hydro.level = r["level"].choice({"body-linear", "body-nonlinear-fk"}) == 0
                         ? HydroLevel::kBodyLinear

@@ -179,7 +179,6 @@ void parsePropulsion(const YamlReader& r, AppendagesSpec& a) {
   }
 }
 
-
 // network: {hidden: [6], learning_rate, angle_weight, angle_scale, rate_scale, gradient_clip,
 //           initial_scale, seed, learn, weights_in, weights_out}
 void parseNetwork(const YamlReader& r, const std::string& folder, NeuralControllerSpec& n) {

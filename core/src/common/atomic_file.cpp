@@ -20,8 +20,7 @@ void AtomicFile::commit() {
   std::error_code ec;
   std::filesystem::rename(m_tmp, m_path, ec);
   if (ec)
-    throw Error("cannot rename " + m_tmp.string() + " to " + m_path.string() + ": " +
-                ec.message());
+    throw Error("cannot rename " + m_tmp.string() + " to " + m_path.string() + ": " + ec.message());
 }
 
 }  // namespace seaway

@@ -95,7 +95,8 @@ double NeuralController::learn(double roll, double rollRate, double dt) {
     for (int i = 0; i < in; ++i) {
       double s = 0.0;
       for (int o = 0; o < out; ++o)
-        s += m_w[l][static_cast<std::size_t>(o * (in + 1) + i)] * m_delta[l + 1][static_cast<std::size_t>(o)];
+        s += m_w[l][static_cast<std::size_t>(o * (in + 1) + i)] *
+             m_delta[l + 1][static_cast<std::size_t>(o)];
       const double a = m_act[l][static_cast<std::size_t>(i)];
       m_delta[l][static_cast<std::size_t>(i)] = s * (1.0 - a * a);
     }

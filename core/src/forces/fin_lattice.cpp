@@ -79,12 +79,11 @@ FinLattice::FinLattice(const Planform& planform, const LatticeOptions& lattice,
       const Vec3& n = m_geom.normal[static_cast<std::size_t>(c)];
       for (int i = 0; i < m_m; ++i) {
         for (int j = 0; j < m_n; ++j) {
-          bound(c, i * m_n + j) +=
-              vortexRingVelocity(p, mirror(m_geom.ringVertex(i, j)),
-                                 mirror(m_geom.ringVertex(i, j + 1)),
-                                 mirror(m_geom.ringVertex(i + 1, j + 1)),
-                                 mirror(m_geom.ringVertex(i + 1, j)), rc2)
-                  .dot(n);
+          bound(c, i * m_n + j) += vortexRingVelocity(p, mirror(m_geom.ringVertex(i, j)),
+                                                      mirror(m_geom.ringVertex(i, j + 1)),
+                                                      mirror(m_geom.ringVertex(i + 1, j + 1)),
+                                                      mirror(m_geom.ringVertex(i + 1, j)), rc2)
+                                       .dot(n);
         }
       }
     }
@@ -101,8 +100,8 @@ FinLattice::FinLattice(const Planform& planform, const LatticeOptions& lattice,
             vortexSegmentVelocity(p, m_geom.ringVertex(i + 1, j + 1), m_geom.ringVertex(i, j + 1),
                                   rc2);
         if (i == m_m - 1)
-          v += vortexSegmentVelocity(p, m_geom.ringVertex(i + 1, j), m_geom.ringVertex(i + 1, j + 1),
-                                     rc2);
+          v += vortexSegmentVelocity(p, m_geom.ringVertex(i + 1, j),
+                                     m_geom.ringVertex(i + 1, j + 1), rc2);
         if (m_rootWall) {
           v += vortexSegmentVelocity(p, mirror(m_geom.ringVertex(i + 1, j)),
                                      mirror(m_geom.ringVertex(i, j)), rc2) +
@@ -246,8 +245,8 @@ void FinLattice::computeLoads(const FinKinematics& kin, bool steady) {
       moment += m_boundMid[uc].cross(fBound);
       induced += inducedPart;
       if (!steady) {
-        const Vec3 fRate = rho * (m_gamma[c] - m_gammaOld[c]) / m_dt * m_geom.area[uc] *
-                           m_normalNow[uc];
+        const Vec3 fRate =
+            rho * (m_gamma[c] - m_gammaOld[c]) / m_dt * m_geom.area[uc] * m_normalNow[uc];
         force += fRate;
         moment += m_centre[uc].cross(fRate);
         induced += fRate.dot(wHat);

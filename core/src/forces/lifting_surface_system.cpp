@@ -245,14 +245,14 @@ void AppendageSystem::finish(const dynamics::StageContext& /*ctx*/) {
 }
 
 std::vector<scene::SceneMesh> AppendageSystem::wakeMeshes(const Vec3& p_EB,
-                                                           const Mat3& R_EB) const {
+                                                          const Mat3& R_EB) const {
   std::vector<scene::SceneMesh> out;
   for (const Surface& s : m_surfaces) {
     if (!s.lattice || !s.lattice->fin)
       continue;
     const FinMount& mount = s.lattice->mount;
-    out.push_back(wakeSceneMesh(*s.lattice->fin, p_EB + R_EB * mount.origin,
-                                R_EB * mount.rotation, s.name + "_wake"));
+    out.push_back(wakeSceneMesh(*s.lattice->fin, p_EB + R_EB * mount.origin, R_EB * mount.rotation,
+                                s.name + "_wake"));
   }
   return out;
 }

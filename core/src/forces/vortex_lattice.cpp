@@ -99,7 +99,7 @@ Vec3 vortexSegmentVelocity(const Vec3& p, const Vec3& a, const Vec3& b, double r
 }
 
 Vec3 vortexRingVelocity(const Vec3& p, const Vec3& p0, const Vec3& p1, const Vec3& p2,
-                         const Vec3& p3, double rc2) {
+                        const Vec3& p3, double rc2) {
   return vortexSegmentVelocity(p, p0, p1, rc2) + vortexSegmentVelocity(p, p1, p2, rc2) +
          vortexSegmentVelocity(p, p2, p3, rc2) + vortexSegmentVelocity(p, p3, p0, rc2);
 }
@@ -206,10 +206,10 @@ Eigen::MatrixXd boundInfluenceMatrix(const LatticeGeometry& g) {
     const Vec3& nk = g.normal[static_cast<std::size_t>(k)];
     for (int i = 0; i < m; ++i) {
       for (int j = 0; j < n; ++j)
-        a(k, i * n + j) = vortexRingVelocity(p, g.ringVertex(i, j + 1), g.ringVertex(i, j),
-                                             g.ringVertex(i + 1, j), g.ringVertex(i + 1, j + 1),
-                                             g.boundCore2)
-                              .dot(nk);
+        a(k, i * n + j) =
+            vortexRingVelocity(p, g.ringVertex(i, j + 1), g.ringVertex(i, j),
+                               g.ringVertex(i + 1, j), g.ringVertex(i + 1, j + 1), g.boundCore2)
+                .dot(nk);
     }
   }
   return a;

@@ -61,7 +61,8 @@ std::vector<double> bemFrequencies(const RadiationSpec& rad, const geometry::Mes
   double wMax = rad.omegaMax;
   if (wMax <= 0.0) {
     // Shortest wave six mean panel sizes long.
-    const double h = std::sqrt(wetted.totalArea() / double(std::max<std::size_t>(wetted.faceCount(), 1)));
+    const double h =
+        std::sqrt(wetted.totalArea() / double(std::max<std::size_t>(wetted.faceCount(), 1)));
     wMax = std::sqrt(2.0 * kPi * g / (6.0 * h));
   }
   std::vector<double> w(static_cast<std::size_t>(rad.count));
@@ -107,9 +108,9 @@ void loadRadiationCoefficients(const Case& c, BuiltModel& built) {
     s << "panel method, " << wetted.faceCount() << " wetted panels, " << db->omegas.size()
       << " frequencies " << db->omegas.front() << "-" << db->omegas.back() << " rad/s, "
       << headings.size() << " headings"
-      << (cc.fromCache ? ", from the cache " + cc.cacheFile
-                       : cc.cacheFile.empty() ? std::string(", not cached")
-                                              : ", cached in " + cc.cacheFile);
+      << (cc.fromCache           ? ", from the cache " + cc.cacheFile
+          : cc.cacheFile.empty() ? std::string(", not cached")
+                                 : ", cached in " + cc.cacheFile);
     built.coefficientsSource = s.str();
   } else {
     try {

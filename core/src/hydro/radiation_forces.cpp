@@ -56,8 +56,7 @@ Vec6 RadiationMemoryForce::memoryForce(double t, const Vec6& nu) const {
   return -sum;
 }
 
-void RadiationMemoryForce::evaluate(const dynamics::StageContext& ctx,
-                                    dynamics::StageOutput& out) {
+void RadiationMemoryForce::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) {
   out.M.topLeftCorner<6, 6>() += m_Ainf;
   out.f.head<6>() += memoryForce(ctx.ship.t, ctx.ship.nuPerturbation());
 }

@@ -98,8 +98,8 @@ void applySpeedCorrections(Mat6& A, Mat6& B, double w, double U) {
   B(5, 3) = B0(5, 3) + U * A0(1, 3);
 }
 
-Vec6c solveMotions(const Mat6& mass, const Mat6& A, const Mat6& B, const Mat6& C,
-                   const Vec6c& X, double w, const std::array<bool, 6>& freeDofs) {
+Vec6c solveMotions(const Mat6& mass, const Mat6& A, const Mat6& B, const Mat6& C, const Vec6c& X,
+                   double w, const std::array<bool, 6>& freeDofs) {
   std::vector<int> idx;
   for (int i = 0; i < 6; ++i) {
     if (freeDofs[static_cast<std::size_t>(i)])

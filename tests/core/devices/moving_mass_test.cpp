@@ -3,11 +3,11 @@
 #include <cmath>
 #include <memory>
 
+#include "energy_test_ship.h"
 #include "seaway/case/case.h"
 #include "seaway/dynamics/build.h"
 #include "seaway/dynamics/simulator.h"
 #include "seaway/error.h"
-#include "energy_test_ship.h"
 #include "seaway_test.h"
 
 namespace seaway::devices {

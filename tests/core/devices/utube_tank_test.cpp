@@ -4,9 +4,9 @@
 #include <map>
 #include <memory>
 
+#include "energy_test_ship.h"
 #include "seaway/dynamics/simulator.h"
 #include "seaway/error.h"
-#include "energy_test_ship.h"
 #include "seaway_test.h"
 
 namespace seaway::devices {

@@ -8,9 +8,9 @@
 #include <functional>
 #include <vector>
 
+#include "seaway/dynamics/force_model.h"
 #include "seaway/error.h"
 #include "seaway/forces/fin_lattice.h"
-#include "seaway/dynamics/force_model.h"
 #include "seaway/forces/lifting_surface.h"
 #include "seaway/forces/lifting_surface_system.h"
 #include "seaway/forces/vortex_lattice.h"
@@ -88,10 +88,11 @@ TEST(FinLattice, SteadySlopeMatchesFullLattice) {
     for (int n = 0; n < 400; ++n)
       fin.step(inflowAt(5.0, alpha));
     const double stepped = fin.loads().cl / alpha;
-    std::printf("A = %.3f: full lattice %.4f, frozen wake steady %.4f, stepped %.4f, Helmbold "
-                "%.4f /rad\n",
-                shape.planform.aspectRatio(), full, steady, stepped,
-                forces::helmboldLiftSlope(shape.planform.aspectRatio()));
+    std::printf(
+        "A = %.3f: full lattice %.4f, frozen wake steady %.4f, stepped %.4f, Helmbold "
+        "%.4f /rad\n",
+        shape.planform.aspectRatio(), full, steady, stepped,
+        forces::helmboldLiftSlope(shape.planform.aspectRatio()));
     EXPECT_REL_NEAR(steady, full, 0.02);
     EXPECT_REL_NEAR(stepped, full, 0.02);
     // Induced drag: K&P's estimate from the downwash at the collocation points lies above the
@@ -129,8 +130,8 @@ TEST(FinLattice, RootWallIsTheHalfOfAWingOfTwiceTheSpan) {
   FinLattice free(fin, l, 5.0, 0.02, 0.0, false);
   free.solveSteady(inflowAt(5.0, alpha));
   const double slopeFree = free.loads().cl / alpha;
-  std::printf("root wall %.4f /rad, wing of twice the span %.4f, free root %.4f\n", slopeWall,
-              full, slopeFree);
+  std::printf("root wall %.4f /rad, wing of twice the span %.4f, free root %.4f\n", slopeWall, full,
+              slopeFree);
   EXPECT_REL_NEAR(slopeWall, full, 0.005);
   EXPECT_GT(slopeWall, 1.2 * slopeFree);
   // Stepping to the steady state gives the same.

@@ -24,8 +24,8 @@ TEST(LiftSlope, WhickerFehlnerAgainstHelmbold) {
     }
     EXPECT_LT(whickerFehlnerLiftSlope(a, 0.0, 0.9), wf) << "A = " << a;
     if (a > 0.25) {
-      EXPECT_GT(1.0 - wf / h, 1.0 - whickerFehlnerLiftSlope(a - 0.25, 0.0) /
-                                        helmboldLiftSlope(a - 0.25))
+      EXPECT_GT(1.0 - wf / h,
+                1.0 - whickerFehlnerLiftSlope(a - 0.25, 0.0) / helmboldLiftSlope(a - 0.25))
           << "A = " << a;
     }
   }

@@ -56,8 +56,8 @@ CoefficientDatabase hemisphereDatabase() {
   std::vector<double> w;
   for (int i = 1; i <= 30; ++i)
     w.push_back(0.2 * i);  // K a = w^2 / g up to 3.7
-  return makeDatabase(solveBem(wetted, w, {0.0, kPi / 4.0, kPi / 2.0, 3.0 * kPi / 4.0, kPi}, o), Mat6::Zero(), 1000.0,
-                      kGravity, 1.0);
+  return makeDatabase(solveBem(wetted, w, {0.0, kPi / 4.0, kPi / 2.0, 3.0 * kPi / 4.0, kPi}, o),
+                      Mat6::Zero(), 1000.0, kGravity, 1.0);
 }
 
 const CoefficientDatabase& hemisphere() {

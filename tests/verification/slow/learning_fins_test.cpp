@@ -40,20 +40,19 @@ TEST(LearningFins, NeuralControllerAgainstNoFinsAndTheConventionalLaw) {
                        ("seaway_boat45_weights_" + std::to_string(::getpid()) + ".txt");
   const Result none = run({"control.roll_stabiliser.mode=no_fins"});
   const Result conventional = run({"control.roll_stabiliser.mode=active_fins"});
-  const Result training =
-      run({"control.roll_stabiliser.network.weights_out=" + weights.string()});
+  const Result training = run({"control.roll_stabiliser.network.weights_out=" + weights.string()});
   ASSERT_TRUE(std::filesystem::exists(weights));
-  const Result trained =
-      run({"control.roll_stabiliser.network.weights_in=" + weights.string()});
+  const Result trained = run({"control.roll_stabiliser.network.weights_in=" + weights.string()});
   std::filesystem::remove(weights);
   const auto maxRoll = [](const Result& r) { return r.summary.stats.at("roll_deg").maxAbs; };
   const auto rmsRoll = [](const Result& r) { return r.summary.stats.at("roll_deg").rms(); };
-  std::printf("max roll: no fins %.2f deg, conventional %.2f, learning (first run) %.2f, "
-              "learning (trained) %.2f\n"
-              "rms roll: no fins %.2f deg, conventional %.2f, learning (first run) %.2f, "
-              "learning (trained) %.2f\n",
-              maxRoll(none), maxRoll(conventional), maxRoll(training), maxRoll(trained),
-              rmsRoll(none), rmsRoll(conventional), rmsRoll(training), rmsRoll(trained));
+  std::printf(
+      "max roll: no fins %.2f deg, conventional %.2f, learning (first run) %.2f, "
+      "learning (trained) %.2f\n"
+      "rms roll: no fins %.2f deg, conventional %.2f, learning (first run) %.2f, "
+      "learning (trained) %.2f\n",
+      maxRoll(none), maxRoll(conventional), maxRoll(training), maxRoll(trained), rmsRoll(none),
+      rmsRoll(conventional), rmsRoll(training), rmsRoll(trained));
   EXPECT_LE(maxRoll(trained), 0.7 * maxRoll(none));
   EXPECT_LT(maxRoll(trained), maxRoll(conventional));
   EXPECT_LE(trained.maxFin, 25.0 + 1e-9);

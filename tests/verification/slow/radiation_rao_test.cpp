@@ -31,8 +31,8 @@ double steadyAmplitude(const std::vector<double>& t, const std::vector<double>& 
 }
 
 TEST(RadiationMemory, TimeDomainMatchesFrequencyDomainRaos) {
-  const auto cache = std::filesystem::temp_directory_path() /
-                     ("seaway_rao_cache_" + std::to_string(::getpid()));
+  const auto cache =
+      std::filesystem::temp_directory_path() / ("seaway_rao_cache_" + std::to_string(::getpid()));
   setenv("SEAWAY_CACHE_DIR", cache.c_str(), 1);
   const std::string file = test::sourcePath("resources/cases/s175_head_seas_bem.yaml");
   const std::vector<std::string> coarse{"ship.hull.panels=500",
@@ -63,10 +63,9 @@ TEST(RadiationMemory, TimeDomainMatchesFrequencyDomainRaos) {
     hydro::CoefficientDatabase db = *built.coefficients;
     const auto raos = hydro::motionRaos(db, spec, {kPi});
     // The RAO at exactly w: solve at the interpolated coefficients.
-    const hydro::Vec6c xi = hydro::solveMotions(spec.mass, hydro::interpolateAddedMass(db, w),
-                                         hydro::interpolateDamping(db, w), spec.restoring,
-                                         hydro::interpolateExcitation(db, w, kPi), w,
-                                         spec.freeDofs);
+    const hydro::Vec6c xi = hydro::solveMotions(
+        spec.mass, hydro::interpolateAddedMass(db, w), hydro::interpolateDamping(db, w),
+        spec.restoring, hydro::interpolateExcitation(db, w, kPi), w, spec.freeDofs);
     EXPECT_FALSE(raos.empty());
     const double a = c.waves.amplitude;
     const auto t = rec.series("time_s");

@@ -118,24 +118,24 @@ enum class StabiliserMode { kNoFins, kFixedFins, kActiveFins, kForceFins, kRudde
 
 // The learning fin controller's settings (see control/neural_controller.h).
 struct NeuralControllerSpec {
-  std::vector<int> hidden{6};       // tanh units per hidden layer
-  double learningRate = 0.05;       // per controller sample, on the normalised gradient
-  double angleWeight = 0.2;         // weight of the roll angle against the rate in the cost
-  double angleScale = deg2rad(5.0); // input normalisation of the roll angle, rad
-  double rateScale = deg2rad(5.0);  // input normalisation of the roll rate, rad/s
-  double gradientClip = 1.0;        // largest weight-step length per sample
-  double initialScale = 0.1;        // initial weights uniform in +-initialScale / sqrt(fan-in)
+  std::vector<int> hidden{6};        // tanh units per hidden layer
+  double learningRate = 0.05;        // per controller sample, on the normalised gradient
+  double angleWeight = 0.2;          // weight of the roll angle against the rate in the cost
+  double angleScale = deg2rad(5.0);  // input normalisation of the roll angle, rad
+  double rateScale = deg2rad(5.0);   // input normalisation of the roll rate, rad/s
+  double gradientClip = 1.0;         // largest weight-step length per sample
+  double initialScale = 0.1;         // initial weights uniform in +-initialScale / sqrt(fan-in)
   std::uint32_t seed = 1;
-  bool learn = true;                // false: a trained network used as it is
-  std::string weightsIn;            // load before the run (resolved against the case folder)
-  std::string weightsOut;           // save at the end of the run
+  bool learn = true;       // false: a trained network used as it is
+  std::string weightsIn;   // load before the run (resolved against the case folder)
+  std::string weightsOut;  // save at the end of the run
 };
 
 struct StabiliserSpec {
   StabiliserMode mode = StabiliserMode::kFixedFins;
-  double finGain = 0.0;     // s: fin delta_c = -finGain p (active fins)
-  double forceGain = 0.0;   // N s: fin force = -forceGain p per fin (force-specified fins)
-  double rudderGain = 0.0;  // s: rudder delta_c += -rudderGain p (rudder roll stabilisation)
+  double finGain = 0.0;         // s: fin delta_c = -finGain p (active fins)
+  double forceGain = 0.0;       // N s: fin force = -forceGain p per fin (force-specified fins)
+  double rudderGain = 0.0;      // s: rudder delta_c += -rudderGain p (rudder roll stabilisation)
   NeuralControllerSpec neural;  // learning mode
 };
 

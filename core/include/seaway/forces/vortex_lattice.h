@@ -104,13 +104,13 @@ Vec3 vortexRingVelocity(const Vec3& p, const Vec3& p0, const Vec3& p1, const Vec
 // ringVertex(i, j + 1) -> (i, j) -> (i + 1, j) -> (i + 1, j + 1), so a positive circulation
 // gives lift along +z.
 struct LatticeGeometry {
-  int spanwise = 0;                // N
-  int chordwise = 0;               // M
-  double boundCore2 = 0.0;         // squared core radius at collocation points, m2
-  std::vector<Vec3> rings;         // (M + 1) x (N + 1) ring vertices
-  std::vector<Vec3> colloc;        // M x N collocation points
-  std::vector<Vec3> normal;        // M x N unit normals
-  std::vector<double> area;        // M x N panel areas, m2
+  int spanwise = 0;          // N
+  int chordwise = 0;         // M
+  double boundCore2 = 0.0;   // squared core radius at collocation points, m2
+  std::vector<Vec3> rings;   // (M + 1) x (N + 1) ring vertices
+  std::vector<Vec3> colloc;  // M x N collocation points
+  std::vector<Vec3> normal;  // M x N unit normals
+  std::vector<double> area;  // M x N panel areas, m2
   const Vec3& ringVertex(int i, int j) const {
     return rings[static_cast<std::size_t>(i * (spanwise + 1) + j)];
   }

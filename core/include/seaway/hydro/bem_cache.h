@@ -19,7 +19,7 @@ struct CachedCoefficients {
   CoefficientDatabase database;  // with the scattering part
   std::string cacheFile;         // empty when no cache folder could be used
   bool fromCache = false;
-  double solveSeconds = 0.0;     // wall time of the solve (0 when read from the cache)
+  double solveSeconds = 0.0;  // wall time of the solve (0 when read from the cache)
 };
 
 std::string bemCacheFolder();

@@ -41,11 +41,11 @@ struct ImpulseResponseOptions {
 };
 
 struct ImpulseResponse {
-  double dt = 0.0;                  // sampling interval of K
-  std::vector<Mat6> kernel;         // K(j dt), j = 0..n-1 (N s / m and consistent units)
-  Mat6 addedMassInfinite;           // the A_inf used (Ogilvie's unless direct is preferred)
-  Mat6 addedMassInfiniteOgilvie;    // A(omega) + (1/omega) int K sin, averaged over the band
-  Mat6 addedMassInfiniteSpread;     // largest deviation of one frequency's estimate from it
+  double dt = 0.0;                // sampling interval of K
+  std::vector<Mat6> kernel;       // K(j dt), j = 0..n-1 (N s / m and consistent units)
+  Mat6 addedMassInfinite;         // the A_inf used (Ogilvie's unless direct is preferred)
+  Mat6 addedMassInfiniteOgilvie;  // A(omega) + (1/omega) int K sin, averaged over the band
+  Mat6 addedMassInfiniteSpread;   // largest deviation of one frequency's estimate from it
   std::optional<Mat6> addedMassInfiniteDirect;
   double omegaMin = 0.0, omegaMax = 0.0;  // the solved band
 

@@ -42,12 +42,12 @@ class RadiationMemoryForce : public dynamics::ForceModel {
  private:
   Mat6 m_Ainf;
   double m_dt;
-  std::vector<Mat6> m_kHalf;   // K(j dt / 2), j = 0..2N+1
-  std::vector<Vec6> m_history; // ring buffer of nu at accepted steps
-  std::size_t m_head = 0;      // index of the newest sample
-  std::size_t m_count = 0;     // samples stored
-  double m_tLast = 0.0;        // time of the newest sample
-  std::size_t m_steps = 0;     // N: history steps inside the truncation
+  std::vector<Mat6> m_kHalf;    // K(j dt / 2), j = 0..2N+1
+  std::vector<Vec6> m_history;  // ring buffer of nu at accepted steps
+  std::size_t m_head = 0;       // index of the newest sample
+  std::size_t m_count = 0;      // samples stored
+  double m_tLast = 0.0;         // time of the newest sample
+  std::size_t m_steps = 0;      // N: history steps inside the truncation
 };
 
 class LinearScatteringForce : public dynamics::ForceModel {
@@ -55,8 +55,8 @@ class LinearScatteringForce : public dynamics::ForceModel {
   // Scattering per unit wave amplitude from the database's `scattering` table (for WAMIT
   // files, which hold totals, the model builder fills it as X - X_FK of the case's mesh).
   // Throws InputError when the table is missing.
-  LinearScatteringForce(const CoefficientDatabase& db, const waves::WaveField& waves,
-                        double speed, double course);
+  LinearScatteringForce(const CoefficientDatabase& db, const waves::WaveField& waves, double speed,
+                        double course);
   std::string name() const override { return "diffraction (linear scattering)"; }
   void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
   Vec6 force(double t) const;

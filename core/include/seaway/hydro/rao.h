@@ -40,10 +40,10 @@ Vec6c interpolateExcitation(const CoefficientDatabase& db, double omega, double 
                             bool scatteringOnly = false);
 
 struct RaoSpec {
-  Mat6 mass = Mat6::Zero();         // rigid-body mass matrix about the reference point
-  Mat6 restoring = Mat6::Zero();    // hydrostatic (and mooring) restoring
-  Mat6 extraDamping = Mat6::Zero(); // viscous roll damping and the like
-  double speed = 0.0;               // m/s
+  Mat6 mass = Mat6::Zero();          // rigid-body mass matrix about the reference point
+  Mat6 restoring = Mat6::Zero();     // hydrostatic (and mooring) restoring
+  Mat6 extraDamping = Mat6::Zero();  // viscous roll damping and the like
+  double speed = 0.0;                // m/s
   std::array<bool, 6> freeDofs{true, true, true, true, true, true};
 };
 
