@@ -3,11 +3,14 @@
 # the .deb with dpkg-deb -x (no root needed) and checks its contents: the programs run from
 # it (--version, a short case from the packaged samples), the desktop entry, icon and
 # AppStream metadata are in place and valid where the validators are installed.
-# usage: check_package.sh BUILD_DIR VERSION studio|no-studio
+# With a fourth argument `install` (as root, on a machine whose packages may change) it also
+# installs the .deb with dpkg -i, runs both programs from /usr/bin and removes the package.
+# usage: check_package.sh BUILD_DIR VERSION studio|no-studio [install]
 set -euo pipefail
 build=$1
 version=$2
 studio=$3
+install=${4:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -69,4 +72,19 @@ if [ "$studio" = studio ]; then
 fi
 grep -q '/bin/seaway$' "$work/tgz.list"
 grep -q '/share/seaway/cases/s175_roll_decay.yaml$' "$work/tgz.list"
+
+if [ "$install" = install ]; then
+  name=$(dpkg-deb -f "$deb" Package)
+  dpkg -i "$deb"
+  trap 'dpkg -r "$name" > /dev/null; rm -rf "$work"' EXIT
+  out=$(env -u DISPLAY /usr/bin/seaway --version)
+  echo "$out"
+  [ "$out" = "seaway $version" ]
+  if [ "$studio" = studio ]; then
+    out=$(env -u DISPLAY /usr/bin/seaway-studio --version)
+    echo "$out"
+    [ "$out" = "seaway-studio $version" ]
+  fi
+  echo "== installed with dpkg -i and removed"
+fi
 echo "== package OK"
