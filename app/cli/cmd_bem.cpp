@@ -13,6 +13,7 @@
 #include "seaway/hydro/bem.h"
 #include "seaway/hydro/wamit.h"
 #include "seaway/units.h"
+#include "seaway/waves/dispersion.h"
 
 namespace seaway::cli {
 namespace {
@@ -23,13 +24,15 @@ const char* kHelp =
     "                  [--lid] [--length L] [--rho RHO] [--no-symmetry] --out PREFIX\n"
     "\n"
     "Added mass, radiation damping and wave excitation (pressure integration) of the part of\n"
-    "the hull below the free surface, by a source panel method with the infinite-depth\n"
-    "free-surface Green function, written nondimensionally as WAMIT files PREFIX.1 (with the\n"
-    "zero- and infinite-frequency added mass as periods -1 and 0), PREFIX.3 and PREFIX.hst.\n"
+    "the hull below the free surface, by a source panel method with the free-surface Green\n"
+    "function of infinite or finite depth, written nondimensionally as WAMIT files PREFIX.1\n"
+    "(with the zero- and infinite-frequency added mass as periods -1 and 0; in finite depth\n"
+    "only the infinite one), PREFIX.3 and PREFIX.hst.\n"
     "\n"
     "  --hull SPEC      a mesh file or a generator (see seaway hydrostatics --help)\n"
     "  --draft T        draft from the lowest point of the hull (default: the mesh's z = 0)\n"
-    "  --depth H        water depth; only 'inf' (the default) is implemented\n"
+    "  --depth H        water depth (m, or with a unit), or 'inf' (the default); the hull\n"
+    "                   must lie above the bottom z = -H\n"
     "  --omega LIST     wave frequencies in rad/s\n"
     "  --periods LIST   wave periods in s (instead of --omega)\n"
     "  --headings LIST  wave directions in degrees (default 180)\n"
@@ -57,8 +60,16 @@ int runBem(Args& args) {
   args.finish();
 
   // Validate the options before meshing.
-  if (depthText != "inf")
-    throw InputError("finite water depth is not implemented; use --depth inf", "", 0, "--depth");
+  double depth = waves::kInfiniteDepth;
+  if (depthText != "inf" && depthText != "infinite") {
+    try {
+      depth = parseQuantity(depthText, Quantity::kLength);
+    } catch (const InputError& e) {
+      throw InputError(e.detail(), "", 0, "--depth");
+    }
+    if (!(depth > 0.0) || !std::isfinite(depth))
+      throw InputError("the depth must be positive (or 'inf')", "", 0, "--depth");
+  }
   if (omegaText.has_value() == periodText.has_value())
     throw InputError("give exactly one of --omega and --periods", "", 0, "--omega");
   std::vector<double> omegas;
@@ -95,6 +106,7 @@ int runBem(Args& args) {
   options.rho = rho;
   options.lid = lid;
   options.useSymmetry = !noSymmetry;
+  options.depth = depth;
   const hydro::BemResult result = hydro::solveBem(wetted, omegas, headings, options);
   geometry::HydrostaticsOptions hopts;
   hopts.rho = rho;

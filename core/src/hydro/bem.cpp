@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <tuple>
 
@@ -13,6 +14,7 @@
 
 #include "seaway/error.h"
 #include "seaway/geometry/clip.h"
+#include "seaway/hydro/green_finite_depth.h"
 
 namespace seaway::hydro {
 namespace {
@@ -45,17 +47,28 @@ struct Incident {
   Complex phi;
   Eigen::Vector3cd grad;
 };
-Incident incident(const Vec3& x, double k, double omega, double g, double beta) {
+Incident incident(const Vec3& x, double k, double omega, double g, double beta, double depth) {
   const double phase = k * (x.x() * std::cos(beta) + x.y() * std::sin(beta));
-  const Complex phi =
-      Complex(0.0, g / omega) * std::exp(k * x.z()) * std::exp(Complex(0.0, -phase));
+  // Z(z) and Z'(z)/k: e^{kz} in deep water; cosh k(z+h) / cosh kh and sinh k(z+h) / cosh kh
+  // in depth h, written with decaying exponentials.
+  double z = std::exp(k * x.z()), zz = z;
+  if (!waves::isDeepWater(depth)) {
+    const double b = std::exp(-k * (x.z() + 2.0 * depth));
+    const double den = 1.0 + std::exp(-2.0 * k * depth);
+    zz = (z - b) / den;
+    z = (z + b) / den;
+  }
+  const Complex e = Complex(0.0, g / omega) * std::exp(Complex(0.0, -phase));
+  const Complex phi = e * z;
   Eigen::Vector3cd grad;
-  grad << Complex(0.0, -k * std::cos(beta)) * phi, Complex(0.0, -k * std::sin(beta)) * phi, k * phi;
+  grad << Complex(0.0, -k * std::cos(beta)) * phi, Complex(0.0, -k * std::sin(beta)) * phi,
+      k * zz * e;
   return {phi, grad};
 }
 
-// LU factorisation and solve of a dense complex system by LAPACK; throws on a singular matrix.
-Eigen::MatrixXcd luSolve(Eigen::MatrixXcd a, Eigen::MatrixXcd b) {
+// LU factorisation (in place) and solve of a dense complex system by LAPACK (zgetrf once, then
+// zgetrs for all right-hand sides); throws on a singular matrix.
+Eigen::MatrixXcd luSolve(Eigen::MatrixXcd& a, Eigen::MatrixXcd b) {
   const int n = static_cast<int>(a.rows());
   std::vector<lapack_int> ipiv(static_cast<std::size_t>(n));
   lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, a.data(), n, ipiv.data());
@@ -69,7 +82,8 @@ Eigen::MatrixXcd luSolve(Eigen::MatrixXcd a, Eigen::MatrixXcd b) {
   return b;
 }
 
-// Lid on the interior waterplane: square cells of side h (in rows from y = 0 outwards) whose
+// Lid on the interior waterplane: square cells of side h (at most the mean waterline edge
+// length; in rows from y = 0 outwards) whose
 // centres lie inside the waterline, at z = -depthFraction h, normal up. Only y > 0 with
 // `halfOnly`.
 std::vector<Panel> lidPanels(const geometry::Mesh& wetted, double h, double depthFraction,
@@ -97,7 +111,15 @@ std::vector<Panel> lidPanels(const geometry::Mesh& wetted, double h, double dept
     return in;
   };
   std::vector<Panel> out;
-  if (edges.empty() || !(h > 0.0))
+  if (edges.empty())
+    return out;
+  // Cells as long as the waterline panels (on a mesh graded towards the surface these are
+  // the ones that resolve the shortest waves), at most the mean panel size h.
+  double edgeLength = 0.0;
+  for (const auto& [a, b] : edges)
+    edgeLength += (b - a).norm() / double(edges.size());
+  h = std::min(h, edgeLength);
+  if (!(h > 0.0))
     return out;
   const geometry::BoundingBox box = wetted.bounds();
   const int nx = std::max(1, int(std::ceil(box.extent().x() / h)));
@@ -109,7 +131,11 @@ std::vector<Panel> lidPanels(const geometry::Mesh& wetted, double h, double dept
   for (int i = 0; i < nx; ++i) {
     for (int j = halfOnly ? 0 : -ny; j < ny; ++j) {
       const double x0 = box.min.x() + i * hx, y0 = j * hy;
-      if (!inside(x0 + 0.5 * hx, y0 + 0.5 * hy))
+      // Whole cells only: a cell reaching past the waterline would put sources in the fluid.
+      // The y = 0 corners of the half lid are tested just off the symmetry plane.
+      const double yl = halfOnly && j == 0 ? 1e-9 * hy : y0;
+      if (!inside(x0, yl) || !inside(x0 + hx, yl) || !inside(x0 + hx, y0 + hy) ||
+          !inside(x0, y0 + hy))
         continue;
       const Vec3 v[4] = {Vec3(x0, y0, z), Vec3(x0 + hx, y0, z), Vec3(x0 + hx, y0 + hy, z),
                          Vec3(x0, y0 + hy, z)};
@@ -175,12 +201,15 @@ geometry::Mesh wettedSurface(const geometry::Mesh& hull) {
 BemSolver::BemSolver(const geometry::Mesh& wetted, const BemOptions& options) : m_options(options) {
   if (wetted.empty())
     throw InputError("bem: the wetted mesh has no panels", "", 0, "hull");
-  if (!waves::isDeepWater(options.depth))
-    throw InputError("bem: finite water depth is not implemented (use infinite depth)", "", 0,
-                     "depth");
+  if (!(options.depth > 0.0))
+    throw InputError("bem: the water depth must be positive", "", 0, "depth");
   const double size = std::max(1.0, wetted.bounds().extent().norm());
   if (wetted.bounds().max.z() > 1e-9 * size)
     throw InputError("bem: the wetted mesh reaches above z = 0", "", 0, "hull");
+  if (!waves::isDeepWater(options.depth) && wetted.bounds().min.z() < -options.depth - 1e-9 * size)
+    throw InputError("bem: the wetted mesh reaches below the bottom z = -" +
+                         std::to_string(options.depth) + " m",
+                     "", 0, "depth");
   std::vector<Panel> all;
   for (std::size_t i = 0; i < wetted.faceCount(); ++i) {
     const geometry::Face& f = wetted.faces()[i];
@@ -242,6 +271,10 @@ BemSolver::BemSolver(const geometry::Mesh& wetted, const BemOptions& options) : 
   }
 }
 
+bool BemSolver::finiteDepth() const {
+  return !waves::isDeepWater(m_options.depth);
+}
+
 BemSolver::Influence BemSolver::assemble(double waveNumber) const {
   const int n = unknowns();
   const int systems = m_symmetric ? 2 : 1;
@@ -251,13 +284,27 @@ BemSolver::Influence BemSolver::assemble(double waveNumber) const {
     inf.s[sIdx].resize(n, n);
   }
   const double c = 1.0 / (4.0 * kPi);
-  // Rows in parallel: each row evaluates its field point against every source panel.
+  const bool finite = finiteDepth();
+  if (finite && waveNumber == 0.0)
+    throw Error("panel method: the omega -> 0 limit is not computed in finite depth");
+  std::optional<FiniteDepthGreen> green;
+  if (finite && std::isfinite(waveNumber))
+    green.emplace(waveNumber, m_options.depth);
+  auto influence = [&](const Vec3& x, const Panel& p, bool self) {
+    if (!finite)
+      return panelInfluence(x, p, waveNumber, self);
+    if (green)
+      return panelInfluenceFiniteDepth(x, p, *green, self);
+    return panelInfluenceInfiniteFrequency(x, p, m_options.depth, self);
+  };
+  // Columns in parallel: each source panel against every field point, so that the four
+  // column-major matrices are written contiguously.
 #pragma omp parallel for schedule(dynamic, 8)
-  for (int i = 0; i < n; ++i) {
-    const Vec3& x = m_panels[i].centroid;
-    const Vec3& ni = m_panels[i].normal;
-    for (int j = 0; j < n; ++j) {
-      const PanelInfluence d = panelInfluence(x, m_panels[j], waveNumber, i == j);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const Vec3& x = m_panels[i].centroid;
+      const Vec3& ni = m_panels[i].normal;
+      const PanelInfluence d = influence(x, m_panels[j], i == j);
       const Complex dn(ni.dot(d.gradRe), ni.dot(d.gradIm));
       // Jump +1/2 on the hull (fluid side); -1/2 on the lid (interior side, below it).
       const double diag = i == j ? (i < m_hullPanels ? 0.5 : -0.5) : 0.0;
@@ -266,7 +313,7 @@ BemSolver::Influence BemSolver::assemble(double waveNumber) const {
         inf.s[0](i, j) = -c * d.s;
         continue;
       }
-      const PanelInfluence m = panelInfluence(x, m_mirrors[j], waveNumber, false);
+      const PanelInfluence m = influence(x, m_mirrors[j], false);
       const Complex mn(ni.dot(m.gradRe), ni.dot(m.gradIm));
       inf.a[0](i, j) = diag - c * (dn + mn);
       inf.a[1](i, j) = diag - c * (dn - mn);
@@ -279,30 +326,27 @@ BemSolver::Influence BemSolver::assemble(double waveNumber) const {
 
 namespace {
 
-// Radiation potentials of the six modes on the solved panels, from the influence matrices.
-template <class Panels, class Inf>
-Eigen::MatrixXcd radiationPotentials(const Panels& panels, int hullPanels, const Inf& inf,
-                                     bool symmetric, const Vec3& ref) {
-  const int n = static_cast<int>(panels.size());
-  Eigen::MatrixXcd phi(n, 6);
-  for (int sIdx = 0; sIdx < (symmetric ? 2 : 1); ++sIdx) {
-    std::vector<int> modes;
-    for (int k = 0; k < 6; ++k) {
-      if (!symmetric || kModeParity[k] == (sIdx == 0 ? 1 : -1))
-        modes.push_back(k);
-    }
-    Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(n, static_cast<int>(modes.size()));
-    for (int i = 0; i < hullPanels; ++i) {
-      const Vec6 gn = generalisedNormal(panels[i].centroid, panels[i].normal, ref);
-      for (std::size_t m = 0; m < modes.size(); ++m)
-        rhs(i, int(m)) = gn[modes[m]];
-    }
-    const Eigen::MatrixXcd sigma = luSolve(inf.a[sIdx], rhs);
-    const Eigen::MatrixXcd p = inf.s[sIdx] * sigma;
-    for (std::size_t m = 0; m < modes.size(); ++m)
-      phi.col(modes[m]) = p.col(int(m));
+// The modes of one system: all six, or those of its parity under y -> -y with symmetry.
+std::vector<int> systemModes(bool symmetric, int sIdx) {
+  std::vector<int> modes;
+  for (int k = 0; k < 6; ++k) {
+    if (!symmetric || kModeParity[k] == (sIdx == 0 ? 1 : -1))
+      modes.push_back(k);
   }
-  return phi;
+  return modes;
+}
+
+// Radiation right-hand sides (generalised normals of the system's modes) on the hull panels.
+template <class Panels>
+Eigen::MatrixXcd radiationRhs(const Panels& panels, int rows, int hullPanels,
+                              const std::vector<int>& modes, const Vec3& ref) {
+  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(rows, static_cast<int>(modes.size()));
+  for (int i = 0; i < hullPanels; ++i) {
+    const Vec6 gn = generalisedNormal(panels[i].centroid, panels[i].normal, ref);
+    for (std::size_t m = 0; m < modes.size(); ++m)
+      rhs(i, int(m)) = gn[modes[m]];
+  }
+  return rhs;
 }
 
 }  // namespace
@@ -313,17 +357,17 @@ Mat6 BemSolver::addedMassLimit(bool infinite) const {
   // image and spoils the solve (S175 A55(inf) 31 % high with it).
   Influence inf = assemble(infinite ? std::numeric_limits<double>::infinity() : 0.0);
   const int nb = m_hullPanels;
-  if (nb < unknowns()) {
-    for (int sIdx = 0; sIdx < (m_symmetric ? 2 : 1); ++sIdx) {
-      inf.a[static_cast<std::size_t>(sIdx)] =
-          inf.a[static_cast<std::size_t>(sIdx)].topLeftCorner(nb, nb).eval();
-      inf.s[static_cast<std::size_t>(sIdx)] =
-          inf.s[static_cast<std::size_t>(sIdx)].topLeftCorner(nb, nb).eval();
-    }
+  Eigen::MatrixXcd phi(nb, 6);
+  for (int sIdx = 0; sIdx < (m_symmetric ? 2 : 1); ++sIdx) {
+    const auto u = static_cast<std::size_t>(sIdx);
+    Eigen::MatrixXcd a = inf.a[u].topLeftCorner(nb, nb);
+    const std::vector<int> modes = systemModes(m_symmetric, sIdx);
+    const Eigen::MatrixXcd sigma =
+        luSolve(a, radiationRhs(m_panels, nb, nb, modes, m_options.referencePoint));
+    const Eigen::MatrixXcd p = inf.s[u].topLeftCorner(nb, nb) * sigma;
+    for (std::size_t m = 0; m < modes.size(); ++m)
+      phi.col(modes[m]) = p.col(int(m));
   }
-  const std::vector<Panel> hull(m_panels.begin(), m_panels.begin() + nb);
-  const Eigen::MatrixXcd phi =
-      radiationPotentials(hull, nb, inf, m_symmetric, m_options.referencePoint);
   Mat6 a = Mat6::Zero();
   for (int i = 0; i < m_hullPanels; ++i) {
     const Panel& p = m_panels[i];
@@ -343,15 +387,66 @@ BemFrequency BemSolver::solve(double omega, const std::vector<double>& headings)
     throw InputError("bem: frequencies must be positive", "", 0, "omega");
   BemFrequency out;
   out.omega = omega;
-  const double k = omega * omega / m_options.g;
+  const double nu = omega * omega / m_options.g;
+  const double k = waves::waveNumber(omega, m_options.depth, m_options.g);
   out.waveNumber = k;
   const double rho = m_options.rho;
   const Vec3& ref = m_options.referencePoint;
-  const Influence inf = assemble(k);
+  Influence inf = assemble(nu);
   const int n = unknowns();
-  const Eigen::MatrixXcd phi = radiationPotentials(m_panels, m_hullPanels, inf, m_symmetric, ref);
-  // Added mass and damping from the radiation pressure (bem.h), on the hull panels.
   const int nb = m_hullPanels;
+  const int nh = static_cast<int>(headings.size());
+  const int sides = m_symmetric ? 2 : 1;
+  // Incident waves on the panels and their mirrors, and the diffraction right-hand sides
+  // -dphi0/dn (split into symmetric and antisymmetric parts with symmetry).
+  std::vector<std::vector<Incident>> inc(static_cast<std::size_t>(sides));
+  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(n, nh);
+  Eigen::MatrixXcd rhsMirror = Eigen::MatrixXcd::Zero(n, nh);
+  for (int s = 0; s < sides; ++s)
+    inc[s].resize(std::size_t(n) * nh);
+  for (int h = 0; h < nh; ++h) {
+    for (int i = 0; i < nb; ++i) {
+      for (int s = 0; s < sides; ++s) {
+        const Panel& p = s == 0 ? m_panels[i] : m_mirrors[i];
+        const Incident w =
+            incident(p.centroid, k, omega, m_options.g, headings[h], m_options.depth);
+        inc[s][std::size_t(h) * n + i] = w;
+        const Complex dn = -(w.grad.dot(p.normal.cast<Complex>()));
+        (s == 0 ? rhs : rhsMirror)(i, h) = dn;
+      }
+    }
+  }
+  // One factorisation per system for the radiation modes and the headings together.
+  Eigen::MatrixXcd phi(n, 6), phi7(n, nh), phi7Mirror(n, nh);
+  std::array<Eigen::MatrixXcd, 2> diffraction;
+  for (int sIdx = 0; sIdx < sides; ++sIdx) {
+    const auto u = static_cast<std::size_t>(sIdx);
+    const std::vector<int> modes = systemModes(m_symmetric, sIdx);
+    const int nm = static_cast<int>(modes.size());
+    Eigen::MatrixXcd b(n, nm + nh);
+    b.leftCols(nm) = radiationRhs(m_panels, n, nb, modes, ref);
+    if (m_symmetric) {
+      if (sIdx == 0) {
+        b.rightCols(nh) = 0.5 * (rhs + rhsMirror);
+      } else {
+        b.rightCols(nh) = 0.5 * (rhs - rhsMirror);
+      }
+    } else {
+      b.rightCols(nh) = rhs;
+    }
+    const Eigen::MatrixXcd sigma = luSolve(inf.a[u], std::move(b));
+    const Eigen::MatrixXcd p = inf.s[u] * sigma;
+    for (int m = 0; m < nm; ++m)
+      phi.col(modes[std::size_t(m)]) = p.col(m);
+    diffraction[u] = p.rightCols(nh);
+  }
+  if (m_symmetric) {
+    phi7 = diffraction[0] + diffraction[1];
+    phi7Mirror = diffraction[0] - diffraction[1];
+  } else {
+    phi7 = diffraction[0];
+  }
+  // Added mass and damping from the radiation pressure (bem.h), on the hull panels.
   for (int i = 0; i < nb; ++i) {
     const Panel& p = m_panels[i];
     const Vec6 gn = generalisedNormal(p.centroid, p.normal, ref);
@@ -364,35 +459,7 @@ BemFrequency BemSolver::solve(double omega, const std::vector<double>& headings)
       }
     }
   }
-  // Diffraction: one right-hand side per heading (split into its symmetric and antisymmetric
-  // parts with symmetry), then pressure integration and the Haskind relation.
-  const int nh = static_cast<int>(headings.size());
-  const int sides = m_symmetric ? 2 : 1;
-  std::vector<std::vector<Incident>> inc(static_cast<std::size_t>(sides));
-  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(n, nh);
-  Eigen::MatrixXcd rhsMirror = Eigen::MatrixXcd::Zero(n, nh);
-  for (int s = 0; s < sides; ++s)
-    inc[s].resize(std::size_t(n) * nh);
-  for (int h = 0; h < nh; ++h) {
-    for (int i = 0; i < nb; ++i) {
-      for (int s = 0; s < sides; ++s) {
-        const Panel& p = s == 0 ? m_panels[i] : m_mirrors[i];
-        const Incident w = incident(p.centroid, k, omega, m_options.g, headings[h]);
-        inc[s][std::size_t(h) * n + i] = w;
-        const Complex dn = -(w.grad.dot(p.normal.cast<Complex>()));
-        (s == 0 ? rhs : rhsMirror)(i, h) = dn;
-      }
-    }
-  }
-  Eigen::MatrixXcd phi7(n, nh), phi7Mirror(n, nh);
-  if (m_symmetric) {
-    const Eigen::MatrixXcd ps = inf.s[0] * luSolve(inf.a[0], 0.5 * (rhs + rhsMirror));
-    const Eigen::MatrixXcd pa = inf.s[1] * luSolve(inf.a[1], 0.5 * (rhs - rhsMirror));
-    phi7 = ps + pa;
-    phi7Mirror = ps - pa;
-  } else {
-    phi7 = inf.s[0] * luSolve(inf.a[0], rhs);
-  }
+  // Excitation by pressure integration and by the Haskind relation.
   const Complex iwr(0.0, omega * rho);
   for (int h = 0; h < nh; ++h) {
     Vec6c fk = Vec6c::Zero(), sc = Vec6c::Zero(), hk = Vec6c::Zero();
@@ -427,7 +494,8 @@ BemResult solveBem(const geometry::Mesh& wetted, const std::vector<double>& omeg
   r.panels = solver.panels();
   r.unknowns = solver.unknowns();
   r.symmetric = solver.symmetric();
-  r.addedMassZero = solver.addedMassLimit(false);
+  if (!solver.finiteDepth())
+    r.addedMassZero = solver.addedMassLimit(false);
   r.addedMassInfinite = solver.addedMassLimit(true);
   for (double w : omegas)
     r.frequencies.push_back(solver.solve(w, headings));

@@ -15,7 +15,7 @@
 namespace seaway::hydro {
 namespace {
 
-constexpr const char* kMagic = "seaway-bem-cache 2";
+constexpr const char* kMagic = "seaway-bem-cache 3";
 
 struct Fnv {
   std::uint64_t h = 1469598103934665603ull;
@@ -79,10 +79,17 @@ bool readCache(const std::string& path, const std::string& key, CoefficientDatab
   db.headings.resize(nh);
   for (double& h : db.headings)
     in >> h;
+  // The omega -> 0 limit is absent in finite depth.
+  int hasZero = 0;
+  in >> word >> hasZero;
+  if (word != "zero")
+    return false;
   Mat6 a0, ainf;
   if (!readMat(in, a0) || !readMat(in, ainf))
     return false;
-  db.addedMassZero = a0;
+  db.addedMassZero.reset();
+  if (hasZero == 1)
+    db.addedMassZero = a0;
   db.addedMassInfinite = ainf;
   db.addedMass.resize(nw);
   db.damping.resize(nw);
@@ -107,7 +114,7 @@ void writeCache(const std::string& path, const std::string& key, const Coefficie
   o << "\nheadings " << db.headings.size();
   for (double h : db.headings)
     o << ' ' << h;
-  o << '\n';
+  o << "\nzero " << (db.addedMassZero ? 1 : 0) << '\n';
   writeMat(o, db.addedMassZero.value_or(Mat6::Zero()));
   writeMat(o, db.addedMassInfinite.value_or(Mat6::Zero()));
   for (std::size_t i = 0; i < db.omegas.size(); ++i) {

@@ -91,6 +91,8 @@ void loadRadiationCoefficients(const Case& c, BuiltModel& built) {
     o.g = m.g;
     o.referencePoint = ref;
     o.lid = rad.lid;
+    // The case's water depth (waves.depth; infinite unless given).
+    o.depth = c.waves.depth;
     std::vector<double> headings;
     const int nh = static_cast<int>(std::lround(2.0 * kPi / rad.headingStep));
     for (int j = 0; j < nh; ++j)

@@ -95,13 +95,16 @@ TEST(Bem, FrequencyLimits) {
   const BemResult& r = coarse();
   const double mass = 1000.0 * 2.0 / 3.0 * kPi;
   EXPECT_NEAR(r.addedMassInfinite(2, 2) / mass, 0.5, 0.04);
-  EXPECT_GT(r.addedMassZero(2, 2), r.frequencies[0].addedMass(2, 2));
+  ASSERT_TRUE(r.addedMassZero.has_value());
+  EXPECT_GT((*r.addedMassZero)(2, 2), r.frequencies[0].addedMass(2, 2));
 }
 
-TEST(Bem, RejectsFiniteDepthAndDryMeshes) {
+TEST(Bem, RejectsHullsBelowTheBottomAndDryMeshes) {
   const geometry::Mesh wetted = wettedSurface(geometry::makeHemisphere(1.0, 100));
   BemOptions o;
-  o.depth = 10.0;
+  o.depth = 0.8;
+  EXPECT_THROW(BemSolver(wetted, o), InputError);
+  o.depth = -1.0;
   EXPECT_THROW(BemSolver(wetted, o), InputError);
   EXPECT_THROW(BemSolver(geometry::makeSphere(1.0, 100), BemOptions{}), InputError);
 }

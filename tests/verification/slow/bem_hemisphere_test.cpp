@@ -49,17 +49,16 @@ TEST(BemHemisphere, HulmeHeaveConvergesWithRefinement) {
   const HulmeErrors coarse = hulmeErrors(500);
   const HulmeErrors fine = hulmeErrors(2000);
   ASSERT_EQ(coarse.k.size(), fine.k.size());
-  double sumCoarse = 0.0, sumFine = 0.0;
   for (std::size_t i = 0; i < fine.k.size(); ++i) {
-    sumCoarse += coarse.errA[i] + coarse.errB[i];
-    sumFine += fine.errA[i] + fine.errB[i];
-    // Measured on 1936 panels (968 solved): A33 within 2.5 % everywhere; B33 within 2 % up
-    // to K = 2 and within 6 % to K = 3, where B33 is small.
-    EXPECT_LT(fine.errA[i], 0.025) << "K = " << fine.k[i];
-    EXPECT_LT(fine.errB[i], fine.k[i] <= 2.0 ? 0.02 : 0.06) << "K = " << fine.k[i];
+    // Measured on 1936 panels (968 solved, the issue allows 2,000 on the half): A33 within
+    // 1.42 % and B33 within 1.06 % for 0.1 <= K <= 3; on 484 panels 2.3 % and 3.1 %.
+    EXPECT_LT(fine.errA[i], 0.02) << "K = " << fine.k[i];
+    EXPECT_LT(fine.errB[i], 0.03) << "K = " << fine.k[i];
     EXPECT_LT(fine.errHaskind[i], 0.02) << "K = " << fine.k[i];
+    // The error falls with refinement at every K.
+    EXPECT_LT(fine.errA[i], 0.8 * coarse.errA[i]) << "K = " << fine.k[i];
+    EXPECT_LT(fine.errB[i], 0.8 * coarse.errB[i]) << "K = " << fine.k[i];
   }
-  EXPECT_LT(sumFine, 0.7 * sumCoarse);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 #pragma once
-// Frequency-domain panel method (linear potential flow, zero speed, infinite depth): radiation
-// in the 6 rigid-body modes and diffraction of regular waves, by a distribution of
+// Frequency-domain panel method (linear potential flow, zero speed, infinite or finite depth):
+// radiation in the 6 rigid-body modes and diffraction of regular waves, by a distribution of
 // constant-strength sources over the mean wetted surface (Hess & Smith 1964; the free-surface
-// Green function of green.h).
+// Green functions of green.h and green_finite_depth.h).
 //
 // Source formulation, for each panel i with normal n_i out of the body (into the water):
 //   phi(x) = -(1/4 pi) int sigma G dS,
@@ -15,7 +15,8 @@
 //
 // Time dependence e^{+i omega t} (WAMIT). Incident wave of unit amplitude travelling at beta
 // from the x axis (frames.h): eta = e^{i(omega t - k(x cos beta + y sin beta))},
-// phi0 = (i g / omega) e^{kz} e^{-ik(x cos beta + y sin beta)}.
+// phi0 = (i g / omega) Z(z) e^{-ik(x cos beta + y sin beta)}, Z = e^{kz} in deep water and
+// cosh k(z+h) / cosh kh in depth h (k tanh kh = omega^2/g).
 // Radiation force in mode k from motion x_j e^{i omega t}: F_k = (omega^2 A_kj - i omega B_kj)
 // x_j with A_kj = -rho Re int phi_j n_k dS, B_kj = rho omega Im int phi_j n_k dS (Newman 1977,
 // "Marine Hydrodynamics", eqs. 6.155-6.157).
@@ -23,6 +24,7 @@
 // (Froude-Krylov + scattering), and by the Haskind relation
 // X_k = i omega rho int (phi0 n_k - phi_k dphi0/dn) dS (Newman 1977, eq. 6.172).
 #include <complex>
+#include <optional>
 #include <vector>
 
 #include "seaway/frames.h"
@@ -37,7 +39,9 @@ using Vec6c = Eigen::Matrix<std::complex<double>, 6, 1>;
 struct BemOptions {
   double rho = kRhoSeaWater;  // kg/m3
   double g = kGravity;        // m/s2
-  // Water depth (m); only infinite depth is implemented.
+  // Water depth (m): infinite, or finite with the body above the bottom z = -depth. In finite
+  // depth the omega -> 0 limit is not computed (a floating body's heave added mass grows
+  // without bound there, logarithmically, as the flow spreads through a layer).
   double depth = waves::kInfiniteDepth;
   // Point about which the rotational modes and moments are taken (body frame).
   Vec3 referencePoint = Vec3::Zero();
@@ -53,7 +57,7 @@ struct BemOptions {
 // Coefficients at one wave frequency.
 struct BemFrequency {
   double omega = 0.0;       // rad/s
-  double waveNumber = 0.0;  // k = omega^2 / g
+  double waveNumber = 0.0;  // k: omega^2 / g in deep water, k tanh kh = omega^2 / g in depth h
   Mat6 addedMass = Mat6::Zero();
   Mat6 damping = Mat6::Zero();
   // Per heading: excitation by pressure integration, its Froude-Krylov and scattering parts,
@@ -67,7 +71,8 @@ struct BemFrequency {
 struct BemResult {
   std::vector<double> headings;  // rad
   std::vector<BemFrequency> frequencies;
-  Mat6 addedMassZero = Mat6::Zero();      // omega -> 0 (rigid free surface, dphi/dz = 0)
+  // omega -> 0 (rigid free surface, dphi/dz = 0); infinite depth only.
+  std::optional<Mat6> addedMassZero;
   Mat6 addedMassInfinite = Mat6::Zero();  // omega -> infinity (phi = 0 on z = 0)
   int panels = 0;                         // wetted panels of the whole body
   int unknowns = 0;                       // per solve (half the panels with symmetry)
@@ -81,12 +86,14 @@ geometry::Mesh wettedSurface(const geometry::Mesh& hull);
 // Solver on a fixed wetted mesh; each solve() assembles and factors at one frequency.
 class BemSolver {
  public:
-  // Throws InputError if the mesh is empty, reaches above z = 0, or the depth is finite.
+  // Throws InputError if the mesh is empty, reaches above z = 0 or below the bottom.
   BemSolver(const geometry::Mesh& wetted, const BemOptions& options);
   // Coefficients at omega (> 0) for the headings (rad).
   BemFrequency solve(double omega, const std::vector<double>& headings) const;
-  // Added mass in the limits omega -> 0 (infinite = false) and omega -> infinity.
+  // Added mass in the limits omega -> 0 (infinite = false; deep water only, Error otherwise)
+  // and omega -> infinity.
   Mat6 addedMassLimit(bool infinite) const;
+  bool finiteDepth() const;
   int unknowns() const { return static_cast<int>(m_panels.size()); }
   // Hull panels of the whole body (the lid not counted).
   int panels() const { return m_hullPanels * (m_symmetric ? 2 : 1); }

@@ -1,0 +1,65 @@
+// The panel method in finite depth: the deep-water limit of the finite-depth solver and the
+// effect of a near bottom (the McCamy-Fuchs check is in slow/bem_mccamy_fuchs_test.cpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "seaway/error.h"
+#include "seaway/geometry/generators.h"
+#include "seaway/hydro/bem.h"
+#include "seaway_test.h"
+
+namespace seaway::hydro {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// A hemisphere in water 30 radii deep: the finite-depth solver gives the deep-water added mass,
+// damping and excitation, and its omega -> infinity limit (images in both planes) the
+// deep-water one.
+TEST(BemFiniteDepth, DeepWaterLimitOfTheFiniteDepthSolver) {
+  const geometry::Mesh wetted = wettedSurface(geometry::makeHemisphere(1.0, 500));
+  BemOptions deep;
+  deep.rho = 1000.0;
+  BemOptions finite = deep;
+  finite.depth = 30.0;
+  const BemSolver a(wetted, deep), b(wetted, finite);
+  for (double kk : {0.4, 1.0, 2.0}) {
+    const double w = std::sqrt(kk * deep.g);
+    const BemFrequency fa = a.solve(w, {0.0, kPi / 3.0});
+    const BemFrequency fb = b.solve(w, {0.0, kPi / 3.0});
+    SCOPED_TRACE(testing::Message() << "K a " << kk);
+    EXPECT_REL_NEAR(fb.addedMass(2, 2), fa.addedMass(2, 2), 0.005);
+    EXPECT_REL_NEAR(fb.damping(2, 2), fa.damping(2, 2), 0.005);
+    EXPECT_REL_NEAR(fb.addedMass(0, 0), fa.addedMass(0, 0), 0.005);
+    EXPECT_REL_NEAR(fb.damping(0, 0), fa.damping(0, 0), 0.005);
+    EXPECT_REL_NEAR(std::abs(fb.excitation[1][1]), std::abs(fa.excitation[1][1]), 0.005);
+    EXPECT_REL_NEAR(std::abs(fb.excitation[1][2]), std::abs(fa.excitation[1][2]), 0.005);
+  }
+  const Mat6 ia = a.addedMassLimit(true), ib = b.addedMassLimit(true);
+  EXPECT_REL_NEAR(ib(2, 2), ia(2, 2), 0.005);
+  EXPECT_REL_NEAR(ib(0, 0), ia(0, 0), 0.005);
+  EXPECT_THROW(b.addedMassLimit(false), Error);
+}
+
+// In shallow water the bottom raises the heave added mass of a hemisphere at omega -> infinity
+// (the flow squeezed between body and bottom), and a hull below the bottom is refused.
+TEST(BemFiniteDepth, BottomProximity) {
+  const geometry::Mesh wetted = wettedSurface(geometry::makeHemisphere(1.0, 500));
+  BemOptions deep;
+  deep.rho = 1000.0;
+  BemOptions shallow = deep;
+  shallow.depth = 1.25;
+  const double deepA = BemSolver(wetted, deep).addedMassLimit(true)(2, 2);
+  const double shallowA = BemSolver(wetted, shallow).addedMassLimit(true)(2, 2);
+  std::printf("A33(inf): deep %.1f, depth 1.25 a %.1f kg\n", deepA, shallowA);
+  EXPECT_GT(shallowA, 1.2 * deepA);
+  BemOptions tooShallow = deep;
+  tooShallow.depth = 0.9;
+  EXPECT_THROW(BemSolver(wetted, tooShallow), InputError);
+}
+
+}  // namespace
+}  // namespace seaway::hydro
