@@ -1,9 +1,17 @@
 // Panel-method timings: one frequency (assembly + LU + solves) against LAPACK's zgetrf alone
-// at the same number of unknowns, and the assembly cost per panel pair, on one and two
-// threads.
+// at the same number of unknowns, measured in the same benchmark (counter `ratio`), the
+// two-thread speed-up of a frequency (counter `speedup`), and the cost per panel pair.
+//
+//   build/tests/bem_bench --benchmark_filter='bmRatio|bmSpeedup|bmPanelPair'
+//
+// With symmetry a frequency solves two systems of N unknowns; `ratio` divides by one zgetrf
+// of N and `ratio_per_system` by two.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <dlfcn.h>
+
+#include <chrono>
 #include <cmath>
 #include <complex>
 #include <map>
@@ -16,27 +24,65 @@
 #include "seaway/geometry/generators.h"
 #include "seaway/hydro/bem.h"
 #include "seaway/hydro/green.h"
+#include "seaway/hydro/green_finite_depth.h"
 
 namespace {
 
 using namespace seaway;
 
-// Hemisphere of about `panels` faces, solved on its symmetric half.
-const hydro::BemSolver& solver(int panels) {
-  static std::map<int, hydro::BemSolver> cache;
-  auto it = cache.find(panels);
-  if (it == cache.end())
+// OpenBLAS's thread count (the pthread build ignores OpenMP's), when the library has it.
+void setBlasThreads(int n) {
+  using Fn = void (*)(int);
+  static const Fn fn = reinterpret_cast<Fn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  if (fn)
+    fn(n);
+}
+
+void setThreads(int n) {
+  omp_set_num_threads(n);
+  setBlasThreads(n);
+}
+
+// Hemisphere of about `panels` faces, solved on its symmetric half or whole.
+const hydro::BemSolver& solver(int panels, bool symmetric = true) {
+  static std::map<std::pair<int, bool>, hydro::BemSolver> cache;
+  // Build the Green function table before anything is timed.
+  benchmark::DoNotOptimize(hydro::waveTerm(1.0, -1.0));
+  auto it = cache.find({panels, symmetric});
+  if (it == cache.end()) {
+    hydro::BemOptions o;
+    o.useSymmetry = symmetric;
     it = cache
-             .emplace(panels,
-                      hydro::BemSolver(hydro::wettedSurface(geometry::makeHemisphere(1.0, panels)),
-                                       hydro::BemOptions{}))
+             .emplace(
+                 std::pair{panels, symmetric},
+                 hydro::BemSolver(hydro::wettedSurface(geometry::makeHemisphere(1.0, panels)), o))
              .first;
+  }
   return it->second;
+}
+
+double seconds(const std::chrono::steady_clock::time_point& t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// zgetrf of a random, diagonally dominant complex matrix of order n; seconds.
+double timeZgetrf(int n) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::complex<double>> a(std::size_t(n) * n);
+  for (auto& v : a)
+    v = {u(rng), u(rng)};
+  for (int i = 0; i < n; ++i)
+    a[std::size_t(i) * n + i] += double(n);
+  std::vector<lapack_int> ipiv(static_cast<std::size_t>(n));
+  const auto t0 = std::chrono::steady_clock::now();
+  benchmark::DoNotOptimize(LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, a.data(), n, ipiv.data()));
+  return seconds(t0);
 }
 
 // One frequency, six radiation modes and one heading.
 void bmFrequency(benchmark::State& state) {
-  omp_set_num_threads(int(state.range(1)));
+  setThreads(int(state.range(1)));
   const hydro::BemSolver& s = solver(int(state.range(0)));
   for (auto _ : state)
     benchmark::DoNotOptimize(s.solve(3.0, {0.0}));
@@ -51,24 +97,72 @@ BENCHMARK(bmFrequency)
     ->Args({6000, 2})
     ->Unit(benchmark::kMillisecond);
 
-// zgetrf alone on a random complex matrix of the same size as the symmetric solve (two
-// systems of `unknowns`).
+// zgetrf alone at the orders of the symmetric solves above (242, 968, 3042 unknowns).
 void bmZgetrf(benchmark::State& state) {
+  setThreads(int(state.range(1)));
   const int n = int(state.range(0));
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<std::complex<double>> a0(std::size_t(n) * n);
-  for (auto& v : a0)
-    v = {u(rng), u(rng)};
-  for (int i = 0; i < n; ++i)
-    a0[std::size_t(i) * n + i] += double(n);
-  std::vector<lapack_int> ipiv(static_cast<std::size_t>(n));
   for (auto _ : state) {
-    std::vector<std::complex<double>> a = a0;
-    benchmark::DoNotOptimize(LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, a.data(), n, ipiv.data()));
+    const double t = timeZgetrf(n);
+    state.SetIterationTime(t);
   }
 }
-BENCHMARK(bmZgetrf)->Arg(242)->Arg(968)->Arg(3042)->Unit(benchmark::kMillisecond);
+BENCHMARK(bmZgetrf)
+    ->Args({242, 1})
+    ->Args({968, 1})
+    ->Args({3042, 1})
+    ->Args({3042, 2})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+// A frequency against zgetrf at its N, both timed in each iteration: {panels, threads,
+// symmetric}.
+void bmRatio(benchmark::State& state) {
+  const int threads = int(state.range(1));
+  const bool symmetric = state.range(2) != 0;
+  setThreads(threads);
+  const hydro::BemSolver& s = solver(int(state.range(0)), symmetric);
+  double solveSum = 0.0, luSum = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(s.solve(3.0, {0.0}));
+    solveSum += seconds(t0);
+    luSum += timeZgetrf(s.unknowns());
+  }
+  const int systems = s.symmetric() ? 2 : 1;
+  state.counters["unknowns"] = s.unknowns();
+  state.counters["frequency_s"] = solveSum / double(state.iterations());
+  state.counters["zgetrf_s"] = luSum / double(state.iterations());
+  state.counters["ratio"] = solveSum / luSum;
+  state.counters["ratio_per_system"] = solveSum / (systems * luSum);
+}
+BENCHMARK(bmRatio)
+    ->Args({3000, 1, 0})
+    ->Args({3000, 2, 0})
+    ->Args({6000, 1, 1})
+    ->Args({6000, 2, 1})
+    ->Iterations(2)
+    ->Unit(benchmark::kSecond);
+
+// The same frequency on one and on two threads in each iteration: {panels}.
+void bmSpeedup(benchmark::State& state) {
+  const hydro::BemSolver& s = solver(int(state.range(0)));
+  double one = 0.0, two = 0.0;
+  for (auto _ : state) {
+    setThreads(1);
+    auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(s.solve(3.0, {0.0}));
+    one += seconds(t0);
+    setThreads(2);
+    t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(s.solve(3.0, {0.0}));
+    two += seconds(t0);
+  }
+  state.counters["unknowns"] = s.unknowns();
+  state.counters["one_thread_s"] = one / double(state.iterations());
+  state.counters["two_threads_s"] = two / double(state.iterations());
+  state.counters["speedup"] = one / two;
+}
+BENCHMARK(bmSpeedup)->Arg(2000)->Arg(6000)->Iterations(2)->Unit(benchmark::kSecond);
 
 // Influence of one panel on one field point (Rankine + image + wave part), ns per pair.
 void bmPanelPair(benchmark::State& state) {
@@ -81,6 +175,7 @@ void bmPanelPair(benchmark::State& state) {
     panels.push_back(hydro::makePanel(v.data(), m.faces()[i].size()));
   }
   const double k = 9.0 / kGravity;
+  benchmark::DoNotOptimize(hydro::waveTerm(1.0, -1.0));  // the table, before timing
   std::size_t pairs = 0;
   for (auto _ : state) {
     for (std::size_t i = 0; i < panels.size(); i += 7) {
@@ -93,6 +188,31 @@ void bmPanelPair(benchmark::State& state) {
   state.SetItemsProcessed(int64_t(pairs));
 }
 BENCHMARK(bmPanelPair)->Unit(benchmark::kMillisecond);
+
+// The same in water of depth 2 radii (hydro/green_finite_depth.h), nu a = 0.9.
+void bmPanelPairFiniteDepth(benchmark::State& state) {
+  const geometry::Mesh m = hydro::wettedSurface(geometry::makeHemisphere(1.0, 500));
+  std::vector<hydro::Panel> panels;
+  for (std::size_t i = 0; i < m.faceCount(); ++i) {
+    std::array<Vec3, 4> v{};
+    for (int k = 0; k < m.faces()[i].size(); ++k)
+      v[k] = m.vertices()[m.faces()[i].v[k]];
+    panels.push_back(hydro::makePanel(v.data(), m.faces()[i].size()));
+  }
+  const hydro::FiniteDepthGreen g(9.0 / kGravity, 2.0);
+  std::size_t pairs = 0;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < panels.size(); i += 7) {
+      for (std::size_t j = 0; j < panels.size(); ++j) {
+        benchmark::DoNotOptimize(
+            hydro::panelInfluenceFiniteDepth(panels[i].centroid, panels[j], g, i == j));
+        ++pairs;
+      }
+    }
+  }
+  state.SetItemsProcessed(int64_t(pairs));
+}
+BENCHMARK(bmPanelPairFiniteDepth)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -336,6 +336,20 @@ std::vector<int> systemModes(bool symmetric, int sIdx) {
   return modes;
 }
 
+// phi = S sigma for a few columns, by row blocks in parallel (a product this narrow is read
+// bound and Eigen runs it on one thread).
+Eigen::MatrixXcd potentials(const Eigen::MatrixXcd& s, const Eigen::MatrixXcd& sigma) {
+  const int n = static_cast<int>(s.rows());
+  Eigen::MatrixXcd p(n, sigma.cols());
+  constexpr int kBlock = 256;
+#pragma omp parallel for schedule(static)
+  for (int r0 = 0; r0 < n; r0 += kBlock) {
+    const int len = std::min(kBlock, n - r0);
+    p.middleRows(r0, len).noalias() = s.middleRows(r0, len) * sigma;
+  }
+  return p;
+}
+
 // Radiation right-hand sides (generalised normals of the system's modes) on the hull panels.
 template <class Panels>
 Eigen::MatrixXcd radiationRhs(const Panels& panels, int rows, int hullPanels,
@@ -435,7 +449,7 @@ BemFrequency BemSolver::solve(double omega, const std::vector<double>& headings)
       b.rightCols(nh) = rhs;
     }
     const Eigen::MatrixXcd sigma = luSolve(inf.a[u], std::move(b));
-    const Eigen::MatrixXcd p = inf.s[u] * sigma;
+    const Eigen::MatrixXcd p = potentials(inf.s[u], sigma);
     for (int m = 0; m < nm; ++m)
       phi.col(modes[std::size_t(m)]) = p.col(m);
     diffraction[u] = p.rightCols(nh);
