@@ -7,6 +7,8 @@
 #include <numbers>
 #include <vector>
 
+#include "seaway/hydro/bessel.h"
+
 namespace seaway::hydro {
 namespace {
 
@@ -123,8 +125,8 @@ struct GreenTable {
           v[0] = pv.value + std::log(rho - y);
           v[1] = i == 0 ? 0.0 : pv.dx + x / (rho * (rho - y));
         }
-        v[2] = -2.0 * kPi * std::exp(y) * std::cyl_bessel_j(0.0, x);
-        v[3] = 2.0 * kPi * std::exp(y) * std::cyl_bessel_j(1.0, x);
+        v[2] = -2.0 * kPi * std::exp(y) * besselJ0(x);
+        v[3] = 2.0 * kPi * std::exp(y) * besselJ1(x);
         node[std::size_t(i) * kTableNy + j] = v;
       }
     }
@@ -264,8 +266,8 @@ PvIntegral pvIntegralAsymptotic(double x, double y) {
   const double c = -y / rho;
   PvIntegral out;
   if (x >= 1.0) {
-    out.value = -kPi * std::exp(y) * std::cyl_neumann(0.0, x);
-    out.dx = kPi * std::exp(y) * std::cyl_neumann(1.0, x);
+    out.value = -kPi * std::exp(y) * besselY0(x);
+    out.dx = kPi * std::exp(y) * besselY1(x);
   }
   // Legendre polynomials P_n(c) and derivatives P_n'(c) by their recurrences.
   constexpr int kTerms = 40;
@@ -299,8 +301,8 @@ WaveTerm waveTermDirect(double x, double y) {
   const PvIntegral pv = pvIntegralDirect(x, y);
   const double rho = std::hypot(x, y);
   const double ey = std::exp(y);
-  const double j0 = std::cyl_bessel_j(0.0, x);
-  const double j1 = std::cyl_bessel_j(1.0, x);
+  const double j0 = besselJ0(x);
+  const double j1 = besselJ1(x);
   WaveTerm w;
   w.f = Complex(2.0 * pv.value, -2.0 * kPi * ey * j0);
   w.fx = Complex(2.0 * pv.dx, 2.0 * kPi * ey * j1);
@@ -322,8 +324,8 @@ WaveTerm waveTerm(double x, double y) {
   }
   const PvIntegral pv = pvIntegralAsymptotic(x, y);
   const double ey = std::exp(y);
-  const double j0 = ey > 1e-300 ? std::cyl_bessel_j(0.0, x) : 0.0;
-  const double j1 = ey > 1e-300 ? std::cyl_bessel_j(1.0, x) : 0.0;
+  const double j0 = ey > 1e-300 ? besselJ0(x) : 0.0;
+  const double j1 = ey > 1e-300 ? besselJ1(x) : 0.0;
   w.f = Complex(2.0 * pv.value, -2.0 * kPi * ey * j0);
   w.fx = Complex(2.0 * pv.dx, 2.0 * kPi * ey * j1);
   w.fy = Complex(2.0 * (pv.value + 1.0 / rho), -2.0 * kPi * ey * j0);

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "seaway/error.h"
+#include "seaway/hydro/bessel.h"
 #include "seaway/waves/dispersion.h"
 
 namespace seaway::hydro {
@@ -119,8 +120,8 @@ FiniteDepthGreen::FiniteDepthGreen(double nu, double depth) : m_nu(nu), m_h(dept
     const double r = ir * m_dr;
     std::vector<double> j0(m_k.size()), j1(m_k.size());
     for (std::size_t q = 0; q < m_k.size(); ++q) {
-      j0[q] = std::cyl_bessel_j(0.0, m_k[q] * r);
-      j1[q] = std::cyl_bessel_j(1.0, m_k[q] * r);
+      j0[q] = besselJ0(m_k[q] * r);
+      j1[q] = besselJ1(m_k[q] * r);
     }
     for (int is = 0; is < m_ns; ++is) {
       const Correction c = integrate(r, -4.0 * h + is * m_ds, j0, j1);
@@ -142,16 +143,16 @@ FiniteDepthGreen::Correction FiniteDepthGreen::integrate(double r, double s,
   // Residues (two simple poles) or the double-pole coefficients at nu.
   std::array<double, 3> rNu{}, rK0{}, c1{};
   if (m_poles == 2) {
-    const double jn0 = std::cyl_bessel_j(0.0, nu * r), jn1 = std::cyl_bessel_j(1.0, nu * r);
+    const double jn0 = besselJ0(nu * r), jn1 = besselJ1(nu * r);
     const double a = -2.0 * nu * std::exp(nu * s);  // (2 nu)^2 e^{nu sigma} / Dn(nu)
     rNu = {a * jn0, -a * nu * jn1, a * nu * jn0};
-    const double jk0 = std::cyl_bessel_j(0.0, k0 * r), jk1 = std::cyl_bessel_j(1.0, k0 * r);
+    const double jk0 = besselJ0(k0 * r), jk1 = besselJ1(k0 * r);
     const double e2 = std::exp(-2.0 * k0 * h);
     const double dnPrime = 1.0 - e2 + 2.0 * h * (k0 + nu) * e2;
     const double b = (k0 + nu) * (k0 + nu) * std::exp(k0 * s) * (1.0 + e2) / (2.0 * k0 * dnPrime);
     rK0 = {b * jk0, -b * k0 * jk1, b * k0 * jk0};
   } else if (m_poles == 1) {
-    const double jn0 = std::cyl_bessel_j(0.0, nu * r), jn1 = std::cyl_bessel_j(1.0, nu * r);
+    const double jn0 = besselJ0(nu * r), jn1 = besselJ1(nu * r);
     rNu = numerators(nu, jn0, jn1);
     // dN/dk at nu: d[(k+nu)^2 e^{k sigma}] = (2 (k+nu) + sigma (k+nu)^2) e^{k sigma};
     // X' = -R J1, -kR J0, J0 - kR J1.
@@ -193,8 +194,8 @@ FiniteDepthGreen::Correction FiniteDepthGreen::integrate(double r, double s,
 FiniteDepthGreen::Correction FiniteDepthGreen::correctionDirect(double r, double s) const {
   std::vector<double> j0(m_k.size()), j1(m_k.size());
   for (std::size_t q = 0; q < m_k.size(); ++q) {
-    j0[q] = std::cyl_bessel_j(0.0, m_k[q] * r);
-    j1[q] = std::cyl_bessel_j(1.0, m_k[q] * r);
+    j0[q] = besselJ0(m_k[q] * r);
+    j1[q] = besselJ1(m_k[q] * r);
   }
   return integrate(r, s, j0, j1);
 }
@@ -229,8 +230,8 @@ PointGreen FiniteDepthGreen::series(const Vec3& x, const Vec3& xi) const {
   const double e = 0.25 * m_a0 * (e1 + e2 + e3 + e4);
   const double ez = 0.25 * m_a0 * k0 * (e1 + e2 - e3 - e4);
   const double kr = k0 * r;
-  const double y0 = std::cyl_neumann(0.0, kr), y1 = std::cyl_neumann(1.0, kr);
-  const double j0 = std::cyl_bessel_j(0.0, kr), j1 = std::cyl_bessel_j(1.0, kr);
+  const double y0 = besselY0(kr), y1 = besselY1(kr);
+  const double j0 = besselJ0(kr), j1 = besselJ1(kr);
   double re = -2.0 * kPi * e * y0;
   double reR = 2.0 * kPi * e * k0 * y1;
   double reZ = -2.0 * kPi * ez * y0;
@@ -241,7 +242,7 @@ PointGreen FiniteDepthGreen::series(const Vec3& x, const Vec3& xi) const {
     const double kn = m_kn[n];
     if (kn * r > kSeriesReach)
       break;
-    const double k0n = std::cyl_bessel_k(0.0, kn * r), k1n = std::cyl_bessel_k(1.0, kn * r);
+    const double k0n = besselK0(kn * r), k1n = besselK1(kn * r);
     const double cz = std::cos(kn * (z + h)), sz = std::sin(kn * (z + h));
     const double cx = std::cos(kn * (zeta + h));
     re += 4.0 * m_cn[n] * cz * cx * k0n;
@@ -296,7 +297,7 @@ PointGreen FiniteDepthGreen::remainder(const Vec3& x, const Vec3& xi) const {
   const double e3 = std::exp(k0 * s[2]), e4 = std::exp(k0 * s[3]);
   const double e = 0.25 * m_a0 * (e1 + e2 + e3 + e4);
   const double ez = 0.25 * m_a0 * k0 * (e1 + e2 - e3 - e4);
-  const double j0 = std::cyl_bessel_j(0.0, k0 * r), j1 = std::cyl_bessel_j(1.0, k0 * r);
+  const double j0 = besselJ0(k0 * r), j1 = besselJ1(k0 * r);
   PointGreen g;
   g.value = Complex(value, -2.0 * kPi * e * j0);
   const Complex dRc(dR, 2.0 * kPi * e * k0 * j1);

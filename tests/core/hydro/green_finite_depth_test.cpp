@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "seaway/error.h"
+#include "seaway/hydro/bessel.h"
 
 namespace seaway::hydro {
 namespace {
@@ -116,6 +117,18 @@ TEST(FiniteDepthGreen, DeepWaterLimit) {
     EXPECT_NEAR(a.value.real(), expected.real(), 2e-4 * std::abs(expected));
     // (the deep-water function is tabulated too, to about 2e-5)
     EXPECT_NEAR(a.value.imag(), expected.imag(), 1e-4 * std::abs(expected));
+  }
+}
+
+// The fast Bessel functions against the standard library's.
+TEST(FiniteDepthGreen, BesselFunctions) {
+  for (double x = 0.01; x < 60.0; x += 0.0137) {
+    EXPECT_NEAR(besselJ0(x), std::cyl_bessel_j(0.0, x), 1e-13);
+    EXPECT_NEAR(besselJ1(x), std::cyl_bessel_j(1.0, x), 1e-13);
+    EXPECT_NEAR(besselY0(x), std::cyl_neumann(0.0, x), 1e-12 * (1.0 + std::abs(std::log(x))));
+    EXPECT_NEAR(besselY1(x), std::cyl_neumann(1.0, x), 1e-12 * (1.0 + 1.0 / x));
+    EXPECT_NEAR(besselK0(x) / std::cyl_bessel_k(0.0, x), 1.0, 2.2e-7);
+    EXPECT_NEAR(besselK1(x) / std::cyl_bessel_k(1.0, x), 1.0, 2.2e-7);
   }
 }
 
