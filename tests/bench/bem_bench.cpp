@@ -164,8 +164,8 @@ void bmSpeedup(benchmark::State& state) {
 }
 BENCHMARK(bmSpeedup)->Arg(2000)->Arg(6000)->Iterations(2)->Unit(benchmark::kSecond);
 
-// Influence of one panel on one field point (Rankine + image + wave part), ns per pair.
-void bmPanelPair(benchmark::State& state) {
+// The panels of a 500-face hemisphere.
+std::vector<hydro::Panel> hemispherePanels() {
   const geometry::Mesh m = hydro::wettedSurface(geometry::makeHemisphere(1.0, 500));
   std::vector<hydro::Panel> panels;
   for (std::size_t i = 0; i < m.faceCount(); ++i) {
@@ -174,6 +174,12 @@ void bmPanelPair(benchmark::State& state) {
       v[k] = m.vertices()[m.faces()[i].v[k]];
     panels.push_back(hydro::makePanel(v.data(), m.faces()[i].size()));
   }
+  return panels;
+}
+
+// Influence of one panel on one field point (Rankine + image + wave part), ns per pair.
+void bmPanelPair(benchmark::State& state) {
+  const std::vector<hydro::Panel> panels = hemispherePanels();
   const double k = 9.0 / kGravity;
   benchmark::DoNotOptimize(hydro::waveTerm(1.0, -1.0));  // the table, before timing
   std::size_t pairs = 0;
@@ -191,14 +197,7 @@ BENCHMARK(bmPanelPair)->Unit(benchmark::kMillisecond);
 
 // The same in water of depth 2 radii (hydro/green_finite_depth.h), nu a = 0.9.
 void bmPanelPairFiniteDepth(benchmark::State& state) {
-  const geometry::Mesh m = hydro::wettedSurface(geometry::makeHemisphere(1.0, 500));
-  std::vector<hydro::Panel> panels;
-  for (std::size_t i = 0; i < m.faceCount(); ++i) {
-    std::array<Vec3, 4> v{};
-    for (int k = 0; k < m.faces()[i].size(); ++k)
-      v[k] = m.vertices()[m.faces()[i].v[k]];
-    panels.push_back(hydro::makePanel(v.data(), m.faces()[i].size()));
-  }
+  const std::vector<hydro::Panel> panels = hemispherePanels();
   const hydro::FiniteDepthGreen g(9.0 / kGravity, 2.0);
   std::size_t pairs = 0;
   for (auto _ : state) {

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "interpolation_detail.h"
 #include "seaway/hydro/bessel.h"
 
 namespace seaway::hydro {
@@ -20,13 +21,8 @@ constexpr double kTableMax = 20.0;
 constexpr int kTableNx = 181;
 constexpr int kTableNy = 91;
 
-// Gauss-Legendre nodes and weights on [-1, 1], 8 points.
-constexpr std::array<double, 8> kGlX = {
-    -0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
-    0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
-constexpr std::array<double, 8> kGlW = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                                        0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                                        0.2223810344533745, 0.1012285362903763};
+using detail::kGaussW;
+using detail::kGaussX;
 
 // Series E1(z) = -gamma - ln z - sum_{n>=1} (-z)^n / (n n!) (Abramowitz & Stegun 5.1.11).
 Complex e1Series(Complex z) {
@@ -81,8 +77,8 @@ void thetaRule(int levels, std::vector<double>& nodes, std::vector<double>& weig
   weights.clear();
   auto piece = [&](double a, double b) {
     for (int k = 0; k < 8; ++k) {
-      nodes.push_back(0.5 * (a + b) + 0.5 * (b - a) * kGlX[k]);
-      weights.push_back(0.5 * (b - a) * kGlW[k]);
+      nodes.push_back(0.5 * (a + b) + 0.5 * (b - a) * kGaussX[k]);
+      weights.push_back(0.5 * (b - a) * kGaussW[k]);
     }
   };
   const double h = kPi / 16.0;
@@ -132,20 +128,14 @@ struct GreenTable {
     }
   }
 
-  // Cubic Lagrange weights at u for the nodes 0, 1, 2, 3.
-  static std::array<double, 4> weights(double u) {
-    const double a = u, b = u - 1.0, c = u - 2.0, d = u - 3.0;
-    return {-b * c * d / 6.0, a * c * d / 2.0, -a * b * d / 2.0, a * b * c / 6.0};
-  }
-
   // Bicubic interpolation at (sqrt X, sqrt -Y) on the 4 x 4 nodes around the point.
   std::array<double, 4> at(double s, double t) const {
     const double us = s / ds;
     const double ut = t / dt;
     const int i = std::clamp(int(us) - 1, 0, kTableNx - 4);
     const int j = std::clamp(int(ut) - 1, 0, kTableNy - 4);
-    const auto wi = weights(us - i);
-    const auto wj = weights(ut - j);
+    const auto wi = detail::cubicWeights(us - i);
+    const auto wj = detail::cubicWeights(ut - j);
     std::array<double, 4> out{};
     for (int a = 0; a < 4; ++a) {
       const std::size_t row = std::size_t(i + a) * kTableNy + std::size_t(j);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "interpolation_detail.h"
 #include "seaway/error.h"
 #include "seaway/hydro/bessel.h"
 #include "seaway/waves/dispersion.h"
@@ -22,12 +23,8 @@ constexpr int kTableNs = 161;
 constexpr int kRoots = 64;
 constexpr double kSeriesReach = 45.0;
 
-constexpr std::array<double, 8> kGlX = {
-    -0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
-    0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
-constexpr std::array<double, 8> kGlW = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                                        0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                                        0.2223810344533745, 0.1012285362903763};
+using detail::kGaussW;
+using detail::kGaussX;
 
 // The root of x tan x = -y in ((n - 1/2) pi, n pi), by bisection on x sin x + y cos x.
 double evanescentRoot(int n, double y) {
@@ -43,12 +40,6 @@ double evanescentRoot(int n, double y) {
     }
   }
   return 0.5 * (lo + hi);
-}
-
-// Cubic Lagrange weights at u for the nodes 0, 1, 2, 3.
-std::array<double, 4> cubicWeights(double u) {
-  const double a = u, b = u - 1.0, c = u - 2.0, d = u - 3.0;
-  return {-b * c * d / 6.0, a * c * d / 2.0, -a * b * d / 2.0, a * b * c / 6.0};
 }
 
 // 1/|x - a| and its gradient with respect to x, added with weight `sign`.
@@ -104,8 +95,8 @@ FiniteDepthGreen::FiniteDepthGreen(double nu, double depth) : m_nu(nu), m_h(dept
     for (int p = 0; p < pieces; ++p) {
       const double a = lo + p * step;
       for (int q = 0; q < 8; ++q) {
-        m_k.push_back(a + 0.5 * step * (1.0 + kGlX[q]));
-        m_w.push_back(0.5 * step * kGlW[q]);
+        m_k.push_back(a + 0.5 * step * (1.0 + kGaussX[q]));
+        m_w.push_back(0.5 * step * kGaussW[q]);
       }
     }
   }
@@ -205,8 +196,8 @@ FiniteDepthGreen::Correction FiniteDepthGreen::correction(double r, double s) co
   const double us = (s + 4.0 * m_h) / m_ds;
   const int i = std::clamp(int(ur) - 1, 0, m_nr - 4);
   const int j = std::clamp(int(us) - 1, 0, m_ns - 4);
-  const auto wi = cubicWeights(ur - i);
-  const auto wj = cubicWeights(us - j);
+  const auto wi = detail::cubicWeights(ur - i);
+  const auto wj = detail::cubicWeights(us - j);
   std::array<double, 3> acc{};
   for (int a = 0; a < 4; ++a) {
     for (int b = 0; b < 4; ++b) {
