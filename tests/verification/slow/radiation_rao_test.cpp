@@ -2,7 +2,9 @@
 // speed in small regular head seas, with the panel method's impulse-response memory, A_inf
 // and linear scattering at the body-linear level (resources/cases/s175_head_seas_bem.yaml on
 // a coarser hull), reaches steady heave and pitch amplitudes that match the frequency-domain
-// RAOs of the same coefficients within 3 %.
+// RAOs of the same coefficients within 3 %; in deep water and in water 25 m deep (k h 0.8-1.8,
+// the panel method's finite-depth Green function and the wave field's finite-depth kinematics
+// together).
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +32,8 @@ double steadyAmplitude(const std::vector<double>& t, const std::vector<double>& 
   return 0.5 * (hi - lo);
 }
 
-TEST(RadiationMemory, TimeDomainMatchesFrequencyDomainRaos) {
+// The check at 0.45, 0.6 and 0.8 rad/s with extra case settings.
+void timeDomainAgainstRaos(const std::vector<std::string>& extra) {
   const auto cache =
       std::filesystem::temp_directory_path() / ("seaway_rao_cache_" + std::to_string(::getpid()));
   setenv("SEAWAY_CACHE_DIR", cache.c_str(), 1);
@@ -40,6 +43,7 @@ TEST(RadiationMemory, TimeDomainMatchesFrequencyDomainRaos) {
                                         "count: 32, heading_step: 45 deg}}"};
   for (double w : {0.45, 0.6, 0.8}) {
     std::vector<std::string> sets = coarse;
+    sets.insert(sets.end(), extra.begin(), extra.end());
     sets.push_back("waves.frequency=" + std::to_string(w) + " rad/s");
     const Case c = loadCase(file, sets);
     dynamics::Run run(c);
@@ -79,6 +83,14 @@ TEST(RadiationMemory, TimeDomainMatchesFrequencyDomainRaos) {
   }
   std::filesystem::remove_all(cache);
   unsetenv("SEAWAY_CACHE_DIR");
+}
+
+TEST(RadiationMemory, TimeDomainMatchesFrequencyDomainRaos) {
+  timeDomainAgainstRaos({});
+}
+
+TEST(RadiationMemory, TimeDomainMatchesFrequencyDomainRaosInFiniteDepth) {
+  timeDomainAgainstRaos({"waves.depth=25 m"});
 }
 
 }  // namespace
