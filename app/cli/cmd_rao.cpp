@@ -59,6 +59,7 @@ int runRao(Args& args) {
   spec.extraDamping = c.hydro.damping;
   spec.extraDamping(kRoll, kRoll) += built.rollDampingB1;
   spec.speed = m.speed;
+  spec.depth = c.waves.depth;
   spec.freeDofs = c.simulation.freeDofs;
   const auto raos = hydro::motionRaos(*built.coefficients, spec, headings);
 

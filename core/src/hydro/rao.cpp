@@ -176,7 +176,7 @@ std::vector<RaoPoint> motionRaos(const CoefficientDatabase& db, const RaoSpec& s
   std::vector<RaoPoint> out;
   for (double beta : headings) {
     for (double w : db.omegas) {
-      const double k = waves::waveNumber(w, waves::kInfiniteDepth, db.g);
+      const double k = waves::waveNumber(w, spec.depth, db.g);
       const double we = w - k * spec.speed * std::cos(beta);
       if (we < db.omegas.front() - 1e-12 || we > db.omegas.back() + 1e-12)
         continue;

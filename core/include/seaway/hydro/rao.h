@@ -20,6 +20,7 @@
 #include "seaway/frames.h"
 #include "seaway/hydro/bem.h"
 #include "seaway/hydro/wamit.h"
+#include "seaway/waves/dispersion.h"
 
 namespace seaway::hydro {
 
@@ -44,6 +45,8 @@ struct RaoSpec {
   Mat6 restoring = Mat6::Zero();     // hydrostatic (and mooring) restoring
   Mat6 extraDamping = Mat6::Zero();  // viscous roll damping and the like
   double speed = 0.0;                // m/s
+  // Water depth (m) for the wave number of the encounter frequency.
+  double depth = waves::kInfiniteDepth;
   std::array<bool, 6> freeDofs{true, true, true, true, true, true};
 };
 
