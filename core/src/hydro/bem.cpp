@@ -211,15 +211,19 @@ BemSolver::BemSolver(const geometry::Mesh& wetted, const BemOptions& options) : 
                          std::to_string(options.depth) + " m",
                      "", 0, "depth");
   std::vector<Panel> all;
+  std::vector<int> allFaces;  // the wetted face of each panel
   for (std::size_t i = 0; i < wetted.faceCount(); ++i) {
     const geometry::Face& f = wetted.faces()[i];
     std::array<Vec3, 4> v{};
     for (int k = 0; k < f.size(); ++k)
       v[k] = wetted.vertices()[f.v[k]];
     Panel p = makePanel(v.data(), f.size());
-    if (p.area > 0.0)
+    if (p.area > 0.0) {
       all.push_back(p);
+      allFaces.push_back(static_cast<int>(i));
+    }
   }
+  m_faceCount = static_cast<int>(wetted.faceCount());
   // Symmetry about y = 0: every panel off the plane has its mirror, none straddles it.
   const double tol = 1e-6 * size;
   auto key = [&](const Vec3& c) {
@@ -227,28 +231,38 @@ BemSolver::BemSolver(const geometry::Mesh& wetted, const BemOptions& options) : 
                            std::llround(c.z() / tol));
   };
   bool symmetric = options.useSymmetry;
-  std::map<std::tuple<long long, long long, long long>, int> negatives;
+  std::map<std::tuple<long long, long long, long long>, std::vector<int>> negatives;
   std::vector<Panel> half;
-  for (const Panel& p : all) {
+  std::vector<int> halfFaces, mirrorFaces;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const Panel& p = all[i];
     if (std::abs(p.centroid.y()) <= tol)
       symmetric = false;
     if (p.centroid.y() < 0.0) {
-      negatives[key(p.centroid)] += 1;
+      negatives[key(p.centroid)].push_back(allFaces[i]);
     } else {
       half.push_back(p);
+      halfFaces.push_back(allFaces[i]);
     }
   }
   if (symmetric && half.size() * 2 == all.size()) {
     for (const Panel& p : half) {
       auto it = negatives.find(key(p.centroid));
-      if (it == negatives.end() || it->second == 0) {
+      if (it == negatives.end() || it->second.empty()) {
         symmetric = false;
         break;
       }
-      it->second -= 1;
+      mirrorFaces.push_back(it->second.back());
+      it->second.pop_back();
     }
   } else {
     symmetric = false;
+  }
+  if (symmetric) {
+    m_faceOf = std::move(halfFaces);
+    m_mirrorFaceOf = std::move(mirrorFaces);
+  } else {
+    m_faceOf = std::move(allFaces);
   }
   m_symmetric = symmetric;
   double meanArea = 0.0;
@@ -459,6 +473,20 @@ BemFrequency BemSolver::solve(double omega, const std::vector<double>& headings)
     phi7Mirror = diffraction[0] - diffraction[1];
   } else {
     phi7 = diffraction[0];
+  }
+  if (m_options.keepPanelPotentials) {
+    out.radiationPotential = Eigen::MatrixXcd::Zero(m_faceCount, 6);
+    out.diffractionPotential = Eigen::MatrixXcd::Zero(m_faceCount, nh);
+    for (int i = 0; i < nb; ++i) {
+      out.radiationPotential.row(m_faceOf[std::size_t(i)]) = phi.row(i);
+      out.diffractionPotential.row(m_faceOf[std::size_t(i)]) = phi7.row(i);
+      if (!m_symmetric)
+        continue;
+      for (int kk = 0; kk < 6; ++kk)
+        out.radiationPotential(m_mirrorFaceOf[std::size_t(i)], kk) =
+            double(kModeParity[kk]) * phi(i, kk);
+      out.diffractionPotential.row(m_mirrorFaceOf[std::size_t(i)]) = phi7Mirror.row(i);
+    }
   }
   // Added mass and damping from the radiation pressure (bem.h), on the hull panels.
   for (int i = 0; i < nb; ++i) {

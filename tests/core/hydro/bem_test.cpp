@@ -91,6 +91,52 @@ TEST(Bem, SymmetricSolveMatchesFullSolve) {
 }
 
 // Deep-water heave added mass tends to half a sphere's in the two limits' order A0 > Ainf.
+// Per-face potentials: the symmetric and the whole-body solve agree face by face, and the
+// radiation pressure integrated over the faces gives the solver's added mass and damping, the
+// scattering potential its scattering force.
+TEST(Bem, PanelPotentialsPerFace) {
+  const geometry::Mesh wetted = wettedSurface(geometry::makeHemisphere(1.0, 200));
+  BemOptions o;
+  o.rho = 1000.0;
+  o.keepPanelPotentials = true;
+  BemOptions whole = o;
+  whole.useSymmetry = false;
+  const double w = std::sqrt(1.2 * kGravity);
+  const std::vector<double> headings = {0.0, kPi / 4.0};
+  const BemSolver half(wetted, o), full(wetted, whole);
+  ASSERT_TRUE(half.symmetric());
+  const BemFrequency a = half.solve(w, headings), b = full.solve(w, headings);
+  ASSERT_EQ(a.radiationPotential.rows(), static_cast<int>(wetted.faceCount()));
+  ASSERT_EQ(a.diffractionPotential.cols(), 2);
+  const double scale = a.radiationPotential.cwiseAbs().maxCoeff();
+  EXPECT_LT((a.radiationPotential - b.radiationPotential).cwiseAbs().maxCoeff(), 1e-6 * scale);
+  EXPECT_LT((a.diffractionPotential - b.diffractionPotential).cwiseAbs().maxCoeff(),
+            1e-6 * a.diffractionPotential.cwiseAbs().maxCoeff());
+  Mat6 added = Mat6::Zero(), damping = Mat6::Zero();
+  Vec6c scattering = Vec6c::Zero();
+  for (std::size_t f = 0; f < wetted.faceCount(); ++f) {
+    std::array<Vec3, 4> v{};
+    for (int k = 0; k < wetted.faces()[f].size(); ++k)
+      v[k] = wetted.vertices()[wetted.faces()[f].v[k]];
+    const Panel p = makePanel(v.data(), wetted.faces()[f].size());
+    Vec6 n;
+    n << p.normal, p.centroid.cross(p.normal);
+    for (int k = 0; k < 6; ++k) {
+      for (int j = 0; j < 6; ++j) {
+        added(k, j) -= o.rho * (a.radiationPotential(int(f), j) * n[k]).real() * p.area;
+        damping(k, j) += o.rho * w * (a.radiationPotential(int(f), j) * n[k]).imag() * p.area;
+      }
+      scattering[k] += Complex(0.0, w * o.rho) * a.diffractionPotential(int(f), 1) * n[k] * p.area;
+    }
+  }
+  EXPECT_LT((added - a.addedMass).cwiseAbs().maxCoeff(), 1e-9 * a.addedMass.cwiseAbs().maxCoeff());
+  EXPECT_LT((damping - a.damping).cwiseAbs().maxCoeff(), 1e-9 * a.damping.cwiseAbs().maxCoeff());
+  EXPECT_LT((scattering - a.scattering[1]).cwiseAbs().maxCoeff(),
+            1e-9 * a.scattering[1].cwiseAbs().maxCoeff());
+  // Off by default.
+  EXPECT_EQ(BemSolver(wetted, BemOptions{}).solve(w, {0.0}).radiationPotential.size(), 0);
+}
+
 TEST(Bem, FrequencyLimits) {
   const BemResult& r = coarse();
   const double mass = 1000.0 * 2.0 / 3.0 * kPi;

@@ -52,6 +52,8 @@ struct BemOptions {
   // integral equation; Kleinman 1982, Ohmatsu 1975; as the lid of Babarit et al. 2022).
   bool lid = false;
   double lidDepth = 0.25;
+  // Keep the potentials of every wetted panel in BemFrequency (for pressures on the hull).
+  bool keepPanelPotentials = false;
 };
 
 // Coefficients at one wave frequency.
@@ -66,6 +68,12 @@ struct BemFrequency {
   std::vector<Vec6c> froudeKrylov;
   std::vector<Vec6c> scattering;
   std::vector<Vec6c> haskind;
+  // With BemOptions::keepPanelPotentials, per face of the wetted mesh given to the solver (rows
+  // of faces without area stay zero): the radiation potential of each mode per unit velocity
+  // (m^2/s per m/s or per rad/s) and the diffraction (scattering) potential per heading per
+  // unit wave amplitude (m^2/s per m); otherwise empty. The pressure is -i omega rho phi.
+  Eigen::MatrixXcd radiationPotential;
+  Eigen::MatrixXcd diffractionPotential;
 };
 
 struct BemResult {
@@ -105,9 +113,12 @@ class BemSolver {
   Influence assemble(double waveNumber) const;
   BemOptions m_options;
   bool m_symmetric = false;
-  std::vector<Panel> m_panels;   // the solved panels (the y > 0 half with symmetry)
-  int m_hullPanels = 0;          // m_panels[0, m_hullPanels) are the hull, the rest the lid
-  std::vector<Panel> m_mirrors;  // their images in y = 0 (empty without symmetry)
+  std::vector<Panel> m_panels;      // the solved panels (the y > 0 half with symmetry)
+  int m_hullPanels = 0;             // m_panels[0, m_hullPanels) are the hull, the rest the lid
+  std::vector<Panel> m_mirrors;     // their images in y = 0 (empty without symmetry)
+  std::vector<int> m_faceOf;        // wetted face of each solved hull panel
+  std::vector<int> m_mirrorFaceOf;  // and of its mirror (with symmetry)
+  int m_faceCount = 0;
 };
 
 // Radiation and diffraction at every omega (rad/s) and heading (rad), with the two limits.
