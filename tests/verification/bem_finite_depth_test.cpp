@@ -45,7 +45,8 @@ TEST(BemFiniteDepth, DeepWaterLimitOfTheFiniteDepthSolver) {
 }
 
 // In shallow water the bottom raises the heave added mass of a hemisphere at omega -> infinity
-// (the flow squeezed between body and bottom), and a hull below the bottom is refused.
+// (the flow squeezed between body and bottom), faces on the bottom are dry, and a hull below
+// the bottom is refused.
 TEST(BemFiniteDepth, BottomProximity) {
   const geometry::Mesh wetted = wettedSurface(geometry::makeHemisphere(1.0, 500));
   BemOptions deep;
@@ -56,6 +57,33 @@ TEST(BemFiniteDepth, BottomProximity) {
   const double shallowA = BemSolver(wetted, shallow).addedMassLimit(true)(2, 2);
   std::printf("A33(inf): deep %.1f, depth 1.25 a %.1f kg\n", deepA, shallowA);
   EXPECT_GT(shallowA, 1.2 * deepA);
+  // A cylinder standing on the bottom: its bottom disc is dry, so the closed mesh solves as
+  // its side alone.
+  BemOptions bed = deep;
+  bed.depth = 2.0;
+  const geometry::Mesh closed = wettedSurface(geometry::makeVerticalCylinder(0.5, 2.0, 0.5, 400));
+  geometry::Mesh side;
+  for (const geometry::Face& f : closed.faces()) {
+    bool bottom = true;
+    std::array<int, 4> ids{-1, -1, -1, -1};
+    for (int k = 0; k < f.size(); ++k) {
+      bottom = bottom && closed.vertices()[f.v[k]].z() < -2.0 + 1e-9;
+      ids[k] = side.addVertex(closed.vertices()[f.v[k]]);
+    }
+    if (bottom)
+      continue;
+    if (f.isQuad()) {
+      side.addQuad(ids[0], ids[1], ids[2], ids[3]);
+    } else {
+      side.addTriangle(ids[0], ids[1], ids[2]);
+    }
+  }
+  ASSERT_LT(side.faceCount(), closed.faceCount());
+  const double w = std::sqrt(1.5 * deep.g);
+  const BemFrequency fc = BemSolver(closed, bed).solve(w, {0.0});
+  const BemFrequency fs = BemSolver(side, bed).solve(w, {0.0});
+  EXPECT_REL_NEAR(std::abs(fc.excitation[0][0]), std::abs(fs.excitation[0][0]), 1e-9);
+  EXPECT_REL_NEAR(fc.addedMass(0, 0), fs.addedMass(0, 0), 1e-9);
   BemOptions tooShallow = deep;
   tooShallow.depth = 0.9;
   EXPECT_THROW(BemSolver(wetted, tooShallow), InputError);

@@ -218,7 +218,12 @@ BemSolver::BemSolver(const geometry::Mesh& wetted, const BemOptions& options) : 
     for (int k = 0; k < f.size(); ++k)
       v[k] = wetted.vertices()[f.v[k]];
     Panel p = makePanel(v.data(), f.size());
-    if (p.area > 0.0) {
+    // In finite depth a face lying on the bottom (a structure standing on the seabed) has no
+    // water on it.
+    bool onBottom = finiteDepth();
+    for (int k = 0; k < f.size(); ++k)
+      onBottom = onBottom && v[k].z() < -options.depth + 1e-9 * size;
+    if (p.area > 0.0 && !onBottom) {
       all.push_back(p);
       allFaces.push_back(static_cast<int>(i));
     }

@@ -39,7 +39,8 @@ using Vec6c = Eigen::Matrix<std::complex<double>, 6, 1>;
 struct BemOptions {
   double rho = kRhoSeaWater;  // kg/m3
   double g = kGravity;        // m/s2
-  // Water depth (m): infinite, or finite with the body above the bottom z = -depth. In finite
+  // Water depth (m): infinite, or finite with the body above the bottom z = -depth (faces lying
+  // on the bottom, as under a structure standing on the seabed, are dry and left out). In finite
   // depth the omega -> 0 limit is not computed (a floating body's heave added mass grows
   // without bound there, logarithmically, as the flow spreads through a layer).
   double depth = waves::kInfiniteDepth;
