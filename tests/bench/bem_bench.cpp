@@ -199,6 +199,7 @@ BENCHMARK(bmPanelPair)->Unit(benchmark::kMillisecond);
 void bmPanelPairFiniteDepth(benchmark::State& state) {
   const std::vector<hydro::Panel> panels = hemispherePanels();
   const hydro::FiniteDepthGreen g(9.0 / kGravity, 2.0);
+  benchmark::DoNotOptimize(hydro::waveTerm(1.0, -1.0));  // the deep-water table, before timing
   std::size_t pairs = 0;
   for (auto _ : state) {
     for (std::size_t i = 0; i < panels.size(); i += 7) {

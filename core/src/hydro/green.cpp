@@ -252,7 +252,7 @@ PvIntegral pvIntegralDirect(double x, double y) {
 
 PvIntegral pvIntegralAsymptotic(double x, double y) {
   // Newman (1985) eq. 9: PV ~ -pi e^Y Y0(X) - sum_n n! P_n(c) / rho^{n+1}, c = -Y/rho.
-  const double rho = std::hypot(x, y);
+  const double rho = std::sqrt(x * x + y * y);
   const double c = -y / rho;
   PvIntegral out;
   if (x >= 1.0) {
@@ -289,7 +289,7 @@ PvIntegral pvIntegralAsymptotic(double x, double y) {
 
 WaveTerm waveTermDirect(double x, double y) {
   const PvIntegral pv = pvIntegralDirect(x, y);
-  const double rho = std::hypot(x, y);
+  const double rho = std::sqrt(x * x + y * y);
   const double ey = std::exp(y);
   const double j0 = besselJ0(x);
   const double j1 = besselJ1(x);
@@ -301,7 +301,7 @@ WaveTerm waveTermDirect(double x, double y) {
 }
 
 WaveTerm waveTerm(double x, double y) {
-  const double rho = std::max(std::hypot(x, y), 1e-12);
+  const double rho = std::max(std::sqrt(x * x + y * y), 1e-12);
   WaveTerm w;
   if (x <= kTableMax && -y <= kTableMax) {
     const auto v = table().at(std::sqrt(x), std::sqrt(-y));
@@ -413,7 +413,7 @@ PanelInfluence panelInfluence(const Vec3& x, const Panel& p, double waveNumber, 
     const double w = near ? p.qw[q] : p.area;
     const double dxh = x.x() - xi.x();
     const double dyh = x.y() - xi.y();
-    const double rh = std::hypot(dxh, dyh);
+    const double rh = std::sqrt(dxh * dxh + dyh * dyh);
     const double v = std::min(x.z() + xi.z(), 0.0);
     const WaveTerm t = waveTerm(k * rh, k * v);
     out.s += w * k * t.f;

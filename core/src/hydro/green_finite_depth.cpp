@@ -214,7 +214,7 @@ PointGreen FiniteDepthGreen::series(const Vec3& x, const Vec3& xi) const {
   const double h = m_h, k0 = m_k0;
   const double z = std::clamp(x.z(), -h, 0.0), zeta = std::clamp(xi.z(), -h, 0.0);
   const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
-  const double r = std::max(std::hypot(dx, dy), 1e-300);
+  const double r = std::max(std::sqrt(dx * dx + dy * dy), 1e-300);
   // C0 cosh k0(z+h) cosh k0(zeta+h) = a0 e, written with decaying exponentials only.
   const double e1 = std::exp(k0 * (z + zeta)), e2 = std::exp(k0 * (z - zeta - 2.0 * h));
   const double e3 = std::exp(k0 * (zeta - z - 2.0 * h)), e4 = std::exp(-k0 * (z + zeta + 4.0 * h));
@@ -252,7 +252,7 @@ PointGreen FiniteDepthGreen::remainder(const Vec3& x, const Vec3& xi) const {
   const Vec3 image(xi.x(), xi.y(), -xi.z());
   const Vec3 bottom(xi.x(), xi.y(), -2.0 * h - xi.z());
   const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
-  const double r = std::hypot(dx, dy);
+  const double r = std::sqrt(dx * dx + dy * dy);
   if (r >= kSeriesR * h) {
     PointGreen g = series(x, xi);
     addRankine(x, xi, -1.0, g);
@@ -271,7 +271,7 @@ PointGreen FiniteDepthGreen::remainder(const Vec3& x, const Vec3& xi) const {
     dR += nu * nu * t.fx.real();
     dZ += sz[m] * nu * nu * t.fy.real();
     if (m > 0) {
-      const double rho = std::hypot(r, s[m]);
+      const double rho = std::sqrt(r * r + s[m] * s[m]);
       const double rho3 = rho * rho * rho;
       value += 1.0 / rho;
       dR -= r / rho3;
