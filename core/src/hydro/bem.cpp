@@ -83,9 +83,8 @@ Eigen::MatrixXcd luSolve(Eigen::MatrixXcd& a, Eigen::MatrixXcd b) {
 }
 
 // Lid on the interior waterplane: square cells of side h (at most the mean waterline edge
-// length; in rows from y = 0 outwards) whose
-// centres lie inside the waterline, at z = -depthFraction h, normal up. Only y > 0 with
-// `halfOnly`.
+// length; in rows from y = 0 outwards) lying wholly inside the waterline, at
+// z = -depthFraction h, normal up. Only y > 0 with `halfOnly`.
 std::vector<Panel> lidPanels(const geometry::Mesh& wetted, double h, double depthFraction,
                              bool halfOnly) {
   const double tol = 1e-9 * std::max(1.0, wetted.bounds().extent().norm());
