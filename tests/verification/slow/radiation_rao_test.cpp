@@ -15,6 +15,7 @@
 #include "seaway/dynamics/run.h"
 #include "seaway/hydro/irf.h"
 #include "seaway/hydro/rao.h"
+#include "seaway/waves/dispersion.h"
 #include "seaway_test.h"
 
 namespace seaway {
@@ -61,19 +62,24 @@ void timeDomainAgainstRaos(const std::vector<std::string>& extra) {
                     (*irf.addedMassInfiniteDirect)(kPitch, kPitch), 0.05);
 
     hydro::RaoSpec spec;
+    spec.speed = built.model->speed;
     spec.mass = built.model->body.massMatrix();
     spec.restoring = built.restoring;
     spec.freeDofs = c.simulation.freeDofs;
     hydro::CoefficientDatabase db = *built.coefficients;
     const auto raos = hydro::motionRaos(db, spec, {kPi});
-    // The RAO at exactly w: solve at the interpolated coefficients.
-    const hydro::Vec6c xi = hydro::solveMotions(
-        spec.mass, hydro::interpolateAddedMass(db, w), hydro::interpolateDamping(db, w),
-        spec.restoring, hydro::interpolateExcitation(db, w, kPi), w, spec.freeDofs);
+    // The RAO at exactly w: solve at the interpolated coefficients (at the encounter frequency
+    // with the speed terms at forward speed).
+    const double we = w + waves::waveNumber(w, c.waves.depth, db.g) * spec.speed;
+    Mat6 aw = hydro::interpolateAddedMass(db, we), bw = hydro::interpolateDamping(db, we);
+    hydro::applySpeedCorrections(aw, bw, we, spec.speed);
+    const hydro::Vec6c xi =
+        hydro::solveMotions(spec.mass, aw, bw, spec.restoring,
+                            hydro::interpolateExcitation(db, w, kPi), we, spec.freeDofs);
     EXPECT_FALSE(raos.empty());
     const double a = c.waves.amplitude;
     const auto t = rec.series("time_s");
-    const double period = 2.0 * kPi / w;
+    const double period = 2.0 * kPi / we;
     const double heave = steadyAmplitude(t, rec.series("heave_m"), 3.0 * period);
     const double pitch = deg2rad(steadyAmplitude(t, rec.series("pitch_deg"), 3.0 * period));
     EXPECT_REL_NEAR(heave, a * std::abs(xi[kHeave]), 0.03) << "omega " << w;
