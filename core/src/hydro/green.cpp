@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "interpolation_detail.h"
+#include "green_detail.h"
 #include "seaway/hydro/bessel.h"
 
 namespace seaway::hydro {
@@ -389,41 +389,30 @@ RankineIntegral rankinePanel(const Vec3& x, const Panel& p, bool onPanel) {
 PanelInfluence panelInfluence(const Vec3& x, const Panel& p, double waveNumber, bool onPanel) {
   PanelInfluence out;
   const RankineIntegral direct = rankinePanel(x, p, onPanel);
-  const Vec3 xImage(x.x(), x.y(), -x.z());
-  const RankineIntegral image = rankinePanel(xImage, p, false);
-  // The gradient of 1/|x' - xi| with respect to x flips the z component.
-  const Vec3 imageGrad(image.gradient.x(), image.gradient.y(), -image.gradient.z());
-  if (std::isinf(waveNumber)) {
-    out.s = direct.value - image.value;
-    out.gradRe = direct.gradient - imageGrad;
-    out.gradIm = Vec3::Zero();
-    return out;
-  }
-  out.s = direct.value + image.value;
-  out.gradRe = direct.gradient + imageGrad;
+  out.s = direct.value;
+  out.gradRe = direct.gradient;
   out.gradIm = Vec3::Zero();
-  if (waveNumber <= 0.0)
+  // The image 1/r1: + for the wave function and the rigid wall, - for phi = 0 on z = 0.
+  const bool infinite = std::isinf(waveNumber);
+  detail::addRankineImage(Vec3(x.x(), x.y(), -x.z()), p, infinite ? -1.0 : 1.0, true, out);
+  if (infinite || waveNumber <= 0.0)
     return out;
-  // Wave part K F(K R, K v) by the panel's Gauss points near the image, else its centroid.
+  // Wave part K F(K R, K v).
   const double k = waveNumber;
-  const bool near = (xImage - p.centroid).norm() < 4.0 * p.diameter;
-  const int nq = near ? p.nq : 1;
-  for (int q = 0; q < nq; ++q) {
-    const Vec3& xi = near ? p.qp[q] : p.centroid;
-    const double w = near ? p.qw[q] : p.area;
-    const double dxh = x.x() - xi.x();
-    const double dyh = x.y() - xi.y();
-    const double rh = std::sqrt(dxh * dxh + dyh * dyh);
-    const double v = std::min(x.z() + xi.z(), 0.0);
-    const WaveTerm t = waveTerm(k * rh, k * v);
-    out.s += w * k * t.f;
-    const double k2 = w * k * k;
-    const Complex gx = rh > 0.0 ? k2 * t.fx * (dxh / rh) : Complex(0.0);
-    const Complex gy = rh > 0.0 ? k2 * t.fx * (dyh / rh) : Complex(0.0);
-    const Complex gz = k2 * t.fy;
-    out.gradRe += Vec3(gx.real(), gy.real(), gz.real());
-    out.gradIm += Vec3(gx.imag(), gy.imag(), gz.imag());
-  }
+  detail::addSmoothPart(
+      x, p,
+      [&](const Vec3& xi) {
+        const double dxh = x.x() - xi.x();
+        const double dyh = x.y() - xi.y();
+        const double rh = std::sqrt(dxh * dxh + dyh * dyh);
+        const WaveTerm t = waveTerm(k * rh, k * std::min(x.z() + xi.z(), 0.0));
+        const Complex gr = rh > 0.0 ? k * k * t.fx / rh : Complex(0.0);
+        PointGreen g;
+        g.value = k * t.f;
+        g.gradient << gr * dxh, gr * dyh, k * k * t.fy;
+        return g;
+      },
+      out);
   return out;
 }
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "interpolation_detail.h"
+#include "green_detail.h"
 #include "seaway/error.h"
 #include "seaway/hydro/bessel.h"
 #include "seaway/waves/dispersion.h"
@@ -305,24 +305,6 @@ PointGreen FiniteDepthGreen::full(const Vec3& x, const Vec3& xi) const {
   return g;
 }
 
-namespace {
-
-// A Rankine panel integral at a field point reflected in z (its gradient's z component flips
-// back), added with weight `sign`.
-void addReflected(const Vec3& xr, const Panel& p, double sign, PanelInfluence& out) {
-  const RankineIntegral r = rankinePanel(xr, p, false);
-  out.s += sign * r.value;
-  out.gradRe += sign * Vec3(r.gradient.x(), r.gradient.y(), -r.gradient.z());
-}
-
-void addShifted(const Vec3& xs, const Panel& p, double sign, PanelInfluence& out) {
-  const RankineIntegral r = rankinePanel(xs, p, false);
-  out.s += sign * r.value;
-  out.gradRe += sign * r.gradient;
-}
-
-}  // namespace
-
 PanelInfluence panelInfluenceFiniteDepth(const Vec3& x, const Panel& p, const FiniteDepthGreen& g,
                                          bool onPanel) {
   const double h = g.depth();
@@ -331,21 +313,10 @@ PanelInfluence panelInfluenceFiniteDepth(const Vec3& x, const Panel& p, const Fi
   out.s = direct.value;
   out.gradRe = direct.gradient;
   out.gradIm = Vec3::Zero();
-  const Vec3 xImage(x.x(), x.y(), -x.z());
-  addReflected(xImage, p, 1.0, out);
-  addReflected(Vec3(x.x(), x.y(), -x.z() - 2.0 * h), p, 1.0, out);
-  const bool near = (xImage - p.centroid).norm() < 4.0 * p.diameter;
-  const int nq = near ? p.nq : 1;
-  for (int q = 0; q < nq; ++q) {
-    const Vec3& xi = near ? p.qp[q] : p.centroid;
-    const double w = near ? p.qw[q] : p.area;
-    const PointGreen r = g.remainder(x, xi);
-    out.s += w * r.value;
-    for (int c = 0; c < 3; ++c) {
-      out.gradRe[c] += w * r.gradient[c].real();
-      out.gradIm[c] += w * r.gradient[c].imag();
-    }
-  }
+  detail::addRankineImage(Vec3(x.x(), x.y(), -x.z()), p, 1.0, true, out);
+  detail::addRankineImage(Vec3(x.x(), x.y(), -x.z() - 2.0 * h), p, 1.0, true, out);
+  detail::addSmoothPart(
+      x, p, [&](const Vec3& xi) { return g.remainder(x, xi); }, out);
   return out;
 }
 
@@ -358,15 +329,15 @@ PanelInfluence panelInfluenceInfiniteFrequency(const Vec3& x, const Panel& p, do
   out.s = direct.value;
   out.gradRe = direct.gradient;
   out.gradIm = Vec3::Zero();
-  addReflected(Vec3(x.x(), x.y(), -x.z()), p, -1.0, out);
+  detail::addRankineImage(Vec3(x.x(), x.y(), -x.z()), p, -1.0, true, out);
   PanelInfluence last;
   for (int n = 1; n <= kImages; ++n) {
     last = out;
     for (int sign : {1, -1}) {
       const double shift = 2.0 * n * h * sign;
       const double w = (n % 2 == 0) ? 1.0 : -1.0;
-      addShifted(Vec3(x.x(), x.y(), x.z() + shift), p, w, out);
-      addReflected(Vec3(x.x(), x.y(), -x.z() - shift), p, -w, out);
+      detail::addRankineImage(Vec3(x.x(), x.y(), x.z() + shift), p, w, false, out);
+      detail::addRankineImage(Vec3(x.x(), x.y(), -x.z() - shift), p, -w, true, out);
     }
   }
   out.s = 0.5 * (out.s + last.s);

@@ -42,6 +42,12 @@ Complex expintE1(Complex z);
 // e^z E1(z), which stays finite for large |z|.
 Complex expE1(Complex z);
 
+// A value of G (or a part of it) and its gradient with respect to the field point.
+struct PointGreen {
+  Complex value;
+  Eigen::Vector3cd gradient = Eigen::Vector3cd::Zero();
+};
+
 // The dimensionless wave part F(X, Y) of the Green function and its derivatives.
 struct WaveTerm {
   Complex f;   // F(X, Y)

@@ -36,12 +36,6 @@
 
 namespace seaway::hydro {
 
-// A value of G (or a part of it) and its gradient with respect to the field point.
-struct PointGreen {
-  Complex value;
-  Eigen::Vector3cd gradient = Eigen::Vector3cd::Zero();
-};
-
 class FiniteDepthGreen {
  public:
   // nu = omega^2 / g > 0 (1/m) and depth h > 0 (m); throws InputError otherwise.
