@@ -77,13 +77,19 @@ void checkDatabase(const std::vector<double>& omegas, const std::vector<Mat6>& d
   }
 }
 
-Mat6 sineTransform(const ImpulseResponse& irf, double omega) {
+// sum over the kernel's linear pieces of piece(a, b, K_a, K_b, omega): the exact cosine or
+// sine transform of the piecewise-linear K.
+template <class Piece>
+Mat6 kernelTransform(const ImpulseResponse& irf, double omega, Piece piece) {
   Mat6 s = Mat6::Zero();
   for (std::size_t j = 0; j + 1 < irf.kernel.size(); ++j) {
-    s += linearSin(double(j) * irf.dt, double(j + 1) * irf.dt, irf.kernel[j], irf.kernel[j + 1],
-                   omega);
+    s += piece(double(j) * irf.dt, double(j + 1) * irf.dt, irf.kernel[j], irf.kernel[j + 1], omega);
   }
   return s;
+}
+
+Mat6 sineTransform(const ImpulseResponse& irf, double omega) {
+  return kernelTransform(irf, omega, linearSin<Mat6>);
 }
 
 }  // namespace
@@ -181,12 +187,7 @@ ImpulseResponse impulseResponse(const CoefficientDatabase& db,
 }
 
 Mat6 dampingFromKernel(const ImpulseResponse& irf, double omega) {
-  Mat6 s = Mat6::Zero();
-  for (std::size_t j = 0; j + 1 < irf.kernel.size(); ++j) {
-    s += linearCos(double(j) * irf.dt, double(j + 1) * irf.dt, irf.kernel[j], irf.kernel[j + 1],
-                   omega);
-  }
-  return s;
+  return kernelTransform(irf, omega, linearCos<Mat6>);
 }
 
 Mat6 addedMassFromKernel(const ImpulseResponse& irf, double omega) {
