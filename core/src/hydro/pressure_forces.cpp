@@ -5,6 +5,7 @@
 
 #include "seaway/dynamics/model.h"
 #include "seaway/geometry/clip.h"
+#include "seaway/waves/dispersion.h"
 #include "seaway/waves/wave_field.h"
 
 namespace seaway::hydro {
@@ -148,9 +149,8 @@ LinearFroudeKrylovForce::LinearFroudeKrylovForce(const geometry::Mesh& meanWette
   const Vec3 p0(0.0, 0.0, eta0[kHeave]);
   const geometry::Mesh tri = meanWetted.triangulated();
   for (const waves::WaveComponent& wc : waves.components()) {
-    Component c;
-    c.x.fill({0.0, 0.0});
-    c.omegaE = wc.omega - wc.waveNumber * speed * std::cos(wc.direction - course);
+    HarmonicComponent c;
+    c.omegaE = waves::encounterFrequency(wc.omega, wc.waveNumber, speed, wc.direction - course);
     for (std::size_t i = 0; i < tri.faceCount(); ++i) {
       const Vec3 rB = tri.faceCentroid(i);
       const Vec3 aB = tri.faceAreaVector(i);
@@ -162,8 +162,8 @@ LinearFroudeKrylovForce::LinearFroudeKrylovForce(const geometry::Mesh& meanWette
                                      std::complex<double>(std::cos(phase), std::sin(phase));
       const Vec3 m = rB.cross(aB);
       for (int d = 0; d < 3; ++d) {
-        c.x[static_cast<std::size_t>(d)] -= p * aB[d];
-        c.x[static_cast<std::size_t>(d + 3)] -= p * m[d];
+        c.x[d] -= p * aB[d];
+        c.x[d + 3] -= p * m[d];
       }
     }
     m_components.push_back(c);
@@ -171,15 +171,7 @@ LinearFroudeKrylovForce::LinearFroudeKrylovForce(const geometry::Mesh& meanWette
 }
 
 Vec6 LinearFroudeKrylovForce::force(double t) const {
-  Vec6 f = Vec6::Zero();
-  for (const Component& c : m_components) {
-    const double cr = std::cos(c.omegaE * t), ci = std::sin(c.omegaE * t);
-    for (int d = 0; d < 6; ++d) {
-      const auto& x = c.x[static_cast<std::size_t>(d)];
-      f[d] += x.real() * cr - x.imag() * ci;
-    }
-  }
-  return f;
+  return harmonicSum(m_components, t);
 }
 
 void LinearFroudeKrylovForce::evaluate(const StageContext& ctx, StageOutput& out) {

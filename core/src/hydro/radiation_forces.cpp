@@ -5,6 +5,7 @@
 #include "seaway/dynamics/model.h"
 #include "seaway/error.h"
 #include "seaway/hydro/rao.h"
+#include "seaway/waves/dispersion.h"
 #include "seaway/waves/wave_field.h"
 
 namespace seaway::hydro {
@@ -87,22 +88,16 @@ LinearScatteringForce::LinearScatteringForce(const CoefficientDatabase& db,
     if (wc.omega < db.omegas.front() || wc.omega > db.omegas.back())
       continue;  // outside the solved band: scattering neglected there
     const double beta = wc.direction - course;
-    Component c;
+    HarmonicComponent c;
     c.x = wc.amplitude * std::complex<double>(std::cos(wc.phase), std::sin(wc.phase)) *
           interpolateExcitation(db, wc.omega, beta, true);
-    c.omegaE = wc.omega - wc.waveNumber * speed * std::cos(beta);
+    c.omegaE = waves::encounterFrequency(wc.omega, wc.waveNumber, speed, beta);
     m_components.push_back(c);
   }
 }
 
 Vec6 LinearScatteringForce::force(double t) const {
-  Vec6 f = Vec6::Zero();
-  for (const Component& c : m_components) {
-    const std::complex<double> e(std::cos(c.omegaE * t), std::sin(c.omegaE * t));
-    for (int d = 0; d < 6; ++d)
-      f[d] += (c.x[d] * e).real();
-  }
-  return f;
+  return harmonicSum(m_components, t);
 }
 
 void LinearScatteringForce::evaluate(const dynamics::StageContext& ctx,

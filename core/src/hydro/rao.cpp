@@ -177,7 +177,7 @@ std::vector<RaoPoint> motionRaos(const CoefficientDatabase& db, const RaoSpec& s
   for (double beta : headings) {
     for (double w : db.omegas) {
       const double k = waves::waveNumber(w, spec.depth, db.g);
-      const double we = w - k * spec.speed * std::cos(beta);
+      const double we = waves::encounterFrequency(w, k, spec.speed, beta);
       if (we < db.omegas.front() - 1e-12 || we > db.omegas.back() + 1e-12)
         continue;
       Mat6 A = interpolateAddedMass(db, we);

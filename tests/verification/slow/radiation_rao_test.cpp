@@ -70,7 +70,8 @@ void timeDomainAgainstRaos(const std::vector<std::string>& extra) {
     const auto raos = hydro::motionRaos(db, spec, {kPi});
     // The RAO at exactly w: solve at the interpolated coefficients (at the encounter frequency
     // with the speed terms at forward speed).
-    const double we = w + waves::waveNumber(w, c.waves.depth, db.g) * spec.speed;
+    const double we =
+        waves::encounterFrequency(w, waves::waveNumber(w, c.waves.depth, db.g), spec.speed, kPi);
     Mat6 aw = hydro::interpolateAddedMass(db, we), bw = hydro::interpolateDamping(db, we);
     hydro::applySpeedCorrections(aw, bw, we, spec.speed);
     const hydro::Vec6c xi =

@@ -12,6 +12,7 @@
 
 #include "seaway/dynamics/force_model.h"
 #include "seaway/geometry/mesh.h"
+#include "seaway/hydro/harmonic_excitation.h"
 
 namespace seaway::hydro {
 
@@ -76,11 +77,7 @@ class LinearFroudeKrylovForce : public dynamics::ForceModel {
   Vec6 force(double t) const;
 
  private:
-  struct Component {
-    std::array<std::complex<double>, 6> x;  // complex force per unit of e^{i omega_e t}
-    double omegaE;
-  };
-  std::vector<Component> m_components;
+  std::vector<HarmonicComponent> m_components;
 };
 
 // Gravity on the ship's mass, exact at any attitude: weight along -z of E at the centre of

@@ -62,11 +62,7 @@ class LinearScatteringForce : public dynamics::ForceModel {
   Vec6 force(double t) const;
 
  private:
-  struct Component {
-    Vec6c x;
-    double omegaE;
-  };
-  std::vector<Component> m_components;
+  std::vector<HarmonicComponent> m_components;
 };
 
 }  // namespace seaway::hydro
