@@ -293,8 +293,8 @@ bool BemSolver::finiteDepth() const {
   return !waves::isDeepWater(m_options.depth);
 }
 
-BemSolver::Influence BemSolver::assemble(double waveNumber) const {
-  const int n = unknowns();
+BemSolver::Influence BemSolver::assemble(double waveNumber, int count) const {
+  const int n = count;
   const int systems = m_symmetric ? 2 : 1;
   Influence inf;
   for (int sIdx = 0; sIdx < systems; ++sIdx) {
@@ -387,31 +387,34 @@ Mat6 BemSolver::addedMassLimit(bool infinite) const {
   // The two limits have no irregular frequencies, so the lid's panels are left out: with
   // phi = 0 on z = 0 (omega -> infinity) a lid just below the surface nearly cancels its own
   // image and spoils the solve (S175 A55(inf) 31 % high with it).
-  Influence inf = assemble(infinite ? std::numeric_limits<double>::infinity() : 0.0);
   const int nb = m_hullPanels;
+  Influence inf = assemble(infinite ? std::numeric_limits<double>::infinity() : 0.0, nb);
   Eigen::MatrixXcd phi(nb, 6);
   for (int sIdx = 0; sIdx < (m_symmetric ? 2 : 1); ++sIdx) {
     const auto u = static_cast<std::size_t>(sIdx);
-    Eigen::MatrixXcd a = inf.a[u].topLeftCorner(nb, nb);
     const std::vector<int> modes = systemModes(m_symmetric, sIdx);
     const Eigen::MatrixXcd sigma =
-        luSolve(a, radiationRhs(m_panels, nb, nb, modes, m_options.referencePoint));
-    const Eigen::MatrixXcd p = inf.s[u].topLeftCorner(nb, nb) * sigma;
+        luSolve(inf.a[u], radiationRhs(m_panels, nb, nb, modes, m_options.referencePoint));
+    const Eigen::MatrixXcd p = potentials(inf.s[u], sigma);
     for (std::size_t m = 0; m < modes.size(); ++m)
       phi.col(modes[m]) = p.col(int(m));
   }
-  Mat6 a = Mat6::Zero();
+  return -m_options.rho * radiationIntegral(phi).real();
+}
+
+Eigen::Matrix<Complex, 6, 6> BemSolver::radiationIntegral(const Eigen::MatrixXcd& phi) const {
+  Eigen::Matrix<Complex, 6, 6> sum = Eigen::Matrix<Complex, 6, 6>::Zero();
   for (int i = 0; i < m_hullPanels; ++i) {
     const Panel& p = m_panels[i];
     const Vec6 gn = generalisedNormal(p.centroid, p.normal, m_options.referencePoint);
     for (int k = 0; k < 6; ++k) {
       for (int j = 0; j < 6; ++j) {
         const double w = m_symmetric ? 1.0 + kModeParity[k] * kModeParity[j] : 1.0;
-        a(k, j) -= m_options.rho * w * (phi(i, j) * gn[k]).real() * p.area;
+        sum(k, j) += w * phi(i, j) * gn[k] * p.area;
       }
     }
   }
-  return a;
+  return sum;
 }
 
 BemFrequency BemSolver::solve(double omega, const std::vector<double>& headings) const {
@@ -424,7 +427,7 @@ BemFrequency BemSolver::solve(double omega, const std::vector<double>& headings)
   out.waveNumber = k;
   const double rho = m_options.rho;
   const Vec3& ref = m_options.referencePoint;
-  Influence inf = assemble(nu);
+  Influence inf = assemble(nu, unknowns());
   const int n = unknowns();
   const int nb = m_hullPanels;
   const int nh = static_cast<int>(headings.size());
@@ -493,18 +496,9 @@ BemFrequency BemSolver::solve(double omega, const std::vector<double>& headings)
     }
   }
   // Added mass and damping from the radiation pressure (bem.h), on the hull panels.
-  for (int i = 0; i < nb; ++i) {
-    const Panel& p = m_panels[i];
-    const Vec6 gn = generalisedNormal(p.centroid, p.normal, ref);
-    for (int kk = 0; kk < 6; ++kk) {
-      for (int j = 0; j < 6; ++j) {
-        const double w = m_symmetric ? 1.0 + kModeParity[kk] * kModeParity[j] : 1.0;
-        const Complex f = w * phi(i, j) * gn[kk] * p.area;
-        out.addedMass(kk, j) -= rho * f.real();
-        out.damping(kk, j) += rho * omega * f.imag();
-      }
-    }
-  }
+  const Eigen::Matrix<Complex, 6, 6> radiation = radiationIntegral(phi);
+  out.addedMass = -rho * radiation.real();
+  out.damping = rho * omega * radiation.imag();
   // Excitation by pressure integration and by the Haskind relation.
   const Complex iwr(0.0, omega * rho);
   for (int h = 0; h < nh; ++h) {

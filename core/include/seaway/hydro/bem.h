@@ -30,11 +30,10 @@
 #include "seaway/frames.h"
 #include "seaway/geometry/mesh.h"
 #include "seaway/hydro/green.h"
+#include "seaway/hydro/harmonic_excitation.h"
 #include "seaway/waves/dispersion.h"
 
 namespace seaway::hydro {
-
-using Vec6c = Eigen::Matrix<std::complex<double>, 6, 1>;
 
 struct BemOptions {
   double rho = kRhoSeaWater;  // kg/m3
@@ -109,9 +108,13 @@ class BemSolver {
   bool symmetric() const { return m_symmetric; }
 
  private:
-  // Influence matrices of one frequency (K = omega^2/g; 0 and infinity are the limits).
+  // Influence matrices of one frequency (K = omega^2/g; 0 and infinity are the limits) among
+  // the first `count` solved panels (all of them, or the hull without the lid).
   struct Influence;
-  Influence assemble(double waveNumber) const;
+  Influence assemble(double waveNumber, int count) const;
+  // sum over the hull panels (both halves with symmetry) of phi_j n_k dS, phi (rows: solved
+  // panels) per unit velocity of each mode: A = -rho Re, B = rho omega Im.
+  Eigen::Matrix<std::complex<double>, 6, 6> radiationIntegral(const Eigen::MatrixXcd& phi) const;
   BemOptions m_options;
   bool m_symmetric = false;
   std::vector<Panel> m_panels;      // the solved panels (the y > 0 half with symmetry)
