@@ -38,6 +38,26 @@ double depthFactor(double k, double depth, double z) {
 
 }  // namespace
 
+Vec6c froudeKrylovUnit(const geometry::Mesh& triangulated, const Mat3& R, const Vec3& p0, double k,
+                       double depth, double mu, double rho, double g, const Vec3& ref) {
+  Vec6c x = Vec6c::Zero();
+  const double cm = std::cos(mu), sm = std::sin(mu);
+  for (std::size_t i = 0; i < triangulated.faceCount(); ++i) {
+    const Vec3 r = triangulated.faceCentroid(i);
+    const Vec3 a = triangulated.faceAreaVector(i);
+    const Vec3 rw = R * r + p0;
+    const double phase = -k * (rw.x() * cm + rw.y() * sm);
+    const std::complex<double> p = rho * g * depthFactor(k, depth, rw.z()) *
+                                   std::complex<double>(std::cos(phase), std::sin(phase));
+    const Vec3 m = (r - ref).cross(a);
+    for (int d = 0; d < 3; ++d) {
+      x[d] -= p * a[d];
+      x[d + 3] -= p * m[d];
+    }
+  }
+  return x;
+}
+
 NonlinearPressureForce::NonlinearPressureForce(const geometry::Mesh& hullBody, double rho, double g)
     : m_rho(rho), m_g(g) {
   const std::size_t nv = hullBody.vertexCount();
@@ -151,21 +171,9 @@ LinearFroudeKrylovForce::LinearFroudeKrylovForce(const geometry::Mesh& meanWette
   for (const waves::WaveComponent& wc : waves.components()) {
     HarmonicComponent c;
     c.omegaE = waves::encounterFrequency(wc.omega, wc.waveNumber, speed, wc.direction - course);
-    for (std::size_t i = 0; i < tri.faceCount(); ++i) {
-      const Vec3 rB = tri.faceCentroid(i);
-      const Vec3 aB = tri.faceAreaVector(i);
-      const Vec3 rE = Rc * rB + p0;
-      const double phase = wc.phase - wc.waveNumber * (rE.x() * std::cos(wc.direction) +
-                                                       rE.y() * std::sin(wc.direction));
-      const std::complex<double> p = rho * g * wc.amplitude *
-                                     depthFactor(wc.waveNumber, waves.depth(), rE.z()) *
-                                     std::complex<double>(std::cos(phase), std::sin(phase));
-      const Vec3 m = rB.cross(aB);
-      for (int d = 0; d < 3; ++d) {
-        c.x[d] -= p * aB[d];
-        c.x[d + 3] -= p * m[d];
-      }
-    }
+    c.x = wc.amplitude * std::complex<double>(std::cos(wc.phase), std::sin(wc.phase)) *
+          froudeKrylovUnit(tri, Rc, p0, wc.waveNumber, waves.depth(), wc.direction, rho, g,
+                           Vec3::Zero());
     m_components.push_back(c);
   }
 }

@@ -24,32 +24,18 @@ geometry::Mesh hullAtEquilibrium(const Model& m, const Vec6& eq) {
 }
 
 // Froude-Krylov excitation per unit amplitude on a wetted mesh (centroid rule), about ref,
-// for every frequency and heading of a database (e^{+i omega t}).
+// for every frequency and heading of a database (e^{+i omega t}), in water of the given depth.
 std::vector<std::vector<hydro::Vec6c>> froudeKrylovTable(const geometry::Mesh& wetted,
                                                          const hydro::CoefficientDatabase& db,
-                                                         const Vec3& ref) {
+                                                         const Vec3& ref, double depth) {
   const geometry::Mesh tri = wetted.triangulated();
   std::vector<std::vector<hydro::Vec6c>> out(db.omegas.size(),
                                              std::vector<hydro::Vec6c>(db.headings.size()));
   for (std::size_t i = 0; i < db.omegas.size(); ++i) {
-    const double k = waves::waveNumber(db.omegas[i], waves::kInfiniteDepth, db.g);
-    for (std::size_t j = 0; j < db.headings.size(); ++j) {
-      const double cb = std::cos(db.headings[j]), sb = std::sin(db.headings[j]);
-      hydro::Vec6c x = hydro::Vec6c::Zero();
-      for (std::size_t f = 0; f < tri.faceCount(); ++f) {
-        const Vec3 r = tri.faceCentroid(f);
-        const Vec3 a = tri.faceAreaVector(f);
-        const double ph = -k * (r.x() * cb + r.y() * sb);
-        const std::complex<double> p =
-            db.rho * db.g * std::exp(k * r.z()) * std::complex<double>(std::cos(ph), std::sin(ph));
-        const Vec3 mom = (r - ref).cross(a);
-        for (int d = 0; d < 3; ++d) {
-          x[d] -= p * a[d];
-          x[d + 3] -= p * mom[d];
-        }
-      }
-      out[i][j] = x;
-    }
+    const double k = waves::waveNumber(db.omegas[i], depth, db.g);
+    for (std::size_t j = 0; j < db.headings.size(); ++j)
+      out[i][j] = hydro::froudeKrylovUnit(tri, Mat3::Identity(), Vec3::Zero(), k, depth,
+                                          db.headings[j], db.rho, db.g, ref);
   }
   return out;
 }
@@ -125,7 +111,7 @@ void loadRadiationCoefficients(const Case& c, BuiltModel& built) {
                        "hydrodynamics.radiation.wamit");
     if (db->scattering.empty() && !db->excitation.empty())
       db->scattering = [&] {
-        auto fk = froudeKrylovTable(wetted, *db, ref);
+        auto fk = froudeKrylovTable(wetted, *db, ref, c.waves.depth);
         auto s = db->excitation;
         for (std::size_t i = 0; i < s.size(); ++i)
           for (std::size_t j = 0; j < s[i].size(); ++j)

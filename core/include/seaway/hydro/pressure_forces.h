@@ -62,6 +62,14 @@ class LinearRestoringForce : public dynamics::ForceModel {
   Vec6 m_eta0, m_tau0;
 };
 
+// Linear Froude-Krylov force and moment of a unit-amplitude wave (wave number k, direction mu,
+// depth h; e^{+i omega t}) on a triangulated mean wetted surface, by the centroid rule: the
+// incident pressure rho g Z(z) e^{-ik(x cos mu + y sin mu)} taken at R r + p0 (the face
+// centroid r placed in the wave's frame), the force -p a and the moment -p (r - ref) x a in the
+// mesh's own axes.
+Vec6c froudeKrylovUnit(const geometry::Mesh& triangulated, const Mat3& R, const Vec3& p0, double k,
+                       double depth, double mu, double rho, double g, const Vec3& ref);
+
 // Linear Froude-Krylov excitation on the mean wetted surface: the complex force of each wave
 // component is integrated once over the mean surface in the steadily moving frame, and the
 // time signal is the sum of the components at their encounter frequencies.
