@@ -1,7 +1,7 @@
 // The panel method in finite depth: the surge force on a bottom-mounted vertical cylinder
 // against McCamy & Fuchs (1954), "Wave forces on piles: a diffraction theory", Beach Erosion
 // Board Tech. Memo 69 (shared/data/reference/mccamy_fuchs_surge_force.csv), Haskind against
-// direct excitation, symmetry of A and B. About 80 s on two cores (ten meshes up to 3,840
+// direct excitation, symmetry of A and B. About 30 s on two cores (ten meshes up to 3,840
 // panels).
 #include <gtest/gtest.h>
 
