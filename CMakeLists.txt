@@ -16,8 +16,6 @@ option(SEAWAY_BUILD_TESTS "Build the tests" ON)
 option(SEAWAY_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SEAWAY_WERROR "Treat warnings as errors" OFF)
 
-set(SEAWAY_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The project's shared/ folder (reference data)")
-
 # Strict warnings for the project's own targets (third-party headers are SYSTEM).
 add_library(seaway_warnings INTERFACE)
 target_compile_options(seaway_warnings INTERFACE
@@ -61,5 +59,4 @@ message(STATUS "  render (VTK)      : ${SEAWAY_BUILD_RENDER} ${SEAWAY_RENDER_SUM
 message(STATUS "  studio (Qt 6)     : ${SEAWAY_STUDIO_SUMMARY}")
 message(STATUS "  tests / bench     : ${SEAWAY_BUILD_TESTS} / ${SEAWAY_BENCH_SUMMARY}")
 message(STATUS "  warnings as errors: ${SEAWAY_WERROR}")
-message(STATUS "  shared data       : ${SEAWAY_SHARED_DIR}")
 message(STATUS "")

@@ -8,7 +8,6 @@ include(GoogleTest)
 add_library(seaway_test_support INTERFACE)
 target_include_directories(seaway_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(seaway_test_support INTERFACE
-  SEAWAY_SHARED_DIR="${SEAWAY_SHARED_DIR}"
   SEAWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SEAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
   SEAWAY_CLI="$<TARGET_FILE:seaway>")
@@ -57,8 +56,7 @@ if(SEAWAY_BUILD_BENCH AND benchmark_FOUND)
     get_filename_component(stem ${src} NAME_WE)
     add_executable(${stem} ${src})
     target_link_libraries(${stem} PRIVATE seaway::core benchmark::benchmark seaway_warnings)
-    target_compile_definitions(${stem} PRIVATE SEAWAY_SHARED_DIR="${SEAWAY_SHARED_DIR}"
-                               SEAWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    target_compile_definitions(${stem} PRIVATE SEAWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endforeach()
   set(SEAWAY_BENCH_SUMMARY "benchmark ${benchmark_VERSION}" PARENT_SCOPE)
 else()

@@ -1,5 +1,5 @@
 # S175 containership (ITTC), free roll decay from 10 deg in calm water. Hull from the
-# offsets (../shared/data/hulls/s175_offsets.csv, cybergalactic/MSS ShipX geometry), design
+# offsets (resources/hulls/s175_offsets.csv, cybergalactic/MSS ShipX geometry), design
 # draft 9.5 m, KG 9.55 m (VERES loading: GMt 0.996 m).
 name: s175_roll_decay
 ship:

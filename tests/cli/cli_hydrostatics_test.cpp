@@ -1,5 +1,5 @@
 // seaway hydrostatics, run as a program: JSON output for a box barge against closed forms
-// (shared/data/reference/analytic_hydrostatics.csv, box_barge rows), and bad input.
+// (tests/data/reference/analytic_hydrostatics.csv, box_barge rows), and bad input.
 
 #include <cmath>
 #include <cstdlib>

@@ -80,11 +80,11 @@ TEST_F(CliMesh, InfoTakesHullSpecsAndScale) {
   RunResult r = runSeaway("mesh info s175@1000 --json");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NEAR(jsonNumber(r.output, "faces_below_waterline"), 1000, 300);
-  r = runSeaway("mesh info " + sharedPath("data/hulls/kcs_model_mm.stl") + " --scale 0.03789");
+  r = runSeaway("mesh info " + sourcePath("resources/hulls/kcs_model_mm.stl") + " --scale 0.03789");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("watertight    no"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("17200"), std::string::npos) << r.output;
-  r = runSeaway("mesh info " + sharedPath("data/hulls/kcs_model_mm.stl") +
+  r = runSeaway("mesh info " + sourcePath("resources/hulls/kcs_model_mm.stl") +
                 " --scale 0.03789 --json");
   EXPECT_NEAR(jsonNumber(r.output, "open_edges"), 1988, 0);
   EXPECT_NE(r.output.find("\"extent\": [244.0"), std::string::npos) << r.output;
@@ -92,7 +92,7 @@ TEST_F(CliMesh, InfoTakesHullSpecsAndScale) {
 
 TEST_F(CliMesh, ConvertsTheKcsModelToFullScale) {
   const std::string out = path("kcs.ply");
-  RunResult r = runSeaway("mesh convert " + sharedPath("data/hulls/kcs_model_mm.stl") + " " + out +
+  RunResult r = runSeaway("mesh convert " + sourcePath("resources/hulls/kcs_model_mm.stl") + " " + out +
                           " --scale 0.03789 --origin '115 m,0,0' --repair");
   ASSERT_EQ(r.status, 0) << r.output;
   r = runSeaway("mesh info " + out + " --json");

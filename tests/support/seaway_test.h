@@ -15,9 +15,9 @@
 
 namespace seaway::test {
 
-// Path of a file under ../shared (the project's reference data).
-inline std::string sharedPath(const std::string& rel) {
-  return std::string(SEAWAY_SHARED_DIR) + "/" + rel;
+// Path of a file under tests/data (the reference tables, with their sources in its README).
+inline std::string dataPath(const std::string& rel) {
+  return std::string(SEAWAY_SOURCE_DIR) + "/tests/data/" + rel;
 }
 inline std::string sourcePath(const std::string& rel) {
   return std::string(SEAWAY_SOURCE_DIR) + "/" + rel;

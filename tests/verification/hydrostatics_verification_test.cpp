@@ -1,12 +1,12 @@
 // Hydrostatics against published and closed-form references.
 //
-// Analytic bodies: shared/data/reference/analytic_hydrostatics.csv (textbook closed forms:
+// Analytic bodies: tests/data/reference/analytic_hydrostatics.csv (textbook closed forms:
 // box, sphere segment, cylinders, wall-sided GZ; Wigley family after Journee 1992, "Experiments
 // and calculations on four Wigley hullforms", TU Delft report 909). Expected: < 0.1 % on fine
 // meshes and O(h^2) convergence under refinement.
 // S175: VERES hydrostatics of the ShipX offsets at T = 9.5 m, KG = 9.55 m (header of
-// shared/data/hulls/s175_offsets.csv; the offsets come from Fossen's Marine Systems Simulator).
-// KCS: quoted full-scale particulars (shared/data/hulls/README.md; SIMMAN 2008 and Kim et al.
+// resources/hulls/s175_offsets.csv; the offsets come from Fossen's Marine Systems Simulator).
+// KCS: quoted full-scale particulars (resources/hulls/README.md; SIMMAN 2008 and Kim et al.
 // 2001, Exp. Fluids 31: Lpp 230 m, B 32.2 m, T 10.8 m, volume 52,030 m3, Cb 0.651, Cm 0.985).
 
 #include <cmath>
@@ -25,7 +25,7 @@ namespace {
 class AnalyticReference {
  public:
   AnalyticReference()
-      : m_table(test::readCsv(test::sharedPath("data/reference/analytic_hydrostatics.csv"))) {}
+      : m_table(test::readCsv(test::dataPath("reference/analytic_hydrostatics.csv"))) {}
 
   // The value of a quantity in the first row whose case starts with caseName and whose
   // parameters contain params.
@@ -239,7 +239,7 @@ TEST(HydrostaticsVerification, KcsStlAtDesignDraft) {
   // even keel before floating it at T = 10.8 m from the keel.
   ImportOptions io;
   io.scale = 37.89 / 1000.0;
-  Mesh kcs = importMesh(test::sharedPath("data/hulls/kcs_model_mm.stl"), io);
+  Mesh kcs = importMesh(test::sourcePath("resources/hulls/kcs_model_mm.stl"), io);
   const double lpp = 230.0, xMid = 115.0;
   double n = 0.0, sx = 0.0, sz = 0.0, sxx = 0.0, sxz = 0.0;
   for (const Vec3& p : kcs.vertices()) {

@@ -1,5 +1,5 @@
 // Spectral moments of the ITTC/Bretschneider, JONSWAP (DNV) and Pierson-Moskowitz spectra
-// against shared/data/reference/wave_spectra_moments.csv, whose header gives the source:
+// against tests/data/reference/wave_spectra_moments.csv, whose header gives the source:
 // "Spectral moments m_n=int S(w) w^n dw, w in rad/s. Formulas (as listed in MSS
 // LIBRARY/environment/waveSpectrum.m, refs Lloyd 1989, DNV-RP-C205)".
 //
@@ -42,7 +42,7 @@ void checkRow(const Spectrum& s, const test::CsvTable& t, std::size_t row) {
 
 TEST(WaveSpectraMoments, EveryReferenceRow) {
   const test::CsvTable t =
-      test::readCsv(test::sharedPath("data/reference/wave_spectra_moments.csv"));
+      test::readCsv(test::dataPath("reference/wave_spectra_moments.csv"));
   ASSERT_EQ(t.rows.size(), 16U);
   int ittc = 0;
   int jonswap = 0;

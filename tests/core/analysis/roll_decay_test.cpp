@@ -17,7 +17,7 @@
 namespace seaway::analysis {
 namespace {
 
-const char* const kReference = "data/reference/roll_decay_analytic.csv";
+const char* const kReference = "reference/roll_decay_analytic.csv";
 
 // Closed form of the linear decay (the reference file's header): phi(0) = phi0, phi'(0) = 0,
 // phi(t) = phi0 e^{-zeta w0 t} [cos(wd t) + zeta / sqrt(1 - zeta^2) sin(wd t)].
@@ -92,7 +92,7 @@ struct Case {
   double w0, zeta, phi0;
 };
 std::vector<Case> referenceCases() {
-  const test::CsvTable t = test::readCsv(test::sharedPath(kReference));
+  const test::CsvTable t = test::readCsv(test::dataPath(kReference));
   std::vector<Case> cases;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const Case c{t.number(i, "w0_rad_s"), t.number(i, "zeta"), t.number(i, "phi0_deg")};
@@ -106,7 +106,7 @@ std::vector<Case> referenceCases() {
 }
 
 TEST(RollDecay, ClosedFormReproducesTheReferenceTable) {
-  const test::CsvTable t = test::readCsv(test::sharedPath(kReference));
+  const test::CsvTable t = test::readCsv(test::dataPath(kReference));
   ASSERT_GE(t.rows.size(), 8u);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     EXPECT_NEAR(linearDecay(t.number(i, "w0_rad_s"), t.number(i, "zeta"), t.number(i, "phi0_deg"),
@@ -135,7 +135,7 @@ TEST(RollDecay, LinearFitRecoversTheAnalyticDecay) {
 
 TEST(RollDecay, LogDecrementMatchesTheReferenceFooter) {
   // Footer: "# log decrement values: zeta=0.05 -> 0.31455270 ; zeta=0.1 -> 0.63148388".
-  std::ifstream in(test::sharedPath(kReference));
+  std::ifstream in(test::dataPath(kReference));
   std::map<double, double> expected;
   const std::regex entry(R"(zeta=([0-9.]+)\s*->\s*([0-9.]+))");
   std::string line;

@@ -52,10 +52,10 @@ simulation: {duration: 300 s, dt: 0.1 s, dofs: [heave, roll, pitch]}
 
 // Static heel of a shifted mass: tan(heel) = m y / (Displacement GM) within 1 % (PHYSICS.md 6),
 // heel to port (negative roll) for a mass moved to port. The S175 values of
-// ../shared/data/reference/utube_tank_example.csv (100 t and 250 t moved 10 m) imply a
+// tests/data/reference/utube_tank_example.csv (100 t and 250 t moved 10 m) imply a
 // displacement times GM 3 % below that of our S175 model at KG 9.55 m: checked within 4 %.
 TEST(MovingMass, StaticHeelMatchesMetacentricFormula) {
-  const test::CsvTable t = test::readCsv(test::sharedPath("data/reference/utube_tank_example.csv"));
+  const test::CsvTable t = test::readCsv(test::dataPath("reference/utube_tank_example.csv"));
   double ref100 = 0.0, ref250 = 0.0;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     if (t.text(i, "quantity") == "S175_heel_mass_100t_moved_10.0m_deg")

@@ -16,10 +16,10 @@ using dynamics::Model;
 using dynamics::Simulator;
 using dynamics::State;
 
-// The example geometry of ../shared/data/reference/utube_tank_example.csv (illustrative tank;
+// The example geometry of tests/data/reference/utube_tank_example.csv (illustrative tank;
 // Lloyd 1989 ch. 13 / Holden, Perez & Fossen 2011 coefficient forms) as name -> value.
 std::map<std::string, double> exampleValues() {
-  const test::CsvTable t = test::readCsv(test::sharedPath("data/reference/utube_tank_example.csv"));
+  const test::CsvTable t = test::readCsv(test::dataPath("reference/utube_tank_example.csv"));
   std::map<std::string, double> v;
   for (std::size_t i = 0; i < t.rows.size(); ++i)
     v[t.text(i, "quantity")] = t.number(i, "value");

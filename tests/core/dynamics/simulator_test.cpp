@@ -11,7 +11,7 @@ namespace {
 
 using test::CsvTable;
 using test::readCsv;
-using test::sharedPath;
+using test::dataPath;
 
 // A ship reduced to roll: rigid body with given roll inertia, linear restoring and damping.
 std::unique_ptr<Model> rollOnlyModel(double w0, double zeta, double inertia = 1e8) {
@@ -34,9 +34,9 @@ void advanceTo(Simulator& sim, State& s, double t, double dt) {
   }
 }
 
-// Reference: ../shared/data/reference/roll_decay_analytic.csv (closed-form linear decay).
+// Reference: tests/data/reference/roll_decay_analytic.csv (closed-form linear decay).
 TEST(Simulator, LinearRollDecayMatchesClosedFormTo1e4Deg) {
-  const CsvTable t = readCsv(sharedPath("data/reference/roll_decay_analytic.csv"));
+  const CsvTable t = readCsv(dataPath("reference/roll_decay_analytic.csv"));
   ASSERT_FALSE(t.rows.empty());
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     if (t.text(i, "case") != "linear")
@@ -102,9 +102,9 @@ double floquetMultiplier(double zeta, double ratio, double h) {
   return mono.eigenvalues().cwiseAbs().maxCoeff();
 }
 
-// Reference: ../shared/data/reference/damped_mathieu_thresholds.csv (Floquet + bisection).
+// Reference: tests/data/reference/damped_mathieu_thresholds.csv (Floquet + bisection).
 TEST(Simulator, DampedMathieuStabilityFlipsWithin2PercentOfThreshold) {
-  const CsvTable t = readCsv(sharedPath("data/reference/damped_mathieu_thresholds.csv"));
+  const CsvTable t = readCsv(dataPath("reference/damped_mathieu_thresholds.csv"));
   ASSERT_GE(t.rows.size(), 20u);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const double zeta = t.number(i, "zeta");

@@ -20,7 +20,7 @@ using test::submergedPart;
 double reference(const std::string& caseName, const std::string& params,
                  const std::string& quantity) {
   static const test::CsvTable table =
-      test::readCsv(test::sharedPath("data/reference/analytic_hydrostatics.csv"));
+      test::readCsv(test::dataPath("reference/analytic_hydrostatics.csv"));
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     if (table.text(r, "case") == caseName && table.text(r, "quantity") == quantity &&
         table.text(r, "parameters").rfind(params, 0) == 0) {

@@ -216,7 +216,7 @@ TEST_F(MeshIo, KcsAtFullScale) {
   // Model 1:37.89 in millimetres, x from the AP.
   ImportOptions o;
   o.scale = 37.89 / 1000.0;
-  const Mesh m = importMesh(test::sharedPath("data/hulls/kcs_model_mm.stl"), o);
+  const Mesh m = importMesh(test::sourcePath("resources/hulls/kcs_model_mm.stl"), o);
   const MeshDiagnosis d = diagnose(m);
   EXPECT_EQ(d.faces, 17200u);
   EXPECT_FALSE(d.watertight);  // open at the deck and the transom
@@ -249,7 +249,7 @@ TEST_F(MeshIo, KcsWaterlineIsAtMidshipDraftWithOneDegreeTrim) {
   ImportOptions o;
   o.scale = 37.89 / 1000.0;
   o.origin = Vec3(115.0, 0.0, 0.0);
-  const Mesh pitched = importMesh(test::sharedPath("data/hulls/kcs_model_mm.stl"), o);
+  const Mesh pitched = importMesh(test::sourcePath("resources/hulls/kcs_model_mm.stl"), o);
   auto keelAt = [](const Mesh& m, double x) {
     double z = 1e300;
     for (const Vec3& p : m.vertices()) {
@@ -262,7 +262,7 @@ TEST_F(MeshIo, KcsWaterlineIsAtMidshipDraftWithOneDegreeTrim) {
   EXPECT_NEAR((keelAt(pitched, 80.0) - keelAt(pitched, -80.0)) / 160.0, 0.01739, 2e-4);
   // Pitched bow down by that slope about midship: even keel, the quoted displacement.
   o.axes = Eigen::AngleAxisd(std::atan(0.01739), Vec3::UnitY()).toRotationMatrix();
-  const Mesh level = importMesh(test::sharedPath("data/hulls/kcs_model_mm.stl"), o);
+  const Mesh level = importMesh(test::sourcePath("resources/hulls/kcs_model_mm.stl"), o);
   EXPECT_NEAR(keelAt(level, -80.0), keelAt(level, 80.0), 0.03);
   EXPECT_NEAR(keelAt(level, 0.0), -10.8, 0.03);
   EXPECT_REL_NEAR(test::submergedPart(level).volume, 52030.0, 5e-3);

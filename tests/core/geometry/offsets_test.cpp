@@ -13,14 +13,7 @@
 namespace seaway::geometry {
 namespace {
 
-const std::string kS175 = "data/hulls/s175_offsets.csv";
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+const std::string kS175 = "resources/hulls/s175_offsets.csv";
 
 // Area below z = draft of a section (both sides), from its polyline closed on the centre
 // plane: the shoelace formula on the clipped polygon.
@@ -70,7 +63,7 @@ std::string errorOf(const std::string& text) {
 }
 
 TEST(Offsets, ReadsTheS175Table) {
-  const SectionOffsets o = readSectionOffsets(test::sharedPath(kS175));
+  const SectionOffsets o = readSectionOffsets(test::sourcePath(kS175));
   ASSERT_EQ(o.sections.size(), 24u);
   EXPECT_EQ(o.sections.front().id, 1);
   EXPECT_DOUBLE_EQ(o.sections.front().x, -89.1625);
@@ -85,11 +78,6 @@ TEST(Offsets, ReadsTheS175Table) {
   EXPECT_NE(o.header.front().find("cybergalactic/MSS"), std::string::npos);
   // The trapezoidal rule on the offsets reproduces the header's independent check.
   EXPECT_REL_NEAR(trapezoidVolume(o, 9.5) * 1.025, 24615.8, 2e-5);
-}
-
-TEST(Offsets, TheResourceCopyIsTheSharedFile) {
-  EXPECT_EQ(readText(test::sourcePath("resources/hulls/s175_offsets.csv")),
-            readText(test::sharedPath(kS175)));
 }
 
 TEST(Offsets, S175MeshMatchesTheVeresHydrostatics) {
@@ -118,7 +106,7 @@ TEST(Offsets, S175VolumeConvergesTowardsTheOffsets) {
 }
 
 TEST(Offsets, OtherDraftsStayClosedAndAgreeWithTheTrapezoidalRule) {
-  const SectionOffsets o = readSectionOffsets(test::sharedPath(kS175));
+  const SectionOffsets o = readSectionOffsets(test::sourcePath(kS175));
   // At 8 m the stern sections 1-3 lie wholly above the waterline.
   for (const double draft : {4.0, 8.0, 10.5}) {
     const Mesh m = makeOffsetsHull(o, draft, 6000);
@@ -180,7 +168,7 @@ TEST(Offsets, BadTablesNameTheFileLineAndColumn) {
 }
 
 TEST(Offsets, NonsenseDraftOrPanelsAreRejected) {
-  const SectionOffsets o = readSectionOffsets(test::sharedPath(kS175));
+  const SectionOffsets o = readSectionOffsets(test::sourcePath(kS175));
   auto keyOf = [&](double draft, int panels) {
     try {
       makeOffsetsHull(o, draft, panels);

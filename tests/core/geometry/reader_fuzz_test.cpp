@@ -46,11 +46,11 @@ TEST_F(MeshReaderFuzz, DamagedStlAndObjFiles) {
   }
 }
 
-// A binary STL (the ONR tumblehome model of shared/data/hulls) with bytes overwritten (0xFF
+// A binary STL (the ONR tumblehome model of resources/hulls) with bytes overwritten (0xFF
 // makes a NaN coordinate), its triangle count changed or the file cut short: read with finite
 // vertices, or refused with an InputError.
 TEST_F(MeshReaderFuzz, DamagedBinaryStl) {
-  const std::string original = test::fileText(test::sharedPath("data/hulls/onrt_model_mm.stl"));
+  const std::string original = test::fileText(test::sourcePath("resources/hulls/onrt_model_mm.stl"));
   ASSERT_GT(original.size(), 84u);
   const std::string damagedPath = path("damaged.stl");
   std::mt19937 rng(31);

@@ -1,6 +1,6 @@
 // Heaving hemisphere against Hulme (1982), "The wave forces acting on a floating hemisphere
 // undergoing forced periodic oscillations", J. Fluid Mech. 121:443-463 (the table in
-// shared/data/reference/hulme1982_hemisphere_heave.csv), on two meshes with the lid.
+// tests/data/reference/hulme1982_hemisphere_heave.csv), on two meshes with the lid.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,7 +21,7 @@ struct HulmeErrors {
 // Relative errors of A33 and B33 for 0.1 <= K <= 3 on a hemisphere of `panels`.
 HulmeErrors hulmeErrors(int panels) {
   const test::CsvTable t =
-      test::readCsv(test::sharedPath("data/reference/hulme1982_hemisphere_heave.csv"));
+      test::readCsv(test::dataPath("reference/hulme1982_hemisphere_heave.csv"));
   BemOptions o;
   o.rho = 1000.0;
   o.lid = true;

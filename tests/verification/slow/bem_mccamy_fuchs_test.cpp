@@ -1,6 +1,6 @@
 // The panel method in finite depth: the surge force on a bottom-mounted vertical cylinder
 // against McCamy & Fuchs (1954), "Wave forces on piles: a diffraction theory", Beach Erosion
-// Board Tech. Memo 69 (shared/data/reference/mccamy_fuchs_surge_force.csv), Haskind against
+// Board Tech. Memo 69 (tests/data/reference/mccamy_fuchs_surge_force.csv), Haskind against
 // direct excitation, symmetry of A and B. About 30 s on two cores (ten meshes up to 3,840
 // panels).
 #include <gtest/gtest.h>
@@ -57,7 +57,7 @@ geometry::Mesh bottomMountedCylinder(double a, double h, int nt, int nz, double 
 
 TEST(BemFiniteDepth, McCamyFuchsSurgeForceOnABottomMountedCylinder) {
   const test::CsvTable t =
-      test::readCsv(test::sharedPath("data/reference/mccamy_fuchs_surge_force.csv"));
+      test::readCsv(test::dataPath("reference/mccamy_fuchs_surge_force.csv"));
   double worst = 0.0;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const double h = t.number(r, "h_m"), a = t.number(r, "R_m"), k = t.number(r, "k_1_m");

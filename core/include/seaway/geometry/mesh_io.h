@@ -2,7 +2,7 @@
 // Mesh files: import through assimp (STL ascii and binary, OBJ, PLY, glTF and anything else
 // assimp reads) into the body frame, and simple writers for STL (binary), OBJ and PLY (ascii).
 //
-// Sample hulls (shared/data/hulls, see its README):
+// Sample hulls (resources/hulls, see its README):
 //   kcs_model_mm.stl  KCS model 1:37.89 in millimetres, x from the AP forward, y to port, z up.
 //     Full scale: scale = 37.89 / 1000. Measured: x from -8.05 m (transom) to 235.97 m (bulb),
 //     y within +-16.10 m (B = 32.2 m), z from -12.69 m to 11.43 m. z = 0 is the design

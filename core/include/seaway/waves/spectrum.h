@@ -1,7 +1,7 @@
 #pragma once
 // One-sided wave spectra S(omega) (m^2 s / rad, omega in rad/s) and their moments
 // m_n = integral_0^inf S(omega) omega^n d omega. Forms as in DNV-RP-C205 (2010) section 3.5.5
-// and Lloyd (1989), as listed in shared/data/reference/wave_spectra_moments.csv.
+// and Lloyd (1989), as listed in tests/data/reference/wave_spectra_moments.csv.
 
 #include <limits>
 #include <memory>
