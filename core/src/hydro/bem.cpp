@@ -66,6 +66,13 @@ Incident incident(const Vec3& x, double k, double omega, double g, double beta, 
   return {phi, grad};
 }
 
+// d phi / dn = grad phi . n for a complex gradient: a plain sum of products. (Eigen's dot()
+// conjugates its first argument, which for the incident wave reversed the heave-type
+// diffraction force and conjugated the wave's phase along the hull.)
+Complex normalDerivative(const Eigen::Vector3cd& grad, const Vec3& n) {
+  return grad.x() * n.x() + grad.y() * n.y() + grad.z() * n.z();
+}
+
 // LU factorisation (in place) and solve of a dense complex system by LAPACK (zgetrf once, then
 // zgetrs for all right-hand sides); throws on a singular matrix.
 Eigen::MatrixXcd luSolve(Eigen::MatrixXcd& a, Eigen::MatrixXcd b) {
@@ -446,7 +453,7 @@ BemFrequency BemSolver::solve(double omega, const std::vector<double>& headings)
         const Incident w =
             incident(p.centroid, k, omega, m_options.g, headings[h], m_options.depth);
         inc[s][std::size_t(h) * n + i] = w;
-        const Complex dn = -(w.grad.dot(p.normal.cast<Complex>()));
+        const Complex dn = -normalDerivative(w.grad, p.normal);
         (s == 0 ? rhs : rhsMirror)(i, h) = dn;
       }
     }
@@ -509,7 +516,7 @@ BemFrequency BemSolver::solve(double omega, const std::vector<double>& headings)
         const Incident& w = inc[s][std::size_t(h) * n + i];
         const Vec6 gn = generalisedNormal(p.centroid, p.normal, ref);
         const Complex p7 = s == 0 ? phi7(i, h) : phi7Mirror(i, h);
-        const Complex dphi0 = w.grad.dot(p.normal.cast<Complex>());
+        const Complex dphi0 = normalDerivative(w.grad, p.normal);
         for (int kk = 0; kk < 6; ++kk) {
           const Complex phik = s == 0 ? phi(i, kk) : double(kModeParity[kk]) * phi(i, kk);
           fk[kk] += iwr * w.phi * gn[kk] * p.area;
