@@ -15,7 +15,8 @@
 namespace seaway::hydro {
 namespace {
 
-constexpr const char* kMagic = "seaway-bem-cache 3";
+// 4: the excitation of format 3 and earlier had the heave-type scattering reversed.
+constexpr const char* kMagic = "seaway-bem-cache 4";
 
 struct Fnv {
   std::uint64_t h = 1469598103934665603ull;
