@@ -122,8 +122,8 @@ LinearScatteringForce::LinearScatteringForce(const CoefficientDatabase& db,
     HarmonicComponent c;
     c.omegaE = waves::encounterFrequency(wc.omega, wc.waveNumber, speed, beta);
     c.x = wc.amplitude * std::complex<double>(std::cos(wc.phase), std::sin(wc.phase)) *
-          scatteringAtSpeed(interpolateExcitation(db, wc.omega, beta, true), c.omegaE, speed,
-                            db.omegas.front());
+          scatteringAtSpeed(interpolateExcitation(db, wc.omega, beta, true), wc.omega, c.omegaE,
+                            speed);
     m_components.push_back(c);
   }
 }

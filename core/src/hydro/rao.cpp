@@ -92,12 +92,12 @@ void applySpeedCorrections(Mat6& A, Mat6& B, double w, double U) {
   B = B0 + U * (A0 * E - E.transpose() * A0) + U * U / w2 * E.transpose() * B0 * E;
 }
 
-Vec6c scatteringAtSpeed(const Vec6c& xs, double we, double U, double omegaMin) {
-  if (U == 0.0 || !(std::abs(we) >= omegaMin) || we == 0.0)
+Vec6c scatteringAtSpeed(const Vec6c& xs, double w, double we, double U) {
+  if (U == 0.0)
     return xs;
-  const Vec6c extra = -(U / std::complex<double>(0.0, we)) *
-                      (speedKinematics().transpose().cast<std::complex<double>>() * xs);
-  return xs + extra;
+  const Vec6c speedTerm = -(U / std::complex<double>(0.0, w)) *
+                          (speedKinematics().transpose().cast<std::complex<double>>() * xs);
+  return (we / w) * xs + speedTerm;
 }
 
 Vec6c solveMotions(const Mat6& mass, const Mat6& A, const Mat6& B, const Mat6& C, const Vec6c& X,
@@ -178,7 +178,7 @@ Vec6c excitationAtSpeed(const CoefficientDatabase& db, double omega, double head
   Vec6c x = interpolateExcitation(db, omega, heading);
   if (speed != 0.0 && !db.scattering.empty()) {
     const Vec6c xs = interpolateExcitation(db, omega, heading, true);
-    x += scatteringAtSpeed(xs, omegaE, speed, db.omegas.front()) - xs;
+    x += scatteringAtSpeed(xs, omega, omegaE, speed) - xs;
   }
   return x;
 }
@@ -199,8 +199,27 @@ std::vector<RaoPoint> motionRaos(const CoefficientDatabase& db, const RaoSpec& s
       p.omega = w;
       p.omegaE = we;
       p.heading = beta;
-      p.motion = solveMotions(spec.mass, A, B + spec.extraDamping, spec.restoring,
-                              excitationAtSpeed(db, w, beta, we, spec.speed), we, spec.freeDofs);
+      const Vec6c x = excitationAtSpeed(db, w, beta, we, spec.speed);
+      const Mat6 B0 = B + spec.extraDamping;
+      p.motion = solveMotions(spec.mass, A, B0, spec.restoring, x, we, spec.freeDofs);
+      if (spec.rollDamping && spec.freeDofs[kRoll]) {
+        // Equivalent linearisation at the response amplitude, from a start at 1 deg.
+        double amp = deg2rad(1.0);
+        p.converged = false;
+        for (p.iterations = 1; p.iterations <= 200; ++p.iterations) {
+          Mat6 Bv = B0;
+          p.rollDamping = spec.rollDamping(std::abs(we), amp);
+          Bv(kRoll, kRoll) += p.rollDamping;
+          p.motion = solveMotions(spec.mass, A, Bv, spec.restoring, x, we, spec.freeDofs);
+          const double next = std::max(std::abs(p.motion[kRoll]) * spec.waveAmplitude, 1e-9);
+          const double change = std::abs(next - amp) / amp;
+          amp = std::sqrt(amp * next);
+          if (change < 1e-6) {
+            p.converged = true;
+            break;
+          }
+        }
+      }
       out.push_back(p);
     }
   }

@@ -230,25 +230,28 @@ TEST(Rao, SpeedCorrections) {
   EXPECT_DOUBLE_EQ(A2(4, 4), 0.0);
 }
 
-// STF's diffraction speed term: F5 gains -U/(i w) X3, F6 gains +U/(i w) X2 (their eq. for the
-// exciting moments); nothing at zero speed or below the solved band.
+// The diffraction force at speed: the pressure factor i w_e instead of i w0, and F5 gains
+// -U/(i w0) X3, F6 gains +U/(i w0) X2; nothing changes at zero speed.
 TEST(Rao, ScatteringSpeedTerm) {
   Vec6c xs = Vec6c::Zero();
   xs[kSway] = {2.0, 1.0};
   xs[kHeave] = {3.0, -4.0};
   xs[kPitch] = {0.5, 0.0};
-  const double w = 0.8, U = 6.0;
-  const Vec6c x = scatteringAtSpeed(xs, w, U, 0.1);
-  const std::complex<double> iw(0.0, w);
-  EXPECT_NEAR(std::abs(x[kPitch] - (xs[kPitch] - U / iw * xs[kHeave])), 0.0, 1e-12);
+  const double w0 = 0.6, we = 0.8, U = 6.0;
+  const Vec6c x = scatteringAtSpeed(xs, w0, we, U);
+  const std::complex<double> iw(0.0, w0);
+  const double r = we / w0;
+  EXPECT_NEAR(std::abs(x[kPitch] - (r * xs[kPitch] - U / iw * xs[kHeave])), 0.0, 1e-12);
   EXPECT_NEAR(std::abs(x[kYaw] - (U / iw * xs[kSway])), 0.0, 1e-12);
-  EXPECT_EQ(x[kHeave], xs[kHeave]);
-  EXPECT_EQ(x[kSway], xs[kSway]);
-  EXPECT_EQ(scatteringAtSpeed(xs, w, 0.0, 0.1), xs);
-  EXPECT_EQ(scatteringAtSpeed(xs, 0.05, U, 0.1), xs);
-  // Overtaking waves (negative encounter frequency) keep the same form.
-  const Vec6c xn = scatteringAtSpeed(xs, -w, U, 0.1);
-  EXPECT_NEAR(std::abs(xn[kPitch] - (xs[kPitch] + U / iw * xs[kHeave])), 0.0, 1e-12);
+  EXPECT_NEAR(std::abs(x[kHeave] - r * xs[kHeave]), 0.0, 1e-12);
+  EXPECT_NEAR(std::abs(x[kSway] - r * xs[kSway]), 0.0, 1e-12);
+  EXPECT_EQ(scatteringAtSpeed(xs, w0, w0, 0.0), xs);
+  // Overtaking waves (negative encounter frequency): the pressure factor changes sign, the
+  // speed term does not, and nothing is singular at w_e = 0.
+  const Vec6c xn = scatteringAtSpeed(xs, w0, -we, U);
+  EXPECT_NEAR(std::abs(xn[kPitch] - (-r * xs[kPitch] - U / iw * xs[kHeave])), 0.0, 1e-12);
+  const Vec6c x0 = scatteringAtSpeed(xs, w0, 0.0, U);
+  EXPECT_NEAR(std::abs(x0[kPitch] + U / iw * xs[kHeave]), 0.0, 1e-12);
 }
 
 // Heading interpolation: the hemisphere's heave excitation does not depend on the heading;

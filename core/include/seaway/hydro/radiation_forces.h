@@ -19,7 +19,7 @@
 // LinearScatteringForce: the scattering (diffraction) part of the first-order excitation,
 // X_S(omega, beta) a e^{i eps} per wave component at its encounter frequency, alongside the
 // Froude-Krylov force of the chosen level (body-linear or body-nonlinear); at forward speed
-// with STF's speed term (hydro::scatteringAtSpeed), as the RAOs.
+// with its forward-speed pressure and speed term (hydro::scatteringAtSpeed), as the RAOs.
 
 #include <complex>
 #include <vector>

@@ -18,14 +18,21 @@
 //   A46 = A46' + U/w^2 B24', B46 = B46' - U A24', A64 = A64' - U/w^2 B24', B64 = B64' + U A24',
 // plus the same pattern for the couplings STF's strip theory leaves out (surge-pitch through
 // A13', B13'). It is also what the time domain's radiation memory gives at forward speed
-// (RadiationMemoryForce), so the two agree. The excitation stays the zero-speed one at the
-// wave frequency, except that its scattering (diffraction) part takes STF's speed term:
-//   X_D = X_D' - U / (i w) E^T X_D'   (F5 gains -U/(i w) X3_D', F6 gains +U/(i w) X2_D'),
-// where the database holds the scattering apart (panel method; WAMIT files through the model
-// builder's X - X_FK).
+// (RadiationMemoryForce), so the two agree. The Froude-Krylov part of the excitation is the
+// zero-speed one at the wave frequency w0 (the incident pressure does not depend on the
+// frame). The scattering (diffraction) part comes from the zero-speed scattering potential
+// phi_D solved at w0, whose force in the database is X_D' = i w0 rho int phi_D n dS; at speed
+// its pressure in the ship's frame is -rho (i w_e - U d/dx) phi_D, which with Tuck's theorem
+// for the U term (as STF) gives
+//   X_D = (w_e / w0) X_D' - U / (i w0) E^T X_D'   (F5 gains -U/(i w0) X3_D', F6 +U/(i w0) X2_D')
+// (doc/theory/panel-method.md). Unlike STF's -U/(i w_e) X3_D' this keeps the exact long-wave
+// limit at speed (the ship follows the wave slope: the speed terms of the motion and of the
+// excitation cancel), and it has no 1/w_e singularity. The database holds the scattering apart
+// for the panel method and, through the model builder's X - X_FK, for WAMIT files.
 // Locked degrees of freedom are removed from the system (their motion is zero).
 
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "seaway/frames.h"
@@ -39,10 +46,9 @@ namespace seaway::hydro {
 // nu = d(eta)/dt + U E eta (linearised).
 Mat6 speedKinematics();
 
-// The scattering force at forward speed U from the zero-speed one (STF's diffraction term
-// above); unchanged at zero speed or where |omegaE| lies below `omegaMin` (the solved band:
-// the term grows as 1 / omega_e and strip theory does not hold there).
-Vec6c scatteringAtSpeed(const Vec6c& scattering, double omegaE, double speed, double omegaMin);
+// The scattering force of a wave of frequency omega met at omegaE by a ship at speed U, from
+// the zero-speed one at omega (the diffraction term above); unchanged at zero speed.
+Vec6c scatteringAtSpeed(const Vec6c& scattering, double omega, double omegaE, double speed);
 
 // The speed-corrected pair (A, B) at encounter frequency omegaE for forward speed U.
 void applySpeedCorrections(Mat6& addedMass, Mat6& damping, double omegaE, double speed);
@@ -73,6 +79,12 @@ struct RaoSpec {
   // Water depth (m) for the wave number of the encounter frequency.
   double depth = waves::kInfiniteDepth;
   std::array<bool, 6> freeDofs{true, true, true, true, true, true};
+  // Viscous roll damping that depends on the roll amplitude (N m s / rad at encounter frequency
+  // omega_e and roll amplitude phi_a, rad): added to extraDamping's roll term by equivalent
+  // linearisation at the response, iterated per frequency until phi_a = |xi_4| waveAmplitude.
+  // Empty: extraDamping alone, and the RAOs do not depend on the wave amplitude.
+  std::function<double(double omegaE, double rollAmplitude)> rollDamping;
+  double waveAmplitude = 1.0;  // m
 };
 
 struct RaoPoint {
@@ -80,10 +92,16 @@ struct RaoPoint {
   double omegaE = 0.0;  // encounter frequency
   double heading = 0.0;
   Vec6c motion = Vec6c::Zero();  // per metre of wave amplitude (m/m, rad/m)
+  double rollDamping = 0.0;      // spec.rollDamping at the converged amplitude (N m s / rad)
+  int iterations = 0;            // of the equivalent linearisation (0 without it)
+  bool converged = true;
 };
 
 // RAOs at every database frequency whose encounter frequency lies inside the band, for the
-// given headings (rad).
+// given headings (rad). With spec.rollDamping, each point iterates phi_a -> B44(omega_e,
+// phi_a) -> xi_4 with the geometric mean of the old and new amplitude (the response goes as
+// the inverse of the damping near resonance, where a plain fixed point oscillates), to a
+// relative change of 1e-6 or 200 iterations (then converged is false).
 std::vector<RaoPoint> motionRaos(const CoefficientDatabase& db, const RaoSpec& spec,
                                  const std::vector<double>& headings);
 
