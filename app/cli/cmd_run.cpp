@@ -37,6 +37,8 @@ int runCase(Args& args) {
   args.finish();
   const Case c = loadCase(path, sets);
   dynamics::Run run(c);
+  for (const std::string& w : run.built().warnings)
+    std::cerr << "seaway run: warning: " << w << "\n";
   const std::filesystem::path dir =
       outOpt ? std::filesystem::path(*outOpt) : std::filesystem::path("out") / c.name;
   std::filesystem::create_directories(dir);

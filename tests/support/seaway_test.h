@@ -92,6 +92,14 @@ inline CsvTable readCsv(const std::string& path) {
   return t;
 }
 
+// The whole content of a file ("" when it cannot be read).
+inline std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 // A fresh temporary folder per test (named after the suite, the process and the test),
 // removed afterwards; path() names a file in it and write() creates one.
 class ScratchFolderTest : public ::testing::Test {

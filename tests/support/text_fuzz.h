@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "seaway/error.h"
+#include "seaway_test.h"
 
 namespace seaway::test {
 
@@ -141,14 +142,6 @@ inline FuzzTally fuzzReader(const std::string& text, int count, std::mt19937& rn
     }
   }
   return tally;
-}
-
-// The whole of a text file.
-inline std::string fileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
 }
 
 // Writes text to path (replacing it).

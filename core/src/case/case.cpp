@@ -216,7 +216,12 @@ void parseDamping(const YamlReader& r, Case& c) {
     if (ik->isScalar()) {
       d.ikeda = ik->boolean();
     } else {
-      ik->allowKeys({"amplitude", "frequency", "bilge_keel_length", "bilge_keel_breadth"});
+      ik->allowKeys({"amplitude", "frequency", "bilge_keel_length", "bilge_keel_breadth", "method",
+                     "bilge_radius"});
+      if (ik->has("method"))
+        d.ikedaOriginal = (*ik)["method"].choice({"simplified", "original"}) == 1;
+      if (ik->has("bilge_radius"))
+        d.bilgeRadius = (*ik)["bilge_radius"].nonNegative(Quantity::kLength);
       d.ikedaRollAmplitude = ik->quantityOr("amplitude", Quantity::kAngle, d.ikedaRollAmplitude);
       if (ik->has("frequency"))
         d.ikedaFrequency = (*ik)["frequency"].positive(Quantity::kAngularRate);

@@ -230,14 +230,17 @@ BuiltModel buildModel(const Case& c) {
     b1 += 2.0 * *rd.linearCriticalFraction * std::sqrt(i44 * out.restoring(kRoll, kRoll));
   }
   double b2 = rd.quadratic;
+  out.caseRollB1 = b1;
+  out.caseRollB2 = b2;
   if (rd.ikeda) {
-    // Ikeda's estimate (Kawahara, Maekawa & Ikeda 2011) from the form at the equilibrium,
-    // split into linear and quadratic parts around the given amplitude.
+    // Ikeda's estimate from the form at the equilibrium, split by component into B1 and B2 at
+    // the case's amplitude and frequency (forces::componentSplit).
     geometry::HydrostaticsOptions hopt;
     hopt.rho = m.rho;
     hopt.g = m.g;
     const auto h = geometry::hydrostatics(m.hull, {draft, x[1], x[2]}, hopt);
-    forces::IkedaInput in;
+    IkedaSetup setup;
+    forces::IkedaInput& in = setup.input.ship;
     in.lpp = h.wettedLength;
     in.beam = h.wettedBeam;
     in.draft = h.wettedDepth;
@@ -253,13 +256,34 @@ BuiltModel buildModel(const Case& c) {
     in.g = m.g;
     in.volume = h.volume;
     in.rollAmplitude = rd.ikedaRollAmplitude;
-    const forces::IkedaResult est = forces::ikedaRollDamping(in);
+    setup.original = rd.ikedaOriginal;
+    setup.waveFromRadiation = out.coefficients != nullptr;
+    setup.input.wettedArea = h.wettedArea;
+    setup.input.bilgeRadius = rd.bilgeRadius;
+    setup.input.bilgeKeelX = h.lcb;
+    if (setup.original) {
+      // Sections of the wetted hull at the equilibrium, in earth-aligned axes (z = 0 the
+      // waterline), at 41 stations between the ends.
+      geometry::Mesh wet =
+          hydro::clipBelowWaterplane(m.hull, Vec3(0, 0, x[0]), rotationEB(x[1], x[2], 0.0));
+      wet.transform(rotationEB(x[1], x[2], 0.0), Vec3(0, 0, x[0]));
+      const geometry::BoundingBox wb = wet.bounds();
+      constexpr int kStations = 41;
+      for (int i = 0; i < kStations; ++i) {
+        const double xs = wb.min.x() + (wb.max.x() - wb.min.x()) * (i + 0.5) / kStations;
+        const geometry::SectionShape sh = geometry::sectionShape(wet, xs);
+        setup.input.sections.push_back({sh.x, sh.beam, sh.draft, sh.area});
+      }
+    }
+    out.ikeda = setup;
+    const forces::IkedaResult est = ikedaEstimate(out, in.rollAmplitude, in.omega);
     out.warnings.insert(out.warnings.end(), est.warnings.begin(), est.warnings.end());
     const auto lq =
-        forces::ikedaLinearQuadratic(in, 0.5 * rd.ikedaRollAmplitude, 1.5 * rd.ikedaRollAmplitude);
+        forces::componentSplit(est, in.omega, in.rollAmplitude, !setup.waveFromRadiation);
     b1 += lq.b1;
     b2 += lq.b2;
-    out.ikedaB44 = est.b44;
+    out.ikedaB44 = ikedaCountedDamping(out, est);
+    out.ikedaEstimate = est;
   }
   out.rollDampingB1 = b1;
   out.rollDampingB2 = b2;
@@ -268,6 +292,33 @@ BuiltModel buildModel(const Case& c) {
     m.add(std::make_unique<forces::RollDampingForce>(b1, b2, rd.cubic));
   }
   return out;
+}
+
+forces::IkedaResult ikedaEstimate(const BuiltModel& built, double amplitude, double omega) {
+  if (!built.ikeda)
+    throw InputError("the case has no Ikeda estimate (damping.roll.ikeda)", "", 0,
+                     "damping.roll.ikeda");
+  forces::IkedaOriginalInput in = built.ikeda->input;
+  in.ship.rollAmplitude = amplitude;
+  in.ship.omega = omega;
+  if (!built.ikeda->original)
+    return forces::ikedaRollDamping(in.ship);
+  if (built.coefficients)
+    in.waveDamping = hydro::interpolateDamping(*built.coefficients, omega)(kRoll, kRoll);
+  return forces::ikedaOriginal(in);
+}
+
+double equivalentRollDamping(const BuiltModel& built, double omega, double amplitude) {
+  double b = built.caseRollB1 + 8.0 / (3.0 * kPi) * omega * amplitude * built.caseRollB2 +
+             0.75 * omega * omega * amplitude * amplitude * built.rollDampingB3;
+  if (built.ikeda)
+    b += ikedaCountedDamping(built, ikedaEstimate(built, std::max(amplitude, 1e-6), omega));
+  return b;
+}
+
+double ikedaCountedDamping(const BuiltModel& built, const forces::IkedaResult& r) {
+  const bool wave = built.ikeda && built.ikeda->waveFromRadiation;
+  return (r.total - (wave ? r.wave : 0.0)) * r.scale;
 }
 
 }  // namespace seaway::dynamics

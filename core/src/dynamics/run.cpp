@@ -6,6 +6,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "seaway/frames.h"
 #include "seaway/json.h"
 #include "seaway/waves/wave_field.h"
 
@@ -217,6 +218,32 @@ void writeSummaryJson(std::ostream& o, const Case& c, const BuiltModel& built,
   field("natural_period_roll_s", built.naturalPeriods[1]);
   field("natural_period_pitch_s", built.naturalPeriods[2]);
   field("roll_damping_b1_nms", built.rollDampingB1);
+  // Viscous roll damping as built: K = -(B1 p + B2 p|p| + B3 p^3), and Ikeda's estimate.
+  o << "  \"roll_damping\": {\"b1_nms\": " << jsonNumber(built.rollDampingB1)
+    << ", \"b2_nms2\": " << jsonNumber(built.rollDampingB2)
+    << ", \"b3_nms3\": " << jsonNumber(built.rollDampingB3);
+  if (built.ikeda) {
+    const forces::IkedaResult& r = built.ikedaEstimate;
+    const forces::IkedaInput& in = built.ikeda->input.ship;
+    o << ",\n    \"ikeda\": {\"method\": "
+      << jsonString(built.ikeda->original ? "original" : "simplified")
+      << ", \"amplitude_deg\": " << jsonNumber(rad2deg(in.rollAmplitude))
+      << ", \"omega_rad_s\": " << jsonNumber(in.omega)
+      << ", \"speed_m_s\": " << jsonNumber(in.speed)
+      << ",\n      \"components_nms\": {\"friction\": " << jsonNumber(r.friction * r.scale)
+      << ", \"wave\": " << jsonNumber(r.wave * r.scale)
+      << ", \"eddy\": " << jsonNumber(r.eddy * r.scale)
+      << ", \"lift\": " << jsonNumber(r.lift * r.scale)
+      << ", \"bilge_keel\": " << jsonNumber(r.bilgeKeel * r.scale)
+      << "},\n      \"total_nms\": " << jsonNumber(r.b44)
+      << ", \"wave_from_radiation\": " << (built.ikeda->waveFromRadiation ? "true" : "false")
+      << ", \"counted_nms\": " << jsonNumber(built.ikedaB44) << "}";
+  }
+  o << "},\n";
+  o << "  \"warnings\": [";
+  for (std::size_t i = 0; i < built.warnings.size(); ++i)
+    o << (i ? ", " : "") << jsonString(built.warnings[i]);
+  o << "],\n";
   o << "  \"channels\": {\n";
   bool first = true;
   for (const auto& [name, st] : s.stats) {

@@ -1,9 +1,11 @@
 #include "seaway/forces/ikeda.h"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "seaway/error.h"
 
@@ -208,6 +210,195 @@ double hullLift(const IkedaInput& in) {
 
 }  // namespace
 
+namespace {
+
+// Lewis coefficients a1, a3 of a section of half-breadth to draft ratio h0 and area
+// coefficient sigma (Lewis 1929; the closed form as in Journee & Adegeest 2003): sigma within
+// the Lewis range is kept, outside it is moved to the nearest conformal form.
+std::pair<double, double> lewisCoefficients(double h0, double sigma) {
+  const double q = (h0 - 1.0) / (h0 + 1.0);
+  // The conformal mapping exists for 9 - 2 C1 >= 0 and a3 > -1.
+  double c1 = (3.0 + 4.0 * sigma / kPi) + (1.0 - 4.0 * sigma / kPi) * q * q;
+  c1 = std::min(c1, 4.5);
+  double a3 = (-c1 + 3.0 + std::sqrt(9.0 - 2.0 * c1)) / c1;
+  a3 = std::max(a3, -0.99);
+  const double a1 = (1.0 + a3) * q;
+  return {a1, a3};
+}
+
+// Ikeda's bilge radius of a section from its H0 and sigma (the square-bilge form of equal
+// area), limited to the draft and the half-breadth.
+double bilgeRadiusEstimate(double beam, double draft, double sigma) {
+  const double h0 = beam / (2.0 * draft);
+  const double s = std::min(sigma, 0.999);
+  const double r = 2.0 * draft * std::sqrt(std::max(0.0, h0 * (s - 1.0) / (kPi - 4.0)));
+  return std::min({r, draft, 0.5 * beam});
+}
+
+// Ikeda's eddy-making coefficient C_R of one section at zero speed [I, eq. 2.3.x]: og is the
+// depth of the roll axis below the waterline (positive downward), rb the bilge radius.
+double eddyCoefficient(const IkedaSection& sec, double og, double rb) {
+  const double d = sec.draft;
+  const double h0 = sec.beam / (2.0 * d);
+  const double sigma = std::clamp(sec.area / (sec.beam * d), 0.05, 0.999);
+  const auto [a1, a3] = lewisCoefficients(h0, sigma);
+  const double m = 0.5 * sec.beam / (1.0 + a1 + a3);
+  auto rmax = [&](double psi) {
+    const double u = (1.0 + a1) * std::sin(psi) - a3 * std::sin(3.0 * psi);
+    const double v = (1.0 - a1) * std::cos(psi) + a3 * std::cos(3.0 * psi);
+    return m * std::sqrt(u * u + v * v);
+  };
+  // The angle of the largest radius: psi = 0 or psi2 = arccos(a1 (1 + a3) / (4 a3)) / 2.
+  double psi = 0.0;
+  if (a3 != 0.0) {
+    const double c = a1 * (1.0 + a3) / (4.0 * a3);
+    if (std::abs(c) <= 1.0) {
+      const double psi2 = 0.5 * std::acos(c);
+      if (rmax(psi2) > rmax(0.0))
+        psi = psi2;
+    }
+  }
+  const double r = rmax(psi);
+  const double f1 = 0.5 * (1.0 + std::tanh(20.0 * (sigma - 0.7)));
+  const double sp = std::sin(kPi * sigma);
+  const double f2 =
+      0.5 * (1.0 - std::cos(kPi * sigma)) - 1.5 * (1.0 - std::exp(-5.0 * (1.0 - sigma))) * sp * sp;
+  const double f3 = 1.0 + 4.0 * std::exp(-1.65e5 * (1.0 - sigma) * (1.0 - sigma));
+  const double below = d - og;  // the section's depth below the roll axis
+  if (!(below > 0.0))
+    return 0.0;
+  const double h0p = h0 * d / below;
+  const double sigmap = std::max((sigma * d - og) / below, 1e-3);
+  const double h = 1.0 + a1 * a1 + 9.0 * a3 * a3 +
+                   2.0 * a1 * (1.0 - 3.0 * a3) * std::cos(2.0 * psi) -
+                   6.0 * a3 * std::cos(4.0 * psi);
+  const double ca = (6.0 - 3.0 * a1) * a3 * a3 + (a1 * a1 - 3.0 * a1) * a3 + a1 * a1;
+  const double cb = (6.0 + 3.0 * a1) * a3 * a3 + (3.0 * a1 + a1 * a1) * a3 + a1 * a1;
+  const double bigA =
+      -2.0 * a3 * std::cos(5.0 * psi) + a1 * (1.0 - a3) * std::cos(3.0 * psi) + ca * std::cos(psi);
+  const double bigB =
+      -2.0 * a3 * std::sin(5.0 * psi) + a1 * (1.0 - a3) * std::sin(3.0 * psi) + cb * std::sin(psi);
+  // Maximum velocity on the section over r_max times the roll rate, and the parameter gamma.
+  const double vmax = f3 * (r + 2.0 * m / h * std::hypot(bigA, bigB));
+  const double gamma = std::sqrt(kPi) * vmax / (2.0 * below * std::sqrt(h0p * sigmap));
+  const double cp = 0.5 * (0.87 * std::exp(-gamma) - 4.0 * std::exp(-0.187 * gamma) + 3.0);
+  const double fr = f1 * rb / d;
+  return (r / d) * (r / d) * cp * ((1.0 - fr) * (1.0 - og / d - fr) + f2 * (h0 - fr) * (h0 - fr));
+}
+
+// The bilge keels' damping per unit length [I]: normal force on the keel and the pressure it
+// creates on the hull, at a section of draft d, H0, sigma and bilge radius rb (N m s / rad / m).
+double bilgeKeelPerLength(const IkedaInput& in, double d, double h0, double sigma, double rb) {
+  const double b = in.bilgeKeelBreadth;
+  const double phi = in.rollAmplitude;
+  const double og = in.og;
+  const double k = 1.0 - std::sqrt(2.0) / 2.0;
+  // Distance from the roll axis to the bilge keel (at 45 deg on the bilge circle).
+  const double rbk = d * std::hypot(h0 - k * rb / d, 1.0 - og / d - k * rb / d);
+  const double f = 1.0 + 0.3 * std::exp(-160.0 * (1.0 - sigma));
+  const double kc = kPi * rbk * phi * f / b;  // Keulegan-Carpenter number of the keel
+  const double cd = 22.5 / kc + 2.4;
+  const double normal =
+      4.0 / (3.0 * kPi) * in.rho * rbk * rbk * rbk * b * in.omega * phi * f * f * cd;
+  // Hull pressure: negative behind the keel over the length S0 along the girth, positive
+  // ahead of it [I].
+  const double s0 = 0.3 * kPi * f * rbk * phi + 1.95 * b;
+  const double m1 = rb / d, m2 = og / d, m3 = 1.0 - m1 - m2, m4 = h0 - m1;
+  const double den = (h0 - 0.215 * m1) * (1.0 - 0.215 * m1);
+  const double m5 = (0.414 * h0 + 0.0651 * m1 * m1 - (0.382 * h0 + 0.0106) * m1) / den;
+  const double m6 = (0.414 * h0 + 0.0651 * m1 * m1 - (0.382 + 0.0106 * h0) * m1) / den;
+  double m7 = 0.0, m8 = 0.0;
+  if (s0 > 0.25 * kPi * rb) {
+    m7 = s0 / d - 0.25 * kPi * m1;
+    m8 = m7 + 0.414 * m1;
+  } else {
+    m8 = rb > 0.0 ? 1.414 * m1 * (1.0 - std::cos(s0 / rb)) : 0.0;
+  }
+  const double a0 = (m3 + m4) * m8 - m7 * m7;
+  const double b0 = m4 * m4 / (3.0 * (h0 - 0.215 * m1)) +
+                    (1.0 - m1) * (1.0 - m1) * (2.0 * m3 - m2) / (6.0 * (1.0 - 0.215 * m1)) +
+                    m1 * (m3 * m5 + m4 * m6);
+  const double cpMinus = -22.5 / kc - 1.2;
+  const double cpPlus = 1.2;
+  const double hull = 4.0 / (3.0 * kPi) * in.rho * rbk * rbk * d * d * in.omega * phi * f * f *
+                      (-a0 * cpMinus + b0 * cpPlus);
+  return normal + std::max(hull, 0.0);
+}
+
+}  // namespace
+
+double eddyMakingCoefficient(const IkedaSection& section, double og, double bilgeRadius) {
+  requirePositive(section.beam, "beam");
+  requirePositive(section.draft, "draft");
+  requirePositive(section.area, "area");
+  const double sigma = std::clamp(section.area / (section.beam * section.draft), 0.05, 0.999);
+  const double rb =
+      bilgeRadius > 0.0 ? bilgeRadius : bilgeRadiusEstimate(section.beam, section.draft, sigma);
+  return eddyCoefficient(section, og, rb);
+}
+
+IkedaResult ikedaOriginal(const IkedaOriginalInput& oi) {
+  const IkedaInput& in = oi.ship;
+  // The simplified estimate validates the particulars and gives the scale, the lift, the
+  // speed factors and the wave regression.
+  IkedaResult r = ikedaRollDamping(in);
+  if (oi.sections.size() < 3)
+    throw InputError("Ikeda's original method needs at least three wetted sections", "", 0,
+                     "sections");
+  requirePositive(oi.wettedArea, "wettedArea", true);
+  requirePositive(oi.bilgeRadius, "bilgeRadius", true);
+  // Friction (Kato, with the turbulent term) [I].
+  const double sf =
+      oi.wettedArea > 0.0 ? oi.wettedArea : in.lpp * (1.7 * in.draft + in.cb * in.beam);
+  const double rf = ((0.887 + 0.145 * in.cb) * sf / in.lpp - 2.0 * in.og) / kPi;
+  double friction = 0.0;
+  if (rf > 0.0) {
+    const double rn = 0.512 * std::pow(rf * in.rollAmplitude, 2) * in.omega / in.nu;
+    const double cf = 1.328 / std::sqrt(rn) + 0.014 * std::pow(rn, -0.114);
+    friction = 4.0 / (3.0 * kPi) * in.rho * sf * rf * rf * rf * in.rollAmplitude * in.omega * cf *
+               (1.0 + 4.1 * in.speed / (in.omega * in.lpp));
+  }
+  // Eddy making, section by section (trapezoidal rule along x).
+  auto sectionEddy = [&](const IkedaSection& sec) {
+    if (!(sec.draft > 0.0) || !(sec.beam > 0.0) || !(sec.area > 0.0))
+      return 0.0;
+    const double sigma = std::clamp(sec.area / (sec.beam * sec.draft), 0.05, 0.999);
+    const double rb =
+        oi.bilgeRadius > 0.0 ? oi.bilgeRadius : bilgeRadiusEstimate(sec.beam, sec.draft, sigma);
+    return 4.0 / (3.0 * kPi) * in.rho * std::pow(sec.draft, 4) * in.omega * in.rollAmplitude *
+           eddyCoefficient(sec, in.og, rb);
+  };
+  double eddy = 0.0;
+  for (std::size_t i = 0; i + 1 < oi.sections.size(); ++i) {
+    const double dx = oi.sections[i + 1].x - oi.sections[i].x;
+    eddy += 0.5 * dx * (sectionEddy(oi.sections[i]) + sectionEddy(oi.sections[i + 1]));
+  }
+  eddy *= eddySpeedFactor(in);
+  // Bilge keels at the section nearest their middle.
+  double bilgeKeel = 0.0;
+  if (in.bilgeKeelLength > 0.0 && in.bilgeKeelBreadth > 0.0) {
+    const IkedaSection* at = &oi.sections.front();
+    for (const IkedaSection& sec : oi.sections)
+      if (std::abs(sec.x - oi.bilgeKeelX) < std::abs(at->x - oi.bilgeKeelX))
+        at = &sec;
+    if (at->draft > 0.0 && at->beam > 0.0 && at->area > 0.0) {
+      const double sigma = std::clamp(at->area / (at->beam * at->draft), 0.05, 0.999);
+      const double rb =
+          oi.bilgeRadius > 0.0 ? oi.bilgeRadius : bilgeRadiusEstimate(at->beam, at->draft, sigma);
+      bilgeKeel = in.bilgeKeelLength *
+                  bilgeKeelPerLength(in, at->draft, at->beam / (2.0 * at->draft), sigma, rb);
+    }
+  }
+  r.friction = friction / r.scale;
+  r.eddy = eddy / r.scale;
+  r.bilgeKeel = bilgeKeel / r.scale;
+  if (oi.waveDamping)
+    r.wave = std::max(*oi.waveDamping, 0.0) * waveSpeedFactor(in) / r.scale;
+  r.total = r.friction + r.wave + r.eddy + r.bilgeKeel + r.lift;
+  r.b44 = r.total * r.scale;
+  return r;
+}
+
 IkedaResult ikedaRollDamping(const IkedaInput& in) {
   // Validate the particulars (bad values are user input).
   requirePositive(in.lpp, "lpp");
@@ -266,6 +457,19 @@ IkedaResult ikedaRollDamping(const IkedaInput& in) {
   // Hull lift [H], nondimensionalised like the others.
   r.lift = hullLift(in) / r.scale;
 
+  // Outside their ranges the regressions can turn negative (the eddy term of a box, Cb = Cm =
+  // 1, does): a damping component is never negative, so it is set to zero, with a warning.
+  for (auto [value, name] : {std::pair<double*, const char*>{&r.wave, "wave"},
+                             {&r.eddy, "eddy"},
+                             {&r.bilgeKeel, "bilge-keel"}}) {
+    if (*value < 0.0) {
+      r.warnings.push_back(std::string("the ") + name +
+                           " regression gives a negative component here (set to zero); "
+                           "Ikeda's original method (method: original) uses the sections");
+      *value = 0.0;
+    }
+  }
+
   r.total = r.friction + r.wave + r.eddy + r.bilgeKeel + r.lift;
   r.b44 = r.total * r.scale;
   return r;
@@ -287,13 +491,14 @@ LinearQuadraticDamping splitEquivalentDamping(double omega, double amplitude1, d
   return d;
 }
 
-LinearQuadraticDamping ikedaLinearQuadratic(IkedaInput in, double amplitude1, double amplitude2) {
-  // Evaluate the estimate at each amplitude, then split.
-  in.rollAmplitude = amplitude1;
-  const double b1 = ikedaRollDamping(in).b44;
-  in.rollAmplitude = amplitude2;
-  const double b2 = ikedaRollDamping(in).b44;
-  return splitEquivalentDamping(in.omega, amplitude1, b1, amplitude2, b2);
+LinearQuadraticDamping componentSplit(const IkedaResult& r, double omega, double amplitude,
+                                      bool withWave) {
+  requirePositive(omega, "omega");
+  requirePositive(amplitude, "amplitude");
+  LinearQuadraticDamping d;
+  d.b1 = (r.friction + r.lift + (withWave ? r.wave : 0.0)) * r.scale;
+  d.b2 = (r.eddy + r.bilgeKeel) * r.scale / (8.0 / (3.0 * kPi) * omega * amplitude);
+  return d;
 }
 
 double criticalDampingRatio(double b44, double inertia, double stiffness) {

@@ -732,4 +732,52 @@ Equilibrium equilibrium(const Mesh& mesh, double mass, const Vec3& cog,
   return polished;
 }
 
+SectionShape sectionShape(const Mesh& wetted, double x) {
+  SectionShape out;
+  out.x = x;
+  if (wetted.empty())
+    return out;
+  const double tol = 1e-6 * std::max(1.0, wetted.bounds().extent().norm());
+  const std::vector<Vec3>& vs = wetted.vertices();
+  double ymin = std::numeric_limits<double>::infinity(), ymax = -ymin, zmin = 0.0;
+  double twiceArea = 0.0;
+  bool any = false;
+  for (const Face& f : wetted.faces()) {
+    const int n = f.size();
+    Vec3 cut[2];
+    int nCut = 0;
+    for (int k = 0; k < n && nCut < 2; ++k) {
+      const Vec3& a = vs[f.v[k]];
+      const Vec3& b = vs[f.v[(k + 1) % n]];
+      if ((a.x() >= x) == (b.x() >= x))
+        continue;
+      const double t = (x - a.x()) / (b.x() - a.x());
+      cut[nCut++] = a + t * (b - a);
+    }
+    if (nCut != 2)
+      continue;
+    any = true;
+    // Orient the segment along n x e_x, which runs one way round the section for an outward
+    // normal, so that the shoelace sum gives the enclosed area (the waterline adds nothing).
+    const Vec3 normal = (vs[f.v[1]] - vs[f.v[0]]).cross(vs[f.v[2]] - vs[f.v[0]]);
+    const Vec3 along = normal.cross(Vec3::UnitX());
+    if ((cut[1] - cut[0]).dot(along) < 0.0)
+      std::swap(cut[0], cut[1]);
+    twiceArea += cut[0].y() * cut[1].z() - cut[0].z() * cut[1].y();
+    for (const Vec3& c : cut) {
+      zmin = std::min(zmin, c.z());
+      if (c.z() > -tol) {
+        ymin = std::min(ymin, c.y());
+        ymax = std::max(ymax, c.y());
+      }
+    }
+  }
+  if (!any)
+    return out;
+  out.area = std::abs(0.5 * twiceArea);
+  out.beam = ymax > ymin ? ymax - ymin : 0.0;
+  out.draft = -zmin;
+  return out;
+}
+
 }  // namespace seaway::geometry

@@ -196,7 +196,8 @@ TEST(Ikeda, WarnsOutsideTheRegressionRange) {
   IkedaInput in = studyShip();
   in.cb = 0.9;
   const IkedaResult r = ikedaRollDamping(in);
-  ASSERT_EQ(r.warnings.size(), 1u);
+  // The range warning, and at Cb 0.9 the regression's eddy term below zero (set to zero).
+  ASSERT_GE(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("Cb"), std::string::npos);
   in = studyShip();
   in.og = -2.0 * in.draft;
@@ -238,18 +239,120 @@ TEST(Ikeda, SplitsEquivalentDampingIntoLinearAndQuadratic) {
   EXPECT_THROW(splitEquivalentDamping(0.0, 0.1, 1.0, 0.2, 2.0), InputError);
 }
 
-TEST(Ikeda, BareHullEstimateIsExactlyLinearPlusQuadratic) {
-  // Without bilge keels only the eddy term depends on the amplitude, linearly, so B1 and B2
-  // from two amplitudes reproduce the estimate at a third.
+TEST(Ikeda, BareHullSplitIsExactlyLinearPlusQuadratic) {
+  // Without bilge keels only the eddy term depends on the amplitude, linearly, so the split by
+  // components at one amplitude reproduces the estimate at any other.
   IkedaInput in = s175Like().in;
   in.bilgeKeelLength = 0.0;
   in.bilgeKeelBreadth = 0.0;
-  const LinearQuadraticDamping d = ikedaLinearQuadratic(in, deg2rad(5.0), deg2rad(15.0));
+  const LinearQuadraticDamping d = componentSplit(ikedaRollDamping(in), in.omega, in.rollAmplitude);
   EXPECT_GT(d.b1, 0.0);
   EXPECT_GT(d.b2, 0.0);
-  in.rollAmplitude = deg2rad(10.0);
+  in.rollAmplitude = deg2rad(17.0);
   const double expected = d.b1 + 8.0 / (3.0 * kPi) * in.omega * in.rollAmplitude * d.b2;
   EXPECT_REL_NEAR(ikedaRollDamping(in).b44, expected, 1e-10);
+}
+
+// The two-amplitude secant of the convex bilge-keel regression gives a negative B1 above
+// about 18 deg (the reason the model builder splits by component); the component split keeps
+// B1 positive and reproduces the estimate at its own amplitude.
+TEST(Ikeda, ComponentSplitKeepsTheLinearPartPositive) {
+  IkedaInput in = s175Like().in;
+  for (double deg : {5.0, 10.0, 20.0, 25.0}) {
+    in.rollAmplitude = deg2rad(deg);
+    const IkedaResult r = ikedaRollDamping(in);
+    const LinearQuadraticDamping d = componentSplit(r, in.omega, in.rollAmplitude);
+    EXPECT_GT(d.b1, 0.0) << deg;
+    EXPECT_REL_NEAR(d.b1 + 8.0 / (3.0 * kPi) * in.omega * in.rollAmplitude * d.b2, r.b44, 1e-12);
+    IkedaInput lo = in, hi = in;
+    lo.rollAmplitude = 0.5 * in.rollAmplitude;
+    hi.rollAmplitude = 1.5 * in.rollAmplitude;
+    const LinearQuadraticDamping secant =
+        splitEquivalentDamping(in.omega, lo.rollAmplitude, ikedaRollDamping(lo).b44,
+                               hi.rollAmplitude, ikedaRollDamping(hi).b44);
+    if (deg >= 20.0) {
+      EXPECT_LT(secant.b1, 0.0) << deg;
+    }
+  }
+  // Without the wave component (a panel method gives the potential damping).
+  const IkedaResult r = ikedaRollDamping(in);
+  EXPECT_NEAR(componentSplit(r, in.omega, in.rollAmplitude).b1 -
+                  componentSplit(r, in.omega, in.rollAmplitude, false).b1,
+              r.wave * r.scale, 1e-9 * r.b44);
+}
+
+// Ikeda's original method on the S175's midship section (B 25.4 m, d 9.5 m, sigma 0.97, G
+// 0.05 m above the waterline): its eddy-making coefficient against the one the simplified
+// formula's regression gives for the S175 (Kawahara et al. 2011 fitted it to the original
+// method); measured 0.419 against 0.416.
+TEST(Ikeda, OriginalMidshipEddyCoefficientMatchesTheRegression) {
+  const IkedaSection mid{0.0, 25.4, 9.5, 0.97 * 25.4 * 9.5};
+  const double og = -0.05;
+  const double cr = eddyMakingCoefficient(mid, og);
+  // The regression's C_R (eddyZeroSpeedHat's A_E exp(B_E1 + B_E2 Cm^B_E3)) from its
+  // nondimensional eddy damping: B_E_hat = 4 omega_hat phi_a C_R / (3 pi Cb (B/d)^3).
+  IkedaInput in = s175Like().in;
+  in.og = og;
+  const IkedaResult r = ikedaRollDamping(in);
+  const double bd = in.beam / in.draft;
+  const double crRegression =
+      r.eddy * 3.0 * kPi * in.cb * bd * bd * bd / (4.0 * r.omegaHat * in.rollAmplitude);
+  EXPECT_REL_NEAR(cr, crRegression, 0.02);
+}
+
+// The original method on a prismatic hull of that section: its bilge-keel component (normal
+// force and hull pressure) against the regression's for the same keels (measured 4 % apart on
+// the S175's own sections through the case), its eddy damping (4 / 3 pi) rho L d^4 omega phi_a
+// C_R exactly, and friction with Kato's turbulent term above the laminar one.
+TEST(Ikeda, OriginalMethodOnAPrismaticHull) {
+  const S175 ship = s175Like();
+  IkedaOriginalInput oi;
+  oi.ship = ship.in;
+  oi.ship.cb = 0.97;
+  oi.ship.cm = 0.97;
+  const IkedaSection mid{0.0, 25.4, 9.5, 0.97 * 25.4 * 9.5};
+  for (int i = 0; i <= 20; ++i) {
+    IkedaSection s = mid;
+    s.x = -87.5 + 175.0 * i / 20.0;
+    oi.sections.push_back(s);
+  }
+  const IkedaResult r = ikedaOriginal(oi);
+  const double cr = eddyMakingCoefficient(mid, ship.in.og);
+  const double eddy = 4.0 / (3.0 * kPi) * oi.ship.rho * 175.0 * std::pow(9.5, 4) * ship.in.omega *
+                      ship.in.rollAmplitude * cr;
+  EXPECT_REL_NEAR(r.eddy * r.scale, eddy, 1e-9);
+  IkedaInput simple = ship.in;
+  simple.cb = 0.97;
+  const IkedaResult rs = ikedaRollDamping(simple);
+  EXPECT_REL_NEAR(r.bilgeKeel, rs.bilgeKeel, 0.25);
+  EXPECT_GT(r.friction, 0.0);
+  EXPECT_NEAR(r.total, r.friction + r.wave + r.eddy + r.bilgeKeel + r.lift, 1e-12);
+  // The panel method's wave damping replaces the regression's when given.
+  oi.waveDamping = 1.0e6;
+  EXPECT_REL_NEAR(ikedaOriginal(oi).wave * r.scale, 1.0e6, 1e-12);
+  oi.sections.resize(2);
+  EXPECT_THROW(ikedaOriginal(oi), InputError);
+}
+
+// Outside its range the eddy regression turns negative for a box (Cb = Cm = 1): the component
+// is set to zero with a warning instead of making negative damping.
+TEST(Ikeda, NegativeRegressionComponentsAreRefusedWithAWarning) {
+  IkedaInput in = s175Like().in;
+  in.cb = 1.0;
+  in.cm = 1.0;
+  in.beam = 20.0;
+  in.draft = 5.0;
+  in.og = 5.0 - 6.0;
+  in.bilgeKeelLength = 0.0;
+  in.bilgeKeelBreadth = 0.0;
+  in.omega = 0.79;
+  const IkedaResult r = ikedaRollDamping(in);
+  EXPECT_GE(r.eddy, 0.0);
+  EXPECT_GT(r.total, 0.0);
+  bool warned = false;
+  for (const std::string& w : r.warnings)
+    warned = warned || w.find("negative") != std::string::npos;
+  EXPECT_TRUE(warned);
 }
 
 }  // namespace

@@ -71,6 +71,8 @@ struct RollDampingSpec {
   double ikedaFrequency = 0.0;                // rad/s; 0: the natural roll frequency
   double bilgeKeelLength = 0.0;               // m (0: none)
   double bilgeKeelBreadth = 0.0;              // m
+  bool ikedaOriginal = false;                 // Ikeda's original method, else the simplified
+  double bilgeRadius = 0.0;                   // m, for the original method (0: estimated)
 };
 
 // The ship: hull, loading, speed and initial conditions.

@@ -29,6 +29,7 @@
 // omega sqrt(B / (2 g)) <= 1.0. Outside these ranges the result is returned with a warning
 // for each violated range; the wave component in particular extrapolates badly.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,47 @@ struct IkedaResult {
 // bilge-keel dimension is negative, or when a value is not finite.
 IkedaResult ikedaRollDamping(const IkedaInput& in);
 
+// Ikeda's original component method, section by section [H, I] (Ikeda, Himeno & Tanaka 1978,
+// "A prediction method for ship roll damping", Report 405, Univ. of Osaka Prefecture, as
+// summarised by Himeno 1981 and ITTC 7.5-02-07-04.5 section 2):
+//  - friction: Kato's formula with the hull's wetted area S and Kato's turbulent skin friction
+//    C_f = 1.328 Rn^-1/2 + 0.014 Rn^-0.114, Rn = 0.512 (r_f phi_a)^2 omega / nu,
+//    r_f = [(0.887 + 0.145 Cb) S / L - 2 OG] / pi, times 1 + 4.1 U / (omega L);
+//  - eddy: per section of the Lewis form fitted to its breadth, draft and area,
+//    B_E0' = (4 / 3 pi) rho d^4 omega phi_a C_R with C_R from the maximum velocity on the
+//    section (r_max, gamma, C_P) and its bilge radius; integrated over the length and
+//    corrected for speed as the simplified method's;
+//  - bilge keels, at the section of their mid-length: the normal force on the keel,
+//    B_BN = (4 / 3 pi) rho r_b^3 l_BK b_BK omega phi_a f^2 C_D with
+//    C_D = 22.5 b_BK / (pi r_b phi_a f) + 2.4 and f = 1 + 0.3 exp(-160 (1 - sigma)), and the
+//    pressure it creates on the hull, B_BH = (4 / 3 pi) rho r_b^2 d^2 omega phi_a f^2 l_BK
+//    (-A0 C_P- + B0 C_P+) (the 1/2 rho C u^2 convention for both, from the energy per cycle
+//    of a force in u|u|);
+//  - hull lift: as the simplified method's;
+//  - wave: the panel method's potential roll damping at omega when given (it is the potential
+//    damping Ikeda takes from strip theory), else the simplified method's regression.
+struct IkedaSection {
+  double x = 0.0;      // body x (m)
+  double beam = 0.0;   // waterline breadth (m)
+  double draft = 0.0;  // depth below the waterline (m)
+  double area = 0.0;   // immersed area (m2)
+};
+struct IkedaOriginalInput {
+  IkedaInput ship;                     // particulars, amplitude, frequency, speed, keels
+  std::vector<IkedaSection> sections;  // wetted sections along the length, sorted by x
+  double wettedArea = 0.0;             // m2 (0: Lpp (1.7 d + Cb B), Kato's estimate)
+  double bilgeRadius = 0.0;            // m (0: Ikeda's estimate from each section's H0, sigma)
+  double bilgeKeelX = 0.0;             // body x of the middle of the bilge keels (m)
+  std::optional<double> waveDamping;   // N m s / rad, potential damping at omega
+};
+// Throws InputError as ikedaRollDamping, and for fewer than three sections.
+IkedaResult ikedaOriginal(const IkedaOriginalInput& in);
+
+// Ikeda's eddy-making coefficient C_R of one section at zero speed (the original method's
+// B_E0' = (4 / 3 pi) rho d^4 omega phi_a C_R per unit length), for a roll axis og below the
+// waterline (positive downward) and a bilge radius (0: Ikeda's estimate from H0, sigma).
+double eddyMakingCoefficient(const IkedaSection& section, double og, double bilgeRadius = 0.0);
+
 // Linear and quadratic roll damping coefficients of K = -(B1 p + B2 p|p|).
 struct LinearQuadraticDamping {
   double b1 = 0.0;  // N m s / rad (or 1/s when the inputs are per unit inertia)
@@ -89,11 +131,16 @@ struct LinearQuadraticDamping {
 LinearQuadraticDamping splitEquivalentDamping(double omega, double amplitude1, double bEq1,
                                               double amplitude2, double bEq2);
 
-// Ikeda's estimate at two amplitudes (in.rollAmplitude is replaced by each), split into B1 and
-// B2 (N m s / rad, N m s^2 / rad^2). The simplified formula's eddy component is linear in the
-// amplitude and friction, wave and lift do not depend on it; the bilge-keel regression is
-// not exactly linear, so B1 and B2 depend slightly on the two amplitudes chosen.
-LinearQuadraticDamping ikedaLinearQuadratic(IkedaInput in, double amplitude1, double amplitude2);
+// An estimate split by its components into B1 and B2 (N m s / rad, N m s^2 / rad^2) [H]:
+// friction, wave and lift damping do not grow with the amplitude and make B1; eddy and bilge
+// keels grow with it and make B2 = (B_E + B_BK) / ((8 / 3 pi) omega phi_a) at the estimate's
+// amplitude and frequency. `withWave` false leaves the wave component out (when a panel method
+// gives the potential damping). Two estimates at two amplitudes split by
+// splitEquivalentDamping would take the secant of the bilge-keel regression, which is convex
+// in the amplitude: its intercept, B1, turns negative for reference amplitudes above about
+// 18 deg (S175 with bilge keels), which is why this split goes by component.
+LinearQuadraticDamping componentSplit(const IkedaResult& r, double omega, double amplitude,
+                                      bool withWave = true);
 
 // Fraction of critical damping b44 / (2 sqrt(I C)) for a roll inertia I (rigid body plus
 // added, kg m2) and restoring C (rho g V GM, N m / rad). Throws InputError unless I, C > 0.

@@ -172,4 +172,15 @@ struct Equilibrium {
 Equilibrium equilibrium(const Mesh& mesh, double mass, const Vec3& cog,
                         const FloatOptions& options = {});
 
+// Shape of one transverse section of a wetted surface (a mesh below z = 0, upright): its cut
+// by the plane x = const.
+struct SectionShape {
+  double x = 0.0;      // body x of the section (m)
+  double area = 0.0;   // immersed area (m2), the cut closed by the waterline z = 0
+  double beam = 0.0;   // breadth at the waterline (m): the cut's extent in y near z = 0
+  double draft = 0.0;  // depth of the cut's lowest point below z = 0 (m)
+};
+// The section at x; zero area, beam and draft where x misses the wetted surface.
+SectionShape sectionShape(const Mesh& wetted, double x);
+
 }  // namespace seaway::geometry
