@@ -21,7 +21,7 @@ namespace {
 const char* kHelp =
     "usage: seaway bem --hull FILE|GENERATOR [--scale S] [--draft T] [--depth H]\n"
     "                  --omega W1,W2,...|--periods T1,T2,... [--headings B1,B2,...]\n"
-    "                  [--lid] [--length L] [--rho RHO] [--no-symmetry] --out PREFIX\n"
+    "                  [--no-lid] [--length L] [--rho RHO] [--no-symmetry] --out PREFIX\n"
     "\n"
     "Added mass, radiation damping and wave excitation (pressure integration) of the part of\n"
     "the hull below the free surface, by a source panel method with the free-surface Green\n"
@@ -36,7 +36,8 @@ const char* kHelp =
     "  --omega LIST     wave frequencies in rad/s\n"
     "  --periods LIST   wave periods in s (instead of --omega)\n"
     "  --headings LIST  wave directions in degrees (default 180)\n"
-    "  --lid            remove irregular frequencies with a waterplane lid\n"
+    "  --no-lid         no waterplane lid (by default a lid on the interior waterplane removes\n"
+    "                   the irregular frequencies; --lid is accepted and changes nothing)\n"
     "  --length L       length of the nondimensionalisation (default 1 m)\n"
     "  --rho RHO        water density (default 1025 kg/m3)\n"
     "  --no-symmetry    solve the whole mesh even if it is symmetric about y = 0\n"
@@ -51,7 +52,8 @@ int runBem(Args& args) {
   const std::optional<std::string> omegaText = args.value("omega");
   const std::optional<std::string> periodText = args.value("periods");
   const std::string headingText = args.valueOr("headings", "180");
-  const bool lid = args.flag("lid");
+  args.flag("lid");  // the default; accepted for scripts written when the lid was optional
+  const bool lid = !args.flag("no-lid");
   const double length = args.number("length", static_cast<int>(Quantity::kLength)).value_or(1.0);
   const double rho =
       args.number("rho", static_cast<int>(Quantity::kDensity)).value_or(kRhoSeaWater);
@@ -118,6 +120,13 @@ int runBem(Args& args) {
   std::cout << "panels " << result.panels << (result.symmetric ? " (symmetric half solved)" : "")
             << ", frequencies " << omegas.size() << ", headings " << headings.size() << " -> "
             << prefix << ".1 .3 .hst\n";
+  int deepGreen = 0;
+  for (const hydro::BemFrequency& f : result.frequencies)
+    deepGreen += f.deepWaterGreen ? 1 : 0;
+  if (deepGreen > 0)
+    std::cout << "finite depth: " << deepGreen << " of " << omegas.size()
+              << " frequencies solved with the deep-water Green function (k h >= 8, the "
+                 "bottom far below the body: the two agree there)\n";
   return 0;
 }
 

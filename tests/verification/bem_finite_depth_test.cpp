@@ -16,18 +16,20 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// A hemisphere in water 30 radii deep: the finite-depth solver gives the deep-water added mass,
-// damping and excitation, and its omega -> infinity limit (images in both planes) the
-// deep-water one.
+// A hemisphere in water 6 radii deep at k h 9-18: the finite-depth Green function (the
+// bottom is too near for the switch to the deep-water one) gives the deep-water added mass,
+// damping and excitation, and its omega -> infinity limit (images in both planes) in 30 radii
+// the deep-water one.
 TEST(BemFiniteDepth, DeepWaterLimitOfTheFiniteDepthSolver) {
   const geometry::Mesh wetted = wettedSurface(geometry::makeHemisphere(1.0, 500));
   BemOptions deep;
   deep.rho = 1000.0;
   BemOptions finite = deep;
-  finite.depth = 30.0;
+  finite.depth = 6.0;
   const BemSolver a(wetted, deep), b(wetted, finite);
-  for (double kk : {0.4, 1.0, 2.0}) {
+  for (double kk : {1.5, 2.0, 3.0}) {
     const double w = std::sqrt(kk * deep.g);
+    ASSERT_FALSE(b.deepWaterGreenAt(w));
     const BemFrequency fa = a.solve(w, {0.0, kPi / 3.0});
     const BemFrequency fb = b.solve(w, {0.0, kPi / 3.0});
     SCOPED_TRACE(testing::Message() << "K a " << kk);
@@ -38,10 +40,12 @@ TEST(BemFiniteDepth, DeepWaterLimitOfTheFiniteDepthSolver) {
     EXPECT_REL_NEAR(std::abs(fb.excitation[1][1]), std::abs(fa.excitation[1][1]), 0.005);
     EXPECT_REL_NEAR(std::abs(fb.excitation[1][2]), std::abs(fa.excitation[1][2]), 0.005);
   }
-  const Mat6 ia = a.addedMassLimit(true), ib = b.addedMassLimit(true);
+  finite.depth = 30.0;
+  const BemSolver c(wetted, finite);
+  const Mat6 ia = a.addedMassLimit(true), ib = c.addedMassLimit(true);
   EXPECT_REL_NEAR(ib(2, 2), ia(2, 2), 0.005);
   EXPECT_REL_NEAR(ib(0, 0), ia(0, 0), 0.005);
-  EXPECT_THROW(b.addedMassLimit(false), Error);
+  EXPECT_THROW(c.addedMassLimit(false), Error);
 }
 
 // In shallow water the bottom raises the heave added mass of a hemisphere at omega -> infinity
@@ -87,6 +91,38 @@ TEST(BemFiniteDepth, BottomProximity) {
   BemOptions tooShallow = deep;
   tooShallow.depth = 0.9;
   EXPECT_THROW(BemSolver(wetted, tooShallow), InputError);
+}
+
+// Where the finite-depth and the deep-water Green functions agree to well below the solver's
+// accuracy (k h >= 8 and a bottom far below the body), finite depth takes the deep-water one:
+// a hemisphere of radius 1 m in 10 m of water at k h = 12 solves as in deep water (the
+// finite-depth Green function gave A, B and X within 5.5e-5 of it there, and within 2.2e-4
+// for k h 8-20: measured before the switch), at the deep water's cost. At k h = 4, or with
+// only 4 m of water under the body, the finite-depth Green function stays.
+TEST(BemFiniteDepth, TakesTheDeepWaterGreenFunctionWhereItIsExact) {
+  const geometry::Mesh wetted = wettedSurface(geometry::makeHemisphere(1.0, 300));
+  BemOptions deep;
+  deep.rho = 1000.0;
+  BemOptions shallow = deep;
+  shallow.depth = 10.0;
+  const BemSolver fd(wetted, shallow), dw(wetted, deep);
+  auto omegaAt = [&](double kh, double h) {
+    const double k = kh / h;
+    return std::sqrt(deep.g * k * std::tanh(kh));
+  };
+  EXPECT_TRUE(fd.deepWaterGreenAt(omegaAt(12.0, 10.0)));
+  EXPECT_FALSE(fd.deepWaterGreenAt(omegaAt(4.0, 10.0)));
+  BemOptions near = deep;
+  near.depth = 5.0;
+  EXPECT_FALSE(BemSolver(wetted, near).deepWaterGreenAt(omegaAt(12.0, 5.0)));
+  EXPECT_FALSE(dw.deepWaterGreenAt(1.0));
+  const double w = omegaAt(12.0, 10.0);
+  const BemFrequency a = fd.solve(w, {0.0}), b = dw.solve(w, {0.0});
+  EXPECT_TRUE(a.deepWaterGreen);
+  EXPECT_REL_NEAR(a.addedMass(2, 2), b.addedMass(2, 2), 1e-12);
+  EXPECT_REL_NEAR(a.damping(0, 0), b.damping(0, 0), 1e-12);
+  // The incident wave is the finite-depth one: at k h = 12 it differs from e^{kz} by e^{-24}.
+  EXPECT_REL_NEAR(std::abs(a.excitation[0][2]), std::abs(b.excitation[0][2]), 1e-8);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -89,37 +90,62 @@ Eigen::MatrixXcd luSolve(Eigen::MatrixXcd& a, Eigen::MatrixXcd b) {
   return b;
 }
 
-// Lid on the interior waterplane: square cells of side h (at most the mean waterline edge
-// length; in rows from y = 0 outwards) lying wholly inside the waterline, at
-// z = -depthFraction h, normal up. Only y > 0 with `halfOnly`.
+// Depth of the wetted surface below the point (x, y) of the waterplane: the highest crossing
+// of the vertical line through it with a face (infinity where it meets none).
+double depthBelow(const geometry::Mesh& wetted, double x, double y) {
+  double best = std::numeric_limits<double>::infinity();
+  const auto& vs = wetted.vertices();
+  for (const geometry::Face& f : wetted.faces()) {
+    for (int t = 0; t + 2 < f.size(); ++t) {
+      const Vec3& a = vs[f.v[0]];
+      const Vec3& b = vs[f.v[t + 1]];
+      const Vec3& c = vs[f.v[t + 2]];
+      // Barycentric coordinates of (x, y) in the triangle's projection on the waterplane.
+      const double det = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+      if (std::abs(det) < 1e-300)
+        continue;
+      const double u = ((x - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (y - a.y())) / det;
+      const double v = ((b.x() - a.x()) * (y - a.y()) - (x - a.x()) * (b.y() - a.y())) / det;
+      if (u < 0.0 || v < 0.0 || u + v > 1.0)
+        continue;
+      const double z = a.z() + u * (b.z() - a.z()) + v * (c.z() - a.z());
+      best = std::min(best, -z);
+    }
+  }
+  return best;
+}
+
+// Lid on the interior waterplane, following the waterline: the waterplane (even-odd over the
+// waterline edges, so several hulls and moonpools are covered as they are) is cut into slabs
+// x0 < x < x1 at every waterline vertex and at most h apart; in a slab no vertex lies inside,
+// so each stretch between a pair of waterline edges is a trapezoid, cut into quads at most h
+// across (triangles where a side closes to a point), stopping kLidInset h short of the
+// waterline (in y, and at the ends in x). The lid lies at z = -depthFraction
+// h, raised where the body is thinner than that below the waterplane (an overhang just under
+// the surface) to half the body's least depth under the lid, so that it never lies in the
+// water. Normal up. Only y > 0 with `halfOnly`.
+// How far the lid stops short of the waterline, in lid panels: lid panels next to the
+// hull's waterline panels cost accuracy (hemisphere, 576 panels, K a = 3: B33 9 % above Hulme
+// with a lid reaching the waterline, 2 % with it 0.6-1 panel short).
+constexpr double kLidInset = 0.75;
+
 std::vector<Panel> lidPanels(const geometry::Mesh& wetted, double h, double depthFraction,
                              bool halfOnly) {
-  const double tol = 1e-9 * std::max(1.0, wetted.bounds().extent().norm());
+  const double size = std::max(1.0, wetted.bounds().extent().norm());
+  const double tol = 1e-9 * size;
   std::vector<std::pair<Vec3, Vec3>> edges;
   for (const geometry::Face& f : wetted.faces()) {
     for (int k = 0; k < f.size(); ++k) {
       const Vec3& a = wetted.vertices()[f.v[k]];
       const Vec3& b = wetted.vertices()[f.v[(k + 1) % f.size()]];
-      if (std::abs(a.z()) < tol && std::abs(b.z()) < tol)
+      if (std::abs(a.z()) < tol && std::abs(b.z()) < tol && (b - a).squaredNorm() > tol * tol)
         edges.emplace_back(a, b);
     }
   }
-  // Even-odd rule against the waterline edges.
-  auto inside = [&](double x, double y) {
-    bool in = false;
-    for (const auto& [a, b] : edges) {
-      if ((a.y() > y) != (b.y() > y)) {
-        const double xc = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
-        if (xc > x)
-          in = !in;
-      }
-    }
-    return in;
-  };
   std::vector<Panel> out;
   if (edges.empty())
     return out;
-  // Cells as long as the waterline panels (on a mesh graded towards the surface these are
+  // Panels as long as the waterline panels (on a mesh graded towards the surface these are
   // the ones that resolve the shortest waves), at most the mean panel size h.
   double edgeLength = 0.0;
   for (const auto& [a, b] : edges)
@@ -127,26 +153,113 @@ std::vector<Panel> lidPanels(const geometry::Mesh& wetted, double h, double dept
   h = std::min(h, edgeLength);
   if (!(h > 0.0))
     return out;
-  const geometry::BoundingBox box = wetted.bounds();
-  const int nx = std::max(1, int(std::ceil(box.extent().x() / h)));
-  const double hx = box.extent().x() / nx;
-  const double ymax = std::max(box.max.y(), -box.min.y());
-  const int ny = std::max(1, int(std::ceil(ymax / h)));
-  const double hy = ymax / ny;
-  const double z = -depthFraction * h;
-  for (int i = 0; i < nx; ++i) {
-    for (int j = halfOnly ? 0 : -ny; j < ny; ++j) {
-      const double x0 = box.min.x() + i * hx, y0 = j * hy;
-      // Whole cells only: a cell reaching past the waterline would put sources in the fluid.
-      // The y = 0 corners of the half lid are tested just off the symmetry plane.
-      const double yl = halfOnly && j == 0 ? 1e-9 * hy : y0;
-      if (!inside(x0, yl) || !inside(x0 + hx, yl) || !inside(x0 + hx, y0 + hy) ||
-          !inside(x0, y0 + hy))
+  // Slab boundaries: the waterline vertices and a grid of spacing at most h.
+  std::vector<double> xs;
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
+  for (const auto& [a, b] : edges) {
+    xs.push_back(a.x());
+    xs.push_back(b.x());
+    xmin = std::min({xmin, a.x(), b.x()});
+    xmax = std::max({xmax, a.x(), b.x()});
+  }
+  const int nx = std::max(1, int(std::ceil((xmax - xmin) / h)));
+  for (int i = 0; i <= nx; ++i)
+    xs.push_back(xmin + (xmax - xmin) * i / nx);
+  std::sort(xs.begin(), xs.end());
+  std::vector<double> cuts;
+  for (double x : xs)
+    if (cuts.empty() || x - cuts.back() > 1e-6 * size)
+      cuts.push_back(x);
+  // Quads of the lid at z = 0 first; their depth is set at the end.
+  std::vector<std::array<Vec3, 4>> quads;
+  std::vector<int> corners;
+  for (std::size_t s = 0; s + 1 < cuts.size(); ++s) {
+    const double x0 = cuts[s], x1 = cuts[s + 1], xm = 0.5 * (x0 + x1);
+    struct Crossing {
+      double y0, ym, y1;
+    };
+    std::vector<Crossing> cross;
+    for (const auto& [a, b] : edges) {
+      if ((a.x() < xm) == (b.x() < xm))
         continue;
-      const Vec3 v[4] = {Vec3(x0, y0, z), Vec3(x0 + hx, y0, z), Vec3(x0 + hx, y0 + hy, z),
-                         Vec3(x0, y0 + hy, z)};
-      out.push_back(makePanel(v, 4));
+      auto at = [&](double x) { return a.y() + (x - a.x()) / (b.x() - a.x()) * (b.y() - a.y()); };
+      cross.push_back({at(x0), at(xm), at(x1)});
     }
+    std::sort(cross.begin(), cross.end(),
+              [](const Crossing& p, const Crossing& q) { return p.ym < q.ym; });
+    // One stretch of the slab between a lower and an upper bound; `insetLo` and `insetHi` say
+    // which bounds are the waterline (the lid stops short of it) rather than y = 0.
+    auto stretch = [&](Crossing lo, Crossing hi, bool insetLo, bool insetHi) {
+      const double inset = kLidInset * h;
+      if (insetLo) {
+        lo.y0 += inset;
+        lo.y1 += inset;
+      }
+      if (insetHi) {
+        hi.y0 -= inset;
+        hi.y1 -= inset;
+      }
+      const double w0 = std::max(hi.y0 - lo.y0, 0.0), w1 = std::max(hi.y1 - lo.y1, 0.0);
+      if (w0 <= 0.0 && w1 <= 0.0)
+        return;
+      const int m = std::max(1, int(std::ceil(std::max(w0, w1) / h)));
+      for (int j = 0; j < m; ++j) {
+        const double a0 = lo.y0 + w0 * j / m, b0 = lo.y0 + w0 * (j + 1) / m;
+        const double a1 = lo.y1 + w1 * j / m, b1 = lo.y1 + w1 * (j + 1) / m;
+        std::array<Vec3, 4> q{Vec3(x0, a0, 0.0), Vec3(x1, a1, 0.0), Vec3(x1, b1, 0.0),
+                              Vec3(x0, b0, 0.0)};
+        // A side of zero length (a tip of the waterline) makes a triangle.
+        int n = 4;
+        if (w1 <= 1e-9 * size) {
+          q = {q[0], q[1], q[3], q[3]};
+          n = 3;
+        } else if (w0 <= 1e-9 * size) {
+          q = {q[0], q[1], q[2], q[2]};
+          n = 3;
+        }
+        quads.push_back(q);
+        corners.push_back(n);
+      }
+    };
+    if (std::min(x0 - xmin, xmax - x1) < kLidInset * h)
+      continue;
+    const Crossing axis{0.0, 0.0, 0.0};
+    for (std::size_t k = 0; k + 1 < cross.size(); k += 2) {
+      const Crossing& lo = cross[k];
+      const Crossing& hi = cross[k + 1];
+      // A stretch across y = 0 is cut there, so that the whole lid of a symmetric waterplane is
+      // the half lid and its mirror image (the symmetric and the whole-body solve agree).
+      const bool across = lo.ym < 0.0 && hi.ym > 0.0;
+      if (halfOnly) {
+        if (hi.ym <= 0.0)
+          continue;
+        if (across)
+          stretch(axis, hi, false, true);
+        else
+          stretch(lo, hi, true, true);
+      } else if (across) {
+        stretch(lo, axis, true, false);
+        stretch(axis, hi, false, true);
+      } else {
+        stretch(lo, hi, true, true);
+      }
+    }
+  }
+  // One depth for the whole lid: a fraction of h, at most half the body's depth under it.
+  double z = depthFraction * h;
+  for (const auto& q : quads) {
+    Vec3 c = Vec3::Zero();
+    for (const Vec3& v : q)
+      c += 0.25 * v;
+    z = std::min(z, 0.5 * depthBelow(wetted, c.x(), c.y()));
+  }
+  for (std::size_t i = 0; i < quads.size(); ++i) {
+    std::array<Vec3, 4> v = quads[i];
+    for (Vec3& p : v)
+      p.z() = -z;
+    Panel p = makePanel(v.data(), corners[i]);
+    if (p.area > 1e-12 * h * h)
+      out.push_back(p);
   }
   return out;
 }
@@ -235,6 +348,11 @@ BemSolver::BemSolver(const geometry::Mesh& wetted, const BemOptions& options) : 
     }
   }
   m_faceCount = static_cast<int>(wetted.faceCount());
+  // Volume below the waterplane by the divergence theorem (int z n_z dS; the waterplane, at
+  // z = 0, adds nothing) and the draft.
+  for (const Panel& p : all)
+    m_volume += p.centroid.z() * p.normal.z() * p.area;
+  m_draft = -wetted.bounds().min.z();
   // Symmetry about y = 0: every panel off the plane has its mirror, none straddles it.
   const double tol = 1e-6 * size;
   auto key = [&](const Vec3& c) {
@@ -300,7 +418,16 @@ bool BemSolver::finiteDepth() const {
   return !waves::isDeepWater(m_options.depth);
 }
 
-BemSolver::Influence BemSolver::assemble(double waveNumber, int count) const {
+bool BemSolver::deepWaterGreenAt(double omega) const {
+  if (!finiteDepth())
+    return false;
+  const double h = m_options.depth;
+  const double k = waves::waveNumber(omega, h, m_options.g);
+  const double clearance = h - m_draft;
+  return k * h >= 8.0 && clearance > 0.0 && m_volume <= 0.005 * clearance * clearance * clearance;
+}
+
+BemSolver::Influence BemSolver::assemble(double waveNumber, int count, bool deepWater) const {
   const int n = count;
   const int systems = m_symmetric ? 2 : 1;
   Influence inf;
@@ -309,7 +436,7 @@ BemSolver::Influence BemSolver::assemble(double waveNumber, int count) const {
     inf.s[sIdx].resize(n, n);
   }
   const double c = 1.0 / (4.0 * kPi);
-  const bool finite = finiteDepth();
+  const bool finite = finiteDepth() && !deepWater;
   if (finite && waveNumber == 0.0)
     throw Error("panel method: the omega -> 0 limit is not computed in finite depth");
   std::optional<FiniteDepthGreen> green;
@@ -434,7 +561,8 @@ BemFrequency BemSolver::solve(double omega, const std::vector<double>& headings)
   out.waveNumber = k;
   const double rho = m_options.rho;
   const Vec3& ref = m_options.referencePoint;
-  Influence inf = assemble(nu, unknowns());
+  out.deepWaterGreen = deepWaterGreenAt(omega);
+  Influence inf = assemble(nu, unknowns(), out.deepWaterGreen);
   const int n = unknowns();
   const int nb = m_hullPanels;
   const int nh = static_cast<int>(headings.size());

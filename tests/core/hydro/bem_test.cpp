@@ -40,7 +40,9 @@ TEST(Bem, WettedSurfaceClipsAtTheWaterline) {
 TEST(Bem, UsesTheSymmetryPlane) {
   const BemResult& r = coarse();
   EXPECT_TRUE(r.symmetric);
-  EXPECT_EQ(r.unknowns * 2, r.panels);
+  // The half hull and the half lid.
+  const BemSolver s(wettedSurface(geometry::makeHemisphere(1.0, 300)), BemOptions{});
+  EXPECT_EQ((r.unknowns - static_cast<int>(s.lid().size())) * 2, r.panels);
 }
 
 // Added mass and damping are symmetric; damping is positive semi-definite.
@@ -205,6 +207,69 @@ TEST(Wamit, ReadsForeignFiles) {
   EXPECT_NEAR((*db.addedMassZero)(2, 2), 800.0, 1e-9);
   EXPECT_NEAR((*db.addedMassInfinite)(2, 2), 500.0, 1e-9);
   std::filesystem::remove(path);
+}
+
+// The lid follows any waterplane: it covers the half disc of a hemisphere up to about a
+// panel from the waterline, both hulls of a catamaran and nothing between them, and stays
+// inside a body whose waterplane overhangs a thin layer (it rises above the overhang's
+// underside instead of lying in the water). On by default.
+TEST(Bem, LidFollowsTheWaterplane) {
+  EXPECT_TRUE(BemOptions{}.lid);
+  const BemSolver hemi(wettedSurface(geometry::makeHemisphere(1.0, 600)), BemOptions{});
+  ASSERT_TRUE(hemi.symmetric());
+  double area = 0.0;
+  for (const Panel& p : hemi.lid()) {
+    area += p.area;
+    EXPECT_LT(p.centroid.z(), 0.0);
+    EXPECT_GE(p.centroid.y(), 0.0);
+    EXPECT_LT(std::hypot(p.centroid.x(), p.centroid.y()), 1.0);
+    EXPECT_NEAR(p.normal.z(), 1.0, 1e-12);
+  }
+  EXPECT_GT(area, 0.6 * kPi / 2.0);
+  EXPECT_LT(area, kPi / 2.0);
+
+  // Two 4 m x 1 m hulls 3 m apart (centres at y = +-2): the lid on each, none in the gap.
+  geometry::Mesh cat = geometry::makeBox(4.0, 1.0, 0.5, 1.0, 400);
+  geometry::Mesh other = cat;
+  cat.translate(Vec3(0.0, 2.0, 0.0));
+  other.translate(Vec3(0.0, -2.0, 0.0));
+  cat.append(other);
+  const BemSolver twin(wettedSurface(cat), BemOptions{});
+  ASSERT_TRUE(twin.symmetric());
+  double twinArea = 0.0;
+  for (const Panel& p : twin.lid()) {
+    twinArea += p.area;
+    EXPECT_GT(p.centroid.y(), 1.5);
+    EXPECT_LT(p.centroid.y(), 2.5);
+  }
+  EXPECT_GT(twinArea, 0.5 * 4.0);
+
+  // A disc of radius 1 m only 4 cm deep: the lid lies within its 4 cm.
+  const geometry::Mesh top = geometry::makeVerticalCylinder(1.0, 0.04, 0.1, 600);
+  const BemSolver thin(wettedSurface(top), BemOptions{});
+  ASSERT_FALSE(thin.lid().empty());
+  for (const Panel& p : thin.lid())
+    EXPECT_GT(p.centroid.z(), -0.04) << p.centroid.transpose();
+}
+
+// The lid removes the first irregular frequency of a truncated cylinder (a = 1 m, draft
+// 0.5 m: the interior Dirichlet problem's J0(2.405 r) mode, omega^2 = g k coth(k T), omega =
+// 5.32 rad/s): the energy relation for heave holds there with the lid (measured 2 %) and
+// fails without it (measured 24 % on the same mesh).
+TEST(Bem, LidRemovesTheIrregularFrequency) {
+  const geometry::Mesh wet = wettedSurface(geometry::makeVerticalCylinder(1.0, 0.5, 0.5, 1000));
+  BemOptions o;
+  o.rho = 1000.0;
+  const double w = 2.0 * kPi / 1.2;
+  auto energyError = [&](bool lid) {
+    o.lid = lid;
+    const BemFrequency f = BemSolver(wet, o).solve(w, {0.0});
+    const double k = f.waveNumber;
+    const double fromX = k * w * std::norm(f.excitation[0][kHeave]) / (2.0 * o.rho * o.g * o.g);
+    return std::abs(f.damping(kHeave, kHeave) / fromX - 1.0);
+  };
+  EXPECT_LT(energyError(true), 0.05);
+  EXPECT_GT(energyError(false), 0.1);
 }
 
 }  // namespace

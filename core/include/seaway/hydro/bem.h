@@ -47,10 +47,12 @@ struct BemOptions {
   Vec3 referencePoint = Vec3::Zero();
   // Solve on the y > 0 half when the mesh is symmetric about y = 0.
   bool useSymmetry = true;
-  // Irregular-frequency removal by a lid: extra source panels on the interior waterplane,
-  // lowered by lidDepth times their size, with zero normal velocity (extended boundary
-  // integral equation; Kleinman 1982, Ohmatsu 1975; as the lid of Babarit et al. 2022).
-  bool lid = false;
+  // Irregular-frequency removal by a lid: extra source panels covering the interior
+  // waterplane (conforming to the waterline), lowered by lidDepth times their size (less where
+  // the body is thinner than that under the waterplane), with zero normal velocity on their
+  // interior side (extended boundary integral equation; Kleinman 1982, Ohmatsu 1975; as the
+  // lid of Babarit et al. 2022). On by default.
+  bool lid = true;
   double lidDepth = 0.25;
   // Keep the potentials of every wetted panel in BemFrequency (for pressures on the hull).
   bool keepPanelPotentials = false;
@@ -58,8 +60,9 @@ struct BemOptions {
 
 // Coefficients at one wave frequency.
 struct BemFrequency {
-  double omega = 0.0;       // rad/s
-  double waveNumber = 0.0;  // k: omega^2 / g in deep water, k tanh kh = omega^2 / g in depth h
+  double omega = 0.0;           // rad/s
+  double waveNumber = 0.0;      // k: omega^2 / g in deep water, k tanh kh = omega^2 / g in depth h
+  bool deepWaterGreen = false;  // finite depth solved with the deep-water Green function
   Mat6 addedMass = Mat6::Zero();
   Mat6 damping = Mat6::Zero();
   // Per heading: excitation by pressure integration, its Froude-Krylov and scattering parts,
@@ -102,16 +105,25 @@ class BemSolver {
   // and omega -> infinity.
   Mat6 addedMassLimit(bool infinite) const;
   bool finiteDepth() const;
+  // In finite depth, whether omega is solved with the deep-water Green function instead: where
+  // the two agree to well below the solver's accuracy, k h >= 8 (the wave part differs by
+  // terms in e^{-2 k h}) and V / (h - T)^3 <= 0.005 for the body's volume V and draft T (the
+  // bottom's image of the near field; measured on a hemisphere of radius a: A, B and X within
+  // 2.2e-4 of the finite-depth solve for h = 10 a, k h 8-20, and 3.6e-3 for h = 5 a, which
+  // stays finite depth). The incident wave stays the finite-depth one.
+  bool deepWaterGreenAt(double omega) const;
   int unknowns() const { return static_cast<int>(m_panels.size()); }
   // Hull panels of the whole body (the lid not counted).
   int panels() const { return m_hullPanels * (m_symmetric ? 2 : 1); }
   bool symmetric() const { return m_symmetric; }
+  // The lid's panels (on the y > 0 half when the solve is symmetric); empty without a lid.
+  std::vector<Panel> lid() const { return {m_panels.begin() + m_hullPanels, m_panels.end()}; }
 
  private:
   // Influence matrices of one frequency (K = omega^2/g; 0 and infinity are the limits) among
   // the first `count` solved panels (all of them, or the hull without the lid).
   struct Influence;
-  Influence assemble(double waveNumber, int count) const;
+  Influence assemble(double waveNumber, int count, bool deepWater = false) const;
   // sum over the hull panels (both halves with symmetry) of phi_j n_k dS, phi (rows: solved
   // panels) per unit velocity of each mode: A = -rho Re, B = rho omega Im.
   Eigen::Matrix<std::complex<double>, 6, 6> radiationIntegral(const Eigen::MatrixXcd& phi) const;
@@ -123,6 +135,8 @@ class BemSolver {
   std::vector<int> m_faceOf;        // wetted face of each solved hull panel
   std::vector<int> m_mirrorFaceOf;  // and of its mirror (with symmetry)
   int m_faceCount = 0;
+  double m_volume = 0.0;  // displaced volume of the wetted mesh (m3)
+  double m_draft = 0.0;   // depth of its lowest point (m)
 };
 
 // Radiation and diffraction at every omega (rad/s) and heading (rad), with the two limits.
