@@ -11,4 +11,4 @@ hydrodynamics:
   damping: {diagonal: [0, 1e6, 2e6, 0, 1e9, 1e9]}
 damping:
   roll: {linear: 0.05 critical}
-simulation: {duration: 300 s, dt: 0.05 s, dofs: [sway, heave, roll, pitch]}
+simulation: {duration: 300 s, dt: 0.05 s, dofs: [sway, heave, roll, pitch], wave_ramp: 30 s}

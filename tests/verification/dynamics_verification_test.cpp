@@ -1,6 +1,7 @@
 // Free decay and parametric roll checks of the time-domain engine on real hulls.
 
 #include <cmath>
+#include <cstdio>
 
 #include "seaway/case/case.h"
 #include "seaway/dynamics/run.h"
@@ -146,6 +147,32 @@ simulation: {duration: 240 s, dt: 0.05 s, dofs: [heave, roll, pitch], wave_ramp:
     const double nonlinear = steady("body-nonlinear-fk", column);
     EXPECT_GT(nonlinear, 0.0) << column;
     EXPECT_REL_NEAR(linear, nonlinear, 0.05) << column;
+  }
+}
+
+// Body-linear beam seas: the linear wave and radiation forces are defined in the pose
+// (seakeeping) coordinates and turn with the ship only through J(eta)^T (excitation,
+// restoring) and the unrolled radiation frame, so that the heave forces of a rolling barge do
+// not push it sideways with a mean. Before, the 100 m barge of the sample case in 5 m waves
+// drifted 1,600 m in 400 s (4 m/s, growing as the square of the wave height); now its sway
+// settles after the start-up (measured: 5.6 mm/s over 200-400 s at 5 m, 0.6 mm/s at 0.5 m).
+TEST(BeamSeas, BodyLinearBargeDoesNotDriftSideways) {
+  const std::string path = test::sourcePath("resources/cases/box_barge_beam_seas.yaml");
+  for (const char* height : {"0.5 m", "5 m"}) {
+    const Case c = loadCase(path, {std::string("waves.height=") + height,
+                                   "simulation.duration=400 s", "simulation.wave_ramp=0 s"});
+    dynamics::Run run(c);
+    dynamics::MemoryRecorder rec;
+    ASSERT_EQ(run.execute(rec).reason, dynamics::StopReason::kCompleted);
+    const std::vector<double> t = rec.series("time_s"), y = rec.series("sway_m");
+    std::size_t i200 = 0;
+    while (t[i200] < 200.0)
+      ++i200;
+    const double drift = (y.back() - y[i200]) / (t.back() - t[i200]);
+    std::printf("wave height %s: sway %.2f m at 200 s, %.2f m at 400 s, drift %.4f m/s\n", height,
+                y[i200], y.back(), drift);
+    EXPECT_LT(std::abs(drift), 0.02) << height;
+    EXPECT_LT(std::abs(y.back()), 30.0) << height;
   }
 }
 

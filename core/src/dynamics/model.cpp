@@ -1,5 +1,7 @@
 #include "seaway/dynamics/model.h"
 
+#include <cmath>
+
 namespace seaway::dynamics {
 
 Mat3 RigidBody::inertiaOrigin() const {
@@ -36,6 +38,29 @@ Mat3 eulerRateMatrix(double phi, double theta) {
   Mat3 t;
   t << 1.0, sphi * tth, cphi * tth, 0.0, cphi, -sphi, 0.0, sphi / cth, cphi / cth;
   return t;
+}
+
+void addPoseForce(const ShipKinematics& ship, const Vec6& q, Eigen::Ref<Eigen::VectorXd> f) {
+  f.head<3>() += ship.R_EB.transpose() * q.head<3>();
+  f.segment<3>(3) += eulerRateMatrix(ship.eta[kRoll], ship.eta[kPitch]).transpose() * q.tail<3>();
+}
+
+RadiationFrame radiationFrame(const ShipKinematics& ship) {
+  const double phi = ship.eta[kRoll], theta = ship.eta[kPitch];
+  const double c = std::cos(phi), s = std::sin(phi);
+  // R_x(phi) takes body components to the unrolled frame (its rows are the unrolled axes).
+  Mat3 r;
+  r << 1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c;
+  Mat3 dr;
+  dr << 0.0, 0.0, 0.0, 0.0, -s, -c, 0.0, c, -s;
+  const Vec6& nu = ship.nu;
+  const double phiDot = nu[kRoll] + (nu[kPitch] * s + nu[kYaw] * c) * std::tan(theta);
+  RadiationFrame f;
+  f.Q.topLeftCorner<3, 3>() = r;
+  f.Q.bottomRightCorner<3, 3>() = r;
+  f.qDotNu.head<3>() = phiDot * (dr * nu.head<3>());
+  f.qDotNu.tail<3>() = phiDot * (dr * nu.tail<3>());
+  return f;
 }
 
 }  // namespace seaway::dynamics

@@ -147,10 +147,7 @@ void LinearRestoringForce::evaluate(const StageContext& ctx, StageOutput& out) {
   // J = diag(R_EB, T(phi, theta)) the kinematic transform (eta_dot = J nu). For small angles
   // this is tau0 - C d; the form keeps the model exactly conservative at any attitude.
   const Vec6 grad = m_C * delta(ctx.ship) - m_tau0;
-  const auto& eta = ctx.ship.eta;
-  out.f.head<3>() -= ctx.ship.R_EB.transpose() * grad.head<3>();
-  out.f.segment<3>(3) -=
-      dynamics::eulerRateMatrix(eta[kRoll], eta[kPitch]).transpose() * grad.tail<3>();
+  dynamics::addPoseForce(ctx.ship, -grad, out.f);
 }
 
 double LinearRestoringForce::energy(const StageContext& ctx) const {
@@ -183,7 +180,8 @@ Vec6 LinearFroudeKrylovForce::force(double t) const {
 }
 
 void LinearFroudeKrylovForce::evaluate(const StageContext& ctx, StageOutput& out) {
-  out.f.head<6>() += ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t);
+  dynamics::addPoseForce(ctx.ship, ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t),
+                         out.f);
 }
 
 void GravityForce::evaluate(const StageContext& ctx, StageOutput& out) {
@@ -197,8 +195,11 @@ double GravityForce::energy(const StageContext& ctx) const {
 }
 
 void ConstantRadiationForce::evaluate(const StageContext& ctx, StageOutput& out) {
-  out.M.topLeftCorner<6, 6>() += m_A;
-  out.f.head<6>() -= m_B * ctx.ship.nuPerturbation();
+  // In the radiation frame (dynamics::radiationFrame): F = -A nu_u' - B nu_u,perturbation.
+  const dynamics::RadiationFrame rf = dynamics::radiationFrame(ctx.ship);
+  out.M.topLeftCorner<6, 6>() += rf.Q.transpose() * m_A * rf.Q;
+  out.f.head<6>() -=
+      rf.Q.transpose() * (m_A * rf.qDotNu + m_B * (rf.Q * ctx.ship.nuPerturbation()));
 }
 
 geometry::Mesh clipBelowWaterplane(const geometry::Mesh& hullBody, const Vec3& p_EB_E,

@@ -89,13 +89,17 @@ Vec6 RadiationMemoryForce::memoryForce(double t, const Vec6& nu) const {
 }
 
 void RadiationMemoryForce::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) {
-  out.M.topLeftCorner<6, 6>() += m_Ainf;
-  out.f.head<6>() += memoryForce(ctx.ship.t, ctx.ship.nuPerturbation());
+  // In the radiation frame (dynamics::radiationFrame): the memory acts on the perturbation
+  // velocities there, A_inf on their rate.
+  const dynamics::RadiationFrame rf = dynamics::radiationFrame(ctx.ship);
+  out.M.topLeftCorner<6, 6>() += rf.Q.transpose() * m_Ainf * rf.Q;
+  out.f.head<6>() += rf.Q.transpose() * (memoryForce(ctx.ship.t, rf.Q * ctx.ship.nuPerturbation()) -
+                                         m_Ainf * rf.qDotNu);
 }
 
 void RadiationMemoryForce::afterStep(const dynamics::StageContext& ctx, double /*dt*/) {
   m_head = (m_head + 1) % m_history.size();
-  m_history[m_head] = ctx.ship.nuPerturbation();
+  m_history[m_head] = dynamics::radiationFrame(ctx.ship).Q * ctx.ship.nuPerturbation();
   m_count = std::min(m_count + 1, m_history.size());
   m_tLast = ctx.ship.t;
 }
@@ -134,7 +138,8 @@ Vec6 LinearScatteringForce::force(double t) const {
 
 void LinearScatteringForce::evaluate(const dynamics::StageContext& ctx,
                                      dynamics::StageOutput& out) {
-  out.f.head<6>() += ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t);
+  dynamics::addPoseForce(ctx.ship, ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t),
+                         out.f);
 }
 
 }  // namespace seaway::hydro

@@ -57,6 +57,27 @@ struct StageOutput {
   int deviceOffset = 0;              // index in f/M of this model's first device DOF
 };
 
+// Adds a generalized force given in the pose coordinates (eta: a force in earth axes at the
+// body origin, and moments conjugate to the Euler angles, as the linear seakeeping forces of
+// the body-linear level are defined) to the body-frame forces: tau_B = J(eta)^T Q, with
+// J = diag(R_EB, T(phi, theta)) the kinematic transform (eta_dot = J nu). Applied in the body
+// frame as they stand, the heave force of a rolling ship would push it sideways with a mean
+// in the square of the wave amplitude (a beam-sea drift of kilometres, found so).
+void addPoseForce(const ShipKinematics& ship, const Vec6& q, Eigen::Ref<Eigen::VectorXd> f);
+
+// The frame the linear radiation forces act in: the body frame turned back by the roll angle
+// about its x axis (heading and pitch kept, so that at forward speed the perturbation
+// velocities keep the U theta and U psi of the speed theory). Q = diag(R_x(phi), R_x(phi))
+// takes body components to it, nu_u = Q nu; a force F_u there acts on the body as Q^T F_u;
+// an added mass A there adds Q^T A Q to the mass matrix and -Q^T A Q' nu to the forces
+// (Q' = dQ/dphi phi'). In the body frame the radiation forces of heave would turn with the
+// roll and push a rolling ship sideways, with a mean in the square of the wave amplitude.
+struct RadiationFrame {
+  Mat6 Q = Mat6::Identity();
+  Vec6 qDotNu = Vec6::Zero();  // Q' nu
+};
+RadiationFrame radiationFrame(const ShipKinematics& ship);
+
 class ForceModel {
  public:
   virtual ~ForceModel() = default;
