@@ -4,7 +4,7 @@
 name: s175_beam_seas_tank_active
 ship:
   hull: {generate: "s175:15.4", panels: 2000}
-  kg: 10.04 m
+  kg: 10.01 m
   gyradius: [8.33 m, 42 m, 42 m]
   speed: 0 kn
 waves: {type: regular, height: 1 m, frequency: 0.2513 rad/s, heading: 90 deg}

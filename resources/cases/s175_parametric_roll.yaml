@@ -1,11 +1,11 @@
 # Parametric roll of the S175 containership in regular head seas (the paper's Figure 3 "no
-# tank" study in spirit). KG raised to 10.04 m for a natural roll period of about 25 s; the
+# tank" study in spirit). KG raised to 10.01 m for a natural roll period of about 25 s; the
 # wave frequency 0.50 rad/s (length 246 m, 1.4 Lpp) gives an encounter frequency of about
 # twice the roll frequency at zero speed. 5 deg initial roll, as in the paper.
 name: s175_parametric_roll
 ship:
   hull: {generate: "s175:15.4", panels: 2000}
-  kg: 10.04 m
+  kg: 10.01 m
   gyradius: [8.33 m, 42 m, 42 m]
   speed: 0 kn
   initial: {roll: 5 deg}

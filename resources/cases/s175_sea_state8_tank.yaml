@@ -4,7 +4,7 @@
 name: s175_sea_state8_tank
 ship:
   hull: {generate: "s175:15.4", panels: 2000}
-  kg: 10.04 m
+  kg: 10.01 m
   gyradius: [8.33 m, 42 m, 42 m]
   speed: 10 kn
   initial: {roll: 5 deg}

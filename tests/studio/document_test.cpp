@@ -65,14 +65,14 @@ class DocumentTest : public QObject {
       keys << doc.index(r, 0).data().toString();
     QCOMPARE(keys, (QStringList{"name", "ship", "waves", "hydrodynamics", "damping", "simulation",
                                 "output"}));
-    QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.04 m"));
+    QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.01 m"));
     QCOMPARE(doc.value({"ship", "gyradius", "1"}), QStringLiteral("42 m"));
     // Value and quantity columns of ship.kg, and a flow sequence shown compactly.
     const QModelIndex kg = doc.indexOf({"ship", "kg"});
     QVERIFY(kg.isValid());
     QCOMPARE(doc.pathOf(kg), (NodePath{"ship", "kg"}));
     QCOMPARE(kg.siblingAtColumn(CaseDocument::kValueColumn).data().toString(),
-             QStringLiteral("10.04 m"));
+             QStringLiteral("10.01 m"));
     QCOMPARE(kg.siblingAtColumn(CaseDocument::kUnitColumn).data().toString(),
              QStringLiteral("length"));
     QVERIFY(doc.flags(kg.siblingAtColumn(CaseDocument::kValueColumn)) & Qt::ItemIsEditable);
@@ -112,7 +112,7 @@ class DocumentTest : public QObject {
     QCOMPARE(undo->count(), 1);
     QVERIFY(doc.isModified());
     undo->undo();
-    QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.04 m"));
+    QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.01 m"));
     QVERIFY(!doc.isModified());
     QCOMPARE(doc.text(), original);
     undo->redo();
@@ -188,7 +188,7 @@ class DocumentTest : public QObject {
     editor.showPath({"ship"});
     QLineEdit* kg = editor.editorFor({"ship", "kg"});
     QVERIFY(kg != nullptr);
-    QCOMPARE(kg->text(), QStringLiteral("10.04 m"));
+    QCOMPARE(kg->text(), QStringLiteral("10.01 m"));
     QVERIFY(editor.editorFor({"ship", "hull"}) == nullptr);  // a mapping, not a value
     // A wrong unit: marked as typed, not committed.
     kg->selectAll();
@@ -196,7 +196,7 @@ class DocumentTest : public QObject {
     QVERIFY2(!editor.message().isEmpty(), "a speed typed for a length is flagged");
     QVERIFY(kg->styleSheet().contains(QStringLiteral("background")));
     emit kg->editingFinished();
-    QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.04 m"));
+    QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.01 m"));
     QVERIFY(!doc.isModified());
     // A right one: the message clears; finishing the edit commits an undoable step.
     kg->selectAll();
@@ -205,7 +205,7 @@ class DocumentTest : public QObject {
     emit kg->editingFinished();
     QCOMPARE(doc.value({"ship", "kg"}), QStringLiteral("10.2 m"));
     doc.undoStack()->undo();
-    QCOMPARE(kg->text(), QStringLiteral("10.04 m"));
+    QCOMPARE(kg->text(), QStringLiteral("10.01 m"));
     // A value the unit parser accepts but the case does not (a negative wave height): the core
     // parser's message is shown while typing.
     editor.showPath({"waves"});

@@ -114,7 +114,10 @@ class MonotoneCubic {
 
 // A section contour part (deck -> waterline or waterline -> keel) resampled at n + 1 equal
 // steps of arc length along its polyline; a part of zero length gives n + 1 copies of its
-// point. The end points are kept exactly (the waterline point has z = 0).
+// point. The end points are kept exactly (the waterline point has z = 0). The interior points
+// are then moved off the polyline, along their normals, so that each chord encloses the area
+// the polyline does between its ends (the chords of a coarse girth cut the bilge: on the S175
+// at 800 panels they lost 0.75 % of the displacement and put GMt 0.065 m high).
 std::vector<Eigen::Vector2d> resample(const std::vector<Eigen::Vector2d>& part, int n) {
   std::vector<double> s{0.0};
   for (std::size_t k = 1; k < part.size(); ++k)
@@ -122,6 +125,9 @@ std::vector<Eigen::Vector2d> resample(const std::vector<Eigen::Vector2d>& part, 
   std::vector<Eigen::Vector2d> out(static_cast<std::size_t>(n) + 1, part.front());
   if (!(s.back() > 0.0))
     return out;
+  // Index in `part` of the first polyline vertex after each resampled point.
+  std::vector<std::size_t> after(static_cast<std::size_t>(n) + 1, part.size());
+  after[0] = 1;
   std::size_t k = 1;
   for (int i = 1; i < n; ++i) {
     const double t = s.back() * i / n;
@@ -130,9 +136,54 @@ std::vector<Eigen::Vector2d> resample(const std::vector<Eigen::Vector2d>& part, 
     const double u = s[k] > s[k - 1] ? (t - s[k - 1]) / (s[k] - s[k - 1]) : 1.0;
     out[static_cast<std::size_t>(i)] =
         part[k - 1] + std::clamp(u, 0.0, 1.0) * (part[k] - part[k - 1]);
+    after[static_cast<std::size_t>(i)] = u >= 1.0 ? k + 1 : k;
   }
   out[static_cast<std::size_t>(n)] = part.back();
-  return out;
+  if (n < 2)
+    return out;
+  // The area between each chord and the polyline it spans, positive where the polyline
+  // bulges out of the chord (to the left of its direction in (y, z): outward for a contour
+  // running deck -> keel on the y > 0 side).
+  const auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() * b.y() - a.y() * b.x();
+  };
+  std::vector<double> bulge(static_cast<std::size_t>(n), 0.0);
+  for (int c = 0; c < n; ++c) {
+    const Eigen::Vector2d& a = out[static_cast<std::size_t>(c)];
+    const Eigen::Vector2d& b = out[static_cast<std::size_t>(c) + 1];
+    Eigen::Vector2d prev = a;
+    double twice = 0.0;
+    for (std::size_t j = after[static_cast<std::size_t>(c)];
+         j < part.size() && j < after[static_cast<std::size_t>(c) + 1]; ++j) {
+      twice += cross(prev - a, part[j] - a);
+      prev = part[j];
+    }
+    twice += cross(prev - a, b - a);
+    bulge[static_cast<std::size_t>(c)] = -0.5 * twice;
+  }
+  // Each chord's area goes to its movable ends (both interior points, or the one interior
+  // point of a chord at an end), moved along the normal of the neighbours' direction, but not
+  // past the part's breadth or depth (the hull keeps its beam and its keel).
+  Eigen::Vector2d lo = part.front(), hi = part.front();
+  for (const Eigen::Vector2d& p : part) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  std::vector<Eigen::Vector2d> moved = out;
+  for (int i = 1; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const Eigen::Vector2d t = out[u + 1] - out[u - 1];
+    const double len = t.norm();
+    if (!(len > 0.0))
+      continue;
+    const Eigen::Vector2d normal(-t.y() / len, t.x() / len);
+    const double wl = i == 1 ? 1.0 : 0.5, wr = i == n - 1 ? 1.0 : 0.5;
+    const double area = wl * bulge[u - 1] + wr * bulge[u];
+    const double span = 0.5 * ((out[u] - out[u - 1]).norm() + (out[u + 1] - out[u]).norm());
+    if (span > 0.0)
+      moved[u] = (out[u] + (area / span) * normal).cwiseMax(lo).cwiseMin(hi);
+  }
+  return moved;
 }
 
 // Length of a polyline.
@@ -394,7 +445,12 @@ Mesh makeOffsetsHull(const SectionOffsets& offsets, double draft, int panels) {
   detail::addGrid(m, nRows, ni, [&](int r, int i) { return point(i, r, -1.0); });
   // Deck lid between the deck edges (x x y = z) and end caps (rungs down the girth from
   // starboard to port: (-z) x y = +x at the bow), all about hg apart across.
-  auto across = [&](int i, int r) { return detail::intervals(2.0 * point(i, r, 1.0).y(), hg); };
+  // An even number across, so that no face straddles the centre plane (a transom or deck that
+  // goes under water keeps the mesh solvable as two mirror halves).
+  auto across = [&](int i, int r) {
+    const int n = detail::intervals(2.0 * point(i, r, 1.0).y(), hg);
+    return n + n % 2;
+  };
   detail::addLadder(
       m, ni, false, [&](int i) { return point(i, 0, -1.0); },
       [&](int i) { return point(i, 0, 1.0); }, [&](int i) { return across(i, 0); });

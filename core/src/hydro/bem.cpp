@@ -276,7 +276,37 @@ struct BemSolver::Influence {
 geometry::Mesh wettedSurface(const geometry::Mesh& hull) {
   geometry::Mesh out;
   const double tol = 1e-9 * std::max(1.0, hull.bounds().extent().norm());
-  const auto& vs = hull.vertices();
+  std::vector<Vec3> vs = hull.vertices();
+  // Vertices within a tenth of the mean edge of the faces that cross the waterline are moved
+  // onto it (all faces share the move), so that the cut leaves no slivers.
+  double edgeSum = 0.0;
+  int edgeCount = 0;
+  for (const geometry::Face& f : hull.faces()) {
+    double zmin = 1e300, zmax = -1e300;
+    for (int k = 0; k < f.size(); ++k) {
+      zmin = std::min(zmin, vs[f.v[k]].z());
+      zmax = std::max(zmax, vs[f.v[k]].z());
+    }
+    if (zmin < -tol && zmax > tol) {
+      for (int k = 0; k < f.size(); ++k) {
+        edgeSum += (vs[f.v[(k + 1) % f.size()]] - vs[f.v[k]]).norm();
+        ++edgeCount;
+      }
+    }
+  }
+  const double snap = edgeCount > 0 ? 0.1 * edgeSum / edgeCount : 0.0;
+  for (Vec3& v : vs)
+    if (std::abs(v.z()) <= snap)
+      v.z() = 0.0;
+  auto addPolygon = [&](const std::vector<Vec3>& poly) {
+    std::array<int, 4> idx{-1, -1, -1, -1};
+    for (std::size_t k = 0; k < poly.size(); ++k)
+      idx[k] = out.addVertex(poly[k]);
+    if (poly.size() == 4)
+      out.addQuad(idx[0], idx[1], idx[2], idx[3]);
+    else
+      out.addTriangle(idx[0], idx[1], idx[2]);
+  };
   for (const geometry::Face& f : hull.faces()) {
     double zmax = -1e300, zmin = 1e300;
     for (int k = 0; k < f.size(); ++k) {
@@ -286,32 +316,59 @@ geometry::Mesh wettedSurface(const geometry::Mesh& hull) {
     // Faces in the plane z = 0 close the waterplane and are not wetted.
     if (zmin > -tol)
       continue;
-    if (zmax <= tol) {
-      std::array<int, 4> idx{-1, -1, -1, -1};
-      for (int k = 0; k < f.size(); ++k) {
-        Vec3 p = vs[f.v[k]];
-        p.z() = std::min(p.z(), 0.0);
-        idx[k] = out.addVertex(p);
+    // The part of the face below z = 0 (Sutherland-Hodgman against the half-space): a
+    // triangle, a quad or a pentagon, the cut edge on z = 0.
+    std::vector<Vec3> poly;
+    for (int k = 0; k < f.size(); ++k) {
+      const Vec3& a = vs[f.v[k]];
+      const Vec3& b = vs[f.v[(k + 1) % f.size()]];
+      const bool ina = a.z() <= 0.0, inb = b.z() <= 0.0;
+      if (ina)
+        poly.push_back(a);
+      if (ina != inb) {
+        const double t = a.z() / (a.z() - b.z());
+        Vec3 p = a + t * (b - a);
+        p.z() = 0.0;
+        poly.push_back(p);
       }
-      if (f.isQuad()) {
-        out.addQuad(idx[0], idx[1], idx[2], idx[3]);
-      } else {
-        out.addTriangle(idx[0], idx[1], idx[2]);
-      }
+    }
+    // Drop repeated points (a vertex on the plane is also a cut point).
+    std::vector<Vec3> clean;
+    for (const Vec3& p : poly)
+      if (clean.empty() || (p - clean.back()).norm() > tol)
+        clean.push_back(p);
+    while (clean.size() > 1 && (clean.front() - clean.back()).norm() <= tol)
+      clean.pop_back();
+    if (clean.size() < 3)
+      continue;
+    Vec3 area = Vec3::Zero();
+    for (std::size_t k = 1; k + 1 < clean.size(); ++k)
+      area += (clean[k] - clean[0]).cross(clean[k + 1] - clean[0]);
+    if (area.norm() <= tol * tol)
+      continue;
+    if (clean.size() <= 4) {
+      addPolygon(clean);
       continue;
     }
-    // Clip the face's triangles (v0 v1 v2, v0 v2 v3) by the field d = z.
-    for (int t = 0; t + 2 < f.size(); ++t) {
-      const Vec3& p0 = vs[f.v[0]];
-      const Vec3& p1 = vs[f.v[t + 1]];
-      const Vec3& p2 = vs[f.v[t + 2]];
-      geometry::clipTriangle(
-          p0, p1, p2, p0.z(), p1.z(), p2.z(), [&](const auto& a, const auto& b, const auto& c) {
-            const Vec3 n = (b.p - a.p).cross(c.p - a.p);
-            if (n.norm() <= tol * tol)
-              return;
-            out.addTriangle(out.addVertex(a.p), out.addVertex(b.p), out.addVertex(c.p));
-          });
+    // A pentagon P V1 V2 V3 Q with the cut edge Q -> P: two quads through V2 and the middle M
+    // of the cut, a split defined by the geometry alone, so that mirror-image faces give
+    // mirror-image panels (the symmetric solve stays available).
+    std::size_t start = 0;
+    for (std::size_t k = 0; k < clean.size(); ++k) {
+      const Vec3& q = clean[(k + clean.size() - 1) % clean.size()];
+      if (std::abs(clean[k].z()) <= tol && std::abs(q.z()) <= tol)
+        start = k;
+    }
+    std::vector<Vec3> r;
+    for (std::size_t k = 0; k < clean.size(); ++k)
+      r.push_back(clean[(start + k) % clean.size()]);
+    if (r.size() == 5) {
+      const Vec3 m = 0.5 * (r[0] + r[4]);
+      addPolygon({r[0], r[1], r[2], m});
+      addPolygon({m, r[2], r[3], r[4]});
+    } else {
+      for (std::size_t k = 1; k + 1 < r.size(); ++k)
+        addPolygon({r[0], r[k], r[k + 1]});
     }
   }
   return out;
@@ -353,14 +410,17 @@ BemSolver::BemSolver(const geometry::Mesh& wetted, const BemOptions& options) : 
   for (const Panel& p : all)
     m_volume += p.centroid.z() * p.normal.z() * p.area;
   m_draft = -wetted.bounds().min.z();
-  // Symmetry about y = 0: every panel off the plane has its mirror, none straddles it.
+  // Symmetry about y = 0: every panel off the plane has its mirror, none straddles it; mirror
+  // centroids are matched within 1e-6 of the body's size (a mesh read in single precision
+  // moves vertices by up to 1e-7 of it), nearest in x first.
   const double tol = 1e-6 * size;
-  auto key = [&](const Vec3& c) {
-    return std::make_tuple(std::llround(c.x() / tol), std::llround(std::abs(c.y()) / tol),
-                           std::llround(c.z() / tol));
-  };
   bool symmetric = options.useSymmetry;
-  std::map<std::tuple<long long, long long, long long>, std::vector<int>> negatives;
+  struct Mirror {
+    Vec3 c;  // centroid reflected to y > 0
+    int face;
+    bool used;
+  };
+  std::vector<Mirror> negatives;
   std::vector<Panel> half;
   std::vector<int> halfFaces, mirrorFaces;
   for (std::size_t i = 0; i < all.size(); ++i) {
@@ -368,21 +428,32 @@ BemSolver::BemSolver(const geometry::Mesh& wetted, const BemOptions& options) : 
     if (std::abs(p.centroid.y()) <= tol)
       symmetric = false;
     if (p.centroid.y() < 0.0) {
-      negatives[key(p.centroid)].push_back(allFaces[i]);
+      negatives.push_back(
+          {Vec3(p.centroid.x(), -p.centroid.y(), p.centroid.z()), allFaces[i], false});
     } else {
       half.push_back(p);
       halfFaces.push_back(allFaces[i]);
     }
   }
+  std::sort(negatives.begin(), negatives.end(),
+            [](const Mirror& a, const Mirror& b) { return a.c.x() < b.c.x(); });
   if (symmetric && half.size() * 2 == all.size()) {
     for (const Panel& p : half) {
-      auto it = negatives.find(key(p.centroid));
-      if (it == negatives.end() || it->second.empty()) {
+      auto it = std::lower_bound(negatives.begin(), negatives.end(), p.centroid.x() - tol,
+                                 [](const Mirror& m, double x) { return m.c.x() < x; });
+      Mirror* match = nullptr;
+      for (; it != negatives.end() && it->c.x() <= p.centroid.x() + tol; ++it) {
+        if (!it->used && (it->c - p.centroid).cwiseAbs().maxCoeff() <= tol) {
+          match = &*it;
+          break;
+        }
+      }
+      if (!match) {
         symmetric = false;
         break;
       }
-      mirrorFaces.push_back(it->second.back());
-      it->second.pop_back();
+      match->used = true;
+      mirrorFaces.push_back(match->face);
     }
   } else {
     symmetric = false;

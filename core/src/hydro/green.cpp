@@ -327,20 +327,29 @@ Panel makePanel(const Vec3* vertices, int count) {
   p.n = count;
   for (int k = 0; k < count; ++k)
     p.v[k] = vertices[k];
-  // Area vector by Newell's method, centroid area-weighted over the fan triangles.
+  // Area vector by Newell's method; centroid area-weighted over the triangles of a split, for
+  // a quad the mean of its two diagonal splits, so that it does not depend on which corner
+  // comes first (a mirror-image face lists its corners from another one, and a warped quad's
+  // one-diagonal centroid would not be the mirror image of its twin's).
   Vec3 areaVec = Vec3::Zero();
-  Vec3 c = Vec3::Zero();
-  double a = 0.0;
-  for (int k = 1; k + 1 < count; ++k) {
-    const Vec3 t = 0.5 * (p.v[k] - p.v[0]).cross(p.v[k + 1] - p.v[0]);
-    const double ta = t.norm();
-    areaVec += t;
-    c += ta * (p.v[0] + p.v[k] + p.v[k + 1]) / 3.0;
-    a += ta;
-  }
+  for (int k = 1; k + 1 < count; ++k)
+    areaVec += 0.5 * (p.v[k] - p.v[0]).cross(p.v[k + 1] - p.v[0]);
+  auto splitCentroid = [&](int first) {
+    Vec3 c = Vec3::Zero();
+    double a = 0.0;
+    const Vec3& o = p.v[first];
+    for (int k = 1; k + 1 < count; ++k) {
+      const Vec3& b = p.v[(first + k) % count];
+      const Vec3& d = p.v[(first + k + 1) % count];
+      const double ta = 0.5 * (b - o).cross(d - o).norm();
+      c += ta * (o + b + d) / 3.0;
+      a += ta;
+    }
+    return a > 0.0 ? Vec3(c / a) : o;
+  };
   p.area = areaVec.norm();
   p.normal = p.area > 0.0 ? Vec3(areaVec / p.area) : Vec3(Vec3::UnitZ());
-  p.centroid = a > 0.0 ? Vec3(c / a) : p.v[0];
+  p.centroid = count == 4 ? Vec3(0.5 * (splitCentroid(0) + splitCentroid(1))) : splitCentroid(0);
   double dmax = 0.0;
   for (int k = 0; k < count; ++k)
     dmax = std::max(dmax, (p.v[k] - p.centroid).norm());

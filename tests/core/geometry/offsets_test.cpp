@@ -97,12 +97,20 @@ TEST(Offsets, S175MeshMatchesTheVeresHydrostatics) {
   EXPECT_REL_NEAR(s.waterplaneArea / (175.0 * 25.4), 0.709, 5e-3);
 }
 
-TEST(Offsets, S175VolumeConvergesTowardsTheOffsets) {
+// The girth's chords enclose the area of the offsets' polyline (the resampled points are moved
+// off it by the area the chords would cut), so even a coarse mesh has the displacement and
+// GMt of the offsets: VERES gives 24,609.62 t and GMt 0.996 m (the header's own trapezoidal
+// integration 24,615.8 t and 0.994 m). Measured (KG 9.55 m): 24,625 t and 0.9968 m at 800
+// panels, 24,636 t and 0.9942 m at 8,000, 24,602 t and 1.0025 m at 400; before the area
+// correction 24,445 t and 1.062 m at 800, 1.006 m at 4,000.
+TEST(Offsets, S175DisplacementAndGmtAtFewPanels) {
   const double target = 24609.62 / 1.025;
-  const double coarse = test::submergedPart(makeS175(1000)).volume;
-  const double fine = test::submergedPart(makeS175(8000)).volume;
-  EXPECT_LT(std::abs(fine - target), std::abs(coarse - target));
-  EXPECT_REL_NEAR(fine, target, 2e-3);
+  for (int panels : {800, 2000, 8000}) {
+    const test::SubmergedPart s = test::submergedPart(makeS175(panels));
+    EXPECT_REL_NEAR(s.volume, target, 2e-3) << panels;
+    const double kb = 9.5 + s.centre.z();
+    EXPECT_NEAR(kb + s.inertiaT / s.volume - 9.55, 0.996, 0.005) << panels;
+  }
 }
 
 TEST(Offsets, OtherDraftsStayClosedAndAgreeWithTheTrapezoidalRule) {

@@ -272,5 +272,26 @@ TEST(Bem, LidRemovesTheIrregularFrequency) {
   EXPECT_GT(energyError(false), 0.1);
 }
 
+// A ship floating off its design waterline (another mass, another LCG: sunk and trimmed) keeps
+// its port-starboard symmetry and about its panel count when cut at the new waterline. Before
+// the polygon cut the S175 at 800 panels went from 840 to 1,201 wetted panels, mostly
+// slivers, and lost its symmetry (the solve of the whole body, three times slower).
+TEST(Bem, WettedSurfaceOffTheDesignWaterlineStaysSymmetric) {
+  const geometry::Mesh design = geometry::makeS175(800, 15.4);
+  const std::size_t upright = wettedSurface(design).faceCount();
+  for (const auto& [sink, trimDeg] : {std::pair{0.6, 0.0}, {-0.4, 0.4}, {0.2, -0.3}}) {
+    geometry::Mesh m = design;
+    const double t = trimDeg * kPi / 180.0;
+    Mat3 r;
+    r << std::cos(t), 0.0, std::sin(t), 0.0, 1.0, 0.0, -std::sin(t), 0.0, std::cos(t);
+    m.transform(r, Vec3(0.0, 0.0, -sink));
+    const geometry::Mesh wet = wettedSurface(m);
+    // The wetted area changes with the waterline (0.6 m deeper: more side and the transom).
+    EXPECT_LT(std::abs(double(wet.faceCount()) - double(upright)), 0.2 * double(upright))
+        << sink << " " << trimDeg;
+    EXPECT_TRUE(BemSolver(wet, BemOptions{}).symmetric()) << sink << " " << trimDeg;
+  }
+}
+
 }  // namespace
 }  // namespace seaway::hydro

@@ -90,8 +90,11 @@ struct BemResult {
   bool symmetric = false;
 };
 
-// The part of a hull mesh below z = 0 (triangles clipped with clipTriangle, quads wholly below
-// kept as quads); faces lying in z = 0 (a waterplane lid) are dropped.
+// The part of a hull mesh below z = 0: faces wholly below kept as they are, faces across it cut
+// as polygons (a triangle, a quad, or a pentagon split into two quads through the middle of
+// its cut edge, so that mirror-image faces stay mirror images), vertices within a tenth of a
+// waterline edge of z = 0 moved onto it first (no slivers); faces lying in z = 0 (a waterplane
+// lid) are dropped.
 geometry::Mesh wettedSurface(const geometry::Mesh& hull);
 
 // Solver on a fixed wetted mesh; each solve() assembles and factors at one frequency.
