@@ -1,5 +1,6 @@
 // seaway sweep: parameter sweeps over case keys.
 
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -36,11 +37,10 @@ int runSweepCommand(Args& args) {
   args.finish();
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (jobsOpt) {
-    try {
-      jobs = std::stoi(*jobsOpt);
-    } catch (const std::exception&) {
-      throw InputError("not a number", "", 0, "--jobs");
-    }
+    const auto [end, ec] =
+        std::from_chars(jobsOpt->data(), jobsOpt->data() + jobsOpt->size(), jobs);
+    if (ec != std::errc() || end != jobsOpt->data() + jobsOpt->size())
+      throw InputError("'" + *jobsOpt + "' is not a whole number", "", 0, "--jobs");
     if (jobs < 1 || jobs > 256)
       throw InputError("must be between 1 and 256", "", 0, "--jobs");
   }

@@ -1,5 +1,6 @@
 #include "command.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "seaway/error.h"
@@ -104,10 +105,21 @@ bool Args::flag(const std::string& name) {
 std::string Args::positional(std::size_t i, const std::string& what) const {
   if (i >= m_positionals.size())
     throw InputError("missing " + what, "", 0, m_command);
+  m_positionalsRead = std::max(m_positionalsRead, i + 1);
   return m_positionals[i];
 }
 
+const std::vector<std::string>& Args::positionals() const {
+  m_positionalsRead = m_positionals.size();
+  return m_positionals;
+}
+
 void Args::finish() const {
+  if (m_positionals.size() > m_positionalsRead) {
+    throw InputError("unexpected argument '" + m_positionals[m_positionalsRead] + "' (see seaway " +
+                         m_command + " --help)",
+                     "", 0, m_command);
+  }
   for (const auto& [name, v] : m_options) {
     if (!m_used.count(name)) {
       throw InputError(

@@ -28,10 +28,11 @@ class Args {
   // Whole number of --name within [lo, hi], or the fallback when absent; InputError otherwise.
   int integer(const std::string& name, int fallback, int lo, int hi);
   bool flag(const std::string& name);
-  // Positionals in order.
-  const std::vector<std::string>& positionals() const { return m_positionals; }
+  // Positionals in order (all of them count as read).
+  const std::vector<std::string>& positionals() const;
   std::string positional(std::size_t i, const std::string& what) const;
-  // Throws InputError for any option that was given but not read.
+  // Throws InputError for any option that was given but not read, and for positionals beyond
+  // those read.
   void finish() const;
   const std::string& command() const { return m_command; }
 
@@ -40,6 +41,7 @@ class Args {
   std::multimap<std::string, std::optional<std::string>> m_options;
   std::set<std::string> m_used;
   std::vector<std::string> m_positionals;
+  mutable std::size_t m_positionalsRead = 0;
 };
 
 struct Command {

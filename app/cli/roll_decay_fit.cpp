@@ -118,7 +118,6 @@ int rollDecayFit(Args& args) {
   const analysis::DampingModel model = analysis::parseDampingModel(args.valueOr("model", "linear"));
   const std::optional<double> amplitude =
       args.number("amplitude", static_cast<int>(Quantity::kAngle));
-  args.finish();
   if (amplitude && !(*amplitude > 0.0)) {
     throw InputError("must be positive", "", 0, "--amplitude");
   }
@@ -130,6 +129,7 @@ int rollDecayFit(Args& args) {
   if (pos.size() > first + 1) {
     throw InputError("unexpected argument '" + pos[first + 1] + "'", "", 0, args.command());
   }
+  args.finish();
   const analysis::RollRecord record = analysis::readRollRecord(path);
 
   // Fit and report.

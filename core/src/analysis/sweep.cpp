@@ -115,6 +115,13 @@ double summaryMetric(const dynamics::RunSummary& s, const std::string& name) {
     return channel("heave_m").rms();
   const auto dot = name.rfind('.');
   if (dot != std::string::npos) {
+    if (!s.stats.empty() && !s.stats.count(name.substr(0, dot))) {
+      std::string names;
+      for (const auto& [col, st] : s.stats)
+        names += (names.empty() ? "" : ", ") + col;
+      throw InputError("unknown metric '" + name + "': the run has no channel '" +
+                       name.substr(0, dot) + "' (its channels: " + names + ")");
+    }
     const auto& c = channel(name.substr(0, dot));
     const std::string stat = name.substr(dot + 1);
     if (stat == "max_abs")
@@ -147,6 +154,30 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
       const auto& vals = spec.grid[a].second;
       points[i].values[a] = vals[rest % vals.size()];
       rest /= vals.size();
+    }
+  }
+  // The metrics are checked against the first point's channels before anything runs (a typo
+  // gave a column of zeros).
+  if (total > 0) {
+    std::vector<std::string> sets = spec.fixed;
+    for (std::size_t a = 0; a < spec.grid.size(); ++a)
+      sets.push_back(spec.grid[a].first + "=" + points[0].values[a]);
+    dynamics::RunSummary columns;
+    try {
+      const dynamics::Run probe(loadCase(spec.casePath, sets));
+      for (const std::string& col : probe.columns())
+        columns.stats[col] = dynamics::ChannelStats{};
+    } catch (const std::exception&) {
+      // A point that cannot be built says so in its own row.
+    }
+    for (const std::string& m : spec.metrics) {
+      if (columns.stats.empty())
+        break;
+      try {
+        summaryMetric(columns, m);
+      } catch (const InputError& e) {
+        throw InputError(e.detail(), spec.path, 0, "metrics");
+      }
     }
   }
   std::atomic<std::size_t> next{0};
@@ -185,6 +216,9 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
         p.summary = run.execute(sink, opt);
       } catch (const InputError& e) {
         p.error = e.what();
+      } catch (const std::exception& e) {
+        // Anything else a point throws stays with that point: the sweep goes on.
+        p.error = std::string("failed: ") + e.what();
       }
       const int d = ++done;
       if (progress) {

@@ -203,24 +203,47 @@ void applyOverride(YAML::Node& root, const std::string& assignment, const std::s
       throw InputError("list index out of range", file, 0, key);
     return k;
   };
-  std::vector<YAML::Node> chain{root};
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node cur = chain.back();
-    const std::string& p = parts[i];
-    if (const auto k = listIndex(p, cur)) {
-      chain.push_back(cur[*k]);
-    } else {
-      if (!cur[p].IsDefined() || cur[p].IsNull())
-        cur[p] = YAML::Node(YAML::NodeType::Map);
-      chain.push_back(cur[p]);
+  for (const std::string& p : parts)
+    if (p.empty())
+      throw InputError("override key has an empty part", file, 0, key);
+  // Each step must go into a section (a map, or a list by index): a value cannot hold keys.
+  auto intoSection = [&](const YAML::Node& node, std::size_t upTo) {
+    if (node.IsScalar()) {
+      std::string prefix;
+      for (std::size_t j = 0; j < upTo; ++j)
+        prefix += (j ? "." : "") + parts[j];
+      throw InputError("'" + prefix + "' is a value, not a section with keys", file, 0, key);
     }
+  };
+  try {
+    std::vector<YAML::Node> chain{root};
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      YAML::Node cur = chain.back();
+      intoSection(cur, i);
+      const std::string& p = parts[i];
+      if (const auto k = listIndex(p, cur)) {
+        chain.push_back(cur[*k]);
+      } else {
+        if (cur.IsSequence())
+          throw InputError("'" + p + "' is not an index of the list", file, 0, key);
+        if (!cur[p].IsDefined() || cur[p].IsNull())
+          cur[p] = YAML::Node(YAML::NodeType::Map);
+        chain.push_back(cur[p]);
+      }
+    }
+    YAML::Node last = chain.back();
+    intoSection(last, parts.size() - 1);
+    const std::string& leaf = parts.back();
+    if (const auto k = listIndex(leaf, last)) {
+      last[*k] = parsed;
+    } else {
+      if (last.IsSequence())
+        throw InputError("'" + leaf + "' is not an index of the list", file, 0, key);
+      last[leaf] = parsed;
+    }
+  } catch (const YAML::Exception& e) {
+    throw InputError("cannot set this key: " + e.msg, file, 0, key);
   }
-  YAML::Node last = chain.back();
-  const std::string& leaf = parts.back();
-  if (const auto k = listIndex(leaf, last))
-    last[*k] = parsed;
-  else
-    last[leaf] = parsed;
 }
 
 }  // namespace seaway::casefile

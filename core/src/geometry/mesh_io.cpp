@@ -260,21 +260,41 @@ Mesh importMesh(const std::string& path, const ImportOptions& options) {
   if (ext == ".stl" || ext == ".obj" || ext == ".ply")
     checkTextCoordinates(path, ext);
 
-  // Read: normals dropped so that identical positions join; no triangulation, so quads stay
-  // quads. A file without polygons is rejected before the node transforms are applied.
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_DropNormals | aiProcess_JoinIdenticalVertices);
+  // Read with no processing but assimp's own validation of the data it built, then check every
+  // face index against its mesh before any post-processing touches them (a PLY face naming
+  // vertex 100000 of four crashed assimp's vertex joining). Then: normals dropped so that
+  // identical positions join; no triangulation, so quads stay quads. A file without polygons
+  // is rejected before the node transforms are applied.
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (!scene) {
     throw InputError(std::string("cannot read the mesh file: ") + importer.GetErrorString(), path);
   }
   bool polygons = false;
-  for (unsigned mi = 0; mi < scene->mNumMeshes && !polygons; ++mi) {
+  for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi) {
     const aiMesh* am = scene->mMeshes[mi];
-    for (unsigned fi = 0; fi < am->mNumFaces && !polygons; ++fi)
-      polygons = am->mFaces[fi].mNumIndices >= 3;
+    if (!am || (am->mNumVertices > 0 && !am->mVertices))
+      throw InputError("mesh " + std::to_string(mi + 1) + " has no vertex data", path);
+    for (unsigned fi = 0; fi < am->mNumFaces; ++fi) {
+      const aiFace& f = am->mFaces[fi];
+      if (f.mNumIndices > 0 && !f.mIndices)
+        throw InputError("face " + std::to_string(fi + 1) + " has no vertex indices", path);
+      for (unsigned k = 0; k < f.mNumIndices; ++k) {
+        if (f.mIndices[k] >= am->mNumVertices) {
+          throw InputError("face " + std::to_string(fi + 1) + " of mesh " + std::to_string(mi + 1) +
+                               " names vertex " + std::to_string(f.mIndices[k]) + " of " +
+                               std::to_string(am->mNumVertices),
+                           path);
+        }
+      }
+      polygons = polygons || f.mNumIndices >= 3;
+    }
   }
   if (!polygons)
     throw InputError("the mesh file has no faces", path);
+  scene = importer.ApplyPostProcessing(aiProcess_DropNormals | aiProcess_JoinIdenticalVertices);
+  if (!scene) {
+    throw InputError(std::string("cannot read the mesh file: ") + importer.GetErrorString(), path);
+  }
   scene = importer.ApplyPostProcessing(aiProcess_PreTransformVertices);
   if (!scene) {
     throw InputError(std::string("cannot read the mesh file: ") + importer.GetErrorString(), path);

@@ -219,6 +219,12 @@ void readWamit1(const std::string& path, CoefficientDatabase& db) {
     db.addedMassZero = zero;
   if (haveInf)
     db.addedMassInfinite = inf;
+  // An empty or binary file, or one with the PER = -1 / 0 limits alone, gives no frequency.
+  if (db.omegas.empty())
+    throw InputError(
+        "no added mass and damping at any wave period (data lines: PER I J A B, "
+        "PER > 0)",
+        path, 0, "PER");
 }
 
 void readWamit3(const std::string& path, CoefficientDatabase& db) {
@@ -277,8 +283,13 @@ CoefficientDatabase readWamit(const std::string& prefix, double rho, double g, d
   db.g = g;
   db.length = length;
   readWamit1(prefix + ".1", db);
-  if (std::filesystem::exists(prefix + ".3"))
-    readWamit3(prefix + ".3", db);
+  // The excitation is not optional: without it a run would have no diffraction force, and
+  // nothing would say so.
+  if (!std::filesystem::exists(prefix + ".3"))
+    throw InputError("no such file: the excitation (.3) must lie beside the .1", prefix + ".3");
+  readWamit3(prefix + ".3", db);
+  if (db.excitation.empty() || db.headings.empty())
+    throw InputError("no excitation at any period and heading", prefix + ".3", 0, "PER");
   if (std::filesystem::exists(prefix + ".hst"))
     readWamitHst(prefix + ".hst", db);
   return db;

@@ -194,6 +194,21 @@ TEST_F(MeshIo, BadFilesAreInputErrorsNamingTheFile) {
             std::string::npos);
   EXPECT_NE(importError(write("junk.ply", "this is not a ply file\n")).find("cannot read"),
             std::string::npos);
+  // A face naming a vertex the file does not have, and a truncated ASCII PLY: assimp crashed
+  // (SIGSEGV in its vertex joining) on the first; both are refused before any processing.
+  const std::string plyHeader =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
+  EXPECT_NE(importError(write("index.ply", plyHeader + "0 0 -1\n1 0 -1\n0 1 -1\n1 1 0\n3 0 1 2\n"
+                                                       "3 100000 2 3\n"))
+                .find("out of range"),
+            std::string::npos)
+      << importError(path("index.ply"));
+  const std::string cut = importError(write("cut.ply", plyHeader + "0 0 -1\n1 0 -1\n0 1\n"));
+  EXPECT_NE(cut.find(path("cut.ply")), std::string::npos) << cut;
+  const std::string objIndex =
+      importError(write("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 99\n"));
+  EXPECT_NE(objIndex.find(path("index.obj")), std::string::npos) << objIndex;
   ImportOptions o;
   o.scale = -1.0;
   EXPECT_NE(importError(write("ok.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), o).find("'scale'"),

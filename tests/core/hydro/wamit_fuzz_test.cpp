@@ -2,7 +2,9 @@
 // written by the writers from a small database, then damaged, are either read or refused with
 // an InputError naming the file; never another exception or a crash.
 
+#include <filesystem>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "seaway/hydro/wamit.h"
@@ -64,6 +66,46 @@ TEST_F(WamitFuzz, DamagedCoefficientFiles) {
     std::printf("%s: %d read, %d refused\n", ext, t.accepted, t.refused);
     EXPECT_GT(t.accepted, 0);
     EXPECT_GT(t.refused, 0);
+  }
+}
+
+// A .1 that is empty, binary or holds only the PER -1 / 0 limits, beside a valid .3: refused
+// naming the .1 (a run crashed on the empty table before); a .1 without its .3 is refused too
+// (the run went on without a diffraction force and said nothing).
+TEST_F(WamitFuzz, FilesWithoutFrequenciesOrExcitationAreRefused) {
+  const CoefficientDatabase db = smallDatabase();
+  writeWamit(path("ship"), db);
+  const std::string good1 = test::fileText(path("ship.1"));
+  std::string limits;
+  std::istringstream lines(good1);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream fields(line);
+    double period = 1.0;
+    if (fields >> period && period <= 0.0)
+      limits += line + "\n";
+  }
+  ASSERT_FALSE(limits.empty());
+  std::string binary;
+  for (int i = 0; i < 2000; ++i)
+    binary += static_cast<char>((i * 131 + 7) % 256);
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"empty", ""}, {"binary", binary}, {"limits", limits}}) {
+    test::writeText(path("ship.1"), text);
+    try {
+      readWamit(path("ship"), db.rho, db.g, db.length);
+      ADD_FAILURE() << name << " was read";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("ship.1"), std::string::npos) << e.what();
+    }
+  }
+  test::writeText(path("ship.1"), good1);
+  EXPECT_NO_THROW(readWamit(path("ship"), db.rho, db.g, db.length));
+  std::filesystem::remove(path("ship.3"));
+  try {
+    readWamit(path("ship"), db.rho, db.g, db.length);
+    ADD_FAILURE() << "read without the .3";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ship.3"), std::string::npos) << e.what();
   }
 }
 

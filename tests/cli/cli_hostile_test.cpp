@@ -1,0 +1,87 @@
+// Hostile inputs through the real executable: each of these crashed, aborted or was accepted
+// silently before, and must now be refused with exit status 2 and a message naming the file
+// and the key (or, for a sweep, recorded per point while the sweep goes on).
+
+#include <string>
+
+#include "seaway_test.h"
+
+namespace seaway::test {
+namespace {
+
+const char* kCase = R"(name: hostile
+ship:
+  hull: {generate: "box:60,12,4,8", panels: 200}
+  kg: 4 m
+  gyradius: [4 m, 17 m, 17 m]
+waves: {type: regular, height: 1 m, period: 8 s, heading: 90 deg}
+simulation: {duration: 2 s}
+)";
+
+class Hostile : public ScratchFolderTest {};
+
+TEST_F(Hostile, AnOverrideThroughAValueNamesTheKey) {
+  const std::string c = write("c.yaml", kCase);
+  const RunResult r = runSeaway("run " + c + " --quiet --out " + path("o") + " --set ship.kg.x=5");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("'ship.kg.x'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'ship.kg' is a value"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("yaml-cpp"), std::string::npos) << r.output;
+}
+
+// A grid key through a scalar aborted the sweep's worker threads (SIGABRT with --jobs 2): now
+// every point records the error, the table is written, the exit status is 2.
+TEST_F(Hostile, ASweepThroughAValueRecordsItPerPoint) {
+  write("c.yaml", kCase);
+  const std::string s =
+      write("s.yaml", "case: c.yaml\ngrid:\n  ship.kg.x: [1, 2]\nmetrics: [max_abs_roll_deg]\n");
+  const RunResult r = runSeaway("sweep " + s + " --jobs 2 --out " + path("sw"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("point failed"), std::string::npos) << r.output;
+  EXPECT_NE(fileText(path("sw/sweep.csv")).find("bad-input"), std::string::npos);
+}
+
+TEST_F(Hostile, ASweepMetricThatDoesNotExistIsRefusedBeforeRunning) {
+  write("c.yaml", kCase);
+  const std::string s =
+      write("s.yaml", "case: c.yaml\ngrid:\n  ship.speed: [0 kn, 1 kn]\nmetrics: [rol_deg.rms]\n");
+  const RunResult r = runSeaway("sweep " + s + " --jobs 2 --out " + path("sw"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("'metrics'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no channel 'rol_deg'"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(path("sw/sweep.csv")));
+}
+
+TEST_F(Hostile, CommandLineNumbersAndArgumentsAreReadWhole) {
+  write("c.yaml", kCase);
+  const std::string s =
+      write("s.yaml", "case: c.yaml\ngrid:\n  ship.speed: [0 kn]\nmetrics: [max_abs_roll_deg]\n");
+  RunResult r = runSeaway("sweep " + s + " --jobs 2x --out " + path("sw"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("'--jobs'"), std::string::npos) << r.output;
+  r = runSeaway("run " + path("c.yaml") + " " + path("other.yaml") + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("unexpected argument"), std::string::npos) << r.output;
+}
+
+// A PLY face naming a vertex the file does not have crashed assimp in every command that reads
+// a hull (SIGSEGV).
+TEST_F(Hostile, AMeshWithABadFaceIndexIsRefused) {
+  const std::string ply =
+      write("bad.ply",
+            "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n"
+            "0 0 -1\n1 0 -1\n0 1 -1\n1 1 0\n3 0 1 2\n3 100000 2 3\n");
+  for (const std::string& cmd : {"mesh info " + ply, "hydrostatics --hull " + ply}) {
+    const RunResult r = runSeaway(cmd);
+    EXPECT_EQ(r.status, 2) << cmd << ": " << r.output;
+    EXPECT_NE(r.output.find("bad.ply"), std::string::npos) << r.output;
+  }
+  std::string text = kCase;
+  text.replace(text.find("{generate: \"box:60,12,4,8\", panels: 200}"), 39, "{file: bad.ply}");
+  const RunResult r = runSeaway("run " + write("c2.yaml", text) + " --quiet --out " + path("o"));
+  EXPECT_EQ(r.status, 2) << r.output;
+}
+
+}  // namespace
+}  // namespace seaway::test
