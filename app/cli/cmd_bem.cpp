@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "command.h"
+#include "seaway/atomic_file.h"
 #include "seaway/error.h"
 #include "seaway/geometry/hull_spec.h"
 #include "seaway/geometry/hydrostatics.h"
@@ -97,6 +98,8 @@ int runBem(Args& args) {
   if (draft && !(*draft > 0.0))
     throw InputError("the draft must be positive", "", 0, "--draft");
 
+  for (const char* ext : {".1", ".3", ".hst"})
+    refuseOverwritingInput(prefix + ext, {spec}, "--out");
   // Hull at its floating position: z = 0 is the free surface.
   geometry::Mesh hull = geometry::loadHull(spec, scale);
   if (draft)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.h"
+#include "seaway/atomic_file.h"
 #include "seaway/error.h"
 #include "seaway/geometry/diagnosis.h"
 #include "seaway/geometry/generators.h"
@@ -281,6 +282,7 @@ int convert(Args& args) {
   const auto weld = args.number("weld", static_cast<int>(Quantity::kLength));
   const bool repair = args.flag("repair");
   args.finish();
+  refuseOverwritingInput(out, {in}, "output mesh");
   if (o.draft && !(*o.draft >= 0.0))
     throw InputError("must be zero or positive", "", 0, "--draft");
   if (weld && !(*weld >= 0.0))

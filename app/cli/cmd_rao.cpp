@@ -49,6 +49,8 @@ int runRao(Args& args) {
       args.number("wave-amplitude", static_cast<int>(Quantity::kLength));
   const std::vector<std::string> sets = args.values("set");
   args.finish();
+  if (outPath)
+    refuseOverwritingInput(*outPath, {path}, "--out");
   const Case c = loadCase(path, sets);
   if (c.hydro.radiation.source == RadiationSource::kNone)
     throw InputError("RAOs need frequency-domain coefficients: set hydrodynamics.radiation", c.path,

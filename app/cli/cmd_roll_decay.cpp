@@ -47,6 +47,7 @@ int simulate(Args& args) {
                                          : std::filesystem::path("out") / c.name / "roll_decay.csv";
   if (file.has_parent_path())
     std::filesystem::create_directories(file.parent_path());
+  refuseOverwritingInput(file, {path}, "--out");
   AtomicFile out(file);
   dynamics::CsvRecorder rec(out.stream());
   const dynamics::RunSummary s = run.execute(rec);

@@ -42,6 +42,8 @@ int runCase(Args& args) {
   const std::filesystem::path dir =
       outOpt ? std::filesystem::path(*outOpt) : std::filesystem::path("out") / c.name;
   std::filesystem::create_directories(dir);
+  for (const char* name : {"timeseries.csv", "summary.json"})
+    refuseOverwritingInput(dir / name, {path}, "--out");
   AtomicFile csv(dir / "timeseries.csv");
   dynamics::CsvRecorder recorder(csv.stream());
   dynamics::RunOptions opt;

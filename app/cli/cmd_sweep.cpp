@@ -54,6 +54,7 @@ int runSweepCommand(Args& args) {
   });
   std::cerr << "\n";
   const auto file = dir / "sweep.csv";
+  refuseOverwritingInput(file, {path}, "--out");
   AtomicFile out(file);
   analysis::writeSweepCsv(out.stream(), spec, points);
   out.commit();

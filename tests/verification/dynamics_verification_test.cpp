@@ -176,5 +176,37 @@ TEST(BeamSeas, BodyLinearBargeDoesNotDriftSideways) {
   }
 }
 
+// Locked DOF are held in the steady-course frame, as a towing carriage holds a model: in the
+// parametric-roll sample (dofs heave, roll, pitch; 5 deg initial roll growing past 10 deg)
+// the ship stays on its station and heading. Held in the body frame before, it surged to
+// -45 m and yawed +-1.9 deg over 800 s. Measured: 0.7 mm and 4e-7 deg.
+TEST(LockedDofs, StayFixedInTheSteadyCourseFrame) {
+  for (const char* speed : {"0 kn", "10 kn"}) {
+    const Case c = loadCase(
+        test::sourcePath("resources/cases/s175_parametric_roll.yaml"),
+        {"simulation.duration=400 s", "ship.hull.panels=800", std::string("ship.speed=") + speed});
+    dynamics::Run run(c);
+    dynamics::MemoryRecorder rec;
+    ASSERT_NE(run.execute(rec).reason, dynamics::StopReason::kDiverged);
+    const std::vector<double> t = rec.series("time_s"), x = rec.series("surge_m"),
+                              y = rec.series("sway_m"), yaw = rec.series("yaw_deg"),
+                              roll = rec.series("roll_deg");
+    double rollMax = 0.0, surgeErr = 0.0, swayMax = 0.0, yawMax = 0.0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      rollMax = std::max(rollMax, std::abs(roll[i]));
+      surgeErr = std::max(surgeErr, std::abs(x[i]));  // surge_m: off the steadily moving frame
+      swayMax = std::max(swayMax, std::abs(y[i]));
+      yawMax = std::max(yawMax, std::abs(yaw[i]));
+    }
+    std::printf(
+        "%s: roll up to %.2f deg; surge off the carriage %.2e m, sway %.2e m, yaw %.2e deg\n",
+        speed, rollMax, surgeErr, swayMax, yawMax);
+    EXPECT_GT(rollMax, 4.0);
+    EXPECT_LT(surgeErr, 0.01) << speed;
+    EXPECT_LT(swayMax, 0.01) << speed;
+    EXPECT_LT(yawMax, 1e-3) << speed;
+  }
+}
+
 }  // namespace
 }  // namespace seaway

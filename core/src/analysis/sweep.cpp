@@ -156,19 +156,22 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
       rest /= vals.size();
     }
   }
-  // The metrics are checked against the first point's channels before anything runs (a typo
-  // gave a column of zeros).
+  // The metrics are checked against the channels of the first and the last point before
+  // anything runs (a typo gave a column of zeros); a channel that only some points have (a
+  // tank's, in a sweep that leaves the tank out at 0 %) is fine if one of the two has it.
   if (total > 0) {
-    std::vector<std::string> sets = spec.fixed;
-    for (std::size_t a = 0; a < spec.grid.size(); ++a)
-      sets.push_back(spec.grid[a].first + "=" + points[0].values[a]);
     dynamics::RunSummary columns;
-    try {
-      const dynamics::Run probe(loadCase(spec.casePath, sets));
-      for (const std::string& col : probe.columns())
-        columns.stats[col] = dynamics::ChannelStats{};
-    } catch (const std::exception&) {
-      // A point that cannot be built says so in its own row.
+    for (const std::size_t k : {std::size_t{0}, total - 1}) {
+      std::vector<std::string> sets = spec.fixed;
+      for (std::size_t a = 0; a < spec.grid.size(); ++a)
+        sets.push_back(spec.grid[a].first + "=" + points[k].values[a]);
+      try {
+        const dynamics::Run probe(loadCase(spec.casePath, sets));
+        for (const std::string& col : probe.columns())
+          columns.stats[col] = dynamics::ChannelStats{};
+      } catch (const std::exception&) {
+        // A point that cannot be built says so in its own row.
+      }
     }
     for (const std::string& m : spec.metrics) {
       if (columns.stats.empty())
@@ -250,10 +253,13 @@ void writeSweepCsv(std::ostream& out, const SweepSpec& spec, const std::vector<S
       out << '"' << v << "\",";
     out << p.waveFrequency << "," << p.encounterFrequency;
     for (const auto& m : spec.metrics) {
-      if (p.error.empty()) {
-        out << "," << summaryMetric(p.summary, m);
-      } else {
-        out << ",";
+      out << ",";
+      if (!p.error.empty())
+        continue;
+      try {
+        out << summaryMetric(p.summary, m);
+      } catch (const InputError&) {
+        // This point has no such channel (a device it leaves out): an empty cell.
       }
     }
     out << "," << (p.error.empty() ? dynamics::stopReasonName(p.summary.reason) : "bad-input")

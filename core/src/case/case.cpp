@@ -14,6 +14,25 @@ using casefile::YamlReader;
 
 namespace {
 
+// The case name names the output folder out/NAME and goes into summary.json: one file name
+// (no folder parts), valid UTF-8, no control characters.
+void checkCaseName(const std::string& name, const YamlReader& at) {
+  if (name.empty() || name == "." || name == ".." || name.find_first_of("/\\") != std::string::npos)
+    throw at.error("the case name must be a file name, without folders ('" + name + "')");
+  for (std::size_t i = 0; i < name.size();) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    int n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (n == 0 || i + static_cast<std::size_t>(n) > name.size())
+      throw at.error("the case name is not valid UTF-8");
+    for (int k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(name[i + static_cast<std::size_t>(k)]) >> 6) != 0x2)
+        throw at.error("the case name is not valid UTF-8");
+    if (c < 0x20 || c == 0x7F)
+      throw at.error("the case name holds a control character");
+    i += static_cast<std::size_t>(n);
+  }
+}
+
 const char* kDofWords[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 HullSpec parseHull(const YamlReader& r) {
@@ -296,6 +315,7 @@ Case parseCase(const std::string& yamlText, const std::string& path,
   if (c.folder.empty())
     c.folder = ".";
   c.name = r.textOr("name", std::filesystem::path(path).stem().string());
+  checkCaseName(c.name, r.has("name") ? r["name"] : r);
   parseShip(r["ship"], c);
   if (r.has("hydrodynamics"))
     parseHydro(r["hydrodynamics"], c);
@@ -311,6 +331,20 @@ Case parseCase(const std::string& yamlText, const std::string& path,
   casefile::parseDevices(r, c);
   if (c.output.every < c.simulation.dt)
     c.output.every = c.simulation.dt;
+  // A step count the run can take: dt 1e-300 s (or a duration of 1e30 s) was "completed" in
+  // no steps.
+  const double steps = c.simulation.duration / c.simulation.dt;
+  if (!(steps <= 1e9)) {
+    std::ostringstream msg;
+    msg << "duration / dt = " << steps
+        << " steps: more than 1e9 (choose a larger dt or a shorter duration)";
+    const bool dtGiven = r.has("simulation") && r["simulation"].has("dt");
+    if (dtGiven)
+      throw r["simulation"]["dt"].error(msg.str());
+    throw InputError(msg.str(), path, 0, "simulation.duration");
+  }
+  if (steps < 1.0 && r.has("simulation") && r["simulation"].has("dt"))
+    throw r["simulation"]["dt"].error("the time step is longer than the duration");
   return c;
 }
 

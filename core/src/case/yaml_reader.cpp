@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -165,13 +166,53 @@ std::string resolvePath(const std::string& folder, const std::string& path) {
   return p.is_relative() ? (std::filesystem::path(folder) / p).string() : path;
 }
 
+namespace {
+
+// A key given twice in one mapping is an error naming both lines (YAML leaves it undefined;
+// yaml-cpp keeps the first, silently).
+void checkDuplicateKeys(const YAML::Node& node, const std::string& file, const std::string& path) {
+  if (node.IsMap()) {
+    std::map<std::string, int> seen;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+      const int line = it->first.Mark().is_null() ? 0 : it->first.Mark().line + 1;
+      const std::string full = path.empty() ? key : path + "." + key;
+      if (!key.empty()) {
+        const auto [at, fresh] = seen.emplace(key, line);
+        if (!fresh) {
+          throw InputError("given twice, at lines " + std::to_string(at->second) + " and " +
+                               std::to_string(line),
+                           file, line, full);
+        }
+      }
+      checkDuplicateKeys(it->second, file, full);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      checkDuplicateKeys(node[i], file, path + "." + std::to_string(i));
+  }
+}
+
+}  // namespace
+
 YAML::Node parseYaml(const std::string& text, const std::string& file) {
+  // A case or sweep file is a few kilobytes; yaml-cpp took 53 s and 3.5 GB to refuse a 52 MB
+  // list. Long data (records, meshes, tables) lives in files of its own.
+  constexpr std::size_t kMaxBytes = 4u << 20;
+  if (text.size() > kMaxBytes) {
+    throw InputError("the file is " + std::to_string(text.size() >> 20) +
+                         " MB, more than a case or sweep file may be (4 MB); long data belongs "
+                         "in files of its own (meshes, records, WAMIT files)",
+                     file);
+  }
+  YAML::Node root;
   try {
-    YAML::Node root = YAML::Load(text);
-    return root;
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError("malformed YAML: " + e.msg, file, e.mark.is_null() ? 0 : e.mark.line + 1);
   }
+  checkDuplicateKeys(root, file, "");
+  return root;
 }
 
 void applyOverride(YAML::Node& root, const std::string& assignment, const std::string& file) {

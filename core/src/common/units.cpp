@@ -144,7 +144,11 @@ double parseQuantity(std::string_view text, Quantity q) {
       throw InputError("unit '" + std::string(unit) + "' is a " + quantityName(u.quantity) +
                        ", expected a " + quantityName(q));
     }
-    return value * u.factor;
+    const double si = value * u.factor;
+    // 1e308 t is finite as written and infinite in kilograms.
+    if (!std::isfinite(si))
+      throw InputError("'" + std::string(s) + "' is beyond the range of numbers in SI units");
+    return si;
   }
   throw InputError("unknown unit '" + std::string(unit) + "' (expected a " + quantityName(q) + ")");
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "model_sections.h"
@@ -12,6 +13,7 @@
 #include "seaway/geometry/hydrostatics.h"
 #include "seaway/hydro/pressure_forces.h"
 #include "seaway/hydro/rao.h"
+#include "seaway/waves/dispersion.h"
 #include "seaway/waves/wave_factory.h"
 
 namespace seaway::dynamics {
@@ -88,6 +90,12 @@ BuiltModel buildModel(const Case& c) {
                      "ship.draft");
   }
   const Vec3 cob(-tau0[kPitch] / tau0[kHeave], tau0[kRoll] / tau0[kHeave], 0.0);
+  // A draft at or above the hull's top puts it wholly under water: it floats nowhere.
+  if (draft >= box.max.z() - zBase) {
+    throw InputError("a draft of " + std::to_string(draft) + " m puts the whole hull (" +
+                         std::to_string(box.max.z() - zBase) + " m deep) under water",
+                     c.path, 0, "ship.draft");
+  }
 
   // Mass properties: mass defaults to the displacement, LCG to the LCB (no trim).
   RigidBody& body = m.body;
@@ -144,6 +152,19 @@ BuiltModel buildModel(const Case& c) {
         c.path, 0, "ship");
   }
   out.equilibrium = poseOf(x, m.course);
+  // The keel above the sea bottom at equilibrium (finite depth).
+  if (!waves::isDeepWater(c.waves.depth)) {
+    double keel = 0.0;
+    const Mat3 R = rotationEB(x[1], x[2], 0.0);
+    for (const Vec3& v : m.hull.vertices())
+      keel = std::min(keel, (R * v).z() + x[0]);
+    if (-keel >= c.waves.depth) {
+      throw InputError("the hull reaches " + std::to_string(-keel) +
+                           " m below the surface, through the sea bottom at " +
+                           std::to_string(c.waves.depth) + " m",
+                       c.path, 0, "waves.depth");
+    }
+  }
 
   // Linearised restoring at the equilibrium: C = -d(tau)/d(eta) for heave, roll, pitch.
   const Mat3 J = jacobian(x);
@@ -192,6 +213,28 @@ BuiltModel buildModel(const Case& c) {
     vec.cwiseAbs().cwiseProduct(M3.diagonal().cwiseSqrt()).maxCoeff(&dof);
     const double w2 = eig.eigenvalues()[mode];
     out.naturalPeriods[dof] = w2 > 0.0 ? 2.0 * kPi / std::sqrt(w2) : 0.0;
+  }
+  // The time step against the fastest free mode: an explicit integrator diverges once omega dt
+  // passes its stability limit (classic RK4 near 2.8 for an undamped oscillator; the
+  // Adams-Bashforth-Moulton predictor-corrector far earlier), which a run would report as a
+  // capsize or as a heave of tens of metres. Refused beyond omega dt = 2 (RK4) or 0.5.
+  {
+    const double limit = c.simulation.integrator == IntegratorKind::kRk4 ? 2.0 : 0.5;
+    const char* names[3] = {"heave", "roll", "pitch"};
+    for (int d = 0; d < 3; ++d) {
+      const double t = out.naturalPeriods[d];
+      if (!(t > 0.0) || !c.simulation.freeDofs[static_cast<std::size_t>(kHeave + d)])
+        continue;
+      const double wdt = 2.0 * kPi / t * c.simulation.dt;
+      if (wdt > limit) {
+        std::ostringstream msg;
+        msg << "the time step " << c.simulation.dt << " s is too long for the " << names[d]
+            << " period of " << t << " s (omega dt = " << wdt << ", the integrator is stable to "
+            << limit << "): use at most " << limit * t / (2.0 * kPi) << " s, better " << t / 20.0
+            << " s";
+        throw InputError(msg.str(), c.path, 0, "simulation.dt");
+      }
+    }
   }
 
   // Waves.

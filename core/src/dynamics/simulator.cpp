@@ -35,6 +35,14 @@ Simulator::Simulator(Model& model, IntegratorKind kind)
   m_vdot.setZero(m_nq);
   m_M.setZero(m_nq, m_nq);
   m_lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m_nq);
+  for (int i = 0; i < 6; ++i)
+    if (!model.freeDofs[static_cast<std::size_t>(i)])
+      m_locked.push_back(i);
+  const int nk = m_nq + static_cast<int>(m_locked.size());
+  m_kkt.setZero(nk, nk);
+  m_kktRhs.setZero(nk);
+  m_kktSol.setZero(nk);
+  m_kktLu = Eigen::PartialPivLU<Eigen::MatrixXd>(nk);
   for (Eigen::VectorXd* k : {&m_k1, &m_k2, &m_k3, &m_k4, &m_tmp})
     k->setZero(n);
   m_history.assign(4, Eigen::VectorXd::Zero(n));
@@ -95,25 +103,53 @@ void Simulator::assemble(double t, const Eigen::VectorXd& x, Eigen::VectorXd* zD
                     6 + slot.deviceOffset};
     slot.model->evaluate(ctx, out);
   });
-  // Fixed ship DOF keep their velocity: vdot_i = 0 (the constraint force is implied).
-  for (int i = 0; i < 6; ++i) {
-    if (m_model.freeDofs[static_cast<std::size_t>(i)])
-      continue;
-    m_M.row(i).setZero();
-    m_M(i, i) = 1.0;
-    m_f[i] = 0.0;
-  }
 }
 
 void Simulator::derivative(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xDot) {
   m_zDot.setZero();
   assemble(t, x, &m_zDot);
-  m_lu.compute(m_M);
-  m_vdot.noalias() = m_lu.solve(m_f);
-  // Kinematics: position rates in E from body velocities, Euler angle rates (Fossen eq. 2.40).
   const Vec6 eta = x.head<6>();
   const Vec6 nu = x.segment<6>(m_nq);
   const Mat3 R = rotationEB(eta[kRoll], eta[kPitch], eta[kYaw]);
+  if (m_locked.empty()) {
+    m_lu.compute(m_M);
+    m_vdot.noalias() = m_lu.solve(m_f);
+  } else {
+    // Locked DOF: the rates of the steady-course frame's x, y, z (R_c^T R nu, R_c the course)
+    // and of the Euler angles (T omega) keep their start values; their time derivatives,
+    // G nu_dot + G' nu = 0, join the equations with the carriage's forces as multipliers.
+    const Mat3 T = eulerRateMatrix(eta[kRoll], eta[kPitch]);
+    const Mat3 Rc = rotationEB(0.0, 0.0, m_model.course);
+    const Mat3 Rl = Rc.transpose() * R;
+    const Vec3 omega = nu.tail<3>();
+    const Vec3 rates = T * omega;
+    const double h = 1e-7;
+    const Mat3 dT =
+        (eulerRateMatrix(eta[kRoll] + h * rates[0], eta[kPitch] + h * rates[1]) - T) / h;
+    const Vec3 linDot = Rl * omega.cross(nu.head<3>());
+    const Vec3 angDot = dT * omega;
+    const int n = m_nq;
+    m_kkt.topLeftCorner(n, n) = m_M;
+    m_kktRhs.head(n) = m_f;
+    for (std::size_t r = 0; r < m_locked.size(); ++r) {
+      const int i = m_locked[r];
+      const int row = n + static_cast<int>(r);
+      m_kkt.row(row).setZero();
+      m_kkt.col(row).setZero();
+      if (i < 3) {
+        m_kkt.block(row, 0, 1, 3) = Rl.row(i);
+        m_kktRhs[row] = -linDot[i];
+      } else {
+        m_kkt.block(row, 3, 1, 3) = T.row(i - 3);
+        m_kktRhs[row] = -angDot[i - 3];
+      }
+      m_kkt.col(row).head(6) = m_kkt.row(row).head(6).transpose();
+    }
+    m_kktLu.compute(m_kkt);
+    m_kktSol.noalias() = m_kktLu.solve(m_kktRhs);
+    m_vdot = m_kktSol.head(n);
+  }
+  // Kinematics: position rates in E from body velocities, Euler angle rates (Fossen eq. 2.40).
   xDot.head<3>() = R * nu.head<3>();
   xDot.segment<3>(3) = eulerRateMatrix(eta[kRoll], eta[kPitch]) * nu.tail<3>();
   xDot.segment(6, m_model.deviceDofs) = x.segment(m_nq + 6, m_model.deviceDofs);

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "seaway/atomic_file.h"
 #include "seaway/error.h"
 #include "seaway/geometry/diagnosis.h"
 
@@ -357,9 +358,9 @@ void writeMesh(const Mesh& mesh, const std::string& path) {
   if (ext != ".stl" && ext != ".obj" && ext != ".ply") {
     throw InputError("unknown output format '" + ext + "' (use .stl, .obj or .ply)", path);
   }
-  std::ofstream out(path, std::ios::binary);
-  if (!out)
-    throw InputError("cannot write the mesh file", path);
+  // Through a temporary file: an existing mesh survives a failed write.
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
   out << std::setprecision(std::numeric_limits<double>::max_digits10);
   if (ext == ".stl") {
     writeStl(mesh, out);
@@ -368,9 +369,7 @@ void writeMesh(const Mesh& mesh, const std::string& path) {
   } else {
     writePly(mesh, out);
   }
-  out.flush();
-  if (!out)
-    throw InputError("cannot write the mesh file", path);
+  file.commit();
 }
 
 }  // namespace seaway::geometry

@@ -1,5 +1,6 @@
 // WAMIT .1 / .3 / .hst writers and readers (wamit.h).
 #include "seaway/hydro/wamit.h"
+#include <charconv>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <optional>
 #include <sstream>
 
+#include "seaway/atomic_file.h"
 #include "seaway/error.h"
 #include "seaway/units.h"
 
@@ -31,11 +33,21 @@ int restoringExponent(int i, int j) {
   return 2 + (i >= 3) + (j >= 3);
 }
 
-FILE* openOut(const std::string& path) {
-  FILE* f = std::fopen(path.c_str(), "w");
-  if (!f)
-    throw Error("cannot write " + path);
-  return f;
+// printf's %W.PE in the C locale whatever the process's (std::to_chars), right-aligned.
+std::string sci(double v, int width, int precision = 6) {
+  char buf[64];
+  auto [end, ec] =
+      std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific, precision);
+  std::string s(buf, ec == std::errc() ? end : buf);
+  // to_chars writes e+00; WAMIT files (and printf) write E+00 with at least two digits.
+  for (char& c : s)
+    if (c == 'e')
+      c = 'E';
+  return std::string(static_cast<std::size_t>(std::max<int>(0, width - int(s.size()))), ' ') + s;
+}
+std::string integer(int v, int width) {
+  const std::string s = std::to_string(v);
+  return std::string(static_cast<std::size_t>(std::max<int>(0, width - int(s.size()))), ' ') + s;
 }
 
 // The numbers of a data line (at least `columns` of them), or none for a line that is not
@@ -112,7 +124,8 @@ CoefficientDatabase makeDatabase(const BemResult& result, const Mat6& restoring,
 }
 
 void writeWamit1(const std::string& path, const CoefficientDatabase& db) {
-  FILE* f = openOut(path);
+  AtomicFile file(path);
+  std::ostream& f = file.stream();
   const double rho = db.rho, len = db.length;
   // The omega = 0 (PER = -1) and omega = infinity (PER = 0) rows: added mass only.
   auto limit = [&](const std::optional<Mat6>& a, double per) {
@@ -120,8 +133,8 @@ void writeWamit1(const std::string& path, const CoefficientDatabase& db) {
       return;
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j)
-        std::fprintf(f, "%14.6E %5d %5d %14.6E\n", per, i + 1, j + 1,
-                     (*a)(i, j) / (rho * std::pow(len, massExponent(i, j))));
+        f << sci(per, 14) << ' ' << integer(i + 1, 5) << ' ' << integer(j + 1, 5) << ' '
+          << sci((*a)(i, j) / (rho * std::pow(len, massExponent(i, j))), 14) << '\n';
   };
   limit(db.addedMassZero, -1.0);
   limit(db.addedMassInfinite, 0.0);
@@ -130,38 +143,42 @@ void writeWamit1(const std::string& path, const CoefficientDatabase& db) {
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) {
         const double scale = rho * std::pow(len, massExponent(i, j));
-        std::fprintf(f, "%14.6E %5d %5d %14.6E %14.6E\n", 2.0 * kPi / om, i + 1, j + 1,
-                     db.addedMass[w](i, j) / scale, db.damping[w](i, j) / (scale * om));
+        f << sci(2.0 * kPi / om, 14) << ' ' << integer(i + 1, 5) << ' ' << integer(j + 1, 5) << ' '
+          << sci(db.addedMass[w](i, j) / scale, 14) << ' '
+          << sci(db.damping[w](i, j) / (scale * om), 14) << '\n';
       }
     }
   }
-  std::fclose(f);
+  file.commit();
 }
 
 void writeWamit3(const std::string& path, const CoefficientDatabase& db) {
-  FILE* f = openOut(path);
+  AtomicFile file(path);
+  std::ostream& f = file.stream();
   for (std::size_t w = 0; w < db.omegas.size(); ++w) {
     for (std::size_t h = 0; h < db.headings.size(); ++h) {
       for (int i = 0; i < 6; ++i) {
         const std::complex<double> x =
             db.excitation[w][h][i] / (db.rho * db.g * std::pow(db.length, forceExponent(i)));
-        std::fprintf(f, "%14.6E %14.6E %5d %14.6E %14.6E %14.6E %14.6E\n", 2.0 * kPi / db.omegas[w],
-                     db.headings[h] * kDeg, i + 1, std::abs(x), std::arg(x) * kDeg, x.real(),
-                     x.imag());
+        f << sci(2.0 * kPi / db.omegas[w], 14) << ' ' << sci(db.headings[h] * kDeg, 14) << ' '
+          << integer(i + 1, 5) << ' ' << sci(std::abs(x), 14) << ' ' << sci(std::arg(x) * kDeg, 14)
+          << ' ' << sci(x.real(), 14) << ' ' << sci(x.imag(), 14) << '\n';
       }
     }
   }
-  std::fclose(f);
+  file.commit();
 }
 
 void writeWamitHst(const std::string& path, const CoefficientDatabase& db) {
-  FILE* f = openOut(path);
+  AtomicFile file(path);
+  std::ostream& f = file.stream();
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
-      std::fprintf(
-          f, "%5d %5d %14.6E\n", i + 1, j + 1,
-          db.restoring(i, j) / (db.rho * db.g * std::pow(db.length, restoringExponent(i, j))));
-  std::fclose(f);
+      f << integer(i + 1, 5) << ' ' << integer(j + 1, 5) << ' '
+        << sci(db.restoring(i, j) / (db.rho * db.g * std::pow(db.length, restoringExponent(i, j))),
+               14)
+        << '\n';
+  file.commit();
 }
 
 void writeWamit(const std::string& prefix, const CoefficientDatabase& db) {

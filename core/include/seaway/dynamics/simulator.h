@@ -79,6 +79,12 @@ class Simulator {
   Eigen::VectorXd m_f, m_zDot, m_k1, m_k2, m_k3, m_k4, m_tmp, m_vdot;
   Eigen::MatrixXd m_M;
   Eigen::PartialPivLU<Eigen::MatrixXd> m_lu;
+  // Locked ship DOF (simulation.dofs): their rates in the steady-course frame stay as they
+  // start, as a towing carriage holds a model: G nu_dot = -G' nu with Lagrange multipliers.
+  std::vector<int> m_locked;
+  Eigen::MatrixXd m_kkt;
+  Eigen::VectorXd m_kktRhs, m_kktSol;
+  Eigen::PartialPivLU<Eigen::MatrixXd> m_kktLu;
   std::vector<Eigen::VectorXd> m_history;  // ABM4 derivatives f_n, f_n-1, f_n-2, f_n-3
   int m_historyCount = 0;
   double m_lastDt = 0.0;
