@@ -83,5 +83,74 @@ TEST_F(Hostile, AMeshWithABadFaceIndexIsRefused) {
   EXPECT_EQ(r.status, 2) << r.output;
 }
 
+// Inputs that were accepted silently: each is refused with exit status 2 naming the key.
+TEST_F(Hostile, NonsenseCasesAreRefusedNamingTheKey) {
+  const std::string c = write("c.yaml", kCase);
+  const std::vector<std::pair<std::string, std::string>> sets = {
+      {"simulation.dt=1e-300 s", "'simulation.dt'"},
+      {"simulation.duration=1e30 s", "'simulation.duration'"},
+      {"simulation.dt=8 s", "'simulation.dt'"},  // beyond RK4's stability for the heave period
+      {"ship.mass=1e308 t", "'ship.mass'"},
+      {"ship.draft=9 m", "'ship.draft'"},  // deeper than the 8 m hull
+      {"waves.depth=3 m", "'waves.depth'"},  // the 4 m draft reaches through the bottom
+      {"name=../../x", "'name'"},
+      {"name=/tmp/x", "'name'"}};
+  for (const auto& [set, key] : sets) {
+    const RunResult r = runSeaway("run " + c + " --quiet --out " + path("o") + " --set '" + set + "'");
+    EXPECT_EQ(r.status, 2) << set << ": " << r.output;
+    EXPECT_NE(r.output.find(key), std::string::npos) << set << ": " << r.output;
+  }
+  // A key given twice: both lines named.
+  std::string twice = kCase;
+  twice.insert(twice.find("  gyradius"), "  kg: 5 m\n");
+  RunResult r = runSeaway("run " + write("twice.yaml", twice) + " --quiet --out " + path("o"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("'ship.kg': given twice, at lines 4 and 5"), std::string::npos)
+      << r.output;
+  // A 5 MB case file is refused at once (yaml-cpp took 53 s and 3.5 GB for a 52 MB list).
+  std::string big = kCase;
+  big += "output: {every: 0.1 s}\n#" + std::string(5 << 20, 'x') + "\n";
+  r = runSeaway("run " + write("big.yaml", big) + " --quiet --out " + path("o"));
+  EXPECT_EQ(r.status, 2) << r.output.substr(0, 300);
+  EXPECT_NE(r.output.find("4 MB"), std::string::npos) << r.output.substr(0, 300);
+  // A non-UTF-8 name would make summary.json invalid JSON.
+  std::string bad = kCase;
+  bad.replace(0, std::string("name: hostile").size(), "name: \"caf\xe9\"");
+  r = runSeaway("run " + write("bad.yaml", bad) + " --quiet --out " + path("o"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("UTF-8"), std::string::npos) << r.output;
+}
+
+// A command does not write its results over the file it reads.
+TEST_F(Hostile, AnOutputThatIsAnInputIsRefused) {
+  const std::string c = write("c.yaml", kCase);
+  const std::string before = fileText(c);
+  RunResult r = runSeaway("roll-decay simulate " + c + " --out " + c);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("refusing to write over it"), std::string::npos) << r.output;
+  EXPECT_EQ(fileText(c), before);
+  r = runSeaway("mesh generate box --length 10 --beam 2 --draft 1 --depth 2 --panels 100 --out " +
+                path("m.stl"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = runSeaway("mesh convert " + path("m.stl") + " " + path("m.stl"));
+  EXPECT_EQ(r.status, 2) << r.output;
+}
+
+// A write that fails (here the file-size limit of the shell, as a full disk would) reports the
+// system's reason, exits 1, leaves the existing file as it was and no .partial behind. Before,
+// mesh generate --out truncated the existing file and bem exited 0 with truncated files.
+TEST_F(Hostile, AFailedWriteKeepsTheOldFileAndSaysWhy) {
+  RunResult r = runSeaway("mesh generate box --length 10 --beam 2 --draft 1 --depth 2 --panels 50 "
+                          "--out " + path("m.stl"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string before = fileText(path("m.stl"));
+  r = runCommand("bash -c \"trap '' XFSZ; ulimit -f 64; " + std::string(SEAWAY_CLI) +
+                 " mesh generate sphere --radius 1 --panels 40000 --out " + path("m.stl") + "\"");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("File too large"), std::string::npos) << r.output;
+  EXPECT_EQ(fileText(path("m.stl")), before);
+  EXPECT_FALSE(std::filesystem::exists(path("m.stl.partial")));
+}
+
 }  // namespace
 }  // namespace seaway::test
