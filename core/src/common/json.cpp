@@ -1,16 +1,20 @@
 #include "seaway/json.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace seaway {
 
 std::string jsonNumber(double value, int digits) {
   if (!std::isfinite(value))
     return "null";
+  // %.*g, in the C locale whatever the process's (a comma locale would write 1,5).
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, value);
-  return buf;
+  const auto [end, ec] =
+      std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, digits);
+  return ec == std::errc() ? std::string(buf, end) : std::string("null");
 }
 
 std::string jsonString(std::string_view text) {
