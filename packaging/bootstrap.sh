@@ -2,6 +2,9 @@
 # Sets up a Debian 12 machine for Seaway, builds it, and runs one of:
 #   demo  the main job: a headless demo case writing images, video and CSV to out/demo
 #   test  the whole test suite (ctest), failing when a test fails
+#   sanitize  core, the command line and their tests built with AddressSanitizer and
+#         UndefinedBehaviorSanitizer (no render, no studio) into build-sanitize/, run without
+#         the slow tests; any report fails the run
 # Installs only the Debian packages that are missing (apt-get update first).
 set -euo pipefail
 mode=${1:-demo}
@@ -10,8 +13,8 @@ build=${SEAWAY_BUILD_DIR:-$top/build}
 jobs=${SEAWAY_JOBS:-2}
 
 case "$mode" in
-  demo|test|build) ;;
-  *) echo "usage: $0 demo|test|build" >&2; exit 2 ;;
+  demo|test|build|sanitize) ;;
+  *) echo "usage: $0 demo|test|build|sanitize" >&2; exit 2 ;;
 esac
 
 # Packages: install only what is missing.
@@ -26,6 +29,20 @@ if [ ${#missing[@]} -gt 0 ]; then
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   $sudo apt-get update
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y "${missing[@]}"
+fi
+
+if [ "$mode" = sanitize ]; then
+  sbuild=${SEAWAY_SANITIZE_DIR:-$top/build-sanitize}
+  flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g"
+  cmake -S "$top" -B "$sbuild" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEAWAY_BUILD_RENDER=OFF \
+    -DSEAWAY_BUILD_STUDIO=OFF -DSEAWAY_BUILD_BENCH=OFF \
+    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
+  cmake --build "$sbuild" -j "$jobs"
+  cd "$sbuild"
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  ctest --output-on-failure -j "$jobs" --timeout 3000 -LE slow
+  exit $?
 fi
 
 # Configure and build.

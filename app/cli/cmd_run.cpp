@@ -25,7 +25,9 @@ const char* kHelp =
     "DIR defaults to out/<case name>. --set overrides a case key (dotted path, the value\n"
     "is read as YAML, e.g. --set 'ship.speed=12 kn' --set waves.seed=7).\n"
     "Files are written under temporary names and renamed when complete, so a failed run\n"
-    "never overwrites earlier results. Progress goes to stderr.\n"
+    "never overwrites earlier results; summary.json comes last and names the size and\n"
+    "FNV-1a hash of timeseries.csv (a pair cut apart by a kill between the renames does not\n"
+    "match). Progress goes to stderr.\n"
     "Exit status: 0 completed (also when the ship capsizes: that is a result), 1 the run\n"
     "diverged (the record up to then is kept), 2 bad input.\n";
 
@@ -58,7 +60,9 @@ int runCase(Args& args) {
     std::cerr << "\n";
   csv.commit();
   AtomicFile json(dir / "summary.json");
-  dynamics::writeSummaryJson(json.stream(), c, run.built(), s);
+  // Written after the CSV, naming its hash: a summary and a CSV of two runs do not pass as
+  // one set.
+  dynamics::writeSummaryJson(json.stream(), c, run.built(), s, (dir / "timeseries.csv").string());
   json.commit();
   std::cout << "seaway run: " << c.name << ": " << s.message << ", " << s.simulatedTime
             << " s simulated in " << s.wallTime << " s (" << s.realtimeFactor

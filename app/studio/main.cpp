@@ -80,8 +80,17 @@ int main(int argc, char** argv) {
     QApplication::installTranslator(&qtTranslator);
 
   seaway::studio::MainWindow window;
+  // With --screenshot nobody is there to answer a dialog: a case that cannot be opened is an
+  // error on stderr and exit status 2 (the window opened it before showing itself).
+  if (!screenshot.empty() && !casePath.empty()) {
+    QString error;
+    if (!window.openCase(QString::fromStdString(casePath), &error)) {
+      std::fprintf(stderr, "seaway-studio: %s\n", error.toUtf8().constData());
+      return 2;
+    }
+  }
   window.show();
-  if (!casePath.empty())
+  if (screenshot.empty() && !casePath.empty())
     window.openCase(QString::fromStdString(casePath));
   if (!screenshot.empty()) {
     // Waits for the 3D view's first picture, then saves the window and quits.

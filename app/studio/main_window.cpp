@@ -388,10 +388,12 @@ void MainWindow::refreshPreview() {
   }));
 }
 
-bool MainWindow::openCase(const QString& path) {
+bool MainWindow::openCase(const QString& path, QString* errorOut) {
   QString error;
   if (!m_doc.load(path, &error)) {
     appendLog(error);
+    if (errorOut)
+      *errorOut = error;
     if (isVisible())
       QMessageBox::warning(this, tr("Open case"), error);
     return false;

@@ -65,7 +65,9 @@ class MainWindow : public QMainWindow {
   QString statusText() const;
 
   // File operations (false with a message box, or the reason in the log, when they fail).
-  bool openCase(const QString& path);
+  // Opens a case; on failure logs the reason, shows it in a dialog when the window is visible,
+  // and returns it in `error` when given.
+  bool openCase(const QString& path, QString* error = nullptr);
   bool saveCase(const QString& path);
   // Asks whether to save unsaved changes: true when the caller may go on.
   bool maybeSave();

@@ -2,6 +2,8 @@
 // silently before, and must now be refused with exit status 2 and a message naming the file
 // and the key (or, for a sweep, recorded per point while the sweep goes on).
 
+#include <cstdint>
+#include <cstdio>
 #include <string>
 
 #include "seaway_test.h"
@@ -91,12 +93,13 @@ TEST_F(Hostile, NonsenseCasesAreRefusedNamingTheKey) {
       {"simulation.duration=1e30 s", "'simulation.duration'"},
       {"simulation.dt=8 s", "'simulation.dt'"},  // beyond RK4's stability for the heave period
       {"ship.mass=1e308 t", "'ship.mass'"},
-      {"ship.draft=9 m", "'ship.draft'"},  // deeper than the 8 m hull
+      {"ship.draft=9 m", "'ship.draft'"},    // deeper than the 8 m hull
       {"waves.depth=3 m", "'waves.depth'"},  // the 4 m draft reaches through the bottom
       {"name=../../x", "'name'"},
       {"name=/tmp/x", "'name'"}};
   for (const auto& [set, key] : sets) {
-    const RunResult r = runSeaway("run " + c + " --quiet --out " + path("o") + " --set '" + set + "'");
+    const RunResult r =
+        runSeaway("run " + c + " --quiet --out " + path("o") + " --set '" + set + "'");
     EXPECT_EQ(r.status, 2) << set << ": " << r.output;
     EXPECT_NE(r.output.find(key), std::string::npos) << set << ": " << r.output;
   }
@@ -140,8 +143,10 @@ TEST_F(Hostile, AnOutputThatIsAnInputIsRefused) {
 // system's reason, exits 1, leaves the existing file as it was and no .partial behind. Before,
 // mesh generate --out truncated the existing file and bem exited 0 with truncated files.
 TEST_F(Hostile, AFailedWriteKeepsTheOldFileAndSaysWhy) {
-  RunResult r = runSeaway("mesh generate box --length 10 --beam 2 --draft 1 --depth 2 --panels 50 "
-                          "--out " + path("m.stl"));
+  RunResult r = runSeaway(
+      "mesh generate box --length 10 --beam 2 --draft 1 --depth 2 --panels 50 "
+      "--out " +
+      path("m.stl"));
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string before = fileText(path("m.stl"));
   r = runCommand("bash -c \"trap '' XFSZ; ulimit -f 64; " + std::string(SEAWAY_CLI) +
@@ -150,6 +155,30 @@ TEST_F(Hostile, AFailedWriteKeepsTheOldFileAndSaysWhy) {
   EXPECT_NE(r.output.find("File too large"), std::string::npos) << r.output;
   EXPECT_EQ(fileText(path("m.stl")), before);
   EXPECT_FALSE(std::filesystem::exists(path("m.stl.partial")));
+}
+
+// A run's two files form one set: summary.json, written last, names the size and hash of the
+// timeseries.csv beside it, so a CSV from one run beside the summary of another (a kill between
+// the two renames) is told apart.
+TEST_F(Hostile, TheSummaryNamesItsTimeseries) {
+  const std::string c = write("c.yaml", kCase);
+  RunResult r = runSeaway("run " + c + " --quiet --out " + path("o"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string json = fileText(path("o/summary.json"));
+  const std::string csv = fileText(path("o/timeseries.csv"));
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char ch : csv) {
+    h ^= static_cast<unsigned char>(ch);
+    h *= 1099511628211ull;
+  }
+  char hex[32];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  EXPECT_NE(json.find("\"bytes\": " + std::to_string(csv.size())), std::string::npos) << json;
+  EXPECT_NE(json.find(std::string("\"fnv1a64\": \"") + hex + "\""), std::string::npos) << json;
+  // Another run's CSV does not match this summary.
+  r = runSeaway("run " + c + " --quiet --out " + path("p") + " --set simulation.duration=3s");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(fileText(path("p/timeseries.csv")), csv);
 }
 
 }  // namespace

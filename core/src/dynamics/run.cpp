@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -178,6 +181,41 @@ RunSummary Run::execute(Recorder& recorder, const RunOptions& options) {
   if (summary.reason == StopReason::kCompleted)
     summary.message = "completed";
   return summary;
+}
+
+std::string fileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return "";
+  std::uint64_t h = 1469598103934665603ull;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buf[i]);
+      h *= 1099511628211ull;
+    }
+  }
+  std::ostringstream hex;
+  hex << std::hex << std::setw(16) << std::setfill('0') << h;
+  return hex.str();
+}
+
+void writeSummaryJson(std::ostream& o, const Case& c, const BuiltModel& built, const RunSummary& s,
+                      const std::string& timeseriesPath) {
+  std::ostringstream body;
+  writeSummaryJson(body, c, built, s);
+  std::string text = body.str();
+  if (!timeseriesPath.empty()) {
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(timeseriesPath, ec);
+    std::ostringstream entry;
+    entry << "  \"timeseries\": {\"file\": "
+          << jsonString(std::filesystem::path(timeseriesPath).filename().string())
+          << ", \"bytes\": " << (ec ? 0 : bytes)
+          << ", \"fnv1a64\": " << jsonString(fileHash(timeseriesPath)) << "},\n";
+    text.insert(text.find('\n') + 1, entry.str());
+  }
+  o << text;
 }
 
 void writeSummaryJson(std::ostream& o, const Case& c, const BuiltModel& built,

@@ -112,6 +112,14 @@ class Run {
 };
 
 // Writes the summary JSON (keys documented in doc/cli.md).
+// The FNV-1a 64-bit hash of a file's bytes, as 16 hex digits ("" when it cannot be read).
+std::string fileHash(const std::string& path);
+
+// A run's summary.json names its timeseries.csv (`timeseries`: file, bytes, FNV-1a hash) and
+// is written after it: a summary whose hash does not match the CSV beside it belongs to
+// another run (a kill between the two renames). Empty `timeseriesPath`: nothing named.
+void writeSummaryJson(std::ostream& out, const Case& c, const BuiltModel& built,
+                      const RunSummary& s, const std::string& timeseriesPath);
 void writeSummaryJson(std::ostream& out, const Case& c, const BuiltModel& built,
                       const RunSummary& s);
 
