@@ -63,4 +63,14 @@ RadiationFrame radiationFrame(const ShipKinematics& ship) {
   return f;
 }
 
+Mat3 eulerRateMatrixDot(double phi, double theta, double phiDot, double thetaDot) {
+  // T = [1, s t, c t; 0, c, -s; 0, s / C, c / C] with s, c of phi, t = tan theta, C = cos theta.
+  const double s = std::sin(phi), c = std::cos(phi), t = std::tan(theta), ct = std::cos(theta);
+  const double sec2 = 1.0 / (ct * ct);
+  Mat3 dPhi, dTheta;
+  dPhi << 0.0, c * t, -s * t, 0.0, -s, -c, 0.0, c / ct, -s / ct;
+  dTheta << 0.0, s * sec2, c * sec2, 0.0, 0.0, 0.0, 0.0, s * t / ct, c * t / ct;
+  return phiDot * dPhi + thetaDot * dTheta;
+}
+
 }  // namespace seaway::dynamics

@@ -123,9 +123,7 @@ void Simulator::derivative(double t, const Eigen::VectorXd& x, Eigen::VectorXd& 
     const Mat3 Rl = Rc.transpose() * R;
     const Vec3 omega = nu.tail<3>();
     const Vec3 rates = T * omega;
-    const double h = 1e-7;
-    const Mat3 dT =
-        (eulerRateMatrix(eta[kRoll] + h * rates[0], eta[kPitch] + h * rates[1]) - T) / h;
+    const Mat3 dT = eulerRateMatrixDot(eta[kRoll], eta[kPitch], rates[0], rates[1]);
     const Vec3 linDot = Rl * omega.cross(nu.head<3>());
     const Vec3 angDot = dT * omega;
     const int n = m_nq;

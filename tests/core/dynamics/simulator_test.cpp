@@ -1,5 +1,6 @@
 #include "seaway/dynamics/simulator.h"
 
+#include <array>
 #include <cmath>
 
 #include "seaway/forces/roll_damping.h"
@@ -10,8 +11,8 @@ namespace seaway::dynamics {
 namespace {
 
 using test::CsvTable;
-using test::readCsv;
 using test::dataPath;
+using test::readCsv;
 
 // A ship reduced to roll: rigid body with given roll inertia, linear restoring and damping.
 std::unique_ptr<Model> rollOnlyModel(double w0, double zeta, double inertia = 1e8) {
@@ -172,4 +173,18 @@ TEST(Simulator, ConservesEnergyWithoutDamping) {
 }
 
 }  // namespace
+// The analytic rate of the Euler-rate transform (the carriage constraint's T' omega) against a
+// central difference along the same rates.
+TEST(Kinematics, EulerRateMatrixDotMatchesADifference) {
+  for (const auto& [phi, theta, dphi, dtheta] : {std::array<double, 4>{0.3, -0.2, 0.7, -0.4},
+                                                 {-1.1, 0.9, -0.2, 0.5},
+                                                 {0.0, 0.0, 1.0, 1.0}}) {
+    const double h = 1e-6;
+    const Mat3 fd = (eulerRateMatrix(phi + h * dphi, theta + h * dtheta) -
+                     eulerRateMatrix(phi - h * dphi, theta - h * dtheta)) /
+                    (2.0 * h);
+    EXPECT_LT((eulerRateMatrixDot(phi, theta, dphi, dtheta) - fd).cwiseAbs().maxCoeff(), 1e-7);
+  }
+}
+
 }  // namespace seaway::dynamics

@@ -84,5 +84,7 @@ struct State {
 
 // Rotation matrix and Euler-rate transform of the z-y-x attitude (Fossen 2011, eq. 2.29).
 Mat3 eulerRateMatrix(double phi, double theta);
+// Its time derivative for Euler-angle rates phiDot, thetaDot (analytic).
+Mat3 eulerRateMatrixDot(double phi, double theta, double phiDot, double thetaDot);
 
 }  // namespace seaway::dynamics
