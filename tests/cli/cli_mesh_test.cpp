@@ -92,8 +92,8 @@ TEST_F(CliMesh, InfoTakesHullSpecsAndScale) {
 
 TEST_F(CliMesh, ConvertsTheKcsModelToFullScale) {
   const std::string out = path("kcs.ply");
-  RunResult r = runSeaway("mesh convert " + sourcePath("resources/hulls/kcs_model_mm.stl") + " " + out +
-                          " --scale 0.03789 --origin '115 m,0,0' --repair");
+  RunResult r = runSeaway("mesh convert " + sourcePath("resources/hulls/kcs_model_mm.stl") + " " +
+                          out + " --scale 0.03789 --origin '115 m,0,0' --repair");
   ASSERT_EQ(r.status, 0) << r.output;
   r = runSeaway("mesh info " + out + " --json");
   ASSERT_EQ(r.status, 0) << r.output;

@@ -41,8 +41,7 @@ void checkRow(const Spectrum& s, const test::CsvTable& t, std::size_t row) {
 }
 
 TEST(WaveSpectraMoments, EveryReferenceRow) {
-  const test::CsvTable t =
-      test::readCsv(test::dataPath("reference/wave_spectra_moments.csv"));
+  const test::CsvTable t = test::readCsv(test::dataPath("reference/wave_spectra_moments.csv"));
   ASSERT_EQ(t.rows.size(), 16U);
   int ittc = 0;
   int jonswap = 0;

@@ -54,7 +54,7 @@ RadiationFrame radiationFrame(const ShipKinematics& ship) {
   Mat3 dr;
   dr << 0.0, 0.0, 0.0, 0.0, -s, -c, 0.0, c, -s;
   const Vec6& nu = ship.nu;
-  const double phiDot = nu[kRoll] + (nu[kPitch] * s + nu[kYaw] * c) * std::tan(theta);
+  const double phiDot = eulerRateMatrix(phi, theta).row(0).dot(nu.tail<3>());
   RadiationFrame f;
   f.Q.topLeftCorner<3, 3>() = r;
   f.Q.bottomRightCorner<3, 3>() = r;

@@ -14,7 +14,6 @@
 #include <lapacke.h>
 
 #include "seaway/error.h"
-#include "seaway/geometry/clip.h"
 #include "seaway/hydro/green_finite_depth.h"
 
 namespace seaway::hydro {

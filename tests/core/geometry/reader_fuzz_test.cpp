@@ -50,7 +50,8 @@ TEST_F(MeshReaderFuzz, DamagedStlAndObjFiles) {
 // makes a NaN coordinate), its triangle count changed or the file cut short: read with finite
 // vertices, or refused with an InputError.
 TEST_F(MeshReaderFuzz, DamagedBinaryStl) {
-  const std::string original = test::fileText(test::sourcePath("resources/hulls/onrt_model_mm.stl"));
+  const std::string original =
+      test::fileText(test::sourcePath("resources/hulls/onrt_model_mm.stl"));
   ASSERT_GT(original.size(), 84u);
   const std::string damagedPath = path("damaged.stl");
   std::mt19937 rng(31);

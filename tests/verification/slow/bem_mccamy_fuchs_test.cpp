@@ -56,8 +56,7 @@ geometry::Mesh bottomMountedCylinder(double a, double h, int nt, int nz, double 
 }
 
 TEST(BemFiniteDepth, McCamyFuchsSurgeForceOnABottomMountedCylinder) {
-  const test::CsvTable t =
-      test::readCsv(test::dataPath("reference/mccamy_fuchs_surge_force.csv"));
+  const test::CsvTable t = test::readCsv(test::dataPath("reference/mccamy_fuchs_surge_force.csv"));
   double worst = 0.0;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const double h = t.number(r, "h_m"), a = t.number(r, "R_m"), k = t.number(r, "k_1_m");
