@@ -43,7 +43,11 @@ int runCase(Args& args) {
     std::cerr << "seaway run: warning: " << w << "\n";
   const std::filesystem::path dir =
       outOpt ? std::filesystem::path(*outOpt) : std::filesystem::path("out") / c.name;
-  std::filesystem::create_directories(dir);
+  std::error_code dirError;
+  std::filesystem::create_directories(dir, dirError);
+  if (dirError)
+    throw InputError("cannot make the output folder: " + dirError.message(), dir.string(), 0,
+                     "--out");
   for (const char* name : {"timeseries.csv", "summary.json"})
     refuseOverwritingInput(dir / name, {path}, "--out");
   AtomicFile csv(dir / "timeseries.csv");

@@ -181,5 +181,29 @@ TEST_F(Hostile, TheSummaryNamesItsTimeseries) {
   EXPECT_NE(fileText(path("p/timeseries.csv")), csv);
 }
 
+// Errors of the hull and of the output folder name the case file and the key: a generator's
+// bad parameter named only 'draft', a folder given as the mesh said "no such mesh file", and an
+// --out under a plain file was exit 1 with a raw "filesystem error".
+TEST_F(Hostile, HullAndOutputFolderErrorsNameTheFileAndKey) {
+  std::string text = kCase;
+  const std::string hull = "{generate: \"box:60,12,4,8\", panels: 200}";
+  text.replace(text.find(hull), hull.size(), "{generate: \"box:100,20,abc,12\"}");
+  RunResult r = runSeaway("run " + write("spec.yaml", text) + " --quiet --out " + path("o"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("spec.yaml: 'ship.hull.generate': 'draft'"), std::string::npos)
+      << r.output;
+  std::filesystem::create_directories(path("folder.stl"));
+  text = kCase;
+  text.replace(text.find(hull), hull.size(), "{file: folder.stl}");
+  r = runSeaway("run " + write("dir.yaml", text) + " --quiet --out " + path("o"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("'ship.hull.file'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("is a folder"), std::string::npos) << r.output;
+  write("plain", "x");
+  r = runSeaway("run " + write("c.yaml", kCase) + " --quiet --out " + path("plain/sub"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("'--out'"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace seaway::test

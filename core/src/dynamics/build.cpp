@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <string>
 
@@ -23,16 +24,30 @@ namespace {
 // with the case's panel count.
 geometry::Mesh loadCaseHull(const Case& c) {
   const HullSpec& h = c.ship.hull;
-  geometry::ImportOptions opt;
-  opt.scale = h.scale;
-  opt.axes = geometry::parseAxes(h.axes);
-  opt.origin = h.origin;
-  if (!h.file.empty())
-    return geometry::loadHull(h.file, opt);
-  std::string spec = h.generate;
-  if (spec.find('@') == std::string::npos)
-    spec += "@" + std::to_string(h.panels);
-  return geometry::loadHull(spec, opt);
+  // The hull's errors name the case file and its key, then what the reader said (a generator's
+  // parameter, the mesh file and its line).
+  const std::string key = h.file.empty() ? "ship.hull.generate" : "ship.hull.file";
+  try {
+    geometry::ImportOptions opt;
+    opt.scale = h.scale;
+    opt.axes = geometry::parseAxes(h.axes);
+    opt.origin = h.origin;
+    if (!h.file.empty()) {
+      std::error_code ec;
+      if (std::filesystem::is_directory(h.file, ec))
+        throw InputError("is a folder, not a mesh file", h.file);
+      return geometry::loadHull(h.file, opt);
+    }
+    std::string spec = h.generate;
+    if (spec.find('@') == std::string::npos)
+      spec += "@" + std::to_string(h.panels);
+    return geometry::loadHull(spec, opt);
+  } catch (const InputError& e) {
+    const std::string where = e.file().empty() || e.file() == c.path ? "" : e.file() + ": ";
+    const std::string inner = e.key().empty() ? "" : "'" + e.key() + "': ";
+    throw InputError(where + inner + e.detail(), c.path, 0,
+                     e.key() == "axes" ? "ship.hull.axes" : key);
+  }
 }
 
 Vec6 poseOf(const Vec3& zPhiTheta, double course) {
