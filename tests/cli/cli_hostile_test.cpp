@@ -205,5 +205,19 @@ TEST_F(Hostile, HullAndOutputFolderErrorsNameTheFileAndKey) {
   EXPECT_NE(r.output.find("'--out'"), std::string::npos) << r.output;
 }
 
+// A hull turned inside out is said to be one (it was "not immersed at draft 1 m").
+TEST_F(Hostile, AnInvertedHullIsDiagnosed) {
+  std::string obj =
+      "v -5 -1 -1\nv 5 -1 -1\nv 5 1 -1\nv -5 1 -1\nv -5 -1 1\nv 5 -1 1\nv 5 1 1\n"
+      "v -5 1 1\n";
+  // The faces of a closed box, each listed the wrong way round (normals inward).
+  for (const char* f :
+       {"f 1 2 3 4", "f 5 8 7 6", "f 1 5 6 2", "f 2 6 7 3", "f 3 7 8 4", "f 4 8 5 1"})
+    obj += std::string(f) + "\n";
+  const RunResult r = runSeaway("hydrostatics --hull " + write("inv.obj", obj));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("negative volume"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace seaway::test

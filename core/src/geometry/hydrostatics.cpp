@@ -522,8 +522,17 @@ Hydrostatics hydrostatics(const Mesh& mesh, const FloatingPosition& position,
   const double size = hullSize(mesh);
   if (!(w.volume > 1e-12 * size * size * size) || !(w.area > 0.0)) {
     std::ostringstream msg;
-    msg << "the hull is not immersed at draft " << position.draft
-        << " m (its lowest point is at z = " << h.zBaseline << " m)";
+    if (w.area > 0.0 && w.volume < -1e-12 * size * size * size) {
+      // A negative displaced volume: the faces are turned inside out (or an opening lets the
+      // waterplane close the wrong side), not a hull that floats too high.
+      msg << "the wetted part encloses a negative volume (" << w.volume
+          << " m3): the mesh's normals point into the hull, or it is open under water; "
+             "`seaway mesh info` diagnoses it and `seaway mesh convert --repair` turns the "
+             "faces outward";
+    } else {
+      msg << "the hull is not immersed at draft " << position.draft
+          << " m (its lowest point is at z = " << h.zBaseline << " m)";
+    }
     throw InputError(msg.str());
   }
   const Mat3 rt = pose.r.transpose();
