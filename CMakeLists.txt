@@ -15,6 +15,17 @@ option(SEAWAY_BUILD_STUDIO "Build the Qt 6 studio" ON)
 option(SEAWAY_BUILD_TESTS "Build the tests" ON)
 option(SEAWAY_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SEAWAY_WERROR "Treat warnings as errors" OFF)
+option(SEAWAY_BUILD_FUZZ "Build the libFuzzer targets (clang; see packaging/fuzz.sh)" OFF)
+if(SEAWAY_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SEAWAY_BUILD_FUZZ needs clang (CXX=clang++)")
+  endif()
+  # Coverage instrumentation and sanitizers for everything built here; the fuzz targets add
+  # libFuzzer's main.
+  string(APPEND CMAKE_CXX_FLAGS
+    " -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer")
+  string(APPEND CMAKE_EXE_LINKER_FLAGS " -fsanitize=address,undefined")
+endif()
 
 # Strict warnings for the project's own targets (third-party headers are SYSTEM).
 add_library(seaway_warnings INTERFACE)
@@ -45,6 +56,9 @@ if(SEAWAY_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 add_subdirectory(packaging)
+if(SEAWAY_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # Configure summary
 message(STATUS "")

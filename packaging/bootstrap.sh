@@ -5,6 +5,12 @@
 #   sanitize  core, the command line and their tests built with AddressSanitizer and
 #         UndefinedBehaviorSanitizer (no render, no studio) into build-sanitize/, run without
 #         the slow tests; any report fails the run
+#   tsan  core, the command line and their tests built with ThreadSanitizer into build-tsan/;
+#         runs the tests of runs in threads (RunThreads.*: parallel runs, a cancel from another
+#         thread, as the studio's run worker does) and the sweeps with --jobs 2; any report
+#         fails the run. OpenMP (the panel method's loops) runs on one thread: Debian's libgomp
+#         is not instrumented, and its barriers would be reported as races
+#   fuzz [RUNS]  libFuzzer on every reader (packaging/fuzz.sh; clang)
 # Installs only the Debian packages that are missing (apt-get update first).
 set -euo pipefail
 mode=${1:-demo}
@@ -13,8 +19,8 @@ build=${SEAWAY_BUILD_DIR:-$top/build}
 jobs=${SEAWAY_JOBS:-2}
 
 case "$mode" in
-  demo|test|build|sanitize) ;;
-  *) echo "usage: $0 demo|test|build|sanitize" >&2; exit 2 ;;
+  demo|test|build|sanitize|tsan|fuzz) ;;
+  *) echo "usage: $0 demo|test|build|sanitize|tsan|fuzz [RUNS]" >&2; exit 2 ;;
 esac
 
 # Packages: install only what is missing.
@@ -43,6 +49,23 @@ if [ "$mode" = sanitize ]; then
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   ctest --output-on-failure -j "$jobs" --timeout 3000 -LE slow
   exit $?
+fi
+
+if [ "$mode" = tsan ]; then
+  tbuild=${SEAWAY_TSAN_DIR:-$top/build-tsan}
+  cmake -S "$top" -B "$tbuild" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEAWAY_BUILD_RENDER=OFF \
+    -DSEAWAY_BUILD_STUDIO=OFF -DSEAWAY_BUILD_BENCH=OFF \
+    -DCMAKE_CXX_FLAGS="-fsanitize=thread -O1 -g" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread"
+  cmake --build "$tbuild" -j "$jobs" --target seaway test_core_dynamics test_cli
+  cd "$tbuild"
+  export OMP_NUM_THREADS=1
+  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+  ctest --output-on-failure -j "$jobs" --timeout 3000 -R 'RunThreads|[Ss]weep'
+  exit $?
+fi
+
+if [ "$mode" = fuzz ]; then
+  exec bash "$top/packaging/fuzz.sh" "${2:-1000000}"
 fi
 
 # Configure and build.

@@ -116,6 +116,10 @@ void SceneView::resizeGL(int w, int h) {
   const double ratio = devicePixelRatioF();
   m_window->SetSize(static_cast<int>(w * ratio), static_cast<int>(h * ratio));
   m_dirty = m_hasScene;
+  // The fit depends on the aspect and on the room the colour bar and overlay take; a layout
+  // that settles after the first picture must not leave the camera fitted to the old shape.
+  if (m_cameraFitted)
+    m_resetCamera = true;
 }
 
 void SceneView::paintGL() {
@@ -127,6 +131,7 @@ void SceneView::paintGL() {
   if (m_dirty && m_hasScene) {
     try {
       m_painter->update(m_scene, w, h, m_resetCamera);
+      m_cameraFitted = m_cameraFitted || m_resetCamera;
       m_resetCamera = false;
     } catch (const std::exception&) {
       m_hasScene = false;
@@ -174,6 +179,7 @@ void SceneView::mouseMoveEvent(QMouseEvent* event) {
     m_dragged = true;
   // Orbit about the focal point.
   vtkCamera* camera = m_renderer->GetActiveCamera();
+  m_cameraFitted = false;
   camera->Azimuth(-0.4 * d.x());
   camera->Elevation(0.4 * d.y());
   camera->OrthogonalizeViewUp();
@@ -194,6 +200,7 @@ void SceneView::wheelEvent(QWheelEvent* event) {
   if (!m_renderer)
     return;
   vtkCamera* camera = m_renderer->GetActiveCamera();
+  m_cameraFitted = false;
   const double factor = event->angleDelta().y() > 0 ? 1.1 : 1.0 / 1.1;
   if (camera->GetParallelProjection())
     camera->SetParallelScale(camera->GetParallelScale() / factor);

@@ -64,6 +64,9 @@ class SceneView : public QOpenGLWidget {
   bool m_hasScene = false;
   bool m_dirty = false;
   bool m_resetCamera = true;
+  // The camera is where the last fit put it (the user has not orbited or zoomed since): a
+  // change of the view's size fits it again, so the ship stays framed as the renderer frames it.
+  bool m_cameraFitted = false;
   bool m_pickMode = false;
   QPoint m_pressAt;
   QPoint m_lastAt;

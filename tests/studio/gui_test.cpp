@@ -153,6 +153,21 @@ class GuiTest : public QObject {
     QVERIFY(!view->pickHull(QPoint(2, 2)).has_value());
   }
 
+  // The view keeps the ship framed when its size changes before the user moves the camera:
+  // a layout that settles after the first picture (other fonts, a panel filled later, a
+  // slower machine) left the camera fitted to the old shape, and the view no longer showed what
+  // the off-screen renderer draws for the same scene ("0.28 of the view differs").
+  void refitsTheViewWhenItsSizeChanges() {
+    MainWindow& w = *m_window;
+    const QSize before = w.size();
+    w.resize(1100, 760);
+    QTest::qWait(300);
+    verifyShowsTheHull(w.sceneView());
+    w.resize(before);
+    QTest::qWait(300);
+    verifyShowsTheHull(w.sceneView());
+  }
+
   void runsWithLivePlots() {
     MainWindow& w = *m_window;
     QVERIFY(w.document()->setValue({"simulation", "duration"}, QStringLiteral("20 s")));
