@@ -8,6 +8,8 @@
 # SEAWAY_JOBS at a time. Findings (crash-*, leak-*, timeout-*, oom-*) go to
 # build-fuzz/findings/TARGET/; the table of executions and findings is printed at the end and
 # kept in build-fuzz/fuzz-report.txt. Exit status 1 when any target found something.
+# SEAWAY_FUZZ_SECONDS caps each target's time as well (libFuzzer -max_total_time; 0: no cap):
+# the report then gives the executions it reached.
 # Packages: bootstrap.sh's list plus clang and libclang-rt-14-dev (installs what is missing).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -15,8 +17,9 @@ runs=${1:-1000000}
 shift || true
 fbuild=${SEAWAY_FUZZ_DIR:-$top/build-fuzz}
 jobs=${SEAWAY_JOBS:-2}
-all=(fuzz_case fuzz_mesh_stl fuzz_mesh_ply fuzz_mesh_obj fuzz_wamit fuzz_offsets
-     fuzz_wave_record fuzz_roll_record)
+seconds=${SEAWAY_FUZZ_SECONDS:-0}
+all=(fuzz_case fuzz_wamit fuzz_offsets fuzz_wave_record fuzz_roll_record fuzz_mesh_stl
+     fuzz_mesh_ply fuzz_mesh_obj)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 case "$runs" in (*[!0-9]*|'') echo "usage: $0 [RUNS] [TARGET...]" >&2; exit 2 ;; esac
@@ -109,13 +112,14 @@ declare -A maxlen=([fuzz_case]=16384 [fuzz_mesh_stl]=65536 [fuzz_mesh_ply]=65536
   [fuzz_mesh_obj]=65536 [fuzz_wamit]=32768 [fuzz_offsets]=16384 [fuzz_wave_record]=16384
   [fuzz_roll_record]=16384)
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0
+export LSAN_OPTIONS=suppressions=$top/tests/fuzz/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 run_one() {
   local t=$1 log=$fbuild/findings/$1/fuzz.log
   rm -rf "$fbuild/findings/$t"/{crash,leak,timeout,oom,slow-unit}-*
   local start=$SECONDS rc=0
   (cd "$fbuild/findings/$t" && "$fbuild/tests/fuzz/$t" -runs="$runs" -max_len="${maxlen[$t]}" \
-    -timeout=20 -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$fbuild/findings/$t/" \
+    -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$fbuild/findings/$t/" \
     "$fbuild/corpus/$t" "$seeds/$t") >"$log" 2>&1 || rc=$?
   local execs findings
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
@@ -125,7 +129,7 @@ run_one() {
     $((SECONDS - start)) "$(ls "$fbuild/corpus/$t" | wc -l)" "$findings" "$rc"
 }
 export -f run_one
-export fbuild seeds runs
+export fbuild seeds runs seconds
 export maxlen_decl=$(declare -p maxlen)
 printf '%s\n' "${targets[@]}" |
   xargs -P "$jobs" -I{} bash -c 'eval "$maxlen_decl"; run_one {}' | tee "$report.new"

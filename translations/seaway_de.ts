@@ -608,6 +608,42 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <source>the video export was cancelled</source>
         <translation>der Videoexport wurde abgebrochen</translation>
     </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Reset view</source>
+        <translation>Ansicht &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <source>&amp;Bow</source>
+        <translation>&amp;Bug</translation>
+    </message>
+    <message>
+        <source>B&amp;eam</source>
+        <translation>&amp;Querab</translation>
+    </message>
+    <message>
+        <source>&amp;Three-quarter</source>
+        <translation>&amp;Dreiviertel</translation>
+    </message>
+    <message>
+        <source>&amp;Underwater</source>
+        <translation>&amp;Unterwasser</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <source>the 3D view could not be read</source>
+        <translation>die 3D-Ansicht konnte nicht gelesen werden</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::PlotPanel</name>

@@ -20,6 +20,7 @@
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QProgressDialog>
+#include <QSaveFile>
 #include <QSettings>
 #include <QSlider>
 #include <QStatusBar>
@@ -101,6 +102,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_status->setText(tr("Running: t = %1 s of %2 s").arg(t, 0, 'f', 1).arg(duration));
   });
   connect(&m_runner, &RunController::log, this, &MainWindow::appendLog);
+  connect(&m_runner, &RunController::frame, this, [this](const LiveFramePtr& f) {
+    // The run in progress in the 3D view, the camera following the ship.
+    if (!m_runner.busy())
+      return;
+    m_view->setScene(f->scene, false);
+    m_shownEta = f->eta;
+    m_liveFrames++;
+  });
   connect(&m_runner, &RunController::finished, this, &MainWindow::onRunFinished);
   connect(m_view, &SceneView::pointPicked, this, &MainWindow::onPicked);
   connect(m_slider, &QSlider::valueChanged, this, &MainWindow::showFrame);
@@ -120,7 +129,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&m_previewWatcher, &QFutureWatcherBase::finished, this, [this] {
     const auto preview = m_previewWatcher.result();
     if (preview) {
+      m_preview = preview;
       m_previewEta = preview->eta;
+      m_shownEta = preview->eta;
       m_view->setScene(preview->scene, m_cameraReset);
       m_cameraReset = false;
     }
@@ -293,6 +304,24 @@ void MainWindow::buildActions() {
     place->addAction(label, this, [this, w] { beginPlacement(w); });
   }
 
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QAction* resetView = view->addAction(tr("&Reset view"), m_view, &SceneView::resetView);
+  resetView->setShortcut(QKeySequence(Qt::Key_Home));
+  view->addSeparator();
+  const std::vector<std::pair<QString, scene::CameraPreset>> presets = {
+      {tr("&Bow"), scene::CameraPreset::kBow},
+      {tr("B&eam"), scene::CameraPreset::kBeam},
+      {tr("&Three-quarter"), scene::CameraPreset::kThreeQuarter},
+      {tr("&Underwater"), scene::CameraPreset::kUnderwater}};
+  QToolBar* views = addToolBar(tr("View"));
+  views->setObjectName(QStringLiteral("viewToolBar"));
+  views->addAction(resetView);
+  for (const auto& [label, preset] : presets) {
+    const scene::CameraPreset p = preset;
+    QAction* a = view->addAction(label, this, [this, p] { m_view->setCameraPreset(p); });
+    views->addAction(a);
+  }
+
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   m_runAction = run->addAction(tr("&Run"), this, [this] { startRun(); });
   m_runAction->setShortcut(QKeySequence(Qt::Key_F5));
@@ -381,6 +410,26 @@ void MainWindow::refreshPreview() {
       auto preview = std::make_shared<CasePreview>();
       preview->scene = framer.frame(run);
       preview->eta = run.state().eta();
+      // The hull's extents below the calm waterline at equilibrium (body z = -heave there).
+      const geometry::Mesh& hull = run.built().model->hull;
+      if (!hull.empty()) {
+        const geometry::BoundingBox box = hull.bounds();
+        preview->keelZ = box.min.z();
+        preview->deckZ = box.max.z();
+        const double waterline = -run.built().equilibrium[2];
+        Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+        for (const Vec3& v : hull.vertices()) {
+          if (v.z() <= waterline + 1e-9) {
+            lo = lo.cwiseMin(v);
+            hi = hi.cwiseMax(v);
+          }
+        }
+        if (hi.x() > lo.x()) {
+          preview->length = hi.x() - lo.x();
+          preview->beam = hi.y() - lo.y();
+          preview->draft = waterline - box.min.z();
+        }
+      }
       return preview;
     } catch (const std::exception&) {
       return nullptr;
@@ -608,6 +657,7 @@ void MainWindow::showFrame(int frame) {
   run.state() = m_playback->states[static_cast<std::size_t>(frame)];
   try {
     m_view->setScene(m_framer->frame(run), false);
+    m_shownEta = run.state().eta();
   } catch (const std::exception& e) {
     appendLog(QString::fromStdString(e.what()));
   }
@@ -670,63 +720,109 @@ void MainWindow::beginPlacement(Placement what) {
 void MainWindow::onPicked(const Vec3& pointEarth) {
   // The point in the body frame of the pose shown (the start of the case, or the frame
   // played back).
-  Vec6 eta = Vec6::Zero();
-  if (m_playback && m_playback->run)
-    eta = m_playback->run->state().eta();
-  else
-    eta = m_previewEta;
+  const Vec6 eta = m_shownEta;
   const Mat3 R = rotationEB(eta[3], eta[4], eta[5]);
   const Vec3 body = R.transpose() * (pointEarth - eta.head<3>());
   place(m_placing, body);
 }
 
+PlacementSizes placementSizes(double length, double beam, double draft) {
+  // The S175's defaults (L 175 m, B 25.4 m, T 9.5 m), scaled: spans and chords of fins with the
+  // length, rudders with the draft and the length, bilge keels with the beam and the length,
+  // tanks and masses with the beam and the draft. A hull of unknown size keeps them.
+  PlacementSizes s;
+  if (!(length > 0.0 && beam > 0.0 && draft > 0.0))
+    return s;
+  const double l = length / 175.0, b = beam / 25.4, t = draft / 9.5;
+  s.finSpan *= b;
+  s.finRootChord *= l;
+  s.finTipChord *= l;
+  s.rudderSpan *= t;
+  s.rudderRootChord *= l;
+  s.rudderTipChord *= l;
+  s.keelSpan *= b;
+  s.keelLength *= l;
+  s.tankCentreDistance *= b;
+  s.tankReservoirWidth *= b;
+  s.tankFillHeight *= t;
+  s.massStroke *= b;
+  return s;
+}
+
+namespace {
+
+// A length with 3 significant digits and its unit, for the case file.
+QString metres(double v) {
+  return QStringLiteral("%1 m").arg(v, 0, 'g', 3);
+}
+
+}  // namespace
+
 void MainWindow::place(Placement what, const Vec3& p) {
-  // A starting entry at the point, to be adjusted in the property editor.
+  // A starting entry at the point, sized for this hull, to be adjusted in the property editor.
   const int n = static_cast<int>(m_doc.node({QStringLiteral("appendages")}).size() +
                                  m_doc.node({QStringLiteral("devices")}).size()) +
                 1;
+  const CasePreview* hull = m_preview.get();
+  const PlacementSizes z =
+      hull ? placementSizes(hull->length, hull->beam, hull->draft) : PlacementSizes{};
   const Vec3 side(p.x(), std::abs(p.y()), p.z());
+  // Tanks and masses go inside the hull on the centre plane: a tank a fifth of the draft above
+  // the keel (its fill height above that), a mass at the waterline (a pick on the deck or the
+  // bottom gives only the station).
+  Vec3 inside(p.x(), 0.0, p.z());
+  if (hull && hull->draft > 0.0) {
+    const double waterline = hull->keelZ + hull->draft;
+    inside.z() = what == Placement::kTank ? hull->keelZ + 0.2 * hull->draft : waterline;
+  }
   QString list = QStringLiteral("appendages");
   QString entry;
+  Vec3 placed = side;
   switch (what) {
     case Placement::kFin:
       entry = QStringLiteral(
                   "{name: fin%1, role: fin, position: %2, dihedral: 0 deg, "
-                  "span: 3 m, root_chord: 2.5 m, tip_chord: 2 m, mirrored: true}")
+                  "span: %3, root_chord: %4, tip_chord: %5, mirrored: true}")
                   .arg(n)
-                  .arg(lengthList(side));
+                  .arg(lengthList(side), metres(z.finSpan), metres(z.finRootChord),
+                       metres(z.finTipChord));
       break;
     case Placement::kRudder:
+      placed = Vec3(p.x(), 0.0, p.z());
       entry = QStringLiteral(
                   "{name: rudder%1, role: rudder, position: %2, dihedral: 90 deg, "
-                  "span: 6 m, root_chord: 4 m, tip_chord: 3.5 m}")
+                  "span: %3, root_chord: %4, tip_chord: %5}")
                   .arg(n)
-                  .arg(lengthList(Vec3(p.x(), 0.0, p.z())));
+                  .arg(lengthList(placed), metres(z.rudderSpan), metres(z.rudderRootChord),
+                       metres(z.rudderTipChord));
       break;
     case Placement::kBilgeKeel:
       entry = QStringLiteral(
                   "{name: bilge_keel%1, role: keel, position: %2, dihedral: 45 deg, "
-                  "span: 0.6 m, root_chord: 30 m, mirrored: true}")
+                  "span: %3, root_chord: %4, mirrored: true}")
                   .arg(n)
-                  .arg(lengthList(side));
+                  .arg(lengthList(side), metres(z.keelSpan), metres(z.keelLength));
       break;
     case Placement::kTank:
       list = QStringLiteral("devices");
+      placed = inside;
       entry = QStringLiteral(
                   "{type: u-tube-tank, name: tank%1, position: %2, "
-                  "centre_distance: 16 m, reservoir_width: 3 m, fill_height: 2 m, "
+                  "centre_distance: %3, reservoir_width: %4, fill_height: %5, "
                   "mass_fraction: 0.5 %, natural_period: 20 s, damping_ratio: 0.25}")
                   .arg(n)
-                  .arg(lengthList(Vec3(p.x(), 0.0, p.z())));
+                  .arg(lengthList(placed), metres(z.tankCentreDistance),
+                       metres(z.tankReservoirWidth), metres(z.tankFillHeight));
       break;
     case Placement::kMovingMass:
       list = QStringLiteral("devices");
+      placed = inside;
       entry = QStringLiteral(
                   "{type: moving-mass, name: mass%1, mode: passive, "
                   "mass_fraction: 0.5 %, position: %2, direction: [0, 1, 0], "
-                  "stroke: 5 m, tuning_period: 20 s, damping_ratio: 0.2}")
+                  "stroke: %3, tuning_period: 20 s, damping_ratio: 0.2}")
                   .arg(n)
-                  .arg(lengthList(Vec3(p.x(), 0.0, p.z())));
+                  .arg(lengthList(placed), metres(z.massStroke));
       break;
   }
   const YAML::Node existing = m_doc.node({list});
@@ -734,43 +830,35 @@ void MainWindow::place(Placement what, const Vec3& p) {
     appendLog(tr("Cannot place: %1 is not a list").arg(list));
     return;
   }
-  if (m_doc.addEntry({list}, QString(), entry, tr("Place at %1").arg(lengthList(p)))) {
+  if (m_doc.addEntry({list}, QString(), entry, tr("Place at %1").arg(lengthList(placed)))) {
     const int index = static_cast<int>(m_doc.node({list}).size()) - 1;
     const QModelIndex added = m_doc.indexOf({list, QString::number(index)});
     m_tree->setCurrentIndex(added);
     m_editor->showPath({list, QString::number(index)});
-    appendLog(tr("Placed at %1 (body frame); adjust it in the properties").arg(lengthList(p)));
+    appendLog(tr("Placed at %1 (body frame); adjust it in the properties").arg(lengthList(placed)));
   }
 }
 
 bool MainWindow::exportImage(const QString& path, QString* error) {
+  // What the 3D view shows, pixel for pixel (its camera, its size), written atomically.
   if (!m_view->hasScene()) {
     if (error)
       *error = tr("nothing to draw yet");
     return false;
   }
-  try {
-    // The scene shown, drawn off-screen at the view's size as seaway render does.
-    scene::Scene s;
-    if (m_playback && m_framer) {
-      s = m_framer->frame(*m_playback->run);
-    } else {
-      const Case c =
-          parseCase(m_doc.text().toStdString(),
-                    m_doc.path().isEmpty()
-                        ? QDir::current().filePath(QStringLiteral("untitled.yaml")).toStdString()
-                        : m_doc.path().toStdString());
-      dynamics::Run run(c);
-      s = scene::RunFramer(run).frame(run);
-    }
-    render::Renderer renderer(render::RenderOptions{1280, 720, render::Backend::kAuto, true});
-    renderer.renderToPng(s, path.toStdString());
-    return true;
-  } catch (const std::exception& e) {
+  const QImage shown = m_view->grabFramebuffer();
+  if (shown.isNull()) {
     if (error)
-      *error = QString::fromStdString(e.what());
+      *error = tr("the 3D view could not be read");
     return false;
   }
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly) || !shown.save(&file, "PNG") || !file.commit()) {
+    if (error)
+      *error = tr("cannot write %1: %2").arg(path, file.errorString());
+    return false;
+  }
+  return true;
 }
 
 bool MainWindow::exportVideo(const QString& path, QString* error) {

@@ -41,7 +41,21 @@ class SceneView;
 struct CasePreview {
   scene::Scene scene;
   Vec6 eta = Vec6::Zero();
+  // The hull's main dimensions at its equilibrium (wetted length, beam and draft, body z of
+  // the keel and of the deck), for placements sized and put where this hull wants them.
+  double length = 0.0, beam = 0.0, draft = 0.0, keelZ = 0.0, deckZ = 0.0;
 };
+
+// The default sizes of what a placement adds, scaled from the S175's (L 175 m, B 25.4 m,
+// T 9.5 m) by the hull's length, beam and draft.
+struct PlacementSizes {
+  double finSpan = 3.0, finRootChord = 2.5, finTipChord = 2.0;
+  double rudderSpan = 6.0, rudderRootChord = 4.0, rudderTipChord = 3.5;
+  double keelSpan = 0.6, keelLength = 30.0;
+  double tankCentreDistance = 16.0, tankReservoirWidth = 3.0, tankFillHeight = 2.0;
+  double massStroke = 5.0;
+};
+PlacementSizes placementSizes(double length, double beam, double draft);
 
 // What a placement adds to the case at a picked hull point.
 enum class Placement { kFin, kRudder, kBilgeKeel, kTank, kMovingMass };
@@ -87,8 +101,13 @@ class MainWindow : public QMainWindow {
   // Sets ship.hull (YAML) and, when given, ship.draft, as one undoable step.
   bool applyHull(const QString& hullYaml, const QString& draft);
 
-  // Exports through the command line's code: PNG of the 3D view's scene, MP4/OGV of the
-  // played-back run, CSV of the recorded rows.
+  // The pose of the ship the 3D view shows (the preview's equilibrium, a played-back or a
+  // live frame): a pick on the hull is turned into body coordinates with it.
+  const Vec6& shownPose() const { return m_shownEta; }
+  // Scenes of runs in progress shown so far.
+  int liveFrames() const { return m_liveFrames; }
+  // Exports: PNG of what the 3D view shows (its pixels), MP4/OGV of the played-back run
+  // through the command line's code, CSV of the recorded rows.
   bool exportImage(const QString& path, QString* error = nullptr);
   bool exportVideo(const QString& path, QString* error = nullptr);
   bool exportCsv(const QString& path, QString* error = nullptr);
@@ -137,10 +156,13 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<scene::RunFramer> m_framer;
   QFutureWatcher<std::shared_ptr<CasePreview>> m_previewWatcher;
   Vec6 m_previewEta = Vec6::Zero();
+  Vec6 m_shownEta = Vec6::Zero();
+  std::shared_ptr<CasePreview> m_preview;  // the last preview built (hull dimensions)
   bool m_previewPending = false;
   bool m_cameraReset = true;
   Placement m_placing = Placement::kFin;
   int m_runCount = 0;
+  int m_liveFrames = 0;
 };
 
 }  // namespace seaway::studio

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "seaway/case/case.h"
+#include "seaway/scene/run_frames.h"
 
 namespace seaway::studio {
 
@@ -43,7 +44,8 @@ bool RunResult::writeCsv(const QString& path, QString* why) const {
 
 namespace {
 
-// Keeps the rows and states and sends the new rows to the GUI thread every tenth of a second.
+// Keeps the rows and states and sends the new rows to the GUI thread every tenth of a second,
+// and the scene of the present state four times a second (the 3D view follows the run).
 class StreamingRecorder : public dynamics::Recorder {
  public:
   StreamingRecorder(RunWorker* worker, RunResult* result, dynamics::Run* run)
@@ -56,6 +58,8 @@ class StreamingRecorder : public dynamics::Recorder {
     for (const auto& c : columns)
       names << QString::fromStdString(c);
     emit m_worker->started(names, m_run->spec().simulation.duration);
+    m_framer = std::make_unique<scene::RunFramer>(*m_run);
+    m_sceneClock.start();
   }
   void row(const std::vector<double>& values) override {
     m_result->rows.push_back(values);
@@ -63,6 +67,13 @@ class StreamingRecorder : public dynamics::Recorder {
     m_pending.push_back(QVector<double>(values.begin(), values.end()));
     if (m_clock.elapsed() > 100)
       flush();
+    if (m_framer && m_sceneClock.elapsed() > 250) {
+      auto f = std::make_shared<LiveFrame>();
+      f->scene = m_framer->frame(*m_run);
+      f->eta = m_run->state().eta();
+      emit m_worker->frame(f);
+      m_sceneClock.restart();
+    }
   }
   void end() override { flush(); }
   void flush() {
@@ -78,6 +89,8 @@ class StreamingRecorder : public dynamics::Recorder {
   dynamics::Run* m_run;
   RowBatch m_pending;
   QElapsedTimer m_clock;
+  std::unique_ptr<scene::RunFramer> m_framer;
+  QElapsedTimer m_sceneClock;
 };
 
 }  // namespace
@@ -117,6 +130,7 @@ void RunWorker::execute(const QString& caseText, const QString& casePath, const 
 RunController::RunController(QObject* parent) : QObject(parent) {
   qRegisterMetaType<RunResultPtr>();
   qRegisterMetaType<RowBatch>();
+  qRegisterMetaType<LiveFramePtr>();
   auto* worker = new RunWorker(&m_cancel);
   worker->moveToThread(&m_thread);
   connect(&m_thread, &QThread::finished, worker, &QObject::deleteLater);
@@ -124,6 +138,7 @@ RunController::RunController(QObject* parent) : QObject(parent) {
   connect(worker, &RunWorker::started, this, &RunController::started);
   connect(worker, &RunWorker::rows, this, &RunController::rows);
   connect(worker, &RunWorker::progress, this, &RunController::progress);
+  connect(worker, &RunWorker::frame, this, &RunController::frame);
   connect(worker, &RunWorker::log, this, &RunController::log);
   connect(worker, &RunWorker::finished, this, [this](const RunResultPtr& r) {
     m_busy = false;

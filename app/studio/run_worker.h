@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "seaway/dynamics/run.h"
+#include "seaway/scene/scene.h"
 
 namespace seaway::studio {
 
@@ -37,6 +38,13 @@ struct RunResult {
 };
 
 using RunResultPtr = std::shared_ptr<RunResult>;
+
+// A picture of a run in progress: its scene (framed as the playback frames it) and the pose.
+struct LiveFrame {
+  scene::Scene scene;
+  Vec6 eta = Vec6::Zero();
+};
+using LiveFramePtr = std::shared_ptr<const LiveFrame>;
 using RowBatch = QVector<QVector<double>>;
 
 // Lives in the worker thread; started through RunController.
@@ -53,6 +61,8 @@ class RunWorker : public QObject {
   void started(const QStringList& columns, double duration);
   void rows(const seaway::studio::RowBatch& batch);
   void progress(double t, double duration);
+  // A few times a second: the scene of the present state, for the 3D view.
+  void frame(const seaway::studio::LiveFramePtr& frame);
   void finished(const seaway::studio::RunResultPtr& result);
   void log(const QString& line);
 
@@ -78,6 +88,7 @@ class RunController : public QObject {
   void started(const QStringList& columns, double duration);
   void rows(const seaway::studio::RowBatch& batch);
   void progress(double t, double duration);
+  void frame(const seaway::studio::LiveFramePtr& frame);
   void finished(const seaway::studio::RunResultPtr& result);
   void log(const QString& line);
   void requestRun(const QString& caseText, const QString& casePath, const QString& label);
@@ -92,3 +103,4 @@ class RunController : public QObject {
 
 Q_DECLARE_METATYPE(seaway::studio::RunResultPtr)
 Q_DECLARE_METATYPE(seaway::studio::RowBatch)
+Q_DECLARE_METATYPE(seaway::studio::LiveFramePtr)

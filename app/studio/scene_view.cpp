@@ -48,11 +48,37 @@ void SceneView::setDefaultSurfaceFormat() {
 
 void SceneView::setScene(const scene::Scene& scene, bool resetCamera) {
   m_scene = scene;
+  if (m_preset)
+    m_scene.camera = *m_preset;
   localise(m_scene);
   m_hasScene = true;
   m_dirty = true;
   m_resetCamera = m_resetCamera || resetCamera;
   update();
+}
+
+void SceneView::setCameraPreset(scene::CameraPreset preset) {
+  m_preset = preset;
+  m_scene.camera = preset;
+  resetView();
+}
+
+void SceneView::resetView() {
+  m_resetCamera = true;
+  m_dirty = m_hasScene;
+  update();
+}
+
+std::optional<QPointF> SceneView::shipOnScreen() {
+  if (!m_renderer || !m_hasScene)
+    return std::nullopt;
+  const Vec3 c = scene::fitBounds(m_scene).centre();
+  m_renderer->SetWorldPoint(c.x(), c.y(), c.z(), 1.0);
+  m_renderer->WorldToDisplay();
+  double d[3];
+  m_renderer->GetDisplayPoint(d);
+  const double ratio = devicePixelRatioF();
+  return QPointF(d[0] / ratio, height() - d[1] / ratio);
 }
 
 void SceneView::localise(scene::Scene& s) const {
@@ -130,7 +156,19 @@ void SceneView::paintGL() {
   const int h = static_cast<int>(height() * ratio);
   if (m_dirty && m_hasScene) {
     try {
+      const Vec3 centre = scene::fitBounds(m_scene).centre();
+      if (!m_resetCamera && m_anchor) {
+        // Follow the ship: move the camera with the fit box.
+        vtkCamera* camera = m_renderer->GetActiveCamera();
+        const Vec3 shift = centre - *m_anchor;
+        double p[3], f[3];
+        camera->GetPosition(p);
+        camera->GetFocalPoint(f);
+        camera->SetPosition(p[0] + shift.x(), p[1] + shift.y(), p[2] + shift.z());
+        camera->SetFocalPoint(f[0] + shift.x(), f[1] + shift.y(), f[2] + shift.z());
+      }
       m_painter->update(m_scene, w, h, m_resetCamera);
+      m_anchor = centre;
       m_cameraFitted = m_cameraFitted || m_resetCamera;
       m_resetCamera = false;
     } catch (const std::exception&) {

@@ -32,8 +32,18 @@ class SceneView : public QOpenGLWidget {
   static void setDefaultSurfaceFormat();
   ~SceneView() override;
 
-  // Shows the scene; with resetCamera, frames it from its camera preset.
+  // Shows the scene; with resetCamera, frames it from its camera preset (or the one chosen
+  // with setCameraPreset). Without, the camera follows the ship: it moves with the centre of
+  // the scene's fit box (the ship's horizontal motion, as seaway render frames it), keeping
+  // the direction and distance the user gave it.
   void setScene(const scene::Scene& scene, bool resetCamera);
+  // Frames the scene from a preset (bow, beam, three-quarter, underwater) from now on.
+  void setCameraPreset(scene::CameraPreset preset);
+  // Frames the scene again from the current preset.
+  void resetView();
+  // Where the ship is shown: the projection of the fit box's centre in widget coordinates
+  // (y down), for checks that the view keeps the ship.
+  std::optional<QPointF> shipOnScreen();
   bool hasScene() const { return m_hasScene; }
   const scene::Scene& scene() const { return m_scene; }
   // In pick mode the next click on the hull emits pointPicked instead of orbiting.
@@ -67,6 +77,8 @@ class SceneView : public QOpenGLWidget {
   // The camera is where the last fit put it (the user has not orbited or zoomed since): a
   // change of the view's size fits it again, so the ship stays framed as the renderer frames it.
   bool m_cameraFitted = false;
+  std::optional<scene::CameraPreset> m_preset;  // chosen by the user; else the scene's
+  std::optional<Vec3> m_anchor;                 // fit-box centre the camera was moved with
   bool m_pickMode = false;
   QPoint m_pressAt;
   QPoint m_lastAt;

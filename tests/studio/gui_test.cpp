@@ -104,6 +104,47 @@ void answerNextMessageBox(QMessageBox::StandardButton button) {
   });
 }
 
+// Distance from a point to a triangle (Ericson, Real-Time Collision Detection, 5.1.5).
+double pointTriangleDistance(const seaway::Vec3& p, const seaway::Vec3& a, const seaway::Vec3& b,
+                             const seaway::Vec3& c) {
+  const seaway::Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+    return (p - a).norm();
+  const seaway::Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3)
+    return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+    return (p - (a + d1 / (d1 - d3) * ab)).norm();
+  const seaway::Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6)
+    return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+    return (p - (a + d2 / (d2 - d6) * ac)).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+  const double denom = 1.0 / (va + vb + vc);
+  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+}
+
+// Distance from a body point to the case's hull surface (body frame).
+double distanceToHull(const seaway::geometry::Mesh& hull, const seaway::Vec3& p) {
+  double best = 1e300;
+  const auto& v = hull.vertices();
+  for (const auto& f : hull.faces()) {
+    for (int k = 1; k + 1 < f.size(); ++k)
+      best = std::min(best, pointTriangleDistance(p, v[static_cast<std::size_t>(f.v[0])],
+                                                  v[static_cast<std::size_t>(f.v[k])],
+                                                  v[static_cast<std::size_t>(f.v[k + 1])]));
+  }
+  return best;
+}
+
 }  // namespace
 
 class GuiTest : public QObject {
@@ -197,7 +238,12 @@ class GuiTest : public QObject {
     QString error;
     const QString png = outputPath(QStringLiteral("export.png"));
     QVERIFY2(w.exportImage(png, &error), qPrintable(error));
-    QVERIFY(QImage(png).width() == 1280);
+    // The picture is what the view shows, pixel for pixel.
+    const QImage exported = QImage(png).convertToFormat(QImage::Format_RGB888);
+    const QImage shown = w.sceneView()->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+    QCOMPARE(exported.size(), shown.size());
+    QVERIFY2(differingFraction(exported, shown, 2) < 0.001,
+             qPrintable(QString::number(differingFraction(exported, shown, 2))));
     const QString csv = outputPath(QStringLiteral("export.csv"));
     QVERIFY2(w.exportCsv(csv, &error), qPrintable(error));
     QFile file(csv);
@@ -373,6 +419,104 @@ class GuiTest : public QObject {
     reduction.chop(1);
     const double percent = reduction.trimmed().toDouble();
     QVERIFY2(percent > 20.0, qPrintable(table->item(last, 3)->text()));
+  }
+
+  // The camera follows the ship: through a 500 s run at 8.3 m/s (4 km) the ship stays in the
+  // view, during the run (the view animates) and in every played-back frame. The camera stayed
+  // where the preview put it, and the ship sailed out of the picture by t = 20 s.
+  void followsTheShipThroughARunAndItsPlayback() {
+    MainWindow& w = *m_window;
+    auto* doc = w.document();
+    QVERIFY(doc->setValue({"simulation", "duration"}, QStringLiteral("500 s")));
+    const int liveBefore = w.liveFrames();
+    QVERIFY(w.startRun());
+    QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 120000);
+    QVERIFY2(w.liveFrames() > liveBefore,
+             qPrintable(QStringLiteral("%1 live frames").arg(w.liveFrames() - liveBefore)));
+    seaway::studio::SceneView* view = w.sceneView();
+    const QRectF inside = QRectF(view->rect())
+                              .adjusted(view->width() * 0.1, view->height() * 0.1,
+                                        -view->width() * 0.1, -view->height() * 0.1);
+    const int frames = w.frameCount();
+    QVERIFY2(frames > 400, qPrintable(QString::number(frames)));
+    for (int i = 0; i <= 10; ++i) {
+      const int frame = (frames - 1) * i / 10;
+      w.showFrame(frame);
+      (void)view->grabFramebuffer();  // paints the frame
+      const auto at = view->shipOnScreen();
+      QVERIFY(at.has_value());
+      QVERIFY2(
+          inside.contains(*at),
+          qPrintable(
+              QStringLiteral("frame %1: ship at %2, %3").arg(frame).arg(at->x()).arg(at->y())));
+      // The hull itself is under the ship's centre.
+      QVERIFY2(view->pickHull(at->toPoint()).has_value(), qPrintable(QString::number(frame)));
+    }
+    QVERIFY(w.shownPose()[0] > 3000.0);
+  }
+
+  // A click on the hull places a fin where the click was, in the body frame of the pose shown:
+  // after the run above, an edit brings back the preview (the ship at its start), and the
+  // pick was turned into body coordinates with the pose of the run's last frame (x -4079 m).
+  void placesAFinWhereTheHullWasClickedAfterARun() {
+    MainWindow& w = *m_window;
+    auto* doc = w.document();
+    QVERIFY(doc->setValue({"simulation", "duration"}, QStringLiteral("400 s")));
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(w.shownPose()[0]) < 1.0, 30000);
+    seaway::studio::SceneView* view = w.sceneView();
+    (void)view->grabFramebuffer();
+    QPoint over;
+    for (int i = 3; i < 8 && over.isNull(); ++i) {
+      for (int j = 4; j < 8 && over.isNull(); ++j) {
+        const QPoint p(view->width() * i / 10, view->height() * j / 10);
+        if (view->pickHull(p))
+          over = p;
+      }
+    }
+    QVERIFY(!over.isNull());
+    const std::size_t before = doc->node({"appendages"}).size();
+    w.beginPlacement(Placement::kFin);
+    QTest::mouseClick(view, Qt::LeftButton, {}, over);
+    QCOMPARE(doc->node({"appendages"}).size(), before + 1);
+    const QString index = QString::number(before);
+    seaway::Vec3 placed;
+    for (int k = 0; k < 3; ++k)
+      placed[k] = seaway::parseQuantity(
+          doc->value({"appendages", index, "position", QString::number(k)}).toStdString(),
+          seaway::Quantity::kLength);
+    const seaway::Case c = seaway::parseCase(doc->text().toStdString(), doc->path().toStdString());
+    const seaway::dynamics::Run run(c);
+    const double distance = distanceToHull(run.built().model->hull, placed);
+    QVERIFY2(distance < 0.5, qPrintable(QStringLiteral("fin at %1 m from the hull (%2, %3, %4)")
+                                            .arg(distance)
+                                            .arg(placed.x())
+                                            .arg(placed.y())
+                                            .arg(placed.z())));
+    doc->undoStack()->undo();
+  }
+
+  // Placements are sized for the hull: on a 6 m model of the S175 the fin is 1/29 of the
+  // S175's, and a tank picked on the deck goes inside the hull on the centre plane.
+  void sizesPlacementsForTheHull() {
+    const auto small = seaway::studio::placementSizes(6.0, 6.0 * 25.4 / 175.0, 6.0 * 9.5 / 175.0);
+    const seaway::studio::PlacementSizes ship;
+    QVERIFY(std::abs(small.finRootChord - ship.finRootChord * 6.0 / 175.0) < 1e-9);
+    QVERIFY(std::abs(small.tankCentreDistance - ship.tankCentreDistance * 6.0 / 175.0) < 1e-9);
+    MainWindow& w = *m_window;
+    auto* doc = w.document();
+    const int steps = doc->undoStack()->index();
+    w.place(Placement::kTank, seaway::Vec3(-10.0, -6.62, 5.9));  // a point on the deck
+    const QString tank = QString::number(doc->node({"devices"}).size() - 1);
+    const double y = seaway::parseQuantity(
+        doc->value({"devices", tank, "position", "1"}).toStdString(), seaway::Quantity::kLength);
+    const double z = seaway::parseQuantity(
+        doc->value({"devices", tank, "position", "2"}).toStdString(), seaway::Quantity::kLength);
+    QCOMPARE(y, 0.0);
+    QVERIFY2(z < -5.0 && z > -9.5, qPrintable(QString::number(z)));  // S175: keel at -9.5 m
+    QVERIFY(w.logText().contains(
+        QStringLiteral("0.00 m, %1").arg(doc->value({"devices", tank, "position", "2"}))));
+    while (doc->undoStack()->index() > steps)
+      doc->undoStack()->undo();
   }
 
   void speaksGerman() {

@@ -39,13 +39,19 @@ SweepSpec loadSweep(const std::string& path) {
     for (const auto& kv : YAML::Node(root["set"])) {
       std::ostringstream v;
       v << kv.second;
-      s.fixed.push_back(kv.first.as<std::string>() + "=" + v.str());
+      if (!kv.first.IsScalar())
+        throw InputError("a key must be a plain name, not a list or a map", path,
+                         kv.first.Mark().line + 1, "set");
+      s.fixed.push_back(kv.first.Scalar() + "=" + v.str());
     }
   }
   const YamlReader grid = r["grid"];
   grid.requireMap();
   for (const auto& kv : YAML::Node(root["grid"])) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar())
+      throw InputError("a key must be a plain name, not a list or a map", path,
+                       kv.first.Mark().line + 1, "grid");
+    const std::string key = kv.first.Scalar();
     const YamlReader axis = grid[key];
     std::vector<std::string> values;
     if (axis.isSequence()) {

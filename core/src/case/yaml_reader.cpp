@@ -54,7 +54,13 @@ std::optional<YamlReader> YamlReader::optional(const std::string& key) const {
 void YamlReader::allowKeys(std::initializer_list<const char*> keys) const {
   requireMap();
   for (const auto& kv : m_node) {
-    const std::string k = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      // A complex key ("? - a"): YAML allows it, a case file has no use for it.
+      const YAML::Mark mk = kv.first.Mark();
+      throw InputError("a key must be a plain name, not a list or a map", *m_file,
+                       mk.is_null() ? line() : mk.line + 1, m_path);
+    }
+    const std::string k = kv.first.Scalar();
     bool ok = false;
     for (const char* a : keys)
       ok = ok || k == a;

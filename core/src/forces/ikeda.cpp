@@ -241,7 +241,10 @@ double eddyCoefficient(const IkedaSection& sec, double og, double rb) {
   const double d = sec.draft;
   const double h0 = sec.beam / (2.0 * d);
   const double sigma = std::clamp(sec.area / (sec.beam * d), 0.05, 0.999);
-  const auto [a1, a3] = lewisCoefficients(h0, sigma);
+  // Named copies, not a structured binding: the lambda below captures them (clang 14 cannot
+  // capture a binding).
+  const auto lewis = lewisCoefficients(h0, sigma);
+  const double a1 = lewis.first, a3 = lewis.second;
   const double m = 0.5 * sec.beam / (1.0 + a1 + a3);
   auto rmax = [&](double psi) {
     const double u = (1.0 + a1) * std::sin(psi) - a3 * std::sin(3.0 * psi);

@@ -178,7 +178,9 @@ std::vector<Panel> lidPanels(const geometry::Mesh& wetted, double h, double dept
       double y0, ym, y1;
     };
     std::vector<Crossing> cross;
-    for (const auto& [a, b] : edges) {
+    for (const auto& edge : edges) {
+      const auto& a = edge.first;
+      const auto& b = edge.second;
       if ((a.x() < xm) == (b.x() < xm))
         continue;
       auto at = [&](double x) { return a.y() + (x - a.x()) / (b.x() - a.x()) * (b.y() - a.y()); };

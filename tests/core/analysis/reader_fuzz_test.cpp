@@ -61,5 +61,22 @@ TEST_F(SweepFuzz, DamagedSampleSweeps) {
   EXPECT_GE(files, 2);
 }
 
+// The complex-key finding of fuzz_case (see CaseFuzz.AKeyThatIsAListIsAnInputErrorNamingItsLine)
+// in a sweep file's grid and set blocks.
+TEST_F(SweepFuzz, AKeyThatIsAListIsAnInputError) {
+  const std::string file = path("complex_sweep.yaml");
+  for (const char* text : {"case: c.yaml\ngrid:\n  ? [ship.kg]\n  : [1, 2]\n",
+                           "case: c.yaml\nset:\n  ? {a: 1}\n  : 2\ngrid: {ship.kg: [1]}\n"}) {
+    test::writeText(file, text);
+    try {
+      (void)loadSweep(file);
+      FAIL() << "accepted: " << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 3) << text;
+      EXPECT_NE(std::string(e.what()).find("plain name"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace seaway::analysis

@@ -88,5 +88,25 @@ TEST(CaseFuzz, DamagedCasesBuildAndRunOrGiveAnInputError) {
   EXPECT_GT(refused, 0);
 }
 
+// Found by the libFuzzer target fuzz_case (packaging/fuzz.sh): a YAML complex key ("? -", a key
+// that is a list) escaped as yaml-cpp's "bad conversion" (exit 1) instead of an InputError.
+TEST(CaseFuzz, AKeyThatIsAListIsAnInputErrorNamingItsLine) {
+  try {
+    (void)parseCase("# Tar\n? -\n", "complex.yaml");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "complex.yaml");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("plain name"), std::string::npos) << e.what();
+  }
+  try {
+    (void)parseCase("name: x\nship:\n  ? [kg, mass]\n  : 1\n", "nested.yaml");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.key(), "ship");
+  }
+}
+
 }  // namespace
 }  // namespace seaway
