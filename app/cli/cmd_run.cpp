@@ -9,12 +9,13 @@
 #include "seaway/case/case.h"
 #include "seaway/dynamics/run.h"
 #include "seaway/error.h"
+#include "seaway/units.h"
 
 namespace seaway::cli {
 namespace {
 
 const char* kHelp =
-    "usage: seaway run CASE.yaml [--out DIR] [--set key=value ...] [--quiet]\n"
+    "usage: seaway run CASE.yaml [--out DIR] [--set key=value ...] [--stats-from T] [--quiet]\n"
     "\n"
     "Runs the time-domain simulation of a case and writes\n"
     "  DIR/timeseries.csv  one row per output interval (time_s, surge_m, sway_m, heave_m,\n"
@@ -22,6 +23,8 @@ const char* kHelp =
     "                      then the outputs of appendages, devices and controllers)\n"
     "  DIR/summary.json    statistics (max_abs_roll_deg, rms_roll_deg, ...), wall time,\n"
     "                      realtime_factor and the stop reason\n"
+    "--stats-from T: the statistics (summary.json, the line printed) leave out the rows before\n"
+    "T (a start-up transient, an initial heel); significant_roll_deg is 2 sigma of roll.\n"
     "DIR defaults to out/<case name>. --set overrides a case key (dotted path, the value\n"
     "is read as YAML, e.g. --set 'ship.speed=12 kn' --set waves.seed=7).\n"
     "Files are written under temporary names and renamed when complete, so a failed run\n"
@@ -36,8 +39,14 @@ int runCase(Args& args) {
   const std::vector<std::string> sets = args.values("set");
   const auto outOpt = args.value("out");
   const bool quiet = args.flag("quiet");
+  const double statsFrom =
+      args.number("stats-from", static_cast<int>(Quantity::kTime)).value_or(0.0);
   args.finish();
   const Case c = loadCase(path, sets);
+  if (!(statsFrom >= 0.0) || statsFrom >= c.simulation.duration)
+    throw InputError("the statistics must start within the run (0 <= T < duration " +
+                         std::to_string(c.simulation.duration) + " s)",
+                     "", 0, "--stats-from");
   dynamics::Run run(c);
   for (const std::string& w : run.built().warnings)
     std::cerr << "seaway run: warning: " << w << "\n";
@@ -53,6 +62,7 @@ int runCase(Args& args) {
   AtomicFile csv(dir / "timeseries.csv");
   dynamics::CsvRecorder recorder(csv.stream());
   dynamics::RunOptions opt;
+  opt.statsFrom = statsFrom;
   if (!quiet) {
     opt.progress = [](double t, double duration) {
       std::cerr << "seaway run: t = " << static_cast<int>(t) << " / " << duration << " s\r"

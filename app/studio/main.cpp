@@ -70,6 +70,8 @@ int main(int argc, char** argv) {
   if (language.isEmpty())
     language = QSettings().value(QStringLiteral("language")).toString();
   const QLocale locale = language.isEmpty() ? QLocale::system() : QLocale(language);
+  // The language in use, for Help > Language to tick (--lang is not the saved setting).
+  qApp->setProperty("seaway.language", QString::fromStdString(lang));
   QTranslator translator;
   if (translator.load(locale, QStringLiteral("seaway"), QStringLiteral("_"),
                       QStringLiteral(":/i18n")))

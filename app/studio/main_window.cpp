@@ -332,7 +332,10 @@ void MainWindow::buildActions() {
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   // The interface language, kept in the settings for the next start (--lang overrides it).
   QMenu* language = help->addMenu(tr("&Language"));
-  const QString current = QSettings().value(QStringLiteral("language")).toString();
+  // The language in use: --lang when given (the window's property set by main), else the setting.
+  const QString forced = qApp->property("seaway.language").toString();
+  const QString current =
+      forced.isEmpty() ? QSettings().value(QStringLiteral("language")).toString() : forced;
   const std::vector<std::pair<QString, QString>> languages = {
       {tr("System default"), QString()},
       {QStringLiteral("English"), QStringLiteral("en")},

@@ -95,6 +95,22 @@ class StreamingRecorder : public dynamics::Recorder {
 
 }  // namespace
 
+QString stopText(const dynamics::RunSummary& s) {
+  // The reason in the interface language; the core's own words (which say where and why a run
+  // stopped early) follow in parentheses.
+  switch (s.reason) {
+    case dynamics::StopReason::kCompleted:
+      return RunWorker::tr("completed");
+    case dynamics::StopReason::kCancelled:
+      return RunWorker::tr("cancelled");
+    case dynamics::StopReason::kCapsized:
+      return RunWorker::tr("capsized (%1)").arg(QString::fromStdString(s.message));
+    case dynamics::StopReason::kDiverged:
+      return RunWorker::tr("the integration diverged (%1)").arg(QString::fromStdString(s.message));
+  }
+  return QString::fromStdString(s.message);
+}
+
 void RunWorker::execute(const QString& caseText, const QString& casePath, const QString& label) {
   auto result = std::make_shared<RunResult>();
   result->label = label;
@@ -114,12 +130,11 @@ void RunWorker::execute(const QString& caseText, const QString& casePath, const 
                  .arg(c.simulation.duration));
     result->summary = result->run->execute(recorder, options);
     result->cancelled = result->summary.reason == dynamics::StopReason::kCancelled;
-    emit log(
-        tr("%1: %2, %3 s simulated in %4 s (%5x real time)")
-            .arg(QString::fromStdString(c.name), QString::fromStdString(result->summary.message))
-            .arg(result->summary.simulatedTime, 0, 'f', 1)
-            .arg(result->summary.wallTime, 0, 'f', 1)
-            .arg(result->summary.realtimeFactor, 0, 'f', 1));
+    emit log(tr("%1: %2, %3 s simulated in %4 s (%5x real time)")
+                 .arg(QString::fromStdString(c.name), stopText(result->summary))
+                 .arg(result->summary.simulatedTime, 0, 'f', 1)
+                 .arg(result->summary.wallTime, 0, 'f', 1)
+                 .arg(result->summary.realtimeFactor, 0, 'f', 1));
   } catch (const std::exception& e) {
     result->error = QString::fromStdString(e.what());
     emit log(tr("The run failed: %1").arg(result->error));

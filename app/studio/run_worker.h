@@ -47,6 +47,9 @@ struct LiveFrame {
 using LiveFramePtr = std::shared_ptr<const LiveFrame>;
 using RowBatch = QVector<QVector<double>>;
 
+// How a run ended, in the interface language.
+QString stopText(const dynamics::RunSummary& summary);
+
 // Lives in the worker thread; started through RunController.
 class RunWorker : public QObject {
   Q_OBJECT

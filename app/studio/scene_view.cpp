@@ -96,7 +96,9 @@ void SceneView::localise(scene::Scene& s) const {
                         .toStdString());
     s.overlay = std::move(lines);
   }
-  if (s.colourBy && *s.colourBy == "pressure")
+  // The colour bar's title when the scene leaves it to the scalar's name (the hull dialog's
+  // preview does; a run's scene names "pressure" as its colouring).
+  if (s.colourBarTitle.empty() && scene::colouredScalar(s) == "pressure")
     s.colourBarTitle = tr("pressure (kPa)").toStdString();
 }
 

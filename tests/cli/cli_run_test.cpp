@@ -62,6 +62,39 @@ TEST(CliRun, WritesTimeSeriesAndSummary) {
   EXPECT_EQ(json.find("\"max_abs_roll_deg\": 0,"), std::string::npos);
 }
 
+// --stats-from leaves the start out of the statistics: a box let go at 15 deg of heel in calm
+// water has that heel as its largest roll over the whole run, and much less after 40 s (the
+// free decay at 0.05 of critical damping); significant_roll_deg is twice the standard
+// deviation of roll. A start outside the run is bad input naming --stats-from.
+TEST(CliRun, StatsFromLeavesTheStartOutOfTheStatistics) {
+  const fs::path dir = scratch("stats_from");
+  std::string yaml = kBoxCase;
+  const std::string waves = "waves: {type: regular, height: 2 m, period: 9 s, heading: 90 deg}";
+  yaml.replace(yaml.find(waves), waves.size(), "waves: calm");
+  yaml.replace(yaml.find("  kg: 6 m"), 9, "  kg: 6 m\n  initial: {roll: 15 deg}");
+  writeFile(dir / "box.yaml", yaml);
+  auto maxRoll = [&](const std::string& extra, const std::string& out) {
+    const RunResult r = runSeaway("run " + (dir / "box.yaml").string() + " --out " +
+                                  (dir / out).string() + " --quiet " + extra);
+    EXPECT_EQ(r.status, 0) << r.output;
+    const std::string json = readFile(dir / out / "summary.json");
+    const auto at = json.find("\"max_abs_roll_deg\": ");
+    EXPECT_NE(json.find("\"significant_roll_deg\": "), std::string::npos);
+    return at == std::string::npos ? -1.0 : std::stod(json.substr(at + 20));
+  };
+  const double all = maxRoll("", "all");
+  const double late = maxRoll("--stats-from 40s", "late");
+  EXPECT_NEAR(all, 15.0, 0.2);
+  EXPECT_GT(late, 0.0);
+  EXPECT_LT(late, 0.6 * all);
+  EXPECT_NE(readFile(dir / "late" / "summary.json").find("\"stats_from_s\": 40"),
+            std::string::npos);
+  const RunResult bad = runSeaway("run " + (dir / "box.yaml").string() + " --out " +
+                                  (dir / "bad").string() + " --stats-from 90s");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--stats-from"), std::string::npos) << bad.output;
+}
+
 TEST(CliRun, BadInputExitsWith2AndKeepsEarlierResults) {
   const fs::path dir = scratch("bad");
   fs::create_directories(dir / "out");

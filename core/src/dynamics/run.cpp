@@ -131,6 +131,7 @@ RunSummary Run::execute(Recorder& recorder, const RunOptions& options) {
   auto lastProgress = wall0;
   RunSummary summary;
   summary.columns = columns();
+  summary.statsFrom = options.statsFrom;
   recorder.begin(summary.columns);
   const double dt = m_case.simulation.dt;
   const double duration = m_case.simulation.duration;
@@ -241,6 +242,9 @@ void writeSummaryJson(std::ostream& o, const Case& c, const BuiltModel& built,
   field("max_abs_roll_deg", roll ? roll->maxAbs : 0.0);
   field("rms_roll_deg", roll ? roll->rms() : 0.0);
   field("std_roll_deg", roll ? roll->std() : 0.0);
+  // 2 sigma: the mean of the highest third of the amplitudes of a narrow-band response.
+  field("significant_roll_deg", roll ? 2.0 * roll->std() : 0.0);
+  field("stats_from_s", s.statsFrom);
   field("max_abs_pitch_deg", pitch ? pitch->maxAbs : 0.0);
   field("rms_pitch_deg", pitch ? pitch->rms() : 0.0);
   field("max_abs_heave_m", heave ? heave->maxAbs : 0.0);

@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -140,6 +141,78 @@ void checkTextCoordinates(const std::string& path, const std::string& ext) {
   }
 }
 
+// A PLY header as the format defines it (Turk, "The PLY polygon file format", 1994): "ply",
+// one "format ascii|binary_little_endian|binary_big_endian 1.0", then "comment", "obj_info",
+// "element NAME COUNT" and "property TYPE NAME" / "property list TYPE TYPE NAME" lines, ended by
+// "end_header". Assimp's PLY reader loops forever on some damaged headers (a header cut off
+// inside a line, a second "ply"), so the header is checked here first; the message names the
+// line.
+void checkPlyHeader(const std::string& path) {
+  static const std::set<std::string> types = {
+      "char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
+      "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  int lineNo = 0;
+  bool format = false, element = false;
+  std::size_t bytes = 0;
+  auto bad = [&](const std::string& what) {
+    throw InputError("not a PLY header: " + what, path, lineNo);
+  };
+  while (std::getline(in, line)) {
+    ++lineNo;
+    bytes += line.size() + 1;
+    if (bytes > (1u << 20))
+      bad("no end_header in the first megabyte");
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
+    std::istringstream tokens(line);
+    std::string word;
+    tokens >> word;
+    if (lineNo == 1) {
+      if (word != "ply" || (tokens >> word))
+        bad("the first line is not 'ply'");
+      continue;
+    }
+    if (word == "comment" || word == "obj_info")
+      continue;
+    if (word == "end_header") {
+      if (!format)
+        bad("no 'format' line before end_header");
+      return;
+    }
+    if (word == "format") {
+      std::string kind, version;
+      if (format || !(tokens >> kind >> version) ||
+          (kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian"))
+        bad("'format' must come once, as 'format ascii 1.0' (or binary_little_endian, "
+            "binary_big_endian)");
+      format = true;
+    } else if (word == "element") {
+      std::string name, count;
+      if (!(tokens >> name >> count) || count.find_first_not_of("0123456789") != std::string::npos)
+        bad("expected 'element NAME COUNT'");
+      element = true;
+    } else if (word == "property") {
+      std::string type, name;
+      if (!element || !(tokens >> type))
+        bad("a 'property' line outside an element");
+      if (type == "list") {
+        std::string countType, itemType;
+        if (!(tokens >> countType >> itemType >> name) || !types.count(countType) ||
+            !types.count(itemType))
+          bad("expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
+      } else if (!types.count(type) || !(tokens >> name)) {
+        bad("expected 'property TYPE NAME' with a PLY type (float, double, int, uchar, ...)");
+      }
+    } else {
+      bad("unknown header line '" + line.substr(0, 40) + "'");
+    }
+  }
+  ++lineNo;
+  bad("the file ends before end_header");
+}
+
 // True when no coordinate is NaN or Inf.
 bool finite(const Vec3& p) {
   return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
@@ -258,6 +331,8 @@ Mesh importMesh(const std::string& path, const ImportOptions& options) {
   }
   if (ext == ".stl")
     checkStl(path, size);
+  if (ext == ".ply")
+    checkPlyHeader(path);
   if (ext == ".stl" || ext == ".obj" || ext == ".ply")
     checkTextCoordinates(path, ext);
 

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "seaway/error.h"
 #include "seaway/geometry/diagnosis.h"
@@ -192,7 +194,7 @@ TEST_F(MeshIo, BadFilesAreInputErrorsNamingTheFile) {
             std::string::npos);
   EXPECT_NE(importError(write("none.stl", "solid x\nendsolid x\n")).find("no faces"),
             std::string::npos);
-  EXPECT_NE(importError(write("junk.ply", "this is not a ply file\n")).find("cannot read"),
+  EXPECT_NE(importError(write("junk.ply", "this is not a ply file\n")).find("not a PLY header"),
             std::string::npos);
   // A face naming a vertex the file does not have, and a truncated ASCII PLY: assimp crashed
   // (SIGSEGV in its vertex joining) on the first; both are refused before any processing.
@@ -206,6 +208,26 @@ TEST_F(MeshIo, BadFilesAreInputErrorsNamingTheFile) {
       << importError(path("index.ply"));
   const std::string cut = importError(write("cut.ply", plyHeader + "0 0 -1\n1 0 -1\n0 1\n"));
   EXPECT_NE(cut.find(path("cut.ply")), std::string::npos) << cut;
+  // Found by fuzz_mesh_ply (packaging/fuzz.sh): a header cut off inside a line after a second
+  // "ply" made assimp's reader seek forever (seaway mesh info hung); PLY headers are checked
+  // line by line before assimp reads them, and the message names the line.
+  const std::string hang =
+      "ply\nformat ascii 1.0\ncomment seaway mesh\nelement vertex 116\nproperty double x\n"
+      "property double y\nproperty double z\nelement face 118\n"
+      "property list uchar int vertex_indices\nply\nformat ascii 1.0\ncomment seaway mesh\n"
+      "element vertex 116\npropertend_heady d";
+  EXPECT_NE(importError(write("hang.ply", hang)).find(path("hang.ply") + ":10: not a PLY header"),
+            std::string::npos)
+      << importError(path("hang.ply"));
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"noend.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"},
+           {"noformat.ply", "ply\nelement vertex 3\nproperty float x\nend_header\n"},
+           {"badtype.ply",
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty real x\n"
+            "end_header\n"}}) {
+    EXPECT_NE(importError(write(name, text)).find("not a PLY header"), std::string::npos)
+        << importError(path(name));
+  }
   const std::string objIndex =
       importError(write("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 99\n"));
   EXPECT_NE(objIndex.find(path("index.obj")), std::string::npos) << objIndex;

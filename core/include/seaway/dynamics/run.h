@@ -83,6 +83,7 @@ struct RunSummary {
   double wallTime = 0.0;
   double realtimeFactor = 0.0;
   long steps = 0;
+  double statsFrom = 0.0;                     // s, the statistics' window starts here
   std::map<std::string, ChannelStats> stats;  // per recorded column
   std::vector<std::string> columns;
 };
