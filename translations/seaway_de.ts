@@ -285,10 +285,6 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <translation>Minderung des Rollens (Effektivwert)</translation>
     </message>
     <message>
-        <source>Runs (checked: overlaid in the plots)</source>
-        <translation>Läufe (angehakt: in den Diagrammen überlagert)</translation>
-    </message>
-    <message>
         <source>Runs</source>
         <translation>Läufe</translation>
     </message>
@@ -581,10 +577,6 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <translation>kein Lauf zum Exportieren: zuerst den Fall rechnen</translation>
     </message>
     <message>
-        <source>Roll reduction against the first checked run</source>
-        <translation>Rollminderung gegenüber dem ersten angehakten Lauf</translation>
-    </message>
-    <message>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
@@ -644,6 +636,74 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
+    <message>
+        <source>Runs (checked: overlaid in the plots; double-click to rename)</source>
+        <translation>Rechnungen (markiert: in den Diagrammen überlagert; Doppelklick zum Umbenennen)</translation>
+    </message>
+    <message>
+        <source>Statistics from</source>
+        <translation>Statistik ab</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Rows before this time (a start-up transient, an initial heel) are left out of the statistics</source>
+        <translation>Zeilen vor dieser Zeit (ein Einschwingvorgang, eine Anfangskrängung) bleiben in der Statistik unberücksichtigt</translation>
+    </message>
+    <message>
+        <source>Reductions against the baseline run (Run &gt; Run baseline), else the first checked run</source>
+        <translation>Minderungen gegenüber der Basisrechnung (Rechnen &gt; Basisrechnung), sonst gegenüber der ersten markierten Rechnung</translation>
+    </message>
+    <message>
+        <source>Significant roll (deg)</source>
+        <translation>Signifikantes Rollen (Grad)</translation>
+    </message>
+    <message>
+        <source>Reduction of significant roll</source>
+        <translation>Minderung des signifikanten Rollens</translation>
+    </message>
+    <message>
+        <source>Max fin (deg)</source>
+        <translation>Max. Flosse (Grad)</translation>
+    </message>
+    <message>
+        <source>Max fin rate (deg/s)</source>
+        <translation>Max. Flossenrate (Grad/s)</translation>
+    </message>
+    <message>
+        <source>Max rudder (deg)</source>
+        <translation>Max. Ruder (Grad)</translation>
+    </message>
+    <message>
+        <source>Max rudder rate (deg/s)</source>
+        <translation>Max. Ruderrate (Grad/s)</translation>
+    </message>
+    <message>
+        <source>Max tank angle (deg)</source>
+        <translation>Max. Tankwinkel (Grad)</translation>
+    </message>
+    <message>
+        <source>Mass power (kW)</source>
+        <translation>Leistung der Masse (kW)</translation>
+    </message>
+    <message>
+        <source>Comparison</source>
+        <translation>Vergleich</translation>
+    </message>
+    <message>
+        <source>Run &amp;baseline (stabilisers off)</source>
+        <translation>&amp;Basisrechnung (Stabilisatoren aus)</translation>
+    </message>
+    <message>
+        <source>Baseline %1 (%2, stabilisers off)</source>
+        <translation>Basis %1 (%2, Stabilisatoren aus)</translation>
+    </message>
+    <message>
+        <source>no rows after %1 s</source>
+        <translation>keine Zeilen nach %1 s</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::PlotPanel</name>
@@ -688,6 +748,22 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     <message>
         <source>The run failed: %1</source>
         <translation>Der Lauf ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>abgeschlossen</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>capsized (%1)</source>
+        <translation>gekentert (%1)</translation>
+    </message>
+    <message>
+        <source>the integration diverged (%1)</source>
+        <translation>die Integration divergierte (%1)</translation>
     </message>
 </context>
 <context>

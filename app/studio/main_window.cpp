@@ -6,6 +6,7 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -37,6 +38,7 @@
 #include "plot_panel.h"
 #include "property_editor.h"
 #include "scene_view.h"
+#include "seaway/analysis/run_statistics.h"
 #include "seaway/case/case.h"
 #include "seaway/render/renderer.h"
 #include "seaway/render/video_writer.h"
@@ -128,7 +130,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&m_previewTimer, &QTimer::timeout, this, &MainWindow::refreshPreview);
   connect(&m_previewWatcher, &QFutureWatcherBase::finished, this, [this] {
     const auto preview = m_previewWatcher.result();
-    if (preview) {
+    // Only the preview of the case as it is now is shown, and only it takes up a pending
+    // camera reset: a preview of the text before an Open (the new window's empty case, built
+    // while the file was read) used to take the reset, and the opened case was then shown
+    // through the camera fitted to the other hull (0.28 of the view differed from the
+    // renderer's picture; on a machine where that preview finished first, all was well).
+    if (preview && preview->text == m_doc.text()) {
       m_preview = preview;
       m_previewEta = preview->eta;
       m_shownEta = preview->eta;
@@ -173,24 +180,23 @@ void MainWindow::buildDocks() {
   connect(m_tree->selectionModel(), &QItemSelectionModel::currentChanged, this,
           [this](const QModelIndex& current) { m_editor->showPath(m_doc.pathOf(current)); });
 
-  // Runs: the list (checked runs are overlaid in the plots) and the roll-reduction table.
+  // Runs: the list (checked runs are overlaid in the plots; double-click renames one).
   auto* runsWidget = new QWidget(this);
   auto* runsLayout = new QVBoxLayout(runsWidget);
   m_runList = new QListWidget(runsWidget);
-  m_table = new QTableWidget(0, 4, runsWidget);
-  m_table->setHorizontalHeaderLabels(
-      {tr("Run"), tr("Max |roll| (deg)"), tr("RMS roll (deg)"), tr("Reduction of RMS roll")});
-  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  runsLayout->addWidget(new QLabel(tr("Runs (checked: overlaid in the plots)"), runsWidget));
+  m_runList->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+  runsLayout->addWidget(
+      new QLabel(tr("Runs (checked: overlaid in the plots; double-click to rename)"), runsWidget));
   runsLayout->addWidget(m_runList, 1);
-  runsLayout->addWidget(new QLabel(tr("Roll reduction against the first checked run"), runsWidget));
-  runsLayout->addWidget(m_table, 1);
   auto* runsDock = new QDockWidget(tr("Runs"), this);
   runsDock->setObjectName(QStringLiteral("runsDock"));
   runsDock->setWidget(runsWidget);
   addDockWidget(Qt::RightDockWidgetArea, runsDock);
-  connect(m_runList, &QListWidget::itemChanged, this, [this] {
+  connect(m_runList, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
+    // A renamed run keeps its new label in the plots' legends and the table.
+    const int row = m_runList->row(item);
+    if (row >= 0 && row < static_cast<int>(m_results.size()) && !item->text().trimmed().isEmpty())
+      m_results[static_cast<std::size_t>(row)]->label = item->text().trimmed();
     std::vector<RunResultPtr> overlays;
     for (int i = 0; i < m_runList->count(); ++i) {
       const auto index = static_cast<std::size_t>(i);
@@ -200,6 +206,41 @@ void MainWindow::buildDocks() {
     m_plots->setOverlays(overlays);
     updateReductionTable();
   });
+
+  // The comparison of the runs: roll statistics over a window and the actuators' use, wide,
+  // under the 3D view.
+  auto* compareWidget = new QWidget(this);
+  auto* compareLayout = new QVBoxLayout(compareWidget);
+  auto* windowRow = new QHBoxLayout();
+  windowRow->addWidget(new QLabel(tr("Statistics from"), compareWidget));
+  m_statsFrom = new QDoubleSpinBox(compareWidget);
+  m_statsFrom->setRange(0.0, 1e7);
+  m_statsFrom->setDecimals(1);
+  m_statsFrom->setSuffix(tr(" s"));
+  m_statsFrom->setToolTip(
+      tr("Rows before this time (a start-up transient, an initial heel) are "
+         "left out of the statistics"));
+  windowRow->addWidget(m_statsFrom);
+  windowRow->addWidget(new QLabel(
+      tr("Reductions against the baseline run (Run > Run baseline), else the first checked run"),
+      compareWidget));
+  windowRow->addStretch(1);
+  compareLayout->addLayout(windowRow);
+  m_table = new QTableWidget(0, kColumnCount, compareWidget);
+  m_table->setHorizontalHeaderLabels(
+      {tr("Run"), tr("Max |roll| (deg)"), tr("RMS roll (deg)"), tr("Reduction of RMS roll"),
+       tr("Significant roll (deg)"), tr("Reduction of significant roll"), tr("Max fin (deg)"),
+       tr("Max fin rate (deg/s)"), tr("Max rudder (deg)"), tr("Max rudder rate (deg/s)"),
+       tr("Max tank angle (deg)"), tr("Mass power (kW)")});
+  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_table->horizontalHeader()->setStretchLastSection(true);
+  m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  compareLayout->addWidget(m_table, 1);
+  auto* compareDock = new QDockWidget(tr("Comparison"), this);
+  compareDock->setObjectName(QStringLiteral("comparisonDock"));
+  compareDock->setWidget(compareWidget);
+  addDockWidget(Qt::BottomDockWidgetArea, compareDock);
+  connect(m_statsFrom, &QDoubleSpinBox::valueChanged, this, [this] { updateReductionTable(); });
 
   // Plots and log.
   m_plots = new PlotPanel(this);
@@ -325,6 +366,7 @@ void MainWindow::buildActions() {
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   m_runAction = run->addAction(tr("&Run"), this, [this] { startRun(); });
   m_runAction->setShortcut(QKeySequence(Qt::Key_F5));
+  run->addAction(tr("Run &baseline (stabilisers off)"), this, [this] { startBaselineRun(); });
   m_cancelAction = run->addAction(tr("&Cancel"), this, &MainWindow::cancelRun);
   m_cancelAction->setShortcut(QKeySequence(Qt::Key_Escape));
   m_cancelAction->setEnabled(false);
@@ -411,6 +453,7 @@ void MainWindow::refreshPreview() {
       dynamics::Run run(c);
       const scene::RunFramer framer(run);
       auto preview = std::make_shared<CasePreview>();
+      preview->text = text;
       preview->scene = framer.frame(run);
       preview->eta = run.state().eta();
       // The hull's extents below the calm waterline at equilibrium (body z = -heave there).
@@ -603,6 +646,44 @@ bool MainWindow::startRun() {
                            : m_doc.path();
   if (!m_runner.start(m_doc.text(), path, label))
     return false;
+  m_pendingBaseline = false;
+  m_runAction->setEnabled(false);
+  m_cancelAction->setEnabled(true);
+  m_progress->setValue(0);
+  m_progress->setVisible(true);
+  appendLog(tr("%1 started").arg(label));
+  return true;
+}
+
+QString MainWindow::baselineText(const QString& caseText) {
+  YAML::Node root = YAML::Load(caseText.toStdString());
+  if (!root.IsMap())
+    return caseText;
+  YAML::Node control = root["control"];
+  if (control.IsMap() && control["roll_stabiliser"].IsMap())
+    control["roll_stabiliser"]["mode"] = "no_fins";
+  root.remove("devices");
+  YAML::Emitter out;
+  out << root;
+  return QString::fromUtf8(out.c_str());
+}
+
+bool MainWindow::startBaselineRun() {
+  const QString verdict = m_doc.validate();
+  if (!verdict.isEmpty()) {
+    appendLog(tr("The case is not valid: %1").arg(verdict));
+    return false;
+  }
+  if (m_runner.busy())
+    return false;
+  const QString name = m_doc.value({QStringLiteral("name")});
+  const QString label = tr("Baseline %1 (%2, stabilisers off)").arg(++m_runCount).arg(name);
+  const QString path = m_doc.path().isEmpty()
+                           ? QDir::current().filePath(QStringLiteral("untitled.yaml"))
+                           : m_doc.path();
+  if (!m_runner.start(baselineText(m_doc.text()), path, label))
+    return false;
+  m_pendingBaseline = true;
   m_runAction->setEnabled(false);
   m_cancelAction->setEnabled(true);
   m_progress->setValue(0);
@@ -630,6 +711,8 @@ void MainWindow::onRunFinished(const RunResultPtr& result) {
     m_status->setText(tr("The run failed"));
     return;
   }
+  result->baseline = m_pendingBaseline;
+  m_pendingBaseline = false;
   if (result->cancelled)
     result->label += tr(" (cancelled)");
   m_status->setText(result->cancelled ? tr("The run was cancelled") : tr("The run is complete"));
@@ -672,7 +755,7 @@ void MainWindow::updateRunList() {
   while (m_runList->count() < static_cast<int>(m_results.size())) {
     auto* item = new QListWidgetItem(m_results[static_cast<std::size_t>(m_runList->count())]->label,
                                      m_runList);
-    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable | Qt::ItemIsEditable);
     item->setCheckState(Qt::Checked);
   }
   std::vector<RunResultPtr> overlays;
@@ -683,34 +766,77 @@ void MainWindow::updateRunList() {
   m_plots->setOverlays(overlays);
 }
 
+void MainWindow::setStatisticsFrom(double seconds) {
+  m_statsFrom->setValue(seconds);
+}
+
+double MainWindow::statisticsFrom() const {
+  return m_statsFrom->value();
+}
+
 void MainWindow::updateReductionTable() {
-  // The baseline is the first checked run (for example the one without a stabiliser).
-  auto rollStats = [](const RunResult& r) {
-    const auto it = r.summary.stats.find("roll_deg");
-    return it != r.summary.stats.end() ? it->second : dynamics::ChannelStats{};
+  // Statistics of every run from the window's start; reductions against the checked baseline
+  // run (Run baseline), else the first checked run.
+  const double from = m_statsFrom->value();
+  std::vector<std::optional<analysis::RunStatistics>> stats;
+  for (const RunResultPtr& r : m_results) {
+    try {
+      stats.push_back(analysis::runStatistics(r->columns, r->rows, from));
+    } catch (const std::exception&) {
+      stats.emplace_back();
+    }
+  }
+  auto checked = [this](int i) {
+    return i < m_runList->count() && m_runList->item(i)->checkState() == Qt::Checked;
   };
   int baselineIndex = -1;
-  for (int i = 0; i < m_runList->count() && baselineIndex < 0; ++i) {
-    if (m_runList->item(i)->checkState() == Qt::Checked)
+  for (int i = 0; i < static_cast<int>(m_results.size()) && baselineIndex < 0; ++i) {
+    if (checked(i) && m_results[static_cast<std::size_t>(i)]->baseline)
       baselineIndex = i;
   }
-  const double baseline = baselineIndex >= 0
-                              ? rollStats(*m_results[static_cast<std::size_t>(baselineIndex)]).rms()
-                              : 0.0;
+  for (int i = 0; i < static_cast<int>(m_results.size()) && baselineIndex < 0; ++i) {
+    if (checked(i))
+      baselineIndex = i;
+  }
+  const analysis::RunStatistics* base =
+      baselineIndex >= 0 && stats[static_cast<std::size_t>(baselineIndex)]
+          ? &*stats[static_cast<std::size_t>(baselineIndex)]
+          : nullptr;
+  auto number = [](double v, int decimals) { return QString::number(v, 'f', decimals); };
+  auto optional = [&](const std::optional<double>& v, int decimals, double scale = 1.0) {
+    return v ? number(*v * scale, decimals) : QStringLiteral("-");
+  };
+  auto reduction = [&](int row, double value, double baseline) {
+    if (row == baselineIndex)
+      return tr("baseline");
+    const auto pct = analysis::reductionPercent(value, baseline);
+    return pct ? QStringLiteral("%1 %").arg(*pct, 0, 'f', 1) : QString();
+  };
   m_table->setRowCount(static_cast<int>(m_results.size()));
   for (std::size_t i = 0; i < m_results.size(); ++i) {
-    const RunResult& r = *m_results[i];
-    const dynamics::ChannelStats roll = rollStats(r);
     const int row = static_cast<int>(i);
-    m_table->setItem(row, 0, new QTableWidgetItem(r.label));
-    m_table->setItem(row, 1, new QTableWidgetItem(QString::number(roll.maxAbs, 'f', 2)));
-    m_table->setItem(row, 2, new QTableWidgetItem(QString::number(roll.rms(), 'f', 2)));
-    QString reduction;
-    if (row == baselineIndex)
-      reduction = tr("baseline");
-    else if (baseline > 0.0)
-      reduction = QStringLiteral("%1 %").arg(100.0 * (1.0 - roll.rms() / baseline), 0, 'f', 1);
-    m_table->setItem(row, 3, new QTableWidgetItem(reduction));
+    QStringList cells(kColumnCount);
+    cells[kRunColumn] = m_results[i]->label;
+    if (const auto& st = stats[i]; st && st->samples > 0) {
+      cells[kMaxRollColumn] = number(st->maxRoll, 2);
+      cells[kRmsRollColumn] = number(st->rmsRoll, 2);
+      cells[kSignificantRollColumn] = number(st->significantRoll, 2);
+      if (base) {
+        cells[kReductionColumn] = reduction(row, st->rmsRoll, base->rmsRoll);
+        cells[kSignificantReductionColumn] =
+            reduction(row, st->significantRoll, base->significantRoll);
+      }
+      cells[kMaxFinColumn] = optional(st->maxFin, 1);
+      cells[kMaxFinRateColumn] = optional(st->maxFinRate, 1);
+      cells[kMaxRudderColumn] = optional(st->maxRudder, 1);
+      cells[kMaxRudderRateColumn] = optional(st->maxRudderRate, 1);
+      cells[kMaxTankColumn] = optional(st->maxTankAngle, 1);
+      cells[kMassPowerColumn] = optional(st->meanMassPower, 2, 1e-3);
+    } else {
+      cells[kMaxRollColumn] = tr("no rows after %1 s").arg(from);
+    }
+    for (int c = 0; c < kColumnCount; ++c)
+      m_table->setItem(row, c, new QTableWidgetItem(cells[c]));
   }
 }
 
@@ -879,7 +1005,15 @@ bool MainWindow::exportVideo(const QString& path, QString* error) {
     writer.open(path.toStdString(), 1280, 720, every > 0.0 ? 1.0 / every : 10.0,
                 render::Backend::kAuto);
     // Frame by frame with a progress dialog that keeps the window responsive (it processes
-    // events at each frame) and can cancel; a cancelled video is removed.
+    // events at each frame) and can cancel; a cancelled video is removed. The 3D view does
+    // not paint meanwhile: the writer's off-screen context is current between frames, and a
+    // paint of the view in the dialog's event processing crashed inside Mesa (seen in
+    // studio_gui, about one run in three).
+    struct PaintPause {
+      QWidget* view;
+      explicit PaintPause(QWidget* v) : view(v) { view->setUpdatesEnabled(false); }
+      ~PaintPause() { view->setUpdatesEnabled(true); }
+    } pause(m_view);
     QProgressDialog progress(tr("Writing the video..."), tr("Cancel"), 0,
                              static_cast<int>(states.size()), this);
     progress.setWindowModality(Qt::WindowModal);

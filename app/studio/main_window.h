@@ -23,6 +23,7 @@ class QPlainTextEdit;
 class QProgressBar;
 class QSlider;
 class QTableWidget;
+class QDoubleSpinBox;
 class QTreeView;
 class QToolButton;
 QT_END_NAMESPACE
@@ -39,6 +40,7 @@ class SceneView;
 
 // The 3D preview of a case: its scene at the start and the ship's pose there (for picking).
 struct CasePreview {
+  QString text;  // the case text it was built from
   scene::Scene scene;
   Vec6 eta = Vec6::Zero();
   // The hull's main dimensions at its equilibrium (wetted length, beam and draft, body z of
@@ -64,6 +66,23 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
+  // Columns of the comparison table.
+  enum Column {
+    kRunColumn,
+    kMaxRollColumn,
+    kRmsRollColumn,
+    kReductionColumn,
+    kSignificantRollColumn,
+    kSignificantReductionColumn,
+    kMaxFinColumn,
+    kMaxFinRateColumn,
+    kMaxRudderColumn,
+    kMaxRudderRateColumn,
+    kMaxTankColumn,
+    kMassPowerColumn,
+    kColumnCount
+  };
+
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
@@ -89,7 +108,15 @@ class MainWindow : public QMainWindow {
 
   // Runs: start (false when one is running or the case is invalid) and cancel.
   bool startRun();
+  // Runs the case with every stabiliser off (the roll stabiliser's mode no_fins, no internal
+  // devices) as the baseline the comparison table reduces against.
+  bool startBaselineRun();
   void cancelRun();
+  // The case text of the baseline run of a case text (every stabiliser off).
+  static QString baselineText(const QString& caseText);
+  // The comparison table's statistics start at this time (s).
+  void setStatisticsFrom(double seconds);
+  double statisticsFrom() const;
   bool running() const { return m_runner.busy(); }
   // Shows a recorded frame of the run being played back (the last finished one).
   void showFrame(int frame);
@@ -141,6 +168,8 @@ class MainWindow : public QMainWindow {
   QPlainTextEdit* m_log = nullptr;
   QListWidget* m_runList = nullptr;
   QTableWidget* m_table = nullptr;
+  QDoubleSpinBox* m_statsFrom = nullptr;
+  bool m_pendingBaseline = false;
   QProgressBar* m_progress = nullptr;
   QLabel* m_status = nullptr;
   QSlider* m_slider = nullptr;

@@ -30,6 +30,7 @@ struct RunResult {
   std::shared_ptr<dynamics::Run> run;  // the simulator at the end, for playback scenes
   QString error;                       // why it did not run (bad input), else empty
   bool cancelled = false;
+  bool baseline = false;  // run by "Run baseline": the case with every stabiliser off
 
   // The column's index, or -1.
   int column(const std::string& name) const;

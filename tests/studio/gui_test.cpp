@@ -82,6 +82,11 @@ void verifyShowsTheHull(seaway::studio::SceneView* view) {
   QVERIFY(!shown.isNull());
   const QImage expected = offscreen(view->scene(), shown.width(), shown.height());
   const double mismatch = differingFraction(shown, expected, 40);
+  if (mismatch >= 0.02) {
+    // Both pictures beside the test's output, for a look at what differs.
+    shown.save(outputPath(QStringLiteral("view_shown.png")));
+    expected.save(outputPath(QStringLiteral("view_expected.png")));
+  }
   QVERIFY2(mismatch < 0.02, qPrintable(QStringLiteral("%1 of the view differs").arg(mismatch)));
   seaway::scene::Scene noHull = view->scene();
   std::erase_if(noHull.meshes, [](const seaway::scene::SceneMesh& m) {
@@ -170,7 +175,10 @@ class GuiTest : public QObject {
     QVERIFY(w.recentFiles().contains(w.document()->path()));
     QVERIFY(w.windowTitle().contains(QStringLiteral("s175_roll_decay.yaml")));
     // The preview scene (built off the GUI thread) reaches the 3D view.
-    QTRY_VERIFY_WITH_TIMEOUT(w.sceneView()->hasScene(), 30000);
+    // The preview of this case, not the one of the empty case the window began with.
+    QTRY_VERIFY_WITH_TIMEOUT(w.sceneView()->hasScene() && !w.sceneView()->scene().overlay.empty() &&
+                                 w.sceneView()->scene().overlay.front() == "s175_roll_decay",
+                             30000);
     QTest::qWait(300);
     seaway::studio::SceneView* view = w.sceneView();
     verifyShowsTheHull(view);
@@ -517,6 +525,51 @@ class GuiTest : public QObject {
         QStringLiteral("0.00 m, %1").arg(doc->value({"devices", tank, "position", "2"}))));
     while (doc->undoStack()->index() > steps)
       doc->undoStack()->undo();
+  }
+
+  // The comparison workflow: Run baseline reruns the case with every stabiliser off (here the
+  // U-tube tank removed); the table reduces against it over a statistics window, shows the
+  // tank's fluid angle for the tank run only, and a renamed run keeps its label.
+  void comparesAgainstABaselineRun() {
+    MainWindow& w = *m_window;
+    auto* doc = w.document();
+    QVERIFY(w.openCase(samplePath(QStringLiteral("s175_beam_seas_tank_passive.yaml"))));
+    QVERIFY(doc->setValue({"simulation", "duration"}, QStringLiteral("300 s")));
+    QVERIFY(doc->setValue({"ship", "hull", "panels"}, QStringLiteral("600")));
+    const std::size_t before = w.results().size();
+    QVERIFY(w.startBaselineRun());
+    QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 120000);
+    QVERIFY(w.startRun());
+    QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 120000);
+    QCOMPARE(w.results().size(), before + 2);
+    const auto& baseline = *w.results()[before];
+    const auto& tank = *w.results()[before + 1];
+    QVERIFY2(baseline.error.isEmpty() && tank.error.isEmpty(), qPrintable(baseline.error));
+    QVERIFY(baseline.baseline && !tank.baseline);
+    QCOMPARE(baseline.column("tank_tau_deg"), -1);
+    QVERIFY(tank.column("tank_tau_deg") >= 0);
+    w.setStatisticsFrom(150.0);
+    QTableWidget* table = w.reductionTable();
+    const int b = static_cast<int>(before), t = b + 1;
+    QCOMPARE(table->item(b, MainWindow::kReductionColumn)->text(), QStringLiteral("baseline"));
+    QString reduction = table->item(t, MainWindow::kReductionColumn)->text();
+    QVERIFY2(reduction.endsWith('%'), qPrintable(reduction));
+    reduction.chop(1);
+    // At roll resonance in beam seas the tank takes out a large part of the roll.
+    QVERIFY2(reduction.trimmed().toDouble() > 20.0, qPrintable(reduction));
+    QCOMPARE(table->item(b, MainWindow::kMaxTankColumn)->text(), QStringLiteral("-"));
+    QVERIFY(table->item(t, MainWindow::kMaxTankColumn)->text().toDouble() > 0.5);
+    QVERIFY(!table->item(t, MainWindow::kSignificantRollColumn)->text().isEmpty());
+    // The window: the statistics follow it (the steady state after the ramp against the whole).
+    const double late = table->item(b, MainWindow::kRmsRollColumn)->text().toDouble();
+    w.setStatisticsFrom(0.0);
+    const double whole = table->item(b, MainWindow::kRmsRollColumn)->text().toDouble();
+    QVERIFY2(std::abs(late - whole) > 0.05,
+             qPrintable(QStringLiteral("%1 %2").arg(late).arg(whole)));
+    // Renaming a run.
+    w.runList()->item(t)->setText(QStringLiteral("passive tank"));
+    QCOMPARE(w.results()[before + 1]->label, QStringLiteral("passive tank"));
+    QCOMPARE(table->item(t, MainWindow::kRunColumn)->text(), QStringLiteral("passive tank"));
   }
 
   void speaksGerman() {
