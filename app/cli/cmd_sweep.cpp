@@ -28,6 +28,9 @@ const char* kHelp =
     "    ship.speed: [0 kn, 5 kn]\n"
     "  stats_from: 100 s                 # skip the start-up transient\n"
     "  metrics: [max_abs_roll_deg, roll_deg.rms]\n"
+    "  baseline: {ship.speed: 0 kn}      # optional: a point to compare with; each metric\n"
+    "                                    # gets <metric>_reduction_pct, 100 (1 - m / m_base)\n"
+    "                                    # against the point with the same other values\n"
     "Points run in parallel on N threads (default: the number of cores).\n";
 
 int runSweepCommand(Args& args) {

@@ -2,6 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "seaway_test.h"
 
@@ -150,6 +153,57 @@ metrics: [max_abs_roll_deg, heave_m.std]
                      "max_abs_roll_deg,heave_m.std,stop_reason"),
             std::string::npos)
       << csv;
+}
+
+// A baseline point: each row's reduction against the row with the same period and the
+// baseline's damping. The box in beam seas with 5 times the roll damping rolls less, so its
+// reduction is positive, the baseline rows' reductions are 0, and the columns follow the
+// metrics. A baseline key that is not a grid key is bad input naming it.
+TEST(CliSweep, ReductionColumnsAgainstTheBaselinePoint) {
+  const fs::path dir = scratch("sweep_baseline");
+  writeFile(dir / "box.yaml", kBoxCase);
+  writeFile(dir / "sweep.yaml", R"(case: box.yaml
+set: {simulation.duration: 30 s}
+grid:
+  waves.period: [8 s, 10 s]
+  damping.roll.linear: [0.05 critical, 0.25 critical]
+baseline: {damping.roll.linear: 0.05 critical}
+metrics: [max_abs_roll_deg, roll_deg.std]
+)");
+  const RunResult r = runSeaway("sweep " + (dir / "sweep.yaml").string() + " --jobs 2 --out " +
+                                (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(dir / "out" / "sweep.csv");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_NE(header.find("max_abs_roll_deg,roll_deg.std,max_abs_roll_deg_reduction_pct,"
+                        "roll_deg.std_reduction_pct,stop_reason"),
+            std::string::npos)
+      << header;
+  int rows = 0;
+  for (std::string line; std::getline(in, line); ++rows) {
+    // period, damping, wave and encounter frequency, 2 metrics, 2 reductions, stop reason
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');)
+      cells.push_back(c);
+    ASSERT_EQ(cells.size(), 9u) << line;
+    const double reduction = std::stod(cells[6]);
+    if (cells[1] == "\"0.05 critical\"")
+      EXPECT_NEAR(reduction, 0.0, 1e-9) << line;
+    else
+      EXPECT_GT(reduction, 10.0) << line;
+  }
+  EXPECT_EQ(rows, 4);
+  writeFile(dir / "bad.yaml", R"(case: box.yaml
+grid: {waves.period: [8 s]}
+baseline: {ship.speed: 0 kn}
+)");
+  const RunResult bad =
+      runSeaway("sweep " + (dir / "bad.yaml").string() + " --out " + (dir / "bad").string());
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("bad.yaml:3"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("not one"), std::string::npos) << bad.output;
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 #include "seaway/analysis/sweep.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -28,7 +30,7 @@ SweepSpec loadSweep(const std::string& path) {
   if (!root.IsMap())
     throw InputError("a sweep file is a mapping (case, set, grid)", path, 1);
   const YamlReader r(root, "", std::make_shared<const std::string>(path));
-  r.allowKeys({"case", "set", "grid", "stats_from", "metrics"});
+  r.allowKeys({"case", "set", "grid", "stats_from", "metrics", "baseline"});
   SweepSpec s;
   s.path = path;
   std::filesystem::path base = std::filesystem::path(path).parent_path();
@@ -91,6 +93,30 @@ SweepSpec loadSweep(const std::string& path) {
     throw grid.error("the grid needs at least one axis");
   if (r.has("stats_from"))
     s.statsFrom = r["stats_from"].nonNegative(Quantity::kTime);
+  if (auto b = r.optional("baseline")) {
+    b->requireMap();
+    for (const auto& kv : YAML::Node(root["baseline"])) {
+      if (!kv.first.IsScalar())
+        throw InputError("a key must be a plain name, not a list or a map", path,
+                         kv.first.Mark().line + 1, "baseline");
+      const std::string key = kv.first.Scalar();
+      const YamlReader value = (*b)[key];
+      const auto axis =
+          std::find_if(s.grid.begin(), s.grid.end(), [&](const auto& a) { return a.first == key; });
+      if (axis == s.grid.end())
+        throw value.error("the baseline's keys are grid keys; '" + key + "' is not one");
+      const std::string v = value.text();
+      if (std::find(axis->second.begin(), axis->second.end(), v) == axis->second.end()) {
+        std::string list;
+        for (const auto& a : axis->second)
+          list += (list.empty() ? "" : ", ") + a;
+        throw value.error("'" + v + "' is not one of the grid's values (" + list + ")");
+      }
+      s.baseline.emplace_back(key, v);
+    }
+    if (s.baseline.empty())
+      throw b->error("the baseline names no grid key");
+  }
   if (auto m = r.optional("metrics")) {
     s.metrics.clear();
     for (std::size_t i = 0; i < m->size(); ++i)
@@ -246,26 +272,71 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
   return points;
 }
 
+std::vector<long> baselinePoints(const SweepSpec& spec, const std::vector<SweepPoint>& pts) {
+  std::vector<long> out(pts.size(), -1);
+  if (spec.baseline.empty())
+    return out;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    std::vector<std::string> want = pts[i].values;
+    for (const auto& [key, value] : spec.baseline) {
+      for (std::size_t a = 0; a < spec.grid.size(); ++a)
+        if (spec.grid[a].first == key)
+          want[a] = value;
+    }
+    for (std::size_t j = 0; j < pts.size(); ++j) {
+      if (pts[j].values == want) {
+        out[i] = static_cast<long>(j);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 void writeSweepCsv(std::ostream& out, const SweepSpec& spec, const std::vector<SweepPoint>& pts) {
   for (const auto& axis : spec.grid)
     out << axis.first << ",";
   out << "wave_frequency_rad_s,encounter_frequency_rad_s";
   for (const auto& m : spec.metrics)
     out << "," << m;
+  const bool reductions = !spec.baseline.empty();
+  if (reductions) {
+    for (const auto& m : spec.metrics)
+      out << "," << m << "_reduction_pct";
+  }
   out << ",stop_reason\n";
   out << std::setprecision(8);
-  for (const SweepPoint& p : pts) {
+  const std::vector<long> base = baselinePoints(spec, pts);
+  auto metricOf = [&](const SweepPoint& p, const std::string& m) -> std::optional<double> {
+    if (!p.error.empty())
+      return std::nullopt;
+    try {
+      return summaryMetric(p.summary, m);
+    } catch (const InputError&) {
+      return std::nullopt;  // this point has no such channel (a device it leaves out)
+    }
+  };
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const SweepPoint& p = pts[i];
     for (const auto& v : p.values)
       out << '"' << v << "\",";
     out << p.waveFrequency << "," << p.encounterFrequency;
     for (const auto& m : spec.metrics) {
       out << ",";
-      if (!p.error.empty())
-        continue;
-      try {
-        out << summaryMetric(p.summary, m);
-      } catch (const InputError&) {
-        // This point has no such channel (a device it leaves out): an empty cell.
+      if (const auto v = metricOf(p, m))
+        out << *v;
+    }
+    if (reductions) {
+      // An empty cell where the point, its baseline or the metric is missing, or the
+      // baseline's value is not positive.
+      for (const auto& m : spec.metrics) {
+        out << ",";
+        if (base[i] < 0)
+          continue;
+        const auto v = metricOf(p, m);
+        const auto b = metricOf(pts[static_cast<std::size_t>(base[i])], m);
+        if (v && b && *b > 0.0)
+          out << 100.0 * (1.0 - *v / *b);
       }
     }
     out << "," << (p.error.empty() ? dynamics::stopReasonName(p.summary.reason) : "bad-input")

@@ -20,6 +20,11 @@ struct SweepSpec {
   // Cartesian product, the last axis varying fastest.
   std::vector<std::pair<std::string, std::vector<std::string>>> grid;
   double statsFrom = 0.0;  // statistics after this time (skip the transient)
+  // The baseline point (`baseline: {key: value}`): grid keys and one of each key's values.
+  // Each point is compared with the point that has the same values on the other axes and the
+  // baseline's on these (the run without a stabiliser, at the same wave frequency): the table
+  // gets a <metric>_reduction_pct column per metric, 100 (1 - metric / baseline's).
+  std::vector<std::pair<std::string, std::string>> baseline;
   std::vector<std::string> metrics{"max_abs_roll_deg", "rms_roll_deg", "max_abs_pitch_deg"};
 };
 
@@ -44,7 +49,12 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
 // stat one of max_abs, max, min, mean, rms, std.
 double summaryMetric(const dynamics::RunSummary& s, const std::string& name);
 
-// Writes the table: the grid keys, wave and encounter frequency, the metrics, stop reason.
+// The index of each point's baseline point (points in runSweep's order), or -1 for all when
+// the spec has no baseline.
+std::vector<long> baselinePoints(const SweepSpec& spec, const std::vector<SweepPoint>& pts);
+
+// Writes the table: the grid keys, wave and encounter frequency, the metrics, their
+// reductions against the baseline point (when the spec names one), stop reason.
 void writeSweepCsv(std::ostream& out, const SweepSpec& spec, const std::vector<SweepPoint>& pts);
 
 }  // namespace seaway::analysis
