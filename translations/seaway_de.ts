@@ -704,6 +704,38 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <source>no rows after %1 s</source>
         <translation>keine Zeilen nach %1 s</translation>
     </message>
+    <message>
+        <source> x real time</source>
+        <translation> x Echtzeit</translation>
+    </message>
+    <message>
+        <source>%1 frames, %2 s of video</source>
+        <translation>%1 Bilder, %2 s Video</translation>
+    </message>
+    <message>
+        <source>Frames per second</source>
+        <translation>Bilder pro Sekunde</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>Von</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Bis</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>the time range holds no recorded frame</source>
+        <translation>der Zeitbereich enthält kein aufgezeichnetes Bild</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::PlotPanel</name>

@@ -4,12 +4,16 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
@@ -24,6 +28,7 @@
 #include <QSaveFile>
 #include <QSettings>
 #include <QSlider>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QToolBar>
@@ -316,8 +321,19 @@ void MainWindow::buildActions() {
   file->addAction(tr("Export &image..."), this, [=] {
     exportWith(tr("Export image"), tr("PNG pictures (*.png)"), &MainWindow::exportImage);
   });
-  file->addAction(tr("Export &video..."), this, [=] {
-    exportWith(tr("Export video"), tr("Videos (*.mp4 *.ogv)"), &MainWindow::exportVideo);
+  file->addAction(tr("Export &video..."), this, [this] {
+    VideoOptions options;
+    if (!askVideoOptions(&options))
+      return;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export video"), QString(),
+                                                      tr("Videos (*.mp4 *.ogv)"));
+    if (path.isEmpty())
+      return;
+    QString error;
+    if (!exportVideo(path, options, &error))
+      QMessageBox::warning(this, tr("Export video"), error);
+    else
+      appendLog(tr("Wrote %1").arg(path));
   });
   file->addAction(tr("Export &CSV..."), this, [=] {
     exportWith(tr("Export CSV"), tr("CSV files (*.csv)"), &MainWindow::exportCsv);
@@ -990,19 +1006,115 @@ bool MainWindow::exportImage(const QString& path, QString* error) {
   return true;
 }
 
+std::vector<std::size_t> videoFrames(const std::vector<double>& times, const VideoOptions& o) {
+  std::vector<std::size_t> frames;
+  if (times.empty() || !(o.fps > 0) || !(o.speedUp > 0.0))
+    return frames;
+  const double from = std::max(o.from, times.front());
+  const double to = o.to < 0.0 ? times.back() : std::min(o.to, times.back());
+  if (!(to >= from))
+    return frames;
+  const double step = o.speedUp / o.fps;
+  std::size_t j = 0;
+  for (long k = 0;; ++k) {
+    const double t = from + static_cast<double>(k) * step;
+    if (t > to + 1e-9 || frames.size() > 1000000)
+      break;
+    while (j + 1 < times.size() && std::abs(times[j + 1] - t) <= std::abs(times[j] - t))
+      ++j;
+    frames.push_back(j);
+  }
+  return frames;
+}
+
+bool MainWindow::askVideoOptions(VideoOptions* options) {
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Export video"));
+  auto* form = new QFormLayout(&dialog);
+  auto* fps = new QSpinBox(&dialog);
+  fps->setRange(1, 120);
+  fps->setValue(options->fps);
+  auto* speed = new QDoubleSpinBox(&dialog);
+  speed->setRange(0.05, 1000.0);
+  speed->setDecimals(2);
+  speed->setValue(options->speedUp);
+  speed->setSuffix(tr(" x real time"));
+  const double end = m_playback && !m_playback->states.empty() ? m_playback->states.back().t : 0.0;
+  auto* from = new QDoubleSpinBox(&dialog);
+  auto* to = new QDoubleSpinBox(&dialog);
+  for (QDoubleSpinBox* box : {from, to}) {
+    box->setRange(0.0, std::max(end, 0.0));
+    box->setDecimals(1);
+    box->setSuffix(tr(" s"));
+  }
+  from->setValue(options->from);
+  to->setValue(options->to < 0.0 ? end : options->to);
+  auto* size = new QComboBox(&dialog);
+  const std::vector<std::pair<int, int>> sizes = {{1920, 1080}, {1280, 720}, {854, 480}};
+  for (const auto& [w, h] : sizes)
+    size->addItem(QStringLiteral("%1 x %2").arg(w).arg(h));
+  size->setCurrentIndex(1);
+  auto* frames = new QLabel(&dialog);
+  auto update = [&] {
+    VideoOptions o{fps->value(), speed->value(), from->value(), to->value(), 0, 0};
+    std::vector<double> times;
+    if (m_playback)
+      for (const auto& st : m_playback->states)
+        times.push_back(st.t);
+    const auto n = videoFrames(times, o).size();
+    frames->setText(
+        tr("%1 frames, %2 s of video").arg(n).arg(n / static_cast<double>(o.fps), 0, 'f', 1));
+  };
+  for (QDoubleSpinBox* box : {speed, from, to})
+    connect(box, &QDoubleSpinBox::valueChanged, &dialog, update);
+  connect(fps, &QSpinBox::valueChanged, &dialog, update);
+  update();
+  form->addRow(tr("Frames per second"), fps);
+  form->addRow(tr("Speed"), speed);
+  form->addRow(tr("From"), from);
+  form->addRow(tr("To"), to);
+  form->addRow(tr("Size"), size);
+  form->addRow(frames);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  form->addRow(buttons);
+  if (dialog.exec() != QDialog::Accepted)
+    return false;
+  options->fps = fps->value();
+  options->speedUp = speed->value();
+  options->from = from->value();
+  options->to = to->value();
+  options->width = sizes[static_cast<std::size_t>(size->currentIndex())].first;
+  options->height = sizes[static_cast<std::size_t>(size->currentIndex())].second;
+  return true;
+}
+
 bool MainWindow::exportVideo(const QString& path, QString* error) {
+  return exportVideo(path, VideoOptions{}, error);
+}
+
+bool MainWindow::exportVideo(const QString& path, const VideoOptions& options, QString* error) {
   if (!m_playback || !m_framer) {
     if (error)
       *error = tr("no run to play back: run the case first");
     return false;
   }
   try {
-    // Every recorded frame at the case's output rate (real time), as seaway render --mp4.
     dynamics::Run& run = *m_playback->run;
     const auto& states = m_playback->states;
-    const double every = states.size() > 1 ? states[1].t - states[0].t : 0.1;
+    std::vector<double> times;
+    times.reserve(states.size());
+    for (const auto& st : states)
+      times.push_back(st.t);
+    const std::vector<std::size_t> frames = videoFrames(times, options);
+    if (frames.empty()) {
+      if (error)
+        *error = tr("the time range holds no recorded frame");
+      return false;
+    }
     render::VideoWriter writer;
-    writer.open(path.toStdString(), 1280, 720, every > 0.0 ? 1.0 / every : 10.0,
+    writer.open(path.toStdString(), options.width, options.height, options.fps,
                 render::Backend::kAuto);
     // Frame by frame with a progress dialog that keeps the window responsive (it processes
     // events at each frame) and can cancel; a cancelled video is removed. The 3D view does
@@ -1015,10 +1127,10 @@ bool MainWindow::exportVideo(const QString& path, QString* error) {
       ~PaintPause() { view->setUpdatesEnabled(true); }
     } pause(m_view);
     QProgressDialog progress(tr("Writing the video..."), tr("Cancel"), 0,
-                             static_cast<int>(states.size()), this);
+                             static_cast<int>(frames.size()), this);
     progress.setWindowModality(Qt::WindowModal);
     progress.setMinimumDuration(500);
-    for (std::size_t i = 0; i < states.size(); ++i) {
+    for (std::size_t i = 0; i < frames.size(); ++i) {
       progress.setValue(static_cast<int>(i));
       if (progress.wasCanceled()) {
         writer.close();
@@ -1028,10 +1140,10 @@ bool MainWindow::exportVideo(const QString& path, QString* error) {
           *error = tr("the video export was cancelled");
         return false;
       }
-      run.state() = states[i];
+      run.state() = states[frames[i]];
       writer.addFrame(m_framer->frame(run));
     }
-    progress.setValue(static_cast<int>(states.size()));
+    progress.setValue(static_cast<int>(frames.size()));
     writer.close();
     showFrame(m_slider->value());
     return true;

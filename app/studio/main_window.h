@@ -59,6 +59,20 @@ struct PlacementSizes {
 };
 PlacementSizes placementSizes(double length, double beam, double draft);
 
+// How a video of the played-back run is made: frames per second, simulated seconds per second
+// of video, the time range (to < 0: the end) and the picture size.
+struct VideoOptions {
+  int fps = 25;
+  double speedUp = 1.0;
+  double from = 0.0, to = -1.0;
+  int width = 1280, height = 720;
+};
+
+// The recorded rows a video shows: for each frame k at simulated time from + k speedUp / fps
+// (up to `to`), the index of the recorded state nearest to it. Empty when the range holds no
+// recorded time.
+std::vector<std::size_t> videoFrames(const std::vector<double>& times, const VideoOptions& o);
+
 // What a placement adds to the case at a picked hull point.
 enum class Placement { kFin, kRudder, kBilgeKeel, kTank, kMovingMass };
 
@@ -137,6 +151,10 @@ class MainWindow : public QMainWindow {
   // through the command line's code, CSV of the recorded rows.
   bool exportImage(const QString& path, QString* error = nullptr);
   bool exportVideo(const QString& path, QString* error = nullptr);
+  bool exportVideo(const QString& path, const VideoOptions& options, QString* error = nullptr);
+  // Asks for the video's options (fps, speed-up, range, size) with a dialog; false when the
+  // user cancels it.
+  bool askVideoOptions(VideoOptions* options);
   bool exportCsv(const QString& path, QString* error = nullptr);
 
  protected:

@@ -11,6 +11,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProcess>
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -263,8 +264,35 @@ class GuiTest : public QObject {
     QCOMPARE(lines, 202);
     const QString video = outputPath(QStringLiteral("export.mp4"));
     QFile::remove(video);
-    QVERIFY2(w.exportVideo(video, &error), qPrintable(error));
+    // The video's options: 10 fps at 4 x real time from 5 s to 15 s, 640 x 360: 26 frames
+    // (ffprobe counts them), each the recorded row nearest its time.
+    seaway::studio::VideoOptions options;
+    options.fps = 10;
+    options.speedUp = 4.0;
+    options.from = 5.0;
+    options.to = 15.0;
+    options.width = 640;
+    options.height = 360;
+    QVERIFY2(w.exportVideo(video, options, &error), qPrintable(error));
     QVERIFY(QFileInfo(video).size() > 10000);
+    QProcess probe;
+    probe.start(QStringLiteral("ffprobe"),
+                {"-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                 "stream=nb_read_frames,width,height", "-of", "csv=p=0", video});
+    QVERIFY(probe.waitForFinished(60000));
+    QCOMPARE(QString::fromUtf8(probe.readAllStandardOutput()).trimmed(),
+             QStringLiteral("640,360,26"));
+    std::vector<double> times;
+    for (int i = 0; i <= 200; ++i)
+      times.push_back(0.1 * i);
+    const auto frames = seaway::studio::videoFrames(times, options);
+    QCOMPARE(frames.size(), std::size_t{26});
+    QCOMPARE(frames.front(), std::size_t{50});
+    QCOMPARE(frames[1], std::size_t{54});
+    QCOMPARE(frames.back(), std::size_t{150});
+    options.from = 30.0;
+    options.to = 40.0;
+    QVERIFY(seaway::studio::videoFrames(times, options).empty());
   }
 
   void cancelsALongRunWithoutFreezing() {
