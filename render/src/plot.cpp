@@ -12,6 +12,7 @@
 #include <vtkNew.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
+#include <vtkPlotPoints.h>
 #include <vtkRect.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -201,7 +202,18 @@ Image plotTimeHistories(const std::vector<PlotPanel>& panels, const PlotOptions&
   const float panelHeight = (static_cast<float>(height) - top) / static_cast<float>(n);
   // Fixed margins around each panel's axes, so that the time axes line up.
   const float left = 5.5f * f;
-  const float right = 1.5f * f;
+  // Room right of the axes for the legend (outside the data), sized by the longest label.
+  std::size_t longest = 0;
+  bool legends = false;
+  for (const PlotPanel& panel : panels) {
+    legends = legends || panel.series.size() > 1 || !panel.series.front().label.empty();
+    for (const PlotSeries& series : panel.series)
+      longest = std::max(longest, series.label.size());
+  }
+  const float legendWidth = legends ? std::min(0.45f * static_cast<float>(width),
+                                               (0.55f * static_cast<float>(longest) + 4.0f) * f)
+                                    : 0.0f;
+  const float right = 1.5f * f + legendWidth;
   const float below = 3.6f * f;
   const float above = 0.8f * f;
   std::vector<vtkSmartPointer<vtkTable>> tables;
@@ -213,13 +225,38 @@ Image plotTimeHistories(const std::vector<PlotPanel>& panels, const PlotOptions&
     chart->SetSize(vtkRectf(left, static_cast<float>(n - 1 - i) * panelHeight + below,
                             static_cast<float>(width) - left - right,
                             std::max(1.0f, panelHeight - below - above)));
-    chart->SetShowLegend(true);
+    chart->SetShowLegend(legends);
     chart->GetLegend()->GetLabelProperties()->SetFontSize(fontSize - 1);
+    chart->GetLegend()->SetInline(false);
+    // Placed by hand (VTK's alignments keep it over the data): right of the axes, its top at
+    // the panel's top, in the room kept for it.
+    chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::CUSTOM);
+    chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::CUSTOM);
+    // (The point is the legend's lower left corner: its top goes one line per entry above.)
+    const float legendHeight = (1.25f * static_cast<float>(panel.series.size()) + 0.6f) * f;
+    chart->GetLegend()->SetPoint(static_cast<float>(width) - right + 0.8f * f,
+                                 static_cast<float>(n - i) * panelHeight - above - legendHeight);
     styleAxis(chart->GetAxis(vtkAxis::LEFT), panel.yTitle, fontSize);
     styleAxis(chart->GetAxis(vtkAxis::BOTTOM), options.xTitle, fontSize);
     chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
     chart->GetAxis(vtkAxis::BOTTOM)->SetRange(t0, t1);
-    // The runs, one colour each.
+    // A constant panel (a calm-water heave, a fixed fin): a range about its value rather
+    // than VTK's degenerate one.
+    double ylo = std::numeric_limits<double>::infinity(), yhi = -ylo;
+    for (const PlotSeries& series : panel.series) {
+      for (double y : series.y) {
+        if (std::isfinite(y)) {
+          ylo = std::min(ylo, y);
+          yhi = std::max(yhi, y);
+        }
+      }
+    }
+    if (std::isfinite(ylo) && !(yhi - ylo > 1e-12 * std::max(1.0, std::abs(yhi)))) {
+      const double half = std::abs(ylo) > 10.0 ? 0.1 * std::abs(ylo) : 1.0;
+      chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+      chart->GetAxis(vtkAxis::LEFT)->SetRange(ylo - half, ylo + half);
+    }
+    // The runs, one colour each; past the palette, dashed, then dotted.
     for (std::size_t k = 0; k < panel.series.size(); ++k) {
       tables.push_back(seriesTable(panel.series[k]));
       vtkPlot* line = chart->AddPlot(vtkChart::LINE);
@@ -227,6 +264,13 @@ Image plotTimeHistories(const std::vector<PlotPanel>& panels, const PlotOptions&
       const auto& c = kPalette[k % kPalette.size()];
       line->SetColor(c[0], c[1], c[2], 255);
       line->SetWidth(std::max(1.5f, static_cast<float>(height) / 500.0f));
+      static const int dashes[] = {vtkPen::SOLID_LINE, vtkPen::DASH_LINE, vtkPen::DOT_LINE,
+                                   vtkPen::DASH_DOT_LINE};
+      line->GetPen()->SetLineType(dashes[(k / kPalette.size()) % 4]);
+      if (options.markers) {
+        if (auto* points = vtkPlotPoints::SafeDownCast(line))
+          points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+      }
       line->SetLabel(panel.series[k].label);
     }
     // The title above the top panel.

@@ -64,5 +64,69 @@ TEST(CliPlot, UnknownColumnOrMissingFileIsBadInput) {
   EXPECT_EQ(missing.status, 2) << missing.output;
 }
 
+// A run without one of the columns is left out of that panel (a tank's channel in a run
+// without the tank), --from/--to cut the rows, and a column no run has is bad input.
+TEST(CliPlot, ARunWithoutAColumnIsLeftOutOfThatPanel) {
+  const fs::path dir = writeRuns();
+  {
+    std::ofstream out(dir / "short.csv");
+    out << "time_s,roll_deg\n0,1\n1,2\n2,1.5\n";
+  }
+  const fs::path png = dir / "mixed.png";
+  const RunResult r = runCommand(std::string("env -u DISPLAY ") + SEAWAY_CLI + " plot " +
+                                 (dir / "run0.csv").string() + " " + (dir / "short.csv").string() +
+                                 " --columns roll_deg,pitch_deg --from 0.5 --to 15s --width 400" +
+                                 " --height 400 --png " + png.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(pngSize(png.string()), std::make_pair(400, 400));
+  const RunResult none = runCommand(std::string("env -u DISPLAY ") + SEAWAY_CLI + " plot " +
+                                    (dir / "short.csv").string() + " --columns pitch_deg --png " +
+                                    (dir / "none.png").string());
+  EXPECT_EQ(none.status, 2) << none.output;
+  EXPECT_NE(none.output.find("no run has the column 'pitch_deg'"), std::string::npos)
+      << none.output;
+  const RunResult empty = runCommand(
+      std::string("env -u DISPLAY ") + SEAWAY_CLI + " plot " + (dir / "short.csv").string() +
+      " --columns roll_deg --from 5 --to 9 --png " + (dir / "e.png").string());
+  EXPECT_EQ(empty.status, 2) << empty.output;
+}
+
+// A sweep plot: a metric against a grid key, one line per value of another key, from the table
+// seaway sweep writes (quoted grid values with units, an empty cell for a failed point).
+TEST(CliPlot, SweepMetricAgainstAKeyGroupedByAnother) {
+  const fs::path dir = writeRuns();
+  {
+    std::ofstream out(dir / "sweep.csv");
+    out << "waves.frequency,devices.0.mass_fraction,wave_frequency_rad_s,"
+           "encounter_frequency_rad_s,max_abs_roll_deg,stop_reason\n";
+    const char* fractions[] = {"0 %", "0.71 %"};
+    for (int f = 0; f < 2; ++f) {
+      for (int i = 0; i < 6; ++i) {
+        const double w = 0.40 + 0.04 * i;
+        out << "\"" << w << " rad/s\",\"" << fractions[f] << "\"," << w << "," << w << ",";
+        if (!(f == 1 && i == 3))
+          out << (f == 0 ? 20.0 : 8.0) / (1.0 + 50.0 * (w - 0.5) * (w - 0.5));
+        out << ",completed\n";
+      }
+    }
+  }
+  const fs::path png = dir / "sweep.png";
+  fs::remove(png);
+  const RunResult r = runCommand(std::string("env -u DISPLAY ") + SEAWAY_CLI + " plot " +
+                                 (dir / "sweep.csv").string() +
+                                 " --x waves.frequency --y max_abs_roll_deg"
+                                 " --group devices.0.mass_fraction --width 640 --height 400"
+                                 " --png " +
+                                 png.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("2 groups"), std::string::npos) << r.output;
+  EXPECT_EQ(pngSize(png.string()), std::make_pair(640, 400));
+  const RunResult bad = runCommand(
+      std::string("env -u DISPLAY ") + SEAWAY_CLI + " plot " + (dir / "sweep.csv").string() +
+      " --x ship.speed --y max_abs_roll_deg --png " + (dir / "b.png").string());
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("'--x'"), std::string::npos) << bad.output;
+}
+
 }  // namespace
 }  // namespace seaway::test

@@ -30,12 +30,17 @@ struct PlotOptions {
   Backend backend = Backend::kAuto;
   std::string title;
   std::string xTitle = "time (s)";
+  // Points marked on the lines (a sweep's grid points).
+  bool markers = false;
 };
 
 // "roll_deg" -> "roll (deg)", "u_m_s" -> "u (m/s)", "time_s" -> "time (s)"; a name without a
 // known unit suffix is returned with underscores as spaces.
 std::string axisTitleFromColumn(const std::string& column);
 
+// Each series is drawn in its own colour and, past the palette, its own dash pattern; the
+// legend stands right of the axes (outside the data); a constant series gets a vertical
+// range of +-1 (or +-10 %) about its value.
 // Draws the panels and reads the picture back. Throws InputError if there are no panels, a
 // series is empty or its t and y differ in length, or the size is not positive or above
 // 16384; BackendError if the backend cannot be used.
