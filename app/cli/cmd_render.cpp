@@ -2,6 +2,7 @@
 // sea, drawn off-screen (egl, osmesa or glx).
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -39,7 +40,8 @@ const char* kHelp =
     "with the hull coloured by the total pressure of the case's level (hydrostatic +\n"
     "Froude-Krylov on the instantaneous wetted surface, kPa) and the incident wave surface;\n"
     "a video shows the run from T0 to T1 (default the whole run) at F frames per second,\n"
-    "K simulated seconds per second of video (default 1).\n"
+    "K simulated seconds per second of video (default 1). Progress (simulated time, frames)\n"
+    "goes to stderr; --quiet keeps it quiet.\n"
     "With --hull: the hull coloured with the hydrostatic pressure -rho g z (kPa) in a flat\n"
     "sea; a video (.mp4, or .ogv) is a heel sweep between -A and +A.\n"
     "\n"
@@ -103,6 +105,7 @@ int renderCase(Args& args) {
   const int width = args.integer("width", 1280, 16, 16384);
   const int height = args.integer("height", 720, 16, 16384);
   const render::Backend backend = render::parseBackend(args.valueOr("backend", "auto"));
+  const bool quiet = args.flag("quiet");
   args.finish();
   if (!png && !video)
     throw InputError("nothing to write: give --png FILE or --mp4 FILE");
@@ -125,11 +128,26 @@ int renderCase(Args& args) {
     throw InputError("must be after --from", "", 0, "--to");
   auto runPtr = std::make_unique<dynamics::Run>(c);
   const double dt = c.simulation.dt;
-  // Steps the run to time t (whole steps); false when the run stopped early.
+  // Steps the run to time t (whole steps); false when the run stopped early. Progress goes to
+  // stderr twice a second (simulated time, and frames when writing a video).
+  auto lastReport = std::chrono::steady_clock::now();
+  long framesDone = -1, framesTotal = 0;
+  auto report = [&](bool force) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!quiet && (force || now - lastReport > std::chrono::milliseconds(500))) {
+      lastReport = now;
+      std::cerr << "seaway render: t = " << static_cast<long>(runPtr->state().t) << " / "
+                << duration << " s";
+      if (framesDone >= 0)
+        std::cerr << ", frame " << framesDone << " / " << framesTotal;
+      std::cerr << "\r" << std::flush;
+    }
+  };
   auto advanceTo = [&](double t) {
     while (runPtr->state().t < t - 0.5 * dt) {
       if (!runPtr->simulator().step(runPtr->state(), dt).ok)
         return false;
+      report(false);
     }
     return true;
   };
@@ -138,6 +156,10 @@ int renderCase(Args& args) {
   auto frame = [&]() { return framer.frame(*runPtr); };
   if (png) {
     const bool ok = advanceTo(tPicture);
+    if (!quiet && tPicture > 0.0) {
+      report(true);
+      std::cerr << "\n";
+    }
     render::Renderer renderer(render::RenderOptions{width, height, backend, true});
     renderer.renderToPng(frame(), *png);
     std::cout << "wrote " << *png << " at t = " << runPtr->state().t << " s"
@@ -151,12 +173,19 @@ int renderCase(Args& args) {
     writer.open(*video, width, height, fps, backend);
     const long frames = std::max(1L, std::lround((t1 - t0) * fps / speedup));
     long written = 0;
+    framesTotal = frames;
     for (long i = 0; i < frames; ++i) {
+      framesDone = i;
       if (!advanceTo(t0 + static_cast<double>(i) * speedup / fps))
         break;
       writer.addFrame(frame());
       ++written;
+      report(false);
     }
+    framesDone = written;
+    report(true);
+    if (!quiet)
+      std::cerr << "\n";
     const std::string used = render::backendName(writer.renderer().backend());
     writer.close();
     std::cout << "wrote " << *video << " (" << written << " frames, t = " << t0 << " to "
