@@ -245,6 +245,74 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <source>Cannot use this hull: %1</source>
         <translation>Dieser Rumpf ist nicht verwendbar: %1</translation>
     </message>
+    <message>
+        <source>[x, y, z]: the file&apos;s origin</source>
+        <translation>[x, y, z]: der Ursprung der Datei</translation>
+    </message>
+    <message>
+        <source>the point (in scaled file coordinates, metres) that becomes the body origin: midship on the centre plane at the design waterline</source>
+        <translation>der Punkt (in skalierten Dateikoordinaten, Meter), der zum Ursprung des Schiffs wird: mittschiffs in der Mittschiffsebene auf der Konstruktionswasserlinie</translation>
+    </message>
+    <message>
+        <source>Origin</source>
+        <translation>Ursprung</translation>
+    </message>
+    <message>
+        <source>estimated at the preview</source>
+        <translation>bei der Vorschau geschätzt</translation>
+    </message>
+    <message>
+        <source>height of the centre of gravity above the base line; the estimate gives GMt = 4 % of the beam: set the real loading</source>
+        <translation>Höhe des Schwerpunkts über der Basislinie; die Schätzung ergibt GMt = 4 % der Breite: den wirklichen Beladungszustand eintragen</translation>
+    </message>
+    <message>
+        <source>KG</source>
+        <translation>KG</translation>
+    </message>
+    <message>
+        <source>radii of gyration about x, y, z; estimated as 0.40 B, 0.25 L, 0.25 L</source>
+        <translation>Trägheitsradien um x, y, z; geschätzt als 0,40 B, 0,25 L, 0,25 L</translation>
+    </message>
+    <message>
+        <source>Radii of gyration</source>
+        <translation>Trägheitsradien</translation>
+    </message>
+    <message>
+        <source>Stability</source>
+        <translation>Stabilität</translation>
+    </message>
+    <message>
+        <source>GMt %1 m (KMt %2 m, BMt %3 m), Cb %4, displacement %5 t%6</source>
+        <translation>GMt %1 m (KMt %2 m, BMt %3 m), Cb %4, Verdrängung %5 t%6</translation>
+    </message>
+    <message>
+        <source>: unstable, lower KG</source>
+        <translation>: instabil, KG senken</translation>
+    </message>
+    <message>
+        <source>KG: %1</source>
+        <translation>KG: %1</translation>
+    </message>
+    <message>
+        <source>the mesh is open: %1 open edges in %2 loops (hydrostatics use the flux volume; a panel method needs the wetted part closed)</source>
+        <translation>das Netz ist offen: %1 offene Kanten in %2 Schleifen (die Hydrostatik nutzt das Flussvolumen; ein Panelverfahren braucht einen geschlossenen benetzten Teil)</translation>
+    </message>
+    <message>
+        <source>%1 edges are oriented inconsistently (seaway mesh convert --repair)</source>
+        <translation>%1 Kanten sind uneinheitlich orientiert (seaway mesh convert --repair)</translation>
+    </message>
+    <message>
+        <source>%1 non-manifold edges</source>
+        <translation>%1 nicht-mannigfaltige Kanten</translation>
+    </message>
+    <message>
+        <source>an opening of the mesh is under water (closure error %1 m2)</source>
+        <translation>eine Öffnung des Netzes liegt unter Wasser (Schließfehler %1 m2)</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::MainWindow</name>
@@ -735,6 +803,42 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     <message>
         <source>the time range holds no recorded frame</source>
         <translation>der Zeitbereich enthält kein aufgezeichnetes Bild</translation>
+    </message>
+    <message>
+        <source>Hull</source>
+        <translation>Rumpf</translation>
+    </message>
+    <message>
+        <source>The appendages and devices were placed on a hull %1 m long; the new one is %2 m. Rescale them (Froude similitude), remove them, or keep them as they are?</source>
+        <translation>Die Anhänge und Einrichtungen wurden an einem %1 m langen Rumpf angebracht; der neue ist %2 m lang. Skalieren (Froude-Ähnlichkeit), entfernen oder unverändert lassen?</translation>
+    </message>
+    <message>
+        <source>Rescale</source>
+        <translation>Skalieren</translation>
+    </message>
+    <message>
+        <source>Keep</source>
+        <translation>Behalten</translation>
+    </message>
+    <message>
+        <source>Hull: %1</source>
+        <translation>Rumpf: %1</translation>
+    </message>
+    <message>
+        <source>hydrodynamics.%1 is not a diagonal: not rescaled</source>
+        <translation>hydrodynamics.%1 ist keine Diagonale: nicht skaliert</translation>
+    </message>
+    <message>
+        <source>appendages and devices removed</source>
+        <translation>Anhänge und Einrichtungen entfernt</translation>
+    </message>
+    <message>
+        <source>appendages and devices rescaled</source>
+        <translation>Anhänge und Einrichtungen skaliert</translation>
+    </message>
+    <message>
+        <source>New hull (lambda = %1): %2</source>
+        <translation>Neuer Rumpf (Lambda = %1): %2</translation>
     </message>
 </context>
 <context>

@@ -28,18 +28,31 @@ class HullDialog : public QDialog {
   // {generate: ..., panels: ...}) and the draft (empty: the hull's own waterline).
   QString hullYaml() const;
   QString draft() const;
+  // The loading the dialog proposes (estimated from standard ratios, edited by the user): KG
+  // above the base line, the radii of gyration about x, y, z, and the mass (the displacement at
+  // the draft). Empty before a preview.
+  QString kg() const;
+  QString gyradius() const;
+  QString mass() const;
+  // The new hull's waterline length (m) at the draft, 0 before a preview.
+  double waterlineLength() const { return m_length; }
+  // Warnings about the mesh (open, inconsistent), empty when none.
+  QString meshWarnings() const { return m_warnings; }
   // Computes the preview; false with the reason shown when the hull cannot be loaded.
   bool preview();
   QString previewText() const;
   SceneView* previewView() const { return m_view; }
 
   // Inputs (also for tests).
-  void setFile(const QString& path, const QString& scale, const QString& axes);
+  void setFile(const QString& path, const QString& scale, const QString& axes,
+               const QString& origin = QString());
   void setGenerator(const QString& spec);
   void setDraft(const QString& draft);
+  void setKg(const QString& kg);
 
  private:
   void browse();
+  void updateStability();
 
   QString m_folder;
   QRadioButton* m_importButton = nullptr;
@@ -47,10 +60,18 @@ class HullDialog : public QDialog {
   QLineEdit* m_file = nullptr;
   QLineEdit* m_scale = nullptr;
   QComboBox* m_axes = nullptr;
+  QLineEdit* m_origin = nullptr;
   QComboBox* m_generator = nullptr;
   QLineEdit* m_panels = nullptr;
   QLineEdit* m_draft = nullptr;
+  QLineEdit* m_kg = nullptr;
+  QLineEdit* m_gyradius = nullptr;
+  QLabel* m_stability = nullptr;
   QLabel* m_preview = nullptr;
+  // From the last preview: KB + BMt above the base line, beam, Cb, displacement (t).
+  double m_kmt = 0.0, m_bmt = 0.0, m_beam = 0.0, m_cb = 0.0, m_mass = 0.0, m_length = 0.0;
+  bool m_previewed = false;
+  QString m_warnings;
   SceneView* m_view = nullptr;
 };
 

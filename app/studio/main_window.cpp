@@ -25,6 +25,7 @@
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QProgressDialog>
+#include <QPushButton>
 #include <QSaveFile>
 #include <QSettings>
 #include <QSlider>
@@ -38,6 +39,9 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <cmath>
 #include <exception>
+#include <iomanip>
+#include <sstream>
+#include <tuple>
 
 #include "hull_dialog.h"
 #include "plot_panel.h"
@@ -48,6 +52,7 @@
 #include "seaway/render/renderer.h"
 #include "seaway/render/video_writer.h"
 #include "seaway/scene/run_frames.h"
+#include "seaway/units.h"
 
 namespace seaway::studio {
 
@@ -629,8 +634,138 @@ void MainWindow::editHull() {
     dialog.setGenerator(hullValue(QStringLiteral("generate"), QString()));
   }
   dialog.setDraft(m_doc.value({QStringLiteral("ship"), QStringLiteral("draft")}));
-  if (dialog.exec() == QDialog::Accepted)
-    applyHull(dialog.hullYaml(), dialog.draft());
+  dialog.setKg(m_doc.value({QStringLiteral("ship"), QStringLiteral("kg")}));
+  if (dialog.exec() != QDialog::Accepted)
+    return;
+  // Appendages and devices sized for the old hull: rescale, remove or keep them.
+  HullChange change = HullChange::kKeep;
+  const double oldLength = m_preview ? m_preview->length : 0.0;
+  const bool fitted = m_doc.node({QStringLiteral("appendages")}).size() +
+                          m_doc.node({QStringLiteral("devices")}).size() >
+                      0;
+  if (fitted && oldLength > 0.0 && std::abs(dialog.waterlineLength() / oldLength - 1.0) > 0.05) {
+    QMessageBox box(QMessageBox::Question, tr("Hull"),
+                    tr("The appendages and devices were placed on a hull %1 m long; the new "
+                       "one is %2 m. Rescale them (Froude similitude), remove them, or keep "
+                       "them as they are?")
+                        .arg(oldLength, 0, 'f', 1)
+                        .arg(dialog.waterlineLength(), 0, 'f', 1),
+                    QMessageBox::NoButton, this);
+    QPushButton* rescale = box.addButton(tr("Rescale"), QMessageBox::AcceptRole);
+    QPushButton* remove = box.addButton(tr("Remove"), QMessageBox::DestructiveRole);
+    box.addButton(tr("Keep"), QMessageBox::RejectRole);
+    box.exec();
+    change = box.clickedButton() == rescale  ? HullChange::kRescale
+             : box.clickedButton() == remove ? HullChange::kRemove
+                                             : HullChange::kKeep;
+  }
+  if (!dialog.meshWarnings().isEmpty())
+    appendLog(tr("Hull: %1").arg(dialog.meshWarnings()));
+  applyImportedHull(dialog.hullYaml(), dialog.draft(), dialog.kg(), dialog.gyradius(),
+                    dialog.mass(), dialog.waterlineLength(), change);
+}
+
+namespace {
+
+// A scalar of the case scaled by a factor: a quantity with a unit keeps its kind ("3 m" x 2 ->
+// "6 m"); a bare number is scaled as SI.
+void scaleScalar(YAML::Node node, Quantity kind, double factor, const char* unit) {
+  if (!node.IsDefined() || !node.IsScalar())
+    return;
+  const double v = parseQuantity(node.Scalar(), kind);
+  std::ostringstream out;
+  out << std::setprecision(6) << v * factor;
+  if (unit && *unit)
+    out << ' ' << unit;
+  node = out.str();
+}
+
+void scaleList(YAML::Node node, Quantity kind, double factor, const char* unit) {
+  if (!node.IsDefined() || !node.IsSequence())
+    return;
+  for (std::size_t i = 0; i < node.size(); ++i)
+    scaleScalar(node[i], kind, factor, unit);
+}
+
+}  // namespace
+
+bool MainWindow::applyImportedHull(const QString& hullYaml, const QString& draft, const QString& kg,
+                                   const QString& gyradius, const QString& mass, double newLength,
+                                   HullChange change) {
+  try {
+    YAML::Node root = YAML::Load(m_doc.text().toStdString());
+    YAML::Node ship = root["ship"];
+    ship["hull"] = YAML::Load(hullYaml.toStdString());
+    if (!draft.isEmpty())
+      ship["draft"] = draft.toStdString();
+    if (!kg.isEmpty()) {
+      ship["kg"] = kg.toStdString();
+      ship.remove("cog");
+      ship.remove("lcg");
+    }
+    if (!gyradius.isEmpty())
+      ship["gyradius"] = YAML::Load(gyradius.toStdString());
+    if (!mass.isEmpty() && ship["mass"].IsDefined())
+      ship["mass"] = mass.toStdString();
+    const double oldLength = m_preview ? m_preview->length : 0.0;
+    const double lambda = oldLength > 0.0 && newLength > 0.0 ? newLength / oldLength : 1.0;
+    QStringList done;
+    if (std::abs(lambda - 1.0) > 1e-6) {
+      // Constant added mass and damping about the body origin, by Froude similitude: masses
+      // lambda^3 and inertias lambda^5; damping forces per velocity lambda^2.5 and moments per
+      // angular rate lambda^4.5; quadratic roll damping (moment per rate squared) lambda^5.
+      YAML::Node hydro = root["hydrodynamics"];
+      if (hydro.IsMap()) {
+        for (const auto& [key, translation, rotation] :
+             {std::tuple{"added_mass", 3.0, 5.0}, std::tuple{"damping", 2.5, 4.5}}) {
+          YAML::Node d = hydro[key];
+          if (d.IsMap() && d["diagonal"].IsSequence() && d["diagonal"].size() == 6) {
+            for (std::size_t i = 0; i < 6; ++i)
+              scaleScalar(d["diagonal"][i], Quantity::kDimensionless,
+                          std::pow(lambda, i < 3 ? translation : rotation), "");
+            done << QString::fromLatin1(key);
+          } else if (d.IsDefined()) {
+            appendLog(tr("hydrodynamics.%1 is not a diagonal: not rescaled").arg(key));
+          }
+        }
+      }
+      YAML::Node roll = root["damping"]["roll"];
+      if (roll.IsMap() && roll["quadratic"].IsScalar()) {
+        scaleScalar(roll["quadratic"], Quantity::kDimensionless, std::pow(lambda, 5.0), "");
+        done << QStringLiteral("damping.roll.quadratic");
+      }
+    }
+    if (change == HullChange::kRemove) {
+      root.remove("appendages");
+      root.remove("devices");
+      if (root["control"].IsMap() && root["control"]["roll_stabiliser"].IsMap())
+        root["control"]["roll_stabiliser"]["mode"] = "no_fins";
+      done << tr("appendages and devices removed");
+    } else if (change == HullChange::kRescale) {
+      for (const char* list : {"appendages", "devices"}) {
+        YAML::Node items = root[list];
+        if (!items.IsSequence())
+          continue;
+        for (std::size_t i = 0; i < items.size(); ++i) {
+          YAML::Node item = items[i];
+          scaleList(item["position"], Quantity::kLength, lambda, "m");
+          for (const char* key : {"span", "root_chord", "tip_chord", "centre_distance",
+                                  "reservoir_width", "fill_height", "duct_height", "stroke"})
+            scaleScalar(item[key], Quantity::kLength, lambda, "m");
+          for (const char* key : {"natural_period", "tuning_period"})
+            scaleScalar(item[key], Quantity::kTime, std::sqrt(lambda), "s");
+        }
+      }
+      done << tr("appendages and devices rescaled");
+    }
+    if (!done.isEmpty())
+      appendLog(tr("New hull (lambda = %1): %2").arg(lambda, 0, 'f', 3).arg(done.join(", ")));
+    m_cameraReset = true;
+    return m_doc.replaceText(emitYaml(root), tr("Change the hull"));
+  } catch (const std::exception& e) {
+    appendLog(QString::fromStdString(e.what()));
+    return false;
+  }
 }
 
 bool MainWindow::applyHull(const QString& hullYaml, const QString& draft) {

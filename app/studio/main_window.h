@@ -141,6 +141,17 @@ class MainWindow : public QMainWindow {
   void beginPlacement(Placement what);
   // Sets ship.hull (YAML) and, when given, ship.draft, as one undoable step.
   bool applyHull(const QString& hullYaml, const QString& draft);
+  // What happens to the appendages and devices of the old hull when a hull of another size
+  // comes in: kept as they are, rescaled by Froude similitude (lengths x lambda, periods x
+  // sqrt lambda, lambda = new / old waterline length), or removed.
+  enum class HullChange { kKeep, kRescale, kRemove };
+  // The import wizard's result as one undoable step: the hull and draft, the loading (KG, radii
+  // of gyration, mass: the displacement at the draft; an explicit cog and lcg go), the
+  // constant added mass and damping rescaled by Froude similitude to the new length, and the
+  // appendages and devices as `change` says.
+  bool applyImportedHull(const QString& hullYaml, const QString& draft, const QString& kg,
+                         const QString& gyradius, const QString& mass, double newLength,
+                         HullChange change);
 
   // The pose of the ship the 3D view shows (the preview's equilibrium, a played-back or a
   // live frame): a pick on the hull is turned into body coordinates with it.

@@ -600,6 +600,43 @@ class GuiTest : public QObject {
     QCOMPARE(table->item(t, MainWindow::kRunColumn)->text(), QStringLiteral("passive tank"));
   }
 
+  // The import wizard: the KCS model (millimetres, 1:37.89, origin midship) replaces the S175
+  // of the fins case. The dialog estimates KG (GMt 4 % of B) and the radii of gyration, warns
+  // that the mesh is open, and the case it gives runs (the S175's KG had made GMt -9.1 m), with
+  // the fins and the added mass rescaled to the KCS's length.
+  void importsTheKcsModelIntoARunnableCase() {
+    MainWindow& w = *m_window;
+    auto* doc = w.document();
+    QVERIFY(w.openCase(samplePath(QStringLiteral("stabilisers_s175_fins.yaml"))));
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(w.shownPose()[2]) < 5.0 && w.sceneView()->hasScene(), 30000);
+    QTest::qWait(500);
+    seaway::studio::HullDialog dialog(QFileInfo(doc->path()).absolutePath(), m_window.get());
+    dialog.setFile(QStringLiteral(SEAWAY_SOURCE_DIR "/resources/hulls/kcs_model_mm.stl"),
+                   QStringLiteral("0.03789"), QStringLiteral("x,y,z"),
+                   QStringLiteral("[115 m, 0 m, 0 m]"));
+    QVERIFY2(dialog.preview(), qPrintable(dialog.previewText()));
+    QVERIFY2(dialog.meshWarnings().contains(QStringLiteral("open")),
+             qPrintable(dialog.meshWarnings()));
+    QVERIFY(!dialog.kg().isEmpty() && !dialog.gyradius().isEmpty());
+    QVERIFY2(dialog.waterlineLength() > 225.0 && dialog.waterlineLength() < 245.0,
+             qPrintable(QString::number(dialog.waterlineLength())));
+    const QString finSpanBefore = doc->value({"appendages", "0", "span"});
+    QVERIFY(w.applyImportedHull(dialog.hullYaml(), dialog.draft(), dialog.kg(), dialog.gyradius(),
+                                dialog.mass(), dialog.waterlineLength(),
+                                MainWindow::HullChange::kRescale));
+    QVERIFY2(doc->validate().isEmpty(), qPrintable(doc->validate()));
+    QVERIFY(doc->value({"appendages", "0", "span"}) != finSpanBefore);
+    const seaway::Case c = seaway::parseCase(doc->text().toStdString(), doc->path().toStdString(),
+                                             {"simulation.duration=10 s"});
+    seaway::dynamics::Run run(c);
+    QVERIFY2(run.built().gmt > 0.5, qPrintable(QString::number(run.built().gmt)));
+    seaway::dynamics::MemoryRecorder recorder;
+    const auto summary = run.execute(recorder);
+    QVERIFY2(summary.reason == seaway::dynamics::StopReason::kCompleted, summary.message.c_str());
+    doc->undoStack()->undo();
+    QCOMPARE(doc->value({"appendages", "0", "span"}), finSpanBefore);
+  }
+
   void speaksGerman() {
     // The same window with the German translation: every menu entry is translated.
     QTranslator german;
