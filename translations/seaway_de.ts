@@ -840,6 +840,14 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <source>New hull (lambda = %1): %2</source>
         <translation>Neuer Rumpf (Lambda = %1): %2</translation>
     </message>
+    <message>
+        <source>The 3D view cannot show this case: %1</source>
+        <translation>Die 3D-Ansicht kann diesen Fall nicht zeigen: %1</translation>
+    </message>
+    <message>
+        <source>Preview: %1</source>
+        <translation>Vorschau: %1</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::PlotPanel</name>

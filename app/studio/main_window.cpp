@@ -145,7 +145,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     // while the file was read) used to take the reset, and the opened case was then shown
     // through the camera fitted to the other hull (0.28 of the view differed from the
     // renderer's picture; on a machine where that preview finished first, all was well).
-    if (preview && preview->text == m_doc.text()) {
+    if (preview && preview->text == m_doc.text() && !preview->error.isEmpty()) {
+      m_status->setText(tr("The 3D view cannot show this case: %1").arg(preview->error));
+      appendLog(tr("Preview: %1").arg(preview->error));
+    } else if (preview && preview->text == m_doc.text()) {
       m_preview = preview;
       m_previewEta = preview->eta;
       m_shownEta = preview->eta;
@@ -498,8 +501,13 @@ void MainWindow::refreshPreview() {
         }
       }
       return preview;
-    } catch (const std::exception&) {
-      return nullptr;
+    } catch (const std::exception& e) {
+      // A case the parser takes but whose model cannot be built (a hull that does not float,
+      // a mesh assimp refuses): said in the status bar, not a silent old scene.
+      auto failed = std::make_shared<CasePreview>();
+      failed->text = text;
+      failed->error = QString::fromStdString(e.what());
+      return failed;
     }
   }));
 }

@@ -40,7 +40,8 @@ class SceneView;
 
 // The 3D preview of a case: its scene at the start and the ship's pose there (for picking).
 struct CasePreview {
-  QString text;  // the case text it was built from
+  QString text;   // the case text it was built from
+  QString error;  // why the model could not be built (then nothing else is set)
   scene::Scene scene;
   Vec6 eta = Vec6::Zero();
   // The hull's main dimensions at its equilibrium (wetted length, beam and draft, body z of

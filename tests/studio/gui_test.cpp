@@ -637,6 +637,20 @@ class GuiTest : public QObject {
     QCOMPARE(doc->value({"appendages", "0", "span"}), finSpanBefore);
   }
 
+  // A case the parser takes but whose model cannot be built (here a ship far heavier than the
+  // hull can float) is an error in the status bar and the log, not the old scene in silence.
+  void saysWhenTheViewCannotShowTheCase() {
+    MainWindow& w = *m_window;
+    auto* doc = w.document();
+    QVERIFY(w.openCase(samplePath(QStringLiteral("s175_roll_decay.yaml"))));
+    QVERIFY(doc->setValue({"ship", "mass"}, QStringLiteral("5e6 t")));
+    if (!doc->validate().isEmpty())
+      QSKIP("the parser refuses the mass already");
+    QTRY_VERIFY_WITH_TIMEOUT(w.statusText().contains(QStringLiteral("cannot show")), 30000);
+    QVERIFY(w.logText().contains(QStringLiteral("Preview:")));
+    doc->undoStack()->undo();
+  }
+
   void speaksGerman() {
     // The same window with the German translation: every menu entry is translated.
     QTranslator german;
