@@ -17,7 +17,11 @@
 #pragma GCC optimize("fp-contract=fast")
 #endif
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+// Not under the sanitizers: the clones' ifunc resolver runs while the dynamic loader relocates
+// the program, before a sanitizer's runtime is up, and its instrumented entry crashed every
+// ThreadSanitizer binary at start-up (bootstrap.sh tsan).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
 #define SEAWAY_WAVE_CLONES \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
