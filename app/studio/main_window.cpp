@@ -791,6 +791,14 @@ bool MainWindow::applyHull(const QString& hullYaml, const QString& draft) {
 }
 
 bool MainWindow::startRun() {
+  return launchRun(false);
+}
+
+bool MainWindow::startBaselineRun() {
+  return launchRun(true);
+}
+
+bool MainWindow::launchRun(bool baseline) {
   const QString verdict = m_doc.validate();
   if (!verdict.isEmpty()) {
     appendLog(tr("The case is not valid: %1").arg(verdict));
@@ -799,13 +807,15 @@ bool MainWindow::startRun() {
   if (m_runner.busy())
     return false;
   const QString name = m_doc.value({QStringLiteral("name")});
-  const QString label = tr("Run %1 (%2)").arg(++m_runCount).arg(name);
+  const QString label = baseline
+                            ? tr("Baseline %1 (%2, stabilisers off)").arg(++m_runCount).arg(name)
+                            : tr("Run %1 (%2)").arg(++m_runCount).arg(name);
   const QString path = m_doc.path().isEmpty()
                            ? QDir::current().filePath(QStringLiteral("untitled.yaml"))
                            : m_doc.path();
-  if (!m_runner.start(m_doc.text(), path, label))
+  if (!m_runner.start(baseline ? baselineText(m_doc.text()) : m_doc.text(), path, label))
     return false;
-  m_pendingBaseline = false;
+  m_pendingBaseline = baseline;
   m_runAction->setEnabled(false);
   m_cancelAction->setEnabled(true);
   m_progress->setValue(0);
@@ -822,33 +832,7 @@ QString MainWindow::baselineText(const QString& caseText) {
   if (control.IsMap() && control["roll_stabiliser"].IsMap())
     control["roll_stabiliser"]["mode"] = "no_fins";
   root.remove("devices");
-  YAML::Emitter out;
-  out << root;
-  return QString::fromUtf8(out.c_str());
-}
-
-bool MainWindow::startBaselineRun() {
-  const QString verdict = m_doc.validate();
-  if (!verdict.isEmpty()) {
-    appendLog(tr("The case is not valid: %1").arg(verdict));
-    return false;
-  }
-  if (m_runner.busy())
-    return false;
-  const QString name = m_doc.value({QStringLiteral("name")});
-  const QString label = tr("Baseline %1 (%2, stabilisers off)").arg(++m_runCount).arg(name);
-  const QString path = m_doc.path().isEmpty()
-                           ? QDir::current().filePath(QStringLiteral("untitled.yaml"))
-                           : m_doc.path();
-  if (!m_runner.start(baselineText(m_doc.text()), path, label))
-    return false;
-  m_pendingBaseline = true;
-  m_runAction->setEnabled(false);
-  m_cancelAction->setEnabled(true);
-  m_progress->setValue(0);
-  m_progress->setVisible(true);
-  appendLog(tr("%1 started").arg(label));
-  return true;
+  return emitYaml(root);
 }
 
 void MainWindow::cancelRun() {

@@ -180,6 +180,7 @@ class MainWindow : public QMainWindow {
   void addRecent(const QString& path);
   void onDocumentChanged();
   void refreshPreview();
+  bool launchRun(bool baseline);
   void onRunStarted(const QStringList& columns, double duration);
   void onRunFinished(const RunResultPtr& result);
   void updateRunList();
