@@ -578,7 +578,13 @@ RollDecayFit fitRollDecay(const RollRecord& record, const RollDecayFitOptions& o
 
   Eigen::VectorXd res;
   if (!residuals(record, theta, layout, res)) {
-    throw Error("roll decay fit: the starting estimate diverges");
+    // The model started from the record's own peaks does not follow the record (found by
+    // fuzz_roll_record: a damaged decay whose log decrements give a growing solution): the
+    // record is not a free decay this model can fit, which is bad input, not a failed run.
+    throw InputError(
+        "cannot fit a free decay to this record: the estimate from its peaks "
+        "diverges (is it a free roll decay from one release?)",
+        record.source, 0, "roll");
   }
   double cost = res.squaredNorm();
   double lambda = 1e-3;

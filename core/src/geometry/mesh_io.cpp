@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -141,25 +142,40 @@ void checkTextCoordinates(const std::string& path, const std::string& ext) {
   }
 }
 
-// A PLY header as the format defines it (Turk, "The PLY polygon file format", 1994): "ply",
-// one "format ascii|binary_little_endian|binary_big_endian 1.0", then "comment", "obj_info",
-// "element NAME COUNT" and "property TYPE NAME" / "property list TYPE TYPE NAME" lines, ended by
-// "end_header". Assimp's PLY reader loops forever on some damaged headers (a header cut off
-// inside a line, a second "ply"), so the header is checked here first; the message names the
-// line.
-void checkPlyHeader(const std::string& path) {
-  static const std::set<std::string> types = {
-      "char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
-      "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+// A PLY file as the format defines it (Turk, "The PLY polygon file format", 1994), checked
+// before assimp reads it. The header: "ply", one "format ascii|binary_little_endian|
+// binary_big_endian 1.0", then "comment", "obj_info", "element NAME COUNT" and "property TYPE
+// NAME" / "property list TYPE TYPE NAME" lines, ended by "end_header". The body: for ASCII,
+// each element's COUNT rows with one number per property (a list: its length, then that many
+// numbers, at most 64 for a face); for binary, at least the bytes the counts need. Assimp's
+// PLY reader looped forever on a damaged header (a line cut off after a second "ply") and
+// took 9.7 GB and more than a minute on a 5.9 kB ASCII file with damaged face rows; both were
+// found by fuzz_mesh_ply. Messages name the line.
+void checkPly(const std::string& path, std::uintmax_t fileSize) {
+  static const std::map<std::string, int> sizes = {
+      {"char", 1},  {"uchar", 1},  {"short", 2},   {"ushort", 2}, {"int", 4},   {"uint", 4},
+      {"float", 4}, {"double", 8}, {"int8", 1},    {"uint8", 1},  {"int16", 2}, {"uint16", 2},
+      {"int32", 4}, {"uint32", 4}, {"float32", 4}, {"float64", 8}};
+  struct Property {
+    bool list = false;
+    int countBytes = 0, itemBytes = 0;
+  };
+  struct Element {
+    std::string name;
+    std::uintmax_t count = 0;
+    std::vector<Property> properties;
+  };
   std::ifstream in(path, std::ios::binary);
   std::string line;
   int lineNo = 0;
-  bool format = false, element = false;
+  std::string format;
+  std::vector<Element> elements;
   std::size_t bytes = 0;
   auto bad = [&](const std::string& what) {
-    throw InputError("not a PLY header: " + what, path, lineNo);
+    throw InputError("not a PLY file: " + what, path, lineNo);
   };
-  while (std::getline(in, line)) {
+  bool ended = false;
+  while (!ended && std::getline(in, line)) {
     ++lineNo;
     bytes += line.size() + 1;
     if (bytes > (1u << 20))
@@ -177,40 +193,111 @@ void checkPlyHeader(const std::string& path) {
     if (word == "comment" || word == "obj_info")
       continue;
     if (word == "end_header") {
-      if (!format)
+      if (format.empty())
         bad("no 'format' line before end_header");
-      return;
-    }
-    if (word == "format") {
+      ended = true;
+    } else if (word == "format") {
       std::string kind, version;
-      if (format || !(tokens >> kind >> version) ||
+      if (!format.empty() || !(tokens >> kind >> version) ||
           (kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian"))
         bad("'format' must come once, as 'format ascii 1.0' (or binary_little_endian, "
             "binary_big_endian)");
-      format = true;
+      format = kind;
     } else if (word == "element") {
       std::string name, count;
-      if (!(tokens >> name >> count) || count.find_first_not_of("0123456789") != std::string::npos)
+      if (!(tokens >> name >> count) || count.empty() || count.size() > 12 ||
+          count.find_first_not_of("0123456789") != std::string::npos)
         bad("expected 'element NAME COUNT'");
-      element = true;
+      elements.push_back({name, std::stoull(count), {}});
+      // Every row takes at least one byte per property (two in ASCII): a count the file
+      // cannot hold is refused before anything is allocated for it.
+      if (elements.back().count > fileSize)
+        bad("element '" + name + "' has " + count + " rows, more than the file has bytes");
     } else if (word == "property") {
       std::string type, name;
-      if (!element || !(tokens >> type))
+      if (elements.empty() || !(tokens >> type))
         bad("a 'property' line outside an element");
+      Property p;
       if (type == "list") {
         std::string countType, itemType;
-        if (!(tokens >> countType >> itemType >> name) || !types.count(countType) ||
-            !types.count(itemType))
+        if (!(tokens >> countType >> itemType >> name) || !sizes.count(countType) ||
+            !sizes.count(itemType))
           bad("expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
-      } else if (!types.count(type) || !(tokens >> name)) {
+        p.list = true;
+        p.countBytes = sizes.at(countType);
+        p.itemBytes = sizes.at(itemType);
+      } else if (!sizes.count(type) || !(tokens >> name)) {
         bad("expected 'property TYPE NAME' with a PLY type (float, double, int, uchar, ...)");
+      } else {
+        p.itemBytes = sizes.at(type);
       }
+      elements.back().properties.push_back(p);
     } else {
       bad("unknown header line '" + line.substr(0, 40) + "'");
     }
   }
-  ++lineNo;
-  bad("the file ends before end_header");
+  if (!ended) {
+    ++lineNo;
+    bad("the file ends before end_header");
+  }
+  if (format != "ascii") {
+    // Binary: at least the fixed part of every row (a list counts its length field only).
+    std::uintmax_t need = 0;
+    for (const Element& e : elements) {
+      std::uintmax_t row = 0;
+      for (const Property& p : e.properties)
+        row += p.list ? static_cast<std::uintmax_t>(p.countBytes) : p.itemBytes;
+      need += row * e.count;
+    }
+    if (bytes + need > fileSize)
+      bad("the file has " + std::to_string(fileSize - bytes) +
+          " bytes after its header, fewer "
+          "than the " +
+          std::to_string(need) + " its element counts need");
+    return;
+  }
+  // ASCII: the rows, one per line, each with as many numbers as its properties ask for.
+  for (const Element& e : elements) {
+    for (std::uintmax_t row = 0; row < e.count; ++row) {
+      do {
+        if (!std::getline(in, line)) {
+          ++lineNo;
+          bad("the file ends in row " + std::to_string(row + 1) + " of the " +
+              std::to_string(e.count) + " " + e.name + " rows the header announces");
+        }
+        ++lineNo;
+        if (!line.empty() && line.back() == '\r')
+          line.pop_back();
+      } while (line.find_first_not_of(" \t") == std::string::npos);
+      std::istringstream tokens(line);
+      std::size_t found = 0;
+      for (const Property& p : e.properties) {
+        std::string token;
+        if (!(tokens >> token))
+          bad("too few values in this " + e.name + " row");
+        char* end = nullptr;
+        const double v = std::strtod(token.c_str(), &end);
+        if (end != token.c_str() + token.size())
+          bad("'" + token.substr(0, 20) + "' is not a number");
+        ++found;
+        if (!p.list)
+          continue;
+        if (!(v >= 0.0 && v <= 64.0) || v != std::floor(v))
+          bad("a list length must be a whole number from 0 to 64, not '" + token + "'");
+        for (int k = 0; k < static_cast<int>(v); ++k) {
+          if (!(tokens >> token))
+            bad("the list is shorter than its length " + std::to_string(static_cast<int>(v)));
+          std::strtod(token.c_str(), &end);
+          if (end != token.c_str() + token.size())
+            bad("'" + token.substr(0, 20) + "' is not a number");
+        }
+      }
+      std::string extra;
+      if (tokens >> extra)
+        bad("more values than the " + std::to_string(found) + " properties of this " + e.name +
+            " row");
+    }
+  }
 }
 
 // True when no coordinate is NaN or Inf.
@@ -332,7 +419,7 @@ Mesh importMesh(const std::string& path, const ImportOptions& options) {
   if (ext == ".stl")
     checkStl(path, size);
   if (ext == ".ply")
-    checkPlyHeader(path);
+    checkPly(path, size);
   if (ext == ".stl" || ext == ".obj" || ext == ".ply")
     checkTextCoordinates(path, ext);
 

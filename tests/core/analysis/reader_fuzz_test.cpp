@@ -5,12 +5,14 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
 
 #include "seaway/analysis/roll_decay.h"
 #include "seaway/analysis/sweep.h"
+#include "seaway/error.h"
 #include "seaway_test.h"
 #include "text_fuzz.h"
 
@@ -75,6 +77,22 @@ TEST_F(SweepFuzz, AKeyThatIsAListIsAnInputError) {
       EXPECT_EQ(e.line(), 3) << text;
       EXPECT_NE(std::string(e.what()).find("plain name"), std::string::npos) << e.what();
     }
+  }
+}
+
+// Found by fuzz_roll_record (packaging/fuzz.sh; tests/data/README.md): a record whose estimate
+// from its peaks diverges threw a plain Error from the fit (exit 1, as if a run had failed);
+// it is a record this model cannot fit, an InputError naming the file.
+TEST(ReaderFuzz, ARecordTheFitCannotStartFromIsAnInputError) {
+  const std::string path = test::dataPath("fuzz/roll_record_diverging_estimate.csv");
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(in) << path;
+  try {
+    const RollRecord r = parseRollRecord(in, path);
+    (void)fitRollDecay(r);
+    SUCCEED() << "fitted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path) << e.what();
   }
 }
 

@@ -176,6 +176,12 @@ TEST_F(MeshIo, BadFilesAreInputErrorsNamingTheFile) {
       importError(write("inf.stl", binaryStl({0, 0, 0, 1, 0, 0, 0, inf, 0}))).find("NaN or Inf"),
       std::string::npos);
   // Text formats: the line of the bad coordinate is named.
+  // Also found by fuzz_mesh_ply: a 5.9 kB ASCII PLY with damaged face rows (a list length of
+  // 110066472744, rows of two values) took assimp 9.7 GB and more than a minute; its rows are
+  // now checked against the header first (tests/data/README.md).
+  EXPECT_NE(importError(test::dataPath("fuzz/ply_damaged_face_rows.ply")).find("not a PLY file"),
+            std::string::npos)
+      << importError(test::dataPath("fuzz/ply_damaged_face_rows.ply"));
   for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
            {"nan.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n"},
            {"inf.ply",
@@ -194,7 +200,7 @@ TEST_F(MeshIo, BadFilesAreInputErrorsNamingTheFile) {
             std::string::npos);
   EXPECT_NE(importError(write("none.stl", "solid x\nendsolid x\n")).find("no faces"),
             std::string::npos);
-  EXPECT_NE(importError(write("junk.ply", "this is not a ply file\n")).find("not a PLY header"),
+  EXPECT_NE(importError(write("junk.ply", "this is not a ply file\n")).find("not a PLY file"),
             std::string::npos);
   // A face naming a vertex the file does not have, and a truncated ASCII PLY: assimp crashed
   // (SIGSEGV in its vertex joining) on the first; both are refused before any processing.
@@ -216,7 +222,7 @@ TEST_F(MeshIo, BadFilesAreInputErrorsNamingTheFile) {
       "property double y\nproperty double z\nelement face 118\n"
       "property list uchar int vertex_indices\nply\nformat ascii 1.0\ncomment seaway mesh\n"
       "element vertex 116\npropertend_heady d";
-  EXPECT_NE(importError(write("hang.ply", hang)).find(path("hang.ply") + ":10: not a PLY header"),
+  EXPECT_NE(importError(write("hang.ply", hang)).find(path("hang.ply") + ":10: not a PLY file"),
             std::string::npos)
       << importError(path("hang.ply"));
   for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
@@ -225,7 +231,7 @@ TEST_F(MeshIo, BadFilesAreInputErrorsNamingTheFile) {
            {"badtype.ply",
             "ply\nformat ascii 1.0\nelement vertex 3\nproperty real x\n"
             "end_header\n"}}) {
-    EXPECT_NE(importError(write(name, text)).find("not a PLY header"), std::string::npos)
+    EXPECT_NE(importError(write(name, text)).find("not a PLY file"), std::string::npos)
         << importError(path(name));
   }
   const std::string objIndex =
