@@ -35,10 +35,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y "${missing[@]}"
 fi
 
+mkdir -p "$fbuild"
 CC=clang CXX=clang++ cmake -S "$top" -B "$fbuild" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DSEAWAY_BUILD_FUZZ=ON -DSEAWAY_BUILD_TESTS=OFF -DSEAWAY_BUILD_RENDER=OFF \
-  -DSEAWAY_BUILD_STUDIO=OFF -DSEAWAY_BUILD_BENCH=OFF >"$fbuild.cmake.log" 2>&1 ||
-  { cat "$fbuild.cmake.log"; exit 1; }
+  -DSEAWAY_BUILD_STUDIO=OFF -DSEAWAY_BUILD_BENCH=OFF >"$fbuild/configure.log" 2>&1 ||
+  { cat "$fbuild/configure.log"; exit 1; }
 cmake --build "$fbuild" -j "$jobs" --target seaway "${targets[@]}"
 
 # Seed corpora from the sample files.
