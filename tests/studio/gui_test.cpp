@@ -598,6 +598,12 @@ class GuiTest : public QObject {
     w.runList()->item(t)->setText(QStringLiteral("passive tank"));
     QCOMPARE(w.results()[before + 1]->label, QStringLiteral("passive tank"));
     QCOMPARE(table->item(t, MainWindow::kRunColumn)->text(), QStringLiteral("passive tank"));
+    // The picture of doc/studio.md (studio-output/comparison_en.png in the build folder).
+    w.setStatisticsFrom(150.0);
+    QTest::qWait(200);
+    auto* dock = w.findChild<QWidget*>(QStringLiteral("comparisonDock"));
+    QVERIFY(dock);
+    QVERIFY(dock->grab().save(outputPath(QStringLiteral("comparison_en.png"))));
   }
 
   // The import wizard: the KCS model (millimetres, 1:37.89, origin midship) replaces the S175
@@ -617,6 +623,10 @@ class GuiTest : public QObject {
     QVERIFY2(dialog.preview(), qPrintable(dialog.previewText()));
     QVERIFY2(dialog.meshWarnings().contains(QStringLiteral("open")),
              qPrintable(dialog.meshWarnings()));
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    QTest::qWait(300);
+    QVERIFY(dialog.grab().save(outputPath(QStringLiteral("import_wizard_en.png"))));
     QVERIFY(!dialog.kg().isEmpty() && !dialog.gyradius().isEmpty());
     QVERIFY2(dialog.waterlineLength() > 225.0 && dialog.waterlineLength() < 245.0,
              qPrintable(QString::number(dialog.waterlineLength())));
@@ -677,6 +687,16 @@ class GuiTest : public QObject {
           continue;  // separators, recent files
         QVERIFY2(translated[i] != english[i], qPrintable(english[i]));
       }
+      // The import wizard in German, for doc/studio.md.
+      seaway::studio::HullDialog dialog(QStringLiteral(SEAWAY_SOURCE_DIR "/resources/cases"), &w);
+      dialog.setFile(QStringLiteral(SEAWAY_SOURCE_DIR "/resources/hulls/kcs_model_mm.stl"),
+                     QStringLiteral("0.03789"), QStringLiteral("x,y,z"),
+                     QStringLiteral("[115 m, 0 m, 0 m]"));
+      dialog.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+      QVERIFY(dialog.preview());
+      QTest::qWait(300);
+      QVERIFY(dialog.grab().save(outputPath(QStringLiteral("import_wizard_de.png"))));
       w.document()->undoStack()->setClean();
     }
     QApplication::removeTranslator(&german);
