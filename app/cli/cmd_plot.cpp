@@ -303,8 +303,9 @@ int runSweepPlot(Args& args, const std::string& xKey) {
     return static_cast<std::size_t>(it - t.names.begin());
   };
   const std::size_t xc = columnOf(xKey, "--x");
-  const std::optional<std::size_t> gc =
-      group ? std::optional<std::size_t>(columnOf(*group, "--group")) : std::nullopt;
+  // The group's column (a plain index and a flag: GCC 12 warns of an optional<size_t> here).
+  const bool grouped = group.has_value();
+  const std::size_t gc = grouped ? columnOf(*group, "--group") : 0;
   // x: the number each value starts with; its unit becomes the axis title's.
   std::string unit;
   auto number = [&](const std::string& cell, int line, const char* option) {
@@ -322,7 +323,7 @@ int runSweepPlot(Args& args, const std::string& xKey) {
   std::vector<std::vector<std::pair<double, std::vector<double>>>> points;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const auto& row = t.rows[r];
-    const std::string key = gc ? row[*gc] : std::string();
+    const std::string key = grouped ? row[gc] : std::string();
     auto g = std::find(groups.begin(), groups.end(), key);
     if (g == groups.end()) {
       groups.push_back(key);
@@ -347,7 +348,7 @@ int runSweepPlot(Args& args, const std::string& xKey) {
       auto sorted = points[g];
       std::stable_sort(sorted.begin(), sorted.end(),
                        [](const auto& a, const auto& b) { return a.first < b.first; });
-      render::PlotSeries series{gc ? *group + " = " + groups[g] : metrics[m], {}, {}};
+      render::PlotSeries series{grouped ? *group + " = " + groups[g] : metrics[m], {}, {}};
       for (const auto& [x, ys] : sorted) {
         if (std::isfinite(ys[m])) {
           series.t.push_back(x);
