@@ -150,7 +150,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       appendLog(tr("Preview: %1").arg(preview->error));
     } else if (preview && preview->text == m_doc.text()) {
       m_preview = preview;
-      m_previewEta = preview->eta;
       m_shownEta = preview->eta;
       m_view->setScene(preview->scene, m_cameraReset);
       m_cameraReset = false;

@@ -215,7 +215,6 @@ class MainWindow : public QMainWindow {
   RunResultPtr m_playback;
   std::unique_ptr<scene::RunFramer> m_framer;
   QFutureWatcher<std::shared_ptr<CasePreview>> m_previewWatcher;
-  Vec6 m_previewEta = Vec6::Zero();
   Vec6 m_shownEta = Vec6::Zero();
   std::shared_ptr<CasePreview> m_preview;  // the last preview built (hull dimensions)
   bool m_previewPending = false;
