@@ -5,11 +5,13 @@
 #   sanitize  core, the command line and their tests built with AddressSanitizer and
 #         UndefinedBehaviorSanitizer (no render, no studio) into build-sanitize/, run without
 #         the slow tests; any report fails the run
-#   tsan  core, the command line and their tests built with ThreadSanitizer into build-tsan/;
-#         runs the tests of runs in threads (RunThreads.*: parallel runs, a cancel from another
-#         thread, as the studio's run worker does) and the sweeps with --jobs 2; any report
-#         fails the run. OpenMP (the panel method's loops) runs on one thread: Debian's libgomp
-#         is not instrumented, and its barriers would be reported as races
+#   tsan  core, the command line, the studio's run worker and their tests built with
+#         ThreadSanitizer into build-tsan/; runs the tests of runs in threads (RunThreads.*:
+#         parallel runs, a cancel from another thread), the sweeps with --jobs 2 and the
+#         studio's run worker (studio_run_worker: runs, cancel, a controller destroyed mid-run,
+#         every hand-over to the GUI thread); any report fails the run. OpenMP (the panel
+#         method's loops) runs on one thread: Debian's libgomp is not instrumented, and its
+#         barriers would be reported as races
 #   fuzz [RUNS]  libFuzzer on every reader (packaging/fuzz.sh; clang)
 # Installs only the Debian packages that are missing (apt-get update first).
 set -euo pipefail
@@ -54,13 +56,14 @@ fi
 if [ "$mode" = tsan ]; then
   tbuild=${SEAWAY_TSAN_DIR:-$top/build-tsan}
   cmake -S "$top" -B "$tbuild" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEAWAY_BUILD_RENDER=OFF \
-    -DSEAWAY_BUILD_STUDIO=OFF -DSEAWAY_BUILD_BENCH=OFF \
+    -DSEAWAY_BUILD_STUDIO=ON -DSEAWAY_BUILD_BENCH=OFF \
     -DCMAKE_CXX_FLAGS="-fsanitize=thread -O1 -g" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread"
-  cmake --build "$tbuild" -j "$jobs" --target seaway test_core_dynamics test_cli
+  cmake --build "$tbuild" -j "$jobs" --target seaway test_core_dynamics test_cli \
+    test_studio_run_worker
   cd "$tbuild"
   export OMP_NUM_THREADS=1
   export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
-  ctest --output-on-failure -j "$jobs" --timeout 3000 -R 'RunThreads|[Ss]weep'
+  ctest --output-on-failure -j "$jobs" --timeout 3000 -R 'RunThreads|[Ss]weep|studio_run_worker'
   exit $?
 fi
 

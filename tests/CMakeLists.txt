@@ -44,7 +44,7 @@ endif()
 if(TARGET seaway::render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
-if(TARGET seaway_studio_lib AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
+if(TARGET seaway_studio_run AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
   add_subdirectory(studio)
 endif()
 

@@ -876,7 +876,7 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     </message>
 </context>
 <context>
-    <name>seaway::studio::RunWorker</name>
+    <name>seaway::studio::RunController</name>
     <message>
         <source>Building the model of %1</source>
         <translation>Das Modell von %1 wird aufgebaut</translation>

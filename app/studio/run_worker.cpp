@@ -48,8 +48,8 @@ namespace {
 // and the scene of the present state four times a second (the 3D view follows the run).
 class StreamingRecorder : public dynamics::Recorder {
  public:
-  StreamingRecorder(RunWorker* worker, RunResult* result, dynamics::Run* run)
-      : m_worker(worker), m_result(result), m_run(run) {
+  StreamingRecorder(RunController* controller, RunResult* result, dynamics::Run* run)
+      : m_controller(controller), m_result(result), m_run(run) {
     m_clock.start();
   }
   void begin(const std::vector<std::string>& columns) override {
@@ -57,7 +57,9 @@ class StreamingRecorder : public dynamics::Recorder {
     QStringList names;
     for (const auto& c : columns)
       names << QString::fromStdString(c);
-    emit m_worker->started(names, m_run->spec().simulation.duration);
+    const double duration = m_run->spec().simulation.duration;
+    RunController* c = m_controller;
+    m_controller->post([c, names, duration] { emit c->started(names, duration); });
     m_framer = std::make_unique<scene::RunFramer>(*m_run);
     m_sceneClock.start();
   }
@@ -71,20 +73,24 @@ class StreamingRecorder : public dynamics::Recorder {
       auto f = std::make_shared<LiveFrame>();
       f->scene = m_framer->frame(*m_run);
       f->eta = m_run->state().eta();
-      emit m_worker->frame(f);
+      RunController* c = m_controller;
+      LiveFramePtr shown = std::move(f);
+      m_controller->post([c, shown] { emit c->frame(shown); });
       m_sceneClock.restart();
     }
   }
   void end() override { flush(); }
   void flush() {
-    if (!m_pending.isEmpty())
-      emit m_worker->rows(m_pending);
-    m_pending.clear();
+    if (!m_pending.isEmpty()) {
+      RunController* c = m_controller;
+      m_controller->post([c, batch = std::move(m_pending)] { emit c->rows(batch); });
+    }
+    m_pending = RowBatch();
     m_clock.restart();
   }
 
  private:
-  RunWorker* m_worker;
+  RunController* m_controller;
   RunResult* m_result;
   dynamics::Run* m_run;
   RowBatch m_pending;
@@ -100,73 +106,34 @@ QString stopText(const dynamics::RunSummary& s) {
   // stopped early) follow in parentheses.
   switch (s.reason) {
     case dynamics::StopReason::kCompleted:
-      return RunWorker::tr("completed");
+      return RunController::tr("completed");
     case dynamics::StopReason::kCancelled:
-      return RunWorker::tr("cancelled");
+      return RunController::tr("cancelled");
     case dynamics::StopReason::kCapsized:
-      return RunWorker::tr("capsized (%1)").arg(QString::fromStdString(s.message));
+      return RunController::tr("capsized (%1)").arg(QString::fromStdString(s.message));
     case dynamics::StopReason::kDiverged:
-      return RunWorker::tr("the integration diverged (%1)").arg(QString::fromStdString(s.message));
+      return RunController::tr("the integration diverged (%1)")
+          .arg(QString::fromStdString(s.message));
   }
   return QString::fromStdString(s.message);
-}
-
-void RunWorker::execute(const QString& caseText, const QString& casePath, const QString& label) {
-  auto result = std::make_shared<RunResult>();
-  result->label = label;
-  result->caseText = caseText;
-  result->casePath = casePath;
-  try {
-    const Case c = parseCase(caseText.toStdString(), casePath.toStdString());
-    emit log(tr("Building the model of %1").arg(QString::fromStdString(c.name)));
-    result->run = std::make_shared<dynamics::Run>(c);
-    StreamingRecorder recorder(this, result.get(), result->run.get());
-    dynamics::RunOptions options;
-    options.cancel = m_cancel;
-    options.progressInterval = 0.1;
-    options.progress = [this](double t, double duration) { emit progress(t, duration); };
-    emit log(tr("Running %1: %2 s of simulated time")
-                 .arg(QString::fromStdString(c.name))
-                 .arg(c.simulation.duration));
-    result->summary = result->run->execute(recorder, options);
-    result->cancelled = result->summary.reason == dynamics::StopReason::kCancelled;
-    emit log(tr("%1: %2, %3 s simulated in %4 s (%5x real time)")
-                 .arg(QString::fromStdString(c.name), stopText(result->summary))
-                 .arg(result->summary.simulatedTime, 0, 'f', 1)
-                 .arg(result->summary.wallTime, 0, 'f', 1)
-                 .arg(result->summary.realtimeFactor, 0, 'f', 1));
-  } catch (const std::exception& e) {
-    result->error = QString::fromStdString(e.what());
-    emit log(tr("The run failed: %1").arg(result->error));
-  }
-  emit finished(result);
 }
 
 RunController::RunController(QObject* parent) : QObject(parent) {
   qRegisterMetaType<RunResultPtr>();
   qRegisterMetaType<RowBatch>();
   qRegisterMetaType<LiveFramePtr>();
-  auto* worker = new RunWorker(&m_cancel);
-  worker->moveToThread(&m_thread);
-  connect(&m_thread, &QThread::finished, worker, &QObject::deleteLater);
-  connect(this, &RunController::requestRun, worker, &RunWorker::execute);
-  connect(worker, &RunWorker::started, this, &RunController::started);
-  connect(worker, &RunWorker::rows, this, &RunController::rows);
-  connect(worker, &RunWorker::progress, this, &RunController::progress);
-  connect(worker, &RunWorker::frame, this, &RunController::frame);
-  connect(worker, &RunWorker::log, this, &RunController::log);
-  connect(worker, &RunWorker::finished, this, [this](const RunResultPtr& r) {
-    m_busy = false;
-    emit finished(r);
-  });
-  m_thread.setObjectName(QStringLiteral("seaway-run"));
-  m_thread.start();
+  m_thread = std::thread([this] { workerLoop(); });
 }
 
 RunController::~RunController() {
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_quit = true;
+  }
   m_cancel = true;
-  m_thread.quit();
-  m_thread.wait();
+  m_wake.notify_all();
+  m_thread.join();
+  // Messages still in the mailbox are dropped with it: nobody is left to receive them.
 }
 
 bool RunController::start(const QString& caseText, const QString& casePath, const QString& label) {
@@ -174,12 +141,92 @@ bool RunController::start(const QString& caseText, const QString& casePath, cons
     return false;
   m_busy = true;
   m_cancel = false;
-  emit requestRun(caseText, casePath, label);
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_request = Request{caseText, casePath, label};
+  }
+  m_wake.notify_all();
   return true;
 }
 
 void RunController::cancel() {
   m_cancel = true;
+}
+
+void RunController::post(std::function<void()> message) {
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_mailbox.push_back(std::move(message));
+  }
+  // One queued call at a time; drain() clears the flag before it empties the mailbox, so a
+  // message queued while it runs posts the next call. The call carries no arguments: nothing
+  // of ours travels through Qt's event queue.
+  if (!m_drainPosted.exchange(true))
+    QMetaObject::invokeMethod(this, "drain", Qt::QueuedConnection);
+}
+
+void RunController::drain() {
+  m_drainPosted = false;
+  std::deque<std::function<void()>> messages;
+  {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    messages.swap(m_mailbox);
+  }
+  for (auto& m : messages)
+    m();
+}
+
+void RunController::workerLoop() {
+  for (;;) {
+    Request request;
+    {
+      std::unique_lock<std::mutex> lock(m_mutex);
+      m_wake.wait(lock, [this] { return m_quit || m_request.has_value(); });
+      if (m_quit)
+        return;
+      request = std::move(*m_request);
+      m_request.reset();
+    }
+    execute(request);
+  }
+}
+
+void RunController::execute(const Request& request) {
+  auto result = std::make_shared<RunResult>();
+  result->label = request.label;
+  result->caseText = request.caseText;
+  result->casePath = request.casePath;
+  auto say = [this](const QString& line) { post([this, line] { emit log(line); }); };
+  try {
+    const Case c = parseCase(request.caseText.toStdString(), request.casePath.toStdString());
+    say(tr("Building the model of %1").arg(QString::fromStdString(c.name)));
+    result->run = std::make_shared<dynamics::Run>(c);
+    StreamingRecorder recorder(this, result.get(), result->run.get());
+    dynamics::RunOptions options;
+    options.cancel = &m_cancel;
+    options.progressInterval = 0.1;
+    options.progress = [this](double t, double duration) {
+      post([this, t, duration] { emit progress(t, duration); });
+    };
+    say(tr("Running %1: %2 s of simulated time")
+            .arg(QString::fromStdString(c.name))
+            .arg(c.simulation.duration));
+    result->summary = result->run->execute(recorder, options);
+    result->cancelled = result->summary.reason == dynamics::StopReason::kCancelled;
+    say(tr("%1: %2, %3 s simulated in %4 s (%5x real time)")
+            .arg(QString::fromStdString(c.name), stopText(result->summary))
+            .arg(result->summary.simulatedTime, 0, 'f', 1)
+            .arg(result->summary.wallTime, 0, 'f', 1)
+            .arg(result->summary.realtimeFactor, 0, 'f', 1));
+  } catch (const std::exception& e) {
+    result->error = QString::fromStdString(e.what());
+    say(tr("The run failed: %1").arg(result->error));
+  }
+  // The worker keeps no reference to the result once it is handed over.
+  post([this, r = std::move(result)] {
+    m_busy = false;
+    emit finished(r);
+  });
 }
 
 }  // namespace seaway::studio

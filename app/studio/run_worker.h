@@ -1,16 +1,21 @@
 #pragma once
 // Runs of a case in a worker thread with the core's run API: progress, cancel, the recorded
-// rows delivered in batches to the GUI thread by queued signals, and the result kept for
-// plots, playback and export.
+// rows delivered in batches to the GUI thread, and the result kept for plots, playback and
+// export.
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
-#include <QThread>
 #include <QVector>
 #include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <functional>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "seaway/dynamics/run.h"
@@ -51,15 +56,28 @@ using RowBatch = QVector<QVector<double>>;
 // How a run ended, in the interface language.
 QString stopText(const dynamics::RunSummary& summary);
 
-// Lives in the worker thread; started through RunController.
-class RunWorker : public QObject {
+// Runs one case at a time in a worker thread (a std::thread, so that every hand-over between
+// the threads goes through std::mutex and ThreadSanitizer sees it: Qt's own mutexes are futexes
+// it cannot see). The worker puts what it has to say (columns, rows, progress, frames, log
+// lines, the result) into a mailbox under the mutex and posts one argument-less queued call;
+// the GUI thread empties the mailbox and emits the signals below, in the order the worker
+// produced them. The signals are therefore always emitted in the controller's (GUI) thread.
+class RunController : public QObject {
   Q_OBJECT
 
  public:
-  explicit RunWorker(std::atomic<bool>* cancel) : m_cancel(cancel) {}
+  explicit RunController(QObject* parent = nullptr);
+  // Cancels a run in progress and waits for the worker to stop.
+  ~RunController() override;
 
- public slots:
-  void execute(const QString& caseText, const QString& casePath, const QString& label);
+  bool busy() const { return m_busy; }
+  // Starts a run of the case text (path for relative files); false when one is running.
+  bool start(const QString& caseText, const QString& casePath, const QString& label);
+  // Asks the running run to stop at its next step.
+  void cancel();
+
+  // Worker side (used by the worker's recorder): queues a message for the GUI thread.
+  void post(std::function<void()> message);
 
  signals:
   void started(const QStringList& columns, double duration);
@@ -70,37 +88,26 @@ class RunWorker : public QObject {
   void finished(const seaway::studio::RunResultPtr& result);
   void log(const QString& line);
 
- private:
-  std::atomic<bool>* m_cancel;
-};
-
-// Owns the worker thread; one run at a time.
-class RunController : public QObject {
-  Q_OBJECT
-
- public:
-  explicit RunController(QObject* parent = nullptr);
-  ~RunController() override;
-
-  bool busy() const { return m_busy; }
-  // Starts a run of the case text (path for relative files); false when one is running.
-  bool start(const QString& caseText, const QString& casePath, const QString& label);
-  // Asks the running run to stop at its next step.
-  void cancel();
-
- signals:
-  void started(const QStringList& columns, double duration);
-  void rows(const seaway::studio::RowBatch& batch);
-  void progress(double t, double duration);
-  void frame(const seaway::studio::LiveFramePtr& frame);
-  void finished(const seaway::studio::RunResultPtr& result);
-  void log(const QString& line);
-  void requestRun(const QString& caseText, const QString& casePath, const QString& label);
+ private slots:
+  // GUI thread: emits what the worker queued.
+  void drain();
 
  private:
-  QThread m_thread;
+  struct Request {
+    QString caseText, casePath, label;
+  };
+  void workerLoop();
+  void execute(const Request& request);
+
+  std::mutex m_mutex;
+  std::condition_variable m_wake;
+  std::optional<Request> m_request;             // the next run, under m_mutex
+  bool m_quit = false;                          // under m_mutex
+  std::deque<std::function<void()>> m_mailbox;  // under m_mutex
+  std::atomic<bool> m_drainPosted{false};
   std::atomic<bool> m_cancel{false};
-  bool m_busy = false;
+  bool m_busy = false;  // GUI thread only
+  std::thread m_thread;
 };
 
 }  // namespace seaway::studio

@@ -4,6 +4,17 @@
 # runs, cancels, exports and saves a screenshot (labels studio and render).
 # studio_program_german: seaway-studio --lang de --screenshot under Xvfb.
 # studio_translations: lupdate finds no unfinished German entry (label unit).
+# test_studio_run_worker: the run worker with Qt Core only (GoogleTest, label unit); also the
+# race check of the ThreadSanitizer build, which builds no window (bootstrap.sh tsan).
+add_executable(test_studio_run_worker run_worker_test.cpp)
+target_link_libraries(test_studio_run_worker PRIVATE seaway_studio_run GTest::gtest seaway_warnings)
+target_compile_definitions(test_studio_run_worker PRIVATE SEAWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_test(NAME studio_run_worker COMMAND test_studio_run_worker)
+set_tests_properties(studio_run_worker PROPERTIES LABELS unit TIMEOUT 900)
+if(NOT TARGET seaway_studio_lib)
+  return()
+endif()
+
 find_package(Qt6 COMPONENTS Test REQUIRED)
 set(CMAKE_AUTOMOC ON)
 
