@@ -182,9 +182,18 @@ void checkPly(const std::string& path, std::uintmax_t fileSize) {
       bad("no end_header in the first megabyte");
     if (!line.empty() && line.back() == '\r')
       line.pop_back();
+    // The header is plain text: a control byte (a NUL, say) is damage, and assimp's header
+    // parser reads such lines differently from this one (a fuzzed header with NULs in its
+    // element lines took assimp 2.3 GB).
+    for (const char ch : line) {
+      const auto u = static_cast<unsigned char>(ch);
+      if ((u < 0x20 && ch != '\t') || u == 0x7f)
+        bad("a control byte (" + std::to_string(u) + ") in the header");
+    }
     std::istringstream tokens(line);
     std::string word;
     tokens >> word;
+    std::string extra;
     if (lineNo == 1) {
       if (word != "ply" || (tokens >> word))
         bad("the first line is not 'ply'");
@@ -206,8 +215,12 @@ void checkPly(const std::string& path, std::uintmax_t fileSize) {
     } else if (word == "element") {
       std::string name, count;
       if (!(tokens >> name >> count) || count.empty() || count.size() > 12 ||
-          count.find_first_not_of("0123456789") != std::string::npos)
+          count.find_first_not_of("0123456789") != std::string::npos || (tokens >> extra))
         bad("expected 'element NAME COUNT'");
+      for (const Element& e : elements) {
+        if (e.name == name)
+          bad("element '" + name + "' is declared twice");
+      }
       elements.push_back({name, std::stoull(count), {}});
       // Every row takes at least one byte per property (two in ASCII): a count the file
       // cannot hold is refused before anything is allocated for it.
@@ -221,12 +234,12 @@ void checkPly(const std::string& path, std::uintmax_t fileSize) {
       if (type == "list") {
         std::string countType, itemType;
         if (!(tokens >> countType >> itemType >> name) || !sizes.count(countType) ||
-            !sizes.count(itemType))
+            !sizes.count(itemType) || (tokens >> extra))
           bad("expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
         p.list = true;
         p.countBytes = sizes.at(countType);
         p.itemBytes = sizes.at(itemType);
-      } else if (!sizes.count(type) || !(tokens >> name)) {
+      } else if (!sizes.count(type) || !(tokens >> name) || (tokens >> extra)) {
         bad("expected 'property TYPE NAME' with a PLY type (float, double, int, uchar, ...)");
       } else {
         p.itemBytes = sizes.at(type);

@@ -182,6 +182,11 @@ TEST_F(MeshIo, BadFilesAreInputErrorsNamingTheFile) {
   EXPECT_NE(importError(test::dataPath("fuzz/ply_damaged_face_rows.ply")).find("not a PLY file"),
             std::string::npos)
       << importError(test::dataPath("fuzz/ply_damaged_face_rows.ply"));
+  // And a 7.6 kB ASCII PLY whose header has NUL bytes in its element lines took assimp 2.3 GB
+  // (out of memory under the fuzzer); a header is plain text now.
+  EXPECT_NE(importError(test::dataPath("fuzz/ply_header_garbage_oom.ply")).find("control byte"),
+            std::string::npos)
+      << importError(test::dataPath("fuzz/ply_header_garbage_oom.ply"));
   for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
            {"nan.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n"},
            {"inf.ply",
