@@ -58,7 +58,7 @@ if [ "$mode" = tsan ]; then
   cmake -S "$top" -B "$tbuild" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEAWAY_BUILD_RENDER=OFF \
     -DSEAWAY_BUILD_STUDIO=ON -DSEAWAY_BUILD_BENCH=OFF \
     -DCMAKE_CXX_FLAGS="-fsanitize=thread -O1 -g" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread"
-  cmake --build "$tbuild" -j "$jobs" --target seaway test_core_dynamics test_cli \
+  cmake --build "$tbuild" -j "$jobs" --target seaway test_core_dynamics test_core_analysis test_cli \
     test_studio_run_worker
   cd "$tbuild"
   export OMP_NUM_THREADS=1

@@ -173,7 +173,8 @@ double summaryMetric(const dynamics::RunSummary& s, const std::string& name) {
 }
 
 std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
-                                 const std::function<void(int, int)>& progress) {
+                                 const std::function<void(int, int)>& progress,
+                                 const std::atomic<bool>* cancel) {
   // The Cartesian product of the axes, last axis fastest.
   std::size_t total = 1;
   for (const auto& axis : spec.grid)
@@ -221,6 +222,16 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
   auto worker = [&]() {
     for (std::size_t i = next++; i < total; i = next++) {
       SweepPoint& p = points[i];
+      if (cancel && cancel->load()) {
+        p.summary.reason = dynamics::StopReason::kCancelled;
+        p.summary.message = "the sweep was cancelled before this point started";
+        const int d = ++done;
+        if (progress) {
+          std::lock_guard<std::mutex> lock(mutex);
+          progress(d, static_cast<int>(total));
+        }
+        continue;
+      }
       std::vector<std::string> sets = spec.fixed;
       for (std::size_t a = 0; a < spec.grid.size(); ++a) {
         sets.push_back(spec.grid[a].first + "=" + p.values[a]);
@@ -248,7 +259,10 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
         } sink;
         dynamics::RunOptions opt;
         opt.statsFrom = spec.statsFrom;
+        opt.cancel = cancel;
         p.summary = run.execute(sink, opt);
+        if (p.summary.reason == dynamics::StopReason::kCancelled)
+          p.summary.stats.clear();  // a part of a run: not this point's statistics
       } catch (const InputError& e) {
         p.error = e.what();
       } catch (const std::exception& e) {
@@ -308,8 +322,8 @@ void writeSweepCsv(std::ostream& out, const SweepSpec& spec, const std::vector<S
   out << std::setprecision(8);
   const std::vector<long> base = baselinePoints(spec, pts);
   auto metricOf = [&](const SweepPoint& p, const std::string& m) -> std::optional<double> {
-    if (!p.error.empty())
-      return std::nullopt;
+    if (!p.error.empty() || p.summary.stats.empty())
+      return std::nullopt;  // bad input, or cancelled: no statistics
     try {
       return summaryMetric(p.summary, m);
     } catch (const InputError&) {

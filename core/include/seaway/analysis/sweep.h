@@ -3,6 +3,7 @@
 // independently (a run is a pure function of its case and seed), results collected into one
 // table. Runs go to worker threads.
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <utility>
@@ -40,9 +41,12 @@ struct SweepPoint {
 SweepSpec loadSweep(const std::string& path);
 
 // Runs every point with up to `jobs` threads. progress(done, total) is called from workers
-// (serialised).
+// (serialised). When *cancel becomes true (the studio's Cancel), the running points stop at
+// their next step and no more start; those points get the stop reason kCancelled and no
+// statistics (their metrics are empty cells in the table).
 std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
-                                 const std::function<void(int, int)>& progress = {});
+                                 const std::function<void(int, int)>& progress = {},
+                                 const std::atomic<bool>* cancel = nullptr);
 
 // A metric of a summary by name: max_abs_roll_deg, rms_roll_deg, std_roll_deg,
 // max_abs_pitch_deg, rms_pitch_deg, max_abs_heave_m, rms_heave_m, or "<column>.<stat>" with
