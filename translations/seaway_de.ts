@@ -848,6 +848,130 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <source>Preview: %1</source>
         <translation>Vorschau: %1</translation>
     </message>
+    <message>
+        <source>Sweep</source>
+        <translation>Parameterstudie</translation>
+    </message>
+    <message>
+        <source>Open s&amp;weep table...</source>
+        <translation>&amp;Tabelle einer Parameterstudie öffnen...</translation>
+    </message>
+    <message>
+        <source>Open sweep table</source>
+        <translation>Tabelle einer Parameterstudie öffnen</translation>
+    </message>
+    <message>
+        <source>Sweep tables (*.csv)</source>
+        <translation>Tabellen von Parameterstudien (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export sweep plot</source>
+        <translation>Diagramm der Parameterstudie exportieren</translation>
+    </message>
+    <message>
+        <source>Export sweep table</source>
+        <translation>Tabelle der Parameterstudie exportieren</translation>
+    </message>
+    <message>
+        <source>Export sweep t&amp;able...</source>
+        <translation>T&amp;abelle der Parameterstudie exportieren...</translation>
+    </message>
+    <message>
+        <source>Export sweep &amp;plot...</source>
+        <translation>&amp;Diagramm der Parameterstudie exportieren...</translation>
+    </message>
+    <message>
+        <source>Run &amp;sweep...</source>
+        <translation>&amp;Parameterstudie rechnen...</translation>
+    </message>
+    <message>
+        <source>Run sweep</source>
+        <translation>Parameterstudie rechnen</translation>
+    </message>
+    <message>
+        <source>Sweep files (*.yaml *.yml)</source>
+        <translation>Parameterstudien (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <source>A sweep is running: cancel it or wait for it first</source>
+        <translation>Eine Parameterstudie läuft: zuerst abbrechen oder abwarten</translation>
+    </message>
+    <message>
+        <source>Cancelling the sweep</source>
+        <translation>Die Parameterstudie wird abgebrochen</translation>
+    </message>
+    <message>
+        <source>The sweep cannot run: %1</source>
+        <translation>Die Parameterstudie kann nicht gerechnet werden: %1</translation>
+    </message>
+    <message>
+        <source>The sweep cannot run</source>
+        <translation>Die Parameterstudie kann nicht gerechnet werden</translation>
+    </message>
+    <message>
+        <source>a run or a sweep is in progress</source>
+        <translation>eine Rechnung oder Parameterstudie läuft</translation>
+    </message>
+    <message>
+        <source>Sweep %1: %2 points on %3 threads</source>
+        <translation>Parameterstudie %1: %2 Punkte auf %3 Threads</translation>
+    </message>
+    <message>
+        <source>Sweep %1: 0 of %2 points</source>
+        <translation>Parameterstudie %1: 0 von %2 Punkten</translation>
+    </message>
+    <message>
+        <source>Sweep %1: %2 of %3 points</source>
+        <translation>Parameterstudie %1: %2 von %3 Punkten</translation>
+    </message>
+    <message>
+        <source>%1: %2 points</source>
+        <translation>%1: %2 Punkte</translation>
+    </message>
+    <message>
+        <source>, %1 with bad input (see the log)</source>
+        <translation>, %1 mit fehlerhafter Eingabe (siehe Protokoll)</translation>
+    </message>
+    <message>
+        <source>, cancelled (the points it did not finish are empty)</source>
+        <translation>, abgebrochen (nicht beendete Punkte sind leer)</translation>
+    </message>
+    <message>
+        <source>The sweep&apos;s table cannot be shown: %1</source>
+        <translation>Die Tabelle der Parameterstudie kann nicht gezeigt werden: %1</translation>
+    </message>
+    <message>
+        <source>Sweep %1: %2 points, %3 with bad input%4</source>
+        <translation>Parameterstudie %1: %2 Punkte, %3 mit fehlerhafter Eingabe%4</translation>
+    </message>
+    <message>
+        <source>, cancelled</source>
+        <translation>, abgebrochen</translation>
+    </message>
+    <message>
+        <source>The sweep was cancelled</source>
+        <translation>Die Parameterstudie wurde abgebrochen</translation>
+    </message>
+    <message>
+        <source>The sweep is complete</source>
+        <translation>Die Parameterstudie ist abgeschlossen</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>%1 kann nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <source>%1: larger than 64 MB, not a sweep table</source>
+        <translation>%1: größer als 64 MB, keine Tabelle einer Parameterstudie</translation>
+    </message>
+    <message>
+        <source>Opened the sweep table %1</source>
+        <translation>Tabelle der Parameterstudie %1 geöffnet</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::PlotPanel</name>
@@ -923,6 +1047,53 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     <message>
         <source>pressure (kPa)</source>
         <translation>Druck (kPa)</translation>
+    </message>
+</context>
+<context>
+    <name>seaway::studio::SweepPanel</name>
+    <message>
+        <source>line 1: not a sweep table (seaway sweep&apos;s sweep.csv has the grid keys, %1, %2, the metrics and %3)</source>
+        <translation>Zeile 1: keine Tabelle einer Parameterstudie (die sweep.csv von seaway sweep hat die Rasterschlüssel, %1, %2, die Kennwerte und %3)</translation>
+    </message>
+    <message>
+        <source>line %1: %2 cells where the header has %3</source>
+        <translation>Zeile %1: %2 Zellen, die Kopfzeile hat %3</translation>
+    </message>
+    <message>
+        <source>the sweep table has no rows</source>
+        <translation>die Tabelle der Parameterstudie hat keine Zeilen</translation>
+    </message>
+    <message>
+        <source>No sweep yet: Run &gt; Run sweep... or File &gt; Open sweep table...</source>
+        <translation>Noch keine Parameterstudie: Rechnen &gt; Parameterstudie rechnen... oder Datei &gt; Tabelle einer Parameterstudie öffnen...</translation>
+    </message>
+    <message>
+        <source>Plot</source>
+        <translation>Zeichne</translation>
+    </message>
+    <message>
+        <source>against</source>
+        <translation>über</translation>
+    </message>
+    <message>
+        <source>one line per</source>
+        <translation>eine Linie je</translation>
+    </message>
+    <message>
+        <source>(one line)</source>
+        <translation>(eine Linie)</translation>
+    </message>
+    <message>
+        <source>%1 against %2</source>
+        <translation>%1 über %2</translation>
+    </message>
+    <message>
+        <source>there is no sweep table to save</source>
+        <translation>es gibt keine Tabelle einer Parameterstudie zum Speichern</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
 </context>
 </TS>

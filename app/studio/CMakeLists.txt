@@ -34,6 +34,7 @@ set(studio_sources
   plot_panel.cpp plot_panel.h
   property_editor.cpp property_editor.h
   scene_view.cpp scene_view.h
+  sweep_panel.cpp sweep_panel.h
   unit_hints.cpp unit_hints.h)
 add_library(seaway_studio_lib STATIC ${studio_sources})
 target_include_directories(seaway_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -41,6 +41,7 @@
 #include <exception>
 #include <iomanip>
 #include <sstream>
+#include <thread>
 #include <tuple>
 
 #include "hull_dialog.h"
@@ -48,11 +49,13 @@
 #include "property_editor.h"
 #include "scene_view.h"
 #include "seaway/analysis/run_statistics.h"
+#include "seaway/analysis/sweep.h"
 #include "seaway/case/case.h"
 #include "seaway/render/renderer.h"
 #include "seaway/render/video_writer.h"
 #include "seaway/scene/run_frames.h"
 #include "seaway/units.h"
+#include "sweep_panel.h"
 
 namespace seaway::studio {
 
@@ -166,6 +169,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 MainWindow::~MainWindow() {
   m_runner.cancel();
+  m_sweepCancel = true;
+  m_sweepWatcher.waitForFinished();
   m_previewWatcher.waitForFinished();
 }
 
@@ -253,6 +258,17 @@ void MainWindow::buildDocks() {
   compareDock->setWidget(compareWidget);
   addDockWidget(Qt::BottomDockWidgetArea, compareDock);
   connect(m_statsFrom, &QDoubleSpinBox::valueChanged, this, [this] { updateReductionTable(); });
+
+  // Sweeps: table and plot, a tab beside the comparison.
+  m_sweeps = new SweepPanel(this);
+  auto* sweepDock = new QDockWidget(tr("Sweep"), this);
+  sweepDock->setObjectName(QStringLiteral("sweepDock"));
+  sweepDock->setWidget(m_sweeps);
+  addDockWidget(Qt::BottomDockWidgetArea, sweepDock);
+  tabifyDockWidget(compareDock, sweepDock);
+  compareDock->raise();
+  m_sweepDock = sweepDock;
+  connect(&m_sweepWatcher, &QFutureWatcherBase::finished, this, &MainWindow::onSweepFinished);
 
   // Plots and log.
   m_plots = new PlotPanel(this);
@@ -346,6 +362,28 @@ void MainWindow::buildActions() {
     exportWith(tr("Export CSV"), tr("CSV files (*.csv)"), &MainWindow::exportCsv);
   });
   file->addSeparator();
+  file->addAction(tr("Open s&weep table..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open sweep table"), QString(),
+                                                      tr("Sweep tables (*.csv)"));
+    QString error;
+    if (!path.isEmpty() && !openSweepTable(path, &error))
+      QMessageBox::warning(this, tr("Open sweep table"), error);
+  });
+  auto saveSweep = [this](bool plot) {
+    const QString title = plot ? tr("Export sweep plot") : tr("Export sweep table");
+    const QString path = QFileDialog::getSaveFileName(
+        this, title, QString(), plot ? tr("PNG pictures (*.png)") : tr("CSV files (*.csv)"));
+    if (path.isEmpty())
+      return;
+    QString error;
+    if (!(plot ? m_sweeps->savePlot(path, &error) : m_sweeps->saveTable(path, &error)))
+      QMessageBox::warning(this, title, error);
+    else
+      appendLog(tr("Wrote %1").arg(path));
+  };
+  file->addAction(tr("Export sweep t&able..."), this, [=] { saveSweep(false); });
+  file->addAction(tr("Export sweep &plot..."), this, [=] { saveSweep(true); });
+  file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
@@ -390,6 +428,14 @@ void MainWindow::buildActions() {
   m_runAction = run->addAction(tr("&Run"), this, [this] { startRun(); });
   m_runAction->setShortcut(QKeySequence(Qt::Key_F5));
   run->addAction(tr("Run &baseline (stabilisers off)"), this, [this] { startBaselineRun(); });
+  run->addAction(tr("Run &sweep..."), this, [this] {
+    const QString dir = m_doc.path().isEmpty() ? QString() : QFileInfo(m_doc.path()).absolutePath();
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Run sweep"), dir, tr("Sweep files (*.yaml *.yml)"));
+    QString error;
+    if (!path.isEmpty() && !startSweep(path, &error))
+      QMessageBox::warning(this, tr("Run sweep"), error);
+  });
   m_cancelAction = run->addAction(tr("&Cancel"), this, &MainWindow::cancelRun);
   m_cancelAction->setShortcut(QKeySequence(Qt::Key_Escape));
   m_cancelAction->setEnabled(false);
@@ -565,6 +611,7 @@ bool MainWindow::maybeSave() {
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (maybeSave()) {
     m_runner.cancel();
+    m_sweepCancel = true;
     event->accept();
   } else {
     event->ignore();
@@ -805,6 +852,10 @@ bool MainWindow::launchRun(bool baseline) {
   }
   if (m_runner.busy())
     return false;
+  if (m_sweepRunning) {
+    appendLog(tr("A sweep is running: cancel it or wait for it first"));
+    return false;
+  }
   const QString name = m_doc.value({QStringLiteral("name")});
   const QString label = baseline
                             ? tr("Baseline %1 (%2, stabilisers off)").arg(++m_runCount).arg(name)
@@ -839,6 +890,129 @@ void MainWindow::cancelRun() {
     m_runner.cancel();
     appendLog(tr("Cancelling the run"));
   }
+  if (m_sweepRunning && !m_sweepCancel) {
+    m_sweepCancel = true;
+    appendLog(tr("Cancelling the sweep"));
+  }
+}
+
+bool MainWindow::startSweep(const QString& path, QString* errorOut) {
+  auto fail = [&](const QString& why) {
+    appendLog(tr("The sweep cannot run: %1").arg(why));
+    m_status->setText(tr("The sweep cannot run"));
+    if (errorOut)
+      *errorOut = why;
+    return false;
+  };
+  if (m_runner.busy() || m_sweepRunning)
+    return fail(tr("a run or a sweep is in progress"));
+  analysis::SweepSpec spec;
+  try {
+    spec = analysis::loadSweep(path.toStdString());
+  } catch (const std::exception& e) {
+    return fail(QString::fromStdString(e.what()));
+  }
+  int total = 1;
+  for (const auto& axis : spec.grid)
+    total *= static_cast<int>(axis.second.size());
+  const int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  m_sweepCancel = false;
+  m_sweepRunning = true;
+  m_runAction->setEnabled(false);
+  m_cancelAction->setEnabled(true);
+  m_progress->setValue(0);
+  m_progress->setVisible(true);
+  const QString name = QFileInfo(path).fileName();
+  appendLog(tr("Sweep %1: %2 points on %3 threads").arg(name).arg(total).arg(jobs));
+  m_status->setText(tr("Sweep %1: 0 of %2 points").arg(name).arg(total));
+  m_sweepWatcher.setFuture(QtConcurrent::run([this, spec, path, jobs, name]() {
+    SweepOutcome out;
+    out.path = path;
+    try {
+      const auto points = analysis::runSweep(
+          spec, jobs,
+          [this, name](int done, int all) {
+            QMetaObject::invokeMethod(
+                this,
+                [this, name, done, all] {
+                  m_progress->setValue(all > 0 ? 1000 * done / all : 0);
+                  m_status->setText(tr("Sweep %1: %2 of %3 points").arg(name).arg(done).arg(all));
+                },
+                Qt::QueuedConnection);
+          },
+          &m_sweepCancel);
+      std::ostringstream csv;
+      analysis::writeSweepCsv(csv, spec, points);
+      out.csv = QString::fromStdString(csv.str());
+      out.points = static_cast<int>(points.size());
+      for (const auto& p : points) {
+        if (!p.error.empty())
+          ++out.failed;
+        if (p.summary.reason == dynamics::StopReason::kCancelled)
+          out.cancelled = true;
+      }
+    } catch (const std::exception& e) {
+      out.error = QString::fromStdString(e.what());
+    }
+    return out;
+  }));
+  return true;
+}
+
+void MainWindow::onSweepFinished() {
+  const SweepOutcome out = m_sweepWatcher.result();
+  m_sweepRunning = false;
+  m_runAction->setEnabled(true);
+  m_cancelAction->setEnabled(false);
+  m_progress->setVisible(false);
+  const QString name = QFileInfo(out.path).fileName();
+  if (!out.error.isEmpty()) {
+    appendLog(tr("The sweep cannot run: %1").arg(out.error));
+    m_status->setText(tr("The sweep cannot run"));
+    return;
+  }
+  QString title = tr("%1: %2 points").arg(out.path).arg(out.points);
+  if (out.failed > 0)
+    title += tr(", %1 with bad input (see the log)").arg(out.failed);
+  if (out.cancelled)
+    title += tr(", cancelled (the points it did not finish are empty)");
+  QString error;
+  if (!m_sweeps->setTable(out.csv, title, &error)) {
+    appendLog(tr("The sweep's table cannot be shown: %1").arg(error));
+    return;
+  }
+  m_sweepDock->show();
+  m_sweepDock->raise();
+  appendLog(tr("Sweep %1: %2 points, %3 with bad input%4")
+                .arg(name)
+                .arg(out.points)
+                .arg(out.failed)
+                .arg(out.cancelled ? tr(", cancelled") : QString()));
+  m_status->setText(out.cancelled ? tr("The sweep was cancelled") : tr("The sweep is complete"));
+}
+
+bool MainWindow::openSweepTable(const QString& path, QString* errorOut) {
+  QFile f(path);
+  QString error;
+  if (!f.open(QIODevice::ReadOnly)) {
+    error = tr("cannot open %1: %2").arg(path, f.errorString());
+  } else if (f.size() > 64 * 1024 * 1024) {
+    error = tr("%1: larger than 64 MB, not a sweep table").arg(path);
+  } else {
+    const QString text = QString::fromUtf8(f.readAll());
+    QString why;
+    if (m_sweeps->setTable(text, path, &why)) {
+      m_sweepDock->show();
+      m_sweepDock->raise();
+      appendLog(tr("Opened the sweep table %1").arg(path));
+      return true;
+    }
+    error = tr("%1: %2").arg(path, why);
+  }
+  appendLog(error);
+  if (errorOut)
+    *errorOut = error;
+  return false;
 }
 
 void MainWindow::onRunStarted(const QStringList& columns, double duration) {

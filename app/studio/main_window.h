@@ -6,6 +6,7 @@
 #include <QMainWindow>
 #include <QStringList>
 #include <QTimer>
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -37,6 +38,16 @@ namespace seaway::studio {
 class PlotPanel;
 class PropertyEditor;
 class SceneView;
+class SweepPanel;
+
+// A sweep run in the studio: its table as `seaway sweep` writes it, or why it did not run.
+struct SweepOutcome {
+  QString path;   // the sweep file
+  QString csv;    // sweep.csv
+  QString error;  // bad input (the sweep file, its case, a metric)
+  int points = 0, failed = 0;
+  bool cancelled = false;
+};
 
 // The 3D preview of a case: its scene at the start and the ship's pose there (for picking).
 struct CasePreview {
@@ -108,6 +119,7 @@ class MainWindow : public QMainWindow {
   RunController* runs() { return &m_runner; }
   const std::vector<RunResultPtr>& results() const { return m_results; }
   QTableWidget* reductionTable() { return m_table; }
+  SweepPanel* sweeps() { return m_sweeps; }
   QListWidget* runList() { return m_runList; }
   QString logText() const;
   QString statusText() const;
@@ -133,6 +145,14 @@ class MainWindow : public QMainWindow {
   void setStatisticsFrom(double seconds);
   double statisticsFrom() const;
   bool running() const { return m_runner.busy(); }
+
+  // Sweeps: runs a sweep file's points on every core in the background (progress in the status
+  // bar, Run > Cancel stops it) and shows its table and plot in the Sweep dock. False with the
+  // reason when the file cannot be read or a run or sweep is in progress.
+  bool startSweep(const QString& path, QString* error = nullptr);
+  bool sweepRunning() const { return m_sweepRunning; }
+  // Shows a sweep table written by `seaway sweep` (sweep.csv) in the Sweep dock.
+  bool openSweepTable(const QString& path, QString* error = nullptr);
   // Shows a recorded frame of the run being played back (the last finished one).
   void showFrame(int frame);
   int frameCount() const;
@@ -183,6 +203,7 @@ class MainWindow : public QMainWindow {
   bool launchRun(bool baseline);
   void onRunStarted(const QStringList& columns, double duration);
   void onRunFinished(const RunResultPtr& result);
+  void onSweepFinished();
   void updateRunList();
   void updateReductionTable();
   void onPicked(const Vec3& pointEarth);
@@ -200,6 +221,11 @@ class MainWindow : public QMainWindow {
   QListWidget* m_runList = nullptr;
   QTableWidget* m_table = nullptr;
   QDoubleSpinBox* m_statsFrom = nullptr;
+  SweepPanel* m_sweeps = nullptr;
+  QWidget* m_sweepDock = nullptr;
+  QFutureWatcher<SweepOutcome> m_sweepWatcher;
+  std::atomic<bool> m_sweepCancel{false};
+  bool m_sweepRunning = false;
   bool m_pendingBaseline = false;
   QProgressBar* m_progress = nullptr;
   QLabel* m_status = nullptr;

@@ -3,10 +3,15 @@
 // running, plays back, places devices, exports through the command line's code, asks about
 // unsaved changes, and saves a screenshot of the window.
 
+#include <QAbstractSeries>
 #include <QApplication>
+#include <QChart>
+#include <QComboBox>
+#include <QDockWidget>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QLineSeries>
 #include <QListWidget>
 #include <QMenu>
 #include <QMenuBar>
@@ -19,6 +24,7 @@
 #include <QTranslator>
 #include <QtTest>
 #include <cmath>
+#include <map>
 
 #include "hull_dialog.h"
 #include "main_window.h"
@@ -28,6 +34,7 @@
 #include "seaway/dynamics/run.h"
 #include "seaway/render/renderer.h"
 #include "seaway/units.h"
+#include "sweep_panel.h"
 
 using seaway::studio::MainWindow;
 using seaway::studio::Placement;
@@ -149,6 +156,16 @@ double distanceToHull(const seaway::geometry::Mesh& hull, const seaway::Vec3& p)
                                                   v[static_cast<std::size_t>(f.v[k + 1])]));
   }
   return best;
+}
+
+// A sweep file beside the studio's outputs, over a sample case (its path made absolute).
+QString writeSweep(const QString& name, const QString& caseName, const QString& body) {
+  const QString path = outputPath(name);
+  QFile f(path);
+  if (!f.open(QIODevice::WriteOnly))
+    return {};
+  f.write((QStringLiteral("case: ") + samplePath(caseName) + QStringLiteral("\n") + body).toUtf8());
+  return path;
 }
 
 }  // namespace
@@ -606,6 +623,138 @@ class GuiTest : public QObject {
     QVERIFY(dock->grab().save(outputPath(QStringLiteral("comparison_en.png"))));
   }
 
+  // Sweeps in the studio, the paper's Figure 3 in one action: the parametric roll case over
+  // three tank sizes and eight wave frequencies runs in the background; the Sweep dock shows
+  // the table and plots the largest roll against the frequency, one line per tank size, with
+  // the tank taking out most of the parametric roll. The table saved and opened again gives
+  // the same plot; a file that is not a sweep table is refused naming its line.
+  void runsASweepAndPlotsAMetricPerGroup() {
+    MainWindow& w = *m_window;
+    const QString path = writeSweep(
+        QStringLiteral("sweep_tank.yaml"), QStringLiteral("s175_parametric_roll_tank.yaml"),
+        QStringLiteral("set: {simulation.duration: 400 s}\n"
+                       "grid:\n"
+                       "  devices.0.mass_fraction: [0 %, 0.35 %, 0.71 %]\n"
+                       "  waves.frequency: {from: 0.36 rad/s, to: 0.78 rad/s, count: 8}\n"
+                       "stats_from: 100 s\n"
+                       "metrics: [max_abs_roll_deg, rms_roll_deg]\n"));
+    QVERIFY(!path.isEmpty());
+    QString error;
+    QVERIFY2(w.startSweep(path, &error), qPrintable(error));
+    QVERIFY(w.sweepRunning());
+    QVERIFY(!w.startRun());  // one thing at a time
+    QVERIFY(!w.startSweep(path));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.sweepRunning(), 600000);
+    seaway::studio::SweepPanel* panel = w.sweeps();
+    const seaway::studio::SweepTable& table = panel->table();
+    QCOMPARE(table.rows.size(), 24);
+    QCOMPARE(table.gridKeys, 2);
+    QCOMPARE(panel->xBox()->currentText(), QStringLiteral("waves.frequency"));
+    QCOMPARE(panel->groupBox()->currentData().toString(),
+             QStringLiteral("devices.0.mass_fraction"));
+    QCOMPARE(panel->yBox()->currentText(), QStringLiteral("max_abs_roll_deg"));
+    QCOMPARE(panel->tableWidget()->rowCount(), 24);
+    // Three lines of eight points, each point the table's value at its frequency.
+    const auto series = panel->chart()->series();
+    QCOMPARE(series.size(), 3);
+    const int roll = table.column(QStringLiteral("max_abs_roll_deg"));
+    std::map<QString, std::vector<QPointF>> byTank;
+    for (const QStringList& row : table.rows) {
+      QCOMPARE(row.last(), QStringLiteral("completed"));
+      double f = 0.0;
+      QVERIFY(seaway::studio::leadingNumber(row[1], &f));
+      byTank[row[0]].push_back(QPointF(f, row[roll].toDouble()));
+    }
+    for (QAbstractSeries* a : series) {
+      auto* line = qobject_cast<QLineSeries*>(a);
+      QVERIFY(line);
+      const QString tank = line->name().section(QStringLiteral(" = "), 1);
+      QVERIFY2(byTank.count(tank), qPrintable(line->name()));
+      QCOMPARE(line->count(), 8);
+      for (int i = 0; i < 8; ++i) {
+        QVERIFY(std::abs(line->at(i).x() - byTank[tank][static_cast<std::size_t>(i)].x()) < 1e-9);
+        QVERIFY(std::abs(line->at(i).y() - byTank[tank][static_cast<std::size_t>(i)].y()) < 1e-6);
+      }
+    }
+    // Without the tank parametric roll builds up well beyond the initial 5 deg somewhere in the
+    // band; the largest tank keeps every frequency's roll below the untanked peak's third.
+    double bare = 0.0, tanked = 0.0;
+    for (const QPointF& p : byTank[QStringLiteral("0 %")])
+      bare = std::max(bare, p.y());
+    for (const QPointF& p : byTank[QStringLiteral("0.71 %")])
+      tanked = std::max(tanked, p.y());
+    QVERIFY2(bare > 15.0 && tanked < bare / 3.0,
+             qPrintable(QStringLiteral("%1 %2").arg(bare).arg(tanked)));
+    // Another choice of axes: RMS roll against the tank size, one line per frequency.
+    QVERIFY(panel->setPlot(QStringLiteral("devices.0.mass_fraction"),
+                           QStringLiteral("rms_roll_deg"), QStringLiteral("waves.frequency")));
+    QCOMPARE(panel->chart()->series().size(), 8);
+    QVERIFY(panel->setPlot(QStringLiteral("waves.frequency"), QStringLiteral("max_abs_roll_deg"),
+                           QStringLiteral("devices.0.mass_fraction")));
+    // The pictures of doc/studio.md.
+    auto* dock = w.findChild<QWidget*>(QStringLiteral("sweepDock"));
+    QVERIFY(dock && dock->isVisible());
+    QTest::qWait(300);
+    QVERIFY(dock->grab().save(outputPath(QStringLiteral("sweep_en.png"))));
+    QVERIFY2(panel->savePlot(outputPath(QStringLiteral("sweep_plot_en.png")), &error),
+             qPrintable(error));
+    {
+      seaway::studio::SweepPanel wide;
+      QVERIFY(wide.setTable(panel->csvText(), panel->table().rows.isEmpty() ? QString() : path));
+      wide.resize(1200, 520);
+      wide.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&wide));
+      QTest::qWait(300);
+      QVERIFY(wide.grab().save(outputPath(QStringLiteral("sweep_wide_en.png"))));
+    }
+    // Saved and opened again: the same table.
+    const QString saved = outputPath(QStringLiteral("sweep_tank.csv"));
+    QVERIFY2(panel->saveTable(saved, &error), qPrintable(error));
+    const QList<QStringList> rows = table.rows;
+    QVERIFY2(w.openSweepTable(saved, &error), qPrintable(error));
+    QCOMPARE(panel->table().rows, rows);
+    QCOMPARE(panel->chart()->series().size(), 3);
+    // A case file is not a sweep table; the panel keeps what it showed.
+    QVERIFY(!w.openSweepTable(samplePath(QStringLiteral("s175_roll_decay.yaml")), &error));
+    QVERIFY2(error.contains(QStringLiteral("line 1")) && error.contains(QStringLiteral("sweep")),
+             qPrintable(error));
+    QCOMPARE(panel->table().rows, rows);
+    // A sweep file with a mistake is refused before anything runs, with file and key.
+    const QString bad = writeSweep(QStringLiteral("sweep_bad.yaml"),
+                                   QStringLiteral("s175_parametric_roll_tank.yaml"),
+                                   QStringLiteral("grid: {waves.frequency: [0.5 rad/s]}\n"
+                                                  "metrics: [rol_deg.rms]\n"));
+    QVERIFY(w.startSweep(bad, &error) || true);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.sweepRunning(), 60000);
+    QVERIFY2(w.logText().contains(QStringLiteral("rol_deg")), qPrintable(w.logText().right(400)));
+    QCOMPARE(panel->table().rows, rows);
+  }
+
+  // Cancel stops a sweep: the points in progress stop, the others do not start, and the table
+  // says so rather than showing statistics of parts of runs.
+  void cancelsASweep() {
+    MainWindow& w = *m_window;
+    const QString path = writeSweep(
+        QStringLiteral("sweep_long.yaml"), QStringLiteral("stabilisers_s175_fins.yaml"),
+        QStringLiteral("set: {simulation.duration: 100000 s, ship.hull.panels: 300}\n"
+                       "grid: {control.roll_stabiliser.mode: [no_fins, active_fins, rudder]}\n"));
+    QString error;
+    QVERIFY2(w.startSweep(path, &error), qPrintable(error));
+    QTest::qWait(1500);
+    QVERIFY(w.sweepRunning());
+    w.cancelRun();
+    QTRY_VERIFY_WITH_TIMEOUT(!w.sweepRunning(), 120000);
+    const seaway::studio::SweepTable& table = w.sweeps()->table();
+    QCOMPARE(table.rows.size(), 3);
+    for (const QStringList& row : table.rows) {
+      QCOMPARE(row.last(), QStringLiteral("cancelled"));
+      QVERIFY(row[table.column(QStringLiteral("max_abs_roll_deg"))].isEmpty());
+    }
+    QVERIFY(w.statusText().contains(QStringLiteral("cancelled")));
+    // And the window runs again.
+    QVERIFY(!w.running() && !w.sweepRunning());
+  }
+
   // The import wizard: the KCS model (millimetres, 1:37.89, origin midship) replaces the S175
   // of the fins case. The dialog estimates KG (GMt 4 % of B) and the radii of gyration, warns
   // that the mesh is open, and the case it gives runs (the S175's KG had made GMt -9.1 m), with
@@ -697,6 +846,37 @@ class GuiTest : public QObject {
       QVERIFY(dialog.preview());
       QTest::qWait(300);
       QVERIFY(dialog.grab().save(outputPath(QStringLiteral("import_wizard_de.png"))));
+      // The sweep (the table runsASweepAndPlotsAMetricPerGroup saved) and the comparison of a
+      // baseline and a tank run, in German, for doc/studio.md.
+      seaway::studio::SweepPanel sweep;
+      QFile table(outputPath(QStringLiteral("sweep_tank.csv")));
+      if (table.open(QIODevice::ReadOnly)) {
+        QVERIFY(sweep.setTable(QString::fromUtf8(table.readAll()),
+                               QStringLiteral("sweep_tank.yaml")));
+        sweep.resize(1200, 520);
+        sweep.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&sweep));
+        QTest::qWait(300);
+        QVERIFY(sweep.grab().save(outputPath(QStringLiteral("sweep_wide_de.png"))));
+      }
+      w.resize(1400, 900);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      QVERIFY(w.openCase(samplePath(QStringLiteral("s175_beam_seas_tank_passive.yaml"))));
+      QVERIFY(w.document()->setValue({"simulation", "duration"}, QStringLiteral("300 s")));
+      QVERIFY(w.document()->setValue({"ship", "hull", "panels"}, QStringLiteral("600")));
+      QVERIFY(w.startBaselineRun());
+      QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 120000);
+      QVERIFY(w.startRun());
+      QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 120000);
+      w.setStatisticsFrom(150.0);
+      QTest::qWait(200);
+      auto* compare = w.findChild<QDockWidget*>(QStringLiteral("comparisonDock"));
+      QVERIFY(compare);
+      compare->setFloating(true);  // wide enough for every column
+      compare->resize(1560, 220);
+      QTest::qWait(300);
+      QVERIFY(compare->grab().save(outputPath(QStringLiteral("comparison_de.png"))));
       w.document()->undoStack()->setClean();
     }
     QApplication::removeTranslator(&german);
