@@ -201,14 +201,17 @@ bool CaseDocument::setText(const QString& yamlText, const QString& path, QString
       *error = tr("a case file is a YAML mapping (name:, ship:, waves: ...)");
     return false;
   }
+  // The path first: the model reset below makes the views validate the case, and the
+  // parser's message names the file (it named "untitled.yaml" for an opened file with an
+  // error, the path still being the new case's).
+  const bool moved = m_path != path;
+  m_path = path;
   m_root.reset(root);
   m_header = headerOf(yamlText);
   m_undo.clear();
   rebuild();
-  if (m_path != path) {
-    m_path = path;
+  if (moved)
     emit pathChanged(m_path);
-  }
   emit changed();
   return true;
 }

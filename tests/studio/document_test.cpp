@@ -167,6 +167,27 @@ class DocumentTest : public QObject {
     QVERIFY2(doc.validate().contains(QStringLiteral("colour")), qPrintable(doc.validate()));
   }
 
+  // A case file with an error opened in a new document: the properties panel's message names
+  // that file and its line (it named "untitled.yaml": the views validated the case before the
+  // document had taken the file's path).
+  void anOpenedCaseWithAnErrorIsNamedByItsFile() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("broken_case.yaml"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("name: broken\nship:\n  hull: {generate: \"box:60,12,4,8\"}\n  kg: 3 kn\n");
+    f.close();
+    CaseDocument doc;
+    doc.newCase();
+    seaway::studio::PropertyEditor editor(&doc);
+    QVERIFY(doc.load(path));
+    const QString message = editor.message();
+    QVERIFY2(message.contains(QStringLiteral("broken_case.yaml")), qPrintable(message));
+    QVERIFY2(!message.contains(QStringLiteral("untitled")), qPrintable(message));
+    QVERIFY2(message.contains(QStringLiteral("kg")), qPrintable(message));
+  }
+
   void unitHints() {
     using seaway::Quantity;
     using seaway::studio::checkQuantity;
