@@ -121,6 +121,30 @@
         <source>number</source>
         <translation>Zahl</translation>
     </message>
+    <message>
+        <source>empty value, expected a %1</source>
+        <translation>leerer Wert, erwartet: %1</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a number with a unit (expected a %2, e.g. &apos;10 kn&apos;, &apos;5 deg&apos;, &apos;2.5 m&apos;)</source>
+        <translation>&apos;%1&apos; ist keine Zahl mit Einheit (erwartet: %2, z. B. &apos;10 kn&apos;, &apos;5 deg&apos;, &apos;2.5 m&apos;)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not finite</source>
+        <translation>&apos;%1&apos; ist nicht endlich</translation>
+    </message>
+    <message>
+        <source>unit &apos;%1&apos; is a %2, expected a %3</source>
+        <translation>die Einheit &apos;%1&apos; gehört zur Größe %2, erwartet: %3</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is beyond the range of numbers in SI units</source>
+        <translation>&apos;%1&apos; liegt in SI-Einheiten außerhalb des Zahlenbereichs</translation>
+    </message>
+    <message>
+        <source>unknown unit &apos;%1&apos; (expected a %2)</source>
+        <translation>unbekannte Einheit &apos;%1&apos; (erwartet: %2)</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::CaseDocument</name>

@@ -281,7 +281,7 @@ QString parseVerdict(const QString& text, const QString& path) {
     seaway::parseCase(text.toStdString(), where.toStdString());
     return {};
   } catch (const std::exception& e) {
-    return QString::fromStdString(e.what());
+    return errorText(e);  // a unit error in the interface language
   }
 }
 

@@ -158,12 +158,50 @@ QString unitHint(Quantity q) {
 }
 
 QString checkQuantity(const QString& text, Quantity q) {
-  try {
-    parseQuantity(text.trimmed().toStdString(), q);
-    return {};
-  } catch (const std::exception& e) {
-    return QString::fromStdString(e.what());
+  return problemText(diagnoseQuantity(text.trimmed().toStdString(), q));
+}
+
+QString problemText(const QuantityProblem& p) {
+  const QString text = QString::fromStdString(p.text);
+  const QString unit = QString::fromStdString(p.unit);
+  const QString want = quantityLabel(p.expected);
+  using Kind = QuantityProblem::Kind;
+  switch (p.kind) {
+    case Kind::kNone:
+      return {};
+    case Kind::kEmpty:
+      return QCoreApplication::translate("UnitHints", "empty value, expected a %1").arg(want);
+    case Kind::kNotANumber:
+      return QCoreApplication::translate(
+                 "UnitHints",
+                 "'%1' is not a number with a unit (expected a %2, e.g. '10 kn', '5 deg', "
+                 "'2.5 m')")
+          .arg(text, want);
+    case Kind::kNotFinite:
+      return QCoreApplication::translate("UnitHints", "'%1' is not finite").arg(text);
+    case Kind::kOtherQuantity:
+      return QCoreApplication::translate("UnitHints", "unit '%1' is a %2, expected a %3")
+          .arg(unit, quantityLabel(p.found), want);
+    case Kind::kOutOfRange:
+      return QCoreApplication::translate("UnitHints",
+                                         "'%1' is beyond the range of numbers in SI units")
+          .arg(text);
+    case Kind::kUnknownUnit:
+      return QCoreApplication::translate("UnitHints", "unknown unit '%1' (expected a %2)")
+          .arg(unit, want);
   }
+  return QString::fromStdString(p.message());
+}
+
+QString errorText(const std::exception& error) {
+  const QString what = QString::fromStdString(error.what());
+  const auto* q = dynamic_cast<const QuantityError*>(&error);
+  if (!q)
+    return what;
+  // The location the core put before its words ("file:line: 'key': "), then ours.
+  const QString detail = QString::fromStdString(q->detail());
+  const QString where = what.endsWith(detail) ? what.left(what.size() - detail.size()) : QString();
+  return where + problemText(q->problem());
 }
 
 }  // namespace seaway::studio

@@ -19,8 +19,15 @@ QString quantityLabel(Quantity q);
 // The units to show next to a value of that quantity ("m, mm, ft ...").
 QString unitHint(Quantity q);
 
-// Checks text as a value of quantity q: empty when it is, else the reason (from the core's
-// unit parser). A bare number is SI.
+// Checks text as a value of quantity q: empty when it is, else the reason in the interface
+// language (the core's unit parser's diagnosis, worded here). A bare number is SI.
 QString checkQuantity(const QString& text, Quantity q);
+
+// The core's diagnosis of a value in the interface language (in English the core's own words).
+QString problemText(const QuantityProblem& problem);
+
+// An error's message in the interface language where its parts are known (a unit error of the
+// case parser, with its file, line and key), else the core's message as it is.
+QString errorText(const std::exception& error);
 
 }  // namespace seaway::studio

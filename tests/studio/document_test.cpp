@@ -359,6 +359,57 @@ class DocumentTest : public QObject {
     QCOMPARE(translator.translate("seaway::studio::CaseDocument", "Value"), QStringLiteral("Wert"));
     QCOMPARE(translator.translate("seaway::studio::MainWindow", "&File"), QStringLiteral("&Datei"));
   }
+
+  // Unit errors in the interface language: in English the studio's words are the core's (the
+  // command line's) exactly; in German they are German, with the file, line and key of a case
+  // error kept.
+  void unitErrorsSpeakTheInterfaceLanguage() {
+    using seaway::Quantity;
+    using seaway::studio::checkQuantity;
+    const std::vector<std::pair<QString, Quantity>> bad = {
+        {QStringLiteral("3 kn"), Quantity::kLength},
+        {QString(), Quantity::kLength},
+        {QStringLiteral("ten m"), Quantity::kLength},
+        {QStringLiteral("inf m"), Quantity::kLength},
+        {QStringLiteral("1e308 t"), Quantity::kMass},
+        {QStringLiteral("3 furlongs"), Quantity::kTime},
+        {QStringLiteral("2 deg/s"), Quantity::kAngle}};
+    for (const auto& [text, q] : bad) {
+      QString core;
+      try {
+        seaway::parseQuantity(text.toStdString(), q);
+      } catch (const seaway::InputError& e) {
+        core = QString::fromStdString(e.what());
+      }
+      QVERIFY2(!core.isEmpty(), qPrintable(text));
+      QCOMPARE(checkQuantity(text, q), core);
+    }
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("unit_case.yaml"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("name: u\nship:\n  hull: {generate: \"box:60,12,4,8\"}\n  kg: 3 kn\n");
+    f.close();
+    CaseDocument doc;
+    QVERIFY(doc.load(path));
+    const QString english = doc.validate();
+    QVERIFY2(english.endsWith(QStringLiteral("unit_case.yaml:4: 'ship.kg': unit 'kn' is a speed, "
+                                             "expected a length")),
+             qPrintable(english));
+    QTranslator german;
+    QVERIFY(german.load(QStringLiteral(":/i18n/seaway_de.qm")));
+    QCoreApplication::installTranslator(&german);
+    const QString typed = checkQuantity(QStringLiteral("3 kn"), Quantity::kLength);
+    const QString verdict = doc.validate();
+    const QString unknown = checkQuantity(QStringLiteral("3 furlongs"), Quantity::kTime);
+    QCoreApplication::removeTranslator(&german);
+    QCOMPARE(typed, QStringLiteral("die Einheit 'kn' gehört zur Größe Geschwindigkeit, erwartet: "
+                                   "Länge"));
+    QVERIFY2(verdict.endsWith(QStringLiteral("unit_case.yaml:4: 'ship.kg': die Einheit 'kn' gehört "
+                                             "zur Größe Geschwindigkeit, erwartet: Länge")),
+             qPrintable(verdict));
+    QVERIFY2(unknown.startsWith(QStringLiteral("unbekannte Einheit")), qPrintable(unknown));
+  }
 };
 
 int main(int argc, char** argv) {

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <utility>
 
+#include "seaway/error.h"
+
 namespace seaway {
 
 enum class Quantity {
@@ -34,8 +36,46 @@ const char* quantityName(Quantity q);
 // number (or the number overflows). The value may be infinite or NaN ("inf", "nan").
 std::optional<std::pair<double, std::string_view>> leadingNumber(std::string_view text);
 
-// Parses "number [unit]" into SI. Throws InputError (without file or line; the caller adds
-// them) for a malformed number, an unknown unit, or a unit of another quantity.
+// What is wrong with a value given for a quantity, in parts a front end can put into its own
+// language (the studio's German); message() is the core's English.
+struct QuantityProblem {
+  enum class Kind {
+    kNone,           // a good value
+    kEmpty,          // no text
+    kNotANumber,     // does not start with a number
+    kNotFinite,      // inf or nan
+    kOtherQuantity,  // a known unit of another quantity (found)
+    kOutOfRange,     // finite as written, not in SI units (1e308 t)
+    kUnknownUnit,    // a unit nobody knows
+  };
+  Kind kind = Kind::kNone;
+  Quantity expected = Quantity::kDimensionless;
+  Quantity found = Quantity::kDimensionless;  // kOtherQuantity: the unit's quantity
+  std::string text;                           // the value as written (trimmed)
+  std::string unit;                           // the unit as written
+  std::string message() const;
+};
+
+// Checks "number [unit]" for quantity q; on success kind is kNone and *si (when given) is the
+// value in SI units.
+QuantityProblem diagnoseQuantity(std::string_view text, Quantity q, double* si = nullptr);
+
+// A value that is not a quantity of the kind expected; carries the problem in parts.
+class QuantityError : public InputError {
+ public:
+  explicit QuantityError(QuantityProblem problem, std::string file = {}, int line = 0,
+                         std::string key = {})
+      : InputError(problem.message(), std::move(file), line, std::move(key)),
+        m_problem(std::move(problem)) {}
+  const QuantityProblem& problem() const { return m_problem; }
+
+ private:
+  QuantityProblem m_problem;
+};
+
+// Parses "number [unit]" into SI. Throws QuantityError (an InputError without file or line;
+// the caller adds them) for a malformed number, an unknown unit, or a unit of another
+// quantity.
 double parseQuantity(std::string_view text, Quantity q);
 
 }  // namespace seaway

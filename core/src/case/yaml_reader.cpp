@@ -84,6 +84,9 @@ std::string YamlReader::text() const {
 double YamlReader::quantity(Quantity q) const {
   try {
     return parseQuantity(text(), q);
+  } catch (const QuantityError& e) {
+    // Located here, the problem's parts kept (the studio words it in its own language).
+    throw QuantityError(e.problem(), *m_file, line(), m_path);
   } catch (const InputError& e) {
     if (!e.file().empty())
       throw;

@@ -122,35 +122,83 @@ std::optional<std::pair<double, std::string_view>> leadingNumber(std::string_vie
   return std::pair<double, std::string_view>(value, std::string_view(ptr, end - ptr));
 }
 
-double parseQuantity(std::string_view text, Quantity q) {
+std::string QuantityProblem::message() const {
+  const std::string want = quantityName(expected);
+  switch (kind) {
+    case Kind::kNone:
+      return {};
+    case Kind::kEmpty:
+      return "empty value, expected a " + want;
+    case Kind::kNotANumber:
+      return "'" + text + "' is not a number with a unit (expected a " + want +
+             ", e.g. '10 kn', '5 deg', '2.5 m')";
+    case Kind::kNotFinite:
+      return "'" + text + "' is not finite";
+    case Kind::kOtherQuantity:
+      return "unit '" + unit + "' is a " + quantityName(found) + ", expected a " + want;
+    case Kind::kOutOfRange:
+      return "'" + text + "' is beyond the range of numbers in SI units";
+    case Kind::kUnknownUnit:
+      return "unknown unit '" + unit + "' (expected a " + want + ")";
+  }
+  return {};
+}
+
+QuantityProblem diagnoseQuantity(std::string_view text, Quantity q, double* si) {
+  QuantityProblem p;
+  p.expected = q;
   const std::string_view s = trim(text);
-  if (s.empty())
-    throw InputError("empty value, expected a " + std::string(quantityName(q)));
+  p.text = std::string(s);
+  using Kind = QuantityProblem::Kind;
+  if (s.empty()) {
+    p.kind = Kind::kEmpty;
+    return p;
+  }
   const auto number = leadingNumber(s);
   if (!number) {
-    throw InputError("'" + std::string(s) + "' is not a number with a unit (expected a " +
-                     quantityName(q) + ", e.g. '10 kn', '5 deg', '2.5 m')");
+    p.kind = Kind::kNotANumber;
+    return p;
   }
   const double value = number->first;
-  if (!std::isfinite(value))
-    throw InputError("'" + std::string(s) + "' is not finite");
+  if (!std::isfinite(value)) {
+    p.kind = Kind::kNotFinite;
+    return p;
+  }
   const std::string_view unit = trim(number->second);
-  if (unit.empty())
-    return value;
+  p.unit = std::string(unit);
+  if (unit.empty()) {
+    if (si)
+      *si = value;
+    return p;
+  }
   for (const UnitDef& u : kUnits) {
     if (u.name != unit)
       continue;
     if (u.quantity != q) {
-      throw InputError("unit '" + std::string(unit) + "' is a " + quantityName(u.quantity) +
-                       ", expected a " + quantityName(q));
+      p.kind = Kind::kOtherQuantity;
+      p.found = u.quantity;
+      return p;
     }
-    const double si = value * u.factor;
+    const double v = value * u.factor;
     // 1e308 t is finite as written and infinite in kilograms.
-    if (!std::isfinite(si))
-      throw InputError("'" + std::string(s) + "' is beyond the range of numbers in SI units");
-    return si;
+    if (!std::isfinite(v)) {
+      p.kind = Kind::kOutOfRange;
+      return p;
+    }
+    if (si)
+      *si = v;
+    return p;
   }
-  throw InputError("unknown unit '" + std::string(unit) + "' (expected a " + quantityName(q) + ")");
+  p.kind = Kind::kUnknownUnit;
+  return p;
+}
+
+double parseQuantity(std::string_view text, Quantity q) {
+  double si = 0.0;
+  QuantityProblem p = diagnoseQuantity(text, q, &si);
+  if (p.kind != QuantityProblem::Kind::kNone)
+    throw QuantityError(std::move(p));
+  return si;
 }
 
 }  // namespace seaway

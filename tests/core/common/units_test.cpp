@@ -26,6 +26,33 @@ TEST(Units, RejectsWrongOrUnknownUnitsAndBadNumbers) {
   EXPECT_THROW(parseQuantity("nan", Quantity::kLength), InputError);
 }
 
+// The diagnosis in parts (for a front end's own language) says what parseQuantity says.
+TEST(Units, DiagnosisNamesTheProblemInParts) {
+  using Kind = QuantityProblem::Kind;
+  double si = 0.0;
+  EXPECT_EQ(diagnoseQuantity(" 12 kn ", Quantity::kSpeed, &si).kind, Kind::kNone);
+  EXPECT_DOUBLE_EQ(si, 12 * 1852.0 / 3600.0);
+  const QuantityProblem other = diagnoseQuantity("3 kn", Quantity::kLength);
+  EXPECT_EQ(other.kind, Kind::kOtherQuantity);
+  EXPECT_EQ(other.found, Quantity::kSpeed);
+  EXPECT_EQ(other.unit, "kn");
+  EXPECT_EQ(other.message(), "unit 'kn' is a speed, expected a length");
+  EXPECT_EQ(diagnoseQuantity("", Quantity::kLength).kind, Kind::kEmpty);
+  EXPECT_EQ(diagnoseQuantity("ten m", Quantity::kLength).kind, Kind::kNotANumber);
+  EXPECT_EQ(diagnoseQuantity("inf m", Quantity::kLength).kind, Kind::kNotFinite);
+  EXPECT_EQ(diagnoseQuantity("1e308 t", Quantity::kMass).kind, Kind::kOutOfRange);
+  EXPECT_EQ(diagnoseQuantity("10 furlongs", Quantity::kLength).kind, Kind::kUnknownUnit);
+  for (const char* text : {"3 kn", "", "ten m", "inf m", "10 furlongs"}) {
+    try {
+      parseQuantity(text, Quantity::kLength);
+      ADD_FAILURE() << text;
+    } catch (const QuantityError& e) {
+      EXPECT_EQ(e.detail(), diagnoseQuantity(text, Quantity::kLength).message()) << text;
+      EXPECT_EQ(e.problem().kind, diagnoseQuantity(text, Quantity::kLength).kind) << text;
+    }
+  }
+}
+
 TEST(InputErrorTest, NamesFileLineAndKey) {
   const InputError e("must be positive", "case.yaml", 12, "ship.draft");
   EXPECT_STREQ(e.what(), "case.yaml:12: 'ship.draft': must be positive");

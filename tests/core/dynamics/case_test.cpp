@@ -5,6 +5,7 @@
 #include "seaway/dynamics/build.h"
 
 #include "seaway/error.h"
+#include "seaway/units.h"
 #include "seaway_test.h"
 
 namespace seaway {
@@ -73,6 +74,18 @@ TEST(CaseFile, ErrorsNameFileLineAndKey) {
   // A missing key is reported at the start of its mapping.
   expectError("ship:\n  kg: 6 m\n  gyradius: [7 m, 28 m, 28 m]\n", 2, "ship.hull");
   expectError(kMinimal, 0, "ship.speed", {"ship.speed=-1 kn"});
+  // A unit of another quantity: located, and its parts kept for the studio's languages.
+  try {
+    parseCase(std::string(kMinimal) + "  speed: 3 m\n", "unit.yaml");
+    ADD_FAILURE();
+  } catch (const QuantityError& e) {
+    EXPECT_EQ(e.file(), "unit.yaml");
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_EQ(e.key(), "ship.speed");
+    EXPECT_EQ(e.problem().kind, QuantityProblem::Kind::kOtherQuantity);
+    EXPECT_EQ(e.problem().found, Quantity::kLength);
+    EXPECT_EQ(e.problem().expected, Quantity::kSpeed);
+  }
   // Malformed YAML: the line of the syntax error.
   try {
     parseCase("ship: [1, 2\n  kg: 3\n", "bad.yaml");
