@@ -339,6 +339,129 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     </message>
 </context>
 <context>
+    <name>seaway::studio::HydrostaticsPanel</name>
+    <message>
+        <source>The hydrostatics of the case&apos;s hull appear with its 3D view</source>
+        <translation>Die Hydrostatik des Rumpfs erscheint mit seiner 3D-Ansicht</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Displacement (t)</source>
+        <translation>Verdrängung (t)</translation>
+    </message>
+    <message>
+        <source>Volume (m3)</source>
+        <translation>Volumen (m3)</translation>
+    </message>
+    <message>
+        <source>Draft at the origin (m)</source>
+        <translation>Tiefgang am Ursprung (m)</translation>
+    </message>
+    <message>
+        <source>Trim, bow down (deg)</source>
+        <translation>Trimm, buglastig (Grad)</translation>
+    </message>
+    <message>
+        <source>Heel (deg)</source>
+        <translation>Krängung (Grad)</translation>
+    </message>
+    <message>
+        <source>KB (m)</source>
+        <translation>KB (m)</translation>
+    </message>
+    <message>
+        <source>BMt (m)</source>
+        <translation>BMt (m)</translation>
+    </message>
+    <message>
+        <source>KMt (m)</source>
+        <translation>KMt (m)</translation>
+    </message>
+    <message>
+        <source>KG (m)</source>
+        <translation>KG (m)</translation>
+    </message>
+    <message>
+        <source>GMt (m)</source>
+        <translation>GMt (m)</translation>
+    </message>
+    <message>
+        <source>GMl (m)</source>
+        <translation>GMl (m)</translation>
+    </message>
+    <message>
+        <source>Block coefficient Cb</source>
+        <translation>Blockkoeffizient Cb</translation>
+    </message>
+    <message>
+        <source>Waterplane coefficient Cw</source>
+        <translation>Wasserlinienkoeffizient Cw</translation>
+    </message>
+    <message>
+        <source>Midship coefficient Cm</source>
+        <translation>Hauptspantkoeffizient Cm</translation>
+    </message>
+    <message>
+        <source>Prismatic coefficient Cp</source>
+        <translation>Schärfegrad Cp</translation>
+    </message>
+    <message>
+        <source>Waterplane area (m2)</source>
+        <translation>Wasserlinienfläche (m2)</translation>
+    </message>
+    <message>
+        <source>LCB, body x (m)</source>
+        <translation>LCB, schiffsfestes x (m)</translation>
+    </message>
+    <message>
+        <source>LCF, body x (m)</source>
+        <translation>LCF, schiffsfestes x (m)</translation>
+    </message>
+    <message>
+        <source>Wetted surface (m2)</source>
+        <translation>Benetzte Oberfläche (m2)</translation>
+    </message>
+    <message>
+        <source>Largest GZ (m)</source>
+        <translation>Größter Hebel GZ (m)</translation>
+    </message>
+    <message>
+        <source>at heel (deg)</source>
+        <translation>bei Krängung (Grad)</translation>
+    </message>
+    <message>
+        <source>Area under GZ to 30 deg (m rad)</source>
+        <translation>Fläche unter GZ bis 30 Grad (m rad)</translation>
+    </message>
+    <message>
+        <source>Area under GZ to 40 deg (m rad)</source>
+        <translation>Fläche unter GZ bis 40 Grad (m rad)</translation>
+    </message>
+    <message>
+        <source>GZ curve (free trim, constant displacement)</source>
+        <translation>Hebelarmkurve GZ (freier Trimm, konstante Verdrängung)</translation>
+    </message>
+    <message>
+        <source>GZ (m)</source>
+        <translation>GZ (m)</translation>
+    </message>
+    <message>
+        <source>GMt x heel (rad)</source>
+        <translation>GMt x Krängung (rad)</translation>
+    </message>
+    <message>
+        <source>heel (deg)</source>
+        <translation>Krängung (Grad)</translation>
+    </message>
+</context>
+<context>
     <name>seaway::studio::MainWindow</name>
     <message>
         <source>Play</source>
@@ -996,6 +1119,106 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <source>%1 at its equilibrium (the case&apos;s mass and centre of gravity)</source>
+        <translation>%1 in der Gleichgewichtslage (Masse und Schwerpunkt des Falls)</translation>
+    </message>
+    <message>
+        <source>No hydrostatics: %1</source>
+        <translation>Keine Hydrostatik: %1</translation>
+    </message>
+    <message>
+        <source>RAOs</source>
+        <translation>RAOs</translation>
+    </message>
+    <message>
+        <source>Hydrostatics</source>
+        <translation>Hydrostatik</translation>
+    </message>
+    <message>
+        <source>The RAOs cannot be computed: %1</source>
+        <translation>Die RAOs können nicht berechnet werden: %1</translation>
+    </message>
+    <message>
+        <source>The RAOs cannot be computed</source>
+        <translation>Die RAOs können nicht berechnet werden</translation>
+    </message>
+    <message>
+        <source>RAOs of %1 (%2)</source>
+        <translation>RAOs von %1 (%2)</translation>
+    </message>
+    <message>
+        <source>RAOs: %1</source>
+        <translation>RAOs: %1</translation>
+    </message>
+    <message>
+        <source>The RAOs are computed</source>
+        <translation>Die RAOs sind berechnet</translation>
+    </message>
+    <message>
+        <source>Open RAO ta&amp;ble...</source>
+        <translation>RAO-Ta&amp;belle öffnen...</translation>
+    </message>
+    <message>
+        <source>Open RAO table</source>
+        <translation>RAO-Tabelle öffnen</translation>
+    </message>
+    <message>
+        <source>RAO tables (*.csv)</source>
+        <translation>RAO-Tabellen (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export RAO plot</source>
+        <translation>RAO-Diagramm exportieren</translation>
+    </message>
+    <message>
+        <source>Export RAO table</source>
+        <translation>RAO-Tabelle exportieren</translation>
+    </message>
+    <message>
+        <source>Export RAO tab&amp;le...</source>
+        <translation>RAO-Tabe&amp;lle exportieren...</translation>
+    </message>
+    <message>
+        <source>Export RAO pl&amp;ot...</source>
+        <translation>RAO-Diagramm exp&amp;ortieren...</translation>
+    </message>
+    <message>
+        <source>Compute &amp;RAOs...</source>
+        <translation>&amp;RAOs berechnen...</translation>
+    </message>
+    <message>
+        <source>Compute RAOs</source>
+        <translation>RAOs berechnen</translation>
+    </message>
+    <message>
+        <source>Headings relative to the ship (deg, 180 = head seas):</source>
+        <translation>Begegnungswinkel zum Schiff (Grad, 180 = Gegensee):</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a heading in degrees</source>
+        <translation>'%1' ist kein Winkel in Grad</translation>
+    </message>
+    <message>
+        <source>RAOs are being computed</source>
+        <translation>RAOs werden berechnet</translation>
+    </message>
+    <message>
+        <source>Computing the RAOs (the panel method may take a while the first time)</source>
+        <translation>Die RAOs werden berechnet (das Panelverfahren braucht beim ersten Mal etwas Zeit)</translation>
+    </message>
+    <message>
+        <source>Computing the RAOs...</source>
+        <translation>Die RAOs werden berechnet...</translation>
+    </message>
+    <message>
+        <source>%1: larger than 64 MB, not a RAO table</source>
+        <translation>%1: größer als 64 MB, keine RAO-Tabelle</translation>
+    </message>
+    <message>
+        <source>Opened the RAO table %1</source>
+        <translation>RAO-Tabelle %1 geöffnet</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::PlotPanel</name>
@@ -1021,6 +1244,97 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     <message>
         <source>Case</source>
         <translation>Fall</translation>
+    </message>
+</context>
+<context>
+    <name>seaway::studio::RaoPanel</name>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>the plot could not be drawn</source>
+        <translation>das Diagramm konnte nicht gezeichnet werden</translation>
+    </message>
+    <message>
+        <source>line 1: not a RAO table (seaway rao writes omega_rad_s, omega_e_rad_s, heading_deg and an amplitude per motion)</source>
+        <translation>Zeile 1: keine RAO-Tabelle (seaway rao schreibt omega_rad_s, omega_e_rad_s, heading_deg und eine Amplitude je Bewegung)</translation>
+    </message>
+    <message>
+        <source>line %1: %2 cells where the header has %3</source>
+        <translation>Zeile %1: %2 Zellen, die Kopfzeile hat %3</translation>
+    </message>
+    <message>
+        <source>line %1: &apos;%2&apos; is not a number</source>
+        <translation>Zeile %1: '%2' ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>the RAO table has no rows</source>
+        <translation>die RAO-Tabelle hat keine Zeilen</translation>
+    </message>
+    <message>
+        <source>No RAOs yet: Run &gt; Compute RAOs... (a case with hydrodynamics.radiation) or File &gt; Open RAO table...</source>
+        <translation>Noch keine RAOs: Rechnen &gt; RAOs berechnen... (ein Fall mit hydrodynamics.radiation) oder Datei &gt; RAO-Tabelle öffnen...</translation>
+    </message>
+    <message>
+        <source>Surge (m/m)</source>
+        <translation>Längsbewegung (m/m)</translation>
+    </message>
+    <message>
+        <source>Sway (m/m)</source>
+        <translation>Querbewegung (m/m)</translation>
+    </message>
+    <message>
+        <source>Heave (m/m)</source>
+        <translation>Tauchen (m/m)</translation>
+    </message>
+    <message>
+        <source>Roll (deg/m)</source>
+        <translation>Rollen (Grad/m)</translation>
+    </message>
+    <message>
+        <source>Pitch (deg/m)</source>
+        <translation>Stampfen (Grad/m)</translation>
+    </message>
+    <message>
+        <source>Yaw (deg/m)</source>
+        <translation>Gieren (Grad/m)</translation>
+    </message>
+    <message>
+        <source>wave frequency</source>
+        <translation>Wellenfrequenz</translation>
+    </message>
+    <message>
+        <source>encounter frequency</source>
+        <translation>Begegnungsfrequenz</translation>
+    </message>
+    <message>
+        <source>RAO of</source>
+        <translation>RAO von</translation>
+    </message>
+    <message>
+        <source>against</source>
+        <translation>über</translation>
+    </message>
+    <message>
+        <source>heading %1 deg</source>
+        <translation>Begegnungswinkel %1 Grad</translation>
+    </message>
+    <message>
+        <source>encounter frequency (rad/s)</source>
+        <translation>Begegnungsfrequenz (rad/s)</translation>
+    </message>
+    <message>
+        <source>wave frequency (rad/s)</source>
+        <translation>Wellenfrequenz (rad/s)</translation>
+    </message>
+    <message>
+        <source>RAO of %1</source>
+        <translation>RAO von %1</translation>
+    </message>
+    <message>
+        <source>there is no RAO table to save</source>
+        <translation>es gibt keine RAO-Tabelle zum Speichern</translation>
     </message>
 </context>
 <context>

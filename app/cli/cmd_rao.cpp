@@ -10,11 +10,10 @@
 #include <vector>
 
 #include "command.h"
+#include "seaway/analysis/case_raos.h"
 #include "seaway/atomic_file.h"
 #include "seaway/case/case.h"
-#include "seaway/dynamics/build.h"
 #include "seaway/error.h"
-#include "seaway/hydro/rao.h"
 #include "seaway/units.h"
 
 namespace seaway::cli {
@@ -52,59 +51,17 @@ int runRao(Args& args) {
   if (outPath)
     refuseOverwritingInput(*outPath, {path}, "--out");
   const Case c = loadCase(path, sets);
-  if (c.hydro.radiation.source == RadiationSource::kNone)
-    throw InputError("RAOs need frequency-domain coefficients: set hydrodynamics.radiation", c.path,
-                     0, "hydrodynamics.radiation");
   std::vector<double> headings;
   if (headingText)
     for (double h : parseNumberList(*headingText, "--headings"))
       headings.push_back(deg2rad(h));
-  else
-    headings = {c.waves.type != waves::WaveType::kCalm ? c.waves.heading : kPi};
-
-  const dynamics::BuiltModel built = dynamics::buildModel(c);
-  const dynamics::Model& m = *built.model;
-  hydro::RaoSpec spec;
-  spec.mass = m.body.massMatrix() + c.hydro.addedMass;
-  spec.restoring = built.restoring;
-  spec.extraDamping = c.hydro.damping;
-  spec.waveAmplitude =
-      waveAmplitude.value_or(c.waves.type == waves::WaveType::kRegular ? c.waves.amplitude : 1.0);
-  if (!(spec.waveAmplitude > 0.0) || !std::isfinite(spec.waveAmplitude))
-    throw InputError("the wave amplitude must be positive", "", 0, "--wave-amplitude");
-  spec.rollDamping = [&built](double w, double amplitude) {
-    return dynamics::equivalentRollDamping(built, w, amplitude);
-  };
-  spec.speed = m.speed;
-  spec.depth = c.waves.depth;
-  spec.freeDofs = c.simulation.freeDofs;
-  const auto raos = hydro::motionRaos(*built.coefficients, spec, headings);
-
-  std::string text =
-      "omega_rad_s,omega_e_rad_s,heading_deg,surge_m_per_m,surge_phase_deg,sway_m_per_m,"
-      "sway_phase_deg,heave_m_per_m,heave_phase_deg,roll_deg_per_m,roll_phase_deg,"
-      "pitch_deg_per_m,pitch_phase_deg,yaw_deg_per_m,yaw_phase_deg,roll_damping_nms\n";
-  char buf[128];
-  int unconverged = 0;
-  for (const hydro::RaoPoint& p : raos) {
-    std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.6g", p.omega, p.omegaE, rad2deg(p.heading));
-    text += buf;
-    for (int d = 0; d < 6; ++d) {
-      const double scale = d >= 3 ? rad2deg(1.0) : 1.0;
-      std::snprintf(buf, sizeof buf, ",%.8g,%.6g", scale * std::abs(p.motion[d]),
-                    rad2deg(std::arg(p.motion[d])));
-      text += buf;
-    }
-    std::snprintf(buf, sizeof buf, ",%.8g\n", p.rollDamping);
-    text += buf;
-    if (!p.converged)
-      unconverged++;
-  }
-  std::cerr << "seaway rao: " << built.coefficientsSource << "; roll damping linearised at wave "
-            << "amplitude " << spec.waveAmplitude << " m\n";
-  if (unconverged > 0)
+  const analysis::CaseRaos raos = analysis::caseRaos(c, headings, waveAmplitude);
+  const std::string text = analysis::raoCsv(raos.points);
+  std::cerr << "seaway rao: " << raos.source << "; roll damping linearised at wave "
+            << "amplitude " << raos.waveAmplitude << " m\n";
+  if (raos.unconverged > 0)
     std::cerr << "seaway rao: warning: the equivalent linearisation did not converge at "
-              << unconverged << " points\n";
+              << raos.unconverged << " points\n";
   if (!outPath) {
     std::cout << text;
     return 0;

@@ -33,6 +33,7 @@ set(studio_sources
   main_window.cpp main_window.h
   plot_panel.cpp plot_panel.h
   property_editor.cpp property_editor.h
+  response_panels.cpp response_panels.h
   scene_view.cpp scene_view.h
   sweep_panel.cpp sweep_panel.h
   unit_hints.cpp unit_hints.h)

@@ -18,6 +18,7 @@
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
 #include <QMenuBar>
@@ -48,6 +49,7 @@
 #include "plot_panel.h"
 #include "property_editor.h"
 #include "scene_view.h"
+#include "seaway/analysis/case_raos.h"
 #include "seaway/analysis/run_statistics.h"
 #include "seaway/analysis/sweep.h"
 #include "seaway/case/case.h"
@@ -56,6 +58,7 @@
 #include "seaway/scene/run_frames.h"
 #include "seaway/units.h"
 #include "sweep_panel.h"
+#include "unit_hints.h"
 
 namespace seaway::studio {
 
@@ -154,6 +157,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     } else if (preview && preview->text == m_doc.text()) {
       m_preview = preview;
       m_shownEta = preview->eta;
+      if (preview->stability.valid)
+        m_hydrostatics->setData(preview->stability,
+                                tr("%1 at its equilibrium (the case's mass and centre of gravity)")
+                                    .arg(m_doc.value({QStringLiteral("name")})));
+      else
+        m_hydrostatics->setMessage(tr("No hydrostatics: %1").arg(preview->stabilityError));
       m_view->setScene(preview->scene, m_cameraReset);
       m_cameraReset = false;
     }
@@ -171,6 +180,7 @@ MainWindow::~MainWindow() {
   m_runner.cancel();
   m_sweepCancel = true;
   m_sweepWatcher.waitForFinished();
+  m_raoWatcher.waitForFinished();
   m_previewWatcher.waitForFinished();
 }
 
@@ -269,6 +279,42 @@ void MainWindow::buildDocks() {
   compareDock->raise();
   m_sweepDock = sweepDock;
   connect(&m_sweepWatcher, &QFutureWatcherBase::finished, this, &MainWindow::onSweepFinished);
+
+  // RAOs and the hull's hydrostatics with its GZ curve, tabs beside them.
+  m_raos = new RaoPanel(this);
+  auto* raoDock = new QDockWidget(tr("RAOs"), this);
+  raoDock->setObjectName(QStringLiteral("raoDock"));
+  raoDock->setWidget(m_raos);
+  addDockWidget(Qt::BottomDockWidgetArea, raoDock);
+  tabifyDockWidget(sweepDock, raoDock);
+  m_raoDock = raoDock;
+  m_hydrostatics = new HydrostaticsPanel(this);
+  auto* hydroDock = new QDockWidget(tr("Hydrostatics"), this);
+  hydroDock->setObjectName(QStringLiteral("hydrostaticsDock"));
+  hydroDock->setWidget(m_hydrostatics);
+  addDockWidget(Qt::BottomDockWidgetArea, hydroDock);
+  tabifyDockWidget(raoDock, hydroDock);
+  compareDock->raise();
+  connect(&m_raoWatcher, &QFutureWatcherBase::finished, this, [this] {
+    const RaoOutcome out = m_raoWatcher.result();
+    m_raoRunning = false;
+    if (!out.error.isEmpty()) {
+      appendLog(tr("The RAOs cannot be computed: %1").arg(out.error));
+      m_status->setText(tr("The RAOs cannot be computed"));
+      return;
+    }
+    QString error;
+    if (!m_raos->setTable(
+            out.csv, tr("RAOs of %1 (%2)").arg(m_doc.value({QStringLiteral("name")}), out.source),
+            &error)) {
+      appendLog(error);
+      return;
+    }
+    m_raoDock->show();
+    m_raoDock->raise();
+    appendLog(tr("RAOs: %1").arg(out.source));
+    m_status->setText(tr("The RAOs are computed"));
+  });
 
   // Plots and log.
   m_plots = new PlotPanel(this);
@@ -369,6 +415,27 @@ void MainWindow::buildActions() {
     if (!path.isEmpty() && !openSweepTable(path, &error))
       QMessageBox::warning(this, tr("Open sweep table"), error);
   });
+  file->addAction(tr("Open RAO ta&ble..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open RAO table"), QString(),
+                                                      tr("RAO tables (*.csv)"));
+    QString error;
+    if (!path.isEmpty() && !openRaoTable(path, &error))
+      QMessageBox::warning(this, tr("Open RAO table"), error);
+  });
+  auto saveRao = [this](bool plot) {
+    const QString title = plot ? tr("Export RAO plot") : tr("Export RAO table");
+    const QString path = QFileDialog::getSaveFileName(
+        this, title, QString(), plot ? tr("PNG pictures (*.png)") : tr("CSV files (*.csv)"));
+    if (path.isEmpty())
+      return;
+    QString error;
+    if (!(plot ? m_raos->savePlot(path, &error) : m_raos->saveTable(path, &error)))
+      QMessageBox::warning(this, title, error);
+    else
+      appendLog(tr("Wrote %1").arg(path));
+  };
+  file->addAction(tr("Export RAO tab&le..."), this, [=] { saveRao(false); });
+  file->addAction(tr("Export RAO pl&ot..."), this, [=] { saveRao(true); });
   auto saveSweep = [this](bool plot) {
     const QString title = plot ? tr("Export sweep plot") : tr("Export sweep table");
     const QString path = QFileDialog::getSaveFileName(
@@ -428,6 +495,28 @@ void MainWindow::buildActions() {
   m_runAction = run->addAction(tr("&Run"), this, [this] { startRun(); });
   m_runAction->setShortcut(QKeySequence(Qt::Key_F5));
   run->addAction(tr("Run &baseline (stabilisers off)"), this, [this] { startBaselineRun(); });
+  run->addAction(tr("Compute &RAOs..."), this, [this] {
+    bool ok = false;
+    const QString text = QInputDialog::getText(
+        this, tr("Compute RAOs"), tr("Headings relative to the ship (deg, 180 = head seas):"),
+        QLineEdit::Normal, QStringLiteral("180, 135, 90"), &ok);
+    if (!ok)
+      return;
+    std::vector<double> headings;
+    for (const QString& part : text.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+      bool number = false;
+      const double h = part.trimmed().toDouble(&number);
+      if (!number || !std::isfinite(h)) {
+        QMessageBox::warning(this, tr("Compute RAOs"),
+                             tr("'%1' is not a heading in degrees").arg(part.trimmed()));
+        return;
+      }
+      headings.push_back(h);
+    }
+    QString error;
+    if (!computeRaos(headings, &error))
+      QMessageBox::warning(this, tr("Compute RAOs"), error);
+  });
   run->addAction(tr("Run &sweep..."), this, [this] {
     const QString dir = m_doc.path().isEmpty() ? QString() : QFileInfo(m_doc.path()).absolutePath();
     const QString path =
@@ -543,6 +632,13 @@ void MainWindow::refreshPreview() {
           preview->length = hi.x() - lo.x();
           preview->beam = hi.y() - lo.y();
           preview->draft = waterline - box.min.z();
+        }
+        // Hydrostatics at the free-floating equilibrium and the GZ curve, for the panel.
+        try {
+          const auto& body = run.built().model->body;
+          preview->stability = stabilityData(hull, body.mass, body.cog, c.hydro.rho, c.hydro.g);
+        } catch (const std::exception& e) {
+          preview->stabilityError = errorText(e);
         }
       }
       return preview;
@@ -989,6 +1085,66 @@ void MainWindow::onSweepFinished() {
                 .arg(out.failed)
                 .arg(out.cancelled ? tr(", cancelled") : QString()));
   m_status->setText(out.cancelled ? tr("The sweep was cancelled") : tr("The sweep is complete"));
+}
+
+bool MainWindow::computeRaos(const std::vector<double>& headingsDeg, QString* errorOut) {
+  auto fail = [&](const QString& why) {
+    appendLog(tr("The RAOs cannot be computed: %1").arg(why));
+    if (errorOut)
+      *errorOut = why;
+    return false;
+  };
+  if (m_raoRunning)
+    return fail(tr("RAOs are being computed"));
+  const QString verdict = m_doc.validate();
+  if (!verdict.isEmpty())
+    return fail(verdict);
+  const QString text = m_doc.text();
+  const QString path = m_doc.path().isEmpty()
+                           ? QDir::current().filePath(QStringLiteral("untitled.yaml"))
+                           : m_doc.path();
+  appendLog(tr("Computing the RAOs (the panel method may take a while the first time)"));
+  m_status->setText(tr("Computing the RAOs..."));
+  m_raoRunning = true;
+  m_raoWatcher.setFuture(QtConcurrent::run([text, path, headingsDeg]() {
+    RaoOutcome out;
+    try {
+      const Case c = parseCase(text.toStdString(), path.toStdString());
+      std::vector<double> headings;
+      for (const double h : headingsDeg)
+        headings.push_back(deg2rad(h));
+      const analysis::CaseRaos raos = analysis::caseRaos(c, headings);
+      out.csv = QString::fromStdString(analysis::raoCsv(raos.points));
+      out.source = QString::fromStdString(raos.source);
+    } catch (const std::exception& e) {
+      out.error = errorText(e);
+    }
+    return out;
+  }));
+  return true;
+}
+
+bool MainWindow::openRaoTable(const QString& path, QString* errorOut) {
+  QFile f(path);
+  QString error;
+  if (!f.open(QIODevice::ReadOnly)) {
+    error = tr("cannot open %1: %2").arg(path, f.errorString());
+  } else if (f.size() > 64 * 1024 * 1024) {
+    error = tr("%1: larger than 64 MB, not a RAO table").arg(path);
+  } else {
+    QString why;
+    if (m_raos->setTable(QString::fromUtf8(f.readAll()), path, &why)) {
+      m_raoDock->show();
+      m_raoDock->raise();
+      appendLog(tr("Opened the RAO table %1").arg(path));
+      return true;
+    }
+    error = tr("%1: %2").arg(path, why);
+  }
+  appendLog(error);
+  if (errorOut)
+    *errorOut = error;
+  return false;
 }
 
 bool MainWindow::openSweepTable(const QString& path, QString* errorOut) {

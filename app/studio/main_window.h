@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "case_document.h"
+#include "response_panels.h"
 #include "run_worker.h"
 #include "seaway/frames.h"
 #include "seaway/scene/scene.h"
@@ -58,6 +59,16 @@ struct CasePreview {
   // The hull's main dimensions at its equilibrium (wetted length, beam and draft, body z of
   // the keel and of the deck), for placements sized and put where this hull wants them.
   double length = 0.0, beam = 0.0, draft = 0.0, keelZ = 0.0, deckZ = 0.0;
+  // The hull's hydrostatics at equilibrium and its GZ curve (or why they could not be had).
+  StabilityData stability;
+  QString stabilityError;
+};
+
+// RAOs computed in the studio: the table as `seaway rao` writes it, or why it could not be.
+struct RaoOutcome {
+  QString csv;
+  QString source;  // where the coefficients came from
+  QString error;
 };
 
 // The default sizes of what a placement adds, scaled from the S175's (L 175 m, B 25.4 m,
@@ -120,6 +131,8 @@ class MainWindow : public QMainWindow {
   const std::vector<RunResultPtr>& results() const { return m_results; }
   QTableWidget* reductionTable() { return m_table; }
   SweepPanel* sweeps() { return m_sweeps; }
+  RaoPanel* raos() { return m_raos; }
+  HydrostaticsPanel* hydrostatics() { return m_hydrostatics; }
   QListWidget* runList() { return m_runList; }
   QString logText() const;
   QString statusText() const;
@@ -153,6 +166,14 @@ class MainWindow : public QMainWindow {
   bool sweepRunning() const { return m_sweepRunning; }
   // Shows a sweep table written by `seaway sweep` (sweep.csv) in the Sweep dock.
   bool openSweepTable(const QString& path, QString* error = nullptr);
+
+  // RAOs of the case (it needs hydrodynamics.radiation) at these headings (deg, relative to
+  // the ship; empty: the case's wave heading) in the background, shown in the RAO dock; false
+  // with the reason when the case is not valid or RAOs are being computed.
+  bool computeRaos(const std::vector<double>& headingsDeg, QString* error = nullptr);
+  bool computingRaos() const { return m_raoRunning; }
+  // Shows a RAO table written by `seaway rao` in the RAO dock.
+  bool openRaoTable(const QString& path, QString* error = nullptr);
   // Shows a recorded frame of the run being played back (the last finished one).
   void showFrame(int frame);
   int frameCount() const;
@@ -222,6 +243,11 @@ class MainWindow : public QMainWindow {
   QTableWidget* m_table = nullptr;
   QDoubleSpinBox* m_statsFrom = nullptr;
   SweepPanel* m_sweeps = nullptr;
+  RaoPanel* m_raos = nullptr;
+  QWidget* m_raoDock = nullptr;
+  QFutureWatcher<RaoOutcome> m_raoWatcher;
+  bool m_raoRunning = false;
+  HydrostaticsPanel* m_hydrostatics = nullptr;
   QWidget* m_sweepDock = nullptr;
   QFutureWatcher<SweepOutcome> m_sweepWatcher;
   std::atomic<bool> m_sweepCancel{false};

@@ -7,8 +7,8 @@
 #include <QApplication>
 #include <QChart>
 #include <QComboBox>
-#include <QDockWidget>
 #include <QDir>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLineSeries>
@@ -755,6 +755,98 @@ class GuiTest : public QObject {
     QVERIFY(!w.running() && !w.sweepRunning());
   }
 
+  // The Hydrostatics dock for the box barge (100 x 20 m, draft 5 m, KG 6 m): the upright values
+  // are the box's closed forms (KB = T/2, BMt = B^2 / 12T) and the GZ curve follows the
+  // wall-sided formula GZ = sin(phi) (GMt + BMt tan^2(phi) / 2) until the bilge emerges
+  // (26.6 deg), a result that shares none of the code's path.
+  void showsTheHydrostaticsAndTheGzCurve() {
+    MainWindow& w = *m_window;
+    QVERIFY(w.openCase(samplePath(QStringLiteral("box_barge_beam_seas.yaml"))));
+    seaway::studio::HydrostaticsPanel* panel = w.hydrostatics();
+    QTRY_VERIFY_WITH_TIMEOUT(
+        panel->data().valid && std::abs(panel->data().hydro.volume - 10000.0) < 1.0, 60000);
+    const auto& d = panel->data();
+    const double kb = 2.5, bmt = 400.0 / 60.0, gmt = kb + bmt - 6.0;
+    QVERIFY2(std::abs(d.hydro.kb - kb) < 1e-3, qPrintable(QString::number(d.hydro.kb)));
+    QVERIFY2(std::abs(d.hydro.bmt - bmt) < 1e-3, qPrintable(QString::number(d.hydro.bmt)));
+    QVERIFY2(std::abs(d.hydro.gmt - gmt) < 1e-3, qPrintable(QString::number(d.hydro.gmt)));
+    QVERIFY(std::abs(d.hydro.cb - 1.0) < 1e-6);
+    QCOMPARE(panel->tableWidget()->item(seaway::studio::HydrostaticsPanel::kGmt, 1)->text(),
+             QString::number(d.hydro.gmt, 'g', 5));
+    QVERIFY(d.gz.size() == 17u);
+    for (const int k : {1, 2, 3, 4, 5}) {  // 5 ... 25 deg
+      const double phi = d.gz[static_cast<std::size_t>(k)].heel;
+      const double wallSided = std::sin(phi) * (gmt + 0.5 * bmt * std::tan(phi) * std::tan(phi));
+      QVERIFY2(std::abs(d.gz[static_cast<std::size_t>(k)].gz - wallSided) < 2e-3 * wallSided,
+               qPrintable(QStringLiteral("%1 deg: %2 against %3")
+                              .arg(phi * 57.29578)
+                              .arg(d.gz[static_cast<std::size_t>(k)].gz)
+                              .arg(wallSided)));
+    }
+    // The chart: the curve (17 points) and the GMt tangent.
+    QCOMPARE(panel->chart()->series().size(), 2);
+    QCOMPARE(qobject_cast<QLineSeries*>(panel->chart()->series()[0])->count(), 17);
+    auto* dock = w.findChild<QDockWidget*>(QStringLiteral("hydrostaticsDock"));
+    QVERIFY(dock);
+    dock->show();
+    dock->raise();
+    dock->setFloating(true);
+    dock->resize(1100, 520);
+    QTest::qWait(300);
+    QVERIFY(dock->grab().save(outputPath(QStringLiteral("hydrostatics_en.png"))));
+    dock->setFloating(false);
+  }
+
+  // RAOs in the studio: the S175 with its panel-method coefficients, head and beam seas. In
+  // long waves the ship follows the surface: heave RAO 1 and pitch RAO the wave slope k = w^2/g
+  // (in deg/m) in head seas, a limit independent of the code. The table saved and opened again
+  // gives the same plot; a sweep table is not a RAO table.
+  void computesAndPlotsRaos() {
+    MainWindow& w = *m_window;
+    QVERIFY(w.openCase(samplePath(QStringLiteral("s175_head_seas_bem.yaml"))));
+    QString error;
+    QVERIFY2(w.computeRaos({180.0, 90.0}, &error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.computingRaos(), 600000);
+    seaway::studio::RaoPanel* panel = w.raos();
+    const seaway::studio::RaoTable& t = panel->table();
+    QVERIFY2(t.rows.size() == 80u, qPrintable(w.logText().right(600).replace(QLatin1Char('\n'), QLatin1Char('|'))));
+    const int heave = t.column(QStringLiteral("heave_m_per_m"));
+    const int pitch = t.column(QStringLiteral("pitch_deg_per_m"));
+    const auto& first = t.rows.front();  // the lowest frequency, head seas
+    QCOMPARE(first[2], 180.0);
+    const double omega = first[0];
+    QVERIFY2(omega < 0.2, qPrintable(QString::number(omega)));
+    QVERIFY2(std::abs(first[static_cast<std::size_t>(heave)] - 1.0) < 0.01,
+             qPrintable(QString::number(first[static_cast<std::size_t>(heave)])));
+    const double slope = omega * omega / 9.80665 * 57.29578;
+    QVERIFY2(
+        std::abs(first[static_cast<std::size_t>(pitch)] - slope) < 0.05 * slope,
+        qPrintable(QStringLiteral("%1 %2").arg(first[static_cast<std::size_t>(pitch)]).arg(slope)));
+    panel->setPlot(2, false);
+    QCOMPARE(panel->chart()->series().size(), 2);  // one line per heading
+    QCOMPARE(qobject_cast<QLineSeries*>(panel->chart()->series()[0])->count(), 40);
+    auto* dock = w.findChild<QDockWidget*>(QStringLiteral("raoDock"));
+    QVERIFY(dock);
+    dock->setFloating(true);
+    dock->resize(1000, 480);
+    QTest::qWait(300);
+    QVERIFY(dock->grab().save(outputPath(QStringLiteral("rao_en.png"))));
+    dock->setFloating(false);
+    const QString saved = outputPath(QStringLiteral("s175_rao.csv"));
+    QVERIFY2(panel->saveTable(saved, &error), qPrintable(error));
+    const auto rows = t.rows;
+    QVERIFY2(w.openRaoTable(saved, &error), qPrintable(error));
+    QCOMPARE(panel->table().rows, rows);
+    QVERIFY(!w.openRaoTable(outputPath(QStringLiteral("sweep_tank.csv")), &error));
+    QVERIFY2(error.contains(QStringLiteral("not a RAO table")), qPrintable(error));
+    // A case without frequency-domain coefficients says so.
+    QVERIFY(w.openCase(samplePath(QStringLiteral("s175_roll_decay.yaml"))));
+    QVERIFY(w.computeRaos({}, &error));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.computingRaos(), 60000);
+    QVERIFY2(w.logText().contains(QStringLiteral("hydrodynamics.radiation")),
+             qPrintable(w.logText().right(300)));
+  }
+
   // The import wizard: the KCS model (millimetres, 1:37.89, origin midship) replaces the S175
   // of the fins case. The dialog estimates KG (GMt 4 % of B) and the radii of gyration, warns
   // that the mesh is open, and the case it gives runs (the S175's KG had made GMt -9.1 m), with
@@ -851,8 +943,8 @@ class GuiTest : public QObject {
       seaway::studio::SweepPanel sweep;
       QFile table(outputPath(QStringLiteral("sweep_tank.csv")));
       if (table.open(QIODevice::ReadOnly)) {
-        QVERIFY(sweep.setTable(QString::fromUtf8(table.readAll()),
-                               QStringLiteral("sweep_tank.yaml")));
+        QVERIFY(
+            sweep.setTable(QString::fromUtf8(table.readAll()), QStringLiteral("sweep_tank.yaml")));
         sweep.resize(1200, 520);
         sweep.show();
         QVERIFY(QTest::qWaitForWindowExposed(&sweep));

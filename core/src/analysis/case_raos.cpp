@@ -1,0 +1,68 @@
+#include "seaway/analysis/case_raos.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "seaway/dynamics/build.h"
+#include "seaway/error.h"
+#include "seaway/frames.h"
+
+namespace seaway::analysis {
+
+CaseRaos caseRaos(const Case& c, const std::vector<double>& headingsIn,
+                  std::optional<double> waveAmplitude) {
+  if (c.hydro.radiation.source == RadiationSource::kNone)
+    throw InputError("RAOs need frequency-domain coefficients: set hydrodynamics.radiation", c.path,
+                     0, "hydrodynamics.radiation");
+  std::vector<double> headings = headingsIn;
+  if (headings.empty())
+    headings = {c.waves.type != waves::WaveType::kCalm ? c.waves.heading : kPi};
+  const dynamics::BuiltModel built = dynamics::buildModel(c);
+  const dynamics::Model& m = *built.model;
+  hydro::RaoSpec spec;
+  spec.mass = m.body.massMatrix() + c.hydro.addedMass;
+  spec.restoring = built.restoring;
+  spec.extraDamping = c.hydro.damping;
+  spec.waveAmplitude =
+      waveAmplitude.value_or(c.waves.type == waves::WaveType::kRegular ? c.waves.amplitude : 1.0);
+  if (!(spec.waveAmplitude > 0.0) || !std::isfinite(spec.waveAmplitude))
+    throw InputError("the wave amplitude must be positive", "", 0, "--wave-amplitude");
+  spec.rollDamping = [&built](double w, double amplitude) {
+    return dynamics::equivalentRollDamping(built, w, amplitude);
+  };
+  spec.speed = m.speed;
+  spec.depth = c.waves.depth;
+  spec.freeDofs = c.simulation.freeDofs;
+  CaseRaos out;
+  out.points = hydro::motionRaos(*built.coefficients, spec, headings);
+  out.source = built.coefficientsSource;
+  out.waveAmplitude = spec.waveAmplitude;
+  for (const hydro::RaoPoint& p : out.points) {
+    if (!p.converged)
+      out.unconverged++;
+  }
+  return out;
+}
+
+std::string raoCsv(const std::vector<hydro::RaoPoint>& points) {
+  std::string text =
+      "omega_rad_s,omega_e_rad_s,heading_deg,surge_m_per_m,surge_phase_deg,sway_m_per_m,"
+      "sway_phase_deg,heave_m_per_m,heave_phase_deg,roll_deg_per_m,roll_phase_deg,"
+      "pitch_deg_per_m,pitch_phase_deg,yaw_deg_per_m,yaw_phase_deg,roll_damping_nms\n";
+  char buf[128];
+  for (const hydro::RaoPoint& p : points) {
+    std::snprintf(buf, sizeof buf, "%.8g,%.8g,%.6g", p.omega, p.omegaE, rad2deg(p.heading));
+    text += buf;
+    for (int d = 0; d < 6; ++d) {
+      const double scale = d >= 3 ? rad2deg(1.0) : 1.0;
+      std::snprintf(buf, sizeof buf, ",%.8g,%.6g", scale * std::abs(p.motion[d]),
+                    rad2deg(std::arg(p.motion[d])));
+      text += buf;
+    }
+    std::snprintf(buf, sizeof buf, ",%.8g\n", p.rollDamping);
+    text += buf;
+  }
+  return text;
+}
+
+}  // namespace seaway::analysis
