@@ -487,9 +487,19 @@ std::vector<double> simulateRollDecay(const RollDecayParameters& p, double roll0
     hMax = 2.0 * kPi / p.omega0 / kStepsPerPeriod;
   if (p.b1 != 0.0)
     hMax = std::min(hMax, 0.05 / std::abs(p.b1));
+  // Parameters whose natural period or damping time is thousands of times shorter than the
+  // record's sampling cannot be told from it, and would take unbounded time to integrate (a
+  // damaged record drove a fit there: 25 s and more per evaluation under the fuzzer). Such a
+  // simulation is not attempted: the samples stay NaN, which a fit takes as a failed step.
+  constexpr double kMaxSubsteps = 4e6;
+  double substeps = 0.0;
+  for (std::size_t i = 1; i < time.size(); ++i)
+    substeps += std::max(1.0, std::ceil((time[i] - time[i - 1]) / hMax));
+  out[0] = roll0;
+  if (!(substeps <= kMaxSubsteps))
+    return out;
   double x = roll0;
   double v = rollRate0;
-  out[0] = x;
   const double limit = 1e6 * (std::abs(roll0) + std::abs(rollRate0) / std::max(p.omega0, 1e-9));
   // Classical RK4 over each sample interval, in equal substeps.
   for (std::size_t i = 1; i < time.size(); ++i) {

@@ -407,7 +407,11 @@ Mesh makeOffsetsHull(const SectionOffsets& offsets, double draft, int panels) {
   // Girth rows: 2 nx nBelow faces below the waterline; the same girth step above.
   const int nBelow = std::max(1, static_cast<int>(std::lround(panels / (2.0 * nx))));
   const double hg = std::max(girthBelow, 1e-3 * xLength) / nBelow;
-  const int nAbove = detail::intervals(girthAbove, hg);
+  // The dry part at the same girth step, but with at most four times the wet part's rows: a
+  // damaged table (a half breadth of 200 m at the deck of a hull 0.2 m wide below the
+  // waterline) asked for tens of thousands of rows and millions of vertices (41 s under the
+  // fuzzer); a real hull's girth above the waterline is shorter than below.
+  const int nAbove = std::min(detail::intervals(girthAbove, hg), 4 * nBelow);
   const int nRows = nAbove + nBelow + 1;
 
   // Each section resampled: rows 0..nAbove deck -> waterline, then on to the keel.

@@ -96,5 +96,34 @@ TEST(ReaderFuzz, ARecordTheFitCannotStartFromIsAnInputError) {
   }
 }
 
+// Found by fuzz_roll_record (tests/data/README.md): a damaged record drove the fit to a natural
+// frequency far beyond its sampling, where each simulation took billions of RK4 steps (25 s and
+// more per evaluation). Such parameters are not simulated (NaN: a failed step for the fit).
+TEST(ReaderFuzz, ParametersTheSamplingCannotResolveAreNotSimulated) {
+  RollDecayParameters p;
+  p.omega0 = 1e7;  // rad/s: a period of 0.6 microseconds against samples 0.1 s apart
+  std::vector<double> time;
+  for (int i = 0; i <= 93; ++i)
+    time.push_back(0.1 * i);
+  const std::vector<double> roll = simulateRollDecay(p, 0.1, 0.0, time);
+  ASSERT_EQ(roll.size(), time.size());
+  EXPECT_EQ(roll[0], 0.1);
+  for (std::size_t i = 1; i < roll.size(); ++i)
+    EXPECT_TRUE(std::isnan(roll[i])) << i;
+  // A resolvable one is simulated as before.
+  p.omega0 = 0.5;
+  EXPECT_TRUE(std::isfinite(simulateRollDecay(p, 0.1, 0.0, time).back()));
+  // And the record itself ends, fitted or refused as bad input.
+  const std::string path = test::dataPath("fuzz/roll_record_unresolvable_fit_timeout.csv");
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(in) << path;
+  try {
+    const RollRecord r = parseRollRecord(in, path);
+    (void)fitRollDecay(r);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace seaway::analysis

@@ -1,5 +1,6 @@
 #include "seaway/geometry/offsets.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -188,6 +189,24 @@ TEST(Offsets, NonsenseDraftOrPanelsAreRejected) {
   EXPECT_EQ(keyOf(0.0, 1000), "draft");
   EXPECT_EQ(keyOf(11.0, 1000), "draft");
   EXPECT_EQ(keyOf(9.5, 3), "panels");
+}
+
+// Found by fuzz_offsets (tests/data/README.md): a damaged S175 table with a half breadth of
+// 200 m at the deck of its bow section asked for tens of thousands of rows above the waterline
+// (millions of vertices before the weld merged them: 9 s in a release build, 41 s under the
+// fuzzer). The dry part has at most four times the wet part's rows: 1 s in a release build.
+TEST(Offsets, AWideDeckOnANarrowHullStaysWithinThePanelBudget) {
+  const SectionOffsets o = readSectionOffsets(test::dataPath("fuzz/offsets_wide_deck_timeout.csv"));
+  double top = 0.0;
+  for (const OffsetSection& s : o.sections)
+    for (const double z : s.z)
+      top = std::max(top, z);
+  try {
+    const Mesh m = makeOffsetsHull(o, 0.6 * top, 200);
+    EXPECT_LT(m.faceCount(), 20u * 200u);
+  } catch (const InputError& e) {
+    SUCCEED() << e.what();
+  }
 }
 
 }  // namespace
