@@ -69,6 +69,12 @@ HullDialog::HullDialog(const QString& caseFolder, QWidget* parent)
   m_draft = new QLineEdit(this);
   m_draft->setPlaceholderText(tr("the hull's own waterline"));
   form->addRow(tr("Draft"), m_draft);
+  m_displacement = new QLineEdit(this);
+  m_displacement->setPlaceholderText(tr("or a displacement, e.g. 24000 t"));
+  m_displacement->setToolTip(
+      tr("when given, the preview finds the upright draft that displaces this mass in sea "
+         "water and puts it in the draft field"));
+  form->addRow(tr("Displacement"), m_displacement);
   m_kg = new QLineEdit(this);
   m_kg->setPlaceholderText(tr("estimated at the preview"));
   m_kg->setToolTip(
@@ -132,6 +138,10 @@ void HullDialog::setGenerator(const QString& spec) {
 
 void HullDialog::setDraft(const QString& draft) {
   m_draft->setText(draft);
+}
+
+void HullDialog::setDisplacement(const QString& displacement) {
+  m_displacement->setText(displacement);
 }
 
 void HullDialog::setKg(const QString& kg) {
@@ -213,6 +223,12 @@ bool HullDialog::preview() {
       mesh = geometry::loadHull(spec.toStdString());
     }
     geometry::FloatingPosition position;
+    const QString displacement = m_displacement->text().trimmed();
+    if (!displacement.isEmpty()) {
+      const double mass = parseQuantity(displacement.toStdString(), Quantity::kMass);
+      const double t = geometry::draftForDisplacement(mesh, mass);
+      m_draft->setText(QStringLiteral("%1 m").arg(t, 0, 'f', 3));
+    }
     const QString draftText = draft();
     position.draft = draftText.isEmpty()
                          ? geometry::designDraft(mesh)

@@ -48,6 +48,10 @@ class HullDialog : public QDialog {
                const QString& origin = QString());
   void setGenerator(const QString& spec);
   void setDraft(const QString& draft);
+  // A displacement (a mass, "9000 t") instead of a draft: the preview finds the upright draft
+  // that displaces it (in sea water) and writes it in the draft field. Empty: the draft field
+  // counts.
+  void setDisplacement(const QString& displacement);
   void setKg(const QString& kg);
 
  private:
@@ -64,6 +68,7 @@ class HullDialog : public QDialog {
   QComboBox* m_generator = nullptr;
   QLineEdit* m_panels = nullptr;
   QLineEdit* m_draft = nullptr;
+  QLineEdit* m_displacement = nullptr;
   QLineEdit* m_kg = nullptr;
   QLineEdit* m_gyradius = nullptr;
   QLabel* m_stability = nullptr;

@@ -347,6 +347,21 @@ class DocumentTest : public QObject {
     QCOMPARE(dialog.hullYaml(),
              QStringLiteral("{file: \"box.stl\", scale: 0.001, axes: \"x,y,z\"}"));
     QCOMPARE(dialog.draft(), QStringLiteral("4 m"));
+    // A displacement instead of the draft: the box's waterplane is 2000 m2, so 6150 t of sea
+    // water (1025 kg/m3) float it at 3 m.
+    dialog.setDisplacement(QStringLiteral("6150 t"));
+    QVERIFY2(dialog.preview(), qPrintable(dialog.previewText()));
+    QCOMPARE(dialog.draft(), QStringLiteral("3.000 m"));
+    QCOMPARE(dialog.mass(), QStringLiteral("6150.0 t"));
+    QVERIFY2(dialog.previewText().contains(QStringLiteral("volume 6000.0 m3")),
+             qPrintable(dialog.previewText()));
+    // More than the hull can float: refused with the core's reason.
+    dialog.setDisplacement(QStringLiteral("1e6 t"));
+    QVERIFY(!dialog.preview());
+    QVERIFY2(dialog.previewText().contains(QStringLiteral("cannot float")),
+             qPrintable(dialog.previewText()));
+    dialog.setDisplacement(QString());
+    dialog.setDraft(QStringLiteral("4 m"));
     // A wrong axis mapping is refused with the core's reason.
     dialog.setFile(QStringLiteral("box.stl"), QStringLiteral("0.001"), QStringLiteral("x,y"));
     QVERIFY(!dialog.preview());

@@ -685,6 +685,13 @@ FloatingResidual floatingResidual(const Mesh& mesh, double mass, const Vec3& cog
   return prob.evaluate(position);
 }
 
+double draftForDisplacement(const Mesh& mesh, double mass, double heel, double trim,
+                            const FloatOptions& options) {
+  checkAngles({0.0, heel, trim});
+  const FloatingProblem prob(mesh, mass, Vec3::Zero(), options);
+  return prob.solveDraft(heel, trim, kNaN);
+}
+
 std::vector<GzPoint> gzCurve(const Mesh& mesh, double mass, const Vec3& cog,
                              const std::vector<double>& heels, const FloatOptions& options) {
   const FloatingProblem prob(mesh, mass, cog, options);

@@ -125,6 +125,12 @@ struct FloatOptions {
   double tolerance = 1e-10;
 };
 
+// The draft (from the baseline at the body origin) at which the hull, at this heel and trim,
+// displaces `mass` (kg). Throws InputError for a non-positive mass or one the hull cannot
+// float.
+double draftForDisplacement(const Mesh& mesh, double mass, double heel = 0.0, double trim = 0.0,
+                            const FloatOptions& options = {});
+
 // One point of a GZ curve.
 struct GzPoint {
   double heel = 0.0;  // rad
