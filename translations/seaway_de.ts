@@ -337,6 +337,18 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
+    <message>
+        <source>or a displacement, e.g. 24000 t</source>
+        <translation>oder eine Verdrängung, z. B. 24000 t</translation>
+    </message>
+    <message>
+        <source>when given, the preview finds the upright draft that displaces this mass in sea water and puts it in the draft field</source>
+        <translation>wenn angegeben, sucht die Vorschau den aufrechten Tiefgang, bei dem diese Masse in Seewasser verdrängt wird, und trägt ihn als Tiefgang ein</translation>
+    </message>
+    <message>
+        <source>Displacement</source>
+        <translation>Verdrängung</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::HydrostaticsPanel</name>
@@ -1197,7 +1209,7 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     </message>
     <message>
         <source>&apos;%1&apos; is not a heading in degrees</source>
-        <translation>'%1' ist kein Winkel in Grad</translation>
+        <translation>&apos;%1&apos; ist kein Winkel in Grad</translation>
     </message>
     <message>
         <source>RAOs are being computed</source>
@@ -1218,6 +1230,10 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     <message>
         <source>Opened the RAO table %1</source>
         <translation>RAO-Tabelle %1 geöffnet</translation>
+    </message>
+    <message>
+        <source>&amp;See-through hull</source>
+        <translation>Rumpf &amp;durchsichtig</translation>
     </message>
 </context>
 <context>
@@ -1266,7 +1282,7 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     </message>
     <message>
         <source>line %1: &apos;%2&apos; is not a number</source>
-        <translation>Zeile %1: '%2' ist keine Zahl</translation>
+        <translation>Zeile %1: &apos;%2&apos; ist keine Zahl</translation>
     </message>
     <message>
         <source>the RAO table has no rows</source>
@@ -1385,6 +1401,10 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     <message>
         <source>pressure (kPa)</source>
         <translation>Druck (kPa)</translation>
+    </message>
+    <message>
+        <source>waves</source>
+        <translation>Wellen</translation>
     </message>
 </context>
 <context>

@@ -54,6 +54,8 @@ const char* kHelp =
     "  --heel A        heel, positive starboard down ('10 deg'; bare numbers are radians);\n"
     "                  for a video, the sweep amplitude (default 15 deg)\n"
     "  --view V        three-quarter (default), beam, bow, underwater\n"
+    "  --see-through   (with a case) a translucent hull: tanks and masses inside show\n"
+    "  --no-annotations (with a case) no wave arrow and scale bar\n"
     "  --png FILE      write a picture\n"
     "  --mp4 FILE      write a video (H.264 through ffmpeg; a .ogv name gives Theora)\n"
     "  --frames N      frames of the video (default 60)\n"
@@ -106,6 +108,11 @@ int renderCase(Args& args) {
   const int height = args.integer("height", 720, 16, 16384);
   const render::Backend backend = render::parseBackend(args.valueOr("backend", "auto"));
   const bool quiet = args.flag("quiet");
+  scene::RunSceneOptions sceneOptions;
+  if (args.flag("see-through"))
+    sceneOptions.hullOpacity = 0.35;
+  if (args.flag("no-annotations"))
+    sceneOptions.showAnnotations = false;
   args.finish();
   if (!png && !video)
     throw InputError("nothing to write: give --png FILE or --mp4 FILE");
@@ -152,7 +159,7 @@ int renderCase(Args& args) {
     return true;
   };
   // The framing (camera box, colour range) stays fixed through a video.
-  const scene::RunFramer framer(*runPtr, camera);
+  const scene::RunFramer framer(*runPtr, camera, sceneOptions);
   auto frame = [&]() { return framer.frame(*runPtr); };
   if (png) {
     const bool ok = advanceTo(tPicture);

@@ -482,6 +482,11 @@ void MainWindow::buildActions() {
       {tr("B&eam"), scene::CameraPreset::kBeam},
       {tr("&Three-quarter"), scene::CameraPreset::kThreeQuarter},
       {tr("&Underwater"), scene::CameraPreset::kUnderwater}};
+  QAction* seeThrough = view->addAction(tr("&See-through hull"));
+  seeThrough->setCheckable(true);
+  seeThrough->setShortcut(QKeySequence(Qt::Key_T));
+  connect(seeThrough, &QAction::toggled, m_view, &SceneView::setSeeThrough);
+  view->addSeparator();
   QToolBar* views = addToolBar(tr("View"));
   views->setObjectName(QStringLiteral("viewToolBar"));
   views->addAction(resetView);

@@ -4,6 +4,7 @@
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
+#include <algorithm>
 #include <exception>
 
 #include <vtkActor.h>
@@ -100,6 +101,33 @@ void SceneView::localise(scene::Scene& s) const {
   // preview does; a run's scene names "pressure" as its colouring).
   if (s.colourBarTitle.empty() && scene::colouredScalar(s) == "pressure")
     s.colourBarTitle = tr("pressure (kPa)").toStdString();
+  for (scene::Label& l : s.labels) {
+    if (l.text == "waves")
+      l.text = tr("waves").toStdString();
+  }
+  if (m_seeThrough) {
+    for (scene::SceneMesh& m : s.meshes) {
+      if (m.role == scene::MeshRole::kHull)
+        m.opacity = std::min(m.opacity, 0.35);
+    }
+  }
+}
+
+void SceneView::setSeeThrough(bool on) {
+  if (on == m_seeThrough)
+    return;
+  m_seeThrough = on;
+  if (!m_hasScene)
+    return;
+  if (!on) {
+    for (scene::SceneMesh& m : m_scene.meshes) {
+      if (m.role == scene::MeshRole::kHull)
+        m.opacity = 1.0;
+    }
+  }
+  localise(m_scene);
+  m_dirty = true;
+  update();
 }
 
 void SceneView::setPickMode(bool on) {

@@ -41,6 +41,9 @@ class SceneView : public QOpenGLWidget {
   void setCameraPreset(scene::CameraPreset preset);
   // Frames the scene again from the current preset.
   void resetView();
+  // A translucent hull (opacity 0.35), so that the tanks and masses inside show.
+  void setSeeThrough(bool on);
+  bool seeThrough() const { return m_seeThrough; }
   // Where the ship is shown: the projection of the fit box's centre in widget coordinates
   // (y down), for checks that the view keeps the ship.
   std::optional<QPointF> shipOnScreen();
@@ -80,6 +83,7 @@ class SceneView : public QOpenGLWidget {
   std::optional<scene::CameraPreset> m_preset;  // chosen by the user; else the scene's
   std::optional<Vec3> m_anchor;                 // fit-box centre the camera was moved with
   bool m_pickMode = false;
+  bool m_seeThrough = false;
   QPoint m_pressAt;
   QPoint m_lastAt;
   bool m_dragged = false;

@@ -133,8 +133,12 @@ void ColourBar::show(const Ticks& ticks, const std::string& title, int width, in
   double widest = 0.0;
   const int labelSize = std::max(10, fontSize * 9 / 10);
   for (int i = 0; i < ticks.labels; ++i) {
-    const double t = ticks.labels > 1 ? static_cast<double>(i) / (ticks.labels - 1) : 0.0;
-    const double v = ticks.range.min + t * (ticks.range.max - ticks.range.min);
+    double t = ticks.labels > 1 ? static_cast<double>(i) / (ticks.labels - 1) : 0.0;
+    double v = ticks.range.min + t * (ticks.range.max - ticks.range.min);
+    if (ticks.step > 0.0) {
+      v = ticks.first + i * ticks.step;
+      t = (v - ticks.range.min) / (ticks.range.max - ticks.range.min);
+    }
     std::array<char, 32> text{};
     // A value that rounds to zero is written "0", never "-0".
     const double shown = std::abs(v) < 0.5 * std::pow(10.0, -ticks.decimals) ? 0.0 : v;

@@ -1,6 +1,7 @@
 #include "seaway/render/scene_painter.h"
 
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkLookupTable.h>
 #include <vtkMapper.h>
@@ -72,6 +73,7 @@ struct ScenePainter::Impl {
   vtkSmartPointer<vtkTextActor> text;
   std::vector<MeshSlot> meshes;
   std::vector<vtkSmartPointer<vtkActor>> extras;
+  std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labels;
   vtkActor* hull = nullptr;
   int width = 1;
   int height = 1;
@@ -166,6 +168,23 @@ void ScenePainter::Impl::syncExtras(const scene::Scene& scene) {
     actor->GetProperty()->SetPointSize(static_cast<float>(markers.size));
     actor->GetProperty()->RenderPointsAsSpheresOn();
     actor->GetProperty()->LightingOn();
+  }
+  // Labels face the camera at their point, at the overlay's font size.
+  for (const auto& label : labels)
+    renderer->RemoveActor(label);
+  labels.clear();
+  for (const scene::Label& l : scene.labels) {
+    auto actor = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+    actor->SetInput(l.text.c_str());
+    actor->SetPosition(l.at.x(), l.at.y(), l.at.z());
+    vtkTextProperty* p = actor->GetTextProperty();
+    p->SetFontSize(fontSize());
+    p->SetColor(l.colour.r, l.colour.g, l.colour.b);
+    p->SetJustificationToCentered();
+    p->SetVerticalJustificationToCentered();
+    p->BoldOn();
+    renderer->AddActor(actor);
+    labels.push_back(actor);
   }
 }
 

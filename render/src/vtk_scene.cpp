@@ -188,12 +188,16 @@ Ticks niceTicks(const scene::ScalarRange& range, bool widen) {
   }
   Ticks ticks;
   ticks.range = range;
+  ticks.step = step;
   if (widen) {
     ticks.range.min = std::floor(range.min / step + 1e-9) * step;
     ticks.range.max = std::ceil(range.max / step - 1e-9) * step;
     ticks.labels = static_cast<int>(std::lround((ticks.range.max - ticks.range.min) / step)) + 1;
+    ticks.first = ticks.range.min;
   } else {
-    step = span / 4.0;
+    // A fixed range keeps its ends; the labels sit at the round values inside it.
+    ticks.first = std::ceil(range.min / step - 1e-9) * step;
+    ticks.labels = static_cast<int>(std::floor((range.max - ticks.first) / step + 1e-9)) + 1;
   }
   // Decimals: enough for the step (2.5 needs one more than 2).
   int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));

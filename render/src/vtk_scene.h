@@ -30,11 +30,14 @@ struct Ticks {
   scene::ScalarRange range;
   int labels = 5;
   int decimals = 0;
+  double first = 0.0;  // the first label's value
+  double step = 0.0;   // between labels (0: labels at even positions over the range)
 };
 
 // Ticks at round steps (1, 2, 2.5 or 5 times a power of ten, at most 6 intervals). With
 // widen, the range grows outwards to whole steps (an automatic range: 0..108 becomes 0..120
-// by 20); without, it is kept and labelled at 5 even positions.
+// by 20); without, it is kept and labelled at the round values inside it (0..118.8 by 20:
+// 0, 20, ..., 100).
 Ticks niceTicks(const scene::ScalarRange& range, bool widen);
 
 // Screen space kept free for the colour bar (right) and the text overlay (top), as fractions

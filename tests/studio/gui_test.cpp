@@ -755,6 +755,53 @@ class GuiTest : public QObject {
     QVERIFY(!w.running() && !w.sweepRunning());
   }
 
+  // View > See-through hull: the hull turns translucent (the tank inside shows), the view still
+  // shows what the off-screen renderer draws for its scene, and turning it off gives the
+  // opaque picture back. The scene carries the wave arrow and the scale bar with labels.
+  void showsTheHullSeeThrough() {
+    MainWindow& w = *m_window;
+    QVERIFY(w.openCase(samplePath(QStringLiteral("s175_beam_seas_tank_passive.yaml"))));
+    seaway::studio::SceneView* view = w.sceneView();
+    QTRY_VERIFY_WITH_TIMEOUT(view->hasScene() && !view->scene().markers.empty(), 60000);
+    QTest::qWait(300);
+    const QImage opaque = view->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+    bool scaleBar = false, arrow = false;
+    for (const auto& l : view->scene().lines) {
+      scaleBar = scaleBar || l.name == "scale bar";
+      arrow = arrow || l.name == "wave direction";
+    }
+    QVERIFY(scaleBar && arrow);
+    QVERIFY(!view->scene().labels.empty());
+    QAction* toggle = nullptr;
+    for (QAction* menu : w.menuBar()->actions()) {
+      for (QAction* a : menu->menu()->actions()) {
+        if (a->text() == QStringLiteral("&See-through hull"))
+          toggle = a;
+      }
+    }
+    QVERIFY(toggle && toggle->isCheckable());
+    toggle->trigger();
+    QVERIFY(view->seeThrough());
+    QTest::qWait(300);
+    QCOMPARE(view->scene().meshes.front().opacity, 0.35);
+    const QImage through = view->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+    const double changed = differingFraction(opaque, through, 40);
+    QVERIFY2(changed > 0.01, qPrintable(QString::number(changed)));
+    through.save(outputPath(QStringLiteral("see_through.png")));
+    const double mismatch = differingFraction(
+        through, offscreen(view->scene(), through.width(), through.height()), 40);
+    QVERIFY2(mismatch < 0.02, qPrintable(QStringLiteral("%1 of the view differs").arg(mismatch)));
+    toggle->trigger();
+    QTest::qWait(300);
+    const QImage back = view->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+    QCOMPARE(view->scene().meshes.front().opacity, 1.0);
+    const double again =
+        differingFraction(back, offscreen(view->scene(), back.width(), back.height()), 40);
+    QVERIFY2(again < 0.02, qPrintable(QStringLiteral("%1 of the view differs").arg(again)));
+    QVERIFY2(differingFraction(opaque, back, 40) < 0.5 * changed,
+             qPrintable(QString::number(differingFraction(opaque, back, 40))));
+  }
+
   // The Hydrostatics dock for the box barge (100 x 20 m, draft 5 m, KG 6 m): the upright values
   // are the box's closed forms (KB = T/2, BMt = B^2 / 12T) and the GZ curve follows the
   // wall-sided formula GZ = sin(phi) (GMt + BMt tan^2(phi) / 2) until the bilge emerges

@@ -1,5 +1,6 @@
 #include "seaway/scene/run_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -13,6 +14,34 @@
 #include "seaway/waves/wave_field.h"
 
 namespace seaway::scene {
+
+Colour rudderColour() {
+  return {0.78, 0.12, 0.12};
+}
+Colour finColour() {
+  return {0.92, 0.45, 0.05};
+}
+Colour keelColour() {
+  return {0.85, 0.75, 0.15};
+}
+Colour tankColour() {
+  return {0.10, 0.45, 0.95};
+}
+Colour massColour() {
+  return {0.10, 0.70, 0.30};
+}
+
+double scaleBarLength(double shipLength) {
+  const double most = 0.5 * shipLength;
+  if (!(most > 0.0) || !std::isfinite(most))
+    return 1.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(most)));
+  for (const double f : {5.0, 2.0, 1.0}) {
+    if (f * decade <= most * (1.0 + 1e-12))
+      return f * decade;
+  }
+  return decade;
+}
 
 Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
   const dynamics::Model& m = run.simulator().model();
@@ -51,9 +80,10 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
     const waves::WaveField* w = m.waves.get();
     const double ramp = m.rampFactor(s.t);
     const double t = s.t;
-    scene.meshes.push_back(waveSurfacePatch(
-        [&](double x, double y) { return w ? ramp * w->elevation(t, x, y) : 0.0; },
-        surroundingRect(box, options.waveMargin), options.waveGrid, options.waveGrid));
+    const Rect rect = surroundingRect(box, options.waveMargin);
+    scene.meshes.push_back(
+        waveSurfacePatch([&](double x, double y) { return w ? ramp * w->elevation(t, x, y) : 0.0; },
+                         rect, options.waveGrid, options.waveGrid));
     scene.meshes.back().scalar = {};
   }
   // Rudders and fins as planform quads at their current deflection (the recorded
@@ -72,11 +102,19 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
   const Mat3& R = kin.R_EB;
   const Vec3 p0 = kin.eta.head<3>();
   if (options.showAppendages) {
-    SceneMesh fins;
-    fins.name = "appendages";
-    fins.role = MeshRole::kAppendage;
-    fins.colour = Colour{0.85, 0.35, 0.1};
+    // One mesh per kind, each in its own colour.
+    SceneMesh parts[3];
+    const char* names[3] = {"rudders", "fins", "keels"};
+    const Colour colours[3] = {rudderColour(), finColour(), keelColour()};
+    for (int k = 0; k < 3; ++k) {
+      parts[k].name = names[k];
+      parts[k].role = MeshRole::kAppendage;
+      parts[k].colour = colours[k];
+    }
     for (const LiftingSurfaceSpec& spec : run.spec().appendages.surfaces) {
+      SceneMesh& fins = parts[spec.role == SurfaceRole::kRudder ? 0
+                              : spec.role == SurfaceRole::kFin  ? 1
+                                                                : 2];
       const double delta = deg2rad(column(spec.name + "_deg").value_or(0.0));
       for (int side : {1, -1}) {
         if (side < 0 && !spec.mirrored)
@@ -94,8 +132,10 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
         fins.faces.push_back(geometry::Face{{base, base + 1, base + 2, base + 3}});
       }
     }
-    if (!fins.faces.empty())
-      scene.meshes.push_back(std::move(fins));
+    for (SceneMesh& part : parts) {
+      if (!part.faces.empty())
+        scene.meshes.push_back(std::move(part));
+    }
     // Shed wakes of the vortex-lattice fins and rudders, with their circulation.
     for (const dynamics::ModelSlot& slot : run.built().model->forces) {
       if (const auto* a = dynamic_cast<const forces::AppendageSystem*>(slot.model.get())) {
@@ -106,18 +146,78 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
   }
   // Devices: the moving masses at their track position, the tanks at their duct centre.
   if (options.showDevices) {
-    MarkerSet devices;
-    devices.name = "devices";
-    devices.size = 10.0;
+    MarkerSet tanks, masses;
+    tanks.name = "tanks";
+    tanks.size = 12.0;
+    tanks.colour = tankColour();
+    masses.name = "moving masses";
+    masses.size = 10.0;
+    masses.colour = massColour();
     const DevicesSpec& d = run.spec().devices;
     for (const auto& tank : d.tanks)
-      devices.points.push_back(R * tank.position + p0);
+      tanks.points.push_back(R * tank.position + p0);
     for (const auto& mass : d.movingMasses) {
       const double x = column(mass.name + "_position_m").value_or(0.0);
-      devices.points.push_back(R * (mass.position + x * mass.direction.normalized()) + p0);
+      masses.points.push_back(R * (mass.position + x * mass.direction.normalized()) + p0);
     }
-    if (!devices.points.empty())
-      scene.markers.push_back(std::move(devices));
+    if (!tanks.points.empty())
+      scene.markers.push_back(std::move(tanks));
+    if (!masses.points.empty())
+      scene.markers.push_back(std::move(masses));
+  }
+  if (options.hullOpacity < 1.0)
+    scene.meshes.front().opacity = std::clamp(options.hullOpacity, 0.05, 1.0);
+  if (options.showAnnotations) {
+    const Vec3 c = box.centre();
+    const double length = box.max.x() - box.min.x();
+    const double half = 0.5 * std::max(length, box.max.y() - box.min.y());
+    // Above the largest crest, so that the water does not hide them.
+    double crest = 0.0;
+    if (const waves::WaveField* w = m.waves.get()) {
+      for (const auto& comp : w->components())
+        crest += comp.amplitude;
+    }
+    const double z = std::min(crest, 0.1 * half) + 0.02 * half;
+    // The dominant wave component's direction of travel, upwave of the ship.
+    if (const waves::WaveField* w = m.waves.get(); w && !w->components().empty()) {
+      const auto& comps = w->components();
+      std::size_t best = 0;
+      for (std::size_t k = 1; k < comps.size(); ++k) {
+        if (comps[k].amplitude > comps[best].amplitude)
+          best = k;
+      }
+      const Vec3 dir(std::cos(comps[best].direction), std::sin(comps[best].direction), 0.0);
+      const Vec3 side(-dir.y(), dir.x(), 0.0);
+      const Vec3 tail = Vec3(c.x(), c.y(), z) - 1.45 * half * dir;
+      const Vec3 head = tail + 0.5 * half * dir;
+      LineSet arrow;
+      arrow.name = "wave direction";
+      arrow.colour = Colour{0.95, 0.95, 1.0};
+      arrow.width = 3.0;
+      const double barb = 0.08 * half;
+      arrow.polylines = {
+          {tail, head},
+          {head - barb * dir + 0.6 * barb * side, head, head - barb * dir - 0.6 * barb * side}};
+      scene.lines.push_back(std::move(arrow));
+      scene.labels.push_back(Label{"waves", tail - 0.06 * half * dir, Colour{0.95, 0.95, 1.0}});
+    }
+    // A scale bar of a round length along the earth x on the starboard side, from abreast of
+    // the stern, just above the calm water (a ruler at the waterline in the beam view).
+    if (length > 0.0) {
+      const double bar = scaleBarLength(length);
+      const double y = box.min.y() - 0.25 * (box.max.y() - box.min.y());
+      const Vec3 a(box.min.x(), y, 0.01 * half), b = a + Vec3(bar, 0.0, 0.0);
+      const Vec3 tick(0.0, 0.0, 0.04 * half);
+      LineSet scaleBar;
+      scaleBar.name = "scale bar";
+      scaleBar.colour = Colour{0.05, 0.05, 0.05};
+      scaleBar.width = 3.0;
+      scaleBar.polylines = {{a, b}, {a - tick, a + tick}, {b - tick, b + tick}};
+      scene.lines.push_back(std::move(scaleBar));
+      char text[32];
+      std::snprintf(text, sizeof text, "%g m", bar);
+      scene.labels.push_back(Label{text, 0.5 * (a + b) + 2.0 * tick, Colour{0.05, 0.05, 0.05}});
+    }
   }
   // Time and motions.
   char line[160];

@@ -106,6 +106,10 @@ void validate(const SceneMesh& mesh) {
 void validate(const Scene& scene) {
   for (const SceneMesh& m : scene.meshes)
     validate(m);
+  for (const Label& l : scene.labels) {
+    if (!l.at.allFinite())
+      throw InputError("scene: the label '" + l.text + "' is not at a finite point");
+  }
   if (scene.scalarRange && !(scene.scalarRange->max > scene.scalarRange->min)) {
     throw InputError("scene: the scalar range needs max > min");
   }

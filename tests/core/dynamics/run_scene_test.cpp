@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "seaway/case/case.h"
+#include "seaway/scene/scene.h"
+#include "seaway/waves/wave_field.h"
 #include "seaway_test.h"
 
 namespace seaway {
@@ -21,14 +23,25 @@ TEST(RunScene, HullPressureAppendagesAndDevices) {
   scene::validate(s);
   const scene::SceneMesh* hull = nullptr;
   const scene::SceneMesh* fins = nullptr;
+  const scene::SceneMesh* rudders = nullptr;
+  std::size_t appendageFaces = 0;
   for (const auto& m : s.meshes) {
     if (m.role == scene::MeshRole::kHull)
       hull = &m;
-    if (m.role == scene::MeshRole::kAppendage)
-      fins = &m;
+    if (m.role == scene::MeshRole::kAppendage) {
+      appendageFaces += m.faces.size();
+      if (m.name == "fins")
+        fins = &m;
+      if (m.name == "rudders")
+        rudders = &m;
+    }
   }
   ASSERT_NE(hull, nullptr);
   ASSERT_NE(fins, nullptr);
+  ASSERT_NE(rudders, nullptr);
+  // Rudders and fins in colours of their own.
+  EXPECT_NE(fins->colour.r, rudders->colour.r);
+  EXPECT_EQ(fins->colour.g, scene::finColour().g);
   // Pressure: zero at the highest vertex (deck), largest near the keel.
   std::size_t top = 0, bottom = 0;
   for (std::size_t i = 0; i < hull->vertices.size(); ++i) {
@@ -45,7 +58,65 @@ TEST(RunScene, HullPressureAppendagesAndDevices) {
   std::size_t sides = 0;
   for (const auto& a : c.appendages.surfaces)
     sides += a.mirrored ? 2 : 1;
-  EXPECT_EQ(fins->faces.size(), sides);
+  EXPECT_EQ(appendageFaces, sides);
+}
+
+// The annotations: an arrow upwave of the ship along the dominant wave component's direction
+// of travel, labelled, and a scale bar of a round length along the starboard side; the
+// devices in their own colours; a see-through hull when asked.
+TEST(RunScene, WaveArrowScaleBarDevicesAndSeeThroughHull) {
+  const Case c = loadCase(test::sourcePath("resources/cases/s175_beam_seas_tank_passive.yaml"),
+                          {"ship.hull.panels=400"});
+  dynamics::Run run(c);
+  scene::RunSceneOptions options;
+  options.hullOpacity = 0.35;
+  const scene::Scene s = scene::sceneOfRun(run, options);
+  scene::validate(s);
+  EXPECT_DOUBLE_EQ(s.meshes.front().opacity, 0.35);
+  const scene::LineSet* arrow = nullptr;
+  const scene::LineSet* bar = nullptr;
+  for (const auto& l : s.lines) {
+    if (l.name == "wave direction")
+      arrow = &l;
+    if (l.name == "scale bar")
+      bar = &l;
+  }
+  ASSERT_NE(arrow, nullptr);
+  ASSERT_NE(bar, nullptr);
+  // Beam seas from starboard (heading 90 deg, the ship along x): the waves travel along +y or
+  // -y; the arrow's shaft is the direction of the case's dominant component.
+  const auto& comps = run.built().model->waves->components();
+  ASSERT_FALSE(comps.empty());
+  const Vec3 shaft = (arrow->polylines[0][1] - arrow->polylines[0][0]).normalized();
+  EXPECT_NEAR(shaft.x(), std::cos(comps.front().direction), 1e-9);
+  EXPECT_NEAR(shaft.y(), std::sin(comps.front().direction), 1e-9);
+  // The arrow points at the ship: its head is nearer the hull's centre than its tail.
+  const Vec3 c0 = scene::fitBounds(s).centre();
+  const auto flat = [](Vec3 v) { return Eigen::Vector2d(v.x(), v.y()); };
+  EXPECT_LT((flat(arrow->polylines[0][1]) - flat(c0)).norm(),
+            (flat(arrow->polylines[0][0]) - flat(c0)).norm());
+  // S175: 175 m long, so a 50 m bar, labelled.
+  EXPECT_NEAR((bar->polylines[0][1] - bar->polylines[0][0]).norm(), 50.0, 1e-9);
+  bool barLabel = false, waveLabel = false;
+  for (const auto& l : s.labels) {
+    barLabel = barLabel || l.text == "50 m";
+    waveLabel = waveLabel || l.text == "waves";
+  }
+  EXPECT_TRUE(barLabel && waveLabel);
+  // The tank is a marker of the tank colour.
+  bool tank = false;
+  for (const auto& m : s.markers)
+    tank = tank || (m.name == "tanks" && m.colour.b == scene::tankColour().b && !m.points.empty());
+  EXPECT_TRUE(tank);
+}
+
+TEST(RunScene, ScaleBarLengthsAreRound) {
+  EXPECT_DOUBLE_EQ(scene::scaleBarLength(175.0), 50.0);
+  EXPECT_DOUBLE_EQ(scene::scaleBarLength(100.0), 50.0);
+  EXPECT_DOUBLE_EQ(scene::scaleBarLength(99.0), 20.0);
+  EXPECT_DOUBLE_EQ(scene::scaleBarLength(6.0), 2.0);
+  EXPECT_DOUBLE_EQ(scene::scaleBarLength(2.0), 1.0);
+  EXPECT_DOUBLE_EQ(scene::scaleBarLength(0.3), 0.1);
 }
 
 // Fins with the vortex-lattice lift model show their shed wakes, with circulation, trailing

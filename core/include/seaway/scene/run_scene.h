@@ -15,7 +15,23 @@ struct RunSceneOptions {
   bool showWaves = true;
   bool showAppendages = true;  // rudders and fins, deflected, in the earth frame
   bool showDevices = true;     // tank and moving-mass markers
+  // The hull's opacity: below 1 the tanks and masses inside show through.
+  double hullOpacity = 1.0;
+  // The waves' direction (an arrow upwave of the ship, pointing where they run) and a scale
+  // bar of a round length along the starboard side at the waterline, each with its label.
+  bool showAnnotations = true;
 };
+
+// The colours that tell the parts apart: rudders, fins, keels, U-tube tanks, moving masses.
+Colour rudderColour();
+Colour finColour();
+Colour keelColour();
+Colour tankColour();
+Colour massColour();
+
+// The round length of a scale bar for a ship this long: 1, 2 or 5 times a power of ten, at
+// most half of it.
+double scaleBarLength(double shipLength);
 
 // Builds the scene of the run's current state (the run is not advanced).
 Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options = {});

@@ -68,6 +68,13 @@ struct MarkerSet {
   double size = 8.0;  // pixels
 };
 
+// Text at a point of the scene, facing the camera (a scale bar's length, the waves' arrow).
+struct Label {
+  std::string text;
+  Vec3 at = Vec3::Zero();
+  Colour colour{0.05, 0.05, 0.05};
+};
+
 // Where the camera looks from. Ship axes: x forward, y to port, z up.
 enum class CameraPreset {
   kThreeQuarter,  // from ahead, starboard and above
@@ -89,6 +96,7 @@ struct Scene {
   std::vector<SceneMesh> meshes;
   std::vector<LineSet> lines;
   std::vector<MarkerSet> markers;
+  std::vector<Label> labels;
   // Text lines drawn in the top-left corner (time, motions).
   std::vector<std::string> overlay;
   // The state those lines describe (filled by sceneOfRun), so that a front end can write the
