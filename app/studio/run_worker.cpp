@@ -122,6 +122,8 @@ RunController::RunController(QObject* parent) : QObject(parent) {
   qRegisterMetaType<RunResultPtr>();
   qRegisterMetaType<RowBatch>();
   qRegisterMetaType<LiveFramePtr>();
+  m_poll.setInterval(20);
+  connect(&m_poll, &QTimer::timeout, this, &RunController::drain);
   m_thread = std::thread([this] { workerLoop(); });
 }
 
@@ -141,6 +143,7 @@ bool RunController::start(const QString& caseText, const QString& casePath, cons
     return false;
   m_busy = true;
   m_cancel = false;
+  m_poll.start();
   {
     std::lock_guard<std::mutex> lock(m_mutex);
     m_request = Request{caseText, casePath, label};
@@ -154,19 +157,11 @@ void RunController::cancel() {
 }
 
 void RunController::post(std::function<void()> message) {
-  {
-    std::lock_guard<std::mutex> lock(m_mutex);
-    m_mailbox.push_back(std::move(message));
-  }
-  // One queued call at a time; drain() clears the flag before it empties the mailbox, so a
-  // message queued while it runs posts the next call. The call carries no arguments: nothing
-  // of ours travels through Qt's event queue.
-  if (!m_drainPosted.exchange(true))
-    QMetaObject::invokeMethod(this, "drain", Qt::QueuedConnection);
+  std::lock_guard<std::mutex> lock(m_mutex);
+  m_mailbox.push_back(std::move(message));
 }
 
 void RunController::drain() {
-  m_drainPosted = false;
   std::deque<std::function<void()>> messages;
   {
     std::lock_guard<std::mutex> lock(m_mutex);
@@ -174,6 +169,9 @@ void RunController::drain() {
   }
   for (auto& m : messages)
     m();
+  // The last message of a run (finished) cleared m_busy: nothing more will come.
+  if (!m_busy)
+    m_poll.stop();
 }
 
 void RunController::workerLoop() {

@@ -6,6 +6,7 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <QTimer>
 #include <QVector>
 #include <atomic>
 #include <condition_variable>
@@ -59,9 +60,12 @@ QString stopText(const dynamics::RunSummary& summary);
 // Runs one case at a time in a worker thread (a std::thread, so that every hand-over between
 // the threads goes through std::mutex and ThreadSanitizer sees it: Qt's own mutexes are futexes
 // it cannot see). The worker puts what it has to say (columns, rows, progress, frames, log
-// lines, the result) into a mailbox under the mutex and posts one argument-less queued call;
-// the GUI thread empties the mailbox and emits the signals below, in the order the worker
-// produced them. The signals are therefore always emitted in the controller's (GUI) thread.
+// lines, the result) into a mailbox under the mutex and never calls Qt across threads; while a
+// run goes on, a timer in the GUI thread empties the mailbox fifty times a second and emits the
+// signals below, in the order the worker produced them. The signals are therefore always
+// emitted in the controller's (GUI) thread. (Posting a queued call from the worker, as a first
+// version did, hands Qt's event object between the threads through those futexes:
+// ThreadSanitizer reported its delete as a race.)
 class RunController : public QObject {
   Q_OBJECT
 
@@ -88,11 +92,9 @@ class RunController : public QObject {
   void finished(const seaway::studio::RunResultPtr& result);
   void log(const QString& line);
 
- private slots:
+ private:
   // GUI thread: emits what the worker queued.
   void drain();
-
- private:
   struct Request {
     QString caseText, casePath, label;
   };
@@ -104,7 +106,7 @@ class RunController : public QObject {
   std::optional<Request> m_request;             // the next run, under m_mutex
   bool m_quit = false;                          // under m_mutex
   std::deque<std::function<void()>> m_mailbox;  // under m_mutex
-  std::atomic<bool> m_drainPosted{false};
+  QTimer m_poll;                                // GUI thread: empties the mailbox
   std::atomic<bool> m_cancel{false};
   bool m_busy = false;  // GUI thread only
   std::thread m_thread;

@@ -1,19 +1,28 @@
 #include "seaway/render/scene_painter.h"
 
 #include <vtkActor.h>
+#include <vtkActor2D.h>
 #include <vtkBillboardTextActor3D.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkLookupTable.h>
 #include <vtkMapper.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
 #include <vtkProperty.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -74,6 +83,14 @@ struct ScenePainter::Impl {
   std::vector<MeshSlot> meshes;
   std::vector<vtkSmartPointer<vtkActor>> extras;
   std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labels;
+  // The compass: two arrows in display coordinates and their letters, and the observer that
+  // redraws them before each render (the studio's camera moves between scenes).
+  vtkSmartPointer<vtkActor2D> compass;
+  vtkSmartPointer<vtkTextActor> compassX, compassY;
+  vtkSmartPointer<vtkCallbackCommand> compassObserver;
+  unsigned long compassTag = 0;
+  bool compassOn = false;
+  void updateCompass();
   vtkActor* hull = nullptr;
   int width = 1;
   int height = 1;
@@ -234,6 +251,52 @@ void ScenePainter::Impl::syncAnnotations(const scene::Scene& scene, const std::s
   renderer->ResetCameraClippingRange();
 }
 
+void ScenePainter::Impl::updateCompass() {
+  compass->SetVisibility(compassOn);
+  compassX->SetVisibility(compassOn);
+  compassY->SetVisibility(compassOn);
+  if (!compassOn)
+    return;
+  // The earth axes in camera coordinates: their screen directions (as seen at the focal point).
+  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetViewTransformMatrix();
+  const double size = 3.0 * fontSize();
+  const double ox = 1.2 * fontSize() + size, oy = 1.2 * fontSize() + size;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  points->InsertNextPoint(ox, oy, 0.0);
+  vtkTextActor* letters[2] = {compassX, compassY};
+  for (int axis = 0; axis < 2; ++axis) {
+    double dx = view->GetElement(0, axis), dy = view->GetElement(1, axis);
+    const double n = std::hypot(dx, dy);
+    // Seen end on (looking along the axis): a short stub, so that the letter still shows.
+    const double len = n > 1e-6 ? size * std::clamp(n, 0.35, 1.0) : 0.0;
+    if (n > 1e-6) {
+      dx /= n;
+      dy /= n;
+    }
+    const double tx = ox + len * dx, ty = oy + len * dy;
+    const vtkIdType tip = points->InsertNextPoint(tx, ty, 0.0);
+    const vtkIdType shaft[2] = {0, tip};
+    lines->InsertNextCell(2, shaft);
+    if (len > 0.0) {
+      // Barbs.
+      const double b = 0.3 * size;
+      for (const double side : {1.0, -1.0}) {
+        const vtkIdType barb = points->InsertNextPoint(tx - b * dx + side * 0.5 * b * -dy,
+                                                       ty - b * dy + side * 0.5 * b * dx, 0.0);
+        const vtkIdType seg[2] = {tip, barb};
+        lines->InsertNextCell(2, seg);
+      }
+    }
+    letters[axis]->SetDisplayPosition(static_cast<int>(ox + (len + 0.7 * fontSize()) * dx),
+                                      static_cast<int>(oy + (len + 0.7 * fontSize()) * dy));
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetLines(lines);
+  static_cast<vtkPolyDataMapper2D*>(compass->GetMapper())->SetInputData(data);
+}
+
 ScenePainter::ScenePainter(vtkRenderer* renderer) : m_impl(std::make_unique<Impl>()) {
   m_impl->renderer = renderer;
   // The colour bar and the text overlay, hidden until a scene needs them.
@@ -252,6 +315,33 @@ ScenePainter::ScenePainter(vtkRenderer* renderer) : m_impl(std::make_unique<Impl
   text->GetTextProperty()->SetBackgroundOpacity(0.55);
   text->VisibilityOff();
   renderer->AddViewProp(text);
+  // The compass, hidden until a scene asks for it.
+  vtkNew<vtkPolyDataMapper2D> compassMapper;
+  m_impl->compass = vtkSmartPointer<vtkActor2D>::New();
+  m_impl->compass->SetMapper(compassMapper);
+  m_impl->compass->GetProperty()->SetColor(0.05, 0.05, 0.08);
+  m_impl->compass->GetProperty()->SetLineWidth(2.0f);
+  m_impl->compass->VisibilityOff();
+  renderer->AddViewProp(m_impl->compass);
+  for (auto* letter : {&m_impl->compassX, &m_impl->compassY}) {
+    *letter = vtkSmartPointer<vtkTextActor>::New();
+    (*letter)->SetTextScaleModeToNone();
+    (*letter)->GetTextProperty()->SetColor(0.05, 0.05, 0.08);
+    (*letter)->GetTextProperty()->SetFontSize(m_impl->fontSize());
+    (*letter)->GetTextProperty()->BoldOn();
+    (*letter)->GetTextProperty()->SetJustificationToCentered();
+    (*letter)->GetTextProperty()->SetVerticalJustificationToCentered();
+    (*letter)->VisibilityOff();
+    renderer->AddViewProp(*letter);
+  }
+  m_impl->compassX->SetInput("x");
+  m_impl->compassY->SetInput("y");
+  m_impl->compassObserver = vtkSmartPointer<vtkCallbackCommand>::New();
+  m_impl->compassObserver->SetClientData(m_impl.get());
+  m_impl->compassObserver->SetCallback([](vtkObject*, unsigned long, void* impl, void*) {
+    static_cast<Impl*>(impl)->updateCompass();
+  });
+  m_impl->compassTag = renderer->AddObserver(vtkCommand::StartEvent, m_impl->compassObserver);
   // Lines on surfaces are drawn with a depth offset (a process-wide VTK setting).
   vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
 }
@@ -261,7 +351,13 @@ ScenePainter::~ScenePainter() {
     m_impl->renderer->RemoveActor(slot.actor);
   for (const auto& actor : m_impl->extras)
     m_impl->renderer->RemoveActor(actor);
+  for (const auto& label : m_impl->labels)
+    m_impl->renderer->RemoveActor(label);
   m_impl->renderer->RemoveViewProp(m_impl->text);
+  m_impl->renderer->RemoveViewProp(m_impl->compass);
+  m_impl->renderer->RemoveViewProp(m_impl->compassX);
+  m_impl->renderer->RemoveViewProp(m_impl->compassY);
+  m_impl->renderer->RemoveObserver(m_impl->compassTag);
 }
 
 void ScenePainter::update(const scene::Scene& scene, int width, int height, bool placeCamera) {
@@ -279,6 +375,10 @@ void ScenePainter::update(const scene::Scene& scene, int width, int height, bool
   m_impl->syncMeshes(scene, coloured, range);
   m_impl->syncExtras(scene);
   m_impl->syncAnnotations(scene, coloured, range, ticks, placeCamera);
+  m_impl->compassOn = scene.compass;
+  m_impl->compassX->GetTextProperty()->SetFontSize(m_impl->fontSize());
+  m_impl->compassY->GetTextProperty()->SetFontSize(m_impl->fontSize());
+  m_impl->updateCompass();
 }
 
 vtkActor* ScenePainter::hullActor() const {

@@ -80,6 +80,38 @@ TEST(Renderer, OverlayTextIsDrawn) {
   EXPECT_GT(rmsDifference(plain, withText), 1.0);
 }
 
+// The compass (the earth axes in the lower-left corner) and a label at a point of the scene.
+TEST(Renderer, CompassAndLabelsAreDrawn) {
+  Renderer& r = sharedRenderer();
+  scene::Scene s = boxScene(scene::CameraPreset::kThreeQuarter, true);
+  const Image plain = r.render(s);
+  s.compass = true;
+  const Image withCompass = r.render(s);
+  writePng(withCompass, test::renderOutput("renderer_compass.png"));
+  auto changedIn = [&](const Image& a, int x0, int x1, int y0, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        if (test::colourDistance(pixel(a, x, y), pixel(plain, x, y)) > 60.0)
+          ++n;
+      }
+    }
+    return n;
+  };
+  const int h = plain.height;
+  EXPECT_GT(changedIn(withCompass, 0, 120, h - 120, h), 40);
+  // Nothing else moves.
+  EXPECT_EQ(changedIn(withCompass, 200, plain.width, 0, h - 130), 0);
+  s.compass = false;
+  // Above the box (a label inside the hull is hidden by it: labels are depth-tested).
+  const geometry::BoundingBox box = scene::fitBounds(s);
+  const Vec3 above(box.centre().x(), box.centre().y(), box.max.z() + 0.3 * box.extent().z());
+  s.labels.push_back(scene::Label{"50 m", above, {0.0, 0.0, 0.0}});
+  const Image withLabel = r.render(s);
+  EXPECT_GT(changedIn(withLabel, 0, plain.width, 0, h), 30);
+  EXPECT_EQ(changedIn(withLabel, 0, 120, h - 120, h), 0);
+}
+
 TEST(Renderer, DrawsLinesAndMarkers) {
   // Beam view of the box (60 x 20 x 16 m): a green line and red markers in front of its side.
   scene::Scene s = boxScene(scene::CameraPreset::kBeam, false);

@@ -168,6 +168,7 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
   if (options.hullOpacity < 1.0)
     scene.meshes.front().opacity = std::clamp(options.hullOpacity, 0.05, 1.0);
   if (options.showAnnotations) {
+    scene.compass = true;
     const Vec3 c = box.centre();
     const double length = box.max.x() - box.min.x();
     const double half = 0.5 * std::max(length, box.max.y() - box.min.y());

@@ -73,6 +73,7 @@ TEST(RunScene, WaveArrowScaleBarDevicesAndSeeThroughHull) {
   const scene::Scene s = scene::sceneOfRun(run, options);
   scene::validate(s);
   EXPECT_DOUBLE_EQ(s.meshes.front().opacity, 0.35);
+  EXPECT_TRUE(s.compass);
   const scene::LineSet* arrow = nullptr;
   const scene::LineSet* bar = nullptr;
   for (const auto& l : s.lines) {

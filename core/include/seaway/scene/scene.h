@@ -97,6 +97,9 @@ struct Scene {
   std::vector<LineSet> lines;
   std::vector<MarkerSet> markers;
   std::vector<Label> labels;
+  // A compass in the lower-left corner: the earth x (the initial course) and y axes as the
+  // camera sees them, redrawn as the camera moves.
+  bool compass = false;
   // Text lines drawn in the top-left corner (time, motions).
   std::vector<std::string> overlay;
   // The state those lines describe (filled by sceneOfRun), so that a front end can write the
