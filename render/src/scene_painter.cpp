@@ -68,6 +68,9 @@ vtkSmartPointer<vtkRenderer> makeSceneRenderer() {
   vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<detail::BlendingRenderer>::New();
   renderer->GradientBackgroundOn();
   renderer->SetBackground(0.60, 0.66, 0.74);
+  // The sea reaches the horizon (25 times the wave patch): a near plane a ten-thousandth of the
+  // far one keeps a camera close to the hull from cutting it (VTK's default is a thousandth).
+  renderer->SetNearClippingPlaneTolerance(1e-4);
   renderer->SetBackground2(0.93, 0.95, 0.98);
   renderer->SetUseFXAA(false);
   renderer->SetUseDepthPeeling(false);

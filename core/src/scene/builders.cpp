@@ -175,6 +175,47 @@ SceneMesh waveSurfacePatch(const std::function<double(double x, double y)>& eta,
   return out;
 }
 
+void extendToHorizon(SceneMesh& patch, int nx, int ny, double factor, int rings) {
+  const std::size_t count = static_cast<std::size_t>(nx + 1) * static_cast<std::size_t>(ny + 1);
+  if (nx < 1 || ny < 1 || patch.vertices.size() != count)
+    throw InputError("extend to horizon: not a patch of nx x ny cells");
+  if (!(factor > 1.0) || rings < 1)
+    return;
+  // The edge, counter-clockwise seen from above.
+  std::vector<int> edge;
+  for (int i = 0; i < nx; ++i)
+    edge.push_back(i);
+  for (int j = 0; j < ny; ++j)
+    edge.push_back(j * (nx + 1) + nx);
+  for (int i = nx; i > 0; --i)
+    edge.push_back(ny * (nx + 1) + i);
+  for (int j = ny; j > 0; --j)
+    edge.push_back(j * (nx + 1));
+  const Vec3& lo = patch.vertices.front();
+  const Vec3& hi = patch.vertices.back();
+  const double cx = 0.5 * (lo.x() + hi.x()), cy = 0.5 * (lo.y() + hi.y());
+  std::vector<int> inner = edge;
+  const int n = static_cast<int>(edge.size());
+  for (int r = 1; r <= rings; ++r) {
+    const double s = std::pow(factor, static_cast<double>(r) / rings);
+    std::vector<int> outer(edge.size());
+    for (int k = 0; k < n; ++k) {
+      const Vec3& p = patch.vertices[static_cast<std::size_t>(edge[static_cast<std::size_t>(k)])];
+      outer[static_cast<std::size_t>(k)] = static_cast<int>(patch.vertices.size());
+      patch.vertices.emplace_back(cx + s * (p.x() - cx), cy + s * (p.y() - cy), 0.0);
+      if (patch.scalar.location == ScalarLocation::kVertex)
+        patch.scalar.values.push_back(0.0);
+    }
+    for (int k = 0; k < n; ++k) {
+      const auto a = static_cast<std::size_t>(k), b = static_cast<std::size_t>((k + 1) % n);
+      geometry::Face f;
+      f.v = {inner[a], outer[a], outer[b], inner[b]};
+      patch.faces.push_back(f);
+    }
+    inner = std::move(outer);
+  }
+}
+
 Rect surroundingRect(const geometry::BoundingBox& box, double margin) {
   const double side = std::max(box.extent().x(), box.extent().y());
   const double grow = margin * side;

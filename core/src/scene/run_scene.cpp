@@ -85,6 +85,9 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
         waveSurfacePatch([&](double x, double y) { return w ? ramp * w->elevation(t, x, y) : 0.0; },
                          rect, options.waveGrid, options.waveGrid));
     scene.meshes.back().scalar = {};
+    // Calm sea beyond the patch, out to the horizon.
+    if (options.horizon > 1.0)
+      extendToHorizon(scene.meshes.back(), options.waveGrid, options.waveGrid, options.horizon);
   }
   // Rudders and fins as planform quads at their current deflection (the recorded
   // <name>_deg column of the appendage model), in the earth frame.

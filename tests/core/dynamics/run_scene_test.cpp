@@ -111,6 +111,47 @@ TEST(RunScene, WaveArrowScaleBarDevicesAndSeeThroughHull) {
   EXPECT_TRUE(tank);
 }
 
+// The wave patch goes on as calm sea to 25 times its size, one mesh sharing the patch's edge
+// vertices (no seam, no overlap), its faces facing up.
+TEST(RunScene, TheSeaReachesTheHorizon) {
+  const Case c = loadCase(test::sourcePath("resources/cases/stabilisers_s175_fins.yaml"),
+                          {"ship.hull.panels=400"});
+  dynamics::Run run(c);
+  scene::RunSceneOptions options;
+  const scene::Scene s = scene::sceneOfRun(run, options);
+  const scene::SceneMesh* sea = nullptr;
+  for (const auto& m : s.meshes) {
+    if (m.role == scene::MeshRole::kWaveSurface)
+      sea = &m;
+  }
+  ASSERT_NE(sea, nullptr);
+  const int n = options.waveGrid;
+  EXPECT_EQ(sea->faces.size(),
+            static_cast<std::size_t>(n * n + 8 * 4 * n));  // the patch and 8 rings of 4 n quads
+  double patch = 0.0, reach = 0.0;
+  for (std::size_t i = 0; i < sea->vertices.size(); ++i) {
+    const double r = std::max(std::abs(sea->vertices[i].x()), std::abs(sea->vertices[i].y()));
+    (i < static_cast<std::size_t>((n + 1) * (n + 1)) ? patch : reach) =
+        std::max(i < static_cast<std::size_t>((n + 1) * (n + 1)) ? patch : reach, r);
+  }
+  EXPECT_GT(reach, 20.0 * patch);
+  // Every face faces up (counter-clockwise seen from above).
+  for (const auto& f : sea->faces) {
+    const Vec3& a = sea->vertices[static_cast<std::size_t>(f.v[0])];
+    const Vec3& b = sea->vertices[static_cast<std::size_t>(f.v[1])];
+    const Vec3& d = sea->vertices[static_cast<std::size_t>(f.v[2])];
+    EXPECT_GT((b - a).cross(d - a).z(), 0.0);
+  }
+  // The first ring's inner corners are the patch's own vertices (shared: no seam).
+  const int patchVertices = (n + 1) * (n + 1);
+  for (std::size_t k = static_cast<std::size_t>(n * n); k < static_cast<std::size_t>(n * n + 4 * n);
+       ++k) {
+    EXPECT_LT(sea->faces[k].v[0], patchVertices);
+    EXPECT_LT(sea->faces[k].v[3], patchVertices);
+    EXPECT_GE(sea->faces[k].v[1], patchVertices);
+  }
+}
+
 TEST(RunScene, ScaleBarLengthsAreRound) {
   EXPECT_DOUBLE_EQ(scene::scaleBarLength(175.0), 50.0);
   EXPECT_DOUBLE_EQ(scene::scaleBarLength(100.0), 50.0);

@@ -35,6 +35,11 @@ SceneMesh waveSurfacePatch(const std::function<double(double x, double y)>& eta,
 // The rectangle around a box's horizontal extent, grown by margin times its larger side.
 Rect surroundingRect(const geometry::BoundingBox& box, double margin = 0.25);
 
+// Extends a wave surface patch of nx x ny cells (waveSurfacePatch's) with `rings` rings of
+// calm sea (z = 0) out to `factor` times its size, the rings growing geometrically and sharing
+// the patch's edge vertices (no seam): the sea reaches the horizon in the beam and bow views.
+void extendToHorizon(SceneMesh& patch, int nx, int ny, double factor, int rings = 8);
+
 // The waterline z = 0 of a pressure-coloured hull: the polylines where the hull crosses the
 // mean free surface (segments of faces with vertices on z = 0).
 LineSet waterline(const SceneMesh& hull, double tolerance = 1e-9);

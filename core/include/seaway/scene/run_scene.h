@@ -13,6 +13,8 @@ struct RunSceneOptions {
   int waveGrid = 80;        // quads along each side of the wave patch
   double waveMargin = 0.6;  // patch size around the hull, times its larger side
   bool showWaves = true;
+  // The calm sea around the wave patch out to this many times its size (0: the patch alone).
+  double horizon = 25.0;
   bool showAppendages = true;  // rudders and fins, deflected, in the earth frame
   bool showDevices = true;     // tank and moving-mass markers
   // The hull's opacity: below 1 the tanks and masses inside show through.
