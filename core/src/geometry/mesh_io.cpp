@@ -15,8 +15,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -151,7 +153,12 @@ void checkTextCoordinates(const std::string& path, const std::string& ext) {
 // PLY reader looped forever on a damaged header (a line cut off after a second "ply") and
 // took 9.7 GB and more than a minute on a 5.9 kB ASCII file with damaged face rows; both were
 // found by fuzz_mesh_ply. Messages name the line.
-void checkPly(const std::string& path, std::uintmax_t fileSize) {
+// Checks a PLY file against its header before assimp reads it. Returns the text assimp is to
+// read instead of the file, when it must not read the file as it is: an ASCII PLY whose list
+// lengths have a signed type (char, short, int) sent assimp into a 32 GB allocation under the
+// fuzzer, while the same file with the unsigned twins (uchar, ushort, uint) reads correctly;
+// the lengths are checked here to be 0..64, so the two mean the same.
+std::optional<std::string> checkPly(const std::string& path, std::uintmax_t fileSize) {
   static const std::map<std::string, int> sizes = {
       {"char", 1},  {"uchar", 1},  {"short", 2},   {"ushort", 2}, {"int", 4},   {"uint", 4},
       {"float", 4}, {"double", 8}, {"int8", 1},    {"uint8", 1},  {"int16", 2}, {"uint16", 2},
@@ -175,6 +182,7 @@ void checkPly(const std::string& path, std::uintmax_t fileSize) {
     throw InputError("not a PLY file: " + what, path, lineNo);
   };
   bool ended = false;
+  bool signedCount = false;
   while (!ended && std::getline(in, line)) {
     ++lineNo;
     bytes += line.size() + 1;
@@ -238,6 +246,9 @@ void checkPly(const std::string& path, std::uintmax_t fileSize) {
           bad("expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
         p.list = true;
         p.countBytes = sizes.at(countType);
+        signedCount = signedCount || countType == "char" || countType == "short" ||
+                      countType == "int" || countType == "int8" || countType == "int16" ||
+                      countType == "int32";
         p.itemBytes = sizes.at(itemType);
       } else if (!sizes.count(type) || !(tokens >> name) || (tokens >> extra)) {
         bad("expected 'property TYPE NAME' with a PLY type (float, double, int, uchar, ...)");
@@ -267,7 +278,7 @@ void checkPly(const std::string& path, std::uintmax_t fileSize) {
           " bytes after its header, fewer "
           "than the " +
           std::to_string(need) + " its element counts need");
-    return;
+    return std::nullopt;
   }
   // ASCII: the rows, one per line, each with as many numbers as its properties ask for.
   for (const Element& e : elements) {
@@ -311,6 +322,33 @@ void checkPly(const std::string& path, std::uintmax_t fileSize) {
             " row");
     }
   }
+  // The file holds exactly the rows its header declares (rows beyond them sent assimp into a
+  // 32 GB allocation under the fuzzer).
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.find_first_not_of(" \t\r") != std::string::npos)
+      bad("more rows than the header declares");
+  }
+  if (!signedCount)
+    return std::nullopt;
+  // The same text with the list lengths' types unsigned (the header only).
+  std::ifstream again(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>());
+  const std::size_t headerEnd = text.find("end_header");
+  static const std::pair<const char*, const char*> twins[] = {
+      {"property list char ", "property list uchar "},
+      {"property list short ", "property list ushort "},
+      {"property list int ", "property list uint "},
+      {"property list int8 ", "property list uint8 "},
+      {"property list int16 ", "property list uint16 "},
+      {"property list int32 ", "property list uint32 "}};
+  std::string header = text.substr(0, headerEnd);
+  for (const auto& [from, to] : twins) {
+    for (std::size_t at = header.find(from); at != std::string::npos;
+         at = header.find(from, at + std::strlen(to)))
+      header.replace(at, std::strlen(from), to);
+  }
+  return header + text.substr(headerEnd);
 }
 
 // True when no coordinate is NaN or Inf.
@@ -431,8 +469,9 @@ Mesh importMesh(const std::string& path, const ImportOptions& options) {
   }
   if (ext == ".stl")
     checkStl(path, size);
+  std::optional<std::string> plyText;
   if (ext == ".ply")
-    checkPly(path, size);
+    plyText = checkPly(path, size);
   if (ext == ".stl" || ext == ".obj" || ext == ".ply")
     checkTextCoordinates(path, ext);
 
@@ -441,7 +480,10 @@ Mesh importMesh(const std::string& path, const ImportOptions& options) {
   // vertex 100000 of four crashed assimp's vertex joining). Then: normals dropped so that
   // identical positions join; no triangulation, so quads stay quads. A file without polygons
   // is rejected before the node transforms are applied.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  const aiScene* scene = plyText
+                             ? importer.ReadFileFromMemory(plyText->data(), plyText->size(),
+                                                           aiProcess_ValidateDataStructure, "ply")
+                             : importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (!scene) {
     throw InputError(std::string("cannot read the mesh file: ") + importer.GetErrorString(), path);
   }

@@ -182,6 +182,26 @@ TEST_F(MeshIo, BadFilesAreInputErrorsNamingTheFile) {
   EXPECT_NE(importError(test::dataPath("fuzz/ply_damaged_face_rows.ply")).find("not a PLY file"),
             std::string::npos)
       << importError(test::dataPath("fuzz/ply_damaged_face_rows.ply"));
+  // And an ASCII PLY with a signed type for its list lengths ('short') and more face rows than
+  // its header declares: assimp asked for 32 GB (for the signed type; the rows beyond the header
+  // are refused too).
+  EXPECT_NE(importError(test::dataPath("fuzz/ply_extra_rows_oom.ply")).find("more rows"),
+            std::string::npos)
+      << importError(test::dataPath("fuzz/ply_extra_rows_oom.ply"));
+  {
+    // Its declared rows alone, with the signed type: read (through the unsigned twin).
+    std::ifstream damaged(test::dataPath("fuzz/ply_extra_rows_oom.ply"));
+    std::string text, row;
+    for (int n = 0; n < 123 && std::getline(damaged, row); ++n)
+      text += row + "\n";
+    const Mesh m = importMesh(write("short_count.ply", text));
+    std::string twin = text;
+    twin.replace(twin.find("list short"), 10, "list ushort");
+    const Mesh u = importMesh(write("ushort_count.ply", twin));
+    EXPECT_GT(m.faceCount(), 20u);
+    EXPECT_EQ(m.faceCount(), u.faceCount());
+    EXPECT_EQ(m.vertexCount(), u.vertexCount());
+  }
   // And a 7.6 kB ASCII PLY whose header has NUL bytes in its element lines took assimp 2.3 GB
   // (out of memory under the fuzzer); a header is plain text now.
   EXPECT_NE(importError(test::dataPath("fuzz/ply_header_garbage_oom.ply")).find("control byte"),
