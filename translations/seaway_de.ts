@@ -16,6 +16,25 @@
     </message>
 </context>
 <context>
+    <name>TableFiles</name>
+    <message>
+        <source>line %1: %2 cells where the header has %3</source>
+        <translation>Zeile %1: %2 Zellen, die Kopfzeile hat %3</translation>
+    </message>
+    <message>
+        <source>the table has no rows</source>
+        <translation>die Tabelle hat keine Zeilen</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>the picture could not be drawn</source>
+        <translation>das Bild konnte nicht gezeichnet werden</translation>
+    </message>
+</context>
+<context>
     <name>UnitHints</name>
     <message>
         <source>length: m, mm, cm, km, ft, in, nmi</source>
@@ -1265,28 +1284,12 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
 <context>
     <name>seaway::studio::RaoPanel</name>
     <message>
-        <source>cannot write %1: %2</source>
-        <translation>%1 kann nicht geschrieben werden: %2</translation>
-    </message>
-    <message>
-        <source>the plot could not be drawn</source>
-        <translation>das Diagramm konnte nicht gezeichnet werden</translation>
-    </message>
-    <message>
         <source>line 1: not a RAO table (seaway rao writes omega_rad_s, omega_e_rad_s, heading_deg and an amplitude per motion)</source>
         <translation>Zeile 1: keine RAO-Tabelle (seaway rao schreibt omega_rad_s, omega_e_rad_s, heading_deg und eine Amplitude je Bewegung)</translation>
     </message>
     <message>
-        <source>line %1: %2 cells where the header has %3</source>
-        <translation>Zeile %1: %2 Zellen, die Kopfzeile hat %3</translation>
-    </message>
-    <message>
         <source>line %1: &apos;%2&apos; is not a number</source>
         <translation>Zeile %1: &apos;%2&apos; ist keine Zahl</translation>
-    </message>
-    <message>
-        <source>the RAO table has no rows</source>
-        <translation>die RAO-Tabelle hat keine Zeilen</translation>
     </message>
     <message>
         <source>No RAOs yet: Run &gt; Compute RAOs... (a case with hydrodynamics.radiation) or File &gt; Open RAO table...</source>
@@ -1414,14 +1417,6 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <translation>Zeile 1: keine Tabelle einer Parameterstudie (die sweep.csv von seaway sweep hat die Rasterschlüssel, %1, %2, die Kennwerte und %3)</translation>
     </message>
     <message>
-        <source>line %1: %2 cells where the header has %3</source>
-        <translation>Zeile %1: %2 Zellen, die Kopfzeile hat %3</translation>
-    </message>
-    <message>
-        <source>the sweep table has no rows</source>
-        <translation>die Tabelle der Parameterstudie hat keine Zeilen</translation>
-    </message>
-    <message>
         <source>No sweep yet: Run &gt; Run sweep... or File &gt; Open sweep table...</source>
         <translation>Noch keine Parameterstudie: Rechnen &gt; Parameterstudie rechnen... oder Datei &gt; Tabelle einer Parameterstudie öffnen...</translation>
     </message>
@@ -1448,10 +1443,6 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     <message>
         <source>there is no sweep table to save</source>
         <translation>es gibt keine Tabelle einer Parameterstudie zum Speichern</translation>
-    </message>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
 </context>
 </TS>

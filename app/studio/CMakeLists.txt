@@ -36,6 +36,7 @@ set(studio_sources
   response_panels.cpp response_panels.h
   scene_view.cpp scene_view.h
   sweep_panel.cpp sweep_panel.h
+  table_files.cpp table_files.h
   unit_hints.cpp unit_hints.h)
 add_library(seaway_studio_lib STATIC ${studio_sources})
 target_include_directories(seaway_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,5 @@
 #include "response_panels.h"
 
-#include <QBuffer>
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
@@ -8,8 +7,6 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineSeries>
-#include <QPixmap>
-#include <QSaveFile>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -20,6 +17,7 @@
 #include <map>
 
 #include "seaway/frames.h"
+#include "table_files.h"
 
 namespace seaway::studio {
 
@@ -27,29 +25,6 @@ namespace {
 
 const char* const kDofColumns[6] = {"surge_m_per_m",  "sway_m_per_m",    "heave_m_per_m",
                                     "roll_deg_per_m", "pitch_deg_per_m", "yaw_deg_per_m"};
-
-bool writeBytes(const QString& path, const QByteArray& bytes, QString* error) {
-  QSaveFile f(path);
-  if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
-    if (error)
-      *error = RaoPanel::tr("cannot write %1: %2").arg(path, f.errorString());
-    return false;
-  }
-  return true;
-}
-
-bool saveChart(QChartView* view, const QString& path, QString* error) {
-  const QPixmap pixels = view->grab();
-  QByteArray bytes;
-  QBuffer buffer(&bytes);
-  buffer.open(QIODevice::WriteOnly);
-  if (pixels.isNull() || !pixels.save(&buffer, "PNG")) {
-    if (error)
-      *error = RaoPanel::tr("the plot could not be drawn");
-    return false;
-  }
-  return writeBytes(path, bytes, error);
-}
 
 QValueAxis* valueAxis(const QString& title, double lo, double hi) {
   auto* a = new QValueAxis();
@@ -67,55 +42,36 @@ QValueAxis* valueAxis(const QString& title, double lo, double hi) {
 
 bool RaoTable::parse(const QString& csv, QString* error) {
   RaoTable t;
-  int lineNo = 0;
-  for (QString line : csv.split(QLatin1Char('\n'))) {
-    ++lineNo;
-    if (line.endsWith(QLatin1Char('\r')))
-      line.chop(1);
-    if (line.trimmed().isEmpty())
-      continue;
-    const QStringList cells = line.split(QLatin1Char(','));
-    if (t.header.isEmpty()) {
-      t.header = cells;
-      bool ok = t.header.size() >= 3 && t.header[0] == QStringLiteral("omega_rad_s") &&
-                t.header[1] == QStringLiteral("omega_e_rad_s") &&
-                t.header[2] == QStringLiteral("heading_deg");
-      for (const char* c : kDofColumns)
-        ok = ok && t.header.contains(QLatin1String(c));
-      if (!ok) {
-        if (error)
-          *error = RaoPanel::tr(
-              "line 1: not a RAO table (seaway rao writes omega_rad_s, "
-              "omega_e_rad_s, heading_deg and an amplitude per motion)");
-        return false;
-      }
-      continue;
-    }
-    if (cells.size() != t.header.size()) {
-      if (error)
-        *error = RaoPanel::tr("line %1: %2 cells where the header has %3")
-                     .arg(lineNo)
-                     .arg(cells.size())
-                     .arg(t.header.size());
-      return false;
-    }
+  t.header = CsvTable::headerOf(csv);
+  bool ok = t.header.size() >= 3 && t.header[0] == QStringLiteral("omega_rad_s") &&
+            t.header[1] == QStringLiteral("omega_e_rad_s") &&
+            t.header[2] == QStringLiteral("heading_deg");
+  for (const char* c : kDofColumns)
+    ok = ok && t.header.contains(QLatin1String(c));
+  if (!ok) {
+    if (error)
+      *error = RaoPanel::tr(
+          "line 1: not a RAO table (seaway rao writes omega_rad_s, "
+          "omega_e_rad_s, heading_deg and an amplitude per motion)");
+    return false;
+  }
+  CsvTable csvTable;
+  if (!csvTable.parse(csv, error))
+    return false;
+  for (int r = 0; r < csvTable.rows.size(); ++r) {
     std::vector<double> row;
-    for (const QString& c : cells) {
-      bool ok = false;
-      const double v = c.toDouble(&ok);
-      if (!ok || !std::isfinite(v)) {
+    for (const QString& c : csvTable.rows[r]) {
+      bool number = false;
+      const double v = c.toDouble(&number);
+      if (!number || !std::isfinite(v)) {
         if (error)
-          *error = RaoPanel::tr("line %1: '%2' is not a number").arg(lineNo).arg(c.left(20));
+          *error =
+              RaoPanel::tr("line %1: '%2' is not a number").arg(csvTable.lines[r]).arg(c.left(20));
         return false;
       }
       row.push_back(v);
     }
     t.rows.push_back(std::move(row));
-  }
-  if (t.rows.empty()) {
-    if (error)
-      *error = RaoPanel::tr("the RAO table has no rows");
-    return false;
   }
   *this = std::move(t);
   return true;
@@ -218,11 +174,11 @@ bool RaoPanel::saveTable(const QString& path, QString* error) const {
       *error = tr("there is no RAO table to save");
     return false;
   }
-  return writeBytes(path, m_csv.toUtf8(), error);
+  return writeFileAtomically(path, m_csv.toUtf8(), error);
 }
 
 bool RaoPanel::savePlot(const QString& path, QString* error) {
-  return saveChart(m_view, path, error);
+  return saveWidgetPng(m_view, path, error);
 }
 
 // ---------------------------------------------------------------- hydrostatics and GZ

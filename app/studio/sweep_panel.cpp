@@ -1,7 +1,6 @@
 #include "sweep_panel.h"
 
 #include <QBarCategoryAxis>
-#include <QBuffer>
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
@@ -10,8 +9,6 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineSeries>
-#include <QPixmap>
-#include <QSaveFile>
 #include <QScatterSeries>
 #include <QSplitter>
 #include <QTableWidget>
@@ -22,28 +19,11 @@
 #include <limits>
 #include <map>
 
+#include "table_files.h"
+
 namespace seaway::studio {
 
 namespace {
-
-// One CSV line: cells split at commas outside double quotes; the quotes are removed.
-QStringList splitCells(const QString& line) {
-  QStringList cells;
-  QString cell;
-  bool quoted = false;
-  for (const QChar c : line) {
-    if (c == QLatin1Char('"')) {
-      quoted = !quoted;
-    } else if (c == QLatin1Char(',') && !quoted) {
-      cells << cell;
-      cell.clear();
-    } else {
-      cell += c;
-    }
-  }
-  cells << cell;
-  return cells;
-}
 
 const QString kWave = QStringLiteral("wave_frequency_rad_s");
 const QString kEncounter = QStringLiteral("encounter_frequency_rad_s");
@@ -66,44 +46,21 @@ bool leadingNumber(const QString& cell, double* value, QString* unit) {
 
 bool SweepTable::parse(const QString& csv, QString* error) {
   SweepTable t;
-  const QStringList lines = csv.split(QLatin1Char('\n'));
-  int lineNo = 0;
-  for (QString line : lines) {
-    ++lineNo;
-    if (line.endsWith(QLatin1Char('\r')))
-      line.chop(1);
-    if (line.trimmed().isEmpty())
-      continue;
-    const QStringList cells = splitCells(line);
-    if (t.header.isEmpty()) {
-      t.header = cells;
-      t.gridKeys = static_cast<int>(t.header.indexOf(kWave));
-      if (t.gridKeys < 0 || t.header.indexOf(kEncounter) != t.gridKeys + 1 ||
-          t.header.last() != kStop) {
-        if (error)
-          *error = SweepPanel::tr(
-                       "line 1: not a sweep table (seaway sweep's sweep.csv has "
-                       "the grid keys, %1, %2, the metrics and %3)")
-                       .arg(kWave, kEncounter, kStop);
-        return false;
-      }
-      continue;
-    }
-    if (cells.size() != t.header.size()) {
-      if (error)
-        *error = SweepPanel::tr("line %1: %2 cells where the header has %3")
-                     .arg(lineNo)
-                     .arg(cells.size())
-                     .arg(t.header.size());
-      return false;
-    }
-    t.rows << cells;
-  }
-  if (t.header.isEmpty() || t.rows.isEmpty()) {
+  t.header = CsvTable::headerOf(csv);
+  t.gridKeys = static_cast<int>(t.header.indexOf(kWave));
+  if (t.gridKeys < 0 || t.header.indexOf(kEncounter) != t.gridKeys + 1 ||
+      t.header.last() != kStop) {
     if (error)
-      *error = SweepPanel::tr("the sweep table has no rows");
+      *error = SweepPanel::tr(
+                   "line 1: not a sweep table (seaway sweep's sweep.csv has "
+                   "the grid keys, %1, %2, the metrics and %3)")
+                   .arg(kWave, kEncounter, kStop);
     return false;
   }
+  CsvTable csvTable;
+  if (!csvTable.parse(csv, error))
+    return false;
+  t.rows = csvTable.rows;
   *this = t;
   return true;
 }
@@ -336,31 +293,16 @@ void SweepPanel::replot() {
 }
 
 bool SweepPanel::saveTable(const QString& path, QString* error) const {
-  QSaveFile f(path);
-  const QByteArray bytes = m_csv.toUtf8();
-  if (m_csv.isEmpty() || !f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() ||
-      !f.commit()) {
+  if (m_csv.isEmpty()) {
     if (error)
-      *error = m_csv.isEmpty() ? tr("there is no sweep table to save")
-                               : tr("cannot write %1: %2").arg(path, f.errorString());
+      *error = tr("there is no sweep table to save");
     return false;
   }
-  return true;
+  return writeFileAtomically(path, m_csv.toUtf8(), error);
 }
 
 bool SweepPanel::savePlot(const QString& path, QString* error) {
-  const QPixmap pixels = m_chartView->grab();
-  QByteArray bytes;
-  QBuffer buffer(&bytes);
-  buffer.open(QIODevice::WriteOnly);
-  QSaveFile f(path);
-  if (pixels.isNull() || !pixels.save(&buffer, "PNG") || !f.open(QIODevice::WriteOnly) ||
-      f.write(bytes) != bytes.size() || !f.commit()) {
-    if (error)
-      *error = tr("cannot write %1: %2").arg(path, f.errorString());
-    return false;
-  }
-  return true;
+  return saveWidgetPng(m_chartView, path, error);
 }
 
 }  // namespace seaway::studio
