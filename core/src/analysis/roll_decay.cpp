@@ -487,16 +487,17 @@ std::vector<double> simulateRollDecay(const RollDecayParameters& p, double roll0
     hMax = 2.0 * kPi / p.omega0 / kStepsPerPeriod;
   if (p.b1 != 0.0)
     hMax = std::min(hMax, 0.05 / std::abs(p.b1));
-  // Parameters whose natural period or damping time is thousands of times shorter than the
-  // record's sampling cannot be told from it, and would take unbounded time to integrate (a
-  // damaged record drove a fit there: 25 s and more per evaluation under the fuzzer). Such a
-  // simulation is not attempted: the samples stay NaN, which a fit takes as a failed step.
-  constexpr double kMaxSubsteps = 4e6;
+  // Parameters whose natural period or damping time is shorter than the record's sampling
+  // interval cannot be told from it, and take unbounded time to integrate (damaged records
+  // drove fits there: 25 s and more under the fuzzer). Such a simulation is not attempted: the
+  // samples stay NaN, which a fit takes as a failed step. The bound: 200 steps per sample
+  // interval on the average (a period of one interval), and never fewer than 10^4 in all.
+  const double maxSubsteps = std::max(1e4, 200.0 * static_cast<double>(time.size() - 1));
   double substeps = 0.0;
   for (std::size_t i = 1; i < time.size(); ++i)
     substeps += std::max(1.0, std::ceil((time[i] - time[i - 1]) / hMax));
   out[0] = roll0;
-  if (!(substeps <= kMaxSubsteps))
+  if (!(substeps <= maxSubsteps))
     return out;
   double x = roll0;
   double v = rollRate0;

@@ -452,7 +452,9 @@ Mesh makeOffsetsHull(const SectionOffsets& offsets, double draft, int panels) {
   // An even number across, so that no face straddles the centre plane (a transom or deck that
   // goes under water keeps the mesh solvable as two mirror halves).
   auto across = [&](int i, int r) {
-    const int n = detail::intervals(2.0 * point(i, r, 1.0).y(), hg);
+    // At most four times the wet rows across (a damaged breadth of 828 km at the deck asked
+    // for millions; a real hull's breadth is at most twice its wetted half girth).
+    const int n = std::min(detail::intervals(2.0 * point(i, r, 1.0).y(), hg), 4 * nBelow);
     return n + n % 2;
   };
   detail::addLadder(

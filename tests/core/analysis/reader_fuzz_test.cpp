@@ -113,15 +113,18 @@ TEST(ReaderFuzz, ParametersTheSamplingCannotResolveAreNotSimulated) {
   // A resolvable one is simulated as before.
   p.omega0 = 0.5;
   EXPECT_TRUE(std::isfinite(simulateRollDecay(p, 0.1, 0.0, time).back()));
-  // And the record itself ends, fitted or refused as bad input.
-  const std::string path = test::dataPath("fuzz/roll_record_unresolvable_fit_timeout.csv");
-  std::ifstream in(path, std::ios::binary);
-  ASSERT_TRUE(in) << path;
-  try {
-    const RollRecord r = parseRollRecord(in, path);
-    (void)fitRollDecay(r);
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), path) << e.what();
+  // And the records themselves end, fitted or refused as bad input.
+  for (const char* name :
+       {"fuzz/roll_record_unresolvable_fit_timeout.csv", "fuzz/roll_record_slow_fit_timeout.csv"}) {
+    const std::string path = test::dataPath(name);
+    std::ifstream in(path, std::ios::binary);
+    ASSERT_TRUE(in) << path;
+    try {
+      const RollRecord r = parseRollRecord(in, path);
+      (void)fitRollDecay(r);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path) << e.what();
+    }
   }
 }
 

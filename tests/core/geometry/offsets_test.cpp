@@ -196,16 +196,20 @@ TEST(Offsets, NonsenseDraftOrPanelsAreRejected) {
 // (millions of vertices before the weld merged them: 9 s in a release build, 41 s under the
 // fuzzer). The dry part has at most four times the wet part's rows: 1 s in a release build.
 TEST(Offsets, AWideDeckOnANarrowHullStaysWithinThePanelBudget) {
-  const SectionOffsets o = readSectionOffsets(test::dataPath("fuzz/offsets_wide_deck_timeout.csv"));
-  double top = 0.0;
-  for (const OffsetSection& s : o.sections)
-    for (const double z : s.z)
-      top = std::max(top, z);
-  try {
-    const Mesh m = makeOffsetsHull(o, 0.6 * top, 200);
-    EXPECT_LT(m.faceCount(), 20u * 200u);
-  } catch (const InputError& e) {
-    SUCCEED() << e.what();
+  // The second: a deck breadth of 828 km, whose panels across the ends numbered millions.
+  for (const char* name :
+       {"fuzz/offsets_wide_deck_timeout.csv", "fuzz/offsets_wide_deck_across_timeout.csv"}) {
+    const SectionOffsets o = readSectionOffsets(test::dataPath(name));
+    double top = 0.0;
+    for (const OffsetSection& s : o.sections)
+      for (const double z : s.z)
+        top = std::max(top, z);
+    try {
+      const Mesh m = makeOffsetsHull(o, 0.6 * top, 200);
+      EXPECT_LT(m.faceCount(), 20u * 200u) << name;
+    } catch (const InputError& e) {
+      SUCCEED() << e.what();
+    }
   }
 }
 

@@ -108,8 +108,8 @@ double equivalentLinearDamping(const RollDecayParameters& p, double amplitude);
 // Integrates eq. (1) with RK4 from (roll0, rollRate0) at time.front() and returns the roll
 // angle at every time (steps no longer than a 200th of the natural period, and landing on
 // each sample time). Values past a divergence are NaN, and all of them (but the first) when
-// that would take more than 4 million steps (a period thousands of times shorter than the
-// sampling: parameters the record cannot resolve).
+// that would take more than 200 steps per sample interval on the average (and 10^4 in all): a
+// period shorter than the sampling interval, parameters the record cannot resolve.
 std::vector<double> simulateRollDecay(const RollDecayParameters& p, double roll0, double rollRate0,
                                       const std::vector<double>& time);
 
