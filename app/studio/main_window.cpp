@@ -40,6 +40,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <iomanip>
 #include <sstream>
 #include <thread>
@@ -422,34 +423,35 @@ void MainWindow::buildActions() {
     if (!path.isEmpty() && !openRaoTable(path, &error))
       QMessageBox::warning(this, tr("Open RAO table"), error);
   });
-  auto saveRao = [this](bool plot) {
-    const QString title = plot ? tr("Export RAO plot") : tr("Export RAO table");
+  // A table (CSV) or a plot (PNG) of a panel, to a file the user names.
+  auto savePanel = [this](const QString& title, bool plot,
+                          const std::function<bool(const QString&, QString*)>& write) {
     const QString path = QFileDialog::getSaveFileName(
         this, title, QString(), plot ? tr("PNG pictures (*.png)") : tr("CSV files (*.csv)"));
     if (path.isEmpty())
       return;
     QString error;
-    if (!(plot ? m_raos->savePlot(path, &error) : m_raos->saveTable(path, &error)))
+    if (!write(path, &error))
       QMessageBox::warning(this, title, error);
     else
       appendLog(tr("Wrote %1").arg(path));
   };
-  file->addAction(tr("Export RAO tab&le..."), this, [=] { saveRao(false); });
-  file->addAction(tr("Export RAO pl&ot..."), this, [=] { saveRao(true); });
-  auto saveSweep = [this](bool plot) {
-    const QString title = plot ? tr("Export sweep plot") : tr("Export sweep table");
-    const QString path = QFileDialog::getSaveFileName(
-        this, title, QString(), plot ? tr("PNG pictures (*.png)") : tr("CSV files (*.csv)"));
-    if (path.isEmpty())
-      return;
-    QString error;
-    if (!(plot ? m_sweeps->savePlot(path, &error) : m_sweeps->saveTable(path, &error)))
-      QMessageBox::warning(this, title, error);
-    else
-      appendLog(tr("Wrote %1").arg(path));
-  };
-  file->addAction(tr("Export sweep t&able..."), this, [=] { saveSweep(false); });
-  file->addAction(tr("Export sweep &plot..."), this, [=] { saveSweep(true); });
+  file->addAction(tr("Export RAO tab&le..."), this, [this, savePanel] {
+    savePanel(tr("Export RAO table"), false,
+              [this](const QString& p, QString* e) { return m_raos->saveTable(p, e); });
+  });
+  file->addAction(tr("Export RAO pl&ot..."), this, [this, savePanel] {
+    savePanel(tr("Export RAO plot"), true,
+              [this](const QString& p, QString* e) { return m_raos->savePlot(p, e); });
+  });
+  file->addAction(tr("Export sweep t&able..."), this, [this, savePanel] {
+    savePanel(tr("Export sweep table"), false,
+              [this](const QString& p, QString* e) { return m_sweeps->saveTable(p, e); });
+  });
+  file->addAction(tr("Export sweep &plot..."), this, [this, savePanel] {
+    savePanel(tr("Export sweep plot"), true,
+              [this](const QString& p, QString* e) { return m_sweeps->savePlot(p, e); });
+  });
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 

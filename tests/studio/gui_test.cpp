@@ -788,8 +788,8 @@ class GuiTest : public QObject {
     const double changed = differingFraction(opaque, through, 40);
     QVERIFY2(changed > 0.01, qPrintable(QString::number(changed)));
     through.save(outputPath(QStringLiteral("see_through.png")));
-    const double mismatch = differingFraction(
-        through, offscreen(view->scene(), through.width(), through.height()), 40);
+    const double mismatch =
+        differingFraction(through, offscreen(view->scene(), through.width(), through.height()), 40);
     QVERIFY2(mismatch < 0.02, qPrintable(QStringLiteral("%1 of the view differs").arg(mismatch)));
     toggle->trigger();
     QTest::qWait(300);
@@ -856,7 +856,8 @@ class GuiTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!w.computingRaos(), 600000);
     seaway::studio::RaoPanel* panel = w.raos();
     const seaway::studio::RaoTable& t = panel->table();
-    QVERIFY2(t.rows.size() == 80u, qPrintable(w.logText().right(600).replace(QLatin1Char('\n'), QLatin1Char('|'))));
+    QVERIFY2(t.rows.size() == 80u,
+             qPrintable(w.logText().right(600).replace(QLatin1Char('\n'), QLatin1Char('|'))));
     const int heave = t.column(QStringLiteral("heave_m_per_m"));
     const int pitch = t.column(QStringLiteral("pitch_deg_per_m"));
     const auto& first = t.rows.front();  // the lowest frequency, head seas
