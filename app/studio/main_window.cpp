@@ -1131,19 +1131,21 @@ bool MainWindow::computeRaos(const std::vector<double>& headingsDeg, QString* er
   return true;
 }
 
-bool MainWindow::openRaoTable(const QString& path, QString* errorOut) {
+bool MainWindow::openTableFile(const QString& path, const QString& tooLarge,
+                               const std::function<bool(const QString&, QString*)>& show,
+                               QWidget* dock, const QString& opened, QString* errorOut) {
   QFile f(path);
   QString error;
   if (!f.open(QIODevice::ReadOnly)) {
     error = tr("cannot open %1: %2").arg(path, f.errorString());
   } else if (f.size() > 64 * 1024 * 1024) {
-    error = tr("%1: larger than 64 MB, not a RAO table").arg(path);
+    error = tooLarge;
   } else {
     QString why;
-    if (m_raos->setTable(QString::fromUtf8(f.readAll()), path, &why)) {
-      m_raoDock->show();
-      m_raoDock->raise();
-      appendLog(tr("Opened the RAO table %1").arg(path));
+    if (show(QString::fromUtf8(f.readAll()), &why)) {
+      dock->show();
+      dock->raise();
+      appendLog(opened);
       return true;
     }
     error = tr("%1: %2").arg(path, why);
@@ -1154,28 +1156,18 @@ bool MainWindow::openRaoTable(const QString& path, QString* errorOut) {
   return false;
 }
 
+bool MainWindow::openRaoTable(const QString& path, QString* errorOut) {
+  return openTableFile(
+      path, tr("%1: larger than 64 MB, not a RAO table").arg(path),
+      [&](const QString& text, QString* why) { return m_raos->setTable(text, path, why); },
+      m_raoDock, tr("Opened the RAO table %1").arg(path), errorOut);
+}
+
 bool MainWindow::openSweepTable(const QString& path, QString* errorOut) {
-  QFile f(path);
-  QString error;
-  if (!f.open(QIODevice::ReadOnly)) {
-    error = tr("cannot open %1: %2").arg(path, f.errorString());
-  } else if (f.size() > 64 * 1024 * 1024) {
-    error = tr("%1: larger than 64 MB, not a sweep table").arg(path);
-  } else {
-    const QString text = QString::fromUtf8(f.readAll());
-    QString why;
-    if (m_sweeps->setTable(text, path, &why)) {
-      m_sweepDock->show();
-      m_sweepDock->raise();
-      appendLog(tr("Opened the sweep table %1").arg(path));
-      return true;
-    }
-    error = tr("%1: %2").arg(path, why);
-  }
-  appendLog(error);
-  if (errorOut)
-    *errorOut = error;
-  return false;
+  return openTableFile(
+      path, tr("%1: larger than 64 MB, not a sweep table").arg(path),
+      [&](const QString& text, QString* why) { return m_sweeps->setTable(text, path, why); },
+      m_sweepDock, tr("Opened the sweep table %1").arg(path), errorOut);
 }
 
 void MainWindow::onRunStarted(const QStringList& columns, double duration) {

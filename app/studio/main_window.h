@@ -7,6 +7,7 @@
 #include <QStringList>
 #include <QTimer>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -225,6 +226,11 @@ class MainWindow : public QMainWindow {
   void onRunStarted(const QStringList& columns, double duration);
   void onRunFinished(const RunResultPtr& result);
   void onSweepFinished();
+  // Reads a table file (at most 64 MB) and hands its text to a panel; on success shows the
+  // panel's dock and logs `opened`, else logs and returns the reason.
+  bool openTableFile(const QString& path, const QString& tooLarge,
+                     const std::function<bool(const QString&, QString*)>& show, QWidget* dock,
+                     const QString& opened, QString* errorOut);
   void updateRunList();
   void updateReductionTable();
   void onPicked(const Vec3& pointEarth);
