@@ -219,55 +219,53 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
   std::mutex mutex;
+  // One point: its case built and run; what it throws stays with it (the sweep goes on).
+  auto runPoint = [&](SweepPoint& p) {
+    std::vector<std::string> sets = spec.fixed;
+    for (std::size_t a = 0; a < spec.grid.size(); ++a) {
+      sets.push_back(spec.grid[a].first + "=" + p.values[a]);
+    }
+    try {
+      const Case c = loadCase(spec.casePath, sets);
+      dynamics::Run run(c);
+      if (const auto* w = run.built().model->waves.get()) {
+        const auto& comps = w->components();
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < comps.size(); ++k) {
+          if (comps[k].amplitude > comps[best].amplitude)
+            best = k;
+        }
+        if (!comps.empty()) {
+          const auto& wc = comps[best];
+          p.waveFrequency = wc.omega;
+          p.encounterFrequency = std::abs(wc.omega - wc.waveNumber * c.ship.speed *
+                                                         std::cos(wc.direction - c.ship.heading));
+        }
+      }
+      class NullRecorder : public dynamics::Recorder {
+        void begin(const std::vector<std::string>&) override {}
+        void row(const std::vector<double>&) override {}
+      } sink;
+      dynamics::RunOptions opt;
+      opt.statsFrom = spec.statsFrom;
+      opt.cancel = cancel;
+      p.summary = run.execute(sink, opt);
+      if (p.summary.reason == dynamics::StopReason::kCancelled)
+        p.summary.stats.clear();  // a part of a run: not this point's statistics
+    } catch (const InputError& e) {
+      p.error = e.what();
+    } catch (const std::exception& e) {
+      p.error = std::string("failed: ") + e.what();
+    }
+  };
   auto worker = [&]() {
     for (std::size_t i = next++; i < total; i = next++) {
       SweepPoint& p = points[i];
       if (cancel && cancel->load()) {
         p.summary.reason = dynamics::StopReason::kCancelled;
         p.summary.message = "the sweep was cancelled before this point started";
-        const int d = ++done;
-        if (progress) {
-          std::lock_guard<std::mutex> lock(mutex);
-          progress(d, static_cast<int>(total));
-        }
-        continue;
-      }
-      std::vector<std::string> sets = spec.fixed;
-      for (std::size_t a = 0; a < spec.grid.size(); ++a) {
-        sets.push_back(spec.grid[a].first + "=" + p.values[a]);
-      }
-      try {
-        const Case c = loadCase(spec.casePath, sets);
-        dynamics::Run run(c);
-        if (const auto* w = run.built().model->waves.get()) {
-          const auto& comps = w->components();
-          std::size_t best = 0;
-          for (std::size_t k = 1; k < comps.size(); ++k) {
-            if (comps[k].amplitude > comps[best].amplitude)
-              best = k;
-          }
-          if (!comps.empty()) {
-            const auto& wc = comps[best];
-            p.waveFrequency = wc.omega;
-            p.encounterFrequency = std::abs(wc.omega - wc.waveNumber * c.ship.speed *
-                                                           std::cos(wc.direction - c.ship.heading));
-          }
-        }
-        class NullRecorder : public dynamics::Recorder {
-          void begin(const std::vector<std::string>&) override {}
-          void row(const std::vector<double>&) override {}
-        } sink;
-        dynamics::RunOptions opt;
-        opt.statsFrom = spec.statsFrom;
-        opt.cancel = cancel;
-        p.summary = run.execute(sink, opt);
-        if (p.summary.reason == dynamics::StopReason::kCancelled)
-          p.summary.stats.clear();  // a part of a run: not this point's statistics
-      } catch (const InputError& e) {
-        p.error = e.what();
-      } catch (const std::exception& e) {
-        // Anything else a point throws stays with that point: the sweep goes on.
-        p.error = std::string("failed: ") + e.what();
+      } else {
+        runPoint(p);
       }
       const int d = ++done;
       if (progress) {
