@@ -22,7 +22,8 @@ namespace {
 const char* kHelp =
     "usage: seaway bem --hull FILE|GENERATOR [--scale S] [--draft T] [--depth H]\n"
     "                  --omega W1,W2,...|--periods T1,T2,... [--headings B1,B2,...]\n"
-    "                  [--no-lid] [--length L] [--rho RHO] [--no-symmetry] --out PREFIX\n"
+    "                  [--no-lid] [--length L] [--rho RHO] [--symmetry auto|on|off]\n"
+    "                  --out PREFIX\n"
     "\n"
     "Added mass, radiation damping and wave excitation (pressure integration) of the part of\n"
     "the hull below the free surface, by a source panel method with the free-surface Green\n"
@@ -41,7 +42,11 @@ const char* kHelp =
     "                   the irregular frequencies; --lid is accepted and changes nothing)\n"
     "  --length L       length of the nondimensionalisation (default 1 m)\n"
     "  --rho RHO        water density (default 1025 kg/m3)\n"
-    "  --no-symmetry    solve the whole mesh even if it is symmetric about y = 0\n"
+    "  --symmetry MODE  auto (the default): solve the half y >= 0 when the wetted mesh is\n"
+    "                   symmetric about y = 0 (mirror panels within 1e-6 of the body's size,\n"
+    "                   so meshes stored in single precision qualify); on: the same, and an\n"
+    "                   error when it is not symmetric; off: the whole mesh (--no-symmetry).\n"
+    "                   The line printed says which was solved.\n"
     "Exit status: 0 success, 2 bad input.\n";
 
 int runBem(Args& args) {
@@ -59,10 +64,20 @@ int runBem(Args& args) {
   const double rho =
       args.number("rho", static_cast<int>(Quantity::kDensity)).value_or(kRhoSeaWater);
   const bool noSymmetry = args.flag("no-symmetry");
+  const std::optional<std::string> symmetryText = args.value("symmetry");
   const std::string prefix = args.required("out");
   args.finish();
 
   // Validate the options before meshing.
+  std::string symmetry = noSymmetry ? "off" : "auto";
+  if (symmetryText) {
+    if (*symmetryText != "auto" && *symmetryText != "on" && *symmetryText != "off")
+      throw InputError("'" + *symmetryText + "' is not auto, on or off", "", 0, "--symmetry");
+    if (noSymmetry && *symmetryText != "off")
+      throw InputError("--no-symmetry contradicts --symmetry " + *symmetryText, "", 0,
+                       "--symmetry");
+    symmetry = *symmetryText;
+  }
   double depth = waves::kInfiniteDepth;
   if (depthText != "inf" && depthText != "infinite") {
     try {
@@ -110,7 +125,8 @@ int runBem(Args& args) {
   hydro::BemOptions options;
   options.rho = rho;
   options.lid = lid;
-  options.useSymmetry = !noSymmetry;
+  options.useSymmetry = symmetry != "off";
+  options.requireSymmetry = symmetry == "on";
   options.depth = depth;
   const hydro::BemResult result = hydro::solveBem(wetted, omegas, headings, options);
   geometry::HydrostaticsOptions hopts;
@@ -120,7 +136,8 @@ int runBem(Args& args) {
   const hydro::CoefficientDatabase db =
       hydro::makeDatabase(result, hs.restoring, rho, options.g, length);
   hydro::writeWamit(prefix, db);
-  std::cout << "panels " << result.panels << (result.symmetric ? " (symmetric half solved)" : "")
+  std::cout << "panels " << result.panels
+            << (result.symmetric ? " (symmetric half solved)" : " (whole mesh solved)")
             << ", frequencies " << omegas.size() << ", headings " << headings.size() << " -> "
             << prefix << ".1 .3 .hst\n";
   int deepGreen = 0;

@@ -9,13 +9,15 @@
 #include "seaway/case/case.h"
 #include "seaway/dynamics/run.h"
 #include "seaway/error.h"
+#include "seaway/parallel.h"
 #include "seaway/units.h"
 
 namespace seaway::cli {
 namespace {
 
 const char* kHelp =
-    "usage: seaway run CASE.yaml [--out DIR] [--set key=value ...] [--stats-from T] [--quiet]\n"
+    "usage: seaway run CASE.yaml [--out DIR] [--set key=value ...] [--stats-from T]\n"
+    "                  [--threads N] [--quiet]\n"
     "\n"
     "Runs the time-domain simulation of a case and writes\n"
     "  DIR/timeseries.csv  one row per output interval (time_s, surge_m, sway_m, heave_m,\n"
@@ -25,6 +27,9 @@ const char* kHelp =
     "                      realtime_factor and the stop reason\n"
     "--stats-from T: the statistics (summary.json, the line printed) leave out the rows before\n"
     "T (a start-up transient, an initial heel); significant_roll_deg is 2 sigma of roll.\n"
+    "--threads N: threads of the body-nonlinear pressure integration and the wave kernel\n"
+    "(default 1; worth it for a body-nonlinear run on a machine with idle cores, see\n"
+    "engine_bench in the README); the results do not depend on N.\n"
     "DIR defaults to out/<case name>. --set overrides a case key (dotted path, the value\n"
     "is read as YAML, e.g. --set 'ship.speed=12 kn' --set waves.seed=7).\n"
     "Files are written under temporary names and renamed when complete, so a failed run\n"
@@ -39,6 +44,7 @@ int runCase(Args& args) {
   const std::vector<std::string> sets = args.values("set");
   const auto outOpt = args.value("out");
   const bool quiet = args.flag("quiet");
+  const int threads = args.integer("threads", 1, 1, 256);
   const double statsFrom =
       args.number("stats-from", static_cast<int>(Quantity::kTime)).value_or(0.0);
   args.finish();
@@ -47,6 +53,7 @@ int runCase(Args& args) {
     throw InputError("the statistics must start within the run (0 <= T < duration " +
                          std::to_string(c.simulation.duration) + " s)",
                      "", 0, "--stats-from");
+  setStageThreads(threads);
   dynamics::Run run(c);
   for (const std::string& w : run.built().warnings)
     std::cerr << "seaway run: warning: " << w << "\n";

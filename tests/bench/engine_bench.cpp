@@ -1,9 +1,14 @@
-// Time-domain engine speed on one core: body-nonlinear Froude-Krylov (S175 with sides to
-// 15.4 m, 1,964 panels in all of which 1,024 below the waterline, 100 wave components) and
-// body-linear, RK4, dt = 0.05 s, 3-DOF heave-roll-pitch plus steady speed.
-// Run: build/tests/engine_bench. Counters: realtime_factor = simulated s / CPU s of the run
-// (one thread: equal to wall time on an idle machine), realtime_factor_wall = simulated s /
-// wall s.
+// Time-domain engine speed: body-nonlinear Froude-Krylov ("LAMP-2") and body-linear, S175 with
+// sides to 15.4 m, 100 wave components (JONSWAP Hs 5 m, 3 m for the 600 s
+// run, Tp 12 s), RK4, dt = 0.05 s, 3-DOF
+// heave-roll-pitch plus steady speed.
+//  - BM_BodyNonlinearFk, BM_BodyLinear: 1,964 panels (1,024 below the waterline), one thread.
+//  - BM_Lamp2S175/threads: 3,650 panels (2,020 below), 600 s, on 1 and 2 threads.
+//  - BM_Lamp2Scaling/panels/components: 60 s on one thread over panels below the waterline and
+//    wave components; ns_per_vertex_component shows whether the cost is linear in both.
+// Run: build/tests/engine_bench [--benchmark_filter=Lamp2S175]. Counters: realtime_factor =
+// simulated s / wall s of the run (on an idle machine), realtime_factor_cpu = simulated s / CPU
+// s of the process (all threads).
 
 #include <benchmark/benchmark.h>
 
@@ -12,17 +17,18 @@
 
 #include "seaway/case/case.h"
 #include "seaway/dynamics/run.h"
+#include "seaway/parallel.h"
 
 namespace {
 
 const char* kCase = R"(
 ship:
-  hull: {generate: "s175:15.4", panels: 1070}
+  hull: {generate: "s175:15.4", panels: PANELS}
   kg: 9.55 m
   gyradius: [8.33 m, 42 m, 42 m]
   speed: 10 kn
-waves: {type: irregular, spectrum: jonswap, hs: 5 m, tp: 12 s, gamma: 3.3, heading: 150 deg,
-        components: 100, seed: 1}
+waves: {type: irregular, spectrum: jonswap, hs: HS, tp: 12 s, gamma: 3.3, heading: 150 deg,
+        components: COMPONENTS, seed: 1}
 hydrodynamics:
   level: LEVEL
   added_mass: {diagonal: [1e6, 1.5e7, 2.5e7, 4e8, 3.5e10, 3.5e10]}
@@ -38,12 +44,30 @@ class NullRecorder : public seaway::dynamics::Recorder {
   void row(const std::vector<double>&) override {}
 };
 
-void runLevel(benchmark::State& state, const std::string& level, const std::string& duration) {
+struct Setting {
+  std::string level = "body-nonlinear-fk";
+  std::string duration = "100 s";
+  int panels = 1070;
+  int components = 100;
+  int threads = 1;
+  std::string hs = "5 m";
+};
+
+void replace(std::string& text, const std::string& key, const std::string& value) {
+  text.replace(text.find(key), key.size(), value);
+}
+
+void runCase(benchmark::State& state, const Setting& s) {
   std::string yaml = kCase;
-  yaml.replace(yaml.find("LEVEL"), 5, level);
-  yaml.replace(yaml.find("DURATION"), 8, duration);
+  replace(yaml, "LEVEL", s.level);
+  replace(yaml, "DURATION", s.duration);
+  replace(yaml, "HS", s.hs);
+  replace(yaml, "PANELS", std::to_string(s.panels));
+  replace(yaml, "COMPONENTS", std::to_string(s.components));
   const seaway::Case c = seaway::parseCase(yaml, "bench.yaml");
+  seaway::setStageThreads(s.threads);
   double simulated = 0.0, wall = 0.0, cpu = 0.0;
+  long vertices = 0;
   for (auto _ : state) {
     state.PauseTiming();
     seaway::dynamics::Run run(c);
@@ -51,24 +75,70 @@ void runLevel(benchmark::State& state, const std::string& level, const std::stri
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    const auto s = run.execute(rec);
+    const auto r = run.execute(rec);
     cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    simulated += s.simulatedTime;
+    simulated += r.simulatedTime;
+    if (r.reason != seaway::dynamics::StopReason::kCompleted)
+      state.SkipWithError(("the run stopped early: " + r.message).c_str());
+    vertices = static_cast<long>(run.built().model->hull.vertexCount());
   }
-  state.counters["realtime_factor"] = simulated / cpu;
-  state.counters["realtime_factor_wall"] = simulated / wall;
+  seaway::setStageThreads(1);
+  state.counters["realtime_factor"] = simulated / wall;
+  state.counters["realtime_factor_cpu"] = simulated / cpu;
+  state.counters["vertices"] = static_cast<double>(vertices);
+  state.counters["simulated_s"] = simulated / static_cast<double>(state.iterations());
+  // Four stages a step of dt = 0.05 s.
+  const double evaluations = simulated / 0.05 * 4.0 * static_cast<double>(vertices) * s.components;
+  state.counters["ns_per_vertex_component"] = wall / evaluations * 1e9;
 }
 
 void BM_BodyNonlinearFk(benchmark::State& state) {
-  runLevel(state, "body-nonlinear-fk", "100 s");
+  runCase(state, Setting{});
 }
 void BM_BodyLinear(benchmark::State& state) {
-  runLevel(state, "body-linear", "2000 s");
+  Setting s;
+  s.level = "body-linear";
+  s.duration = "2000 s";
+  runCase(state, s);
+}
+void BM_Lamp2S175(benchmark::State& state) {
+  Setting s;
+  s.duration = "600 s";
+  s.panels = 2000;
+  s.hs = "3 m";  // in 5 m this ship, with this GM and heading, capsizes after about 220 s
+  s.threads = static_cast<int>(state.range(0));
+  runCase(state, s);
+}
+void BM_Lamp2Scaling(benchmark::State& state) {
+  Setting s;
+  s.duration = "60 s";
+  s.panels = static_cast<int>(state.range(0));
+  s.components = static_cast<int>(state.range(1));
+  runCase(state, s);
 }
 
 BENCHMARK(BM_BodyNonlinearFk)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_BodyLinear)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Lamp2S175)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK(BM_Lamp2Scaling)
+    ->ArgNames({"panels", "components"})
+    ->Args({500, 100})
+    ->Args({1000, 100})
+    ->Args({2000, 100})
+    ->Args({4000, 100})
+    ->Args({2000, 25})
+    ->Args({2000, 50})
+    ->Args({2000, 200})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -46,5 +46,50 @@ TEST(CliBem, BadInputIsStatus2) {
   EXPECT_EQ(runSeaway("bem --hull hemisphere:1@100 --out x").status, 2);
 }
 
+// A mesh file read through assimp (single-precision vertices) is still solved as the symmetric
+// half; --symmetry off solves the whole mesh with the same coefficients, --symmetry on refuses
+// a mesh that is not symmetric, and the printed line says which was solved.
+TEST_F(CliBemScratch, SymmetryOfAMeshFile) {
+  const std::string obj = path("hemisphere.obj");
+  ASSERT_EQ(runSeaway("mesh generate hemisphere --radius 1 --panels 300 --out " + obj).status, 0);
+  const auto half =
+      runSeaway("bem --hull " + obj + " --omega 1.5 --headings 150 --out " + path("half"));
+  ASSERT_EQ(half.status, 0) << half.output;
+  EXPECT_NE(half.output.find("(symmetric half solved)"), std::string::npos) << half.output;
+  const auto on = runSeaway("bem --hull " + obj +
+                            " --omega 1.5 --headings 150 --symmetry on "
+                            "--out " +
+                            path("on"));
+  ASSERT_EQ(on.status, 0) << on.output;
+  const auto whole = runSeaway("bem --hull " + obj +
+                               " --omega 1.5 --headings 150 --symmetry off "
+                               "--out " +
+                               path("whole"));
+  ASSERT_EQ(whole.status, 0) << whole.output;
+  EXPECT_NE(whole.output.find("(whole mesh solved)"), std::string::npos) << whole.output;
+  const hydro::CoefficientDatabase a = hydro::readWamit(path("half"), kRhoSeaWater);
+  const hydro::CoefficientDatabase b = hydro::readWamit(path("whole"), kRhoSeaWater);
+  for (int i : {0, 2, 4}) {
+    EXPECT_NEAR(a.addedMass[0](i, i), b.addedMass[0](i, i), 1e-5 * std::abs(b.addedMass[0](i, i)));
+    EXPECT_NEAR(a.damping[0](i, i), b.damping[0](i, i), 1e-5 * std::abs(b.damping[0](i, i)) + 1e-9);
+    EXPECT_NEAR(std::abs(a.excitation[0][0][i]), std::abs(b.excitation[0][0][i]),
+                1e-5 * std::abs(b.excitation[0][0][i]) + 1e-9);
+  }
+  // Moved off the centre plane it is no longer symmetric about y = 0.
+  const std::string moved = path("moved.obj");
+  ASSERT_EQ(runSeaway("mesh convert " + obj + " " + moved + " --origin 0,-0.3,0").status, 0);
+  const auto refused =
+      runSeaway("bem --hull " + moved + " --omega 1.5 --symmetry on --out " + path("refused"));
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("not symmetric about y = 0"), std::string::npos) << refused.output;
+  EXPECT_FALSE(std::filesystem::exists(path("refused.1")));
+  const auto autoMoved = runSeaway("bem --hull " + moved + " --omega 1.5 --out " + path("am"));
+  ASSERT_EQ(autoMoved.status, 0) << autoMoved.output;
+  EXPECT_NE(autoMoved.output.find("(whole mesh solved)"), std::string::npos);
+  EXPECT_EQ(runSeaway("bem --hull " + obj + " --omega 1 --symmetry maybe --out x").status, 2);
+  EXPECT_EQ(
+      runSeaway("bem --hull " + obj + " --omega 1 --symmetry on --no-symmetry --out x").status, 2);
+}
+
 }  // namespace
 }  // namespace seaway::test

@@ -98,6 +98,30 @@ TEST(CliRun, StatsFromLeavesTheStartOutOfTheStatistics) {
   EXPECT_NE(bad.output.find("--stats-from"), std::string::npos) << bad.output;
 }
 
+// --threads: the body-nonlinear pressure integration and wave kernel on two threads write the
+// same time series, byte for byte, as on one; a count out of range is bad input.
+TEST(CliRun, ThreadsDoNotChangeTheResult) {
+  const fs::path dir = scratch("threads");
+  std::string yaml = kBoxCase;
+  yaml.replace(yaml.find("body-linear"), 11, "body-nonlinear-fk");
+  yaml.replace(yaml.find("60 s"), 4, "20 s");
+  yaml.replace(yaml.find("type: regular, height: 2 m, period: 9 s"), 39,
+               "type: irregular, spectrum: jonswap, hs: 3 m, tp: 9 s, components: 80");
+  writeFile(dir / "box.yaml", yaml);
+  for (const char* n : {"1", "2"}) {
+    const RunResult r = runSeaway("run " + (dir / "box.yaml").string() + " --out " +
+                                  (dir / n).string() + " --quiet --threads " + n);
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  const std::string one = readFile(dir / "1" / "timeseries.csv");
+  EXPECT_GT(one.size(), 1000u);
+  EXPECT_EQ(one, readFile(dir / "2" / "timeseries.csv"));
+  const RunResult bad = runSeaway("run " + (dir / "box.yaml").string() + " --out " +
+                                  (dir / "bad").string() + " --threads 0");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--threads"), std::string::npos) << bad.output;
+}
+
 TEST(CliRun, BadInputExitsWith2AndKeepsEarlierResults) {
   const fs::path dir = scratch("bad");
   fs::create_directories(dir / "out");

@@ -13,6 +13,7 @@
 
 #include "../case/yaml_reader.h"
 #include "seaway/error.h"
+#include "seaway/parallel.h"
 #include "seaway/units.h"
 #include "seaway/waves/wave_field.h"
 
@@ -258,7 +259,13 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
       p.error = std::string("failed: ") + e.what();
     }
   };
+  const int n = std::max(1, std::min<int>(jobs, static_cast<int>(total)));
+  // Points on several threads: each point's own loops (panel method, pressure integration)
+  // on its thread alone, so that the machine is not oversubscribed.
+  const int callerLoops = loopThreads();
+  const int loopsPerPoint = n > 1 ? 1 : callerLoops;
   auto worker = [&]() {
+    setLoopThreads(loopsPerPoint);
     for (std::size_t i = next++; i < total; i = next++) {
       SweepPoint& p = points[i];
       if (cancel && cancel->load()) {
@@ -274,11 +281,11 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
       }
     }
   };
-  const int n = std::max(1, std::min<int>(jobs, static_cast<int>(total)));
   std::vector<std::thread> threads;
   for (int t = 1; t < n; ++t)
     threads.emplace_back(worker);
   worker();
+  setLoopThreads(callerLoops);
   for (auto& t : threads)
     t.join();
   return points;

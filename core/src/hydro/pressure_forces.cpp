@@ -5,6 +5,7 @@
 
 #include "seaway/dynamics/model.h"
 #include "seaway/geometry/clip.h"
+#include "seaway/parallel.h"
 #include "seaway/waves/dispersion.h"
 #include "seaway/waves/wave_field.h"
 
@@ -61,19 +62,53 @@ Vec6c froudeKrylovUnit(const geometry::Mesh& triangulated, const Mat3& R, const 
 NonlinearPressureForce::NonlinearPressureForce(const geometry::Mesh& hullBody, double rho, double g)
     : m_rho(rho), m_g(g) {
   const std::size_t nv = hullBody.vertexCount();
-  m_vB.resize(3, static_cast<Eigen::Index>(nv));
+  const auto& v = hullBody.vertices();
+  m_meshIndex.resize(nv);
   for (std::size_t i = 0; i < nv; ++i)
-    m_vB.col(static_cast<Eigen::Index>(i)) = hullBody.vertices()[i];
-  for (const geometry::Face& f : hullBody.faces()) {
-    m_triangles.push_back({f.v[0], f.v[1], f.v[2]});
-    if (f.isQuad())
-      m_triangles.push_back({f.v[0], f.v[2], f.v[3]});
+    m_meshIndex[i] = static_cast<int>(i);
+  std::stable_sort(m_meshIndex.begin(), m_meshIndex.end(), [&](int a, int b) {
+    return v[static_cast<std::size_t>(a)].z() < v[static_cast<std::size_t>(b)].z();
+  });
+  std::vector<int> sortedIndex(nv);
+  m_vB.resize(3, static_cast<Eigen::Index>(nv));
+  for (std::size_t i = 0; i < nv; ++i) {
+    const auto m = static_cast<std::size_t>(m_meshIndex[i]);
+    sortedIndex[m] = static_cast<int>(i);
+    m_vB.col(static_cast<Eigen::Index>(i)) = v[m];
   }
+  for (const geometry::Face& f : hullBody.faces()) {
+    const int a = sortedIndex[static_cast<std::size_t>(f.v[0])];
+    const int b = sortedIndex[static_cast<std::size_t>(f.v[1])];
+    const int c = sortedIndex[static_cast<std::size_t>(f.v[2])];
+    m_triangles.push_back({a, b, c});
+    if (f.isQuad())
+      m_triangles.push_back({a, c, sortedIndex[static_cast<std::size_t>(f.v[3])]});
+  }
+  m_skipped.assign(nv, 0);
+  m_needed.reserve(nv);
+  m_neededE.resize(3, static_cast<Eigen::Index>(nv));
+  m_neededEta.resize(static_cast<Eigen::Index>(nv));
+  m_neededP.resize(static_cast<Eigen::Index>(nv));
   m_vE.resize(3, m_vB.cols());
   m_eta.setZero(m_vB.cols());
   m_pdyn.setZero(m_vB.cols());
   m_pressure.setZero(m_vB.cols());
   m_height.setZero(m_vB.cols());
+  m_chunkSums.resize((m_triangles.size() + kChunk - 1) / kChunk);
+}
+
+Eigen::VectorXd NonlinearPressureForce::vertexPressure() const {
+  Eigen::VectorXd out(m_pressure.size());
+  for (Eigen::Index i = 0; i < m_pressure.size(); ++i)
+    out[m_meshIndex[static_cast<std::size_t>(i)]] = m_pressure[i];
+  return out;
+}
+
+Eigen::Matrix3Xd NonlinearPressureForce::vertexPositions() const {
+  Eigen::Matrix3Xd out(3, m_vE.cols());
+  for (Eigen::Index i = 0; i < m_vE.cols(); ++i)
+    out.col(m_meshIndex[static_cast<std::size_t>(i)]) = m_vE.col(i);
+  return out;
 }
 
 Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_EB,
@@ -82,36 +117,90 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
   m_vE.noalias() = R_EB * m_vB;
   m_vE.colwise() += p_EB_E;
   if (waves && ramp > 0.0) {
-    waves->evaluate(t, m_vE, m_eta, m_pdyn);
-    if (ramp < 1.0) {
+    // Pressure where a wetted triangle needs it: first every block of vertices that is not
+    // wholly above the (ramped) wave, then the vertices of the skipped blocks that are
+    // corners of a wetted triangle (the same kernel on the same values gives the same bits).
+    thread_local waves::WaveWorkspace workspace;
+    const double r = std::min(ramp, 1.0);
+    waves->evaluate(t, m_vE, m_eta, m_pdyn, workspace,
+                    waves::WaveField::PressureSkip{m_skipped.data(), r});
+    if (ramp < 1.0)
       m_eta *= ramp;
-      m_pdyn *= ramp;
+    m_height = m_vE.row(2).transpose() - m_eta;
+    m_needed.clear();
+    for (const auto& tri : m_triangles) {
+      const auto a = static_cast<std::size_t>(tri[0]), b = static_cast<std::size_t>(tri[1]),
+                 c = static_cast<std::size_t>(tri[2]);
+      if (m_skipped[a] + m_skipped[b] + m_skipped[c] == 0 ||
+          (m_height[tri[0]] > 0.0 && m_height[tri[1]] > 0.0 && m_height[tri[2]] > 0.0))
+        continue;
+      for (const std::size_t v : {a, b, c}) {
+        if (m_skipped[v] == 1) {
+          m_skipped[v] = 2;
+          m_needed.push_back(static_cast<int>(v));
+        }
+      }
     }
+    if (!m_needed.empty()) {
+      const auto m = static_cast<Eigen::Index>(m_needed.size());
+      for (Eigen::Index i = 0; i < m; ++i)
+        m_neededE.col(i) = m_vE.col(m_needed[static_cast<std::size_t>(i)]);
+      waves->evaluate(t, m_neededE.leftCols(m), m_neededEta.head(m), m_neededP.head(m), workspace);
+      for (Eigen::Index i = 0; i < m; ++i)
+        m_pdyn[m_needed[static_cast<std::size_t>(i)]] = m_neededP[i];
+    }
+    if (ramp < 1.0)
+      m_pdyn *= ramp;
   } else {
     m_eta.setZero();
     m_pdyn.setZero();
+    m_height = m_vE.row(2).transpose();
   }
-  m_height = m_vE.row(2).transpose() - m_eta;
   m_pressure = (-m_rho * m_g) * m_vE.row(2).transpose() + m_pdyn;
-  // Integrate over the wetted part of each triangle, in E about the body origin.
+  // Integrate over the wetted part of each triangle, in E about the body origin: chunks of
+  // triangles, each summed on its own, then the chunk sums in order.
+  const std::size_t nTri = m_triangles.size();
+  const std::size_t nChunks = m_chunkSums.size();
+  auto chunk = [&](std::size_t c) {
+    Vec3 forceE = Vec3::Zero();
+    Vec3 momentE = Vec3::Zero();
+    double area = 0.0;
+    const std::size_t last = std::min(nTri, (c + 1) * kChunk);
+    for (std::size_t k = c * kChunk; k < last; ++k) {
+      const auto& tri = m_triangles[k];
+      const double h0 = m_height[tri[0]], h1 = m_height[tri[1]], h2 = m_height[tri[2]];
+      if (h0 > 0.0 && h1 > 0.0 && h2 > 0.0)
+        continue;
+      const Vec3 r0 = m_vE.col(tri[0]) - p_EB_E;
+      const Vec3 r1 = m_vE.col(tri[1]) - p_EB_E;
+      const Vec3 r2 = m_vE.col(tri[2]) - p_EB_E;
+      const Vec3 pc(m_pressure[tri[0]], m_pressure[tri[1]], m_pressure[tri[2]]);
+      geometry::clipTriangle(r0, r1, r2, h0, h1, h2,
+                             [&](const geometry::ClipVertex& a, const geometry::ClipVertex& b,
+                                 const geometry::ClipVertex& cv) {
+                               addTriangle(a.p, b.p, cv.p, a.w.dot(pc), b.w.dot(pc), cv.w.dot(pc),
+                                           forceE, momentE);
+                               area += 0.5 * (b.p - a.p).cross(cv.p - a.p).norm();
+                             });
+    }
+    m_chunkSums[c] = {forceE.x(),  forceE.y(),  forceE.z(), momentE.x(),
+                      momentE.y(), momentE.z(), area};
+  };
+  // Threads where there are at least two chunks each.
+  const int threads = static_cast<int>(std::max<std::size_t>(
+      1, std::min<std::size_t>(static_cast<std::size_t>(stageThreads()), nChunks / 2)));
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+#endif
+  for (std::size_t c = 0; c < nChunks; ++c)
+    chunk(c);
   Vec3 forceE = Vec3::Zero();
   Vec3 momentE = Vec3::Zero();
   double area = 0.0;
-  for (const auto& tri : m_triangles) {
-    const double h0 = m_height[tri[0]], h1 = m_height[tri[1]], h2 = m_height[tri[2]];
-    if (h0 > 0.0 && h1 > 0.0 && h2 > 0.0)
-      continue;
-    const Vec3 r0 = m_vE.col(tri[0]) - p_EB_E;
-    const Vec3 r1 = m_vE.col(tri[1]) - p_EB_E;
-    const Vec3 r2 = m_vE.col(tri[2]) - p_EB_E;
-    const Vec3 pc(m_pressure[tri[0]], m_pressure[tri[1]], m_pressure[tri[2]]);
-    geometry::clipTriangle(r0, r1, r2, h0, h1, h2,
-                           [&](const geometry::ClipVertex& a, const geometry::ClipVertex& b,
-                               const geometry::ClipVertex& c) {
-                             addTriangle(a.p, b.p, c.p, a.w.dot(pc), b.w.dot(pc), c.w.dot(pc),
-                                         forceE, momentE);
-                             area += 0.5 * (b.p - a.p).cross(c.p - a.p).norm();
-                           });
+  for (const auto& s : m_chunkSums) {
+    forceE += Vec3(s[0], s[1], s[2]);
+    momentE += Vec3(s[3], s[4], s[5]);
+    area += s[6];
   }
   for (Eigen::Index i = 0; i < m_pressure.size(); ++i) {
     if (m_height[i] > 0.0)

@@ -4,8 +4,13 @@
 #include <cmath>
 #include <string>
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 #include "seaway/check.h"
 #include "seaway/error.h"
+#include "seaway/parallel.h"
 #include "wave_kernel.h"
 
 namespace seaway::waves {
@@ -14,6 +19,9 @@ namespace {
 
 // Above this kh the finite-depth factors equal e^{kz} to double precision (e^{-72} ~ 5e-32).
 constexpr double kDeepKh = 36.0;
+
+// Points times components below which WaveField::evaluate stays on the calling thread.
+constexpr Eigen::Index kParallelWork = 20000;
 
 // Throws InputError unless value > 0 (infinity allowed only where allowInfinite).
 void requirePositive(double value, const char* what, bool allowInfinite = false) {
@@ -78,6 +86,14 @@ double WaveField::variance() const {
     v += 0.5 * c.amplitude * c.amplitude;
   }
   return v;
+}
+
+double WaveField::slopeBound() const {
+  double s = 0.0;
+  for (std::size_t j = 0; j < m_components.size(); ++j) {
+    s += std::abs(m_components[j].amplitude) * m_k[j];
+  }
+  return s;
 }
 
 double WaveField::stretched(double z, double eta) const {
@@ -182,6 +198,12 @@ void WaveField::evaluate(double t, const Eigen::Ref<const Eigen::Matrix3Xd>& poi
 void WaveField::evaluate(double t, const Eigen::Ref<const Eigen::Matrix3Xd>& points_E,
                          Eigen::Ref<Eigen::VectorXd> eta, Eigen::Ref<Eigen::VectorXd> pressureDyn,
                          WaveWorkspace& workspace) const {
+  evaluate(t, points_E, eta, pressureDyn, workspace, PressureSkip{});
+}
+
+void WaveField::evaluate(double t, const Eigen::Ref<const Eigen::Matrix3Xd>& points_E,
+                         Eigen::Ref<Eigen::VectorXd> eta, Eigen::Ref<Eigen::VectorXd> pressureDyn,
+                         WaveWorkspace& workspace, const PressureSkip& skip) const {
   using detail::kBlock;
   const Eigen::Index n = points_E.cols();
   const bool withPressure = pressureDyn.size() > 0;
@@ -194,12 +216,20 @@ void WaveField::evaluate(double t, const Eigen::Ref<const Eigen::Matrix3Xd>& poi
     pressureDyn.setZero();
     return;
   }
-  // Size the scratch once; later calls with the same or fewer components do not allocate.
+  const Eigen::Index nBlocks = (n + kBlock - 1) / kBlock;
+  // Threads only where the work (points times components) pays for waking them: a parallel
+  // region costs a few microseconds, a point and component about 1.5 ns.
+  const Eigen::Index work = n * static_cast<Eigen::Index>(nc);
+  const int threads =
+      static_cast<int>(std::min<Eigen::Index>({stageThreads(), nBlocks, work / kParallelWork + 1}));
+  // Size the scratch once (a slice per thread); later calls with the same or fewer components
+  // and threads do not allocate.
   if (workspace.m_phase.size() < nc) {
     workspace.m_phase.resize(nc);
   }
-  if (withPressure && workspace.m_scratch.size() < nc * kBlock) {
-    workspace.m_scratch.resize(nc * kBlock);
+  const std::size_t slice = withPressure ? nc * kBlock : 0;
+  if (workspace.m_scratch.size() < slice * static_cast<std::size_t>(threads)) {
+    workspace.m_scratch.resize(slice * static_cast<std::size_t>(threads));
   }
   // Time part of each phase, omega t + eps, reduced to [-pi, pi] once per call.
   for (std::size_t j = 0; j < nc; ++j) {
@@ -209,37 +239,75 @@ void WaveField::evaluate(double t, const Eigen::Ref<const Eigen::Matrix3Xd>& poi
   const detail::KernelData data{
       m_amplitude.data(),   m_kx.data(),    m_ky.data(),     m_k.data(), workspace.m_phase.data(),
       m_finiteScale.data(), m_twoKh.data(), m_finite.data(), nc};
-  double* scratch = withPressure ? workspace.m_scratch.data() : nullptr;
   const double rhoG = m_options.density * m_options.gravity;
-  alignas(64) double x[kBlock];
-  alignas(64) double y[kBlock];
-  alignas(64) double zs[kBlock];
-  alignas(64) double e[kBlock];
-  alignas(64) double p[kBlock];
-  // Blocks of kBlock points; a partial last block is padded with its last point.
-  for (Eigen::Index start = 0; start < n; start += kBlock) {
-    const Eigen::Index count = std::min<Eigen::Index>(kBlock, n - start);
-    for (int i = 0; i < kBlock; ++i) {
-      const Eigen::Index col = start + std::min<Eigen::Index>(i, count - 1);
-      x[i] = points_E(0, col);
-      y[i] = points_E(1, col);
+  // Blocks of kBlock points; a partial last block is padded with its last point. Each block
+  // is independent of the others, so the result does not depend on how many threads share
+  // them; each thread has its own cosine scratch.
+  auto blocks = [&](Eigen::Index first, Eigen::Index last, double* scratch) {
+    alignas(64) double x[kBlock];
+    alignas(64) double y[kBlock];
+    alignas(64) double zs[kBlock];
+    alignas(64) double e[kBlock];
+    alignas(64) double p[kBlock];
+    for (Eigen::Index b = first; b < last; ++b) {
+      const Eigen::Index start = b * kBlock;
+      const Eigen::Index count = std::min<Eigen::Index>(kBlock, n - start);
+      for (int i = 0; i < kBlock; ++i) {
+        const Eigen::Index col = start + std::min<Eigen::Index>(i, count - 1);
+        x[i] = points_E(0, col);
+        y[i] = points_E(1, col);
+      }
+      detail::elevationBlock(data, x, y, e, scratch);
+      for (Eigen::Index i = 0; i < count; ++i) {
+        eta(start + i) = e[i];
+      }
+      if (!withPressure) {
+        continue;
+      }
+      if (skip.skipped != nullptr) {
+        bool dry = true;
+        for (Eigen::Index i = 0; i < count && dry; ++i) {
+          dry = points_E(2, start + i) - skip.etaScale * e[i] > 0.0;
+        }
+        for (Eigen::Index i = 0; i < count; ++i) {
+          skip.skipped[start + i] = dry ? 1 : 0;
+        }
+        if (dry) {
+          for (Eigen::Index i = 0; i < count; ++i) {
+            pressureDyn(start + i) = 0.0;
+          }
+          continue;
+        }
+      }
+      for (int i = 0; i < kBlock; ++i) {
+        const Eigen::Index col = start + std::min<Eigen::Index>(i, count - 1);
+        zs[i] = stretched(points_E(2, col), e[i]);
+      }
+      detail::pressureBlock(data, zs, scratch, p);
+      for (Eigen::Index i = 0; i < count; ++i) {
+        pressureDyn(start + i) = rhoG * p[i];
+      }
     }
-    detail::elevationBlock(data, x, y, e, scratch);
-    for (Eigen::Index i = 0; i < count; ++i) {
-      eta(start + i) = e[i];
-    }
-    if (!withPressure) {
-      continue;
-    }
-    for (int i = 0; i < kBlock; ++i) {
-      const Eigen::Index col = start + std::min<Eigen::Index>(i, count - 1);
-      zs[i] = stretched(points_E(2, col), e[i]);
-    }
-    detail::pressureBlock(data, zs, scratch, p);
-    for (Eigen::Index i = 0; i < count; ++i) {
-      pressureDyn(start + i) = rhoG * p[i];
-    }
+  };
+  if (threads <= 1) {
+    blocks(0, nBlocks, withPressure ? workspace.m_scratch.data() : nullptr);
+    return;
   }
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(threads)
+  {
+    // Blocks dealt round-robin: neighbouring blocks cost alike (a caller's skipped blocks
+    // come in runs), so each thread gets its share of each kind.
+    const int team = omp_get_num_threads();
+    const int me = omp_get_thread_num();
+    double* scratch =
+        withPressure ? workspace.m_scratch.data() + slice * static_cast<std::size_t>(me) : nullptr;
+    for (Eigen::Index b = me; b < nBlocks; b += team)
+      blocks(b, b + 1, scratch);
+  }
+#else
+  blocks(0, nBlocks, withPressure ? workspace.m_scratch.data() : nullptr);
+#endif
 }
 
 }  // namespace seaway::waves

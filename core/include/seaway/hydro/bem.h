@@ -45,8 +45,10 @@ struct BemOptions {
   double depth = waves::kInfiniteDepth;
   // Point about which the rotational modes and moments are taken (body frame).
   Vec3 referencePoint = Vec3::Zero();
-  // Solve on the y > 0 half when the mesh is symmetric about y = 0.
+  // Solve on the y > 0 half when the mesh is symmetric about y = 0 (mirror panel centroids
+  // within 1e-6 of the body's size); with requireSymmetry a mesh that is not throws InputError.
   bool useSymmetry = true;
+  bool requireSymmetry = false;
   // Irregular-frequency removal by a lid: extra source panels covering the interior
   // waterplane (conforming to the waterline), lowered by lidDepth times their size (less where
   // the body is thinner than that under the waterplane), with zero normal velocity on their

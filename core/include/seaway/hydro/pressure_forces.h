@@ -30,19 +30,34 @@ class NonlinearPressureForce : public dynamics::ForceModel {
   // null. The wetted volume and waterplane are by-products.
   Vec6 force(double t, const Vec3& p_EB_E, const Mat3& R_EB, const waves::WaveField* waves,
              double ramp = 1.0);
-  // Total pressure at each hull vertex (0 where dry) for the last evaluated pose, for scenes.
-  const Eigen::VectorXd& vertexPressure() const { return m_pressure; }
-  // Hull vertices in E for the last evaluated pose.
-  const Eigen::Matrix3Xd& vertexPositions() const { return m_vE; }
+  // Total pressure at each hull vertex (0 where dry) for the last evaluated pose, for scenes;
+  // in the order of the mesh's vertices.
+  Eigen::VectorXd vertexPressure() const;
+  // Hull vertices in E for the last evaluated pose, in the order of the mesh's vertices.
+  Eigen::Matrix3Xd vertexPositions() const;
   double wettedArea() const { return m_wettedArea; }
 
  private:
   double m_rho, m_g;
-  Eigen::Matrix3Xd m_vB;  // hull vertices in B
+  // The hull's vertices in B sorted by height (so that runs of them lie above the wave
+  // together and their pressure is not evaluated), the mesh index of each, and the
+  // triangles in the sorted indices.
+  Eigen::Matrix3Xd m_vB;
+  std::vector<int> m_meshIndex;
   std::vector<std::array<int, 3>> m_triangles;
+  // Vertices whose pressure the wave evaluation skipped (in blocks above the wave), and those
+  // of them that a wetted triangle needs, gathered for a second evaluation.
+  std::vector<unsigned char> m_skipped;
+  std::vector<int> m_needed;
+  Eigen::Matrix3Xd m_neededE;
+  Eigen::VectorXd m_neededEta, m_neededP;
   // Workspace.
   Eigen::Matrix3Xd m_vE;
   Eigen::VectorXd m_eta, m_pdyn, m_pressure, m_height;
+  // Per chunk of kChunk triangles: force (0-2), moment (3-5) and wetted area (6), summed in
+  // chunk order so the result is the same on any number of threads.
+  static constexpr std::size_t kChunk = 256;
+  std::vector<std::array<double, 7>> m_chunkSums;
   double m_wettedArea = 0.0;
 };
 

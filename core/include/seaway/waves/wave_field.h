@@ -87,6 +87,8 @@ class WaveField {
   double depth() const { return m_options.depth; }
   // Elevation variance sum a_j^2 / 2 (m^2); 4 sqrt of it is the significant height Hm0.
   double variance() const;
+  // Upper bound of the elevation's slope |grad eta| anywhere and at any time: sum a_j k_j.
+  double slopeBound() const;
 
   // Elevation eta (m) at horizontal position (x, y) in E.
   double elevation(double t, double x, double y) const;
@@ -111,6 +113,18 @@ class WaveField {
   void evaluate(double t, const Eigen::Ref<const Eigen::Matrix3Xd>& points_E,
                 Eigen::Ref<Eigen::VectorXd> eta, Eigen::Ref<Eigen::VectorXd> pressureDyn,
                 WaveWorkspace& workspace) const;
+  // Blocks of points above the wave: the pressure of a block of consecutive points is not
+  // evaluated (left 0, and skipped[i] set to 1) when every point of it has
+  // z_i - etaScale eta_i > 0; skipped[i] is 0 for the others. The elevation is evaluated at
+  // every point. The body-nonlinear level skips its dry hull this way (its vertices sorted by
+  // height keep such runs together) and then evaluates the few skipped points it needs.
+  struct PressureSkip {
+    unsigned char* skipped = nullptr;  // one entry per point
+    double etaScale = 1.0;
+  };
+  void evaluate(double t, const Eigen::Ref<const Eigen::Matrix3Xd>& points_E,
+                Eigen::Ref<Eigen::VectorXd> eta, Eigen::Ref<Eigen::VectorXd> pressureDyn,
+                WaveWorkspace& workspace, const PressureSkip& skip) const;
 
  private:
   // Stretched vertical coordinate z_s for a point at height z under elevation eta.
