@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "seaway/error.h"
+#include "../common/text_fields.h"
 #include "seaway/frames.h"
 
 namespace seaway::analysis {
@@ -26,45 +27,9 @@ constexpr double kMinPeakNoiseRatio = 8.0;
 // RK4 steps per natural period in simulateRollDecay.
 constexpr double kStepsPerPeriod = 200.0;
 
-// Removes leading and trailing blanks (and a trailing carriage return).
-std::string trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string::npos)
-    return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
-
-// Splits a CSV line at commas, trimming each field and dropping surrounding quotes.
-std::vector<std::string> splitFields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string cur;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      fields.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  fields.push_back(trim(cur));
-  return fields;
-}
-
-// Parses a whole field as a finite number.
-bool parseNumber(const std::string& field, double& value) {
-  if (field.empty())
-    return false;
-  const char* begin = field.data();
-  const char* end = begin + field.size();
-  if (*begin == '+')
-    ++begin;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  return ec == std::errc() && ptr == end && std::isfinite(value);
-}
+using text::parseNumber;
+using text::splitFields;
+using text::trim;
 
 // Throws InputError unless the record has matching finite columns, enough samples and
 // strictly increasing time.
