@@ -116,11 +116,11 @@ int runRoll1Dof(Args& args) {
   }
   // Steady: the fitted envelope changes by less than 1 % over the fitted peaks (a nonlinear
   // restoring arm that limits a parametric roll).
-  const char* verdict = r.capsized                                ? "capsizes"
-                        : !std::isfinite(r.growthRate)            ? "undetermined (too few peaks)"
+  const char* verdict = r.capsized                                  ? "capsizes"
+                        : !std::isfinite(r.growthRate)              ? "undetermined (too few peaks)"
                         : std::abs(r.growthRate) * r.fitSpan < 0.01 ? "steady"
-                        : r.growthRate > 0.0                      ? "grows"
-                                                                  : "decays";
+                        : r.growthRate > 0.0                        ? "grows"
+                                                                    : "decays";
   if (json) {
     std::cout << "{\"verdict\": " << jsonString(verdict)
               << ", \"growth_rate_per_s\": " << jsonNumber(r.growthRate)

@@ -19,8 +19,8 @@ TEST_F(CliRoll1Dof, VerdictCsvAndJson) {
   const auto below = runSeaway(base + "--gm-amplitude 0.17 --duration 3000");
   ASSERT_EQ(below.status, 0) << below.output;
   EXPECT_NE(below.output.find("roll decays"), std::string::npos) << below.output;
-  const auto above = runSeaway(base + "--gm-amplitude 0.23 --duration 3000 --json --out " +
-                               path("above.csv"));
+  const auto above =
+      runSeaway(base + "--gm-amplitude 0.23 --duration 3000 --json --out " + path("above.csv"));
   ASSERT_EQ(above.status, 0) << above.output;
   EXPECT_NE(above.output.find("\"verdict\": \"capsizes\""), std::string::npos) << above.output;
   std::ifstream csv(path("above.csv"));

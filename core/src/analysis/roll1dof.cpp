@@ -23,10 +23,9 @@ void require(bool ok, const std::string& what, const std::string& key) {
 // GZ0(phi) of the table, odd in phi, linear between its points.
 double tableArm(const std::vector<std::pair<double, double>>& t, double phi) {
   const double a = std::abs(phi);
-  const auto it = std::lower_bound(t.begin(), t.end(), a,
-                                   [](const std::pair<double, double>& p, double x) {
-                                     return p.first < x;
-                                   });
+  const auto it =
+      std::lower_bound(t.begin(), t.end(), a,
+                       [](const std::pair<double, double>& p, double x) { return p.first < x; });
   double gz;
   if (it == t.begin()) {
     gz = it->second * (it->first > 0.0 ? a / it->first : 1.0);
@@ -55,9 +54,9 @@ Roll1DofResult simulateRoll1Dof(const Roll1DofSpec& s) {
           "damping");
   require(std::isfinite(s.quadratic) && s.quadratic >= 0.0,
           "the quadratic damping must be zero or positive", "quadratic");
-  require(std::isfinite(s.roll0) && std::abs(s.roll0) < s.capsizeAngle &&
-              std::isfinite(s.rollRate0),
-          "the initial roll must be finite and below the capsize angle", "roll0");
+  require(
+      std::isfinite(s.roll0) && std::abs(s.roll0) < s.capsizeAngle && std::isfinite(s.rollRate0),
+      "the initial roll must be finite and below the capsize angle", "roll0");
   require(std::isfinite(s.duration) && s.duration > 0.0, "the duration must be positive",
           "duration");
   require(std::isfinite(s.dt) && s.dt > 0.0, "the time step must be positive", "dt");
@@ -80,7 +79,9 @@ Roll1DofResult simulateRoll1Dof(const Roll1DofSpec& s) {
 
   const double w0 = 2.0 * kPi / s.naturalPeriod;
   const double we = s.gmAmplitude > 0.0 ? 2.0 * kPi / s.modulationPeriod : 0.0;
-  auto gmAt = [&](double t) { return s.gm0 + s.gmAmplitude * std::cos(we * t + s.modulationPhase); };
+  auto gmAt = [&](double t) {
+    return s.gm0 + s.gmAmplitude * std::cos(we * t + s.modulationPhase);
+  };
   auto arm = [&](double phi) {  // GZ0(phi) / GM0
     switch (s.restoring) {
       case Roll1DofRestoring::kLinear:
@@ -147,8 +148,8 @@ Roll1DofResult simulateRoll1Dof(const Roll1DofSpec& s) {
   r.peaksFitted = static_cast<int>(n);
   r.fitSpan = first >= 0.0 ? last - first : 0.0;
   const double det = n * stt - st * st;
-  r.growthRate = n >= 3.0 && det > 0.0 ? (n * sty - st * sy) / det
-                                       : std::numeric_limits<double>::quiet_NaN();
+  r.growthRate =
+      n >= 3.0 && det > 0.0 ? (n * sty - st * sy) / det : std::numeric_limits<double>::quiet_NaN();
   if (r.capsized)
     r.growthRate = std::numeric_limits<double>::infinity();
   return r;
@@ -171,7 +172,8 @@ std::vector<std::pair<double, double>> readGzTable(const std::string& path) {
       continue;
     const std::vector<std::string> f = text::splitFields(t);
     double heel = 0.0, gz = 0.0;
-    const bool numeric = f.size() == 2 && text::parseNumber(f[0], heel) && text::parseNumber(f[1], gz);
+    const bool numeric =
+        f.size() == 2 && text::parseNumber(f[0], heel) && text::parseNumber(f[1], gz);
     if (!numeric && header) {
       header = false;
       continue;

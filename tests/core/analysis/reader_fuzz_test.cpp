@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "seaway/analysis/roll1dof.h"
 #include "seaway/analysis/roll_decay.h"
 #include "seaway/analysis/sweep.h"
 #include "seaway/error.h"
@@ -34,6 +35,36 @@ TEST(ReaderFuzz, DamagedRollRecords) {
         analyseRollDecay(r);  // what a record is read for
       });
   std::printf("roll records: %d read, %d refused\n", t.accepted, t.refused);
+  EXPECT_GT(t.accepted, 0);
+  EXPECT_GT(t.refused, 0);
+}
+
+class GzTableFuzz : public test::ScratchFolderTest {};
+
+// GZ curves for seaway roll1dof, damaged, then used for a short run on them.
+TEST_F(GzTableFuzz, DamagedGzTables) {
+  const std::string good =
+      "# GZ, GM 1 m\nheel_deg,gz_m\n0,0\n10,0.17\n20,0.33\n30,0.45\n40,0.5\n50,0.45\n60,0.3\n"
+      "70,0.05\n";
+  std::mt19937 rng(29);
+  const std::string damaged = path("gz.csv");
+  const test::FuzzTally t = test::fuzzReader(good, 400, rng, damaged, [&](const std::string& text) {
+    test::writeText(damaged, text);
+    Roll1DofSpec s;
+    s.naturalPeriod = 10.0;
+    s.gm0 = 1.0;
+    s.gmAmplitude = 0.3;
+    s.modulationPeriod = 5.0;
+    s.zeta = 0.05;
+    s.roll0 = 0.05;
+    s.duration = 50.0;
+    s.dt = 0.05;
+    s.restoring = Roll1DofRestoring::kTable;
+    s.gzTable = readGzTable(damaged);
+    const Roll1DofResult r = simulateRoll1Dof(s);
+    EXPECT_TRUE(std::isfinite(r.maxAbsRoll));
+  });
+  std::printf("GZ tables: %d read, %d refused\n", t.accepted, t.refused);
   EXPECT_GT(t.accepted, 0);
   EXPECT_GT(t.refused, 0);
 }

@@ -68,7 +68,7 @@ TEST(Roll1Dof, FlipsWithinTwoPercentOfTheFloquetBoundaryOfTheDampedMathieuEquati
   };
   // Tuned (we = 2 w0) and detuned, damping ratios 0 to 0.1; undamped only detuned (at exact
   // tuning its boundary is h = 0).
-  const Point points[] = {{0.0, 1.9}, {0.0, 2.1}, {0.02, 2.0}, {0.05, 2.0},
+  const Point points[] = {{0.0, 1.9},   {0.0, 2.1}, {0.02, 2.0}, {0.05, 2.0},
                           {0.05, 1.85}, {0.1, 2.0}, {0.1, 2.15}};
   for (const Point& p : points) {
     const double hc = boundary(p.zeta, p.we);
@@ -82,8 +82,8 @@ TEST(Roll1Dof, FlipsWithinTwoPercentOfTheFloquetBoundaryOfTheDampedMathieuEquati
     const double sUp = std::log(floquetRadius(p.zeta, p.we, 1.02 * hc)) / period;
     const double sDown = std::log(floquetRadius(p.zeta, p.we, 0.98 * hc)) / period;
     ASSERT_GT(sUp, 0.0);
-    const double duration =
-        std::min(2.0e4 * period, std::max(400.0 * period, 6.0 / std::min(sUp, std::abs(sDown) + sUp)));
+    const double duration = std::min(
+        2.0e4 * period, std::max(400.0 * period, 6.0 / std::min(sUp, std::abs(sDown) + sUp)));
     const Roll1DofResult up = mathieu(p.zeta, p.we, 1.02 * hc, duration);
     const Roll1DofResult down = mathieu(p.zeta, p.we, 0.98 * hc, duration);
     SCOPED_TRACE("zeta " + std::to_string(p.zeta) + " we " + std::to_string(p.we) + " h_c " +
@@ -113,8 +113,8 @@ TEST(Roll1Dof, LinearFreeDecayMatchesTheClosedForm) {
   const double w0 = 2.0 * kPi / 12.0, wd = w0 * std::sqrt(1.0 - 0.04 * 0.04);
   for (std::size_t i = 0; i < r.time.size(); i += 997) {
     const double t = r.time[i];
-    const double exact = s.roll0 * std::exp(-0.04 * w0 * t) *
-                         (std::cos(wd * t) + 0.04 * w0 / wd * std::sin(wd * t));
+    const double exact =
+        s.roll0 * std::exp(-0.04 * w0 * t) * (std::cos(wd * t) + 0.04 * w0 / wd * std::sin(wd * t));
     EXPECT_NEAR(r.roll[i], exact, 1e-8) << t;
   }
   EXPECT_NEAR(r.growthRate, -0.04 * w0, 1e-3 * 0.04 * w0);
