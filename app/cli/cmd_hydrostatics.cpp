@@ -14,6 +14,7 @@
 #include "seaway/error.h"
 #include "seaway/geometry/hull_spec.h"
 #include "seaway/geometry/hydrostatics.h"
+#include "seaway/geometry/wave_hydrostatics.h"
 #include "seaway/json.h"
 #include "seaway/units.h"
 
@@ -28,7 +29,7 @@ const char* kHelp =
     "[--heel A]\n"
     "                           [--trim A] [--kg KG] [--rho RHO] [--lpp L] "
     "[--midship X]\n"
-    "                           [--gz START:STEP:END] [--json]\n"
+    "                           [--gz START:STEP:END [--wave LENGTH,HEIGHT[,CREST]]] [--json]\n"
     "\n"
     "Hydrostatics of a hull: volume, displacement, centre of buoyancy, "
     "waterplane, metacentric\n"
@@ -62,6 +63,12 @@ const char* kHelp =
     "                  the displacement of the upright hull at --draft and "
     "--trim, with G on\n"
     "                  the vertical through B at height KG.\n"
+    "  --wave L,H[,X]  the GZ curve on a static sinusoidal wave along the ship: length L,\n"
+    "                  height H (crest to trough), a crest at X from the body origin along\n"
+    "                  the earth x axis (default 0: crest amidships; L/2 puts a trough there);\n"
+    "                  draft and trim balanced on it at each heel, hydrostatic pressure under\n"
+    "                  the wave profile (the second-generation stability criteria's GZ in\n"
+    "                  waves). Lengths take units.\n"
     "  --json          machine-readable output (SI, metres from the body "
     "origin)\n"
     "\n"
@@ -280,6 +287,7 @@ int runHydrostatics(Args& args) {
   const std::optional<double> lpp = args.number("lpp", static_cast<int>(Quantity::kLength));
   const double midship = args.number("midship", static_cast<int>(Quantity::kLength)).value_or(0.0);
   const std::optional<std::string> gzText = args.value("gz");
+  const std::optional<std::string> waveText = args.value("wave");
   const bool json = args.flag("json");
   args.finish();
 
@@ -309,6 +317,33 @@ int runHydrostatics(Args& args) {
     heels = parseGzRange(*gzText);
     if (!kg)
       throw InputError("a GZ curve needs the centre of gravity: give --kg", "", 0, "--gz");
+  }
+  std::optional<geometry::StaticWave> wave;
+  if (waveText) {
+    if (!gzText)
+      throw InputError("a wave is for the GZ curve: give --gz as well", "", 0, "--wave");
+    std::vector<double> parts;
+    std::string cur;
+    for (std::size_t i = 0; i <= waveText->size(); ++i) {
+      if (i == waveText->size() || (*waveText)[i] == ',') {
+        try {
+          parts.push_back(parseQuantity(cur, Quantity::kLength));
+        } catch (const InputError& e) {
+          throw InputError(e.detail(), "", 0, "--wave");
+        }
+        cur.clear();
+      } else {
+        cur += (*waveText)[i];
+      }
+    }
+    if (parts.size() < 2 || parts.size() > 3)
+      throw InputError("expected LENGTH,HEIGHT or LENGTH,HEIGHT,CREST", "", 0, "--wave");
+    if (!(parts[0] > 0.0) || !(parts[1] >= 0.0) || parts[1] > parts[0] / 7.0)
+      throw InputError(
+          "the wave needs a positive length and a height from 0 to a seventh of "
+          "the length (the steepest wave there is)",
+          "", 0, "--wave");
+    wave = geometry::StaticWave{parts[0], parts[1], parts.size() == 3 ? parts[2] : 0.0};
   }
 
   const geometry::Mesh mesh = geometry::loadHull(spec, scale);
@@ -351,7 +386,9 @@ int runHydrostatics(Args& args) {
     const Hydrostatics upright = geometry::hydrostatics(mesh, {draft, 0.0, trim}, opt);
     geometry::FloatOptions fopt;
     fopt.rho = rho;
-    gz = geometry::gzCurve(mesh, upright.displacement, upright.centreOfGravity, heels, fopt);
+    gz = wave ? geometry::gzCurveInWave(mesh, upright.displacement, upright.centreOfGravity, heels,
+                                        *wave, fopt)
+              : geometry::gzCurve(mesh, upright.displacement, upright.centreOfGravity, heels, fopt);
   }
   if (json) {
     printJson(spec, h, rho, kg, gz, static_cast<bool>(gzText));

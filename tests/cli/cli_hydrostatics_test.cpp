@@ -85,6 +85,34 @@ TEST(CliHydrostatics, BoxGzCurveIsWallSided) {
   }
 }
 
+// --wave: a wave of no height is still water (the wall-sided formula above); a wave of the
+// box's length changes GZ, the same on a crest as in a trough amidships (a prismatic hull over
+// one whole wave length); nonsense waves are bad input naming --wave.
+TEST(CliHydrostatics, GzOnAWave) {
+  const std::string base = std::string("hydrostatics ") + kBox + " --kg 6 --gz 0:10:30 --json";
+  const RunResult flat = runSeaway(base);
+  const RunResult none = runSeaway(base + " --wave 100m,0m");
+  ASSERT_EQ(none.status, 0) << none.output;
+  const auto a = jsonGz(flat.output), b = jsonGz(none.output);
+  ASSERT_EQ(a.size(), 4u);
+  ASSERT_EQ(b.size(), 4u);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_NEAR(a[i].second, b[i].second, 1e-6);
+  const auto crest = jsonGz(runSeaway(base + " --wave 100m,5m").output);
+  const auto trough = jsonGz(runSeaway(base + " --wave 100m,5m,50m").output);
+  ASSERT_EQ(crest.size(), 4u);
+  ASSERT_EQ(trough.size(), 4u);
+  EXPECT_GT(std::abs(crest[1].second - a[1].second), 1e-3);
+  EXPECT_NEAR(crest[1].second, trough[1].second, 1e-4);
+  for (const char* bad : {" --wave 100m", " --wave 0m,1m", " --wave 100m,30m", " --wave 100m,2s",
+                          " --wave 100,2,3,4"}) {
+    const RunResult r = runSeaway(base + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.output.find("--wave"), std::string::npos) << bad << ": " << r.output;
+  }
+  EXPECT_EQ(runSeaway(std::string("hydrostatics ") + kBox + " --kg 6 --wave 100m,2m").status, 2);
+}
+
 TEST(CliHydrostatics, HeelTakesUnitsAndTableIsReadable) {
   const RunResult j = runSeaway(std::string("hydrostatics ") + kBox + " --heel '5 deg' --json");
   ASSERT_EQ(j.status, 0) << j.output;
