@@ -88,14 +88,6 @@ double WaveField::variance() const {
   return v;
 }
 
-double WaveField::slopeBound() const {
-  double s = 0.0;
-  for (std::size_t j = 0; j < m_components.size(); ++j) {
-    s += std::abs(m_components[j].amplitude) * m_k[j];
-  }
-  return s;
-}
-
 double WaveField::stretched(double z, double eta) const {
   double zs = z;
   if (m_options.stretching == Stretching::kWheeler) {

@@ -23,8 +23,7 @@ namespace {
 constexpr double kRho = kRhoSeaWater;
 constexpr double kG = kGravity;
 
-// Steep short-crested sea (Hs 6 m, Tp 8 s, cos-2s s = 2): its waterline crosses many panels
-// and slopeBound() is large.
+// Steep short-crested sea (Hs 6 m, Tp 8 s, cos-2s s = 2): its waterline crosses many panels.
 waves::WaveField steepSea(unsigned seed) {
   const waves::JonswapSpectrum s(6.0, 2.0 * kPi / 8.0, 3.3);
   waves::IrregularSeaParams p;
@@ -79,7 +78,7 @@ TEST(NonlinearPressure, MatchesAPlainIntegrationOfTheScalarWaveInSteepSeas) {
   // several times, with the wave ramp at 1 and partly on.
   const geometry::Mesh hull = geometry::makeS175(600, 15.4);
   const waves::WaveField sea = steepSea(5);
-  ASSERT_GT(sea.slopeBound(), 0.3);
+  ASSERT_GT(4.0 * std::sqrt(sea.variance()), 5.5);
   NonlinearPressureForce fast(hull, kRho, kG);
   const Pose poses[] = {{3.0, 0.0, 0.0, 0.0, 0.0, 1.0},
                         {17.5, -0.8, 0.25, 0.04, 0.3, 1.0},

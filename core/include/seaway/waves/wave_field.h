@@ -87,8 +87,6 @@ class WaveField {
   double depth() const { return m_options.depth; }
   // Elevation variance sum a_j^2 / 2 (m^2); 4 sqrt of it is the significant height Hm0.
   double variance() const;
-  // Upper bound of the elevation's slope |grad eta| anywhere and at any time: sum a_j k_j.
-  double slopeBound() const;
 
   // Elevation eta (m) at horizontal position (x, y) in E.
   double elevation(double t, double x, double y) const;
