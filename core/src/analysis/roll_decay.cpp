@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "seaway/error.h"
 #include "../common/text_fields.h"
+#include "seaway/error.h"
 #include "seaway/frames.h"
 
 namespace seaway::analysis {

@@ -460,10 +460,11 @@ BemSolver::BemSolver(const geometry::Mesh& wetted, const BemOptions& options) : 
     symmetric = false;
   }
   if (options.requireSymmetry && !symmetric)
-    throw InputError("bem: the wetted mesh is not symmetric about y = 0 (every panel off the "
-                     "plane needs a mirror panel within " +
-                         std::to_string(tol) + " m, and none may straddle it)",
-                     "", 0, "symmetry");
+    throw InputError(
+        "bem: the wetted mesh is not symmetric about y = 0 (every panel off the "
+        "plane needs a mirror panel within " +
+            std::to_string(tol) + " m, and none may straddle it)",
+        "", 0, "symmetry");
   if (symmetric) {
     m_faceOf = std::move(halfFaces);
     m_mirrorFaceOf = std::move(mirrorFaces);

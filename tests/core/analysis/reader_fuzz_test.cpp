@@ -50,15 +50,13 @@ TEST_F(GzTableFuzz, DamagedGzTables) {
   const std::string damaged = path("gz.csv");
   const test::FuzzTally t = test::fuzzReader(good, 400, rng, damaged, [&](const std::string& text) {
     test::writeText(damaged, text);
+    // A free decay from 20 deg on the table (roll1dof_test.cpp runs it parametrically).
     Roll1DofSpec s;
-    s.naturalPeriod = 10.0;
+    s.naturalPeriod = 8.0;
     s.gm0 = 1.0;
-    s.gmAmplitude = 0.3;
-    s.modulationPeriod = 5.0;
-    s.zeta = 0.05;
-    s.roll0 = 0.05;
-    s.duration = 50.0;
-    s.dt = 0.05;
+    s.roll0 = 0.35;
+    s.duration = 40.0;
+    s.dt = 0.04;
     s.restoring = Roll1DofRestoring::kTable;
     s.gzTable = readGzTable(damaged);
     const Roll1DofResult r = simulateRoll1Dof(s);
