@@ -22,7 +22,8 @@ namespace {
 const char* kHelp =
     "usage: seaway bem --hull FILE|GENERATOR [--scale S] [--draft T] [--depth H]\n"
     "                  --omega W1,W2,...|--periods T1,T2,... [--headings B1,B2,...]\n"
-    "                  [--no-lid] [--length L] [--rho RHO] [--symmetry auto|on|off]\n"
+    "                  [--no-lid] [--no-limits] [--length L] [--rho RHO]\n"
+    "                  [--symmetry auto|on|off]\n"
     "                  --out PREFIX\n"
     "\n"
     "Added mass, radiation damping and wave excitation (pressure integration) of the part of\n"
@@ -40,6 +41,9 @@ const char* kHelp =
     "  --headings LIST  wave directions in degrees (default 180)\n"
     "  --no-lid         no waterplane lid (by default a lid on the interior waterplane removes\n"
     "                   the irregular frequencies; --lid is accepted and changes nothing)\n"
+    "  --no-limits      leave out the zero- and infinite-frequency added mass (two assemblies\n"
+    "                   and solves fewer; the files have no periods -1 and 0 then, and a\n"
+    "                   case's radiation memory takes Ogilvie's A(inf) from the frequencies)\n"
     "  --length L       length of the nondimensionalisation (default 1 m)\n"
     "  --rho RHO        water density (default 1025 kg/m3)\n"
     "  --symmetry MODE  auto (the default): solve the half y >= 0 when the wetted mesh is\n"
@@ -60,6 +64,7 @@ int runBem(Args& args) {
   const std::string headingText = args.valueOr("headings", "180");
   args.flag("lid");  // the default; accepted for scripts written when the lid was optional
   const bool lid = !args.flag("no-lid");
+  const bool limits = !args.flag("no-limits");
   const double length = args.number("length", static_cast<int>(Quantity::kLength)).value_or(1.0);
   const double rho =
       args.number("rho", static_cast<int>(Quantity::kDensity)).value_or(kRhoSeaWater);
@@ -125,6 +130,7 @@ int runBem(Args& args) {
   hydro::BemOptions options;
   options.rho = rho;
   options.lid = lid;
+  options.limits = limits;
   options.useSymmetry = symmetry != "off";
   options.requireSymmetry = symmetry == "on";
   options.depth = depth;

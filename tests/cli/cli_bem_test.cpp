@@ -46,6 +46,25 @@ TEST(CliBem, BadInputIsStatus2) {
   EXPECT_EQ(runSeaway("bem --hull hemisphere:1@100 --out x").status, 2);
 }
 
+// --no-limits leaves out the omega -> 0 and omega -> infinity rows and changes nothing else.
+TEST_F(CliBemScratch, NoLimits) {
+  const std::string args = "bem --hull hemisphere:1@200 --omega 1.2,2 --headings 180 --out ";
+  ASSERT_EQ(runSeaway(args + path("with")).status, 0);
+  const auto r = runSeaway(args + path("without") + " --no-limits");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const hydro::CoefficientDatabase a = hydro::readWamit(path("with"), kRhoSeaWater);
+  const hydro::CoefficientDatabase b = hydro::readWamit(path("without"), kRhoSeaWater);
+  EXPECT_TRUE(a.addedMassZero.has_value());
+  EXPECT_TRUE(a.addedMassInfinite.has_value());
+  EXPECT_FALSE(b.addedMassZero.has_value());
+  EXPECT_FALSE(b.addedMassInfinite.has_value());
+  ASSERT_EQ(b.omegas.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(a.addedMass[k], b.addedMass[k]);
+    EXPECT_EQ(a.damping[k], b.damping[k]);
+  }
+}
+
 // A mesh file read through assimp (single-precision vertices) is still solved as the symmetric
 // half; --symmetry off solves the whole mesh with the same coefficients, --symmetry on refuses
 // a mesh that is not symmetric, and the printed line says which was solved.

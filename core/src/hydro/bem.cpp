@@ -747,9 +747,11 @@ BemResult solveBem(const geometry::Mesh& wetted, const std::vector<double>& omeg
   r.panels = solver.panels();
   r.unknowns = solver.unknowns();
   r.symmetric = solver.symmetric();
-  if (!solver.finiteDepth())
-    r.addedMassZero = solver.addedMassLimit(false);
-  r.addedMassInfinite = solver.addedMassLimit(true);
+  if (options.limits) {
+    if (!solver.finiteDepth())
+      r.addedMassZero = solver.addedMassLimit(false);
+    r.addedMassInfinite = solver.addedMassLimit(true);
+  }
   for (double w : omegas)
     r.frequencies.push_back(solver.solve(w, headings));
   return r;

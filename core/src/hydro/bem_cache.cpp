@@ -177,6 +177,7 @@ std::string bemCacheKey(const geometry::Mesh& wetted, const std::vector<double>&
   f.num(o.useSymmetry ? 1 : 0);
   f.num(o.lid ? 1 : 0);
   f.num(o.lidDepth);
+  f.num(o.limits ? 1 : 0);
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(f.h));
   return buf;

@@ -142,7 +142,8 @@ TEST(Bem, PanelPotentialsPerFace) {
 TEST(Bem, FrequencyLimits) {
   const BemResult& r = coarse();
   const double mass = 1000.0 * 2.0 / 3.0 * kPi;
-  EXPECT_NEAR(r.addedMassInfinite(2, 2) / mass, 0.5, 0.04);
+  ASSERT_TRUE(r.addedMassInfinite.has_value());
+  EXPECT_NEAR((*r.addedMassInfinite)(2, 2) / mass, 0.5, 0.04);
   ASSERT_TRUE(r.addedMassZero.has_value());
   EXPECT_GT((*r.addedMassZero)(2, 2), r.frequencies[0].addedMass(2, 2));
 }

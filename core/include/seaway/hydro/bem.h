@@ -58,6 +58,9 @@ struct BemOptions {
   double lidDepth = 0.25;
   // Keep the potentials of every wetted panel in BemFrequency (for pressures on the hull).
   bool keepPanelPotentials = false;
+  // solveBem: the added mass in the limits omega -> 0 (deep water) and omega -> infinity
+  // (two more assemblies and solves); the time domain's radiation memory needs A(inf).
+  bool limits = true;
 };
 
 // Coefficients at one wave frequency.
@@ -86,7 +89,7 @@ struct BemResult {
   std::vector<BemFrequency> frequencies;
   // omega -> 0 (rigid free surface, dphi/dz = 0); infinite depth only.
   std::optional<Mat6> addedMassZero;
-  Mat6 addedMassInfinite = Mat6::Zero();  // omega -> infinity (phi = 0 on z = 0)
+  std::optional<Mat6> addedMassInfinite;  // omega -> infinity (phi = 0 on z = 0)
   int panels = 0;                         // wetted panels of the whole body
   int unknowns = 0;                       // per solve (half the panels with symmetry)
   bool symmetric = false;
