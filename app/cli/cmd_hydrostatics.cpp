@@ -322,20 +322,8 @@ int runHydrostatics(Args& args) {
   if (waveText) {
     if (!gzText)
       throw InputError("a wave is for the GZ curve: give --gz as well", "", 0, "--wave");
-    std::vector<double> parts;
-    std::string cur;
-    for (std::size_t i = 0; i <= waveText->size(); ++i) {
-      if (i == waveText->size() || (*waveText)[i] == ',') {
-        try {
-          parts.push_back(parseQuantity(cur, Quantity::kLength));
-        } catch (const InputError& e) {
-          throw InputError(e.detail(), "", 0, "--wave");
-        }
-        cur.clear();
-      } else {
-        cur += (*waveText)[i];
-      }
-    }
+    const std::vector<double> parts =
+        parseQuantityList(*waveText, static_cast<int>(Quantity::kLength), "--wave");
     if (parts.size() < 2 || parts.size() > 3)
       throw InputError("expected LENGTH,HEIGHT or LENGTH,HEIGHT,CREST", "", 0, "--wave");
     if (!(parts[0] > 0.0) || !(parts[1] >= 0.0) || parts[1] > parts[0] / 7.0)

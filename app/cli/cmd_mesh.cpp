@@ -67,24 +67,12 @@ double length(Args& args, const std::string& name, std::optional<double> fallbac
 
 // Three comma-separated values, as lengths or plain numbers.
 std::array<double, 3> triple(const std::string& text, const std::string& key, Quantity q) {
-  std::array<double, 3> out{};
-  std::stringstream in(text);
-  std::string item;
-  std::size_t n = 0;
-  while (std::getline(in, item, ',')) {
-    if (n == 3)
-      break;
-    try {
-      out[n++] = parseQuantity(item, q);
-    } catch (const InputError& e) {
-      throw InputError(e.detail(), "", 0, "--" + key);
-    }
-  }
-  if (n != 3 || std::getline(in, item, ',')) {
+  const std::vector<double> v = parseQuantityList(text, static_cast<int>(q), "--" + key);
+  if (v.size() != 3) {
     throw InputError("expected three comma-separated values, got '" + text + "'", "", 0,
                      "--" + key);
   }
-  return out;
+  return {v[0], v[1], v[2]};
 }
 
 // Faces with every vertex at or below z = 0.

@@ -154,4 +154,21 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
   return out;
 }
 
+std::vector<double> parseQuantityList(const std::string& text, int quantity,
+                                      const std::string& key) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    try {
+      out.push_back(
+          parseQuantity(text.substr(start, end - start), static_cast<Quantity>(quantity)));
+    } catch (const InputError& e) {
+      throw InputError(e.detail(), "", 0, key);
+    }
+    start = end + 1;
+  }
+  return out;
+}
+
 }  // namespace seaway::cli

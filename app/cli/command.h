@@ -53,6 +53,10 @@ struct Command {
 
 // Comma-separated numbers ("0.5,1,2"); InputError names the option `key`.
 std::vector<double> parseNumberList(const std::string& text, const std::string& key);
+// Comma-separated values with optional units of the quantity (seaway/units.h: "100 m,2 ft");
+// every item must be one, an empty one included. InputError names the option `key`.
+std::vector<double> parseQuantityList(const std::string& text, int quantity,
+                                      const std::string& key);
 
 // Registry of subcommands, filled by static registration.
 std::map<std::string, Command>& registry();

@@ -281,25 +281,24 @@ void WaveField::evaluate(double t, const Eigen::Ref<const Eigen::Matrix3Xd>& poi
       }
     }
   };
-  if (threads <= 1) {
-    blocks(0, nBlocks, withPressure ? workspace.m_scratch.data() : nullptr);
+#if defined(_OPENMP)
+  if (threads > 1) {
+#pragma omp parallel num_threads(threads)
+    {
+      // Blocks dealt round-robin: neighbouring blocks cost alike (a caller's skipped blocks
+      // come in runs), so each thread gets its share of each kind.
+      const int team = omp_get_num_threads();
+      const int me = omp_get_thread_num();
+      double* scratch = withPressure
+                            ? workspace.m_scratch.data() + slice * static_cast<std::size_t>(me)
+                            : nullptr;
+      for (Eigen::Index b = me; b < nBlocks; b += team)
+        blocks(b, b + 1, scratch);
+    }
     return;
   }
-#if defined(_OPENMP)
-#pragma omp parallel num_threads(threads)
-  {
-    // Blocks dealt round-robin: neighbouring blocks cost alike (a caller's skipped blocks
-    // come in runs), so each thread gets its share of each kind.
-    const int team = omp_get_num_threads();
-    const int me = omp_get_thread_num();
-    double* scratch =
-        withPressure ? workspace.m_scratch.data() + slice * static_cast<std::size_t>(me) : nullptr;
-    for (Eigen::Index b = me; b < nBlocks; b += team)
-      blocks(b, b + 1, scratch);
-  }
-#else
-  blocks(0, nBlocks, withPressure ? workspace.m_scratch.data() : nullptr);
 #endif
+  blocks(0, nBlocks, withPressure ? workspace.m_scratch.data() : nullptr);
 }
 
 }  // namespace seaway::waves
