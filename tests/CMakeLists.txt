@@ -41,6 +41,27 @@ seaway_add_test_dir(cli cli)
 if(TARGET test_cli)
   add_dependencies(test_cli seaway)
 endif()
+# The SLURM engine of seaway sweep on a real one-node cluster: tests/cluster/slurm.sh starts it
+# (ctest fixture `slurm`) before the tests that need it and stops it after them, whatever they
+# did. Where SLURM is not installed the start exits 77 (skipped) and so do the tests.
+if(TARGET seaway AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm.sh)
+  set(slurm_dir ${CMAKE_BINARY_DIR}/slurm-cluster)
+  add_test(NAME slurm_cluster_start
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm.sh start ${slurm_dir})
+  set_tests_properties(slurm_cluster_start PROPERTIES FIXTURES_SETUP slurm LABELS cluster
+                       SKIP_RETURN_CODE 77 TIMEOUT 120 RESOURCE_LOCK slurm)
+  add_test(NAME slurm_cluster_stop
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm.sh stop ${slurm_dir})
+  set_tests_properties(slurm_cluster_stop PROPERTIES FIXTURES_CLEANUP slurm LABELS cluster
+                       TIMEOUT 120 RESOURCE_LOCK slurm)
+  add_executable(test_cluster cluster/sweep_slurm_test.cpp)
+  target_link_libraries(test_cluster PRIVATE seaway_test_support)
+  target_compile_definitions(test_cluster PRIVATE SEAWAY_SLURM_DIR="${slurm_dir}")
+  add_dependencies(test_cluster seaway)
+  gtest_discover_tests(test_cluster PROPERTIES LABELS cluster FIXTURES_REQUIRED slurm
+                       RESOURCE_LOCK slurm TIMEOUT 600 DISCOVERY_TIMEOUT 120
+                       WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
 if(TARGET seaway::render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()

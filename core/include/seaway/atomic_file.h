@@ -19,6 +19,9 @@ class AtomicFile {
   // Opens PATH.partial; throws InputError naming it (and the system's reason) when it cannot
   // be written.
   explicit AtomicFile(std::filesystem::path path);
+  // The same with the temporary named PATH + suffix: unique per writer where several processes
+  // may write the same file at once (a sweep's result, computed twice by two engines).
+  AtomicFile(std::filesystem::path path, const std::string& temporarySuffix);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;

@@ -31,7 +31,7 @@ SweepSpec loadSweep(const std::string& path) {
   if (!root.IsMap())
     throw InputError("a sweep file is a mapping (case, set, grid)", path, 1);
   const YamlReader r(root, "", std::make_shared<const std::string>(path));
-  r.allowKeys({"case", "set", "grid", "stats_from", "metrics", "baseline"});
+  r.allowKeys({"case", "set", "grid", "stats_from", "metrics", "baseline", "seeds"});
   SweepSpec s;
   s.path = path;
   std::filesystem::path base = std::filesystem::path(path).parent_path();
@@ -118,6 +118,27 @@ SweepSpec loadSweep(const std::string& path) {
     if (s.baseline.empty())
       throw b->error("the baseline names no grid key");
   }
+  if (auto seeds = r.optional("seeds")) {
+    // A count (1..N) or a list of seeds, each used once.
+    if (seeds->isSequence()) {
+      for (std::size_t i = 0; i < seeds->size(); ++i) {
+        const long v = seeds->at(i).integer(0, 2147483647);
+        if (std::find(s.seeds.begin(), s.seeds.end(), v) != s.seeds.end())
+          throw seeds->at(i).error("seed " + std::to_string(v) + " is listed twice");
+        s.seeds.push_back(v);
+      }
+      if (s.seeds.empty())
+        throw seeds->error("the list of seeds is empty");
+    } else {
+      const int n = seeds->integer(1, 100000);
+      for (int i = 1; i <= n; ++i)
+        s.seeds.push_back(i);
+    }
+    for (const auto& axis : s.grid) {
+      if (axis.first == "waves.seed")
+        throw seeds->error("waves.seed is also a grid axis: give the seeds in one place");
+    }
+  }
   if (auto m = r.optional("metrics")) {
     s.metrics.clear();
     for (std::size_t i = 0; i < m->size(); ++i)
@@ -173,34 +194,45 @@ double summaryMetric(const dynamics::RunSummary& s, const std::string& name) {
   throw InputError("unknown metric '" + name + "'");
 }
 
-std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
-                                 const std::function<void(int, int)>& progress,
-                                 const std::atomic<bool>* cancel) {
-  // The Cartesian product of the axes, last axis fastest.
-  std::size_t total = 1;
+std::vector<SweepRun> expandSweep(const SweepSpec& spec) {
+  std::size_t points = 1;
   for (const auto& axis : spec.grid)
-    total *= axis.second.size();
-  std::vector<SweepPoint> points(total);
-  for (std::size_t i = 0; i < total; ++i) {
+    points *= axis.second.size();
+  const std::size_t perPoint = spec.seeds.empty() ? 1 : spec.seeds.size();
+  std::vector<SweepRun> runs(points * perPoint);
+  for (std::size_t i = 0; i < points; ++i) {
     std::size_t rest = i;
-    points[i].values.resize(spec.grid.size());
+    std::vector<std::string> values(spec.grid.size());
     for (std::size_t a = spec.grid.size(); a-- > 0;) {
       const auto& vals = spec.grid[a].second;
-      points[i].values[a] = vals[rest % vals.size()];
+      values[a] = vals[rest % vals.size()];
       rest /= vals.size();
     }
+    for (std::size_t k = 0; k < perPoint; ++k) {
+      SweepRun& r = runs[i * perPoint + k];
+      r.values = values;
+      r.sets = spec.fixed;
+      for (std::size_t a = 0; a < spec.grid.size(); ++a)
+        r.sets.push_back(spec.grid[a].first + "=" + values[a]);
+      if (!spec.seeds.empty()) {
+        r.seed = spec.seeds[k];
+        r.sets.push_back("waves.seed=" + std::to_string(spec.seeds[k]));
+      }
+    }
   }
+  return runs;
+}
+
+void checkSweepMetrics(const SweepSpec& spec, const std::vector<SweepRun>& runs) {
   // The metrics are checked against the channels of the first and the last point before
   // anything runs (a typo gave a column of zeros); a channel that only some points have (a
   // tank's, in a sweep that leaves the tank out at 0 %) is fine if one of the two has it.
+  const std::size_t total = runs.size();
   if (total > 0) {
     dynamics::RunSummary columns;
     for (const std::size_t k : {std::size_t{0}, total - 1}) {
-      std::vector<std::string> sets = spec.fixed;
-      for (std::size_t a = 0; a < spec.grid.size(); ++a)
-        sets.push_back(spec.grid[a].first + "=" + points[k].values[a]);
       try {
-        const dynamics::Run probe(loadCase(spec.casePath, sets));
+        const dynamics::Run probe(loadCase(spec.casePath, runs[k].sets));
         for (const std::string& col : probe.columns())
           columns.stats[col] = dynamics::ChannelStats{};
       } catch (const std::exception&) {
@@ -217,48 +249,60 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
       }
     }
   }
+}
+
+void runSweepCase(const std::function<Case()>& load, double statsFrom,
+                  const std::atomic<bool>* cancel, SweepPoint& p) {
+  try {
+    const Case c = load();
+    dynamics::Run run(c);
+    if (const auto* w = run.built().model->waves.get()) {
+      const auto& comps = w->components();
+      std::size_t best = 0;
+      for (std::size_t k = 1; k < comps.size(); ++k) {
+        if (comps[k].amplitude > comps[best].amplitude)
+          best = k;
+      }
+      if (!comps.empty()) {
+        const auto& wc = comps[best];
+        p.waveFrequency = wc.omega;
+        p.encounterFrequency = std::abs(wc.omega - wc.waveNumber * c.ship.speed *
+                                                       std::cos(wc.direction - c.ship.heading));
+      }
+    }
+    class NullRecorder : public dynamics::Recorder {
+      void begin(const std::vector<std::string>&) override {}
+      void row(const std::vector<double>&) override {}
+    } sink;
+    dynamics::RunOptions opt;
+    opt.statsFrom = statsFrom;
+    opt.cancel = cancel;
+    p.summary = run.execute(sink, opt);
+    if (p.summary.reason == dynamics::StopReason::kCancelled)
+      p.summary.stats.clear();  // a part of a run: not this point's statistics
+  } catch (const InputError& e) {
+    p.error = e.what();
+    p.exitStatus = 2;
+  } catch (const std::exception& e) {
+    p.error = std::string("failed: ") + e.what();
+    p.exitStatus = 1;
+  }
+}
+
+std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
+                                 const std::function<void(int, int)>& progress,
+                                 const std::atomic<bool>* cancel) {
+  const std::vector<SweepRun> runs = expandSweep(spec);
+  const std::size_t total = runs.size();
+  std::vector<SweepPoint> points(total);
+  for (std::size_t i = 0; i < total; ++i) {
+    points[i].values = runs[i].values;
+    points[i].seed = runs[i].seed;
+  }
+  checkSweepMetrics(spec, runs);
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0};
   std::mutex mutex;
-  // One point: its case built and run; what it throws stays with it (the sweep goes on).
-  auto runPoint = [&](SweepPoint& p) {
-    std::vector<std::string> sets = spec.fixed;
-    for (std::size_t a = 0; a < spec.grid.size(); ++a) {
-      sets.push_back(spec.grid[a].first + "=" + p.values[a]);
-    }
-    try {
-      const Case c = loadCase(spec.casePath, sets);
-      dynamics::Run run(c);
-      if (const auto* w = run.built().model->waves.get()) {
-        const auto& comps = w->components();
-        std::size_t best = 0;
-        for (std::size_t k = 1; k < comps.size(); ++k) {
-          if (comps[k].amplitude > comps[best].amplitude)
-            best = k;
-        }
-        if (!comps.empty()) {
-          const auto& wc = comps[best];
-          p.waveFrequency = wc.omega;
-          p.encounterFrequency = std::abs(wc.omega - wc.waveNumber * c.ship.speed *
-                                                         std::cos(wc.direction - c.ship.heading));
-        }
-      }
-      class NullRecorder : public dynamics::Recorder {
-        void begin(const std::vector<std::string>&) override {}
-        void row(const std::vector<double>&) override {}
-      } sink;
-      dynamics::RunOptions opt;
-      opt.statsFrom = spec.statsFrom;
-      opt.cancel = cancel;
-      p.summary = run.execute(sink, opt);
-      if (p.summary.reason == dynamics::StopReason::kCancelled)
-        p.summary.stats.clear();  // a part of a run: not this point's statistics
-    } catch (const InputError& e) {
-      p.error = e.what();
-    } catch (const std::exception& e) {
-      p.error = std::string("failed: ") + e.what();
-    }
-  };
   const int n = std::max(1, std::min<int>(jobs, static_cast<int>(total)));
   // Points on several threads: each point's own loops (panel method, pressure integration)
   // on its thread alone, so that the machine is not oversubscribed.
@@ -272,7 +316,8 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
         p.summary.reason = dynamics::StopReason::kCancelled;
         p.summary.message = "the sweep was cancelled before this point started";
       } else {
-        runPoint(p);
+        runSweepCase([&] { return loadCase(spec.casePath, runs[i].sets); }, spec.statsFrom, cancel,
+                     p);
       }
       const int d = ++done;
       if (progress) {
@@ -303,7 +348,7 @@ std::vector<long> baselinePoints(const SweepSpec& spec, const std::vector<SweepP
           want[a] = value;
     }
     for (std::size_t j = 0; j < pts.size(); ++j) {
-      if (pts[j].values == want) {
+      if (pts[j].values == want && pts[j].seed == pts[i].seed) {
         out[i] = static_cast<long>(j);
         break;
       }
@@ -315,6 +360,9 @@ std::vector<long> baselinePoints(const SweepSpec& spec, const std::vector<SweepP
 void writeSweepCsv(std::ostream& out, const SweepSpec& spec, const std::vector<SweepPoint>& pts) {
   for (const auto& axis : spec.grid)
     out << axis.first << ",";
+  const bool seeds = !spec.seeds.empty();
+  if (seeds)
+    out << "seed,";
   out << "wave_frequency_rad_s,encounter_frequency_rad_s";
   for (const auto& m : spec.metrics)
     out << "," << m;
@@ -327,8 +375,8 @@ void writeSweepCsv(std::ostream& out, const SweepSpec& spec, const std::vector<S
   out << std::setprecision(8);
   const std::vector<long> base = baselinePoints(spec, pts);
   auto metricOf = [&](const SweepPoint& p, const std::string& m) -> std::optional<double> {
-    if (!p.error.empty() || p.summary.stats.empty())
-      return std::nullopt;  // bad input, or cancelled: no statistics
+    if (p.missing || !p.error.empty() || p.summary.stats.empty())
+      return std::nullopt;  // not run yet, bad input, or cancelled: no statistics
     try {
       return summaryMetric(p.summary, m);
     } catch (const InputError&) {
@@ -339,6 +387,8 @@ void writeSweepCsv(std::ostream& out, const SweepSpec& spec, const std::vector<S
     const SweepPoint& p = pts[i];
     for (const auto& v : p.values)
       out << '"' << v << "\",";
+    if (seeds)
+      out << (p.seed ? std::to_string(*p.seed) : std::string()) << ",";
     out << p.waveFrequency << "," << p.encounterFrequency;
     for (const auto& m : spec.metrics) {
       out << ",";
@@ -358,8 +408,10 @@ void writeSweepCsv(std::ostream& out, const SweepSpec& spec, const std::vector<S
           out << 100.0 * (1.0 - *v / *b);
       }
     }
-    out << "," << (p.error.empty() ? dynamics::stopReasonName(p.summary.reason) : "bad-input")
-        << "\n";
+    const char* reason = p.missing          ? "missing"
+                         : !p.error.empty() ? (p.exitStatus == 1 ? "failed" : "bad-input")
+                                            : dynamics::stopReasonName(p.summary.reason);
+    out << "," << reason << "\n";
   }
 }
 

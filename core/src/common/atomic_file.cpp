@@ -90,8 +90,10 @@ class AtomicFile::Buffer : public std::streambuf {
   int m_error = 0;
 };
 
-AtomicFile::AtomicFile(std::filesystem::path path)
-    : m_path(std::move(path)), m_tmp(m_path.string() + ".partial") {
+AtomicFile::AtomicFile(std::filesystem::path path) : AtomicFile(std::move(path), ".partial") {}
+
+AtomicFile::AtomicFile(std::filesystem::path path, const std::string& temporarySuffix)
+    : m_path(std::move(path)), m_tmp(m_path.string() + temporarySuffix) {
   const int fd = ::open(m_tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0)
     throw InputError("cannot write" + reason(errno), m_path.string());

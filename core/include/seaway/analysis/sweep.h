@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,14 +28,30 @@ struct SweepSpec {
   // gets a <metric>_reduction_pct column per metric, 100 (1 - metric / baseline's).
   std::vector<std::pair<std::string, std::string>> baseline;
   std::vector<std::string> metrics{"max_abs_roll_deg", "rms_roll_deg", "max_abs_pitch_deg"};
+  // Monte Carlo seeds (`seeds: N` for 1..N, or a list): every grid point runs once per seed,
+  // with waves.seed set to it; empty: one run per point with the case's own seed.
+  std::vector<long> seeds;
 };
+
+// One run of the sweep before it runs: its grid values, its seed and every override.
+struct SweepRun {
+  std::vector<std::string> values;  // one per grid axis
+  std::optional<long> seed;
+  std::vector<std::string> sets;  // fixed, then grid, then waves.seed
+};
+// The Cartesian product of the axes (last axis fastest), each point once per seed (the seeds
+// fastest of all).
+std::vector<SweepRun> expandSweep(const SweepSpec& spec);
 
 struct SweepPoint {
   std::vector<std::string> values;  // one per grid axis
+  std::optional<long> seed;         // of a Monte Carlo sweep
   double encounterFrequency = 0.0;  // rad/s of the dominant wave component (0 in calm water)
   double waveFrequency = 0.0;       // rad/s
   dynamics::RunSummary summary;
-  std::string error;  // bad input of this point (the others still run)
+  std::string error;     // bad input of this point (the others still run)
+  int exitStatus = 0;    // with an error: 2 bad input, 1 failed otherwise
+  bool missing = false;  // a manifest's entry with no result yet (merge of a partial sweep)
 };
 
 // Parses a sweep file. Throws InputError naming file, line and key.
@@ -48,17 +65,28 @@ std::vector<SweepPoint> runSweep(const SweepSpec& spec, int jobs,
                                  const std::function<void(int, int)>& progress = {},
                                  const std::atomic<bool>* cancel = nullptr);
 
+// The metrics are checked against the channels of the first and the last run before anything
+// runs (a typo gave a column of zeros); throws InputError naming the sweep file and `metrics`.
+void checkSweepMetrics(const SweepSpec& spec, const std::vector<SweepRun>& runs);
+
+// One run of a sweep: the case from `load`, built and run with statistics from `statsFrom`,
+// into p (frequencies of the dominant wave component, summary); what it throws stays in p
+// (error and exit status), so that the sweep goes on.
+void runSweepCase(const std::function<Case()>& load, double statsFrom,
+                  const std::atomic<bool>* cancel, SweepPoint& p);
+
 // A metric of a summary by name: max_abs_roll_deg, rms_roll_deg, std_roll_deg,
 // max_abs_pitch_deg, rms_pitch_deg, max_abs_heave_m, rms_heave_m, or "<column>.<stat>" with
 // stat one of max_abs, max, min, mean, rms, std.
 double summaryMetric(const dynamics::RunSummary& s, const std::string& name);
 
-// The index of each point's baseline point (points in runSweep's order), or -1 for all when
-// the spec has no baseline.
+// The index of each point's baseline point (points in runSweep's order; the same seed), or -1
+// for all when the spec has no baseline.
 std::vector<long> baselinePoints(const SweepSpec& spec, const std::vector<SweepPoint>& pts);
 
-// Writes the table: the grid keys, wave and encounter frequency, the metrics, their
-// reductions against the baseline point (when the spec names one), stop reason.
+// Writes the table: the grid keys (and the seed, when the sweep has seeds), wave and encounter
+// frequency, the metrics, their reductions against the baseline point (when the spec names
+// one), stop reason (completed, capsized, diverged, cancelled, bad-input, failed, missing).
 void writeSweepCsv(std::ostream& out, const SweepSpec& spec, const std::vector<SweepPoint>& pts);
 
 }  // namespace seaway::analysis
