@@ -31,8 +31,9 @@ const char* kHelp =
     "usage: seaway sweep SWEEP.yaml [--out DIR] [--jobs N] [--no-resume]\n"
     "       seaway sweep plan SWEEP.yaml --out DIR\n"
     "       seaway sweep run DIR [--engine local|slurm] [--jobs N] [--no-resume]\n"
-    "                [--chunk K | --task-minutes M] [--max-parallel M] [--partition P]\n"
-    "                [--time LIMIT] [--mem MEM] [--account A] [--dry-run] [--wait]\n"
+    "                [--chunk K | --task-minutes M] [--max-parallel M] [--max-array N]\n"
+    "                [--partition P]"
+    " [--time LIMIT] [--mem MEM] [--account A] [--dry-run] [--wait]\n"
     "       seaway sweep run-task DIR --list FILE --index I --chunk K [--no-resume]\n"
     "       seaway sweep merge DIR\n"
     "       seaway sweep status DIR\n"
@@ -60,6 +61,8 @@ const char* kHelp =
     "  --engine slurm   an sbatch job array, each task `seaway sweep run-task` over --chunk K\n"
     "                   cases (default: as many as fill --task-minutes, 10, by a probe of the\n"
     "                   first case); --max-parallel M caps running tasks (--array=0-N%M);\n"
+    "                   --max-array N, the site's MaxArraySize - 1 (default 1000), raises\n"
+    "                   the chunk so that the array fits;\n"
     "                   --partition, --time, --mem, --account pass to sbatch; --dry-run prints\n"
     "                   the script and submits nothing; --wait returns when the job is done.\n"
     "merge writes DIR/sweep.csv (and with seeds DIR/sweep_stats.csv: per point the mean,\n"
@@ -216,6 +219,8 @@ int runSlurm(Args& args, const fs::path& dir, const SweepManifest& m,
   const int chunkArg = args.integer("chunk", 0, 1, 1000000);
   const auto minutes = args.number("task-minutes");
   const int maxParallel = args.integer("max-parallel", 0, 1, 100000);
+  // SLURM's default MaxArraySize is 1001 (indices 0..1000); a site may set it higher.
+  const int maxArray = args.integer("max-array", 1000, 1, 4000000);
   const auto partition = args.value("partition");
   const auto timeLimit = args.value("time");
   const auto mem = args.value("mem");
@@ -245,6 +250,13 @@ int runSlurm(Args& args, const fs::path& dir, const SweepManifest& m,
                                         static_cast<double>(todo.size())));
     std::cerr << "seaway sweep run: about " << std::setprecision(3) << perCase
               << " s a case: " << chunk << " cases a task\n";
+  }
+  const auto fit = static_cast<int>((todo.size() + static_cast<std::size_t>(maxArray) - 1) /
+                                    static_cast<std::size_t>(maxArray));
+  if (chunk < fit) {
+    std::cerr << "seaway sweep run: " << fit << " cases a task, not " << chunk << ", so that "
+              << todo.size() << " cases fit an array of " << maxArray << " tasks (--max-array)\n";
+    chunk = fit;
   }
   const std::size_t tasks =
       (todo.size() + static_cast<std::size_t>(chunk) - 1) / static_cast<std::size_t>(chunk);

@@ -33,14 +33,27 @@ TEST_F(Hostile, AnOverrideThroughAValueNamesTheKey) {
 
 // A grid key through a scalar aborted the sweep's worker threads (SIGABRT with --jobs 2): now
 // every point records the error, the table is written, the exit status is 2.
-TEST_F(Hostile, ASweepThroughAValueRecordsItPerPoint) {
+// A grid key through a value (ship.kg is a number, not a section) is not in the case schema:
+// refused before anything runs, naming the key. A value refused at one point only is that
+// point's bad input; the other points run.
+TEST_F(Hostile, ASweepThroughAValueIsRefusedAndABadValueRecordedPerPoint) {
   write("c.yaml", kCase);
   const std::string s =
       write("s.yaml", "case: c.yaml\ngrid:\n  ship.kg.x: [1, 2]\nmetrics: [max_abs_roll_deg]\n");
   const RunResult r = runSeaway("sweep " + s + " --jobs 2 --out " + path("sw"));
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("point failed"), std::string::npos) << r.output;
-  EXPECT_NE(fileText(path("sw/sweep.csv")).find("bad-input"), std::string::npos);
+  EXPECT_NE(r.output.find("'ship.kg.x'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not a section"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(path("sw/sweep.csv")));
+  const std::string v =
+      write("v.yaml",
+            "case: c.yaml\ngrid:\n  simulation.dt: [0.05 s, -1 s]\nmetrics: [max_abs_roll_deg]\n");
+  const RunResult point = runSeaway("sweep " + v + " --jobs 2 --out " + path("sv"));
+  EXPECT_EQ(point.status, 2) << point.output;
+  EXPECT_NE(point.output.find("point failed"), std::string::npos) << point.output;
+  const std::string table = fileText(path("sv/sweep.csv"));
+  EXPECT_NE(table.find(",completed\n"), std::string::npos) << table;
+  EXPECT_NE(table.find(",bad-input\n"), std::string::npos) << table;
 }
 
 TEST_F(Hostile, ASweepMetricThatDoesNotExistIsRefusedBeforeRunning) {

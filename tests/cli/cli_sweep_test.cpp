@@ -371,6 +371,17 @@ grid: {waves.period: [6 s, 7 s, 8 s, 9 s, 10 s]}
         "--index \"$SLURM_ARRAY_TASK_ID\" --chunk 2\n"})
     EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
   EXPECT_FALSE(fs::exists(dir / "out" / "slurm"));
+  // An array no larger than the site allows: the chunk grows to fit.
+  const RunResult fit =
+      runSeaway("sweep run " + out + " --engine slurm --chunk 1 --max-array 2 --dry-run");
+  EXPECT_NE(fit.output.find("#SBATCH --array=0-1\n"), std::string::npos) << fit.output;
+  EXPECT_NE(fit.output.find("--chunk 3\n"), std::string::npos) << fit.output;
+  // The chunk from a probe of the first case: long tasks take every case in one.
+  const RunResult probe =
+      runSeaway("sweep run " + out + " --engine slurm --task-minutes 1000 --dry-run");
+  EXPECT_NE(probe.output.find("s a case: 5 cases a task"), std::string::npos) << probe.output;
+  EXPECT_NE(probe.output.find("#SBATCH --array=0-0\n"), std::string::npos) << probe.output;
+  EXPECT_EQ(countResults(dir / "out"), 0u);  // the probe is not a result
   const RunResult bad =
       runSeaway("sweep run " + out + " --engine slurm --chunk 2 --partition 'a;rm' --dry-run");
   EXPECT_EQ(bad.status, 2) << bad.output;

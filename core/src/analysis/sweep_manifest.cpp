@@ -213,10 +213,17 @@ SweepManifest planSweep(const SweepSpec& specIn) {
     e.seed = runs[i].seed;
     e.sets = runs[i].sets;
     try {
-      // Every entry parses now, before anything is submitted: a key the schema does not know
-      // (a grid key misspelt), a value out of range.
-      (void)parseCase(m.caseText, m.spec.casePath, e.sets);
+      // Every entry's keys are checked now, before anything is submitted: a key the schema does
+      // not know (a grid key misspelt, a value taken for a section) stops the plan. A value
+      // the case refuses at one point only (out of range there) is that point's bad input,
+      // recorded in its result like any failure, and the others run.
       e.files = filesOf(m, e.sets);
+      try {
+        (void)parseCase(m.caseText, m.spec.casePath, e.sets);
+      } catch (const InputError& bad) {
+        if (bad.detail().rfind("unknown key", 0) == 0)
+          throw;
+      }
     } catch (const InputError& err) {
       std::string what;
       for (std::size_t a = 0; a < m.spec.grid.size(); ++a)
