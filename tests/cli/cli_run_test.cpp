@@ -20,42 +20,20 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-void writeFile(const fs::path& p, const std::string& text) {
-  std::ofstream out(p);
-  out << text;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-const char* kBoxCase = R"(name: box
-ship:
-  hull: {generate: "box:100,20,5,12", panels: 600}
-  kg: 6 m
-  gyradius: [7 m, 28 m, 28 m]
-waves: {type: regular, height: 2 m, period: 9 s, heading: 90 deg}
-hydrodynamics:
-  level: body-linear
-  added_mass: {diagonal: [1e6, 5e6, 1.5e7, 3e7, 1e10, 1e10]}
-  damping: {diagonal: [0, 1e6, 2e6, 0, 1e9, 1e9]}
-damping: {roll: {linear: 0.05 critical}}
-simulation: {duration: 60 s, dt: 0.05 s, dofs: [sway, heave, roll, pitch]}
-)";
+const char* const kBoxCase = kBeamSeasBox;
 
 TEST(CliRun, WritesTimeSeriesAndSummary) {
   const fs::path dir = scratch("ok");
-  writeFile(dir / "box.yaml", kBoxCase);
+  writeText(dir / "box.yaml", kBoxCase);
   const RunResult r = runSeaway("run " + (dir / "box.yaml").string() + " --out " +
                                 (dir / "out").string() + " --quiet");
   ASSERT_EQ(r.status, 0) << r.output;
-  const std::string csv = readFile(dir / "out" / "timeseries.csv");
+  const std::string csv = readText(dir / "out" / "timeseries.csv");
   EXPECT_EQ(csv.rfind("time_s,surge_m,sway_m,heave_m,roll_deg,pitch_deg,yaw_deg,"
                       "wave_elevation_m",
                       0),
             0u);
-  const std::string json = readFile(dir / "out" / "summary.json");
+  const std::string json = readText(dir / "out" / "summary.json");
   for (const char* key : {"max_abs_roll_deg", "rms_roll_deg", "max_abs_pitch_deg",
                           "simulated_time_s", "wall_time_s", "realtime_factor", "stop_reason"}) {
     EXPECT_NE(json.find(std::string("\"") + key + "\""), std::string::npos) << key;
@@ -75,12 +53,12 @@ TEST(CliRun, StatsFromLeavesTheStartOutOfTheStatistics) {
   const std::string waves = "waves: {type: regular, height: 2 m, period: 9 s, heading: 90 deg}";
   yaml.replace(yaml.find(waves), waves.size(), "waves: calm");
   yaml.replace(yaml.find("  kg: 6 m"), 9, "  kg: 6 m\n  initial: {roll: 15 deg}");
-  writeFile(dir / "box.yaml", yaml);
+  writeText(dir / "box.yaml", yaml);
   auto maxRoll = [&](const std::string& extra, const std::string& out) {
     const RunResult r = runSeaway("run " + (dir / "box.yaml").string() + " --out " +
                                   (dir / out).string() + " --quiet " + extra);
     EXPECT_EQ(r.status, 0) << r.output;
-    const std::string json = readFile(dir / out / "summary.json");
+    const std::string json = readText(dir / out / "summary.json");
     const auto at = json.find("\"max_abs_roll_deg\": ");
     EXPECT_NE(json.find("\"significant_roll_deg\": "), std::string::npos);
     return at == std::string::npos ? -1.0 : std::stod(json.substr(at + 20));
@@ -90,7 +68,7 @@ TEST(CliRun, StatsFromLeavesTheStartOutOfTheStatistics) {
   EXPECT_NEAR(all, 15.0, 0.2);
   EXPECT_GT(late, 0.0);
   EXPECT_LT(late, 0.6 * all);
-  EXPECT_NE(readFile(dir / "late" / "summary.json").find("\"stats_from_s\": 40"),
+  EXPECT_NE(readText(dir / "late" / "summary.json").find("\"stats_from_s\": 40"),
             std::string::npos);
   const RunResult bad = runSeaway("run " + (dir / "box.yaml").string() + " --out " +
                                   (dir / "bad").string() + " --stats-from 90s");
@@ -107,15 +85,15 @@ TEST(CliRun, ThreadsDoNotChangeTheResult) {
   yaml.replace(yaml.find("60 s"), 4, "20 s");
   yaml.replace(yaml.find("type: regular, height: 2 m, period: 9 s"), 39,
                "type: irregular, spectrum: jonswap, hs: 3 m, tp: 9 s, components: 80");
-  writeFile(dir / "box.yaml", yaml);
+  writeText(dir / "box.yaml", yaml);
   for (const char* n : {"1", "2"}) {
     const RunResult r = runSeaway("run " + (dir / "box.yaml").string() + " --out " +
                                   (dir / n).string() + " --quiet --threads " + n);
     ASSERT_EQ(r.status, 0) << r.output;
   }
-  const std::string one = readFile(dir / "1" / "timeseries.csv");
+  const std::string one = readText(dir / "1" / "timeseries.csv");
   EXPECT_GT(one.size(), 1000u);
-  EXPECT_EQ(one, readFile(dir / "2" / "timeseries.csv"));
+  EXPECT_EQ(one, readText(dir / "2" / "timeseries.csv"));
   const RunResult bad = runSeaway("run " + (dir / "box.yaml").string() + " --out " +
                                   (dir / "bad").string() + " --threads 0");
   EXPECT_EQ(bad.status, 2) << bad.output;
@@ -125,18 +103,18 @@ TEST(CliRun, ThreadsDoNotChangeTheResult) {
 TEST(CliRun, BadInputExitsWith2AndKeepsEarlierResults) {
   const fs::path dir = scratch("bad");
   fs::create_directories(dir / "out");
-  writeFile(dir / "out" / "timeseries.csv", "earlier result\n");
+  writeText(dir / "out" / "timeseries.csv", "earlier result\n");
   std::string yaml = kBoxCase;
   yaml.replace(yaml.find("kg: 6 m"), 7, "kg: six");
-  writeFile(dir / "bad.yaml", yaml);
+  writeText(dir / "bad.yaml", yaml);
   const RunResult r =
       runSeaway("run " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("bad.yaml:4"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ship.kg"), std::string::npos) << r.output;
-  EXPECT_EQ(readFile(dir / "out" / "timeseries.csv"), "earlier result\n");
+  EXPECT_EQ(readText(dir / "out" / "timeseries.csv"), "earlier result\n");
   // An unknown --set key and a missing file are bad input too.
-  writeFile(dir / "box.yaml", kBoxCase);
+  writeText(dir / "box.yaml", kBoxCase);
   EXPECT_EQ(runSeaway("run " + (dir / "box.yaml").string() + " --set ship.colour=red").status, 2);
   EXPECT_EQ(runSeaway("run " + (dir / "missing.yaml").string()).status, 2);
 }
@@ -146,7 +124,7 @@ TEST(CliRollDecay, SimulatedDecayFitsBackTheDampingRatio) {
   std::string yaml = kBoxCase;
   yaml.replace(yaml.find("dofs: [sway, heave, roll, pitch]"), 32, "dofs: [roll]");
   yaml.replace(yaml.find("duration: 60 s"), 14, "duration: 120 s");
-  writeFile(dir / "box.yaml", yaml);
+  writeText(dir / "box.yaml", yaml);
   const RunResult sim = runSeaway("roll-decay simulate " + (dir / "box.yaml").string() +
                                   " --roll 8deg --out " + (dir / "decay.csv").string());
   ASSERT_EQ(sim.status, 0) << sim.output;
@@ -161,8 +139,8 @@ TEST(CliRollDecay, SimulatedDecayFitsBackTheDampingRatio) {
 
 TEST(CliSweep, WritesOneRowPerPoint) {
   const fs::path dir = scratch("sweep");
-  writeFile(dir / "box.yaml", kBoxCase);
-  writeFile(dir / "sweep.yaml", R"(case: box.yaml
+  writeText(dir / "box.yaml", kBoxCase);
+  writeText(dir / "sweep.yaml", R"(case: box.yaml
 set: {simulation.duration: 20 s}
 grid:
   waves.period: [7 s, 9 s, 11 s]
@@ -171,7 +149,7 @@ metrics: [max_abs_roll_deg, heave_m.std]
   const RunResult r = runSeaway("sweep " + (dir / "sweep.yaml").string() + " --jobs 2 --out " +
                                 (dir / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
-  const std::string csv = readFile(dir / "out" / "sweep.csv");
+  const std::string csv = readText(dir / "out" / "sweep.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;
   EXPECT_NE(csv.find("waves.period,wave_frequency_rad_s,encounter_frequency_rad_s,"
                      "max_abs_roll_deg,heave_m.std,stop_reason"),
@@ -185,8 +163,8 @@ metrics: [max_abs_roll_deg, heave_m.std]
 // metrics. A baseline key that is not a grid key is bad input naming it.
 TEST(CliSweep, ReductionColumnsAgainstTheBaselinePoint) {
   const fs::path dir = scratch("sweep_baseline");
-  writeFile(dir / "box.yaml", kBoxCase);
-  writeFile(dir / "sweep.yaml", R"(case: box.yaml
+  writeText(dir / "box.yaml", kBoxCase);
+  writeText(dir / "sweep.yaml", R"(case: box.yaml
 set: {simulation.duration: 30 s}
 grid:
   waves.period: [8 s, 10 s]
@@ -219,7 +197,7 @@ metrics: [max_abs_roll_deg, roll_deg.std]
       EXPECT_GT(reduction, 10.0) << line;
   }
   EXPECT_EQ(rows, 4);
-  writeFile(dir / "bad.yaml", R"(case: box.yaml
+  writeText(dir / "bad.yaml", R"(case: box.yaml
 grid: {waves.period: [8 s]}
 baseline: {ship.speed: 0 kn}
 )");

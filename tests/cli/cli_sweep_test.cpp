@@ -28,30 +28,7 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-void writeFile(const fs::path& p, const std::string& text) {
-  std::ofstream out(p);
-  out << text;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// A box in beam seas, body-linear: 20 s of it take milliseconds; 3000 s about a second.
-const char* kBoxCase = R"(name: box
-ship:
-  hull: {generate: "box:100,20,5,12", panels: 600}
-  kg: 6 m
-  gyradius: [7 m, 28 m, 28 m]
-waves: {type: regular, height: 2 m, period: 9 s, heading: 90 deg}
-hydrodynamics:
-  level: body-linear
-  added_mass: {diagonal: [1e6, 5e6, 1.5e7, 3e7, 1e10, 1e10]}
-  damping: {diagonal: [0, 1e6, 2e6, 0, 1e9, 1e9]}
-damping: {roll: {linear: 0.05 critical}}
-simulation: {duration: 60 s, dt: 0.05 s, dofs: [sway, heave, roll, pitch]}
-)";
+const char* const kBoxCase = kBeamSeasBox;
 
 std::size_t countResults(const fs::path& dir) {
   std::size_t n = 0;
@@ -74,8 +51,8 @@ long countBefore(const std::string& output, const std::string& word) {
 // status counts the cases.
 TEST(CliSweepManifest, StagesGiveTheOneStepTable) {
   const fs::path dir = scratch("stages");
-  writeFile(dir / "box.yaml", kBoxCase);
-  writeFile(dir / "sweep.yaml", R"(case: box.yaml
+  writeText(dir / "box.yaml", kBoxCase);
+  writeText(dir / "sweep.yaml", R"(case: box.yaml
 set: {simulation.duration: 20 s}
 grid:
   waves.period: [7 s, 9 s, 11 s]
@@ -98,9 +75,9 @@ metrics: [max_abs_roll_deg, heave_m.std]
   EXPECT_EQ(countBefore(run.output, "cases run"), 6) << run.output;
   const RunResult merge = runSeaway("sweep merge " + staged);
   ASSERT_EQ(merge.status, 0) << merge.output;
-  const std::string table = readFile(dir / "one" / "sweep.csv");
+  const std::string table = readText(dir / "one" / "sweep.csv");
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 7) << table;
-  EXPECT_EQ(readFile(dir / "staged" / "sweep.csv"), table);
+  EXPECT_EQ(readText(dir / "staged" / "sweep.csv"), table);
   const RunResult again = runSeaway("sweep run " + staged + " --jobs 2");
   EXPECT_EQ(countBefore(again.output, "cases run"), 0) << again.output;
   EXPECT_EQ(countBefore(again.output, "already done"), 6) << again.output;
@@ -112,7 +89,7 @@ metrics: [max_abs_roll_deg, heave_m.std]
       runSeaway("sweep " + sweep + " --jobs 2 --out " + (dir / "one").string());
   EXPECT_NE(oneAgain.output.find("6 of 6 cases already done"), std::string::npos)
       << oneAgain.output;
-  EXPECT_EQ(readFile(dir / "one" / "sweep.csv"), table);
+  EXPECT_EQ(readText(dir / "one" / "sweep.csv"), table);
 }
 
 // kill -9 while a case runs: every result file present is a whole one, the killed case's lock
@@ -120,8 +97,8 @@ metrics: [max_abs_roll_deg, heave_m.std]
 // the merged table is the uninterrupted one.
 TEST(CliSweepManifest, KillMidCaseThenResume) {
   const fs::path dir = scratch("kill");
-  writeFile(dir / "box.yaml", kBoxCase);
-  writeFile(dir / "sweep.yaml", R"(case: box.yaml
+  writeText(dir / "box.yaml", kBoxCase);
+  writeText(dir / "sweep.yaml", R"(case: box.yaml
 set: {simulation.duration: 3000 s}
 grid:
   waves.period: [6 s, 7 s, 8 s, 9 s, 10 s, 11 s]
@@ -147,7 +124,7 @@ metrics: [max_abs_roll_deg, roll_deg.rms]
       }
     }
   }
-  ASSERT_TRUE(killedMidCase) << readFile(dir / "log.txt");
+  ASSERT_TRUE(killedMidCase) << readText(dir / "log.txt");
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const std::size_t done = countResults(killed);
   ASSERT_LT(done, 6u);
@@ -161,7 +138,7 @@ metrics: [max_abs_roll_deg, roll_deg.rms]
   const RunResult merged = runSeaway("sweep merge " + killed);
   EXPECT_NE(merged.output.find(std::to_string(done) + " of 6 cases"), std::string::npos)
       << merged.output;
-  EXPECT_NE(readFile(dir / "killed" / "sweep.csv").find(",missing\n"), std::string::npos);
+  EXPECT_NE(readText(dir / "killed" / "sweep.csv").find(",missing\n"), std::string::npos);
   const RunResult rerun = runSeaway("sweep run " + killed + " --jobs 2");
   ASSERT_EQ(rerun.status, 0) << rerun.output;
   EXPECT_EQ(countBefore(rerun.output, "cases run"), static_cast<long>(6 - done)) << rerun.output;
@@ -169,7 +146,7 @@ metrics: [max_abs_roll_deg, roll_deg.rms]
   const RunResult whole =
       runSeaway("sweep " + sweep + " --jobs 2 --out " + (dir / "whole").string());
   ASSERT_EQ(whole.status, 0) << whole.output;
-  EXPECT_EQ(readFile(dir / "killed" / "sweep.csv"), readFile(dir / "whole" / "sweep.csv"));
+  EXPECT_EQ(readText(dir / "killed" / "sweep.csv"), readText(dir / "whole" / "sweep.csv"));
 }
 
 // What a result belongs to: planned again with one value changed, only that case runs; a file
@@ -177,14 +154,14 @@ metrics: [max_abs_roll_deg, roll_deg.rms]
 // not done and is computed again.
 TEST(CliSweepManifest, ChangedCasesAreRecomputed) {
   const fs::path dir = scratch("changed");
-  writeFile(dir / "box.yaml", kBoxCase);
+  writeText(dir / "box.yaml", kBoxCase);
   const std::string out = (dir / "out").string();
-  writeFile(dir / "sweep.yaml", R"(case: box.yaml
+  writeText(dir / "sweep.yaml", R"(case: box.yaml
 set: {simulation.duration: 20 s}
 grid: {waves.period: [7 s, 9 s, 11 s]}
 )");
   ASSERT_EQ(runSeaway("sweep " + (dir / "sweep.yaml").string() + " --out " + out).status, 0);
-  writeFile(dir / "sweep.yaml", R"(case: box.yaml
+  writeText(dir / "sweep.yaml", R"(case: box.yaml
 set: {simulation.duration: 20 s}
 grid: {waves.period: [7 s, 9 s, 12 s]}
 )");
@@ -195,15 +172,15 @@ grid: {waves.period: [7 s, 9 s, 12 s]}
   fs::path victim;
   for (const auto& f : fs::directory_iterator(dir / "out" / "results"))
     victim = f.path();
-  const std::string whole = readFile(victim);
-  writeFile(victim, whole.substr(0, whole.size() / 2));
+  const std::string whole = readText(victim);
+  writeText(victim, whole.substr(0, whole.size() / 2));
   const RunResult status = runSeaway("sweep status " + out);
   EXPECT_NE(status.output.find("1 missing"), std::string::npos) << status.output;
   const RunResult rerun = runSeaway("sweep run " + out);
   EXPECT_EQ(countBefore(rerun.output, "cases run"), 1) << rerun.output;
   // The same result again, but for the wall time.
   const std::regex wall("\"wall_time\": [^,]*,");
-  EXPECT_EQ(std::regex_replace(readFile(victim), wall, ""), std::regex_replace(whole, wall, ""));
+  EXPECT_EQ(std::regex_replace(readText(victim), wall, ""), std::regex_replace(whole, wall, ""));
 
   // A case that refers to a file (the hull as an STL): its bytes are part of the hash.
   const RunResult mesh = runSeaway(
@@ -214,8 +191,8 @@ grid: {waves.period: [7 s, 9 s, 12 s]}
   stlCase.replace(stlCase.find("{generate: \"box:100,20,5,12\", panels: 600}"),
                   std::string("{generate: \"box:100,20,5,12\", panels: 600}").size(),
                   "{file: hull.stl}");
-  writeFile(dir / "stl.yaml", stlCase);
-  writeFile(dir / "stl_sweep.yaml", R"(case: stl.yaml
+  writeText(dir / "stl.yaml", stlCase);
+  writeText(dir / "stl_sweep.yaml", R"(case: stl.yaml
 set: {simulation.duration: 20 s}
 grid: {waves.period: [7 s, 9 s]}
 )");
@@ -223,7 +200,7 @@ grid: {waves.period: [7 s, 9 s]}
   const RunResult plan =
       runSeaway("sweep plan " + (dir / "stl_sweep.yaml").string() + " --out " + stlOut);
   ASSERT_EQ(plan.status, 0) << plan.output;
-  EXPECT_NE(readFile(dir / "stl_out" / "manifest.json").find("\"hull.stl\": \""),
+  EXPECT_NE(readText(dir / "stl_out" / "manifest.json").find("\"hull.stl\": \""),
             std::string::npos);
   {
     std::ofstream app(dir / "hull.stl", std::ios::app);
@@ -240,8 +217,8 @@ grid: {waves.period: [7 s, 9 s]}
 // case schema does not know, a manifest of another version, an entry edited by hand.
 TEST(CliSweepManifest, ErrorsBeforeAnythingRuns) {
   const fs::path dir = scratch("errors");
-  writeFile(dir / "box.yaml", kBoxCase);
-  writeFile(dir / "metric.yaml", R"(case: box.yaml
+  writeText(dir / "box.yaml", kBoxCase);
+  writeText(dir / "metric.yaml", R"(case: box.yaml
 grid: {waves.period: [7 s, 9 s]}
 metrics: [roll_deg.rms, rol_deg.max]
 )");
@@ -252,7 +229,7 @@ metrics: [roll_deg.rms, rol_deg.max]
   EXPECT_NE(metric.output.find("metrics"), std::string::npos) << metric.output;
   EXPECT_FALSE(fs::exists(dir / "m" / "manifest.json"));
 
-  writeFile(dir / "key.yaml", R"(case: box.yaml
+  writeText(dir / "key.yaml", R"(case: box.yaml
 grid: {waves.perod: [7 s, 9 s]}
 )");
   const RunResult key =
@@ -261,17 +238,17 @@ grid: {waves.perod: [7 s, 9 s]}
   EXPECT_NE(key.output.find("perod"), std::string::npos) << key.output;
   EXPECT_FALSE(fs::exists(dir / "k" / "manifest.json"));
 
-  writeFile(dir / "ok.yaml", R"(case: box.yaml
+  writeText(dir / "ok.yaml", R"(case: box.yaml
 set: {simulation.duration: 10 s}
 grid: {waves.period: [7 s, 9 s]}
 )");
   const std::string ok = (dir / "ok").string();
   ASSERT_EQ(runSeaway("sweep plan " + (dir / "ok.yaml").string() + " --out " + ok).status, 0);
-  const std::string manifest = readFile(dir / "ok" / "manifest.json");
+  const std::string manifest = readText(dir / "ok" / "manifest.json");
   std::string other = manifest;
   const std::string version = "\"seaway_version\": \"";
   other.insert(other.find(version) + version.size(), "99.");
-  writeFile(dir / "ok" / "manifest.json", other);
+  writeText(dir / "ok" / "manifest.json", other);
   for (const char* verb : {"run", "status", "merge"}) {
     const RunResult r = runSeaway(std::string("sweep ") + verb + " " + ok);
     EXPECT_EQ(r.status, 2) << r.output;
@@ -280,7 +257,7 @@ grid: {waves.period: [7 s, 9 s]}
   }
   std::string edited = manifest;
   edited.replace(edited.find("waves.period=9 s"), 16, "waves.period=8 s");
-  writeFile(dir / "ok" / "manifest.json", edited);
+  writeText(dir / "ok" / "manifest.json", edited);
   const RunResult e = runSeaway("sweep run " + ok);
   EXPECT_EQ(e.status, 2) << e.output;
   EXPECT_NE(e.output.find("does not match the plan"), std::string::npos) << e.output;
@@ -300,8 +277,8 @@ TEST(CliSweepManifest, SeedsAndTheirStatistics) {
       std::string("{type: regular, height: 2 m, period: 9 s, heading: 90 deg}").size(),
       "{type: irregular, spectrum: jonswap, hs: 3 m, tp: 9 s, components: 40, "
       "heading: 90 deg}");
-  writeFile(dir / "box.yaml", irregular);
-  writeFile(dir / "sweep.yaml", R"(case: box.yaml
+  writeText(dir / "box.yaml", irregular);
+  writeText(dir / "sweep.yaml", R"(case: box.yaml
 set: {simulation.duration: 100 s}
 grid: {damping.roll.linear: [0.05 critical, 0.2 critical]}
 seeds: 3
@@ -354,8 +331,8 @@ metrics: [roll_deg.rms]
 // shell characters is refused.
 TEST(CliSweepManifest, SlurmScriptOfADryRun) {
   const fs::path dir = scratch("dry");
-  writeFile(dir / "box.yaml", kBoxCase);
-  writeFile(dir / "sweep.yaml", R"(case: box.yaml
+  writeText(dir / "box.yaml", kBoxCase);
+  writeText(dir / "sweep.yaml", R"(case: box.yaml
 set: {simulation.duration: 10 s}
 grid: {waves.period: [6 s, 7 s, 8 s, 9 s, 10 s]}
 )");

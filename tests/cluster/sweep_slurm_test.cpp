@@ -29,16 +29,6 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-void writeFile(const fs::path& p, const std::string& text) {
-  std::ofstream out(p);
-  out << text;
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 std::size_t countFiles(const fs::path& dir, const std::string& ext) {
   std::size_t n = 0;
   std::error_code ec;
@@ -64,26 +54,14 @@ RunResult inCluster(const std::string& command) {
   return runCommand("bash -c '" + clusterEnv() + command + "'");
 }
 
-const char* kBoxCase = R"(name: box
-ship:
-  hull: {generate: "box:100,20,5,12", panels: 600}
-  kg: 6 m
-  gyradius: [7 m, 28 m, 28 m]
-waves: {type: regular, height: 2 m, period: 9 s, heading: 90 deg}
-hydrodynamics:
-  level: body-linear
-  added_mass: {diagonal: [1e6, 5e6, 1.5e7, 3e7, 1e10, 1e10]}
-  damping: {diagonal: [0, 1e6, 2e6, 0, 1e9, 1e9]}
-damping: {roll: {linear: 0.05 critical}}
-simulation: {duration: 60 s, dt: 0.05 s, dofs: [sway, heave, roll, pitch]}
-)";
+const char* const kBoxCase = kBeamSeasBox;
 
 void writeSweep(const fs::path& dir, const std::string& duration, int cases) {
-  writeFile(dir / "box.yaml", kBoxCase);
+  writeText(dir / "box.yaml", kBoxCase);
   std::string periods;
   for (int i = 0; i < cases; ++i)
     periods += (i ? ", " : "") + std::to_string(6 + i) + " s";
-  writeFile(dir / "sweep.yaml", "case: box.yaml\nset: {simulation.duration: " + duration +
+  writeText(dir / "sweep.yaml", "case: box.yaml\nset: {simulation.duration: " + duration +
                                     "}\ngrid: {waves.period: [" + periods +
                                     "]}\nmetrics: [max_abs_roll_deg, roll_deg.rms]\n");
 }
@@ -114,7 +92,7 @@ TEST(SlurmSweep, ArrayJobEqualsTheLocalEngine) {
   std::cout << "the array job of 3 tasks (6 cases) took " << seconds
             << " s from submission to its end\n";
   ASSERT_EQ(runCommand(seaway() + " sweep merge " + out).status, 0);
-  EXPECT_EQ(readFile(dir / "slurm" / "sweep.csv"), readFile(dir / "local" / "sweep.csv"));
+  EXPECT_EQ(readText(dir / "slurm" / "sweep.csv"), readText(dir / "local" / "sweep.csv"));
   // Every task logged what it ran.
   EXPECT_EQ(countFiles(dir / "slurm" / "slurm", ".out"), 3u);
 }
@@ -185,7 +163,7 @@ TEST(SlurmSweep, KilledTaskAndCancelledJobThenResubmission) {
   const RunResult local =
       runCommand(seaway() + " sweep " + sweep + " --jobs 2 --out " + (dir / "local").string());
   ASSERT_EQ(local.status, 0) << local.output;
-  EXPECT_EQ(readFile(dir / "slurm" / "sweep.csv"), readFile(dir / "local" / "sweep.csv"));
+  EXPECT_EQ(readText(dir / "slurm" / "sweep.csv"), readText(dir / "local" / "sweep.csv"));
 }
 
 }  // namespace

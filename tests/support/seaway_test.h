@@ -26,6 +26,32 @@ inline std::string binaryPath(const std::string& rel) {
   return std::string(SEAWAY_BINARY_DIR) + "/" + rel;
 }
 
+// A whole text file written (replacing it) and read back.
+inline void writeText(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+inline std::string readText(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A box barge in beam seas, body-linear with given added mass and damping: the command-line
+// tests' quick case (60 s of it in milliseconds; 3000 s in about 0.2 s).
+inline const char* const kBeamSeasBox = R"(name: box
+ship:
+  hull: {generate: "box:100,20,5,12", panels: 600}
+  kg: 6 m
+  gyradius: [7 m, 28 m, 28 m]
+waves: {type: regular, height: 2 m, period: 9 s, heading: 90 deg}
+hydrodynamics:
+  level: body-linear
+  added_mass: {diagonal: [1e6, 5e6, 1.5e7, 3e7, 1e10, 1e10]}
+  damping: {diagonal: [0, 1e6, 2e6, 0, 1e9, 1e9]}
+damping: {roll: {linear: 0.05 critical}}
+simulation: {duration: 60 s, dt: 0.05 s, dofs: [sway, heave, roll, pitch]}
+)";
+
 // Relative error |a - b| / |b| (absolute when b == 0).
 inline double relErr(double a, double b) {
   return b == 0.0 ? std::abs(a) : std::abs(a - b) / std::abs(b);
