@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "command.h"
+#include "seaway/analysis/time_series_csv.h"
 #include "seaway/error.h"
 #include "seaway/render/plot.h"
 #include "seaway/render/renderer.h"
@@ -60,58 +61,6 @@ std::vector<std::string> splitList(const std::string& text) {
       out.push_back(item);
   }
   return out;
-}
-
-// One run read from a CSV: its column names and columns of values.
-struct Table {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> columns;
-};
-
-// Reads a time-series CSV. Throws InputError naming the file and line for anything malformed.
-Table readTable(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
-    throw InputError("cannot open the time series", path);
-  Table table;
-  std::string line;
-  if (!std::getline(in, line))
-    throw InputError("the file is empty", path);
-  if (!line.empty() && line.back() == '\r')
-    line.pop_back();
-  std::stringstream header(line);
-  std::string name;
-  while (std::getline(header, name, ','))
-    table.names.push_back(name);
-  if (table.names.size() < 2 || table.names.front() != "time_s")
-    throw InputError("the first line must name the columns, time_s first", path, 1);
-  table.columns.resize(table.names.size());
-  // The rows: as many numbers as names each.
-  int lineNumber = 1;
-  while (std::getline(in, line)) {
-    ++lineNumber;
-    if (!line.empty() && line.back() == '\r')
-      line.pop_back();
-    if (line.empty())
-      continue;
-    std::stringstream row(line);
-    std::string cell;
-    std::size_t k = 0;
-    while (std::getline(row, cell, ',')) {
-      if (k >= table.columns.size())
-        throw InputError("more values than column names", path, lineNumber);
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str())
-        throw InputError("not a number: '" + cell + "'", path, lineNumber);
-      table.columns[k++].push_back(v);
-    }
-    if (k != table.columns.size())
-      throw InputError("fewer values than column names", path, lineNumber);
-  }
-  if (table.columns.front().empty())
-    throw InputError("the time series has no rows", path);
-  return table;
 }
 
 // The case name in the summary.json beside a run's CSV (seaway run writes both), or "".
@@ -191,7 +140,7 @@ int runPlot(Args& args) {
     panels[c].yTitle = render::axisTitleFromColumn(columns[c]);
   std::string known;
   for (std::size_t r = 0; r < paths.size(); ++r) {
-    const Table table = readTable(paths[r]);
+    const analysis::TimeSeriesTable table = analysis::readTimeSeriesCsv(paths[r]);
     for (const std::string& n : table.names)
       known += (known.empty() ? "" : ", ") + n;
     for (std::size_t c = 0; c < columns.size(); ++c) {
