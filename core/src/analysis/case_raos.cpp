@@ -9,6 +9,21 @@
 
 namespace seaway::analysis {
 
+hydro::RaoSpec caseRaoSpec(const Case& c, const dynamics::BuiltModel& built) {
+  const dynamics::Model& m = *built.model;
+  hydro::RaoSpec spec;
+  spec.mass = m.body.massMatrix() + c.hydro.addedMass;
+  spec.restoring = built.restoring;
+  spec.extraDamping = c.hydro.damping;
+  spec.rollDamping = [&built](double w, double amplitude) {
+    return dynamics::equivalentRollDamping(built, w, amplitude);
+  };
+  spec.speed = m.speed;
+  spec.depth = c.waves.depth;
+  spec.freeDofs = c.simulation.freeDofs;
+  return spec;
+}
+
 CaseRaos caseRaos(const Case& c, const std::vector<double>& headingsIn,
                   std::optional<double> waveAmplitude) {
   if (c.hydro.radiation.source == RadiationSource::kNone)
@@ -18,21 +33,11 @@ CaseRaos caseRaos(const Case& c, const std::vector<double>& headingsIn,
   if (headings.empty())
     headings = {c.waves.type != waves::WaveType::kCalm ? c.waves.heading : kPi};
   const dynamics::BuiltModel built = dynamics::buildModel(c);
-  const dynamics::Model& m = *built.model;
-  hydro::RaoSpec spec;
-  spec.mass = m.body.massMatrix() + c.hydro.addedMass;
-  spec.restoring = built.restoring;
-  spec.extraDamping = c.hydro.damping;
+  hydro::RaoSpec spec = caseRaoSpec(c, built);
   spec.waveAmplitude =
       waveAmplitude.value_or(c.waves.type == waves::WaveType::kRegular ? c.waves.amplitude : 1.0);
   if (!(spec.waveAmplitude > 0.0) || !std::isfinite(spec.waveAmplitude))
     throw InputError("the wave amplitude must be positive", "", 0, "--wave-amplitude");
-  spec.rollDamping = [&built](double w, double amplitude) {
-    return dynamics::equivalentRollDamping(built, w, amplitude);
-  };
-  spec.speed = m.speed;
-  spec.depth = c.waves.depth;
-  spec.freeDofs = c.simulation.freeDofs;
   CaseRaos out;
   out.points = hydro::motionRaos(*built.coefficients, spec, headings);
   out.source = built.coefficientsSource;

@@ -186,8 +186,9 @@ Vec6c excitationAtSpeed(const CoefficientDatabase& db, double omega, double head
 std::vector<RaoPoint> motionRaos(const CoefficientDatabase& db, const RaoSpec& spec,
                                  const std::vector<double>& headings) {
   std::vector<RaoPoint> out;
+  const std::vector<double>& omegas = spec.frequencies.empty() ? db.omegas : spec.frequencies;
   for (double beta : headings) {
-    for (double w : db.omegas) {
+    for (double w : omegas) {
       const double k = waves::waveNumber(w, spec.depth, db.g);
       const double we = waves::encounterFrequency(w, k, spec.speed, beta);
       if (we < db.omegas.front() - 1e-12 || we > db.omegas.back() + 1e-12)

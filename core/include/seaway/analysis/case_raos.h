@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "seaway/case/case.h"
+#include "seaway/dynamics/build.h"
 #include "seaway/hydro/rao.h"
 
 namespace seaway::analysis {
@@ -20,6 +21,11 @@ struct CaseRaos {
   double waveAmplitude = 0.0;           // m, the roll damping's linearisation
   int unconverged = 0;                  // points whose linearisation did not converge
 };
+
+// The RAO problem of a case: its mass matrix with the constant added mass, the restoring at
+// equilibrium, the constant damping, the viscous roll damping linearised at the response, speed,
+// depth and free DOFs (spec.rollDamping refers to `built`, which must outlive the spec).
+hydro::RaoSpec caseRaoSpec(const Case& c, const dynamics::BuiltModel& built);
 
 // headings relative to the ship (rad; empty: the case's wave heading, else head seas);
 // waveAmplitude (m; empty: the case's regular wave amplitude, else 1 m). Throws InputError

@@ -85,6 +85,9 @@ struct RaoSpec {
   // Empty: extraDamping alone, and the RAOs do not depend on the wave amplitude.
   std::function<double(double omegaE, double rollAmplitude)> rollDamping;
   double waveAmplitude = 1.0;  // m
+  // Wave frequencies (rad/s) to solve at, the coefficients interpolated between the
+  // database's; empty: the database's own.
+  std::vector<double> frequencies;
 };
 
 struct RaoPoint {
@@ -97,7 +100,8 @@ struct RaoPoint {
   bool converged = true;
 };
 
-// RAOs at every database frequency whose encounter frequency lies inside the band, for the
+// RAOs at every database frequency (or spec.frequencies) whose encounter frequency lies inside
+// the band, for the
 // given headings (rad). With spec.rollDamping, each point iterates phi_a -> B44(omega_e,
 // phi_a) -> xi_4 with the geometric mean of the old and new amplitude (the response goes as
 // the inverse of the damping near resonance, where a plain fixed point oscillates), to a

@@ -1,0 +1,68 @@
+// seaway spectral: frequency-domain statistics of a case's motions in its irregular sea
+// (RAOs times the wave spectrum): RMS and mean zero-up-crossing period per response.
+
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "command.h"
+#include "seaway/analysis/spectral_response.h"
+#include "seaway/error.h"
+#include "seaway/json.h"
+
+namespace seaway::cli {
+namespace {
+
+const char* kHelp =
+    "usage: seaway spectral CASE.yaml [--set key=value ...] [--frequencies N] [--json]\n"
+    "\n"
+    "Frequency-domain statistics of the case's ship in its irregular long-crested sea: the\n"
+    "motion RAOs (as seaway rao solves them, the coefficients interpolated to N frequencies,\n"
+    "default 4000, over the band holding all but 1e-4 of the wave variance at each tail) times\n"
+    "the wave spectrum give, for surge, sway, heave (m), roll, pitch, yaw (deg) and the vertical\n"
+    "acceleration at the origin (m/s2), the RMS sqrt(m0) and Tz = 2 pi sqrt(m0 / m2) over the\n"
+    "encounter frequency. An amplitude-dependent roll damping is linearised at sqrt(2) times\n"
+    "the RMS roll. The case needs hydrodynamics.radiation (bem or wamit). Compare with the time\n"
+    "domain: seaway run with several waves.seed, then seaway stats.\n";
+
+int runSpectral(Args& args) {
+  const std::string path = args.positional(0, "case file");
+  const std::vector<std::string> sets = args.values("set");
+  const int n = args.integer("frequencies", 4000, 100, 1000000);
+  const bool json = args.flag("json");
+  args.finish();
+  const Case c = loadCase(path, sets);
+  const analysis::SpectralResponse r = analysis::spectralResponse(c, n);
+  if (json) {
+    std::ostringstream o;
+    o << "{\"source\": " << jsonString(r.source) << ", \"frequencies\": " << r.frequencies
+      << ", \"omega_low\": " << jsonNumber(r.omegaLow)
+      << ", \"omega_high\": " << jsonNumber(r.omegaHigh)
+      << ", \"wave_m0\": " << jsonNumber(r.waveM0)
+      << ", \"wave_m0_total\": " << jsonNumber(r.waveM0Total) << ", \"roll_amplitude_deg\": "
+      << jsonNumber(r.rollAmplitude * 180.0 / 3.14159265358979323846) << ", \"channels\": {";
+    for (std::size_t i = 0; i < r.channels.size(); ++i) {
+      const auto& ch = r.channels[i];
+      o << (i ? ", " : "") << jsonString(ch.name) << ": {\"rms\": " << jsonNumber(ch.rms)
+        << ", \"tz_s\": " << jsonNumber(ch.tz) << "}";
+    }
+    o << "}}\n";
+    std::cout << o.str();
+    return 0;
+  }
+  std::cout << std::setprecision(5) << "seaway spectral: " << r.source << "; " << r.frequencies
+            << " frequencies " << r.omegaLow << " - " << r.omegaHigh << " rad/s holding "
+            << 100.0 * r.waveM0 / r.waveM0Total << " % of the wave variance\n";
+  for (const auto& ch : r.channels)
+    std::cout << "  " << std::left << std::setw(28) << ch.name << std::right << " rms "
+              << std::setw(11) << ch.rms << "   Tz " << std::setw(8) << ch.tz << " s\n";
+  return 0;
+}
+
+}  // namespace
+
+SEAWAY_COMMAND(Command{"spectral",
+                       "frequency-domain RMS and Tz of the motions in the case's irregular sea",
+                       kHelp, runSpectral});
+
+}  // namespace seaway::cli

@@ -1,0 +1,44 @@
+#pragma once
+// Frequency-domain statistics of a case's motions in its irregular sea: the motion RAOs (the
+// case's coefficient database, interpolated to a fine frequency grid, solved as `seaway rao`
+// solves them) times the wave spectrum give each response's spectrum; its moments give the
+// RMS and the mean zero-up-crossing period, Tz = 2 pi sqrt(m0 / m2), m_n over the encounter
+// frequency. Long-crested seas only (the case's spreading must be none). A viscous roll damping
+// that depends on the amplitude is linearised at the amplitude of the sinusoid with the
+// response's RMS (sqrt 2 sigma of roll), iterated to a fixed point; a linear one is exact.
+// Screening: seconds for what the time domain takes minutes over; the nonlinear effects
+// (parametric roll, saturating fins, large-amplitude restoring) are not in it.
+
+#include <string>
+#include <vector>
+
+#include "seaway/case/case.h"
+
+namespace seaway::analysis {
+
+struct SpectralChannel {
+  std::string name;  // surge_m, sway_m, heave_m, roll_deg, pitch_deg, yaw_deg,
+                     // vertical_acceleration_m_s2 (at the origin: omega_e^2 heave)
+  double m0 = 0.0;   // variance (unit^2)
+  double m2 = 0.0;   // (unit rad/s)^2
+  double rms = 0.0;  // sqrt m0 (the responses have zero mean)
+  double tz = 0.0;   // s; 0 where the response is zero
+};
+
+struct SpectralResponse {
+  std::vector<SpectralChannel> channels;
+  double waveM0 = 0.0;                     // m^2, the spectrum's variance over the band integrated
+  double waveM0Total = 0.0;                // m^2, the whole spectrum's
+  double omegaLow = 0.0, omegaHigh = 0.0;  // rad/s, the band integrated
+  int frequencies = 0;
+  double rollAmplitude = 0.0;  // rad, of the roll damping's linearisation
+  int iterations = 0;
+  std::string source;  // of the coefficients
+};
+
+// Throws InputError when the case has no irregular long-crested sea or no frequency-domain
+// coefficients. `frequencies`: points of the trapezoidal grid over the spectrum's band (the
+// range holding all but 1e-4 of the wave variance at each tail, clipped to the database's).
+SpectralResponse spectralResponse(const Case& c, int frequencies = 4000);
+
+}  // namespace seaway::analysis

@@ -1,0 +1,102 @@
+#include "seaway/analysis/spectral_response.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "seaway/analysis/case_raos.h"
+#include "seaway/dynamics/build.h"
+#include "seaway/error.h"
+#include "seaway/frames.h"
+#include "seaway/waves/spectrum.h"
+
+namespace seaway::analysis {
+
+SpectralResponse spectralResponse(const Case& c, int frequencies) {
+  if (c.waves.type != waves::WaveType::kIrregular)
+    throw InputError("frequency-domain statistics need an irregular sea (waves.type: irregular)",
+                     c.path, 0, "waves.type");
+  if (c.waves.spreading != waves::SpreadingType::kNone)
+    throw InputError("frequency-domain statistics take long-crested seas (no spreading) so far",
+                     c.path, 0, "waves.spreading");
+  if (c.hydro.radiation.source == RadiationSource::kNone)
+    throw InputError(
+        "frequency-domain statistics need frequency-domain coefficients: set "
+        "hydrodynamics.radiation",
+        c.path, 0, "hydrodynamics.radiation");
+  if (frequencies < 100)
+    throw InputError("at least 100 frequencies are needed");
+  const auto spectrum =
+      waves::makeSpectrum(c.waves.spectrum, c.waves.hs, c.waves.tp, c.waves.gamma);
+  const dynamics::BuiltModel built = dynamics::buildModel(c);
+  const auto& db = *built.coefficients;
+  auto [lo, hi] = waves::spectrumRange(*spectrum, 1e-4);
+  SpectralResponse out;
+  out.source = built.coefficientsSource;
+  out.waveM0Total = waves::spectralMoment(*spectrum, 0);
+  // The encounter frequency must lie in the database's band (motionRaos leaves the others out):
+  // at zero speed the same band; at speed the grid is kept and the points outside are dropped.
+  if (c.ship.speed == 0.0) {
+    lo = std::max(lo, db.omegas.front());
+    hi = std::min(hi, db.omegas.back());
+  }
+  if (!(hi > lo))
+    throw InputError("the sea's spectrum lies outside the coefficients' frequencies", c.path, 0,
+                     "hydrodynamics.radiation");
+  hydro::RaoSpec spec = caseRaoSpec(c, built);
+  const double dw = (hi - lo) / (frequencies - 1);
+  for (int i = 0; i < frequencies; ++i)
+    spec.frequencies.push_back(lo + dw * i);
+  const std::vector<double> heading{c.waves.heading};
+  // The roll damping at one amplitude for the whole spectrum: sqrt 2 sigma of roll.
+  double amplitude = deg2rad(1.0);
+  const auto roll = spec.rollDamping;
+  std::vector<hydro::RaoPoint> points;
+  for (out.iterations = 1; out.iterations <= 100; ++out.iterations) {
+    spec.rollDamping = [&](double w, double) { return roll(w, amplitude); };
+    points = hydro::motionRaos(db, spec, heading);
+    double m0 = 0.0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const double weight = (k == 0 || k + 1 == points.size()) ? 0.5 * dw : dw;
+      m0 += weight * std::norm(points[k].motion[kRoll]) * spectrum->density(points[k].omega);
+    }
+    const double next = std::max(std::sqrt(2.0 * m0), 1e-9);
+    const double change = std::abs(next - amplitude) / amplitude;
+    amplitude = std::sqrt(amplitude * next);
+    if (change < 1e-6)
+      break;
+  }
+  out.rollAmplitude = amplitude;
+  out.omegaLow = lo;
+  out.omegaHigh = hi;
+  out.frequencies = static_cast<int>(points.size());
+  const char* names[6] = {"surge_m", "sway_m", "heave_m", "roll_deg", "pitch_deg", "yaw_deg"};
+  out.channels.resize(7);
+  for (int d = 0; d < 6; ++d)
+    out.channels[d].name = names[d];
+  out.channels[6].name = "vertical_acceleration_m_s2";
+  // Trapezoidal sums over the wave frequency (the spectrum is a density in it); m2 with the
+  // encounter frequency, the response's own.
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const hydro::RaoPoint& p = points[k];
+    const bool end = k == 0 || k + 1 == points.size();
+    const double weight = (end ? 0.5 : 1.0) * dw * spectrum->density(p.omega);
+    out.waveM0 += weight;
+    const double we2 = p.omegaE * p.omegaE;
+    for (int d = 0; d < 6; ++d) {
+      const double scale = d >= 3 ? rad2deg(1.0) : 1.0;
+      const double h2 = std::norm(p.motion[d]) * scale * scale;
+      out.channels[d].m0 += weight * h2;
+      out.channels[d].m2 += weight * h2 * we2;
+    }
+    const double a2 = std::norm(p.motion[kHeave]) * we2 * we2;
+    out.channels[6].m0 += weight * a2;
+    out.channels[6].m2 += weight * a2 * we2;
+  }
+  for (SpectralChannel& ch : out.channels) {
+    ch.rms = std::sqrt(ch.m0);
+    ch.tz = ch.m2 > 0.0 ? 2.0 * kPi * std::sqrt(ch.m0 / ch.m2) : 0.0;
+  }
+  return out;
+}
+
+}  // namespace seaway::analysis

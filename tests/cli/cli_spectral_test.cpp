@@ -1,0 +1,108 @@
+// seaway spectral (frequency domain: RAOs times the wave spectrum) against the time domain
+// (seaway run over seeds, then seaway stats) for a body-linear case in a long-crested sea: the
+// S175 at zero speed in JONSWAP Hs 2 m, Tp 11 s from 30 deg off the bow, frequency-dependent
+// radiation from the panel method (impulse-response memory in the time domain), linear roll
+// damping. The RMS of roll, pitch, heave and the vertical acceleration at the origin agree within
+// 3 %. Both use the same coefficient database, so this is a consistency check of the two
+// methods (spectral integration, the sea's discretisation, the radiation memory), not a
+// verification of the coefficients (the panel method has its own, tests/verification).
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "seaway/analysis/time_series_csv.h"
+#include "seaway_test.h"
+
+namespace seaway::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kCase = R"(name: s175_oblique_irregular
+ship:
+  hull: {generate: "s175:15.4", panels: 800}
+  kg: 9.55 m
+  gyradius: [8.33 m, 42 m, 42 m]
+  speed: 0 kn
+waves: {type: irregular, spectrum: jonswap, hs: 2 m, tp: 11 s, heading: 150 deg, components: 200}
+hydrodynamics:
+  level: body-linear
+  radiation: {bem: {omega_max: 2.0 rad/s, count: 40}}
+damping: {roll: {linear: 0.05 critical}}
+simulation: {duration: 1900 s, dt: 0.05 s, integrator: rk4, dofs: [sway, heave, roll, pitch],
+             wave_ramp: 30 s}
+output: {every: 0.1 s}
+)";
+
+double channelRms(const std::string& json, const std::string& name) {
+  const std::regex re("\"" + name + "\": \\{\"rms\": ([-+0-9.eE]+)");
+  std::smatch m;
+  return std::regex_search(json, m, re) ? std::stod(m[1]) : std::nan("");
+}
+
+TEST(CliSpectral, FrequencyDomainRmsEqualsTheTimeDomains) {
+  const fs::path dir = fs::temp_directory_path() / "seaway_cli_spectral";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  writeText(dir / "s175.yaml", kCase);
+  const std::string cache = "SEAWAY_CACHE_DIR=" + (dir / "cache").string() + " ";
+  const RunResult fd =
+      runCommand(cache + SEAWAY_CLI + " spectral " + (dir / "s175.yaml").string() + " --json");
+  ASSERT_EQ(fd.status, 0) << fd.output;
+  // The time domain: 6 seeds of 1,800 s after 100 s; the vertical acceleration at the origin by
+  // the second difference of heave (0.1 s rows: (w dt)^2 / 12 < 0.1 % at 1 rad/s).
+  const int seeds = 6;
+  double roll = 0.0, pitch = 0.0, heave = 0.0, acc = 0.0;
+  long rows = 0, accRows = 0;
+  for (int s = 1; s <= seeds; ++s) {
+    const fs::path out = dir / ("seed" + std::to_string(s));
+    const RunResult td =
+        runCommand(cache + SEAWAY_CLI + " run " + (dir / "s175.yaml").string() + " --quiet --out " +
+                   out.string() + " --set waves.seed=" + std::to_string(s));
+    ASSERT_EQ(td.status, 0) << td.output;
+    const auto table = analysis::readTimeSeriesCsv((out / "timeseries.csv").string());
+    const std::string path = (out / "timeseries.csv").string();
+    const auto& t = table.columns.front();
+    const auto& r = table.column("roll_deg", path);
+    const auto& p = table.column("pitch_deg", path);
+    const auto& h = table.column("heave_m", path);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < 100.0 - 1e-9)
+        continue;
+      roll += r[i] * r[i];
+      pitch += p[i] * p[i];
+      heave += h[i] * h[i];
+      ++rows;
+      if (i > 0 && i + 1 < t.size()) {
+        const double dt = t[i + 1] - t[i];
+        const double a = (h[i + 1] - 2.0 * h[i] + h[i - 1]) / (dt * dt);
+        acc += a * a;
+        ++accRows;
+      }
+    }
+  }
+  const double n = static_cast<double>(rows);
+  EXPECT_REL_NEAR(std::sqrt(roll / n), channelRms(fd.output, "roll_deg"), 0.03) << fd.output;
+  EXPECT_REL_NEAR(std::sqrt(pitch / n), channelRms(fd.output, "pitch_deg"), 0.03) << fd.output;
+  EXPECT_REL_NEAR(std::sqrt(heave / n), channelRms(fd.output, "heave_m"), 0.03) << fd.output;
+  EXPECT_REL_NEAR(std::sqrt(acc / static_cast<double>(accRows)),
+                  channelRms(fd.output, "vertical_acceleration_m_s2"), 0.03)
+      << fd.output;
+  // Cases it cannot take: a regular sea; no frequency-domain coefficients.
+  const RunResult regular =
+      runCommand(cache + SEAWAY_CLI + " spectral " + (dir / "s175.yaml").string() +
+                 " --set 'waves={type: regular, height: 1 m, period: 10 s}'");
+  EXPECT_EQ(regular.status, 2) << regular.output;
+  EXPECT_NE(regular.output.find("waves.type"), std::string::npos) << regular.output;
+  const RunResult none =
+      runCommand(cache + SEAWAY_CLI + " spectral " + (dir / "s175.yaml").string() +
+                 " --set hydrodynamics.radiation=none");
+  EXPECT_EQ(none.status, 2) << none.output;
+}
+
+}  // namespace
+}  // namespace seaway::test
