@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "../case/yaml_reader.h"
+#include "../common/fnv.h"
 #include "seaway/atomic_file.h"
 #include "seaway/error.h"
 #include "seaway/json.h"
@@ -68,22 +69,14 @@ long readLong(const YamlReader& r) {
   return v;
 }
 
+// Each field of an entry hashed with a separator after it.
 struct Fnv {
-  std::uint64_t h = 1469598103934665603ull;
+  Fnv1a64 h;
   void add(std::string_view s) {
-    for (const char c : s) {
-      h ^= static_cast<unsigned char>(c);
-      h *= 1099511628211ull;
-    }
-    // A separator that no text holds, so that ("ab","c") and ("a","bc") differ.
-    h ^= 0x100u;
-    h *= 1099511628211ull;
+    h.add(s);
+    h.endField();
   }
-  std::string hex() const {
-    std::ostringstream o;
-    o << std::hex << std::setw(16) << std::setfill('0') << h;
-    return o.str();
-  }
+  std::string hex() const { return h.hex(); }
 };
 
 std::string readFileText(const fs::path& p) {

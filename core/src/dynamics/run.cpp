@@ -9,6 +9,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "../common/fnv.h"
 #include "seaway/frames.h"
 #include "seaway/json.h"
 #include "seaway/waves/wave_field.h"
@@ -188,17 +189,11 @@ std::string fileHash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
     return "";
-  std::uint64_t h = 1469598103934665603ull;
+  Fnv1a64 h;
   char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    for (std::streamsize i = 0; i < in.gcount(); ++i) {
-      h ^= static_cast<unsigned char>(buf[i]);
-      h *= 1099511628211ull;
-    }
-  }
-  std::ostringstream hex;
-  hex << std::hex << std::setw(16) << std::setfill('0') << h;
-  return hex.str();
+  while (in.read(buf, sizeof buf) || in.gcount() > 0)
+    h.add(buf, static_cast<std::size_t>(in.gcount()));
+  return h.hex();
 }
 
 void writeSummaryJson(std::ostream& o, const Case& c, const BuiltModel& built, const RunSummary& s,
