@@ -1,6 +1,7 @@
 // seaway spectral: frequency-domain statistics of a case's motions in its irregular sea
 // (RAOs times the wave spectrum): RMS and mean zero-up-crossing period per response.
 
+#include <cctype>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -9,12 +10,14 @@
 #include "seaway/analysis/spectral_response.h"
 #include "seaway/error.h"
 #include "seaway/json.h"
+#include "seaway/units.h"
 
 namespace seaway::cli {
 namespace {
 
 const char* kHelp =
-    "usage: seaway spectral CASE.yaml [--set key=value ...] [--frequencies N] [--json]\n"
+    "usage: seaway spectral CASE.yaml [--set key=value ...] [--point NAME=x,y,z ...]\n"
+    "                       [--frequencies N] [--json]\n"
     "\n"
     "Frequency-domain statistics of the case's ship in its irregular long-crested sea: the\n"
     "motion RAOs (as seaway rao solves them, the coefficients interpolated to N frequencies,\n"
@@ -22,17 +25,40 @@ const char* kHelp =
     "the wave spectrum give, for surge, sway, heave (m), roll, pitch, yaw (deg) and the vertical\n"
     "acceleration at the origin (m/s2), the RMS sqrt(m0) and Tz = 2 pi sqrt(m0 / m2) over the\n"
     "encounter frequency. An amplitude-dependent roll damping is linearised at sqrt(2) times\n"
-    "the RMS roll. The case needs hydrodynamics.radiation (bem or wamit). Compare with the time\n"
-    "domain: seaway run with several waves.seed, then seaway stats.\n";
+    "the RMS roll. Each --point (body frame, m or with units: x forward, y to port, z up from\n"
+    "the reference point) adds NAME_vertical_m, NAME_vertical_acceleration_m_s2 and\n"
+    "NAME_lateral_acceleration_m_s2 (along the deck's y, with gravity's component g roll: the\n"
+    "force per unit mass on what stands there). The case needs hydrodynamics.radiation (bem or\n"
+    "wamit). Compare with the time domain: seaway run with several waves.seed, then seaway\n"
+    "stats.\n";
 
 int runSpectral(Args& args) {
   const std::string path = args.positional(0, "case file");
   const std::vector<std::string> sets = args.values("set");
+  std::vector<analysis::ShipPoint> points;
+  for (const std::string& p : args.values("point")) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("'" + p + "' is not NAME=x,y,z", "", 0, "--point");
+    analysis::ShipPoint sp;
+    sp.name = p.substr(0, eq);
+    for (const char ch : sp.name) {
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
+        throw InputError("a point's name is letters, digits and '_' ('" + sp.name + "')", "", 0,
+                         "--point");
+    }
+    const std::vector<double> xyz =
+        parseQuantityList(p.substr(eq + 1), static_cast<int>(Quantity::kLength), "--point");
+    if (xyz.size() != 3)
+      throw InputError("'" + p + "' needs three coordinates x,y,z", "", 0, "--point");
+    sp.r = Vec3(xyz[0], xyz[1], xyz[2]);
+    points.push_back(sp);
+  }
   const int n = args.integer("frequencies", 4000, 100, 1000000);
   const bool json = args.flag("json");
   args.finish();
   const Case c = loadCase(path, sets);
-  const analysis::SpectralResponse r = analysis::spectralResponse(c, n);
+  const analysis::SpectralResponse r = analysis::spectralResponse(c, n, points);
   if (json) {
     std::ostringstream o;
     o << "{\"source\": " << jsonString(r.source) << ", \"frequencies\": " << r.frequencies
@@ -54,7 +80,7 @@ int runSpectral(Args& args) {
             << " frequencies " << r.omegaLow << " - " << r.omegaHigh << " rad/s holding "
             << 100.0 * r.waveM0 / r.waveM0Total << " % of the wave variance\n";
   for (const auto& ch : r.channels)
-    std::cout << "  " << std::left << std::setw(28) << ch.name << std::right << " rms "
+    std::cout << "  " << std::left << std::setw(36) << ch.name << std::right << " rms "
               << std::setw(11) << ch.rms << "   Tz " << std::setw(8) << ch.tz << " s\n";
   return 0;
 }

@@ -3,7 +3,10 @@
 // S175 at zero speed in JONSWAP Hs 2 m, Tp 11 s from 30 deg off the bow, frequency-dependent
 // radiation from the panel method (impulse-response memory in the time domain), linear roll
 // damping. The RMS of roll, pitch, heave and the vertical acceleration at the origin agree within
-// 3 %. Both use the same coefficient database, so this is a consistency check of the two
+// 3 %, and so do the vertical motion and acceleration and the lateral force per unit mass (with
+// gravity's component) at a point on the bridge and at a container on the starboard side, the
+// time domain's from the exact rigid-body position of the point (R_EB r) differenced twice.
+// Both use the same coefficient database, so this is a consistency check of the two
 // methods (spectral integration, the sea's discretisation, the radiation memory), not a
 // verification of the coefficients (the panel method has its own, tests/verification).
 
@@ -15,6 +18,7 @@
 #include <vector>
 
 #include "seaway/analysis/time_series_csv.h"
+#include "seaway/frames.h"
 #include "seaway_test.h"
 
 namespace seaway::test {
@@ -50,14 +54,17 @@ TEST(CliSpectral, FrequencyDomainRmsEqualsTheTimeDomains) {
   fs::create_directories(dir);
   writeText(dir / "s175.yaml", kCase);
   const std::string cache = "SEAWAY_CACHE_DIR=" + (dir / "cache").string() + " ";
-  const RunResult fd =
-      runCommand(cache + SEAWAY_CLI + " spectral " + (dir / "s175.yaml").string() + " --json");
+  const RunResult fd = runCommand(cache + SEAWAY_CLI + " spectral " + (dir / "s175.yaml").string() +
+                                  " --point bridge=-60,0,20 --point box=40m,-12m,15m --json");
   ASSERT_EQ(fd.status, 0) << fd.output;
   // The time domain: 6 seeds of 1,800 s after 100 s; the vertical acceleration at the origin by
   // the second difference of heave (0.1 s rows: (w dt)^2 / 12 < 0.1 % at 1 rad/s).
   const int seeds = 6;
   double roll = 0.0, pitch = 0.0, heave = 0.0, acc = 0.0;
   long rows = 0, accRows = 0;
+  const std::vector<std::pair<std::string, Vec3>> points{{"bridge", Vec3(-60.0, 0.0, 20.0)},
+                                                         {"box", Vec3(40.0, -12.0, 15.0)}};
+  std::vector<double> pointVertical(2), pointAcc(2), pointLateral(2);
   for (int s = 1; s <= seeds; ++s) {
     const fs::path out = dir / ("seed" + std::to_string(s));
     const RunResult td =
@@ -70,6 +77,20 @@ TEST(CliSpectral, FrequencyDomainRmsEqualsTheTimeDomains) {
     const auto& r = table.column("roll_deg", path);
     const auto& p = table.column("pitch_deg", path);
     const auto& h = table.column("heave_m", path);
+    const auto& y = table.column("sway_m", path);
+    const auto& yaw = table.column("yaw_deg", path);
+    // Each point's position in E at every row, from the pose.
+    const double deg = 3.14159265358979323846 / 180.0;
+    std::vector<std::vector<Vec3>> position(points.size(), std::vector<Vec3>(t.size()));
+    std::vector<Mat3> rotation(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      rotation[i] = (Eigen::AngleAxisd(yaw[i] * deg, Vec3::UnitZ()) *
+                     Eigen::AngleAxisd(p[i] * deg, Vec3::UnitY()) *
+                     Eigen::AngleAxisd(r[i] * deg, Vec3::UnitX()))
+                        .toRotationMatrix();
+      for (std::size_t q = 0; q < points.size(); ++q)
+        position[q][i] = Vec3(0.0, y[i], h[i]) + rotation[i] * points[q].second;
+    }
     for (std::size_t i = 0; i < t.size(); ++i) {
       if (t[i] < 100.0 - 1e-9)
         continue;
@@ -82,6 +103,15 @@ TEST(CliSpectral, FrequencyDomainRmsEqualsTheTimeDomains) {
         const double a = (h[i + 1] - 2.0 * h[i] + h[i - 1]) / (dt * dt);
         acc += a * a;
         ++accRows;
+        for (std::size_t q = 0; q < points.size(); ++q) {
+          const auto& x = position[q];
+          const Vec3 aE = (x[i + 1] - 2.0 * x[i] + x[i - 1]) / (dt * dt);
+          // The force per unit mass, a - g, along the body's y axis.
+          const Vec3 f = rotation[i].transpose() * (aE - Vec3(0.0, 0.0, -9.81));
+          pointVertical[q] += (x[i].z() - points[q].second.z()) * (x[i].z() - points[q].second.z());
+          pointAcc[q] += aE.z() * aE.z();
+          pointLateral[q] += f.y() * f.y();
+        }
       }
     }
   }
@@ -92,6 +122,20 @@ TEST(CliSpectral, FrequencyDomainRmsEqualsTheTimeDomains) {
   EXPECT_REL_NEAR(std::sqrt(acc / static_cast<double>(accRows)),
                   channelRms(fd.output, "vertical_acceleration_m_s2"), 0.03)
       << fd.output;
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    const double m = static_cast<double>(accRows);
+    const std::string& name = points[q].first;
+    EXPECT_REL_NEAR(std::sqrt(pointVertical[q] / m), channelRms(fd.output, name + "_vertical_m"),
+                    0.03)
+        << name;
+    EXPECT_REL_NEAR(std::sqrt(pointAcc[q] / m),
+                    channelRms(fd.output, name + "_vertical_acceleration_m_s2"), 0.03)
+        << name;
+    EXPECT_REL_NEAR(std::sqrt(pointLateral[q] / m),
+                    channelRms(fd.output, name + "_lateral_acceleration_m_s2"), 0.03)
+        << name << "\n"
+        << fd.output;
+  }
   // Cases it cannot take: a regular sea; no frequency-domain coefficients.
   const RunResult regular =
       runCommand(cache + SEAWAY_CLI + " spectral " + (dir / "s175.yaml").string() +
@@ -102,6 +146,12 @@ TEST(CliSpectral, FrequencyDomainRmsEqualsTheTimeDomains) {
       runCommand(cache + SEAWAY_CLI + " spectral " + (dir / "s175.yaml").string() +
                  " --set hydrodynamics.radiation=none");
   EXPECT_EQ(none.status, 2) << none.output;
+  for (const char* bad : {"bridge=1,2", "=1,2,3", "bri dge=1,2,3", "bridge=1,2,x"}) {
+    const RunResult point = runCommand(cache + SEAWAY_CLI + " spectral " +
+                                       (dir / "s175.yaml").string() + " --point '" + bad + "'");
+    EXPECT_EQ(point.status, 2) << bad << "\n" << point.output;
+    EXPECT_NE(point.output.find("--point"), std::string::npos) << point.output;
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 
 #include "seaway/analysis/case_raos.h"
 #include "seaway/dynamics/build.h"
@@ -11,7 +12,8 @@
 
 namespace seaway::analysis {
 
-SpectralResponse spectralResponse(const Case& c, int frequencies) {
+SpectralResponse spectralResponse(const Case& c, int frequencies,
+                                  const std::vector<ShipPoint>& shipPoints) {
   if (c.waves.type != waves::WaveType::kIrregular)
     throw InputError("frequency-domain statistics need an irregular sea (waves.type: irregular)",
                      c.path, 0, "waves.type");
@@ -49,10 +51,10 @@ SpectralResponse spectralResponse(const Case& c, int frequencies) {
   const std::vector<double> heading{c.waves.heading};
   // The roll damping at one amplitude for the whole spectrum: sqrt 2 sigma of roll.
   double amplitude = deg2rad(1.0);
-  const auto roll = spec.rollDamping;
+  const auto baseRollDamping = spec.rollDamping;
   std::vector<hydro::RaoPoint> points;
   for (out.iterations = 1; out.iterations <= 100; ++out.iterations) {
-    spec.rollDamping = [&](double w, double) { return roll(w, amplitude); };
+    spec.rollDamping = [&](double w, double) { return baseRollDamping(w, amplitude); };
     points = hydro::motionRaos(db, spec, heading);
     double m0 = 0.0;
     for (std::size_t k = 0; k < points.size(); ++k) {
@@ -70,10 +72,16 @@ SpectralResponse spectralResponse(const Case& c, int frequencies) {
   out.omegaHigh = hi;
   out.frequencies = static_cast<int>(points.size());
   const char* names[6] = {"surge_m", "sway_m", "heave_m", "roll_deg", "pitch_deg", "yaw_deg"};
-  out.channels.resize(7);
+  out.channels.resize(7 + 3 * shipPoints.size());
   for (int d = 0; d < 6; ++d)
     out.channels[d].name = names[d];
   out.channels[6].name = "vertical_acceleration_m_s2";
+  for (std::size_t q = 0; q < shipPoints.size(); ++q) {
+    out.channels[7 + 3 * q].name = shipPoints[q].name + "_vertical_m";
+    out.channels[8 + 3 * q].name = shipPoints[q].name + "_vertical_acceleration_m_s2";
+    out.channels[9 + 3 * q].name = shipPoints[q].name + "_lateral_acceleration_m_s2";
+  }
+  const double g = c.waves.gravity;
   // Trapezoidal sums over the wave frequency (the spectrum is a density in it); m2 with the
   // encounter frequency, the response's own.
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -91,6 +99,24 @@ SpectralResponse spectralResponse(const Case& c, int frequencies) {
     const double a2 = std::norm(p.motion[kHeave]) * we2 * we2;
     out.channels[6].m0 += weight * a2;
     out.channels[6].m2 += weight * a2 * we2;
+    // A point's small displacement: the translation plus theta x r (theta = roll, pitch, yaw).
+    for (std::size_t q = 0; q < shipPoints.size(); ++q) {
+      const Vec3& r = shipPoints[q].r;
+      const std::complex<double> roll = p.motion[kRoll], pitch = p.motion[kPitch],
+                                 yaw = p.motion[kYaw];
+      const std::complex<double> vertical = p.motion[kHeave] + roll * r.y() - pitch * r.x();
+      const std::complex<double> lateral = p.motion[kSway] + yaw * r.x() - roll * r.z();
+      // Along body y, the force per unit mass: -omega_e^2 y_P - g_B,y with g_B,y = -g phi.
+      const std::complex<double> lateralForce = -we2 * lateral + g * roll;
+      const double v2 = std::norm(vertical);
+      const double l2 = std::norm(lateralForce);
+      out.channels[7 + 3 * q].m0 += weight * v2;
+      out.channels[7 + 3 * q].m2 += weight * v2 * we2;
+      out.channels[8 + 3 * q].m0 += weight * v2 * we2 * we2;
+      out.channels[8 + 3 * q].m2 += weight * v2 * we2 * we2 * we2;
+      out.channels[9 + 3 * q].m0 += weight * l2;
+      out.channels[9 + 3 * q].m2 += weight * l2 * we2;
+    }
   }
   for (SpectralChannel& ch : out.channels) {
     ch.rms = std::sqrt(ch.m0);

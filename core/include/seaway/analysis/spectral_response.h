@@ -13,12 +13,23 @@
 #include <vector>
 
 #include "seaway/case/case.h"
+#include "seaway/frames.h"
 
 namespace seaway::analysis {
 
+// A point of the ship (bridge, crew space, helideck, a container stack), in the body frame
+// (m from the reference point: x forward, y to port, z up).
+struct ShipPoint {
+  std::string name;
+  Vec3 r = Vec3::Zero();
+};
+
 struct SpectralChannel {
   std::string name;  // surge_m, sway_m, heave_m, roll_deg, pitch_deg, yaw_deg,
-                     // vertical_acceleration_m_s2 (at the origin: omega_e^2 heave)
+                     // vertical_acceleration_m_s2 (at the origin: omega_e^2 heave), and per
+                     // point NAME_vertical_m, NAME_vertical_acceleration_m_s2 and
+                     // NAME_lateral_acceleration_m_s2 (along body y with gravity's component
+                     // g phi: the force per unit mass a lashing or a standing person takes)
   double m0 = 0.0;   // variance (unit^2)
   double m2 = 0.0;   // (unit rad/s)^2
   double rms = 0.0;  // sqrt m0 (the responses have zero mean)
@@ -39,6 +50,7 @@ struct SpectralResponse {
 // Throws InputError when the case has no irregular long-crested sea or no frequency-domain
 // coefficients. `frequencies`: points of the trapezoidal grid over the spectrum's band (the
 // range holding all but 1e-4 of the wave variance at each tail, clipped to the database's).
-SpectralResponse spectralResponse(const Case& c, int frequencies = 4000);
+SpectralResponse spectralResponse(const Case& c, int frequencies = 4000,
+                                  const std::vector<ShipPoint>& points = {});
 
 }  // namespace seaway::analysis
