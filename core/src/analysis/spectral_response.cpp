@@ -49,6 +49,14 @@ SpectralResponse spectralResponse(const Case& c, int frequencies,
   for (int i = 0; i < frequencies; ++i)
     spec.frequencies.push_back(lo + dw * i);
   const std::vector<double> heading{c.waves.heading};
+  // The trapezoidal weight of a grid frequency: dw, half at the grid's two ends. At speed,
+  // frequencies whose encounter frequency falls outside the coefficients' band are left out of
+  // motionRaos' points; they then contribute nothing (and the wave variance integrated says
+  // how much is missing), rather than stretching a neighbour's weight over the gap.
+  auto trapezoid = [&](double omega) {
+    const auto i = std::lround((omega - lo) / dw);
+    return (i == 0 || i == frequencies - 1) ? 0.5 * dw : dw;
+  };
   // The roll damping at one amplitude for the whole spectrum: sqrt 2 sigma of roll.
   double amplitude = deg2rad(1.0);
   const auto baseRollDamping = spec.rollDamping;
@@ -58,7 +66,7 @@ SpectralResponse spectralResponse(const Case& c, int frequencies,
     points = hydro::motionRaos(db, spec, heading);
     double m0 = 0.0;
     for (std::size_t k = 0; k < points.size(); ++k) {
-      const double weight = (k == 0 || k + 1 == points.size()) ? 0.5 * dw : dw;
+      const double weight = trapezoid(points[k].omega);
       m0 += weight * std::norm(points[k].motion[kRoll]) * spectrum->density(points[k].omega);
     }
     const double next = std::max(std::sqrt(2.0 * m0), 1e-9);
@@ -86,8 +94,7 @@ SpectralResponse spectralResponse(const Case& c, int frequencies,
   // encounter frequency, the response's own.
   for (std::size_t k = 0; k < points.size(); ++k) {
     const hydro::RaoPoint& p = points[k];
-    const bool end = k == 0 || k + 1 == points.size();
-    const double weight = (end ? 0.5 : 1.0) * dw * spectrum->density(p.omega);
+    const double weight = trapezoid(p.omega) * spectrum->density(p.omega);
     out.waveM0 += weight;
     const double we2 = p.omegaE * p.omegaE;
     for (int d = 0; d < 6; ++d) {
