@@ -363,6 +363,12 @@ grid: {waves.period: [6 s, 7 s, 8 s, 9 s, 10 s]}
       runSeaway("sweep run " + out + " --engine slurm --chunk 2 --partition 'a;rm' --dry-run");
   EXPECT_EQ(bad.status, 2) << bad.output;
   EXPECT_NE(bad.output.find("--partition"), std::string::npos) << bad.output;
+  // No SLURM here (sbatch not on the PATH): a clear error, nothing submitted or run.
+  const RunResult noSlurm = runCommand("PATH=/nonexistent " + std::string(SEAWAY_CLI) +
+                                       " sweep run " + out + " --engine slurm --chunk 2");
+  EXPECT_EQ(noSlurm.status, 2) << noSlurm.output;
+  EXPECT_NE(noSlurm.output.find("sbatch is not available"), std::string::npos) << noSlurm.output;
+  EXPECT_EQ(countResults(dir / "out"), 0u);
   const RunResult engine = runSeaway("sweep run " + out + " --engine pbs");
   EXPECT_EQ(engine.status, 2) << engine.output;
 }
