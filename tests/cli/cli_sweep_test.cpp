@@ -99,7 +99,7 @@ TEST(CliSweepManifest, KillMidCaseThenResume) {
   const fs::path dir = scratch("kill");
   writeText(dir / "box.yaml", kBoxCase);
   writeText(dir / "sweep.yaml", R"(case: box.yaml
-set: {simulation.duration: 3000 s}
+set: {simulation.duration: 12000 s}
 grid:
   waves.period: [6 s, 7 s, 8 s, 9 s, 10 s, 11 s]
 metrics: [max_abs_roll_deg, roll_deg.rms]
@@ -119,8 +119,11 @@ metrics: [max_abs_roll_deg, roll_deg.rms]
     if (countResults(killed) >= 2) {
       std::error_code ec;
       if (!fs::is_empty(dir / "killed" / "running", ec)) {
+        // While it runs, status sees the case as running (its process is alive).
+        const RunResult live = runSeaway("sweep status " + killed);
         ::kill(pid, SIGKILL);
         killedMidCase = true;
+        EXPECT_NE(live.output.find("1 running"), std::string::npos) << live.output;
       }
     }
   }
