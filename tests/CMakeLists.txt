@@ -41,6 +41,19 @@ seaway_add_test_dir(cli cli)
 if(TARGET test_cli)
   add_dependencies(test_cli seaway)
 endif()
+# The layer check of core (tests/layers/check_layers.cmake, doc/architecture.md): no include
+# runs upwards beyond the known ones of today; and the check fails on one planted on purpose.
+add_test(NAME layer_check
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+add_test(NAME layer_check_catches_an_upward_include
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR}
+                 -DPLANT=${CMAKE_CURRENT_SOURCE_DIR}/layers/planted_upward_include.h
+                 -DPLANT_LAYER=geometry -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+set_tests_properties(layer_check PROPERTIES LABELS unit)
+set_tests_properties(layer_check_catches_an_upward_include PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "layer check: 1 problem\\(s\\)")
+
 # The SLURM engine of seaway sweep on a real one-node cluster: tests/cluster/slurm.sh starts it
 # (ctest fixture `slurm`) before the tests that need it and stops it after them, whatever they
 # did. Where SLURM is not installed the start exits 77 (skipped) and so do the tests.
