@@ -1,0 +1,129 @@
+// seaway assess through the real executable: the S175 (panel-method coefficients) over a small
+// made-up scatter diagram at two headings. Each limiting Hs is where the response reaches its
+// limit: seaway spectral in that sea (Hs = the limiting height, Tp from Tz) gives the limit as its
+// RMS; the operable share is the diagram's probability below the limiting heights, summed here
+// from the two tables.
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "seaway/analysis/operability.h"
+#include "seaway_test.h"
+
+namespace seaway::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kShip = R"(name: s175_assess
+ship:
+  hull: {generate: "s175:15.4", panels: 800}
+  kg: 9.55 m
+  gyradius: [8.33 m, 42 m, 42 m]
+  speed: 0 kn
+waves: {type: irregular, spectrum: jonswap, hs: 2 m, tp: 11 s, heading: 150 deg}
+hydrodynamics:
+  level: body-linear
+  radiation: {bem: {omega_max: 2.0 rad/s, count: 40}}
+damping: {roll: {linear: 0.05 critical}}
+simulation: {duration: 100 s, dt: 0.05 s, dofs: [sway, heave, roll, pitch]}
+)";
+
+std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(p);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');)
+      cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST(CliAssess, LimitingHeightsAndTheOperableShare) {
+  const fs::path dir = fs::temp_directory_path() / "seaway_cli_assess";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  writeText(dir / "s175.yaml", kShip);
+  // Hs 1, 3, 5 m x Tz 6, 8, 10 s; counts (normalised by the reader).
+  writeText(dir / "scatter.csv",
+            "# made up for this test\nhs_m\\tz_s,6,8,10\n1,10,20,10\n3,5,30,15\n5,0,5,5\n");
+  writeText(dir / "assess.yaml", R"(case: s175.yaml
+scatter: scatter.csv
+speeds: [0 kn]
+headings: [90 deg, 150 deg]
+points: {bridge: [-60 m, 0 m, 20 m]}
+criteria: {roll_deg: 1.0, bridge_vertical_acceleration_m_s2: 0.3}
+)");
+  const std::string cache = "SEAWAY_CACHE_DIR=" + (dir / "cache").string() + " ";
+  const std::string out = (dir / "out").string();
+  const RunResult r = runCommand(cache + SEAWAY_CLI + " assess " + (dir / "assess.yaml").string() +
+                                 " --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto limits = readCsv(dir / "out" / "limiting_hs.csv");
+  ASSERT_EQ(limits.size(), 1u + 2 * 3);
+  EXPECT_EQ(limits[0].front(), "speed_kn");
+  // Heading 150 deg, Tz 8 s: spectral at the roll's limiting height gives RMS roll 1.0 deg.
+  const auto& row = limits[5];
+  ASSERT_EQ(row[1], "150");
+  ASSERT_EQ(row[2], "8");
+  const double hs = std::stod(row[3]);
+  const double tp = analysis::peakPeriodForTz(waves::SpectrumType::kJonswap, 3.3, 8.0);
+  std::ostringstream cmd;
+  cmd.precision(17);
+  cmd << cache << SEAWAY_CLI << " spectral " << (dir / "s175.yaml").string()
+      << " --frequencies 1000 --json --set waves.heading=150deg --set waves.hs=" << hs
+      << " --set waves.tp=" << tp << " --point bridge=-60,0,20";
+  const RunResult check = runCommand(cmd.str());
+  ASSERT_EQ(check.status, 0) << check.output;
+  std::smatch m;
+  ASSERT_TRUE(
+      std::regex_search(check.output, m, std::regex("\"roll_deg\": \\{\"rms\": ([0-9.eE+-]+)")))
+      << check.output;
+  EXPECT_NEAR(std::stod(m[1]), 1.0, 1e-4) << check.output;
+  // The operable share from the two tables.
+  const double p[3][3] = {{10, 20, 10}, {5, 30, 15}, {0, 5, 5}};
+  const double hsClass[3] = {1, 3, 5};
+  const auto share = readCsv(dir / "out" / "operability.csv");
+  ASSERT_EQ(share.size(), 3u);
+  for (int h = 0; h < 2; ++h) {
+    double roll = 0.0, all = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      const auto& l = limits[1 + 3 * h + j];
+      for (int i = 0; i < 3; ++i) {
+        roll += hsClass[i] <= std::stod(l[3]) ? p[i][j] / 100.0 : 0.0;
+        all += hsClass[i] <= std::stod(l[5]) ? p[i][j] / 100.0 : 0.0;
+      }
+    }
+    EXPECT_NEAR(std::stod(share[1 + h][2]), 100.0 * roll, 1e-4) << h;
+    EXPECT_NEAR(std::stod(share[1 + h][4]), 100.0 * all, 1e-4) << h;
+  }
+  // Beam seas roll more: less operable by roll than at 150 deg.
+  EXPECT_LE(std::stod(share[1][2]), std::stod(share[2][2]));
+  // Bad input: a criterion on a response that does not exist; a damaged scatter diagram.
+  writeText(dir / "bad.yaml", R"(case: s175.yaml
+scatter: scatter.csv
+speeds: [0 kn]
+headings: [90 deg]
+criteria: {rol_deg: 1.0}
+)");
+  const RunResult bad = runCommand(cache + SEAWAY_CLI + " assess " + (dir / "bad.yaml").string() +
+                                   " --out " + (dir / "bad").string());
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("no response 'rol_deg'"), std::string::npos) << bad.output;
+  writeText(dir / "scatter.csv", "hs_m\\tz_s,6,8\n1,1,-1\n");
+  const RunResult damaged = runCommand(cache + SEAWAY_CLI + " assess " +
+                                       (dir / "assess.yaml").string() + " --out " + out);
+  EXPECT_EQ(damaged.status, 2) << damaged.output;
+  EXPECT_NE(damaged.output.find("scatter.csv:2"), std::string::npos) << damaged.output;
+}
+
+}  // namespace
+}  // namespace seaway::test
