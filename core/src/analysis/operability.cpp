@@ -9,6 +9,7 @@
 
 #include "../case/yaml_reader.h"
 #include "../common/text_fields.h"
+#include "seaway/dynamics/build.h"
 #include "seaway/error.h"
 #include "seaway/waves/spectrum.h"
 
@@ -112,19 +113,25 @@ std::vector<OperabilityCase> operability(const Case& base, const ScatterDiagram&
   }
   std::vector<OperabilityCase> out;
   for (const double speed : speeds) {
+    // The model depends on the speed, not on the sea state: built once per speed.
+    Case atSpeed = base;
+    atSpeed.ship.speed = speed;
+    atSpeed.waves.type = waves::WaveType::kIrregular;
+    atSpeed.waves.hs = 1.0;
+    if (!(atSpeed.waves.tp > 0.0))
+      atSpeed.waves.tp =
+          peakPeriodForTz(atSpeed.waves.spectrum, atSpeed.waves.gamma, scatter.tz.front());
+    const dynamics::BuiltModel built = dynamics::buildModel(atSpeed);
     for (const double heading : headings) {
       OperabilityCase oc;
       oc.speed = speed;
       oc.heading = heading;
       oc.limitingHs.assign(scatter.tz.size(), std::vector<double>(criteria.size()));
       for (std::size_t j = 0; j < scatter.tz.size(); ++j) {
-        Case c = base;
-        c.ship.speed = speed;
-        c.waves.type = waves::WaveType::kIrregular;
+        Case c = atSpeed;
         c.waves.heading = heading;
-        c.waves.hs = 1.0;
         c.waves.tp = peakPeriodForTz(c.waves.spectrum, c.waves.gamma, scatter.tz[j]);
-        const SpectralResponse r = spectralResponse(c, frequencies, points);
+        const SpectralResponse r = spectralResponse(c, built, frequencies, points);
         for (std::size_t k = 0; k < criteria.size(); ++k) {
           const SpectralChannel* ch = nullptr;
           for (const SpectralChannel& x : r.channels) {

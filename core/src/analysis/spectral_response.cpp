@@ -12,8 +12,10 @@
 
 namespace seaway::analysis {
 
-SpectralResponse spectralResponse(const Case& c, int frequencies,
-                                  const std::vector<ShipPoint>& shipPoints) {
+namespace {
+
+// What the frequency domain can take: an irregular long-crested sea and the coefficients.
+void checkSpectralCase(const Case& c) {
   if (c.waves.type != waves::WaveType::kIrregular)
     throw InputError("frequency-domain statistics need an irregular sea (waves.type: irregular)",
                      c.path, 0, "waves.type");
@@ -25,11 +27,23 @@ SpectralResponse spectralResponse(const Case& c, int frequencies,
         "frequency-domain statistics need frequency-domain coefficients: set "
         "hydrodynamics.radiation",
         c.path, 0, "hydrodynamics.radiation");
+}
+
+}  // namespace
+
+SpectralResponse spectralResponse(const Case& c, int frequencies,
+                                  const std::vector<ShipPoint>& shipPoints) {
+  checkSpectralCase(c);
+  return spectralResponse(c, dynamics::buildModel(c), frequencies, shipPoints);
+}
+
+SpectralResponse spectralResponse(const Case& c, const dynamics::BuiltModel& built, int frequencies,
+                                  const std::vector<ShipPoint>& shipPoints) {
+  checkSpectralCase(c);
   if (frequencies < 100)
     throw InputError("at least 100 frequencies are needed");
   const auto spectrum =
       waves::makeSpectrum(c.waves.spectrum, c.waves.hs, c.waves.tp, c.waves.gamma);
-  const dynamics::BuiltModel built = dynamics::buildModel(c);
   const auto& db = *built.coefficients;
   auto [lo, hi] = waves::spectrumRange(*spectrum, 1e-4);
   SpectralResponse out;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "seaway/case/case.h"
+#include "seaway/dynamics/build.h"
 #include "seaway/frames.h"
 
 namespace seaway::analysis {
@@ -51,6 +52,11 @@ struct SpectralResponse {
 // coefficients. `frequencies`: points of the trapezoidal grid over the spectrum's band (the
 // range holding all but 1e-4 of the wave variance at each tail, clipped to the database's).
 SpectralResponse spectralResponse(const Case& c, int frequencies = 4000,
+                                  const std::vector<ShipPoint>& points = {});
+// The same with the model already built (buildModel of a case that differs from c in the
+// waves' height, period and heading at most: what an operability assessment varies), so that a
+// run over many sea states builds it once.
+SpectralResponse spectralResponse(const Case& c, const dynamics::BuiltModel& built, int frequencies,
                                   const std::vector<ShipPoint>& points = {});
 
 }  // namespace seaway::analysis
