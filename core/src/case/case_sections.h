@@ -11,5 +11,7 @@ namespace seaway::casefile {
 void parseAppendages(const YamlReader& root, Case& c);
 // `devices` (core/src/case/case_devices.cpp).
 void parseDevices(const YamlReader& root, Case& c);
+// `green_water` (core/src/case/case_green_water.cpp).
+void parseGreenWater(const YamlReader& root, Case& c);
 
 }  // namespace seaway::casefile

@@ -280,6 +280,7 @@ BuiltModel buildModel(const Case& c) {
   // Appendages, propulsion, controllers and internal devices.
   addAppendageModels(c, out);
   addDeviceModels(c, out);
+  addGreenWaterModel(c, out);
   // Viscous roll damping.
   const RollDampingSpec& rd = c.rollDamping;
   double b1 = rd.linear;

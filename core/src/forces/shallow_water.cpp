@@ -77,34 +77,48 @@ ShallowWater::ShallowWater(const ShallowWaterGrid& grid, std::vector<std::uint8_
     throw std::invalid_argument("shallow water: one bed height per cell");
   m_wallX.assign(static_cast<std::size_t>((grid.nx + 1) * grid.ny), 0);
   m_wallY.assign(static_cast<std::size_t>(grid.nx * (grid.ny + 1)), 0);
-  for (auto* v : {&m_h, &m_hu, &m_hv, &m_beff, &m_rh, &m_rhu, &m_rhv, &m_h1, &m_hu1, &m_hv1})
+  for (auto* v : {&m_h, &m_hu, &m_hv, &m_beff, &m_rh, &m_rhu, &m_rhv, &m_h1, &m_hu1, &m_hv1,
+                  &m_u, &m_v})
     v->assign(n, 0.0);
+  updateClosedFaces();
 }
 
 void ShallowWater::setWallX(int i, int j) {
   if (i < 0 || i > m_grid.nx || j < 0 || j >= m_grid.ny)
     throw std::invalid_argument("shallow water: x face out of the grid");
   m_wallX[static_cast<std::size_t>(j * (m_grid.nx + 1) + i)] = 1;
+  updateClosedFaces();
 }
 
 void ShallowWater::setWallY(int i, int j) {
   if (i < 0 || i >= m_grid.nx || j < 0 || j > m_grid.ny)
     throw std::invalid_argument("shallow water: y face out of the grid");
   m_wallY[static_cast<std::size_t>(j * m_grid.nx + i)] = 1;
+  updateClosedFaces();
 }
 
 bool ShallowWater::wallX(int i, int j) const {
-  if (i <= 0 || i >= m_grid.nx)
-    return true;
-  return m_wallX[static_cast<std::size_t>(j * (m_grid.nx + 1) + i)] != 0 ||
-         !open(m_grid.index(i - 1, j)) || !open(m_grid.index(i, j));
+  return m_closedX[static_cast<std::size_t>(j * (m_grid.nx + 1) + i)] != 0;
 }
 
 bool ShallowWater::wallY(int i, int j) const {
-  if (j <= 0 || j >= m_grid.ny)
-    return true;
-  return m_wallY[static_cast<std::size_t>(j * m_grid.nx + i)] != 0 ||
-         !open(m_grid.index(i, j - 1)) || !open(m_grid.index(i, j));
+  return m_closedY[static_cast<std::size_t>(j * m_grid.nx + i)] != 0;
+}
+
+void ShallowWater::updateClosedFaces() {
+  const int nx = m_grid.nx, ny = m_grid.ny;
+  m_closedX.assign(m_wallX.size(), 1);
+  m_closedY.assign(m_wallY.size(), 1);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 1; i < nx; ++i)
+      m_closedX[static_cast<std::size_t>(j * (nx + 1) + i)] =
+          m_wallX[static_cast<std::size_t>(j * (nx + 1) + i)] != 0 ||
+          !open(m_grid.index(i - 1, j)) || !open(m_grid.index(i, j));
+  for (int j = 1; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      m_closedY[static_cast<std::size_t>(j * nx + i)] =
+          m_wallY[static_cast<std::size_t>(j * nx + i)] != 0 || !open(m_grid.index(i, j - 1)) ||
+          !open(m_grid.index(i, j));
 }
 
 double ShallowWater::volume() const {
@@ -145,8 +159,10 @@ void ShallowWater::sweep(bool alongX, const std::vector<double>& h,
   const int lines = alongX ? gr.ny : gr.nx;
   const int n = alongX ? gr.nx : gr.ny;
   const double d = alongX ? gr.dx : gr.dy;
-  const std::vector<double>& qn = alongX ? hu : hv;
-  const std::vector<double>& qt = alongX ? hv : hu;
+  (void)hu;
+  (void)hv;
+  const std::vector<double>& vn = alongX ? m_u : m_v;  // velocities of this residual
+  const std::vector<double>& vt = alongX ? m_v : m_u;
   std::vector<double>& rn = alongX ? m_rhu : m_rhv;
   std::vector<double>& rt = alongX ? m_rhv : m_rhu;
   auto cellOf = [&](int line, int s) { return alongX ? gr.index(s, line) : gr.index(line, s); };
@@ -168,8 +184,8 @@ void ShallowWater::sweep(bool alongX, const std::vector<double>& h,
         const auto kk = static_cast<std::size_t>(k);
         const double hk = h[kk];
         const bool wet = hk > kDryDepth;
-        const double un = wet ? qn[kk] / hk : 0.0;
-        const double ut = wet ? qt[kk] / hk : 0.0;
+        const double un = vn[kk];
+        const double ut = vt[kk];
         const double eta = hk + m_beff[kk];
         double sh = 0.0, se = 0.0, su = 0.0, sv = 0.0;
         const bool lowOpen = !wall;
@@ -180,8 +196,8 @@ void ShallowWater::sweep(bool alongX, const std::vector<double>& h,
           if (h[km] > kDryDepth && h[kp] > kDryDepth) {
             sh = minmod(hk - h[km], h[kp] - hk);
             se = minmod(eta - (h[km] + m_beff[km]), h[kp] + m_beff[kp] - eta);
-            su = minmod(un - qn[km] / h[km], qn[kp] / h[kp] - un);
-            sv = minmod(ut - qt[km] / h[km], qt[kp] / h[kp] - ut);
+            su = minmod(un - vn[km], vn[kp] - un);
+            sv = minmod(ut - vt[km], vt[kp] - ut);
           }
         }
         west = {hk - 0.5 * sh, un - 0.5 * su, ut - 0.5 * sv, (eta - 0.5 * se) - (hk - 0.5 * sh)};
@@ -191,6 +207,13 @@ void ShallowWater::sweep(bool alongX, const std::vector<double>& h,
         rn[kk] += -gn * 0.5 * (west.h + eastNext.h) * (eastNext.bed - west.bed) / d;
       }
       // The face below cell s, between the previous cell's east state and this west state.
+      // Between two dry states nothing flows and no pressure acts: skipped (exactly).
+      const bool bothDry = (!prevOpen || east.h <= kDryDepth) && (!here || west.h <= kDryDepth);
+      if (bothDry) {
+        east = eastNext;
+        prevOpen = here;
+        continue;
+      }
       if (prevOpen || here) {
         FaceState L = east, R = west;
         if (wall) {
@@ -242,6 +265,11 @@ void ShallowWater::sweep(bool alongX, const std::vector<double>& h,
 
 void ShallowWater::residual(const std::vector<double>& h, const std::vector<double>& hu,
                             const std::vector<double>& hv, const ShallowWaterForcing& f) {
+  for (std::size_t k = 0; k < h.size(); ++k) {
+    const bool wet = h[k] > kDryDepth;
+    m_u[k] = wet ? hu[k] / h[k] : 0.0;
+    m_v[k] = wet ? hv[k] / h[k] : 0.0;
+  }
   std::fill(m_rh.begin(), m_rh.end(), 0.0);
   std::fill(m_rhu.begin(), m_rhu.end(), 0.0);
   std::fill(m_rhv.begin(), m_rhv.end(), 0.0);
@@ -300,6 +328,9 @@ void ShallowWater::step(double dt, const ShallowWaterForcing& f) {
 }
 
 int ShallowWater::advance(double dt, const ShallowWaterForcing& f, double cfl) {
+  // A dry plane stays dry (exactly: no state changes).
+  if (std::all_of(m_h.begin(), m_h.end(), [](double h) { return h <= 0.0; }))
+    return 0;
   int count = 0;
   double left = dt;
   while (left > 0.0) {

@@ -9,6 +9,7 @@
 
 #include "seaway/case/appendages_spec.h"
 #include "seaway/case/devices_spec.h"
+#include "seaway/case/green_water_spec.h"
 #include "seaway/frames.h"
 #include "seaway/waves/wave_spec.h"
 
@@ -118,6 +119,7 @@ struct Case {
   OutputSpec output;
   AppendagesSpec appendages;  // appendages, propulsion and their controllers
   DevicesSpec devices;        // internal devices (tanks, moving masses) and their control
+  GreenWaterSpec greenWater;  // water on deck
 };
 
 // Parses a case file. `overrides` are "dotted.key=value" strings applied to the YAML tree

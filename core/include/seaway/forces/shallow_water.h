@@ -95,6 +95,7 @@ class ShallowWater {
  private:
   void residual(const std::vector<double>& h, const std::vector<double>& hu,
                 const std::vector<double>& hv, const ShallowWaterForcing& f);
+  void updateClosedFaces();
   void sweep(bool alongX, const std::vector<double>& h, const std::vector<double>& hu,
              const std::vector<double>& hv, double gn);
 
@@ -103,11 +104,14 @@ class ShallowWater {
   std::vector<double> m_bed;
   std::vector<std::uint8_t> m_wallX;  // (nx + 1) x ny
   std::vector<std::uint8_t> m_wallY;  // nx x (ny + 1)
+  // Faces closed by a set wall, a closed cell or the grid's edge.
+  std::vector<std::uint8_t> m_closedX, m_closedY;
   std::vector<double> m_h, m_hu, m_hv;
   // Workspace.
   std::vector<double> m_beff;
   std::vector<double> m_rh, m_rhu, m_rhv;  // residuals
   std::vector<double> m_h1, m_hu1, m_hv1;
+  std::vector<double> m_u, m_v;  // velocities of the state a residual is taken of
 };
 
 }  // namespace seaway::forces

@@ -1,0 +1,122 @@
+#pragma once
+// Green water on deck (PHYSICS.md, green water; the seed's discussion of LAMP's three steps):
+// inflow over the deck edge where the relative wave elevation exceeds it, the flow on deck by
+// the shallow-water equations in the ship's moving frame (forces/shallow_water.h), and exit
+// over the edge and through freeing ports; the water's weight and inertia on the ship.
+//
+// Inflow and exit over the edge (or the bulwark top) per unit length, with the heads H_out of
+// the sea and H_in of the water on deck above the crest:
+//   inflow   q = c_in sqrt(g) H_out^1.5 S,  c_in = 8/27: the discharge at the dam of Ritter's
+//            dam break, the analogy of Zhou, De Kat & Buchner (1999, "Experimental and
+//            numerical study of green water", 7th Int. Conf. Numerical Ship Hydrodynamics);
+//   exit     q = c_out sqrt(g) H_in^1.5 S, c_out = (2/3)^1.5: critical flow over a broad crest;
+// S = (1 - (H_low/H_high)^1.5)^0.385 the submergence factor of Villemonte (1947, "Submerged-
+// weir discharge studies", Engineering News-Record 139). The inflowing water enters with the
+// sea's velocity relative to the deck, its normal part at least Ritter's 2/3 sqrt(g H_out).
+// Freeing ports: Q = C_d A sqrt(2 g |H_in - H_out|) with the heads above the deck (a flap
+// lets water out only).
+//
+// Forces: the water on deck moves with the deck plus its velocity u relative to it. On the
+// ship it acts with -m_k (a_k - g) of each cell's mass at its position (in the mass matrix, so
+// the water's inertia is implicit like the rigid body's) less its relative momentum rate
+// rho A d(h u)/dt and the Coriolis force 2 m omega x u. The deck flow is advanced once per
+// accepted step with the step's end state (the ship's acceleration from the change of its
+// velocity over the step), so the relative part lags the ship by one step; within a step the
+// water's mass distribution is held.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seaway/dynamics/force_model.h"
+#include "seaway/forces/shallow_water.h"
+#include "seaway/geometry/mesh.h"
+
+namespace seaway::forces {
+
+struct GreenWaterDeck {
+  ShallowWaterGrid grid;           // in B: x forward, y to port, on the deck plane
+  std::vector<std::uint8_t> open;  // cells on deck
+  std::vector<double> bed;         // camber above the plane, m
+  double height = 0.0;             // z of the deck plane in B, m
+  double bulwark = 0.0;            // m above the deck edge
+  int breakwaterFace = -1;         // x face index of a transverse wall (-1: none)
+  struct Port {
+    int side = 0;  // +1 port (y > 0), -1 starboard, 0 both
+    double xAft = 0.0, xFore = 0.0;
+    double area = 0.0;  // m2 on each side
+    double cd = 0.6;
+    bool nonReturn = false;
+  };
+  std::vector<Port> ports;
+  double inflowCoefficient = 8.0 / 27.0;
+  double outflowCoefficient = 0.5443310539518174;
+  double initialDepth = 0.0;
+  double cfl = 0.45;
+};
+
+// A deck of nx x ny cells over [xAft, xFore] and the given breadth; the cells whose centres
+// lie within the half-breadth halfBreadth(x) are open (a rectangle where it is constant).
+// The hull version takes the half-breadth of each station at its top (the deck edge) from
+// the mesh's sections. Throws InputError if the deck has no open cell.
+GreenWaterDeck rectangularDeck(int nx, int ny, double xAft, double xFore, double breadth,
+                               double height, double camber);
+GreenWaterDeck deckFromHull(const geometry::Mesh& hull, int nx, int ny, double height,
+                            double camber, const double* xAft, const double* xFore,
+                            const double* breadth);
+
+class GreenWaterForce : public dynamics::ForceModel {
+ public:
+  GreenWaterForce(GreenWaterDeck deck, double rho, double g);
+  std::string name() const override { return "green water"; }
+  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  void afterStep(const dynamics::StageContext& ctx, double dt) override;
+  std::vector<std::string> outputNames() const override;
+  void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
+
+  const ShallowWater& water() const { return m_sw; }
+  ShallowWater& water() { return m_sw; }
+  const GreenWaterDeck& deck() const { return m_deck; }
+  double volume() const { return m_sw.volume(); }
+  double inflowVolume() const { return m_in; }   // m3 since the start
+  double outflowVolume() const { return m_out; }  // m3 since the start
+  // The water's resultant on the ship (B, about the origin) at a stage, as evaluate adds it
+  // less its mass-matrix part: for a ship at rest, all of it.
+  Vec6 restingLoad(const dynamics::ShipKinematics& ship) const;
+  // Force of the deck water normal to the deck (N, positive down on the deck) at the last step.
+  double deckLoad() const { return m_deckLoad; }
+  double breakwaterLoad() const { return m_breakwaterLoad; }  // N, positive pushing forward
+
+ private:
+  struct Edge {
+    int cell = 0;
+    double nx = 0.0, ny = 0.0;  // outward normal in the deck plane
+    double length = 0.0;        // m
+    double x = 0.0, y = 0.0;    // midpoint on the deck edge, B
+    int port = -1;              // index of a freeing port here
+    double portArea = 0.0;      // its share of the port's area, m2
+  };
+  void exchange(const dynamics::StageContext& ctx, double dt, double gn);
+  void updateDistribution();
+  Vec3 cellPosition(int k) const;
+
+  GreenWaterDeck m_deck;
+  double m_rho, m_g;
+  ShallowWater m_sw;
+  std::vector<Edge> m_edges;
+  // Held over a step: mass, first and second moments of the deck water about the origin, and
+  // the relative force and moment it puts on the ship (B).
+  double m_mass = 0.0;
+  Vec3 m_first = Vec3::Zero();
+  Mat3 m_second = Mat3::Zero();
+  Vec3 m_relForce = Vec3::Zero();
+  Vec3 m_relMoment = Vec3::Zero();
+  std::vector<double> m_hu0, m_hv0;
+  std::vector<double> m_outRequest;
+  Vec6 m_nuPrev = Vec6::Zero();
+  bool m_havePrev = false;
+  double m_in = 0.0, m_out = 0.0;
+  double m_deckLoad = 0.0, m_breakwaterLoad = 0.0, m_gn = 0.0;
+};
+
+}  // namespace seaway::forces
