@@ -90,8 +90,8 @@ void parseGreenWater(const YamlReader& root, Case& c) {
     throw r["initial_depth"].error("must not be negative");
   if (r.has("courant")) {
     s.cfl = r["courant"].positive(Quantity::kDimensionless);
-    if (s.cfl > 0.5)
-      throw r["courant"].error("the deck's Courant number must be at most 0.5");
+    if (s.cfl > 0.5 || s.cfl < 0.05)
+      throw r["courant"].error("the deck's Courant number must be between 0.05 and 0.5");
   }
 }
 

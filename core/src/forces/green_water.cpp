@@ -21,6 +21,9 @@ GreenWaterDeck deckOf(int nx, int ny, double xAft, double xFore, double breadth,
                       double camber, const std::vector<double>& halfBreadths) {
   if (!(xFore > xAft) || !(breadth > 0.0))
     throw InputError("green water: the deck has no extent");
+  if (!std::isfinite(xFore - xAft) || !std::isfinite(breadth) || !std::isfinite(height) ||
+      !std::isfinite(camber) || (xFore - xAft) / nx <= 0.0 || breadth / ny <= 0.0)
+    throw InputError("green water: the deck's size is not a finite length");
   GreenWaterDeck d;
   d.grid.nx = nx;
   d.grid.ny = ny;
