@@ -29,8 +29,8 @@ void expectBalance(const CsvTable& t, double initial) {
 }
 
 TEST_F(CliGreenWater, HeadSeasShipWaterOverTheBowAndBalanceIt) {
-  const RunResult r = runSeaway("run " + kCases + "s175_green_water_head_seas.yaml --quiet --out " +
-                                path("out"));
+  const RunResult r =
+      runSeaway("run " + kCases + "s175_green_water_head_seas.yaml --quiet --out " + path("out"));
   ASSERT_EQ(r.status, 0) << r.output;
   const CsvTable t = readCsv(path("out/timeseries.csv"));
   ASSERT_GT(t.rows.size(), 400u);
@@ -40,10 +40,11 @@ TEST_F(CliGreenWater, HeadSeasShipWaterOverTheBowAndBalanceIt) {
     load = std::max(load, t.number(i, "deck_load_kN"));
     breakwater = std::max(breakwater, std::abs(t.number(i, "breakwater_load_kN")));
   }
-  std::printf("S175 head seas: at most %.0f m3 on deck, deck load up to %.0f kN, breakwater "
-              "%.0f kN; %.0f m3 in, %.0f m3 out in 120 s\n",
-              most, load, breakwater, t.number(t.rows.size() - 1, "green_water_in_m3"),
-              t.number(t.rows.size() - 1, "green_water_out_m3"));
+  std::printf(
+      "S175 head seas: at most %.0f m3 on deck, deck load up to %.0f kN, breakwater "
+      "%.0f kN; %.0f m3 in, %.0f m3 out in 120 s\n",
+      most, load, breakwater, t.number(t.rows.size() - 1, "green_water_in_m3"),
+      t.number(t.rows.size() - 1, "green_water_out_m3"));
   EXPECT_GT(most, 50.0);
   EXPECT_GT(load, 500.0);
   EXPECT_GT(breakwater, 10.0);
@@ -77,9 +78,10 @@ TEST_F(CliGreenWater, TrappedWaterHoldsAListThatFreeingPortsTakeAway) {
   expectBalance(a, v0);
   expectBalance(b, v0);
   const double listWith = meanRoll(a, 100.0), listWithout = meanRoll(b, 100.0);
-  std::printf("trapped water: mean roll after 100 s %.2f deg with freeing ports, %.2f deg "
-              "without; %.2f m3 left with them\n",
-              listWith, listWithout, a.number(a.rows.size() - 1, "green_water_m3"));
+  std::printf(
+      "trapped water: mean roll after 100 s %.2f deg with freeing ports, %.2f deg "
+      "without; %.2f m3 left with them\n",
+      listWith, listWithout, a.number(a.rows.size() - 1, "green_water_m3"));
   EXPECT_LT(std::abs(listWith), 0.5);
   EXPECT_GT(std::abs(listWithout), 3.0);
   EXPECT_LT(a.number(a.rows.size() - 1, "green_water_m3"), 1.0);
@@ -96,8 +98,7 @@ TEST_F(CliGreenWater, BadInputNamesTheKey) {
       {"green_water: {grid: [1, 20]}\n", "green_water.grid"},
       {"green_water: {deck: {aft: 10 m, fore: 5 m}}\n", "green_water.deck.fore"},
       {"green_water: {breakwater: 500 m}\n", "breakwater lies off the deck"},
-      {"green_water: {freeing_ports: [{x: [1000 m, 1001 m], area: 1 m2}]}\n",
-       "spans no part"},
+      {"green_water: {freeing_ports: [{x: [1000 m, 1001 m], area: 1 m2}]}\n", "spans no part"},
       {"green_water: {freeing_ports: [{x: [0 m, 1 m], area: -1 m2}]}\n",
        "green_water.freeing_ports.0.area"},
       {"green_water: {courant: 0.9}\n", "green_water.courant"},

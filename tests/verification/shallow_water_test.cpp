@@ -150,9 +150,10 @@ TEST(ShallowWaterVerification, StokerWetBedDamBreak) {
   const double cl = std::sqrt(g * hl);
   const double err = l1Error(sw, -cl * t, s * t + 10.0, stoker, p);
   const double bore = crossing(sw, 0.5 * (hm + hr));
-  std::printf("Stoker: middle depth %.5f m, bore %.3f m/s; L1 error %.4f, bore at %.3f m "
-              "against %.3f m\n",
-              hm, s, err, bore, s * t);
+  std::printf(
+      "Stoker: middle depth %.5f m, bore %.3f m/s; L1 error %.4f, bore at %.3f m "
+      "against %.3f m\n",
+      hm, s, err, bore, s * t);
   EXPECT_LT(err, 0.02);
   EXPECT_NEAR(bore, s * t, 0.02 * s * t);
   // The middle state's depth itself, in the middle of its span.
@@ -201,9 +202,10 @@ TEST(ShallowWaterVerification, ALakeAtRestOnAHeeledCamberedDeckStaysAtRest) {
     sw.advance(0.05, f);
     worst = std::max(worst, sw.maxSpeed());
   }
-  std::printf("lake at rest on a 20 deg heel: largest speed in 100 s %.3g m/s, volume change "
-              "%.3g\n",
-              worst, std::abs(sw.volume() - v0) / v0);
+  std::printf(
+      "lake at rest on a 20 deg heel: largest speed in 100 s %.3g m/s, volume change "
+      "%.3g\n",
+      worst, std::abs(sw.volume() - v0) / v0);
   EXPECT_LT(worst, 1e-10);
   EXPECT_LT(std::abs(sw.volume() - v0) / v0, 1e-12);
 }
@@ -274,8 +276,8 @@ TEST(ShallowWaterVerification, FirstSloshingPeriodOfARectangularBasin) {
   }
   ASSERT_GE(ups.size(), 4u);
   const double period = (ups.back() - ups.front()) / static_cast<double>(ups.size() - 1);
-  std::printf("sloshing: period %.4f s against 2 L / sqrt(g h) = %.4f s over %zu periods\n",
-              period, expected, ups.size() - 1);
+  std::printf("sloshing: period %.4f s against 2 L / sqrt(g h) = %.4f s over %zu periods\n", period,
+              expected, ups.size() - 1);
   EXPECT_NEAR(period, expected, 0.02 * expected);
 }
 

@@ -33,8 +33,7 @@ void addGreenWaterModel(const Case& c, BuiltModel& built) {
     if (m.hull.empty())
       deck = forces::rectangularDeck(s.cellsX, s.cellsY, *aft, *fore, *breadth, height, s.camber);
     else
-      deck = forces::deckFromHull(m.hull, s.cellsX, s.cellsY, height, s.camber, aft, fore,
-                                  breadth);
+      deck = forces::deckFromHull(m.hull, s.cellsX, s.cellsY, height, s.camber, aft, fore, breadth);
     deck.bulwark = s.bulwark;
     if (s.breakwaterX) {
       const double i = (*s.breakwaterX - deck.grid.x0) / deck.grid.dx;

@@ -65,8 +65,7 @@ ShallowWater::ShallowWater(const ShallowWaterGrid& grid, std::vector<std::uint8_
     : m_grid(grid), m_open(std::move(open)), m_bed(std::move(bed)) {
   if (grid.nx < 1 || grid.ny < 1)
     throw std::invalid_argument("shallow water: the grid needs at least one cell each way");
-  if (!(grid.dx > 0.0) || !(grid.dy > 0.0) || !std::isfinite(grid.dx) ||
-      !std::isfinite(grid.dy))
+  if (!(grid.dx > 0.0) || !(grid.dy > 0.0) || !std::isfinite(grid.dx) || !std::isfinite(grid.dy))
     throw std::invalid_argument("shallow water: cell sizes must be positive");
   const auto n = static_cast<std::size_t>(grid.cells());
   if (m_open.size() != n)
@@ -77,8 +76,8 @@ ShallowWater::ShallowWater(const ShallowWaterGrid& grid, std::vector<std::uint8_
     throw std::invalid_argument("shallow water: one bed height per cell");
   m_wallX.assign(static_cast<std::size_t>((grid.nx + 1) * grid.ny), 0);
   m_wallY.assign(static_cast<std::size_t>(grid.nx * (grid.ny + 1)), 0);
-  for (auto* v : {&m_h, &m_hu, &m_hv, &m_beff, &m_rh, &m_rhu, &m_rhv, &m_h1, &m_hu1, &m_hv1,
-                  &m_u, &m_v})
+  for (auto* v :
+       {&m_h, &m_hu, &m_hv, &m_beff, &m_rh, &m_rhu, &m_rhv, &m_h1, &m_hu1, &m_hv1, &m_u, &m_v})
     v->assign(n, 0.0);
   updateClosedFaces();
 }
@@ -145,16 +144,15 @@ double ShallowWater::maxStableStep(double gn, double cfl) const {
     if (h <= kDryDepth)
       continue;
     const double c = std::sqrt(gn * h);
-    rate = std::max(rate, (std::abs(m_hu[k] / h) + c) / m_grid.dx +
-                              (std::abs(m_hv[k] / h) + c) / m_grid.dy);
+    rate = std::max(
+        rate, (std::abs(m_hu[k] / h) + c) / m_grid.dx + (std::abs(m_hv[k] / h) + c) / m_grid.dy);
   }
   return rate > 0.0 ? cfl / rate : std::numeric_limits<double>::infinity();
 }
 
 // Fluxes of one direction into the residuals. Along x the normal discharge is hu; along y hv.
-void ShallowWater::sweep(bool alongX, const std::vector<double>& h,
-                         const std::vector<double>& hu, const std::vector<double>& hv,
-                         double gn) {
+void ShallowWater::sweep(bool alongX, const std::vector<double>& h, const std::vector<double>& hu,
+                         const std::vector<double>& hv, double gn) {
   const ShallowWaterGrid& gr = m_grid;
   const int lines = alongX ? gr.ny : gr.nx;
   const int n = alongX ? gr.nx : gr.ny;

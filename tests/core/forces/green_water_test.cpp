@@ -57,10 +57,11 @@ TEST(GreenWater, TrappedWaterHeelsTheShipAsTheFreeSurfaceRelationSays) {
   const Vec6 f = gw.restingLoad(s.kin);
   const double it = L * B * B * B / 12.0;
   const double expected = rho * g * V * std::sin(phi) * (zd + 0.5 * h0 + it / V);
-  std::printf("trapped water at 3 deg: K = %.1f kN m against %.1f kN m (%.2f %%); without the "
-              "free surface %.1f kN m\n",
-              f[kRoll] / 1e3, expected / 1e3, 100.0 * (f[kRoll] / expected - 1.0),
-              rho * g * V * std::sin(phi) * (zd + 0.5 * h0) / 1e3);
+  std::printf(
+      "trapped water at 3 deg: K = %.1f kN m against %.1f kN m (%.2f %%); without the "
+      "free surface %.1f kN m\n",
+      f[kRoll] / 1e3, expected / 1e3, 100.0 * (f[kRoll] / expected - 1.0),
+      rho * g * V * std::sin(phi) * (zd + 0.5 * h0) / 1e3);
   EXPECT_NEAR(f[kRoll], expected, 0.01 * expected);
   // Its weight, in body axes.
   EXPECT_NEAR(f[kSway], -rho * g * V * std::sin(phi), 1e-6 * rho * g * V);
@@ -109,9 +110,10 @@ TEST(GreenWater, InflowAndExitBalanceTheWaterOnDeckAtEveryStep) {
     worst = std::max(worst, std::abs(gw.volume() - balance));
     peak = std::max(peak, gw.volume());
   }
-  std::printf("waves: in %.2f m3, out %.2f m3, on deck at most %.2f m3; worst imbalance %.3g "
-              "m3\n",
-              gw.inflowVolume(), gw.outflowVolume(), peak, worst);
+  std::printf(
+      "waves: in %.2f m3, out %.2f m3, on deck at most %.2f m3; worst imbalance %.3g "
+      "m3\n",
+      gw.inflowVolume(), gw.outflowVolume(), peak, worst);
   EXPECT_GT(gw.inflowVolume(), 10.0);
   EXPECT_GT(gw.outflowVolume(), 5.0);
   EXPECT_LT(worst, 1e-9 * gw.inflowVolume());

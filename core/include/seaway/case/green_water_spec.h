@@ -31,7 +31,7 @@ struct GreenWaterSpec {
   std::optional<double> breadth;  // m (a rectangular deck of this breadth)
   double camber = 0.0;            // m, rise of the deck at the centre line above its edge
   int cellsX = 100, cellsY = 20;
-  double bulwark = 0.0;  // m, height of the bulwark above the deck edge
+  double bulwark = 0.0;               // m, height of the bulwark above the deck edge
   std::optional<double> breakwaterX;  // m, a transverse wall across the deck
   std::vector<FreeingPortSpec> ports;
   // Weir coefficients: inflow q = c_in sqrt(g) H^1.5 (Ritter's dam break, 8/27), exit over the

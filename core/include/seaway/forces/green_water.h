@@ -78,7 +78,7 @@ class GreenWaterForce : public dynamics::ForceModel {
   ShallowWater& water() { return m_sw; }
   const GreenWaterDeck& deck() const { return m_deck; }
   double volume() const { return m_sw.volume(); }
-  double inflowVolume() const { return m_in; }   // m3 since the start
+  double inflowVolume() const { return m_in; }    // m3 since the start
   double outflowVolume() const { return m_out; }  // m3 since the start
   // The water's resultant on the ship (B, about the origin) at a stage, as evaluate adds it
   // less its mass-matrix part: for a ship at rest, all of it.

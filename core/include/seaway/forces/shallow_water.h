@@ -33,11 +33,11 @@
 namespace seaway::forces {
 
 struct ShallowWaterGrid {
-  int nx = 1, ny = 1;      // cells along x and y
-  double dx = 1.0;         // m
-  double dy = 1.0;         // m
-  double x0 = 0.0;         // x of the grid's lower edge (cell (0, j) spans x0 .. x0 + dx)
-  double y0 = 0.0;         // y of the grid's lower edge
+  int nx = 1, ny = 1;  // cells along x and y
+  double dx = 1.0;     // m
+  double dy = 1.0;     // m
+  double x0 = 0.0;     // x of the grid's lower edge (cell (0, j) spans x0 .. x0 + dx)
+  double y0 = 0.0;     // y of the grid's lower edge
   double cellX(int i) const { return x0 + (i + 0.5) * dx; }
   double cellY(int j) const { return y0 + (j + 0.5) * dy; }
   int index(int i, int j) const { return j * nx + i; }
