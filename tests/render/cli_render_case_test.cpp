@@ -1,6 +1,7 @@
 // seaway render CASE.yaml through the real executable with no display: a picture of a
 // simulated state on both off-screen backends, and a video with the expected frames.
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -57,6 +58,47 @@ TEST(CliRenderCase, VideoOfATimeWindowHasTheExpectedFrames) {
   const RunResult r = runCommand(
       std::string("env -u DISPLAY ") + SEAWAY_CLI + " render " + (dir / "case.yaml").string() +
       " --from 5 --to 9 --fps 10 --width 320" + " --height 240 --mp4 " + mp4.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const RunResult probe = runCommand(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height -of csv=p=0 " +
+      mp4.string());
+  ASSERT_EQ(probe.status, 0) << probe.output;
+  EXPECT_NE(probe.output.find("320,240,40"), std::string::npos) << probe.output;
+}
+
+// Water on deck is drawn: the trapped-water sample at its start, with and without its water,
+// differs over the deck; and the head-sea sample's video of a shipping event.
+TEST(CliRenderCase, GreenWaterOnDeckIsDrawn) {
+  const fs::path dir = writeCase();
+  const std::string c =
+      std::string(SEAWAY_SOURCE_DIR) + "/resources/cases/box_barge_trapped_water.yaml";
+  const fs::path wet = dir / "gw_wet.png", dry = dir / "gw_dry.png";
+  for (const auto& [png, depth] : {std::pair{wet, "0.08 m"}, std::pair{dry, "0 m"}}) {
+    const RunResult r = runSeawayHeadless(
+        "render " + c + " --time 0 --width 320 --height 200 " +
+        "--backend osmesa --set 'green_water.initial_depth=" + depth + "' --png " + png.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  const render::Image a = render::readPng(wet.string()), b = render::readPng(dry.string());
+  ASSERT_EQ(a.width, b.width);
+  int changed = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      changed += colourDistance(pixel(a, x, y), pixel(b, x, y)) > 30.0;
+  std::printf("green water drawn over %d of %d pixels\n", changed, a.width * a.height);
+  EXPECT_GT(changed, a.width * a.height / 50);
+}
+
+TEST(CliRenderCase, VideoOfTheGreenWaterSample) {
+  const fs::path dir = writeCase();
+  const fs::path mp4 = dir / "green_water.mp4";
+  fs::remove(mp4);
+  const RunResult r = runSeawayHeadless(
+      "render " + std::string(SEAWAY_SOURCE_DIR) +
+      "/resources/cases/s175_green_water_head_seas.yaml --from 30 --to 40 --fps 4 --width 320 "
+      "--height 240 --mp4 " +
+      mp4.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const RunResult probe = runCommand(
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries "

@@ -196,3 +196,42 @@ TEST(RunScene, VortexLatticeFinWakes) {
 
 }  // namespace
 }  // namespace seaway
+
+namespace seaway {
+namespace {
+
+// Water on deck in the scene: one quad per wet cell at the water's surface, with its pressure
+// on the deck rho g h, and gone when the option is off.
+TEST(RunScene, GreenWaterOnDeckWithItsPressure) {
+  const Case c = loadCase(test::sourcePath("resources/cases/box_barge_trapped_water.yaml"),
+                          {"ship.initial.roll=0 deg", "waves.height=0.01 m"});
+  dynamics::Run run(c);
+  const scene::Scene s = scene::sceneOfRun(run);
+  scene::validate(s);
+  const scene::SceneMesh* water = nullptr;
+  int bands = 0;
+  for (const auto& m : s.meshes)
+    if (m.name.rfind("green water", 0) == 0) {
+      water = &m;
+      ++bands;
+    }
+  ASSERT_NE(water, nullptr);
+  EXPECT_EQ(bands, 1);  // 0.08 m everywhere
+  EXPECT_EQ(water->name, "green water < 0.25 m");
+  EXPECT_EQ(water->faces.size(), 720u);  // the 60 x 12 deck, all wet at 0.08 m
+  EXPECT_EQ(water->scalar.name, "deck pressure");
+  ASSERT_EQ(water->scalar.values.size(), 720u);
+  EXPECT_NEAR(water->scalar.values[0], 1025.0 * 9.81 * 0.08 / 1000.0, 1e-9);
+  // The surface 0.08 m above the deck (the hull's top, 1 m above the waterline), the barge
+  // at rest in its equilibrium.
+  const double z = water->vertices[0].z() - run.state().eta()[kHeave];
+  EXPECT_NEAR(z, 1.08, 1e-9);
+  EXPECT_NE(s.overlay.back().find("water on deck 57.6 m3"), std::string::npos) << s.overlay.back();
+  scene::RunSceneOptions o;
+  o.showGreenWater = false;
+  for (const auto& m : scene::sceneOfRun(run, o).meshes)
+    EXPECT_NE(m.name.rfind("green water", 0), 0u);
+}
+
+}  // namespace
+}  // namespace seaway

@@ -86,6 +86,8 @@ class GreenWaterForce : public dynamics::ForceModel {
   // Force of the deck water normal to the deck (N, positive down on the deck) at the last step.
   double deckLoad() const { return m_deckLoad; }
   double breakwaterLoad() const { return m_breakwaterLoad; }  // N, positive pushing forward
+  // The deck flow's normal gravity at the last step, m/s2.
+  double normalGravity() const { return m_gn; }
 
  private:
   struct Edge {

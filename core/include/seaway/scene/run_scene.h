@@ -7,6 +7,10 @@
 #include "seaway/dynamics/run.h"
 #include "seaway/scene/scene.h"
 
+namespace seaway::forces {
+class GreenWaterForce;
+}
+
 namespace seaway::scene {
 
 struct RunSceneOptions {
@@ -17,6 +21,7 @@ struct RunSceneOptions {
   double horizon = 25.0;
   bool showAppendages = true;  // rudders and fins, deflected, in the earth frame
   bool showDevices = true;     // tank and moving-mass markers
+  bool showGreenWater = true;  // water on deck (its surface, with its pressure on the deck)
   // The hull's opacity: below 1 the tanks and masses inside show through.
   double hullOpacity = 1.0;
   // The waves' direction (an arrow upwave of the ship, pointing where they run) and a scale
@@ -34,6 +39,13 @@ Colour massColour();
 // The round length of a scale bar for a ship this long: 1, 2 or 5 times a power of ten, at
 // most half of it.
 double scaleBarLength(double shipLength);
+
+// The water on a deck in the earth frame: a quad at the surface of each cell at least
+// `thinnest` deep, one mesh per depth band ("green water < 0.25 m", "0.25-0.5 m", "0.5-1 m",
+// "1-2 m", "> 2 m", light to deep blue; empty bands left out), with its pressure on the deck
+// rho g_n h (kPa) per face as the scalar "deck pressure".
+std::vector<SceneMesh> greenWaterMeshes(const forces::GreenWaterForce& gw, const Mat3& R_EB,
+                                        const Vec3& p_E, double rho, double thinnest = 0.01);
 
 // Builds the scene of the run's current state (the run is not advanced).
 Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options = {});
