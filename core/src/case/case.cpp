@@ -308,7 +308,7 @@ Case parseCase(const std::string& yamlText, const std::string& path,
   auto file = std::make_shared<const std::string>(path);
   const YamlReader r(root, "", file);
   r.allowKeys({"name", "ship", "waves", "hydrodynamics", "damping", "simulation", "output",
-               "appendages", "propulsion", "control", "devices", "green_water"});
+               "appendages", "propulsion", "control", "devices", "green_water", "loads"});
   Case c;
   c.path = path;
   c.folder = std::filesystem::path(path).parent_path().string();
@@ -330,6 +330,7 @@ Case parseCase(const std::string& yamlText, const std::string& path,
   casefile::parseAppendages(r, c);
   casefile::parseDevices(r, c);
   casefile::parseGreenWater(r, c);
+  casefile::parseLoads(r, c);
   if (c.output.every < c.simulation.dt)
     c.output.every = c.simulation.dt;
   // A step count the run can take: dt 1e-300 s (or a duration of 1e30 s) was "completed" in

@@ -13,5 +13,7 @@ void parseAppendages(const YamlReader& root, Case& c);
 void parseDevices(const YamlReader& root, Case& c);
 // `green_water` (core/src/case/case_green_water.cpp).
 void parseGreenWater(const YamlReader& root, Case& c);
+// `loads` (core/src/case/case_loads.cpp).
+void parseLoads(const YamlReader& root, Case& c);
 
 }  // namespace seaway::casefile

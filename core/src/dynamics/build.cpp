@@ -65,6 +65,10 @@ Vec3 heaveRollPitch(const Vec6& tau) {
 
 }  // namespace
 
+geometry::Mesh caseHull(const Case& c) {
+  return loadCaseHull(c);
+}
+
 Vec6 calmWaterForce(const geometry::Mesh& hull, double rho, double g, double mass, const Vec3& cog,
                     const Vec6& pose) {
   hydro::NonlinearPressureForce pressure(hull, rho, g);

@@ -10,6 +10,7 @@
 #include "seaway/case/appendages_spec.h"
 #include "seaway/case/devices_spec.h"
 #include "seaway/case/green_water_spec.h"
+#include "seaway/case/loads_spec.h"
 #include "seaway/frames.h"
 #include "seaway/waves/wave_spec.h"
 
@@ -120,6 +121,7 @@ struct Case {
   AppendagesSpec appendages;  // appendages, propulsion and their controllers
   DevicesSpec devices;        // internal devices (tanks, moving masses) and their control
   GreenWaterSpec greenWater;  // water on deck
+  LoadsSpec loads;            // hull-girder load stations and the mass distribution
 };
 
 // Parses a case file. `overrides` are "dotted.key=value" strings applied to the YAML tree

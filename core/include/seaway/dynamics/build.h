@@ -57,6 +57,10 @@ struct BuiltModel {
 // Throws InputError for inconsistent input (a hull that cannot float at the given loading).
 BuiltModel buildModel(const Case& c);
 
+// The case's hull in the body frame (a mesh file with its mapping, or a generator with the
+// case's panel count); InputError naming the case file and the hull's key.
+geometry::Mesh caseHull(const Case& c);
+
 // The case's Ikeda estimate at roll amplitude phi_a (rad) and frequency omega (rad/s), by its
 // method; the wave component is the radiation model's B44(omega) when it has one (reported,
 // not counted again: see IkedaSetup). Throws InputError when the case has no Ikeda estimate.

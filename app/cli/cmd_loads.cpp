@@ -1,0 +1,146 @@
+// seaway loads: the still-water or quasi-static wave hull-girder loads of a case's ship with
+// the mass distribution of its `loads` section: vertical shear force and bending moment at the
+// stations (geometry/girder_loads.h).
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "command.h"
+#include "seaway/atomic_file.h"
+#include "seaway/dynamics/build.h"
+#include "seaway/error.h"
+#include "seaway/geometry/girder_loads.h"
+#include "seaway/json.h"
+#include "seaway/units.h"
+
+namespace seaway::cli {
+namespace {
+
+const char* kHelp =
+    "usage: seaway loads CASE.yaml [--set key=value ...] [--wave LENGTH,HEIGHT[,CREST]]\n"
+    "                    [--csv FILE] [--json]\n"
+    "\n"
+    "Hull-girder loads of the case's ship with the mass items of its `loads` section (their\n"
+    "total within 0.5 % of the ship's mass and their centre within 0.5 % of the length of the\n"
+    "ship's centre of gravity, or the case is refused): the ship balanced in heave and trim in\n"
+    "still water or on a static wave along it (a crest at x = CREST, default 0: hogging;\n"
+    "CREST = LENGTH/2: sagging), then at each station the vertical shear force (weight less\n"
+    "buoyancy aft of the station, kN) and bending moment (about the neutral axis, hogging\n"
+    "positive, kN m) from the hydrostatic pressure on the wetted hull aft of the station and\n"
+    "the weight of the items aft of it. The last line is the closure check: what is left past\n"
+    "the bow. --csv writes x_m,shear_kN,moment_kNm.\n";
+
+int runLoads(Args& args) {
+  const std::string path = args.positional(0, "case file");
+  const std::vector<std::string> sets = args.values("set");
+  const std::optional<std::string> waveText = args.value("wave");
+  const std::optional<std::string> csv = args.value("csv");
+  const bool json = args.flag("json");
+  args.finish();
+  geometry::StaticWave wave{1.0, 0.0, 0.0};
+  if (waveText) {
+    const std::vector<double> parts =
+        parseQuantityList(*waveText, static_cast<int>(Quantity::kLength), "--wave");
+    if (parts.size() < 2 || parts.size() > 3)
+      throw InputError("expected LENGTH,HEIGHT or LENGTH,HEIGHT,CREST", "", 0, "--wave");
+    if (!(parts[0] > 0.0) || !(parts[1] >= 0.0) || parts[1] > parts[0] / 7.0)
+      throw InputError(
+          "the wave needs a positive length and a height from 0 to a seventh of the length", "", 0,
+          "--wave");
+    wave = geometry::StaticWave{parts[0], parts[1], parts.size() == 3 ? parts[2] : 0.0};
+  }
+  const Case c = loadCase(path, sets);
+  const LoadsSpec& spec = c.loads;
+  if (!spec.enabled)
+    throw InputError("the case has no `loads` section (stations and mass items)", c.path, 0,
+                     "loads");
+  const geometry::Mesh hull = dynamics::caseHull(c);
+  const geometry::BoundingBox box = hull.bounds();
+  const double zBase = box.min.z();
+  // The ship's mass and centre of gravity as the model builder takes them.
+  geometry::HydrostaticsOptions ho;
+  ho.rho = c.hydro.rho;
+  ho.g = c.hydro.g;
+  const double draft = c.ship.draft.value_or(-zBase);
+  const geometry::Hydrostatics hs = geometry::hydrostatics(hull, {draft, 0.0, 0.0}, ho);
+  const double shipMass = c.ship.mass.value_or(c.hydro.rho * hs.volume);
+  const Vec3 cog = c.ship.cog
+                       ? *c.ship.cog
+                       : Vec3(c.ship.lcg.value_or(hs.lcb), 0.0, zBase + c.ship.kg.value_or(0.0));
+  std::vector<geometry::MassItem> items;
+  double total = 0.0, moment = 0.0;
+  for (const MassItemSpec& m : spec.items) {
+    items.push_back({m.name, m.mass, m.xAft, m.xFore, m.y, m.z.value_or(cog.z())});
+    total += m.mass;
+    moment += m.mass * 0.5 * (m.xAft + m.xFore);
+  }
+  const double length = box.extent().x();
+  if (!(std::abs(total - shipMass) <= 0.005 * shipMass)) {
+    std::ostringstream o;
+    o << "the mass items weigh " << total / 1000.0 << " t; the ship's mass is " << shipMass / 1000.0
+      << " t (they must agree within 0.5 %)";
+    throw InputError(o.str(), c.path, spec.itemsLine, "loads.mass_items");
+  }
+  if (!(std::abs(moment / total - cog.x()) <= 0.005 * length)) {
+    std::ostringstream o;
+    o << "the mass items' centre lies at x = " << moment / total
+      << " m; the ship's centre of gravity at " << cog.x()
+      << " m (they must agree within 0.5 % of the length)";
+    throw InputError(o.str(), c.path, spec.itemsLine, "loads.mass_items");
+  }
+  const double neutral = spec.neutralAxis.value_or(0.5 * (box.min.z() + box.max.z()));
+  geometry::FloatOptions fo;
+  fo.rho = c.hydro.rho;
+  fo.g = c.hydro.g;
+  geometry::GirderLoads r;
+  try {
+    r = geometry::quasiStaticGirderLoads(hull, items, spec.stations, neutral, wave, fo);
+  } catch (const InputError& e) {
+    if (!e.file().empty())
+      throw;
+    throw InputError(e.detail(), c.path, spec.line, spec.key);
+  }
+  if (csv) {
+    AtomicFile f(*csv);
+    f.stream() << std::setprecision(10) << "x_m,shear_kN,moment_kNm\n";
+    for (const auto& s : r.stations)
+      f.stream() << s.x << ',' << s.shear / 1e3 << ',' << s.moment / 1e3 << '\n';
+    f.commit();
+  }
+  if (json) {
+    std::ostringstream o;
+    o << "{\"draft_m\": " << jsonNumber(r.position.draft)
+      << ", \"trim_deg\": " << jsonNumber(rad2deg(r.position.trim))
+      << ", \"mass_t\": " << jsonNumber(r.mass / 1e3)
+      << ", \"neutral_axis_m\": " << jsonNumber(neutral) << ", \"stations\": [";
+    for (std::size_t i = 0; i < r.stations.size(); ++i)
+      o << (i ? ", " : "") << "{\"x_m\": " << jsonNumber(r.stations[i].x)
+        << ", \"shear_kN\": " << jsonNumber(r.stations[i].shear / 1e3)
+        << ", \"moment_kNm\": " << jsonNumber(r.stations[i].moment / 1e3) << "}";
+    o << "], \"end_shear_kN\": " << jsonNumber(r.endShear / 1e3)
+      << ", \"end_moment_kNm\": " << jsonNumber(r.endMoment / 1e3) << "}\n";
+    std::cout << o.str();
+    return 0;
+  }
+  std::cout << std::setprecision(6) << "seaway loads: " << c.name << ", "
+            << (wave.height > 0.0 ? "on a static wave" : "in still water") << "; draft "
+            << r.position.draft << " m, trim " << rad2deg(r.position.trim) << " deg, "
+            << r.mass / 1e3 << " t; moments about z = " << neutral << " m, hogging positive\n"
+            << "      x (m)     shear (kN)   moment (kN m)\n";
+  for (const auto& s : r.stations)
+    std::cout << std::setw(11) << s.x << std::setw(15) << s.shear / 1e3 << std::setw(16)
+              << s.moment / 1e3 << '\n';
+  std::cout << "  past the bow: shear " << r.endShear / 1e3 << " kN, moment " << r.endMoment / 1e3
+            << " kN m\n";
+  return 0;
+}
+
+}  // namespace
+
+SEAWAY_COMMAND(Command{"loads",
+                       "still-water and static-wave shear force and bending moment at stations",
+                       kHelp, runLoads});
+
+}  // namespace seaway::cli

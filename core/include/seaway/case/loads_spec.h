@@ -1,0 +1,31 @@
+#pragma once
+// The `loads` section of a case (doc/case-file.md, doc/loads.md): the stations where the
+// hull-girder loads are wanted, the height of the neutral axis, and the ship's mass
+// distribution as mass items (each spread evenly over a span along the ship). Parsed by
+// core/src/case/case_loads.cpp; used by `seaway loads`.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace seaway {
+
+struct MassItemSpec {
+  std::string name;
+  double mass = 0.0;               // kg
+  double xAft = 0.0, xFore = 0.0;  // m in B (equal: a point mass)
+  double y = 0.0;                  // m in B
+  std::optional<double> z;         // m in B; default the ship's centre of gravity
+};
+
+struct LoadsSpec {
+  bool enabled = false;
+  std::string key;  // dotted key and line of the section, for messages
+  int line = 0;
+  std::vector<double> stations;       // x in B, m
+  std::optional<double> neutralAxis;  // z in B, m; default midway from baseline to the top
+  std::vector<MassItemSpec> items;
+  int itemsLine = 0;
+};
+
+}  // namespace seaway

@@ -1,0 +1,57 @@
+#pragma once
+// Still-water and quasi-static wave hull-girder loads (the naval architect's longitudinal
+// strength calculation): the ship balanced on a static wave (or in still water) in heave and
+// trim with a mass distribution, then at each station the vertical shear force and bending
+// moment from the forces on the part of the ship aft of the cut: the hydrostatic pressure on
+// the hull's wetted skin aft of it (rho g times the depth below the local wave surface, the
+// quasi-static wave of wave_hydrostatics.h, no Smith effect) and the weight of the mass items
+// aft of it. Body axes; the cut is the plane x = x_s; the moments are about the point
+// (x_s, 0, z_na) on the neutral axis, so the hull's end pressures (axial forces below or above
+// the neutral axis) are in them.
+//
+//   shear(x_s)  = weight aft - vertical pressure force aft (N): positive when the part aft of
+//                 the cut is the heavier;
+//   moment(x_s) = - (moment of the forces aft about the cut's point)_y (N m): hogging positive.
+// Both vanish past the ends when the ship is balanced (a closure check of the calculation).
+
+#include <string>
+#include <vector>
+
+#include "seaway/geometry/hydrostatics.h"
+#include "seaway/geometry/mesh.h"
+#include "seaway/geometry/wave_hydrostatics.h"
+
+namespace seaway::geometry {
+
+// A mass spread evenly over [xAft, xFore] along the ship (a point mass where they are equal),
+// with its centre at (y, z) across.
+struct MassItem {
+  std::string name;
+  double mass = 0.0;  // kg
+  double xAft = 0.0, xFore = 0.0;
+  double y = 0.0, z = 0.0;
+};
+
+struct StationLoad {
+  double x = 0.0;
+  double shear = 0.0;   // N
+  double moment = 0.0;  // N m, hogging positive
+};
+
+struct GirderLoads {
+  FloatingPosition position;  // the balance found (heel 0)
+  double mass = 0.0;          // of the items, kg
+  Vec3 cog = Vec3::Zero();    // of the items, body frame
+  std::vector<StationLoad> stations;
+  // Shear and moment past the fore end (ideally zero), and their largest values over the
+  // stations, for the closure check.
+  double endShear = 0.0, endMoment = 0.0;
+};
+
+// Throws InputError for no items, a non-positive total mass, an item with a negative mass or
+// its span reversed, or a ship that does not float balanced on the wave.
+GirderLoads quasiStaticGirderLoads(const Mesh& hull, const std::vector<MassItem>& items,
+                                   const std::vector<double>& stations, double neutralAxisZ,
+                                   const StaticWave& wave, const FloatOptions& options = {});
+
+}  // namespace seaway::geometry

@@ -1,0 +1,54 @@
+// seaway loads through the command line: the sample barge's loads (the hand calculation is
+// in tests/verification/girder_loads_test.cpp), hogging and sagging on a wave, the CSV, and
+// a mass distribution that does not agree with the ship refused with its key.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "seaway_test.h"
+
+namespace seaway::test {
+namespace {
+
+const std::string kCase = std::string(SEAWAY_SOURCE_DIR) + "/resources/cases/box_barge_loads.yaml";
+
+class CliLoads : public ScratchFolderTest {};
+
+TEST_F(CliLoads, StillWaterHoggingAndSagging) {
+  const RunResult still = runSeaway("loads " + kCase + " --csv " + path("loads.csv"));
+  ASSERT_EQ(still.status, 0) << still.output;
+  EXPECT_NE(still.output.find("in still water"), std::string::npos) << still.output;
+  const CsvTable t = readCsv(path("loads.csv"));
+  ASSERT_EQ(t.rows.size(), 9u);
+  // Amidships: no shear (symmetric), the cargo sags it (the hand calculation: -375,376 kN m).
+  EXPECT_NEAR(t.number(4, "shear_kN"), 0.0, 1.0);
+  EXPECT_REL_NEAR(t.number(4, "moment_kNm"), -375375.6, 0.005);
+  const RunResult hog = runSeaway("loads " + kCase + " --wave 100,4 --json");
+  const RunResult sag = runSeaway("loads " + kCase + " --wave 100,4,50 --json");
+  ASSERT_EQ(hog.status, 0) << hog.output;
+  ASSERT_EQ(sag.status, 0) << sag.output;
+  auto moment0 = [](const std::string& json) {
+    const auto at = json.find("\"x_m\": 0,");
+    const auto m = json.find("\"moment_kNm\": ", at);
+    return std::stod(json.substr(m + 14));
+  };
+  // A crest amidships takes the sagging moment towards hogging, a trough adds to it.
+  EXPECT_GT(moment0(hog.output), t.number(4, "moment_kNm") + 150000.0) << hog.output;
+  EXPECT_LT(moment0(sag.output), t.number(4, "moment_kNm") - 150000.0) << sag.output;
+}
+
+TEST_F(CliLoads, AMassDistributionThatIsNotTheShipsIsRefused) {
+  const RunResult heavy = runSeaway("loads " + kCase + " --set 'loads.mass_items.1.mass=6000 t'");
+  EXPECT_EQ(heavy.status, 2) << heavy.output;
+  EXPECT_NE(heavy.output.find("loads.mass_items"), std::string::npos) << heavy.output;
+  EXPECT_NE(heavy.output.find("0.5 %"), std::string::npos) << heavy.output;
+  const RunResult aft = runSeaway("loads " + kCase + " --set 'loads.mass_items.1.x=[-40 m, 0 m]'");
+  EXPECT_EQ(aft.status, 2) << aft.output;
+  EXPECT_NE(aft.output.find("centre"), std::string::npos) << aft.output;
+  const RunResult none = runSeaway("loads " + kCase + " --set 'loads.stations=[]'");
+  EXPECT_EQ(none.status, 2) << none.output;
+  EXPECT_NE(none.output.find("loads.stations"), std::string::npos) << none.output;
+}
+
+}  // namespace
+}  // namespace seaway::test
