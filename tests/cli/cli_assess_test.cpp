@@ -4,6 +4,7 @@
 // RMS; the operable share is the diagram's probability below the limiting heights, summed here
 // from the two tables.
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -48,7 +49,8 @@ std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
 }
 
 TEST(CliAssess, LimitingHeightsAndTheOperableShare) {
-  const fs::path dir = fs::temp_directory_path() / "seaway_cli_assess";
+  const fs::path dir =
+      fs::temp_directory_path() / ("seaway_cli_assess_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   writeText(dir / "s175.yaml", kShip);

@@ -14,7 +14,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("seaway_cli_run_" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("seaway_cli_run_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p;

@@ -10,6 +10,7 @@
 // methods (spectral integration, the sea's discretisation, the radiation memory), not a
 // verification of the coefficients (the panel method has its own, tests/verification).
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -49,7 +50,8 @@ double channelRms(const std::string& json, const std::string& name) {
 }
 
 TEST(CliSpectral, FrequencyDomainRmsEqualsTheTimeDomains) {
-  const fs::path dir = fs::temp_directory_path() / "seaway_cli_spectral";
+  const fs::path dir =
+      fs::temp_directory_path() / ("seaway_cli_spectral_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   writeText(dir / "s175.yaml", kCase);

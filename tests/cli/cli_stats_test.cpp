@@ -4,6 +4,7 @@
 // shares nothing with the simulation. Checked over 12 seeds (independent realisations): the
 // mean over the seeds of the fraction of peaks above a is Rayleigh's within 3 standard errors.
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <regex>
@@ -36,7 +37,8 @@ std::vector<double> probabilities(const std::string& json) {
 }
 
 TEST(CliStats, RollPeaksOfABodyLinearShipInAGaussianSeaAreRayleigh) {
-  const fs::path dir = fs::temp_directory_path() / "seaway_cli_stats";
+  const fs::path dir =
+      fs::temp_directory_path() / ("seaway_cli_stats_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::string irregular = kBeamSeasBox;

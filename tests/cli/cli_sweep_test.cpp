@@ -22,7 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("seaway_cli_sweep_" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("seaway_cli_sweep_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p;

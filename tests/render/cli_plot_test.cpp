@@ -1,9 +1,12 @@
 // seaway plot through the real executable with no display: a stacked time-history picture of
 // two runs at the requested size, and bad input refused with exit status 2.
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "render_test_support.h"
 #include "seaway/render/image.h"
@@ -16,7 +19,8 @@ namespace fs = std::filesystem;
 
 // Two small time series of roll, pitch and heave with different amplitudes.
 fs::path writeRuns() {
-  const fs::path dir = fs::temp_directory_path() / "seaway_cli_plot";
+  const fs::path dir =
+      fs::temp_directory_path() / ("seaway_cli_plot_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   for (int run = 0; run < 2; ++run) {
     std::ofstream out(dir / ("run" + std::to_string(run) + ".csv"));

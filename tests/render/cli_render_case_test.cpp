@@ -1,9 +1,12 @@
 // seaway render CASE.yaml through the real executable with no display: a picture of a
 // simulated state on both off-screen backends, and a video with the expected frames.
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "render_test_support.h"
 #include "seaway_test.h"
@@ -27,7 +30,8 @@ simulation: {duration: 20 s, dt: 0.05 s, dofs: [heave, roll, pitch]}
 )";
 
 fs::path writeCase() {
-  const fs::path dir = fs::temp_directory_path() / "seaway_render_case";
+  const fs::path dir =
+      fs::temp_directory_path() / ("seaway_render_case_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "case.yaml") << kCase;
   return dir;

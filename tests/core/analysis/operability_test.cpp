@@ -3,6 +3,9 @@
 // (S ~ w^-5 exp(-1.25 (wp / w)^4): m_n ~ Gamma((4 - n) / 4), so Tz / Tp = (1.25 pi)^(-1/4)),
 // and the scatter diagram reader against damaged files.
 
+#include <unistd.h>
+
+#include <string>
 #include "seaway/analysis/operability.h"
 
 #include <cmath>
@@ -32,7 +35,8 @@ TEST(Operability, PeakPeriodOfAZeroCrossingPeriod) {
 }
 
 TEST(Operability, ScatterDiagramsAreReadOrRefusedNamingTheLine) {
-  const fs::path dir = fs::temp_directory_path() / "seaway_scatter_test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("seaway_scatter_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path good = dir / "good.csv";
   test::writeText(good, "# a made-up table\nhs_m\\tz_s,6,8,10\n1,10,20,10\n3,5,30,15\n5,0,5,5\n");

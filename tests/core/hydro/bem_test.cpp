@@ -3,6 +3,9 @@
 #include "seaway/hydro/bem.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <string>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -165,8 +168,9 @@ TEST(Wamit, RoundTrip) {
   c(2, 2) = 1000.0 * kGravity * kPi;
   c(3, 3) = 123.0;
   const CoefficientDatabase db = makeDatabase(r, c, 1000.0, kGravity, 2.0);
-  const std::string prefix =
-      (std::filesystem::temp_directory_path() / "seaway_wamit_roundtrip").string();
+  const std::string prefix = (std::filesystem::temp_directory_path() /
+                              ("seaway_wamit_roundtrip_" + std::to_string(::getpid())))
+                                 .string();
   writeWamit(prefix, db);
   const CoefficientDatabase back = readWamit(prefix, 1000.0, kGravity, 2.0);
   ASSERT_EQ(back.omegas.size(), 1u);
@@ -189,8 +193,9 @@ TEST(Wamit, RoundTrip) {
 
 // A third-party layout: a text header line and PER = -1 / 0 rows without damping.
 TEST(Wamit, ReadsForeignFiles) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "seaway_wamit_foreign.1").string();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("seaway_wamit_foreign_" + std::to_string(::getpid()) + ".1"))
+                               .string();
   {
     std::FILE* f = std::fopen(path.c_str(), "w");
     std::fputs("WAMIT-style file written by another program\n", f);

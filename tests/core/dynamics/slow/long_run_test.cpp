@@ -3,6 +3,8 @@
 
 #include <unistd.h>
 
+#include <string>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -45,7 +47,8 @@ output: {every: 0.5 s}
 )";
   const Case c = parseCase(yaml, "long.yaml");
   dynamics::Run run(c);
-  const auto path = std::filesystem::temp_directory_path() / "seaway_long_run.csv";
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("seaway_long_run_" + std::to_string(::getpid()) + ".csv");
   std::ofstream out(path);
   dynamics::CsvRecorder rec(out);
   long rssEarly = 0, rssLate = 0;
