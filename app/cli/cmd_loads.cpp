@@ -103,6 +103,7 @@ int runLoads(Args& args) {
     throw InputError(e.detail(), c.path, spec.line, spec.key);
   }
   if (csv) {
+    refuseOverwritingInput(*csv, {path, c.ship.hull.file}, "--csv");
     AtomicFile f(*csv);
     f.stream() << std::setprecision(10) << "x_m,shear_kN,moment_kNm\n";
     for (const auto& s : r.stations)

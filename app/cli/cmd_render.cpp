@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "command.h"
+#include "seaway/atomic_file.h"
 #include "seaway/case/case.h"
 #include "seaway/dynamics/run.h"
 #include "seaway/error.h"
@@ -116,6 +117,10 @@ int renderCase(Args& args) {
   args.finish();
   if (!png && !video)
     throw InputError("nothing to write: give --png FILE or --mp4 FILE");
+  if (png)
+    refuseOverwritingInput(*png, {path}, "--png");
+  if (video)
+    refuseOverwritingInput(*video, {path}, "--mp4");
   if (!(fps > 0.0 && fps <= 240.0))
     throw InputError("must be in (0, 240]", "", 0, "--fps");
   if (!(speedup > 0.0))
@@ -226,6 +231,10 @@ int runRender(Args& args) {
   // Check the numbers before loading the hull.
   if (!png && !video)
     throw InputError("nothing to write: give --png FILE or --mp4 FILE");
+  if (png)
+    refuseOverwritingInput(*png, {spec}, "--png");
+  if (video)
+    refuseOverwritingInput(*video, {spec}, "--mp4");
   if (!(scale > 0.0))
     throw InputError("the scale must be positive", "", 0, "--scale");
   if (!(rho > 0.0))

@@ -45,6 +45,12 @@ TEST_F(CliLoads, AMassDistributionThatIsNotTheShipsIsRefused) {
   const RunResult aft = runSeaway("loads " + kCase + " --set 'loads.mass_items.1.x=[-40 m, 0 m]'");
   EXPECT_EQ(aft.status, 2) << aft.output;
   EXPECT_NE(aft.output.find("centre"), std::string::npos) << aft.output;
+  // The CSV over the case it reads: refused, the case untouched.
+  const std::string copy = write("case.yaml", fileText(kCase));
+  const RunResult over = runSeaway("loads " + copy + " --csv " + copy);
+  EXPECT_EQ(over.status, 2) << over.output;
+  EXPECT_NE(over.output.find("refusing to write over it"), std::string::npos) << over.output;
+  EXPECT_EQ(fileText(copy), fileText(kCase));
   const RunResult none = runSeaway("loads " + kCase + " --set 'loads.stations=[]'");
   EXPECT_EQ(none.status, 2) << none.output;
   EXPECT_NE(none.output.find("loads.stations"), std::string::npos) << none.output;

@@ -49,6 +49,15 @@ TEST(CliRenderCase, PictureOfASimulatedStateOnEachBackend) {
     EXPECT_NE(r.output.find("at t = 10 s"), std::string::npos) << r.output;
     EXPECT_EQ(pngSize(png.string()), std::make_pair(320, 200)) << backend;
   }
+  // A picture or a video over the case it renders: refused, the case untouched.
+  for (const char* option : {" --png ", " --mp4 "}) {
+    const std::string before = fileText((dir / "case.yaml").string());
+    const RunResult over = runSeawayHeadless("render " + (dir / "case.yaml").string() +
+                                             " --time 10" + option + (dir / "case.yaml").string());
+    EXPECT_EQ(over.status, 2) << over.output;
+    EXPECT_NE(over.output.find("refusing to write over it"), std::string::npos) << over.output;
+    EXPECT_EQ(fileText((dir / "case.yaml").string()), before);
+  }
   // A time outside the run is bad input.
   const RunResult bad = runSeaway("render " + (dir / "case.yaml").string() + " --time 99 --png " +
                                   (dir / "x.png").string());
