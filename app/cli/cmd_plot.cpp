@@ -16,6 +16,7 @@
 
 #include "command.h"
 #include "seaway/analysis/time_series_csv.h"
+#include "seaway/atomic_file.h"
 #include "seaway/error.h"
 #include "seaway/render/plot.h"
 #include "seaway/render/renderer.h"
@@ -124,6 +125,7 @@ int runPlot(Args& args) {
   args.finish();
   if (paths.empty())
     throw InputError("no time series given (RUN.csv ...)");
+  refuseOverwritingInput(png, {paths.begin(), paths.end()}, "--png");
   if (columns.empty())
     throw InputError("no columns given", "", 0, "--columns");
   const std::vector<std::string> labels = labelsOpt ? splitList(*labelsOpt) : defaultLabels(paths);
@@ -237,6 +239,7 @@ int runSweepPlot(Args& args, const std::string& xKey) {
   args.finish();
   if (paths.size() != 1)
     throw InputError("a sweep plot takes one sweep table (sweep.csv)");
+  refuseOverwritingInput(png, {paths[0]}, "--png");
   if (metrics.empty())
     throw InputError("no metric given", "", 0, "--y");
   const SweepTable t = readSweepTable(paths.front());

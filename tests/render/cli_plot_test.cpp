@@ -66,6 +66,14 @@ TEST(CliPlot, UnknownColumnOrMissingFileIsBadInput) {
                                        (dir / "absent.csv").string() +
                                        " --columns roll_deg --png " + (dir / "x.png").string());
   EXPECT_EQ(missing.status, 2) << missing.output;
+  // The picture over the time series it plots: refused, the series untouched.
+  const std::string before = fileText((dir / "run0.csv").string());
+  const RunResult over = runCommand(std::string("env -u DISPLAY ") + SEAWAY_CLI + " plot " +
+                                    (dir / "run0.csv").string() + " --columns roll_deg --png " +
+                                    (dir / "run0.csv").string());
+  EXPECT_EQ(over.status, 2) << over.output;
+  EXPECT_NE(over.output.find("refusing to write over it"), std::string::npos) << over.output;
+  EXPECT_EQ(fileText((dir / "run0.csv").string()), before);
 }
 
 // A run without one of the columns is left out of that panel (a tank's channel in a run
