@@ -322,16 +322,7 @@ int runHydrostatics(Args& args) {
   if (waveText) {
     if (!gzText)
       throw InputError("a wave is for the GZ curve: give --gz as well", "", 0, "--wave");
-    const std::vector<double> parts =
-        parseQuantityList(*waveText, static_cast<int>(Quantity::kLength), "--wave");
-    if (parts.size() < 2 || parts.size() > 3)
-      throw InputError("expected LENGTH,HEIGHT or LENGTH,HEIGHT,CREST", "", 0, "--wave");
-    if (!(parts[0] > 0.0) || !(parts[1] >= 0.0) || parts[1] > parts[0] / 7.0)
-      throw InputError(
-          "the wave needs a positive length and a height from 0 to a seventh of "
-          "the length (the steepest wave there is)",
-          "", 0, "--wave");
-    wave = geometry::StaticWave{parts[0], parts[1], parts.size() == 3 ? parts[2] : 0.0};
+    wave = parseStaticWave(*waveText, "--wave");
   }
 
   const geometry::Mesh mesh = geometry::loadHull(spec, scale);

@@ -40,17 +40,8 @@ int runLoads(Args& args) {
   const bool json = args.flag("json");
   args.finish();
   geometry::StaticWave wave{1.0, 0.0, 0.0};
-  if (waveText) {
-    const std::vector<double> parts =
-        parseQuantityList(*waveText, static_cast<int>(Quantity::kLength), "--wave");
-    if (parts.size() < 2 || parts.size() > 3)
-      throw InputError("expected LENGTH,HEIGHT or LENGTH,HEIGHT,CREST", "", 0, "--wave");
-    if (!(parts[0] > 0.0) || !(parts[1] >= 0.0) || parts[1] > parts[0] / 7.0)
-      throw InputError(
-          "the wave needs a positive length and a height from 0 to a seventh of the length", "", 0,
-          "--wave");
-    wave = geometry::StaticWave{parts[0], parts[1], parts.size() == 3 ? parts[2] : 0.0};
-  }
+  if (waveText)
+    wave = parseStaticWave(*waveText, "--wave");
   const Case c = loadCase(path, sets);
   const LoadsSpec& spec = c.loads;
   if (!spec.enabled)

@@ -171,4 +171,17 @@ std::vector<double> parseQuantityList(const std::string& text, int quantity,
   return out;
 }
 
+geometry::StaticWave parseStaticWave(const std::string& text, const std::string& key) {
+  const std::vector<double> parts =
+      parseQuantityList(text, static_cast<int>(Quantity::kLength), key);
+  if (parts.size() < 2 || parts.size() > 3)
+    throw InputError("expected LENGTH,HEIGHT or LENGTH,HEIGHT,CREST", "", 0, key);
+  if (!(parts[0] > 0.0) || !(parts[1] >= 0.0) || parts[1] > parts[0] / 7.0)
+    throw InputError(
+        "the wave needs a positive length and a height from 0 to a seventh of the length (the "
+        "steepest wave there is)",
+        "", 0, key);
+  return geometry::StaticWave{parts[0], parts[1], parts.size() == 3 ? parts[2] : 0.0};
+}
+
 }  // namespace seaway::cli

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "seaway/geometry/wave_hydrostatics.h"
+
 namespace seaway::cli {
 
 // Command-line arguments of one subcommand: options "--key value", "--key=value", flags
@@ -57,6 +59,11 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
 // every item must be one, an empty one included. InputError names the option `key`.
 std::vector<double> parseQuantityList(const std::string& text, int quantity,
                                       const std::string& key);
+
+// A static wave along the ship, LENGTH,HEIGHT[,CREST] (lengths, with units or bare metres; the
+// crest at x = 0 unless given): a positive length and a height from 0 to a seventh of it (the
+// steepest wave there is), or InputError naming `key`.
+geometry::StaticWave parseStaticWave(const std::string& text, const std::string& key);
 
 // Registry of subcommands, filled by static registration.
 std::map<std::string, Command>& registry();
