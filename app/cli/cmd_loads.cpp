@@ -63,9 +63,9 @@ int runLoads(Args& args) {
   std::vector<geometry::MassItem> items;
   double total = 0.0, moment = 0.0;
   for (const MassItemSpec& m : spec.items) {
-    items.push_back({m.name, m.mass, m.xAft, m.xFore, m.y, m.z.value_or(cog.z())});
+    items.push_back({m.name, m.mass, m.xAft, m.xFore, m.y, m.z.value_or(cog.z()), m.slope});
     total += m.mass;
-    moment += m.mass * 0.5 * (m.xAft + m.xFore);
+    moment += m.mass * items.back().centreX();
   }
   const double length = box.extent().x();
   if (!(std::abs(total - shipMass) <= 0.005 * shipMass)) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "seaway_test.h"
 
@@ -37,6 +38,32 @@ TEST_F(CliLoads, StillWaterHoggingAndSagging) {
   EXPECT_LT(moment0(sag.output), t.number(4, "moment_kNm") - 150000.0) << sag.output;
 }
 
+// The lightship as a weight curve (50 t/m all along: the same as the item it replaces).
+TEST_F(CliLoads, AWeightCurveInPlaceOfAnItem) {
+  const RunResult item = runSeaway("loads " + kCase + " --json");
+  const RunResult curve = runSeaway(
+      "loads " + kCase +
+      " --set 'loads.weight_curve={points: [[-50 m, 50000], [0 m, 50000], [50 m, 50000]], z: 1 m}'"
+      " --set 'loads.mass_items=[{name: cargo, mass: 5250 t, x: [-20 m, 20 m], z: 3 m}]' --json");
+  ASSERT_EQ(item.status, 0) << item.output;
+  ASSERT_EQ(curve.status, 0) << curve.output;
+  // The same shear and moment at every station (to round-off: two segments sum what one item
+  // held).
+  auto values = [](const std::string& json, const std::string& key) {
+    std::vector<double> v;
+    for (auto at = json.find(key); at != std::string::npos; at = json.find(key, at + 1))
+      v.push_back(std::stod(json.substr(at + key.size())));
+    return v;
+  };
+  for (const char* key : {"\"moment_kNm\": ", "\"shear_kN\": "}) {
+    const std::vector<double> a = values(item.output, key), b = values(curve.output, key);
+    ASSERT_EQ(a.size(), 9u);
+    ASSERT_EQ(b.size(), a.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+      EXPECT_NEAR(a[i], b[i], 1e-9 * 400000.0) << key << i;
+  }
+}
+
 TEST_F(CliLoads, AMassDistributionThatIsNotTheShipsIsRefused) {
   const RunResult heavy = runSeaway("loads " + kCase + " --set 'loads.mass_items.1.mass=6000 t'");
   EXPECT_EQ(heavy.status, 2) << heavy.output;
@@ -51,6 +78,11 @@ TEST_F(CliLoads, AMassDistributionThatIsNotTheShipsIsRefused) {
   EXPECT_EQ(over.status, 2) << over.output;
   EXPECT_NE(over.output.find("refusing to write over it"), std::string::npos) << over.output;
   EXPECT_EQ(fileText(copy), fileText(kCase));
+  const RunResult backwards = runSeaway(
+      "loads " + kCase + " --set 'loads.weight_curve={points: [[0 m, 1000], [-5 m, 1000]]}'");
+  EXPECT_EQ(backwards.status, 2) << backwards.output;
+  EXPECT_NE(backwards.output.find("loads.weight_curve.points.1.0"), std::string::npos)
+      << backwards.output;
   const RunResult none = runSeaway("loads " + kCase + " --set 'loads.stations=[]'");
   EXPECT_EQ(none.status, 2) << none.output;
   EXPECT_NE(none.output.find("loads.stations"), std::string::npos) << none.output;

@@ -172,10 +172,13 @@ grid: {waves.period: [7 s, 9 s, 12 s]}
   const RunResult changed = runSeaway("sweep " + (dir / "sweep.yaml").string() + " --out " + out);
   ASSERT_EQ(changed.status, 0) << changed.output;
   EXPECT_NE(changed.output.find("2 of 3 cases already done"), std::string::npos) << changed.output;
-  // A damaged result (a file cut short by hand) is not done.
+  // A damaged result (a file cut short by hand) is not done: the 12 s case's (the 11 s result
+  // of the first sweep is still there, in no manifest; the files' order is their hashes').
   fs::path victim;
   for (const auto& f : fs::directory_iterator(dir / "out" / "results"))
-    victim = f.path();
+    if (readText(f.path()).find("\"wave_frequency\": 0.52359877") != std::string::npos)
+      victim = f.path();
+  ASSERT_FALSE(victim.empty());
   const std::string whole = readText(victim);
   writeText(victim, whole.substr(0, whole.size() / 2));
   const RunResult status = runSeaway("sweep status " + out);

@@ -68,6 +68,46 @@ TEST(GirderLoads, BoxBargeInStillWaterAsTheBeamCalculation) {
   EXPECT_LT(std::abs(r.endMoment), 1e-6 * peakM);
 }
 
+// The lightship as a weight curve heavier at the ends (80 t/m at both ends, 20 t/m amidships,
+// linear between: two items of linear density), the cargo as before: symmetric, so no trim.
+TEST(GirderLoads, AWeightCurveAsTheBeamCalculation) {
+  const Mesh box = makeBox(L, B, T, D, 4000);
+  const double cargo = 5.25e6;
+  const std::vector<MassItem> items = {{"aft", 2.5e6, -50.0, 0.0, 0.0, 2.0, -0.6},
+                                       {"fore", 2.5e6, 0.0, 50.0, 0.0, 2.0, 0.6},
+                                       {"cargo", cargo, -20.0, 20.0, 0.0, 3.0, 0.0}};
+  EXPECT_NEAR(items[0].centreX(), -25.0 - 0.6 * 50.0 / 6.0, 1e-12);
+  std::vector<double> stations = {-45.0, -30.0, -10.0, 0.0, 15.0, 35.0};
+  const GirderLoads r = quasiStaticGirderLoads(box, items, stations, zna, StaticWave{100.0, 0.0});
+  EXPECT_NEAR(r.position.trim, 0.0, 1e-9);
+  const double b = rho * g * B * T;
+  auto w = [&](double x) {
+    return g * (20000.0 + 60000.0 * std::abs(x) / 50.0 + (std::abs(x) < 20.0 ? cargo / 40.0 : 0.0));
+  };
+  const double transom = rho * g * B * T * T / 2.0;
+  double worstM = 0.0, peakM = 0.0, worstV = 0.0, peakV = 0.0;
+  for (const StationLoad& s : r.stations) {
+    double V = 0.0, M = 0.0;
+    const int n = 200000;
+    const double dx = (s.x + 50.0) / n;
+    for (int i = 0; i < n; ++i) {
+      const double xi = -50.0 + (i + 0.5) * dx;
+      V += (w(xi) - b) * dx;
+      M += (w(xi) - b) * (s.x - xi) * dx;
+    }
+    M += transom * (zna + 2.0 * T / 3.0);
+    worstV = std::max(worstV, std::abs(s.shear - V));
+    worstM = std::max(worstM, std::abs(s.moment - M));
+    peakV = std::max(peakV, std::abs(V));
+    peakM = std::max(peakM, std::abs(M));
+  }
+  std::printf("weight curve: worst shear error %.3g of %.0f kN, moment %.3g of %.0f kN m\n",
+              worstV / 1e3, peakV / 1e3, worstM / 1e3, peakM / 1e3);
+  EXPECT_LT(worstV, 0.005 * peakV);
+  EXPECT_LT(worstM, 0.005 * peakM);
+  EXPECT_LT(std::abs(r.endMoment), 1e-6 * peakM);
+}
+
 TEST(GirderLoads, BoxBargeOnACosineWaveOfItsLength) {
   const Mesh box = makeBox(L, B, T, D, 6000);
   const double mass = rho * L * B * T;

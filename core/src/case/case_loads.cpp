@@ -1,4 +1,7 @@
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "case_sections.h"
 
@@ -9,7 +12,7 @@ void parseLoads(const YamlReader& root, Case& c) {
     return;
   const YamlReader r = root["loads"];
   r.requireMap();
-  r.allowKeys({"stations", "neutral_axis", "mass_items"});
+  r.allowKeys({"stations", "neutral_axis", "mass_items", "weight_curve"});
   LoadsSpec& s = c.loads;
   s.enabled = true;
   s.key = r.path();
@@ -21,6 +24,49 @@ void parseLoads(const YamlReader& root, Case& c) {
     s.stations.push_back(st.at(i).quantity(Quantity::kLength));
   if (r.has("neutral_axis"))
     s.neutralAxis = r["neutral_axis"].quantity(Quantity::kLength);
+  if (!r.has("mass_items") && !r.has("weight_curve"))
+    throw r.error("give the mass distribution: 'mass_items', 'weight_curve' or both");
+  s.itemsLine = r.line();
+  if (r.has("weight_curve")) {
+    // {points: [[x, kg per metre], ...], y, z}: linear between the points, one item a segment.
+    const YamlReader wc = r["weight_curve"];
+    wc.requireMap();
+    wc.allowKeys({"points", "y", "z"});
+    const YamlReader pts = wc["points"];
+    if (!pts.isSequence() || pts.size() < 2)
+      throw pts.error("at least two points [x, kg per metre], in order along the ship");
+    std::vector<std::pair<double, double>> p;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const YamlReader pt = pts.at(i);
+      if (!pt.isSequence() || pt.size() != 2)
+        throw pt.error("a point is [x, kg per metre]");
+      const double x = pt.at(0).quantity(Quantity::kLength);
+      const double w = pt.at(1).nonNegative(Quantity::kDimensionless);
+      if (!p.empty() && !(x > p.back().first))
+        throw pt.at(0).error("the points must go forward along the ship");
+      p.emplace_back(x, w);
+    }
+    const double y = wc.quantityOr("y", Quantity::kLength, 0.0);
+    std::optional<double> z;
+    if (wc.has("z"))
+      z = wc["z"].quantity(Quantity::kLength);
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+      const double len = p[i + 1].first - p[i].first, sum = p[i].second + p[i + 1].second;
+      if (!(sum > 0.0))
+        continue;
+      MassItemSpec m;
+      m.name = "weight curve " + std::to_string(i);
+      m.mass = 0.5 * sum * len;
+      m.xAft = p[i].first;
+      m.xFore = p[i + 1].first;
+      m.y = y;
+      m.z = z;
+      m.slope = (p[i + 1].second - p[i].second) / sum;
+      s.items.push_back(m);
+    }
+  }
+  if (!r.has("mass_items"))
+    return;
   const YamlReader items = r["mass_items"];
   if (!items.isSequence() || items.size() == 0)
     throw items.error("a list of mass items: {name, mass, x: [aft, fore], y, z}");

@@ -18,6 +18,28 @@ double productMean(const double* u, const double* v) {
 
 }  // namespace
 
+void MassItem::aftOf(double x, double& massAft, double& momentAft) const {
+  massAft = momentAft = 0.0;
+  if (x <= xAft)
+    return;
+  const double len = xFore - xAft;
+  if (!(len > 0.0)) {
+    massAft = mass;
+    momentAft = mass * xAft;
+    return;
+  }
+  const double a = xAft, u = std::min(x, xFore), c = 0.5 * (xAft + xFore);
+  // w(xi) = (mass / len) (1 + k (xi - c)), k = 2 slope / len.
+  const double k = 2.0 * slope / len, w0 = mass / len;
+  massAft = w0 * ((u - a) + 0.5 * k * ((u - c) * (u - c) - (a - c) * (a - c)));
+  const double m2 = (u * u - a * a) / 2.0, m3 = (u * u * u - a * a * a) / 3.0;
+  momentAft = w0 * (m2 + k * (m3 - c * m2));
+}
+
+double MassItem::centreX() const {
+  return 0.5 * (xAft + xFore) + slope * (xFore - xAft) / 6.0;
+}
+
 GirderLoads quasiStaticGirderLoads(const Mesh& hull, const std::vector<MassItem>& items,
                                    const std::vector<double>& stations, double neutralAxisZ,
                                    const StaticWave& wave, const FloatOptions& options) {
@@ -30,8 +52,10 @@ GirderLoads quasiStaticGirderLoads(const Mesh& hull, const std::vector<MassItem>
       throw InputError("mass item '" + m.name + "': the mass must be a finite value >= 0");
     if (!(m.xFore >= m.xAft) || !std::isfinite(m.xAft) || !std::isfinite(m.xFore))
       throw InputError("mass item '" + m.name + "': give its span as [aft, fore]");
+    if (!(std::abs(m.slope) <= 1.0))
+      throw InputError("mass item '" + m.name + "': its density must not be negative anywhere");
     out.mass += m.mass;
-    first += m.mass * Vec3(0.5 * (m.xAft + m.xFore), m.y, m.z);
+    first += m.mass * Vec3(m.centreX(), m.y, m.z);
   }
   if (!(out.mass > 0.0))
     throw InputError("the mass items weigh nothing");
@@ -84,18 +108,13 @@ GirderLoads quasiStaticGirderLoads(const Mesh& hull, const std::vector<MassItem>
         triangle(a, vs[static_cast<std::size_t>(f.v[2])], vs[static_cast<std::size_t>(f.v[3])]);
     }
     for (const MassItem& m : items) {
-      double share = 0.0, x = m.xAft;
-      if (m.xFore > m.xAft) {
-        share = std::clamp((xs - m.xAft) / (m.xFore - m.xAft), 0.0, 1.0);
-        x = m.xAft + 0.5 * share * (m.xFore - m.xAft);
-      } else {
-        share = xs > m.xAft ? 1.0 : 0.0;
-      }
-      if (share <= 0.0)
+      double aft = 0.0, firstAft = 0.0;
+      m.aftOf(xs, aft, firstAft);
+      if (aft <= 0.0)
         continue;
-      const Vec3 w = share * m.mass * gB;
+      const Vec3 w = aft * gB;
       force += w;
-      moment += (Vec3(x, m.y, m.z) - rs).cross(w);
+      moment += (Vec3(firstAft / aft, m.y, m.z) - rs).cross(w);
     }
   };
   const BoundingBox box = hull.bounds();

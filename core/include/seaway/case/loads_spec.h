@@ -1,7 +1,8 @@
 #pragma once
 // The `loads` section of a case (doc/case-file.md, doc/loads.md): the stations where the
 // hull-girder loads are wanted, the height of the neutral axis, and the ship's mass
-// distribution as mass items (each spread evenly over a span along the ship). Parsed by
+// distribution as mass items (each spread evenly over a span along the ship) and a weight
+// curve (mass per metre at points along the ship, linear between them). Parsed by
 // core/src/case/case_loads.cpp; used by `seaway loads`.
 
 #include <optional>
@@ -16,6 +17,7 @@ struct MassItemSpec {
   double xAft = 0.0, xFore = 0.0;  // m in B (equal: a point mass)
   double y = 0.0;                  // m in B
   std::optional<double> z;         // m in B; default the ship's centre of gravity
+  double slope = 0.0;              // linear density along the span (geometry::MassItem)
 };
 
 struct LoadsSpec {

@@ -23,13 +23,19 @@
 
 namespace seaway::geometry {
 
-// A mass spread evenly over [xAft, xFore] along the ship (a point mass where they are equal),
-// with its centre at (y, z) across.
+// A mass spread over [xAft, xFore] along the ship (a point mass where they are equal), with
+// its centre at (y, z) across. Its density per metre is linear along the span,
+// (mass / span) (1 + slope (2 (x - x_mid) / span)), slope in [-1, 1]: 0 spreads it evenly, 1
+// is a triangle rising to the fore end (a segment of a weight curve).
 struct MassItem {
   std::string name;
   double mass = 0.0;  // kg
   double xAft = 0.0, xFore = 0.0;
   double y = 0.0, z = 0.0;
+  double slope = 0.0;
+  // Mass and first moment along x of the part aft of x (kg, kg m).
+  void aftOf(double x, double& massAft, double& momentAft) const;
+  double centreX() const;
 };
 
 struct StationLoad {
