@@ -49,17 +49,10 @@ int runLoads(Args& args) {
                      "loads");
   const geometry::Mesh hull = dynamics::caseHull(c);
   const geometry::BoundingBox box = hull.bounds();
-  const double zBase = box.min.z();
   // The ship's mass and centre of gravity as the model builder takes them.
-  geometry::HydrostaticsOptions ho;
-  ho.rho = c.hydro.rho;
-  ho.g = c.hydro.g;
-  const double draft = c.ship.draft.value_or(-zBase);
-  const geometry::Hydrostatics hs = geometry::hydrostatics(hull, {draft, 0.0, 0.0}, ho);
-  const double shipMass = c.ship.mass.value_or(c.hydro.rho * hs.volume);
-  const Vec3 cog = c.ship.cog
-                       ? *c.ship.cog
-                       : Vec3(c.ship.lcg.value_or(hs.lcb), 0.0, zBase + c.ship.kg.value_or(0.0));
+  const dynamics::CaseMass ship = dynamics::caseMass(c, hull);
+  const double shipMass = ship.mass;
+  const Vec3 cog = ship.cog;
   std::vector<geometry::MassItem> items;
   double total = 0.0, moment = 0.0;
   for (const MassItemSpec& m : spec.items) {

@@ -37,6 +37,14 @@ fs::path writeCase() {
   return dir;
 }
 
+// ffprobe's "width,height,frames" of the first video stream, counted by decoding it.
+RunResult probeVideo(const fs::path& mp4) {
+  return runCommand(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height -of csv=p=0 " +
+      mp4.string());
+}
+
 TEST(CliRenderCase, PictureOfASimulatedStateOnEachBackend) {
   const fs::path dir = writeCase();
   for (const char* backend : {"egl", "osmesa"}) {
@@ -72,10 +80,7 @@ TEST(CliRenderCase, VideoOfATimeWindowHasTheExpectedFrames) {
       std::string("env -u DISPLAY ") + SEAWAY_CLI + " render " + (dir / "case.yaml").string() +
       " --from 5 --to 9 --fps 10 --width 320" + " --height 240 --mp4 " + mp4.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  const RunResult probe = runCommand(
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=nb_read_frames,width,height -of csv=p=0 " +
-      mp4.string());
+  const RunResult probe = probeVideo(mp4);
   ASSERT_EQ(probe.status, 0) << probe.output;
   EXPECT_NE(probe.output.find("320,240,40"), std::string::npos) << probe.output;
 }
@@ -113,10 +118,7 @@ TEST(CliRenderCase, VideoOfTheGreenWaterSample) {
       "--height 240 --mp4 " +
       mp4.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  const RunResult probe = runCommand(
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=nb_read_frames,width,height -of csv=p=0 " +
-      mp4.string());
+  const RunResult probe = probeVideo(mp4);
   ASSERT_EQ(probe.status, 0) << probe.output;
   EXPECT_NE(probe.output.find("320,240,40"), std::string::npos) << probe.output;
 }

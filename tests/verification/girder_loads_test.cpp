@@ -24,6 +24,24 @@ namespace {
 constexpr double rho = 1025.0, g = 9.81;
 constexpr double L = 100.0, B = 20.0, T = 5.0, D = 12.0, zna = 1.0;  // neutral axis: D/2 - T
 
+// The beam calculation of the barge upright at draft T with weight w(x) and buoyancy b per
+// metre: V = int_aft^x (w - b), M = int_aft^x (w - b)(x - xi) d xi, by the midpoint rule in
+// 200,000 steps, plus the transom's pressure moment: its axial force rho g B T^2 / 2 acts 2T/3
+// below the waterline, below the neutral axis: it hogs.
+template <class Weight>
+void beamCalculation(double x, const Weight& w, double b, double& V, double& M) {
+  V = M = 0.0;
+  const int n = 200000;
+  const double dx = (x + 50.0) / n;
+  for (int i = 0; i < n; ++i) {
+    const double xi = -50.0 + (i + 0.5) * dx;
+    const double q = w(xi) - b;
+    V += q * dx;
+    M += q * (x - xi) * dx;
+  }
+  M += rho * g * B * T * T / 2.0 * (zna + 2.0 * T / 3.0);
+}
+
 TEST(GirderLoads, BoxBargeInStillWaterAsTheBeamCalculation) {
   const Mesh box = makeBox(L, B, T, D, 4000);
   // Lightship 5,000 t evenly, cargo 5,250 t over [-20, 20]: 10,250 t, the displacement at 5 m.
@@ -39,21 +57,10 @@ TEST(GirderLoads, BoxBargeInStillWaterAsTheBeamCalculation) {
   // The hand calculation.
   const double b = rho * g * B * T;  // buoyancy per metre
   auto w = [&](double x) { return g * (light / L + (std::abs(x) < 20.0 ? cargo / 40.0 : 0.0)); };
-  const double transom = rho * g * B * T * T / 2.0;  // axial force, 2T/3 below the waterline
   double worstV = 0.0, worstM = 0.0, peakV = 0.0, peakM = 0.0;
   for (const StationLoad& s : r.stations) {
-    // Exact integration of the piecewise-constant load in fine steps.
     double V = 0.0, M = 0.0;
-    const int n = 200000;
-    const double dx = (s.x + 50.0) / n;
-    for (int i = 0; i < n; ++i) {
-      const double xi = -50.0 + (i + 0.5) * dx;
-      const double q = w(xi) - b;
-      V += q * dx;
-      M += q * (s.x - xi) * dx;
-    }
-    // The transom pressure pushes forward below the neutral axis: it hogs.
-    M += transom * (zna + 2.0 * T / 3.0);
+    beamCalculation(s.x, w, b, V, M);
     std::printf("x %6.1f  shear %10.1f kN (hand %10.1f)  moment %12.1f kN m (hand %12.1f)\n", s.x,
                 s.shear / 1e3, V / 1e3, s.moment / 1e3, M / 1e3);
     worstV = std::max(worstV, std::abs(s.shear - V));
@@ -84,18 +91,10 @@ TEST(GirderLoads, AWeightCurveAsTheBeamCalculation) {
   auto w = [&](double x) {
     return g * (20000.0 + 60000.0 * std::abs(x) / 50.0 + (std::abs(x) < 20.0 ? cargo / 40.0 : 0.0));
   };
-  const double transom = rho * g * B * T * T / 2.0;
   double worstM = 0.0, peakM = 0.0, worstV = 0.0, peakV = 0.0;
   for (const StationLoad& s : r.stations) {
     double V = 0.0, M = 0.0;
-    const int n = 200000;
-    const double dx = (s.x + 50.0) / n;
-    for (int i = 0; i < n; ++i) {
-      const double xi = -50.0 + (i + 0.5) * dx;
-      V += (w(xi) - b) * dx;
-      M += (w(xi) - b) * (s.x - xi) * dx;
-    }
-    M += transom * (zna + 2.0 * T / 3.0);
+    beamCalculation(s.x, w, b, V, M);
     worstV = std::max(worstV, std::abs(s.shear - V));
     worstM = std::max(worstM, std::abs(s.moment - M));
     peakV = std::max(peakV, std::abs(V));

@@ -69,6 +69,36 @@ geometry::Mesh caseHull(const Case& c) {
   return loadCaseHull(c);
 }
 
+CaseMass caseMass(const Case& c, const geometry::Mesh& hull) {
+  const geometry::BoundingBox box = hull.bounds();
+  const double zBase = box.min.z();
+  const double designDraft = -zBase;
+  CaseMass out;
+  out.draft = c.ship.draft.value_or(designDraft);
+  const double draft = out.draft;
+  // Buoyancy at the given draft, upright: volume and centre of buoyancy.
+  hydro::NonlinearPressureForce pressure(hull, c.hydro.rho, c.hydro.g);
+  const Vec6 tau0 = pressure.force(0.0, Vec3(0, 0, designDraft - draft), Mat3::Identity(), nullptr);
+  out.volume = tau0[kHeave] / (c.hydro.rho * c.hydro.g);
+  if (!(out.volume > 0.0)) {
+    throw InputError("the hull is not immersed at draft " + std::to_string(draft) + " m", c.path, 0,
+                     "ship.draft");
+  }
+  out.centreOfBuoyancy = Vec3(-tau0[kPitch] / tau0[kHeave], tau0[kRoll] / tau0[kHeave], 0.0);
+  // A draft at or above the hull's top puts it wholly under water: it floats nowhere.
+  if (draft >= box.max.z() - zBase) {
+    throw InputError("a draft of " + std::to_string(draft) + " m puts the whole hull (" +
+                         std::to_string(box.max.z() - zBase) + " m deep) under water",
+                     c.path, 0, "ship.draft");
+  }
+  out.mass = c.ship.mass.value_or(c.hydro.rho * out.volume);
+  if (c.ship.cog)
+    out.cog = *c.ship.cog;
+  else
+    out.cog = Vec3(c.ship.lcg.value_or(out.centreOfBuoyancy.x()), 0.0, zBase + *c.ship.kg);
+  return out;
+}
+
 Vec6 calmWaterForce(const geometry::Mesh& hull, double rho, double g, double mass, const Vec3& cog,
                     const Vec6& pose) {
   hydro::NonlinearPressureForce pressure(hull, rho, g);
@@ -95,35 +125,17 @@ BuiltModel buildModel(const Case& c) {
   m.hull = loadCaseHull(c);
   const geometry::BoundingBox box = m.hull.bounds();
   const double zBase = box.min.z();
-  const double designDraft = -zBase;
-  const double draft = c.ship.draft.value_or(designDraft);
   const double rhoG = m.rho * m.g;
-
-  // Buoyancy at the given draft, upright: volume and centre of buoyancy.
-  const Vec3 start(designDraft - draft, 0.0, 0.0);
-  hydro::NonlinearPressureForce pressure(m.hull, m.rho, m.g);
-  const Vec6 tau0 = pressure.force(0.0, Vec3(0, 0, start[0]), Mat3::Identity(), nullptr);
-  const double volume = tau0[kHeave] / rhoG;
-  if (!(volume > 0.0)) {
-    throw InputError("the hull is not immersed at draft " + std::to_string(draft) + " m", c.path, 0,
-                     "ship.draft");
-  }
-  const Vec3 cob(-tau0[kPitch] / tau0[kHeave], tau0[kRoll] / tau0[kHeave], 0.0);
-  // A draft at or above the hull's top puts it wholly under water: it floats nowhere.
-  if (draft >= box.max.z() - zBase) {
-    throw InputError("a draft of " + std::to_string(draft) + " m puts the whole hull (" +
-                         std::to_string(box.max.z() - zBase) + " m deep) under water",
-                     c.path, 0, "ship.draft");
-  }
-
   // Mass properties: mass defaults to the displacement, LCG to the LCB (no trim).
+  const CaseMass mass = caseMass(c, m.hull);
+  const double draft = mass.draft;
+  const Vec3 cob = mass.centreOfBuoyancy;
+  // The equilibrium's search starts from the case's draft, upright.
+  const Vec3 start(-zBase - draft, 0.0, 0.0);
+  hydro::NonlinearPressureForce pressure(m.hull, m.rho, m.g);
   RigidBody& body = m.body;
-  body.mass = c.ship.mass.value_or(m.rho * volume);
-  if (c.ship.cog) {
-    body.cog = *c.ship.cog;
-  } else {
-    body.cog = Vec3(c.ship.lcg.value_or(cob.x()), 0.0, zBase + *c.ship.kg);
-  }
+  body.mass = mass.mass;
+  body.cog = mass.cog;
   const Vec3 k = c.ship.gyradius;
   body.inertiaCog = body.mass * Vec3(k.x() * k.x(), k.y() * k.y(), k.z() * k.z()).asDiagonal();
 

@@ -242,11 +242,7 @@ void GreenWaterForce::exchange(const dynamics::StageContext& ctx, double dt, dou
   const Vec3 w = s.nu.tail<3>();
   const double ramp = s.model ? s.model->rampFactor(s.t) : 1.0;
   std::fill(m_outRequest.begin(), m_outRequest.end(), 0.0);
-  struct Flow {
-    double volume;  // + in, - out
-    Eigen::Vector2d u;
-  };
-  static thread_local std::vector<Flow> flows;
+  std::vector<Flow>& flows = m_flows;
   flows.assign(m_edges.size(), {0.0, Eigen::Vector2d::Zero()});
   for (std::size_t e = 0; e < m_edges.size(); ++e) {
     const Edge& ed = m_edges[e];

@@ -150,21 +150,47 @@ double ShallowWater::maxStableStep(double gn, double cfl) const {
   return rate > 0.0 ? cfl / rate : std::numeric_limits<double>::infinity();
 }
 
-// Fluxes of one direction into the residuals. Along x the normal discharge is hu; along y hv.
-void ShallowWater::sweep(bool alongX, const std::vector<double>& h, const std::vector<double>& hu,
-                         const std::vector<double>& hv, double gn) {
+// Fluxes of one direction into the residuals (the velocities m_u, m_v of the residual's state).
+// Along x the normal discharge is hu; along y hv.
+void ShallowWater::sweep(bool alongX, const std::vector<double>& h, double gn) {
   const ShallowWaterGrid& gr = m_grid;
   const int lines = alongX ? gr.ny : gr.nx;
   const int n = alongX ? gr.nx : gr.ny;
   const double d = alongX ? gr.dx : gr.dy;
-  (void)hu;
-  (void)hv;
   const std::vector<double>& vn = alongX ? m_u : m_v;  // velocities of this residual
   const std::vector<double>& vt = alongX ? m_v : m_u;
   std::vector<double>& rn = alongX ? m_rhu : m_rhv;
   std::vector<double>& rt = alongX ? m_rhv : m_rhu;
   auto cellOf = [&](int line, int s) { return alongX ? gr.index(s, line) : gr.index(line, s); };
   auto wallAt = [&](int line, int s) { return alongX ? wallX(s, line) : wallY(line, s); };
+  auto add = [&](int k, double sign, const Flux& f, double pressure) {
+    const auto kk = static_cast<std::size_t>(k);
+    m_rh[kk] += sign * f.h / d;
+    rn[kk] += sign * (f.n + pressure) / d;
+    rt[kk] += sign * f.t / d;
+  };
+  // The fluxes through one face into the cells below (kl) and above (kr) it, -1 where the
+  // face is the grid's edge or a closed cell's: the reflected state stands in for it.
+  auto face = [&](FaceState L, FaceState R, bool wall, int kl, int kr) {
+    if (wall && kl >= 0 && kr >= 0) {
+      // A wall between two open cells: each side sees its own mirror.
+      add(kl, -1.0, hll(L.h, L.un, L.ut, L.h, -L.un, L.ut, gn), 0.0);
+      add(kr, 1.0, hll(R.h, -R.un, R.ut, R.h, R.un, R.ut, gn), 0.0);
+      return;
+    }
+    if (kr < 0)
+      R = {L.h, -L.un, L.ut, L.bed};
+    else if (kl < 0)
+      L = {R.h, -R.un, R.ut, R.bed};
+    const double b = std::max(L.bed, R.bed);
+    const double hl = std::max(0.0, L.h + L.bed - b);
+    const double hr = std::max(0.0, R.h + R.bed - b);
+    const Flux f = hll(hl, L.un, L.ut, hr, R.un, R.ut, gn);
+    if (kl >= 0)
+      add(kl, -1.0, f, 0.5 * gn * (L.h * L.h - hl * hl));
+    if (kr >= 0)
+      add(kr, 1.0, f, 0.5 * gn * (R.h * R.h - hr * hr));
+  };
 
   for (int line = 0; line < lines; ++line) {
     FaceState east{};  // the east (upper) face state of the previous cell
@@ -207,54 +233,8 @@ void ShallowWater::sweep(bool alongX, const std::vector<double>& h, const std::v
       // The face below cell s, between the previous cell's east state and this west state.
       // Between two dry states nothing flows and no pressure acts: skipped (exactly).
       const bool bothDry = (!prevOpen || east.h <= kDryDepth) && (!here || west.h <= kDryDepth);
-      if (bothDry) {
-        east = eastNext;
-        prevOpen = here;
-        continue;
-      }
-      if (prevOpen || here) {
-        FaceState L = east, R = west;
-        if (wall) {
-          if (!here && !prevOpen)
-            continue;
-          if (prevOpen && !here)
-            R = {L.h, -L.un, L.ut, L.bed};
-          else if (here && !prevOpen)
-            L = {R.h, -R.un, R.ut, R.bed};
-          else {
-            // A wall between two open cells: each side sees its own mirror.
-            const Flux fl = hll(L.h, L.un, L.ut, L.h, -L.un, L.ut, gn);
-            const Flux fr = hll(R.h, -R.un, R.ut, R.h, R.un, R.ut, gn);
-            const auto kl = static_cast<std::size_t>(cellOf(line, s - 1));
-            const auto kr = static_cast<std::size_t>(k);
-            m_rh[kl] -= fl.h / d;
-            rn[kl] -= fl.n / d;
-            rt[kl] -= fl.t / d;
-            m_rh[kr] += fr.h / d;
-            rn[kr] += fr.n / d;
-            rt[kr] += fr.t / d;
-            east = eastNext;
-            prevOpen = here;
-            continue;
-          }
-        }
-        const double b = std::max(L.bed, R.bed);
-        const double hl = std::max(0.0, L.h + L.bed - b);
-        const double hr = std::max(0.0, R.h + R.bed - b);
-        const Flux f = hll(hl, L.un, L.ut, hr, R.un, R.ut, gn);
-        if (prevOpen) {
-          const auto kl = static_cast<std::size_t>(cellOf(line, s - 1));
-          m_rh[kl] -= f.h / d;
-          rn[kl] -= (f.n + 0.5 * gn * (L.h * L.h - hl * hl)) / d;
-          rt[kl] -= f.t / d;
-        }
-        if (here) {
-          const auto kr = static_cast<std::size_t>(k);
-          m_rh[kr] += f.h / d;
-          rn[kr] += (f.n + 0.5 * gn * (R.h * R.h - hr * hr)) / d;
-          rt[kr] += f.t / d;
-        }
-      }
+      if (!bothDry)
+        face(east, west, wall, prevOpen ? cellOf(line, s - 1) : -1, here ? k : -1);
       east = eastNext;
       prevOpen = here;
     }
@@ -271,9 +251,9 @@ void ShallowWater::residual(const std::vector<double>& h, const std::vector<doub
   std::fill(m_rh.begin(), m_rh.end(), 0.0);
   std::fill(m_rhu.begin(), m_rhu.end(), 0.0);
   std::fill(m_rhv.begin(), m_rhv.end(), 0.0);
-  sweep(true, h, hu, hv, f.gn);
+  sweep(true, h, f.gn);
   if (m_grid.ny > 1)
-    sweep(false, h, hu, hv, f.gn);
+    sweep(false, h, f.gn);
   const bool pointwise = f.gradient.squaredNorm() > 0.0 || f.omegaNormal != 0.0;
   if (!pointwise)
     return;

@@ -61,6 +61,19 @@ BuiltModel buildModel(const Case& c);
 // case's panel count); InputError naming the case file and the hull's key.
 geometry::Mesh caseHull(const Case& c);
 
+// The case's ship mass and centre of gravity as the model is built with them: the hull upright
+// at the case's draft (the design draft by default) gives the displaced volume and the centre
+// of buoyancy; the mass defaults to the displacement, the LCG to the LCB (no trim). InputError
+// (ship.draft) for a draft that immerses nothing or all of the hull.
+struct CaseMass {
+  double mass = 0.0;  // kg
+  Vec3 cog = Vec3::Zero();
+  double draft = 0.0;   // m from the baseline
+  double volume = 0.0;  // m3 at that draft, upright
+  Vec3 centreOfBuoyancy = Vec3::Zero();
+};
+CaseMass caseMass(const Case& c, const geometry::Mesh& hull);
+
 // The case's Ikeda estimate at roll amplitude phi_a (rad) and frequency omega (rad/s), by its
 // method; the wave component is the radiation model's B44(omega) when it has one (reported,
 // not counted again: see IkedaSetup). Throws InputError when the case has no Ikeda estimate.

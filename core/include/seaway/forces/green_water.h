@@ -115,6 +115,11 @@ class GreenWaterForce : public dynamics::ForceModel {
   Vec3 m_relMoment = Vec3::Zero();
   std::vector<double> m_hu0, m_hv0;
   std::vector<double> m_outRequest;
+  struct Flow {
+    double volume = 0.0;                          // m3 over a step: + in, - out
+    Eigen::Vector2d u = Eigen::Vector2d::Zero();  // velocity it carries, relative to the deck
+  };
+  std::vector<Flow> m_flows;  // per edge face
   Vec6 m_nuPrev = Vec6::Zero();
   bool m_havePrev = false;
   double m_in = 0.0, m_out = 0.0;

@@ -96,8 +96,7 @@ class ShallowWater {
   void residual(const std::vector<double>& h, const std::vector<double>& hu,
                 const std::vector<double>& hv, const ShallowWaterForcing& f);
   void updateClosedFaces();
-  void sweep(bool alongX, const std::vector<double>& h, const std::vector<double>& hu,
-             const std::vector<double>& hv, double gn);
+  void sweep(bool alongX, const std::vector<double>& h, double gn);
 
   ShallowWaterGrid m_grid;
   std::vector<std::uint8_t> m_open;
