@@ -1007,8 +1007,8 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <translation>hydrodynamics.%1 ist keine Diagonale: nicht skaliert</translation>
     </message>
     <message>
-        <source>appendages and devices removed</source>
-        <translation>Anhänge und Einrichtungen entfernt</translation>
+        <source>appendages, devices and their control removed</source>
+        <translation>Anhänge, Einrichtungen und ihre Regelung entfernt</translation>
     </message>
     <message>
         <source>appendages and devices rescaled</source>
@@ -1389,6 +1389,10 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     <message>
         <source>the integration diverged (%1)</source>
         <translation>die Integration divergierte (%1)</translation>
+    </message>
+    <message>
+        <source>a model stopped the run (%1)</source>
+        <translation>ein Modell hat den Lauf beendet (%1)</translation>
     </message>
 </context>
 <context>

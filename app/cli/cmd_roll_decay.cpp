@@ -56,7 +56,9 @@ int simulate(Args& args) {
             << s.simulatedTime << " s simulated (" << s.message << "); natural roll "
             << "period " << run.built().naturalPeriods[1] << " s; record: " << file.string()
             << "\n";
-  return s.reason == dynamics::StopReason::kDiverged ? 1 : 0;
+  return s.reason == dynamics::StopReason::kDiverged || s.reason == dynamics::StopReason::kFailed
+             ? 1
+             : 0;
 }
 
 int rollDecay(Args& args) {

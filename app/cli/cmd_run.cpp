@@ -90,7 +90,9 @@ int runCase(Args& args) {
             << "x real time); max |roll| " << s.stats.at("roll_deg").maxAbs << " deg\n"
             << "  " << (dir / "timeseries.csv").string() << "\n  "
             << (dir / "summary.json").string() << "\n";
-  return s.reason == dynamics::StopReason::kDiverged ? 1 : 0;
+  return s.reason == dynamics::StopReason::kDiverged || s.reason == dynamics::StopReason::kFailed
+             ? 1
+             : 0;
 }
 
 }  // namespace

@@ -893,11 +893,11 @@ bool MainWindow::applyImportedHull(const QString& hullYaml, const QString& draft
       }
     }
     if (change == HullChange::kRemove) {
+      // Without appendages and devices the control laws have nothing to act on.
       root.remove("appendages");
       root.remove("devices");
-      if (root["control"].IsMap() && root["control"]["roll_stabiliser"].IsMap())
-        root["control"]["roll_stabiliser"]["mode"] = "no_fins";
-      done << tr("appendages and devices removed");
+      root.remove("control");
+      done << tr("appendages, devices and their control removed");
     } else if (change == HullChange::kRescale) {
       for (const char* list : {"appendages", "devices"}) {
         YAML::Node items = root[list];
@@ -984,6 +984,23 @@ QString MainWindow::baselineText(const QString& caseText) {
   YAML::Node control = root["control"];
   if (control.IsMap() && control["roll_stabiliser"].IsMap())
     control["roll_stabiliser"]["mode"] = "no_fins";
+  if (control.IsSequence()) {
+    // The list form: the course autopilot stays, every other law (a stabiliser) goes, and so
+    // do the fins, as the shorthand's no_fins does.
+    YAML::Node kept(YAML::NodeType::Sequence);
+    for (const YAML::Node& law : control)
+      if (law.IsMap() && law["type"].IsScalar() && law["type"].Scalar() == "autopilot")
+        kept.push_back(law);
+    root["control"] = kept;
+    YAML::Node surfaces = root["appendages"];
+    if (surfaces.IsSequence()) {
+      YAML::Node others(YAML::NodeType::Sequence);
+      for (const YAML::Node& s : surfaces)
+        if (!(s.IsMap() && s["role"].IsScalar() && s["role"].Scalar() == "fin"))
+          others.push_back(s);
+      root["appendages"] = others;
+    }
+  }
   root.remove("devices");
   return emitYaml(root);
 }

@@ -114,6 +114,9 @@ QString stopText(const dynamics::RunSummary& s) {
     case dynamics::StopReason::kDiverged:
       return RunController::tr("the integration diverged (%1)")
           .arg(QString::fromStdString(s.message));
+    case dynamics::StopReason::kFailed:
+      return RunController::tr("a model stopped the run (%1)")
+          .arg(QString::fromStdString(s.message));
   }
   return QString::fromStdString(s.message);
 }

@@ -2,7 +2,9 @@
 // evaluate() of the U-tube tank (passive, and active with its pump state) and of the moving
 // mass (passive and active) on a rolling, pitching, heaving ship, into the 7x7 augmented
 // system of a ship with one device DOF. The S175 tank of resources/cases/s175_*_tank.yaml
-// (0.71 % of the displacement, 25 s) and the 1 % moving mass of the beam-sea cases.
+// (0.71 % of the displacement, 25 s) and the 1 % moving mass of the beam-sea cases. The
+// active devices evaluate their pump or drive lag on the command channel (no bus here: a
+// command of zero); the control laws that write the commands run in the control system.
 // Run: build/tests/devices_bench.
 
 #include <benchmark/benchmark.h>
@@ -82,8 +84,6 @@ void BM_UTubeTankPassive(benchmark::State& state) {
 void BM_UTubeTankActive(benchmark::State& state) {
   UTubePump pump;
   pump.active = true;
-  pump.angleGain = 1e4;
-  pump.rateGain = 4e4;
   pump.maxPressure = 2e4;
   UTubeTank tank("tank", s175Tank(), UTubeLosses{}, pump, seaway::kGravity, 0.0);
   evaluateStages(state, tank, 0.2);
@@ -98,11 +98,6 @@ MovingMassParams s175Mass(MovingMassParams::Mode mode) {
   p.stroke = 8.0;
   p.stiffness = p.mass * std::pow(2.0 * seaway::kPi / 25.0, 2);
   p.damping = 0.3 * p.mass * 2.0 * seaway::kPi / 25.0;
-  p.angleGain = 60.0;
-  p.rateGain = 200.0;
-  p.kp = 4e5;
-  p.ki = 2e4;
-  p.kd = 1e6;
   p.maxForce = 2e6;
   return p;
 }

@@ -33,4 +33,11 @@ class InputError : public Error {
   std::string m_detail;
 };
 
+// A model that cannot go on during a run (a controller's FMU reported an error, its process
+// died): the run stops there with the record so far, as a run result ("failed").
+class ModelFailure : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace seaway

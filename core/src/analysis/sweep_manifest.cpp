@@ -443,7 +443,8 @@ std::optional<CaseResult> readResult(const fs::path& dir, const std::string& has
     const std::string reason = r["stop_reason"].text();
     bool known = false;
     for (const auto s : {dynamics::StopReason::kCompleted, dynamics::StopReason::kCapsized,
-                         dynamics::StopReason::kDiverged, dynamics::StopReason::kCancelled}) {
+                         dynamics::StopReason::kDiverged, dynamics::StopReason::kCancelled,
+                         dynamics::StopReason::kFailed}) {
       if (reason == dynamics::stopReasonName(s)) {
         c.summary.reason = s;
         known = true;

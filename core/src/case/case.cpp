@@ -328,6 +328,7 @@ Case parseCase(const std::string& yamlText, const std::string& path,
   if (r.has("waves"))
     c.waves = casefile::parseWaves(r["waves"], c);
   casefile::parseAppendages(r, c);
+  casefile::parseControl(r, c);
   casefile::parseDevices(r, c);
   casefile::parseGreenWater(r, c);
   casefile::parseLoads(r, c);

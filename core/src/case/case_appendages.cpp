@@ -17,14 +17,15 @@ ServoSpec parseServo(const YamlReader& r, ServoSpec s) {
   return s;
 }
 
-// `lift: {model: low-aspect-ratio | table | vortex-lattice, ...}`.
+// `lift: {model: low-aspect-ratio | table | vortex-lattice | ideal-force, ...}`.
 void parseLift(const YamlReader& r, LiftingSurfaceSpec& s) {
   r.allowKeys({"model", "stall_angle", "cross_flow_drag", "zero_lift_drag", "section_efficiency",
                "table", "spanwise", "chordwise", "wake_rows", "reference_speed", "root"});
   if (r.has("model")) {
-    const int m = r["model"].choice({"low-aspect-ratio", "table", "vortex-lattice"});
-    s.model = m == 0 ? LiftModelKind::kLowAspectRatio
-                     : (m == 1 ? LiftModelKind::kTable : LiftModelKind::kVortexLattice);
+    const int m = r["model"].choice({"low-aspect-ratio", "table", "vortex-lattice", "ideal-force"});
+    const LiftModelKind kinds[] = {LiftModelKind::kLowAspectRatio, LiftModelKind::kTable,
+                                   LiftModelKind::kVortexLattice, LiftModelKind::kIdealForce};
+    s.model = kinds[m];
   }
   if (s.model == LiftModelKind::kVortexLattice) {
     if (r.has("spanwise"))
@@ -78,8 +79,10 @@ LiftingSurfaceSpec parseSurface(const YamlReader& r) {
                "mirrored", "aspect_ratio", "lift", "angle", "servo"});
   LiftingSurfaceSpec s;
   s.name = r["name"].text();
-  if (s.name.empty() || s.name.find_first_of(" ,\t") != std::string::npos)
-    throw r["name"].error("a name without spaces or commas is needed (it names output columns)");
+  if (s.name.empty() || s.name.find_first_of(" ,.\t") != std::string::npos)
+    throw r["name"].error(
+        "a name without spaces, commas or dots is needed (it names output columns and the "
+        "command channel <name>.angle)");
   const int role = r["role"].choice({"rudder", "fin", "keel"});
   s.role = role == 0 ? SurfaceRole::kRudder : (role == 1 ? SurfaceRole::kFin : SurfaceRole::kKeel);
   s.position = r["position"].vec3(Quantity::kLength);
@@ -99,6 +102,8 @@ LiftingSurfaceSpec parseSurface(const YamlReader& r) {
     s.aspectRatio = r["aspect_ratio"].positive(Quantity::kDimensionless);
   if (r.has("lift"))
     parseLift(r["lift"], s);
+  if (s.model == LiftModelKind::kIdealForce && s.role != SurfaceRole::kFin)
+    throw r["lift"]["model"].error("an ideal-force surface is a fin (role: fin)");
   if (r.has("servo")) {
     if (s.role == SurfaceRole::kKeel)
       throw r["servo"].error("a keel has no servo");
@@ -179,79 +184,6 @@ void parsePropulsion(const YamlReader& r, AppendagesSpec& a) {
   }
 }
 
-// network: {hidden: [6], learning_rate, angle_weight, angle_scale, rate_scale, gradient_clip,
-//           initial_scale, seed, learn, weights_in, weights_out}
-void parseNetwork(const YamlReader& r, const std::string& folder, NeuralControllerSpec& n) {
-  r.requireMap();
-  r.allowKeys({"hidden", "learning_rate", "angle_weight", "angle_scale", "rate_scale",
-               "gradient_clip", "initial_scale", "seed", "learn", "weights_in", "weights_out"});
-  if (auto h = r.optional("hidden")) {
-    if (!h->isSequence() || h->size() < 1 || h->size() > 4)
-      throw h->error("expected a list of 1 to 4 layer sizes");
-    n.hidden.clear();
-    for (std::size_t i = 0; i < h->size(); ++i)
-      n.hidden.push_back(h->at(i).integer(1, 256));
-  }
-  if (r.has("learning_rate"))
-    n.learningRate = r["learning_rate"].nonNegative(Quantity::kDimensionless);
-  if (r.has("angle_weight"))
-    n.angleWeight = r["angle_weight"].nonNegative(Quantity::kDimensionless);
-  if (r.has("angle_scale"))
-    n.angleScale = r["angle_scale"].positive(Quantity::kAngle);
-  if (r.has("rate_scale"))
-    n.rateScale = r["rate_scale"].positive(Quantity::kAngularRate);
-  if (r.has("gradient_clip"))
-    n.gradientClip = r["gradient_clip"].positive(Quantity::kDimensionless);
-  if (r.has("initial_scale"))
-    n.initialScale = r["initial_scale"].nonNegative(Quantity::kDimensionless);
-  if (r.has("seed"))
-    n.seed = static_cast<std::uint32_t>(r["seed"].integer(0, 2147483647));
-  if (r.has("learn"))
-    n.learn = r["learn"].boolean();
-  if (r.has("weights_in"))
-    n.weightsIn = resolvePath(folder, r["weights_in"].text());
-  if (r.has("weights_out"))
-    n.weightsOut = resolvePath(folder, r["weights_out"].text());
-}
-
-void parseControl(const YamlReader& r, AppendagesSpec& a, const std::string& folder) {
-  r.allowKeys({"autopilot", "roll_stabiliser"});
-  if (auto ap = r.optional("autopilot")) {
-    ap->allowKeys({"enabled", "heading", "kp", "ki", "kd", "integral_limit"});
-    AutopilotSpec& s = a.autopilot;
-    s.enabled = ap->has("enabled") ? (*ap)["enabled"].boolean() : true;
-    if (ap->has("heading"))
-      s.heading = (*ap)["heading"].quantity(Quantity::kAngle);
-    if (ap->has("kp"))
-      s.kp = (*ap)["kp"].nonNegative(Quantity::kDimensionless);
-    if (ap->has("ki"))
-      s.ki = (*ap)["ki"].nonNegative(Quantity::kDimensionless);
-    if (ap->has("kd"))
-      s.kd = (*ap)["kd"].nonNegative(Quantity::kTime);
-    if (ap->has("integral_limit"))
-      s.integralLimit = (*ap)["integral_limit"].nonNegative(Quantity::kAngle);
-  }
-  if (auto st = r.optional("roll_stabiliser")) {
-    st->allowKeys({"mode", "fin_gain", "force_gain", "rudder_gain", "network"});
-    StabiliserSpec& s = a.stabiliser;
-    if (st->has("mode")) {
-      const int m = (*st)["mode"].choice(
-          {"no_fins", "fixed_fins", "active_fins", "force_fins", "rudder", "learning"});
-      s.mode = static_cast<StabiliserMode>(m);
-    }
-    // The network settings are kept in any mode (used by mode: learning), so one case can
-    // switch modes with --set.
-    if (auto nw = st->optional("network"))
-      parseNetwork(*nw, folder, s.neural);
-    if (st->has("fin_gain"))
-      s.finGain = (*st)["fin_gain"].nonNegative(Quantity::kTime);
-    if (st->has("force_gain"))
-      s.forceGain = (*st)["force_gain"].nonNegative(Quantity::kDimensionless);
-    if (st->has("rudder_gain"))
-      s.rudderGain = (*st)["rudder_gain"].nonNegative(Quantity::kTime);
-  }
-}
-
 }  // namespace
 
 void parseAppendages(const YamlReader& root, Case& c) {
@@ -270,14 +202,6 @@ void parseAppendages(const YamlReader& root, Case& c) {
   }
   if (root.has("propulsion"))
     parsePropulsion(root["propulsion"], a);
-  if (root.has("control"))
-    parseControl(root["control"], a, c.folder);
-  // The rudder-roll-stabilisation and autopilot laws need a rudder to act on.
-  bool hasRudder = false;
-  for (const LiftingSurfaceSpec& s : a.surfaces)
-    hasRudder = hasRudder || s.role == SurfaceRole::kRudder;
-  if ((a.autopilot.enabled || a.stabiliser.mode == StabiliserMode::kRudder) && !hasRudder)
-    throw root["control"].error("the autopilot and rudder roll stabilisation need a rudder");
 }
 
 }  // namespace seaway::casefile

@@ -6,18 +6,28 @@
 namespace seaway::casefile {
 namespace {
 
-// Gains of a roll feedback: {angle_gain, rate_gain}, bare SI numbers.
-RollFeedbackSpec parseFeedback(const YamlReader& r) {
+// Gains of a roll feedback: {angle_gain, rate_gain}, bare SI numbers, as the weights of roll
+// and roll_rate.
+SignalGains parseFeedback(const YamlReader& r) {
   r.requireMap();
   r.allowKeys({"angle_gain", "rate_gain"});
-  RollFeedbackSpec f;
-  f.angleGain = r.quantityOr("angle_gain", Quantity::kDimensionless, 0.0);
-  f.rateGain = r.quantityOr("rate_gain", Quantity::kDimensionless, 0.0);
-  return f;
+  return {{"roll", r.quantityOr("angle_gain", Quantity::kDimensionless, 0.0)},
+          {"roll_rate", r.quantityOr("rate_gain", Quantity::kDimensionless, 0.0)}};
+}
+
+// A law written by a device's shorthand.
+ControllerSpec deviceLaw(const YamlReader& r, const std::string& name, ControllerKind kind) {
+  ControllerSpec s;
+  s.kind = kind;
+  s.name = name;
+  s.key = r.path();
+  s.line = r.line();
+  s.shorthand = true;
+  return s;
 }
 
 // One U-tube tank: geometry given in full, or sized from a mass fraction and a period.
-UTubeTankSpec parseTank(const YamlReader& r, std::size_t index) {
+UTubeTankSpec parseTank(const YamlReader& r, std::size_t index, ControlSpec& control) {
   r.allowKeys({"type", "name", "position", "centre_distance", "reservoir_width", "duct_height",
                "tank_length", "fill_height", "density", "mass_fraction", "natural_period",
                "damping_ratio", "wall_friction", "viscosity", "elbow_loss", "valve_loss",
@@ -66,8 +76,14 @@ UTubeTankSpec parseTank(const YamlReader& r, std::size_t index) {
     p.requireMap();
     p.allowKeys({"angle_gain", "rate_gain", "time", "max_pressure"});
     t.active = true;
-    t.pump.angleGain = p.quantityOr("angle_gain", Quantity::kDimensionless, 0.0);
-    t.pump.rateGain = p.quantityOr("rate_gain", Quantity::kDimensionless, 0.0);
+    // The gains: pressure command = angle_gain phi + rate_gain p.
+    if (p.has("angle_gain") || p.has("rate_gain")) {
+      ControllerSpec law = deviceLaw(p, t.name + "_pump", ControllerKind::kFeedback);
+      law.gains = {{"roll", p.quantityOr("angle_gain", Quantity::kDimensionless, 0.0)},
+                   {"roll_rate", p.quantityOr("rate_gain", Quantity::kDimensionless, 0.0)}};
+      law.outputs = {t.name + ".pressure"};
+      control.controllers.push_back(law);
+    }
     if (p.has("time"))
       t.pumpTime = p["time"].positive(Quantity::kTime);
     if (p.has("max_pressure"))
@@ -77,7 +93,7 @@ UTubeTankSpec parseTank(const YamlReader& r, std::size_t index) {
 }
 
 // One moving mass on a straight track.
-MovingMassSpec parseMovingMass(const YamlReader& r, std::size_t index) {
+MovingMassSpec parseMovingMass(const YamlReader& r, std::size_t index, ControlSpec& control) {
   r.allowKeys({"type", "name", "mode", "mass", "mass_fraction", "position", "direction", "stroke",
                "stop_stiffness", "initial_position", "stiffness", "tuning_period", "damping",
                "damping_ratio", "target", "pid", "servo_time", "max_force"});
@@ -132,13 +148,27 @@ MovingMassSpec parseMovingMass(const YamlReader& r, std::size_t index) {
   if (active) {
     if (r.has("stiffness") || r.has("tuning_period") || r.has("damping") || r.has("damping_ratio"))
       throw r.error("an active moving mass has no spring or damper (use 'pid')");
-    s.target = parseFeedback(r["target"]);
-    const YamlReader p = r["pid"];
-    p.requireMap();
-    p.allowKeys({"kp", "ki", "kd"});
-    s.kp = p.quantityOr("kp", Quantity::kDimensionless, 0.0);
-    s.ki = p.quantityOr("ki", Quantity::kDimensionless, 0.0);
-    s.kd = p.quantityOr("kd", Quantity::kDimensionless, 0.0);
+    // The target from roll feedback and the PID on the position error: a PID law on the drive
+    // force (without them the force is what the control section's laws command).
+    if (r.has("target") || r.has("pid")) {
+      ControllerSpec law = deviceLaw(r, s.name, ControllerKind::kPid);
+      law.setpoint = {{"roll", 0.0}, {"roll_rate", 0.0}};
+      if (r.has("target"))
+        law.setpoint = parseFeedback(r["target"]);
+      law.setpointLimit = s.stroke;
+      law.measured = s.name + ".position";
+      law.measuredRate = s.name + ".velocity";
+      if (r.has("pid")) {
+        const YamlReader p = r["pid"];
+        p.requireMap();
+        p.allowKeys({"kp", "ki", "kd"});
+        law.kp = p.quantityOr("kp", Quantity::kDimensionless, 0.0);
+        law.ki = p.quantityOr("ki", Quantity::kDimensionless, 0.0);
+        law.kd = p.quantityOr("kd", Quantity::kDimensionless, 0.0);
+      }
+      law.outputs = {s.name + ".force"};
+      control.controllers.push_back(law);
+    }
     if (r.has("servo_time"))
       s.servoTime = r["servo_time"].positive(Quantity::kTime);
     if (r.has("max_force"))
@@ -160,9 +190,9 @@ void parseDevices(const YamlReader& root, Case& c) {
     d.requireMap();
     const int type = d["type"].choice({"u-tube-tank", "moving-mass"});
     if (type == 0)
-      c.devices.tanks.push_back(parseTank(d, i));
+      c.devices.tanks.push_back(parseTank(d, i, c.control));
     else
-      c.devices.movingMasses.push_back(parseMovingMass(d, i));
+      c.devices.movingMasses.push_back(parseMovingMass(d, i, c.control));
   }
 }
 

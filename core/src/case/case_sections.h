@@ -11,6 +11,8 @@ namespace seaway::casefile {
 void parseAppendages(const YamlReader& root, Case& c);
 // `devices` (core/src/case/case_devices.cpp).
 void parseDevices(const YamlReader& root, Case& c);
+// After the appendages (the default outputs of a law are the rudders or the fins).
+void parseControl(const YamlReader& root, Case& c);
 // `green_water` (core/src/case/case_green_water.cpp).
 void parseGreenWater(const YamlReader& root, Case& c);
 // `loads` (core/src/case/case_loads.cpp).

@@ -51,6 +51,20 @@ std::optional<YamlReader> YamlReader::optional(const std::string& key) const {
   return (*this)[key];
 }
 
+std::vector<std::string> YamlReader::keys() const {
+  requireMap();
+  std::vector<std::string> out;
+  for (const auto& kv : m_node) {
+    if (!kv.first.IsScalar()) {
+      const YAML::Mark mk = kv.first.Mark();
+      throw InputError("a key must be a plain name, not a list or a map", *m_file,
+                       mk.is_null() ? line() : mk.line + 1, m_path);
+    }
+    out.push_back(kv.first.Scalar());
+  }
+  return out;
+}
+
 void YamlReader::allowKeys(std::initializer_list<const char*> keys) const {
   requireMap();
   for (const auto& kv : m_node) {

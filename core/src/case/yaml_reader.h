@@ -39,6 +39,8 @@ class YamlReader {
   // Rejects keys not in the list (typos are errors, not silently ignored).
   void allowKeys(std::initializer_list<const char*> keys) const;
   void requireMap() const;
+  // The keys of a map in the order written (each a plain name).
+  std::vector<std::string> keys() const;
 
   // Scalars.
   std::string text() const;

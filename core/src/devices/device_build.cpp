@@ -43,8 +43,6 @@ void addDeviceModels(const Case& c, BuiltModel& built) {
     losses.valveLoss = t.valveLoss;
     devices::UTubePump pump;
     pump.active = t.active;
-    pump.angleGain = t.pump.angleGain;
-    pump.rateGain = t.pump.rateGain;
     pump.time = t.pumpTime;
     pump.maxPressure = t.maxPressure;
     m.add(std::make_unique<devices::UTubeTank>(t.name, g, losses, pump, m.g, t.initialAngle));
@@ -72,11 +70,6 @@ void addDeviceModels(const Case& c, BuiltModel& built) {
     p.damping = s.damping;
     if (s.dampingRatio)
       p.damping = 2.0 * *s.dampingRatio * std::sqrt(p.stiffness * p.mass);
-    p.angleGain = s.target.angleGain;
-    p.rateGain = s.target.rateGain;
-    p.kp = s.kp;
-    p.ki = s.ki;
-    p.kd = s.kd;
     p.servoTime = s.servoTime;
     p.maxForce = s.maxForce;
     m.add(std::make_unique<devices::MovingMass>(s.name, p, m.g));

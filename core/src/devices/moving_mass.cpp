@@ -39,15 +39,24 @@ double MovingMass::stopEnergy(double x) const {
   return 0.5 * m_p.stopStiffness * pen * pen;
 }
 
-double MovingMass::target(const dynamics::ShipKinematics& ship) const {
-  const double x = m_p.angleGain * ship.eta[kRoll] + m_p.rateGain * ship.nu[kRoll];
-  return m_p.stroke > 0.0 ? std::clamp(x, -m_p.stroke, m_p.stroke) : x;
+void MovingMass::declareSignals(system::SignalBus& bus) {
+  m_positionSignal = bus.declare(m_label + ".position", "m", system::ChannelKind::kSensor);
+  m_velocitySignal = bus.declare(m_label + ".velocity", "m/s", system::ChannelKind::kSensor);
+  if (m_p.mode == Mode::kActive)
+    m_forceCommand =
+        bus.declare(m_label + ".force", "N", system::ChannelKind::kCommand, m_p.maxForce);
+}
+
+void MovingMass::publish(const dynamics::StageContext& ctx) const {
+  if (!ctx.ship.bus || m_positionSignal < 0)
+    return;
+  ctx.ship.bus->set(m_positionSignal, ctx.xi[0]);
+  ctx.ship.bus->set(m_velocitySignal, ctx.xiDot[0]);
 }
 
 double MovingMass::actuatorCommand(const dynamics::StageContext& ctx) const {
-  // PID on the position error, derivative on the measured velocity.
-  const double e = target(ctx.ship) - ctx.xi[0];
-  const double f = m_p.kp * e + m_p.ki * ctx.z[0] - m_p.kd * ctx.xiDot[0];
+  // The commanded drive force within the limit.
+  const double f = ctx.ship.bus ? ctx.ship.bus->value(m_forceCommand) : 0.0;
   return m_p.maxForce > 0.0 ? std::clamp(f, -m_p.maxForce, m_p.maxForce) : f;
 }
 
@@ -98,14 +107,8 @@ void MovingMass::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutp
   if (m_p.mode == Mode::kPassive) {
     force += -m_p.stiffness * x - m_p.damping * xDot;
   } else {
-    const double cmd = actuatorCommand(ctx);
-    const double err = target(ctx.ship) - x;
-    const double raw = m_p.kp * err + m_p.ki * ctx.z[0] - m_p.kd * xDot;
-    // Anti-windup: no integration while the command saturates in the error's direction.
-    const bool saturated = m_p.maxForce > 0.0 && std::abs(raw) > m_p.maxForce && raw * err > 0.0;
-    out.zDot[0] = saturated ? 0.0 : err;
-    out.zDot[1] = (cmd - ctx.z[1]) / m_p.servoTime;
-    force += ctx.z[1];
+    out.zDot[0] = (actuatorCommand(ctx) - ctx.z[0]) / m_p.servoTime;
+    force += ctx.z[0];
   }
   out.f[d] += force + m * e.dot(gB) - m * e.dot(wv + w.cross(w.cross(r)));
 }
@@ -119,20 +122,16 @@ double MovingMass::energy(const dynamics::StageContext& ctx) const {
 
 std::vector<std::string> MovingMass::outputNames() const {
   std::vector<std::string> n{m_label + "_position_m", m_label + "_velocity_m_s"};
-  if (m_p.mode == Mode::kActive) {
-    n.push_back(m_label + "_target_m");
+  if (m_p.mode == Mode::kActive)
     n.push_back(m_label + "_force_n");
-  }
   return n;
 }
 
 void MovingMass::outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const {
   values.push_back(ctx.xi[0]);
   values.push_back(ctx.xiDot[0]);
-  if (m_p.mode == Mode::kActive) {
-    values.push_back(target(ctx.ship));
-    values.push_back(ctx.z[1]);
-  }
+  if (m_p.mode == Mode::kActive)
+    values.push_back(ctx.z[0]);
 }
 
 }  // namespace seaway::devices

@@ -166,8 +166,23 @@ double UTubeTank::pressureLoss(double tauDot) const {
   return dp;
 }
 
+void UTubeTank::declareSignals(system::SignalBus& bus) {
+  m_angleSignal = bus.declare(m_label + ".angle", "rad", system::ChannelKind::kSensor);
+  m_rateSignal = bus.declare(m_label + ".angle_rate", "rad/s", system::ChannelKind::kSensor);
+  if (m_pump.active)
+    m_pressureCommand =
+        bus.declare(m_label + ".pressure", "Pa", system::ChannelKind::kCommand, m_pump.maxPressure);
+}
+
+void UTubeTank::publish(const dynamics::StageContext& ctx) const {
+  if (!ctx.ship.bus || m_angleSignal < 0)
+    return;
+  ctx.ship.bus->set(m_angleSignal, ctx.xi[0]);
+  ctx.ship.bus->set(m_rateSignal, ctx.xiDot[0]);
+}
+
 double UTubeTank::pumpCommand(const dynamics::ShipKinematics& ship) const {
-  const double cmd = m_pump.angleGain * ship.eta[kRoll] + m_pump.rateGain * ship.nu[kRoll];
+  const double cmd = ship.bus ? ship.bus->value(m_pressureCommand) : 0.0;
   if (m_pump.maxPressure > 0.0)
     return std::clamp(cmd, -m_pump.maxPressure, m_pump.maxPressure);
   return cmd;

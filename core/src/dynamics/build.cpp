@@ -1,5 +1,7 @@
 #include "seaway/dynamics/build.h"
 
+#include "seaway/dynamics/control_system.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -7,6 +9,7 @@
 #include <string>
 
 #include "model_sections.h"
+#include "seaway/dynamics/control_system.h"
 #include "seaway/error.h"
 #include "seaway/forces/ikeda.h"
 #include "seaway/forces/roll_damping.h"
@@ -366,6 +369,9 @@ BuiltModel buildModel(const Case& c) {
   if (b1 != 0.0 || b2 != 0.0 || rd.cubic != 0.0) {
     m.add(std::make_unique<forces::RollDampingForce>(b1, b2, rd.cubic));
   }
+  // The signal bus: sensors and commands declared by their models, then the control laws bound
+  // to them (an unknown signal or command is an InputError naming the law's case entry).
+  connectSignals(m);
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "../common/fnv.h"
+#include "seaway/error.h"
 #include "seaway/frames.h"
 #include "seaway/json.h"
 #include "seaway/waves/wave_field.h"
@@ -121,6 +122,8 @@ void Run::currentRow(std::vector<double>& values) {
     values.push_back(kin.nu[i]);
   for (int i = 3; i < 6; ++i)
     values.push_back(rad2deg(kin.nu[i]));
+  // The commands of this instant (the bus holds those of the last integrator stage).
+  m_sim->updateSignals(kin, m_state.x);
   m_sim->forEachModel(kin, m_state.x, [&](const ModelSlot& slot, const StageContext& ctx) {
     slot.model->outputs(ctx, values);
   });
@@ -140,7 +143,7 @@ RunSummary Run::execute(Recorder& recorder, const RunOptions& options) {
   const long every = std::max(1L, std::lround(m_case.output.every / dt));
   std::vector<double> row;
   row.reserve(summary.columns.size());
-  auto record = [&]() {
+  auto recordRow = [&]() {
     currentRow(row);
     recorder.row(row);
     if (m_state.t + 1e-9 >= options.statsFrom) {
@@ -148,8 +151,22 @@ RunSummary Run::execute(Recorder& recorder, const RunOptions& options) {
         summary.stats[summary.columns[i]].add(row[i]);
     }
   };
-  record();
-  for (long n = 1; n <= nSteps; ++n) {
+  // A model that cannot go on while the row is made (a controller's FMU at its first
+  // communication point) stops the run there, the record so far kept.
+  auto record = [&]() {
+    try {
+      recordRow();
+      return true;
+    } catch (const ModelFailure& e) {
+      summary.reason = StopReason::kFailed;
+      std::ostringstream msg;
+      msg << e.what() << " at t = " << m_state.t << " s";
+      summary.message = msg.str();
+      return false;
+    }
+  };
+  bool going = record();
+  for (long n = 1; going && n <= nSteps; ++n) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
       summary.reason = StopReason::kCancelled;
       summary.message = "cancelled";
@@ -161,12 +178,13 @@ RunSummary Run::execute(Recorder& recorder, const RunOptions& options) {
       std::ostringstream msg;
       msg << st.message << " at t = " << m_state.t + dt << " s";
       summary.message = msg.str();
-      record();
+      if (st.reason != StopReason::kFailed)
+        record();
       break;
     }
     ++summary.steps;
     if (n % every == 0)
-      record();
+      going = record();
     if (options.progress) {
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - lastProgress).count() > options.progressInterval) {

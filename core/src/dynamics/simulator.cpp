@@ -5,6 +5,7 @@
 #include <string>
 
 #include "seaway/check.h"
+#include "seaway/error.h"
 
 namespace seaway::dynamics {
 namespace {
@@ -21,6 +22,8 @@ const char* stopReasonName(StopReason r) {
       return "diverged";
     case StopReason::kCancelled:
       return "cancelled";
+    case StopReason::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -43,7 +46,7 @@ Simulator::Simulator(Model& model, IntegratorKind kind)
   m_kktRhs.setZero(nk);
   m_kktSol.setZero(nk);
   m_kktLu = Eigen::PartialPivLU<Eigen::MatrixXd>(nk);
-  for (Eigen::VectorXd* k : {&m_k1, &m_k2, &m_k3, &m_k4, &m_tmp})
+  for (Eigen::VectorXd* k : {&m_k1, &m_k2, &m_k3, &m_k4, &m_tmp, &m_saved})
     k->setZero(n);
   m_history.assign(4, Eigen::VectorXd::Zero(n));
 }
@@ -73,6 +76,7 @@ ShipKinematics Simulator::kinematics(double t, const Eigen::VectorXd& x) const {
   k.t = t;
   k.model = &m_model;
   k.waves = m_model.waves.get();
+  k.bus = &m_model.bus;
   k.eta = x.head<6>();
   k.nu = x.segment<6>(m_nq);
   k.R_EB = rotationEB(k.eta[kRoll], k.eta[kPitch], k.eta[kYaw]);
@@ -98,6 +102,7 @@ void Simulator::assemble(double t, const Eigen::VectorXd& x, Eigen::VectorXd* zD
   if (zDot)
     zDot->setZero();
   Eigen::VectorXd& zd = zDot ? *zDot : m_zDot;
+  updateSignals(kin, x);
   forEachModel(kin, x, [&](ModelSlot& slot, const StageContext& ctx) {
     StageOutput out{m_f, m_M, zd.segment(slot.stateOffset, slot.model->stateCount()),
                     6 + slot.deviceOffset};
@@ -196,7 +201,29 @@ StepStatus Simulator::checkState(const Eigen::VectorXd& x) const {
 
 StepStatus Simulator::step(State& s, double dt) {
   SEAWAY_CHECK(s.x.size() == m_k1.size(), "state size does not match the model");
-  const Eigen::VectorXd saved = s.x;
+  m_saved = s.x;  // sized once: no allocation in the step
+  try {
+    integrate(s, dt);
+  } catch (const ModelFailure& e) {
+    // A model cannot go on (an FMU's error): the state stays at the last good step.
+    s.x = m_saved;
+    return {false, StopReason::kFailed, e.what(), -1};
+  }
+  StepStatus st = checkState(s.x);
+  if (!st.ok) {
+    s.x = m_saved;
+    return st;
+  }
+  s.t += dt;
+  try {
+    afterStep(s, dt);
+  } catch (const ModelFailure& e) {
+    return {false, StopReason::kFailed, e.what(), -1};
+  }
+  return st;
+}
+
+void Simulator::integrate(State& s, double dt) {
   if (m_kind == IntegratorKind::kRk4) {
     rk4(s.t, s.x, dt);
   } else {
@@ -216,18 +243,20 @@ StepStatus Simulator::step(State& s, double dt) {
       s.x += (dt / 24.0) * (9.0 * m_k1 + 19.0 * f[0] - 5.0 * f[1] + f[2]);
     }
   }
-  StepStatus st = checkState(s.x);
-  if (!st.ok) {
-    s.x = saved;
-    return st;
-  }
-  s.t += dt;
-  afterStep(s, dt);
-  return st;
+}
+
+void Simulator::updateSignals(const ShipKinematics& kin, const Eigen::VectorXd& x) {
+  forEachModel(kin, x,
+               [](const ModelSlot& slot, const StageContext& ctx) { slot.model->publish(ctx); });
+  forEachModel(kin, x, [](ModelSlot& slot, const StageContext& ctx) { slot.model->control(ctx); });
 }
 
 void Simulator::afterStep(const State& s, double dt) {
-  forEachModel(kinematics(s.t, s.x), s.x,
+  // The models see the signals of the step's end (a sampled law updates what it holds and
+  // writes its commands again before the actuators that follow it advance).
+  const ShipKinematics kin = kinematics(s.t, s.x);
+  updateSignals(kin, s.x);
+  forEachModel(kin, s.x,
                [&](ModelSlot& slot, const StageContext& ctx) { slot.model->afterStep(ctx, dt); });
 }
 

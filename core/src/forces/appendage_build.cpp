@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "seaway/dynamics/control_system.h"
 #include "seaway/forces/lifting_surface_system.h"
 #include "seaway/forces/propulsion.h"
 #include "seaway/geometry/hydrostatics.h"
@@ -11,10 +12,13 @@ namespace seaway::dynamics {
 void addAppendageModels(const Case& c, BuiltModel& built) {
   const AppendagesSpec& a = c.appendages;
   Model& m = *built.model;
-  // Lifting surfaces, their servos, the autopilot and the roll stabilisers.
-  if (!a.surfaces.empty() || a.autopilot.enabled) {
-    m.add(std::make_unique<forces::AppendageSystem>(a, m.course, m.rho));
-  }
+  // The control laws (before the actuators they command: a sampled law's new command is on
+  // the bus when the vortex-lattice fins advance after a step), then the lifting surfaces and
+  // their servos.
+  if (!c.control.controllers.empty())
+    m.add(std::make_unique<ControlSystem>(c.control.controllers, m.course, c.path));
+  if (!a.surfaces.empty())
+    m.add(std::make_unique<forces::AppendageSystem>(a, m.rho));
   // Resistance and thrust: the wetted area and length of the hull at equilibrium by default.
   if (a.resistance.kind != ResistanceKind::kNone || a.thrust.kind != ThrustKind::kNone) {
     double area = 0.0, length = 0.0;

@@ -8,31 +8,20 @@
 #include "seaway/waves/wave_field.h"
 
 namespace seaway::forces {
-namespace {
 
-// Column of the autopilot's heading error.
-const std::string kHeadingErrorColumn = "heading_error_deg";
-
-}  // namespace
-
-AppendageSystem::AppendageSystem(const AppendagesSpec& spec, double heading, double rho)
+AppendageSystem::AppendageSystem(const AppendagesSpec& spec, double rho)
     : m_spec(spec), m_rho(rho) {
-  const StabiliserMode mode = spec.stabiliser.mode;
-  const bool finsOut = mode == StabiliserMode::kNoFins || mode == StabiliserMode::kRudder;
-  double rudderLimit = 0.0;
   for (const LiftingSurfaceSpec& s : spec.surfaces) {
-    if (s.role == SurfaceRole::kFin && finsOut)
-      continue;
     if (!(s.span > 0.0) || !(s.rootChord > 0.0) || !(s.tipChord >= 0.0))
       throw InputError("appendage '" + s.name + "' needs a positive span and chords");
     const int sides = s.mirrored ? 2 : 1;
     // Force-specified fins: no lift model, only the roll lever arm of each fin.
-    if (s.role == SurfaceRole::kFin && mode == StabiliserMode::kForceFins) {
+    if (s.model == LiftModelKind::kIdealForce) {
       for (int side = 0; side < sides; ++side) {
         const SurfaceGeometry g = surfaceGeometry(s, side == 0 ? 1 : -1);
         const Vec3 normal = g.span.cross(g.chord);
         const std::string suffix = sides == 2 ? (side == 0 ? "_a" : "_b") : "";
-        m_idealFins.push_back({s.name + suffix, std::abs(g.centre.cross(normal).x())});
+        m_idealFins.push_back({s.name + suffix, s.name, std::abs(g.centre.cross(normal).x())});
       }
       continue;
     }
@@ -46,8 +35,6 @@ AppendageSystem::AppendageSystem(const AppendagesSpec& spec, double heading, dou
       if (std::abs(s.fixedAngle) > s.servo.maxAngle)
         throw InputError("appendage '" + s.name + "': fixed angle beyond the servo limit");
     }
-    if (s.role == SurfaceRole::kRudder)
-      rudderLimit = std::max(rudderLimit, s.servo.maxAngle);
     m_entries.push_back(e);
     for (int side = 0; side < sides; ++side) {
       Surface surf;
@@ -78,23 +65,21 @@ AppendageSystem::AppendageSystem(const AppendagesSpec& spec, double heading, dou
       m_surfaces.push_back(surf);
     }
   }
-  if (mode == StabiliserMode::kLearning) {
-    double finLimit = 0.0;
-    for (const Entry& e : m_entries) {
-      if (e.role == SurfaceRole::kFin && e.servo)
-        finLimit = finLimit > 0.0 ? std::min(finLimit, e.servo->spec().maxAngle)
-                                  : e.servo->spec().maxAngle;
-    }
-    if (finLimit <= 0.0)
-      throw InputError("the learning fin controller needs at least one fin (role: fin)");
-    m_learner.emplace(spec.stabiliser.neural, finLimit);
+}
+
+void AppendageSystem::declareSignals(system::SignalBus& bus) {
+  for (Entry& e : m_entries) {
+    if (!e.servo)
+      continue;
+    e.channel = bus.declare(e.name + ".angle", "rad", system::ChannelKind::kCommand,
+                            e.servo->spec().maxAngle);
   }
-  if (spec.autopilot.enabled) {
-    if (rudderLimit <= 0.0)
-      throw InputError("the autopilot needs an appendage with role rudder");
-    m_autopilot.emplace(spec.autopilot, spec.autopilot.heading.value_or(heading), rudderLimit);
-    m_integralState = m_stateCount++;
-  }
+  for (IdealFin& f : m_idealFins)
+    f.channel = bus.declare(f.entry + ".force", "N", system::ChannelKind::kCommand);
+}
+
+double AppendageSystem::idealForce(const IdealFin& f, const dynamics::StageContext& ctx) const {
+  return ctx.ship.bus ? ctx.ship.bus->value(f.channel) : 0.0;
 }
 
 void AppendageSystem::initialState(Eigen::Ref<Eigen::VectorXd> xi,
@@ -110,24 +95,9 @@ void AppendageSystem::initialState(Eigen::Ref<Eigen::VectorXd> xi,
 }
 
 double AppendageSystem::command(const Entry& e, const dynamics::StageContext& ctx) const {
-  const double p = ctx.ship.nu[kRoll];
-  const StabiliserSpec& st = m_spec.stabiliser;
-  double c = e.fixedAngle;
-  if (e.role == SurfaceRole::kRudder) {
-    // Course keeping plus rudder roll stabilisation (the paper's section 3.4).
-    if (m_autopilot) {
-      c += m_autopilot->command(ctx.ship.eta[kYaw], ctx.ship.nu[kYaw], ctx.z[m_integralState]);
-    }
-    if (st.mode == StabiliserMode::kRudder)
-      c += -st.rudderGain * p;
-  } else if (e.role == SurfaceRole::kFin && st.mode == StabiliserMode::kActiveFins) {
-    // Deflection-specified fins (the paper's section 3.3): delta_c = -K p.
-    c += -st.finGain * p;
-  } else if (e.role == SurfaceRole::kFin && st.mode == StabiliserMode::kLearning) {
-    // The learning controller's command, held over the step (the paper's section 3.5).
-    c += m_learnedCommand;
-  }
-  return c;
+  // The fixed setting plus what the control laws command (the sum of every law on it).
+  const double c = ctx.ship.bus ? ctx.ship.bus->value(e.channel) : 0.0;
+  return e.fixedAngle + c;
 }
 
 double AppendageSystem::deflection(const Entry& e, const dynamics::StageContext& ctx) const {
@@ -213,35 +183,20 @@ void AppendageSystem::evaluate(const dynamics::StageContext& ctx, dynamics::Stag
     if (e.servo)
       out.zDot[e.state] = e.servo->rate(command(e, ctx), ctx.z[e.state]);
   }
-  if (m_autopilot) {
-    out.zDot[m_integralState] =
-        m_autopilot->integralRate(ctx.ship.eta[kYaw], ctx.ship.nu[kYaw], ctx.z[m_integralState]);
-  }
   // Quasi-steady lift and drag of every surface, about the body origin.
   for (const Surface& s : m_surfaces)
     out.f.head<6>() += load(s, ctx).tau;
-  // Force-specified fins (the paper's section 3.3): F = -K p per fin, no lag, no drag.
-  const double p = ctx.ship.nu[kRoll];
+  // Force-specified fins (the paper's section 3.3): the commanded force, no lag, no drag.
   for (const IdealFin& f : m_idealFins)
-    out.f[kRoll] += -m_spec.stabiliser.forceGain * p * f.lever;
+    out.f[kRoll] += idealForce(f, ctx) * f.lever;
 }
 
 void AppendageSystem::afterStep(const dynamics::StageContext& ctx, double dt) {
-  if (m_learner) {
-    const double phi = ctx.ship.eta[kRoll], p = ctx.ship.nu[kRoll];
-    m_learner->learn(phi, p, dt);
-    m_learnedCommand = m_learner->command(phi, p);
-  }
   // Vortex-lattice surfaces advance with the accepted step.
   for (Surface& s : m_surfaces) {
     if (s.lattice)
       advanceLattice(s, ctx, dt);
   }
-}
-
-void AppendageSystem::finish(const dynamics::StageContext& /*ctx*/) {
-  if (m_learner && !m_spec.stabiliser.neural.weightsOut.empty())
-    m_learner->save(m_spec.stabiliser.neural.weightsOut);
 }
 
 std::vector<scene::SceneMesh> AppendageSystem::wakeMeshes(const Vec3& p_EB,
@@ -271,12 +226,6 @@ std::vector<std::string> AppendageSystem::outputNames() const {
   }
   for (const IdealFin& f : m_idealFins)
     names.push_back(f.name + "_force_kN");
-  if (m_autopilot)
-    names.push_back(kHeadingErrorColumn);
-  if (m_learner) {
-    names.emplace_back("learning_command_deg");
-    names.emplace_back("learning_cost");
-  }
   return names;
 }
 
@@ -295,14 +244,8 @@ void AppendageSystem::outputs(const dynamics::StageContext& ctx,
     values.push_back(l.lift / 1e3);
     values.push_back(l.drag / 1e3);
   }
-  for (std::size_t i = 0; i < m_idealFins.size(); ++i)
-    values.push_back(-m_spec.stabiliser.forceGain * ctx.ship.nu[kRoll] / 1e3);
-  if (m_autopilot)
-    values.push_back(rad2deg(m_autopilot->headingError(ctx.ship.eta[kYaw])));
-  if (m_learner) {
-    values.push_back(rad2deg(m_learnedCommand));
-    values.push_back(m_learner->lastCost());
-  }
+  for (const IdealFin& f : m_idealFins)
+    values.push_back(idealForce(f, ctx) / 1e3);
 }
 
 }  // namespace seaway::forces

@@ -189,11 +189,18 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
   // Threads where there are at least two chunks each.
   const int threads = static_cast<int>(std::max<std::size_t>(
       1, std::min<std::size_t>(static_cast<std::size_t>(stageThreads()), nChunks / 2)));
+  // One thread: no parallel region at all (libgomp allocates a team for one even when its
+  // `if` clause is false, and the step allocates nothing; StepAllocation checks it).
+  if (threads > 1) {
 #if defined(_OPENMP)
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+#pragma omp parallel for num_threads(threads) schedule(static)
 #endif
-  for (std::size_t c = 0; c < nChunks; ++c)
-    chunk(c);
+    for (std::size_t c = 0; c < nChunks; ++c)
+      chunk(c);
+  } else {
+    for (std::size_t c = 0; c < nChunks; ++c)
+      chunk(c);
+  }
   Vec3 forceE = Vec3::Zero();
   Vec3 momentE = Vec3::Zero();
   double area = 0.0;

@@ -5,6 +5,7 @@
 
 #include "energy_test_ship.h"
 #include "seaway/case/case.h"
+#include "seaway/control/controller.h"
 #include "seaway/dynamics/build.h"
 #include "seaway/dynamics/simulator.h"
 #include "seaway/error.h"
@@ -102,22 +103,34 @@ TEST(MovingMass, ShipPlusMassConservesEnergy) {
   EXPECT_GT(maxX, 2.0);
 }
 
-// The active law: target from roll angle and rate gains, clamped to the stroke.
+// The active law (a PID law on the drive force, control/controller.h): target from roll angle
+// and rate gains, clamped to the stroke; the mass keeps only its drive's lag as a state.
 TEST(MovingMass, ActiveTargetIsClampedToStroke) {
   MovingMassParams p;
   p.mode = MovingMassParams::Mode::kActive;
   p.mass = 1e5;
   p.stroke = 5.0;
-  p.angleGain = 100.0;
-  p.rateGain = 10.0;
   MovingMass mm("mm", p, kGravity);
-  dynamics::ShipKinematics ship;
-  ship.eta[kRoll] = 0.01;
-  ship.nu[kRoll] = 0.02;
-  EXPECT_NEAR(mm.target(ship), 1.2, 1e-12);
-  ship.eta[kRoll] = 0.2;
-  EXPECT_NEAR(mm.target(ship), 5.0, 1e-12);
-  EXPECT_EQ(mm.stateCount(), 2);
+  EXPECT_EQ(mm.stateCount(), 1);
+  ControllerSpec spec;
+  spec.name = "mm";
+  spec.kind = ControllerKind::kPid;
+  spec.setpoint = {{"roll", 100.0}, {"roll_rate", 10.0}};
+  spec.setpointLimit = 5.0;
+  spec.measured = "mm.position";
+  spec.kp = 2.0;
+  const auto law = control::makeController(spec, 0.0);
+  EXPECT_EQ(law->inputNames(), (std::vector<std::string>{"roll", "roll_rate", "mm.position"}));
+  law->setInputUnits({"rad", "rad/s", "m"});
+  EXPECT_EQ(law->columnNames(), std::vector<std::string>{"mm_target_m"});
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(1);
+  double out = 0.0;
+  const double small[3] = {0.01, 0.02, 0.2};
+  law->compute(0.0, small, z, &out);
+  EXPECT_NEAR(out, 2.0 * (1.2 - 0.2), 1e-12);
+  const double large[3] = {0.2, 0.02, 0.0};
+  law->compute(0.0, large, z, &out);
+  EXPECT_NEAR(out, 2.0 * 5.0, 1e-12);
 }
 
 // Bad input names the key: a moving mass needs its mass; an active one has no spring.

@@ -318,7 +318,7 @@ TEST(FinLattice, AppendageSystemHoldsTheLatticeLoadOfTheLastStep) {
   AppendagesSpec vlmSpec = qsSpec;
   vlmSpec.surfaces[0].model = LiftModelKind::kVortexLattice;
   vlmSpec.surfaces[0].latticeRootWall = false;  // as the quasi-steady fin's geometric A
-  forces::AppendageSystem qs(qsSpec, 0.0, kRhoSeaWater), vlm(vlmSpec, 0.0, kRhoSeaWater);
+  forces::AppendageSystem qs(qsSpec, kRhoSeaWater), vlm(vlmSpec, kRhoSeaWater);
   EXPECT_EQ(vlm.outputNames(), qs.outputNames());
   dynamics::ShipKinematics ship;
   ship.nu << 6.0, 0.0, 0.0, 0.0, 0.0, 0.0;
@@ -350,7 +350,7 @@ TEST(FinLattice, AppendageSystemHoldsTheLatticeLoadOfTheLastStep) {
   AppendagesSpec qsWall = qsSpec, vlmWall = vlmSpec;
   qsWall.surfaces[0].aspectRatio = 2.0 * fin.span * fin.span / (0.5 * fin.span * 1.4);
   vlmWall.surfaces[0].latticeRootWall = true;
-  forces::AppendageSystem qs2(qsWall, 0.0, kRhoSeaWater), vlm2(vlmWall, 0.0, kRhoSeaWater);
+  forces::AppendageSystem qs2(qsWall, kRhoSeaWater), vlm2(vlmWall, kRhoSeaWater);
   vlm2.afterStep(ctx, 0.05);
   EXPECT_GT(force(vlm2)[kRoll], 1.2 * f1[kRoll]);
   EXPECT_REL_NEAR(force(vlm2)[kRoll], force(qs2)[kRoll], 0.35);

@@ -1,9 +1,9 @@
 #pragma once
-// The `appendages`, `propulsion` and `control` sections of a case (see doc/case-file.md),
-// parsed by core/src/case/case_appendages.cpp and turned into force models by the model
-// builder (core/src/forces/appendage_build.cpp). Values are SI and radians.
+// The `appendages` and `propulsion` sections of a case (see doc/case-file.md), parsed by
+// core/src/case/case_appendages.cpp and turned into force models by the model builder
+// (core/src/forces/appendage_build.cpp); their control laws are in case/control_spec.h.
+// Values are SI and radians.
 
-#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,8 +17,10 @@ namespace seaway {
 enum class SurfaceRole { kRudder, kFin, kKeel };
 
 // Where the lift and drag come from: a quasi-steady lift curve (low-aspect-ratio formula or a
-// user table), or the unsteady frozen-wake vortex lattice (forces/fin_lattice.h).
-enum class LiftModelKind { kLowAspectRatio, kTable, kVortexLattice };
+// user table), the unsteady frozen-wake vortex lattice (forces/fin_lattice.h), or none: an
+// ideal fin that delivers the force it is commanded (the paper's force-specified fin, section
+// 3.3; a roll moment only, no servo).
+enum class LiftModelKind { kLowAspectRatio, kTable, kVortexLattice, kIdealForce };
 
 // A user lift curve: C_L and C_D against the effective angle (rad, ascending). A table that
 // starts at 0 is mirrored to negative angles (C_L odd, C_D even).
@@ -101,50 +103,10 @@ struct ThrustSpec {
   std::optional<double> rate;
 };
 
-// PID course keeping on the heading error, rudder command
-// delta_c = kp (psi - psi_d) + ki int (psi - psi_d) dt + kd r (positive rudder: bow to starboard).
-struct AutopilotSpec {
-  bool enabled = false;
-  std::optional<double> heading;         // rad; default the case's initial course
-  double kp = 1.0;                       // rad/rad
-  double ki = 0.0;                       // 1/s
-  double kd = 10.0;                      // s
-  double integralLimit = deg2rad(20.0);  // rad, bound of ki * integral (anti-windup)
-};
-
-// Roll stabilisers of the paper's sections 3.3, 3.4 and 3.5 (learning: the neural-network
-// fin controller of control/neural_controller.h).
-enum class StabiliserMode { kNoFins, kFixedFins, kActiveFins, kForceFins, kRudder, kLearning };
-
-// The learning fin controller's settings (see control/neural_controller.h).
-struct NeuralControllerSpec {
-  std::vector<int> hidden{6};        // tanh units per hidden layer
-  double learningRate = 0.05;        // per controller sample, on the normalised gradient
-  double angleWeight = 0.2;          // weight of the roll angle against the rate in the cost
-  double angleScale = deg2rad(5.0);  // input normalisation of the roll angle, rad
-  double rateScale = deg2rad(5.0);   // input normalisation of the roll rate, rad/s
-  double gradientClip = 1.0;         // largest weight-step length per sample
-  double initialScale = 0.1;         // initial weights uniform in +-initialScale / sqrt(fan-in)
-  std::uint32_t seed = 1;
-  bool learn = true;       // false: a trained network used as it is
-  std::string weightsIn;   // load before the run (resolved against the case folder)
-  std::string weightsOut;  // save at the end of the run
-};
-
-struct StabiliserSpec {
-  StabiliserMode mode = StabiliserMode::kFixedFins;
-  double finGain = 0.0;         // s: fin delta_c = -finGain p (active fins)
-  double forceGain = 0.0;       // N s: fin force = -forceGain p per fin (force-specified fins)
-  double rudderGain = 0.0;      // s: rudder delta_c += -rudderGain p (rudder roll stabilisation)
-  NeuralControllerSpec neural;  // learning mode
-};
-
 struct AppendagesSpec {
   std::vector<LiftingSurfaceSpec> surfaces;
   ResistanceSpec resistance;
   ThrustSpec thrust;
-  AutopilotSpec autopilot;
-  StabiliserSpec stabiliser;
 };
 
 }  // namespace seaway

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "seaway/case/appendages_spec.h"
+#include "seaway/case/control_spec.h"
 #include "seaway/case/devices_spec.h"
 #include "seaway/case/green_water_spec.h"
 #include "seaway/case/loads_spec.h"
@@ -118,8 +119,9 @@ struct Case {
   RollDampingSpec rollDamping;
   SimulationSpec simulation;
   OutputSpec output;
-  AppendagesSpec appendages;  // appendages, propulsion and their controllers
-  DevicesSpec devices;        // internal devices (tanks, moving masses) and their control
+  AppendagesSpec appendages;  // appendages and propulsion
+  DevicesSpec devices;        // internal devices (tanks, moving masses)
+  ControlSpec control;        // the control laws on the appendages and devices
   GreenWaterSpec greenWater;  // water on deck
   LoadsSpec loads;            // hull-girder load stations and the mass distribution
 };

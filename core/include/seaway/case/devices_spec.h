@@ -15,12 +15,6 @@
 
 namespace seaway {
 
-// Roll feedback of an active device: command = angleGain * phi + rateGain * p.
-struct RollFeedbackSpec {
-  double angleGain = 0.0;
-  double rateGain = 0.0;
-};
-
 // U-tube anti-roll tank across the ship (Lloyd 1989, ch. 13; Holden, Perez & Fossen 2011).
 struct UTubeTankSpec {
   std::string name;
@@ -45,9 +39,10 @@ struct UTubeTankSpec {
   double elbowLoss = 0.3;      // per elbow (two elbows)
   double valveLoss = 0.0;
   double initialAngle = 0.0;  // rad, fluid angle tau at time 0
-  // Active tank: a pump in the cross duct, pressure = gains on roll, lag and limit.
+  // Active tank: a pump in the cross duct that follows the pressure command `<name>.pressure`
+  // (Pa, positive pushes fluid to port; the `pump` gains of the case are a feedback law on it,
+  // case/control_spec.h) with a first-order lag and a limit.
   bool active = false;
-  RollFeedbackSpec pump;     // Pa per rad, Pa per rad/s
   double pumpTime = 1.0;     // s, first-order lag of the pump pressure
   double maxPressure = 0.0;  // Pa (0: no limit)
 };
@@ -71,13 +66,11 @@ struct MovingMassSpec {
   std::optional<double> tuningPeriod;  // s: stiffness = m (2 pi / T)^2
   double damping = 0.0;                // N s/m
   std::optional<double> dampingRatio;  // fraction of critical of the mass on its spring
-  // Active: target from roll feedback, PID on the position error, servo lag, force limit.
-  RollFeedbackSpec target;  // m per rad, m per rad/s
-  double kp = 0.0;          // N/m
-  double ki = 0.0;          // N/(m s)
-  double kd = 0.0;          // N s/m
-  double servoTime = 0.2;   // s
-  double maxForce = 0.0;    // N (0: no limit)
+  // Active: a drive that follows the force command `<name>.force` (N) with a first-order servo
+  // lag and a force limit (the `target` and `pid` of the case are a PID law on it,
+  // case/control_spec.h).
+  double servoTime = 0.2;  // s
+  double maxForce = 0.0;   // N (0: no limit)
 };
 
 struct DevicesSpec {

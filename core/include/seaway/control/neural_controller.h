@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/appendages_spec.h"
+#include "seaway/case/control_spec.h"
 
 namespace seaway::control {
 

@@ -4,9 +4,10 @@
 // equation carries the track components of the ship's 6-DOF acceleration and of gravity,
 //   m (e.vdot + (r x e).wdot + xddot) = F + m e.g_B - m e.(w x v + w x (w x r)),
 // solved in the augmented mass matrix, and the ship receives the full 6-DOF reaction
-// m g_B - m a at r = r0 + x e. Passive: spring and damper; active: target position from roll
-// angle and rate gains, PID actuator force through a first-order servo, stroke and force
-// limits; locked: the mass held at its initial position.
+// m g_B - m a at r = r0 + x e. Passive: spring and damper; active: a drive that follows the
+// force command <label>.force (N; a PID law toward a roll-dependent position writes it,
+// control/controller.h) through a first-order servo within the force limit, end stops at the
+// stroke; locked: the mass held at its initial position.
 
 #include <string>
 #include <vector>
@@ -26,11 +27,8 @@ struct MovingMassParams {
   double initialPosition = 0.0;    // m
   double stiffness = 0.0;          // N/m (passive)
   double damping = 0.0;            // N s/m (passive)
-  double angleGain = 0.0;          // m per rad of roll (active target)
-  double rateGain = 0.0;           // m per rad/s of roll rate
-  double kp = 0.0, ki = 0.0, kd = 0.0;
-  double servoTime = 0.2;  // s
-  double maxForce = 0.0;   // N (0: no limit)
+  double servoTime = 0.2;          // s
+  double maxForce = 0.0;           // N (0: no limit)
 };
 
 class MovingMass : public dynamics::ForceModel {
@@ -38,8 +36,8 @@ class MovingMass : public dynamics::ForceModel {
   MovingMass(std::string label, const MovingMassParams& params, double gravity);
   std::string name() const override { return "moving mass " + m_label; }
   int deviceDofCount() const override { return 1; }
-  // Active: PID integrator and actuator force.
-  int stateCount() const override { return m_p.mode == MovingMassParams::Mode::kActive ? 2 : 0; }
+  // Active: the drive force (servo lag).
+  int stateCount() const override { return m_p.mode == MovingMassParams::Mode::kActive ? 1 : 0; }
   void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,
                     Eigen::Ref<Eigen::VectorXd> z) const override;
   void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
@@ -48,8 +46,10 @@ class MovingMass : public dynamics::ForceModel {
   double energy(const dynamics::StageContext& ctx) const override;
 
   const MovingMassParams& params() const { return m_p; }
-  // Target position of the active law, clamped to the stroke, m.
-  double target(const dynamics::ShipKinematics& ship) const;
+  // Sensors <label>.position (m), <label>.velocity (m/s); an active mass's command
+  // <label>.force (N).
+  void declareSignals(system::SignalBus& bus) override;
+  void publish(const dynamics::StageContext& ctx) const override;
 
  private:
   double stopForce(double x, double xDot) const;
@@ -58,6 +58,7 @@ class MovingMass : public dynamics::ForceModel {
   std::string m_label;
   MovingMassParams m_p;
   double m_g;
+  int m_positionSignal = -1, m_velocitySignal = -1, m_forceCommand = -1;
 };
 
 }  // namespace seaway::devices

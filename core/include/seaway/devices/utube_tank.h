@@ -54,12 +54,12 @@ struct UTubeLosses {
   double valveLoss = 0.0;
 };
 
+// A pump in the cross duct: it follows the command channel `<label>.pressure` (Pa, positive
+// pushes fluid to port) within +-maxPressure with a first-order lag.
 struct UTubePump {
   bool active = false;
-  double angleGain = 0.0;  // Pa per rad of roll
-  double rateGain = 0.0;   // Pa per rad/s of roll rate
-  double time = 1.0;       // s
-  double maxPressure = 0.0;
+  double time = 1.0;         // s
+  double maxPressure = 0.0;  // Pa (0: no limit)
 };
 
 class UTubeTank : public dynamics::ForceModel {
@@ -75,6 +75,10 @@ class UTubeTank : public dynamics::ForceModel {
   std::vector<std::string> outputNames() const override;
   void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
   double energy(const dynamics::StageContext& ctx) const override;
+  // Sensors <label>.angle (rad), <label>.angle_rate (rad/s); an active tank's command
+  // <label>.pressure (Pa).
+  void declareSignals(system::SignalBus& bus) override;
+  void publish(const dynamics::StageContext& ctx) const override;
 
   const UTubeGeometry& geometry() const { return m_geom; }
   const UTubeLinearCoefficients& coefficients() const { return m_lin; }
@@ -93,6 +97,7 @@ class UTubeTank : public dynamics::ForceModel {
   };
   Distribution distribution(double tau) const;
   double pumpCommand(const dynamics::ShipKinematics& ship) const;
+  int m_angleSignal = -1, m_rateSignal = -1, m_pressureCommand = -1;
 
   std::string m_label;
   UTubeGeometry m_geom;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "seaway/frames.h"
+#include "seaway/system/signals.h"
 
 namespace seaway::waves {
 class WaveField;
@@ -30,8 +31,11 @@ struct ShipKinematics {
   double t = 0.0;
   const Model* model = nullptr;
   const waves::WaveField* waves = nullptr;  // null in calm water
-  Vec6 eta = Vec6::Zero();                  // x y z in E, phi theta psi
-  Vec6 nu = Vec6::Zero();                   // u v w p q r in B
+  // The run's signal bus (sensors filled, then commands written, before the models' evaluate);
+  // null where no simulator runs the model (a test's own kinematics, a linearisation).
+  system::SignalBus* bus = nullptr;
+  Vec6 eta = Vec6::Zero();  // x y z in E, phi theta psi
+  Vec6 nu = Vec6::Zero();   // u v w p q r in B
   Mat3 R_EB = Mat3::Identity();
   // Velocity of the steadily moving reference frame expressed in B (surge = forward speed).
   Vec6 nuSteady = Vec6::Zero();
@@ -97,6 +101,18 @@ class ForceModel {
     xiDot.setZero();
     z.setZero();
   }
+  // Declares the channels this model measures or obeys on the signal bus, once after the whole
+  // model is built (actuators keep their command channels' indices).
+  virtual void declareSignals(system::SignalBus& /*bus*/) {}
+  // Looks up the channels this model reads, after every model has declared its own (the
+  // control system binds its laws' inputs and outputs). Throws InputError for a name the bus
+  // does not have.
+  virtual void bindSignals(const system::SignalBus& /*bus*/) {}
+  // Writes this model's sensor channels for a stage (device coordinates), before any control.
+  virtual void publish(const StageContext& /*ctx*/) const {}
+  // Writes command channels from the sensors (the control system), after every model has
+  // published and before any model evaluates.
+  virtual void control(const StageContext& /*ctx*/) {}
   // Adds this model's contribution at one stage. Must not allocate.
   virtual void evaluate(const StageContext& ctx, StageOutput& out) = 0;
   // Called once per accepted step with the state at its end (discrete updates: controller

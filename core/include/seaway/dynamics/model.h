@@ -46,6 +46,9 @@ struct Model {
   std::array<bool, 6> freeDofs{true, true, true, true, true, true};
   double divergenceAngle = deg2rad(170.0);
   std::vector<ModelSlot> forces;
+  // Sensor and command channels of the run's controllers and actuators (declared by the
+  // models once the model is built; the values change at every stage).
+  system::SignalBus bus;
   int deviceDofs = 0;
   int ownStates = 0;
   std::shared_ptr<const waves::WaveField> waves;  // null in calm water

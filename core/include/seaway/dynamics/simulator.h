@@ -12,7 +12,8 @@
 
 namespace seaway::dynamics {
 
-enum class StopReason { kCompleted, kCapsized, kDiverged, kCancelled };
+// kFailed: a model stopped the run (ModelFailure: a controller's FMU returned an error).
+enum class StopReason { kCompleted, kCapsized, kDiverged, kCancelled, kFailed };
 const char* stopReasonName(StopReason r);
 
 struct StepStatus {
@@ -43,6 +44,10 @@ class Simulator {
   double totalEnergy(const State& s);
   // Calls afterStep on every model (done by step(); exposed for drivers that reset states).
   void afterStep(const State& s, double dt);
+  // Fills the signal bus for the state: every model publishes its sensors, then the control
+  // system writes the commands (done at every stage; call it before reading the models'
+  // outputs at a recorded instant).
+  void updateSignals(const ShipKinematics& kin, const Eigen::VectorXd& x);
   // Calls finish on every model (the end of a run).
   void finish(const State& s);
 
@@ -69,6 +74,8 @@ class Simulator {
   void assemble(double t, const Eigen::VectorXd& x, Eigen::VectorXd* zDot);
   StepStatus checkState(const Eigen::VectorXd& x) const;
   void rk4(double t, Eigen::VectorXd& x, double dt);
+  // One step of the integrator on s.x (not s.t).
+  void integrate(State& s, double dt);
 
   Model& m_model;
   IntegratorKind m_kind;
@@ -76,7 +83,7 @@ class Simulator {
   Mat6 m_massRigid;
   Mat3 m_inertiaOrigin;
   // Workspace, sized once.
-  Eigen::VectorXd m_f, m_zDot, m_k1, m_k2, m_k3, m_k4, m_tmp, m_vdot;
+  Eigen::VectorXd m_f, m_zDot, m_k1, m_k2, m_k3, m_k4, m_tmp, m_vdot, m_saved;
   Eigen::MatrixXd m_M;
   Eigen::PartialPivLU<Eigen::MatrixXd> m_lu;
   // Locked ship DOF (simulation.dofs): their rates in the steady-course frame stay as they

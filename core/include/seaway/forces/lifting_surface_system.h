@@ -1,8 +1,10 @@
 #pragma once
-// The appendages of a ship as one force model: lifting surfaces with their servos, the PID
-// course-keeping autopilot on the rudders, and the roll stabilisers of the paper's sections
-// 3.3 (force- or deflection-specified fins) and 3.4 (rudder roll stabilisation). Own states:
-// one servo angle per rudder or fin entry, then the autopilot's heading-error integral.
+// The appendages of a ship as one force model: lifting surfaces with their servos, as the
+// actuators of the control laws (dynamics/control_system.h): every rudder or fin entry obeys
+// the command channel `<name>.angle` (rad, its servo's limit; the autopilot, rudder roll
+// stabilisation and the fin laws of the paper's sections 3.3 to 3.5 write it), a fin of lift
+// model ideal_force the channel `<name>.force` (N, the paper's force-specified fin: a roll
+// moment only). Own states: one servo angle per rudder or fin entry.
 
 #include <memory>
 #include <optional>
@@ -10,8 +12,6 @@
 #include <vector>
 
 #include "seaway/case/appendages_spec.h"
-#include "seaway/control/autopilot.h"
-#include "seaway/control/neural_controller.h"
 #include "seaway/control/servo.h"
 #include "seaway/dynamics/force_model.h"
 #include "seaway/forces/fin_lattice.h"
@@ -21,10 +21,8 @@ namespace seaway::forces {
 
 class AppendageSystem : public dynamics::ForceModel {
  public:
-  // heading: the autopilot's default set course (rad). Fins are left out in the no-fins and
-  // rudder modes; in the force-specified mode they act only as lever arms of the ideal force.
   // Throws InputError for bad geometry or servo limits.
-  AppendageSystem(const AppendagesSpec& spec, double heading, double rho);
+  AppendageSystem(const AppendagesSpec& spec, double rho);
 
   std::string name() const override { return "appendages"; }
   int stateCount() const override { return m_stateCount; }
@@ -33,10 +31,10 @@ class AppendageSystem : public dynamics::ForceModel {
   void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
   std::vector<std::string> outputNames() const override;
   void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
-  // The learning fin controller samples the roll state, learns and sets its command once per
-  // accepted step (sample-and-hold over the next step); it saves its weights at the end.
+  // The command channels of the rudders and fins.
+  void declareSignals(system::SignalBus& bus) override;
+  // Vortex-lattice surfaces advance with the accepted step.
   void afterStep(const dynamics::StageContext& ctx, double dt) override;
-  void finish(const dynamics::StageContext& ctx) override;
 
   // Wakes of the vortex-lattice surfaces for the ship at (p_EB, R_EB), as render-neutral
   // meshes in E with their circulation (none before the first accepted step).
@@ -53,6 +51,7 @@ class AppendageSystem : public dynamics::ForceModel {
     std::optional<control::Servo> servo;
     int state = -1;  // index of the servo state in z
     double fixedAngle = 0.0;
+    int channel = -1;  // its command channel on the bus
   };
   // A surface with lift model vortex-lattice: its frozen-wake lattice (built at the first
   // accepted step, which gives the time step, and advanced in afterStep), where its frame F
@@ -78,8 +77,12 @@ class AppendageSystem : public dynamics::ForceModel {
   // Ideal force-specified fin: force -gain p along the lift normal, roll moment only.
   struct IdealFin {
     std::string name;
+    std::string entry;   // the appendage entry (both sides of a mirrored pair obey it)
     double lever = 0.0;  // m: roll moment per newton of fin force
+    int channel = -1;
   };
+  // The force an ideal fin is commanded (N).
+  double idealForce(const IdealFin& f, const dynamics::StageContext& ctx) const;
   double command(const Entry& e, const dynamics::StageContext& ctx) const;
   double deflection(const Entry& e, const dynamics::StageContext& ctx) const;
   SurfaceLoad load(const Surface& s, const dynamics::StageContext& ctx) const;
@@ -93,10 +96,6 @@ class AppendageSystem : public dynamics::ForceModel {
   std::vector<Entry> m_entries;
   std::vector<Surface> m_surfaces;
   std::vector<IdealFin> m_idealFins;
-  std::optional<control::PidAutopilot> m_autopilot;
-  std::optional<control::NeuralController> m_learner;
-  double m_learnedCommand = 0.0;
-  int m_integralState = -1;
   int m_stateCount = 0;
 };
 

@@ -1,0 +1,88 @@
+#pragma once
+// The `control` section of a case (see doc/case-file.md): the controllers of a run, each a
+// component with named input signals and output commands on the signal bus
+// (seaway/system/signals.h). Parsed by core/src/case/case_control.cpp (the shorthands of the
+// appendage and device sections, roll_stabiliser, autopilot, a tank's pump gains and a moving
+// mass's target and PID, become entries of the same list), built into control laws by the
+// model builder. Values are SI and radians.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "seaway/frames.h"
+
+namespace seaway {
+
+// PID course keeping on the heading error, rudder command
+// delta_c = kp (psi - psi_d) + ki int (psi - psi_d) dt + kd r (positive rudder: bow to starboard).
+struct AutopilotSpec {
+  std::optional<double> heading;         // rad; default the case's initial course
+  double kp = 1.0;                       // rad/rad
+  double ki = 0.0;                       // 1/s
+  double kd = 10.0;                      // s
+  double integralLimit = deg2rad(20.0);  // rad, bound of ki * integral (anti-windup)
+};
+
+// The learning fin controller's settings (see control/neural_controller.h).
+struct NeuralControllerSpec {
+  std::vector<int> hidden{6};        // tanh units per hidden layer
+  double learningRate = 0.05;        // per controller sample, on the normalised gradient
+  double angleWeight = 0.2;          // weight of the roll angle against the rate in the cost
+  double angleScale = deg2rad(5.0);  // input normalisation of the roll angle, rad
+  double rateScale = deg2rad(5.0);   // input normalisation of the roll rate, rad/s
+  double gradientClip = 1.0;         // largest weight-step length per sample
+  double initialScale = 0.1;         // initial weights uniform in +-initialScale / sqrt(fan-in)
+  std::uint32_t seed = 1;
+  bool learn = true;       // false: a trained network used as it is
+  std::string weightsIn;   // load before the run (resolved against the case folder)
+  std::string weightsOut;  // save at the end of the run
+};
+
+// A weighted sum of signals: sum of gain * signal (SI units of the result per unit of the
+// signal), in the order written.
+using SignalGains = std::vector<std::pair<std::string, double>>;
+
+enum class ControllerKind {
+  kFeedback,   // command = offset + sum gain_i signal_i (fin, rudder, pump, mass laws)
+  kAutopilot,  // PID course keeping (AutopilotSpec) on yaw and yaw_rate
+  kLearning,   // the neural-network fin controller, sampled once per step
+  kPid,        // PID on a measured signal toward a set point made of signals
+};
+
+struct ControllerSpec {
+  ControllerKind kind = ControllerKind::kFeedback;
+  std::string name;
+  std::string key;  // dotted key of the entry and its line, for messages
+  int line = 0;
+  // Command channels written (every one receives the controller's output; several
+  // controllers writing one channel add up). Empty: the kind's default (autopilot: the angle of
+  // every rudder, learning: the angle of every fin).
+  std::vector<std::string> outputs;
+  // Written by a shorthand (roll_stabiliser, a tank's pump gains, a moving mass's PID): an
+  // output whose actuator the model leaves out (a tank of zero mass fraction) is skipped.
+  bool shorthand = false;
+  // kFeedback.
+  SignalGains gains;
+  double offset = 0.0;
+  // kAutopilot.
+  AutopilotSpec autopilot;
+  // kLearning.
+  NeuralControllerSpec neural;
+  // kPid: error = clamp(set point, +-setpointLimit) - measured; command =
+  // kp error + ki int(error) - kd measured_rate, integration frozen while the command saturates
+  // at the output's limit in the error's direction.
+  SignalGains setpoint;
+  double setpointLimit = 0.0;  // 0: none
+  std::string measured;
+  std::string measuredRate;
+  double kp = 0.0, ki = 0.0, kd = 0.0;
+};
+
+struct ControlSpec {
+  std::vector<ControllerSpec> controllers;
+};
+
+}  // namespace seaway

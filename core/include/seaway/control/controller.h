@@ -1,0 +1,151 @@
+#pragma once
+// A control law as a component with declared inputs and outputs (seaway/system/signals.h):
+// it reads named signals (the ship's motions, the devices' coordinates), may integrate
+// first-order states (an integrator) or update itself once per accepted step (a sampled law,
+// a learner), and writes outputs that the case routes to actuator commands. The laws of the
+// case file (case/control_spec.h) are built by makeController; the control system of the
+// model (dynamics/control_system.h) runs them all at every integrator stage.
+
+#include <Eigen/Dense>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seaway/case/control_spec.h"
+#include "seaway/control/autopilot.h"
+#include "seaway/control/neural_controller.h"
+
+namespace seaway::control {
+
+class Controller {
+ public:
+  explicit Controller(std::string name) : m_name(std::move(name)) {}
+  virtual ~Controller() = default;
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+
+  const std::string& name() const { return m_name; }
+  // Signals read, in the order compute() receives them.
+  virtual std::vector<std::string> inputNames() const = 0;
+  // Number of outputs (compute() writes out[0 .. outputCount()-1]).
+  virtual int outputCount() const { return 1; }
+  // Called once when the outputs are bound: the smallest limit of the actuators output 0
+  // drives (0: none), for saturation and anti-windup. Throws InputError when the law cannot
+  // work with them (the learner needs a limited fin).
+  virtual void setOutputLimit(double /*limit*/) {}
+  // Called once when the inputs are bound: the SI unit of each input ("m", "rad/s").
+  virtual void setInputUnits(const std::vector<std::string>& /*units*/) {}
+  virtual int stateCount() const { return 0; }
+  virtual void initialState(Eigen::Ref<Eigen::VectorXd> z) const { z.setZero(); }
+  // The outputs at an integrator stage from the inputs and the own states. Must not allocate.
+  virtual void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
+                       double* out) const = 0;
+  // Rates of the own states at that stage.
+  virtual void rates(double /*t*/, const double* /*in*/, Eigen::Ref<const Eigen::VectorXd> /*z*/,
+                     Eigen::Ref<Eigen::VectorXd> zDot) const {
+    zDot.setZero();
+  }
+  // Once per accepted step with the inputs at its end (sampled laws update what they hold).
+  virtual void sample(double /*t*/, const double* /*in*/, double /*dt*/) {}
+  // The end of a run (save what was learned).
+  virtual void finish() {}
+  // Time-series columns (names with units) and their values at a recorded instant.
+  virtual std::vector<std::string> columnNames() const { return {}; }
+  virtual void columns(double /*t*/, const double* /*in*/, Eigen::Ref<const Eigen::VectorXd> /*z*/,
+                       std::vector<double>& /*values*/) const {}
+
+ private:
+  std::string m_name;
+};
+
+// command = offset + sum gain_i signal_i: active fins (delta_c = -K p), rudder roll
+// stabilisation, a force-specified fin, a tank pump's pressure, a moving mass's set point.
+class FeedbackLaw : public Controller {
+ public:
+  FeedbackLaw(std::string name, SignalGains gains, double offset);
+  std::vector<std::string> inputNames() const override;
+  void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
+               double* out) const override;
+
+ private:
+  SignalGains m_gains;
+  double m_offset;
+};
+
+// PID course keeping (control/autopilot.h) on yaw and yaw_rate, saturating at the rudders'
+// limit, with the heading-error integral as its state.
+class AutopilotLaw : public Controller {
+ public:
+  AutopilotLaw(std::string name, const AutopilotSpec& spec, double heading);
+  std::vector<std::string> inputNames() const override { return {"yaw", "yaw_rate"}; }
+  void setOutputLimit(double limit) override;
+  int stateCount() const override { return 1; }
+  void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
+               double* out) const override;
+  void rates(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
+             Eigen::Ref<Eigen::VectorXd> zDot) const override;
+  std::vector<std::string> columnNames() const override;
+  void columns(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
+               std::vector<double>& values) const override;
+
+ private:
+  AutopilotSpec m_spec;
+  double m_heading;
+  std::optional<PidAutopilot> m_pid;
+};
+
+// The learning fin controller (control/neural_controller.h) on roll and roll_rate: it learns
+// and sets its command once per accepted step and holds it over the next (sample and hold).
+class LearningLaw : public Controller {
+ public:
+  LearningLaw(std::string name, const NeuralControllerSpec& spec);
+  std::vector<std::string> inputNames() const override { return {"roll", "roll_rate"}; }
+  void setOutputLimit(double limit) override;
+  void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
+               double* out) const override;
+  void sample(double t, const double* in, double dt) override;
+  void finish() override;
+  std::vector<std::string> columnNames() const override;
+  void columns(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
+               std::vector<double>& values) const override;
+
+ private:
+  NeuralControllerSpec m_spec;
+  std::optional<NeuralController> m_net;
+  double m_command = 0.0;
+};
+
+// PID on a measured signal toward a set point made of signals (a moving mass's drive force
+// toward a roll-dependent position), derivative on the measured rate, anti-windup by
+// conditional integration at the output limit.
+class PidLaw : public Controller {
+ public:
+  PidLaw(std::string name, const ControllerSpec& spec);
+  std::vector<std::string> inputNames() const override;
+  // The measured signal's unit names the set-point column (<name>_target_<unit>).
+  void setInputUnits(const std::vector<std::string>& units) override;
+  void setOutputLimit(double limit) override { m_limit = limit; }
+  int stateCount() const override { return 1; }
+  void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
+               double* out) const override;
+  void rates(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
+             Eigen::Ref<Eigen::VectorXd> zDot) const override;
+  std::vector<std::string> columnNames() const override;
+  void columns(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
+               std::vector<double>& values) const override;
+
+ private:
+  double target(const double* in) const;
+  double raw(const double* in, double integral) const;
+  SignalGains m_setpoint;
+  double m_setpointLimit;
+  std::string m_measured, m_rate, m_unit;
+  double m_kp, m_ki, m_kd;
+  double m_limit = 0.0;
+};
+
+// The law a case entry describes (heading: the autopilot's default course).
+std::unique_ptr<Controller> makeController(const ControllerSpec& spec, double heading);
+
+}  // namespace seaway::control

@@ -1,0 +1,70 @@
+#pragma once
+// The controllers of a run as one model (doc/case-file.md, `control`): it measures the ship's
+// motions onto the signal bus, and at every integrator stage runs every law of the case on the
+// signals it names and adds its outputs to the command channels it names (several laws on one
+// actuator add up: the autopilot and rudder roll stabilisation on a rudder, a fin law and a
+// learner on a fin). Its own states are the laws' states (integrators), one after another.
+//
+// Ship sensors (SI, radians): time, surge_speed, sway_speed, heave_speed (u v w in B),
+// roll, pitch, yaw (the Euler angles), roll_rate, pitch_rate, yaw_rate (p q r in B), heave
+// (z of the body origin in E, down). The devices add theirs (tank.angle, mass.position, ...).
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seaway/case/control_spec.h"
+#include "seaway/control/controller.h"
+#include "seaway/dynamics/force_model.h"
+
+namespace seaway::dynamics {
+
+class ControlSystem : public ForceModel {
+ public:
+  // heading: the autopilots' default course (rad); casePath names the case in messages.
+  ControlSystem(const std::vector<ControllerSpec>& specs, double heading, std::string casePath);
+
+  std::string name() const override { return "control"; }
+  int stateCount() const override { return m_stateCount; }
+  void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,
+                    Eigen::Ref<Eigen::VectorXd> z) const override;
+  void declareSignals(system::SignalBus& bus) override;
+  void bindSignals(const system::SignalBus& bus) override;
+  void publish(const StageContext& ctx) const override;
+  void control(const StageContext& ctx) override;
+  void evaluate(const StageContext& ctx, StageOutput& out) override;
+  void afterStep(const StageContext& ctx, double dt) override;
+  void finish(const StageContext& ctx) override;
+  std::vector<std::string> outputNames() const override;
+  void outputs(const StageContext& ctx, std::vector<double>& values) const override;
+
+  int controllerCount() const { return static_cast<int>(m_laws.size()); }
+
+ private:
+  struct Law {
+    ControllerSpec spec;
+    std::unique_ptr<control::Controller> controller;
+    int stateOffset = 0;
+    std::vector<int> inputs;                  // bus channels, in the law's input order
+    std::vector<std::pair<int, int>> routes;  // (output index, command channel)
+    std::vector<double> in, out;              // workspace
+  };
+  // Reads a law's inputs from the bus into its workspace.
+  static void gather(Law& law, const system::SignalBus& bus);
+
+  std::vector<Law> m_laws;
+  std::string m_casePath;
+  int m_stateCount = 0;
+  // Ship sensor channels: time, u v w, phi theta psi, p q r, z.
+  int m_time = -1;
+  std::array<int, 3> m_speed{-1, -1, -1};
+  std::array<int, 3> m_angle{-1, -1, -1};
+  std::array<int, 3> m_rate{-1, -1, -1};
+  int m_heave = -1;
+};
+
+// Declares and binds the signals of every model of m (once, after the model is built).
+void connectSignals(Model& m);
+
+}  // namespace seaway::dynamics

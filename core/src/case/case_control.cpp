@@ -1,0 +1,268 @@
+// The `control` section (doc/case-file.md): a list of control laws, each with its inputs
+// (signals) and outputs (actuator commands), or the shorthand map of the first versions
+// (autopilot, roll_stabiliser: {mode, ...}) that writes the same laws. The shorthands of the
+// devices section (a tank's pump gains, a moving mass's target and PID) are read with the
+// devices (case_devices.cpp) and land in the same list.
+
+#include <algorithm>
+#include <string>
+
+#include "case_sections.h"
+
+namespace seaway::casefile {
+namespace {
+
+// A gain of a weighted sum: a bare SI number, or seconds (a gain on a rate: "4 s").
+double gainValue(const YamlReader& r) {
+  try {
+    return r.quantity(Quantity::kDimensionless);
+  } catch (const InputError&) {
+    return r.quantity(Quantity::kTime);
+  }
+}
+
+// {signal: gain, ...} in the order written.
+SignalGains parseGains(const YamlReader& r) {
+  r.requireMap();
+  SignalGains g;
+  for (const std::string& k : r.keys())
+    g.emplace_back(k, gainValue(r[k]));
+  return g;
+}
+
+// The command channels of every appendage of a role (fins: the ones with a servo).
+std::vector<std::string> roleCommands(const AppendagesSpec& a, SurfaceRole role) {
+  std::vector<std::string> out;
+  for (const LiftingSurfaceSpec& s : a.surfaces) {
+    if (s.role == role)
+      out.push_back(s.name + (s.model == LiftModelKind::kIdealForce ? ".force" : ".angle"));
+  }
+  return out;
+}
+
+std::vector<std::string> parseOutputs(const YamlReader& r) {
+  if (r.isScalar())
+    return {r.text()};
+  if (!r.isSequence() || r.size() < 1)
+    throw r.error("expected a command channel or a list of them (e.g. [fin.angle])");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < r.size(); ++i)
+    out.push_back(r.at(i).text());
+  return out;
+}
+
+// network: {hidden: [6], learning_rate, angle_weight, angle_scale, rate_scale, gradient_clip,
+//           initial_scale, seed, learn, weights_in, weights_out}
+void parseNetwork(const YamlReader& r, const std::string& folder, NeuralControllerSpec& n) {
+  r.requireMap();
+  r.allowKeys({"hidden", "learning_rate", "angle_weight", "angle_scale", "rate_scale",
+               "gradient_clip", "initial_scale", "seed", "learn", "weights_in", "weights_out"});
+  if (auto h = r.optional("hidden")) {
+    if (!h->isSequence() || h->size() < 1 || h->size() > 4)
+      throw h->error("expected a list of 1 to 4 layer sizes");
+    n.hidden.clear();
+    for (std::size_t i = 0; i < h->size(); ++i)
+      n.hidden.push_back(h->at(i).integer(1, 256));
+  }
+  if (r.has("learning_rate"))
+    n.learningRate = r["learning_rate"].nonNegative(Quantity::kDimensionless);
+  if (r.has("angle_weight"))
+    n.angleWeight = r["angle_weight"].nonNegative(Quantity::kDimensionless);
+  if (r.has("angle_scale"))
+    n.angleScale = r["angle_scale"].positive(Quantity::kAngle);
+  if (r.has("rate_scale"))
+    n.rateScale = r["rate_scale"].positive(Quantity::kAngularRate);
+  if (r.has("gradient_clip"))
+    n.gradientClip = r["gradient_clip"].positive(Quantity::kDimensionless);
+  if (r.has("initial_scale"))
+    n.initialScale = r["initial_scale"].nonNegative(Quantity::kDimensionless);
+  if (r.has("seed"))
+    n.seed = static_cast<std::uint32_t>(r["seed"].integer(0, 2147483647));
+  if (r.has("learn"))
+    n.learn = r["learn"].boolean();
+  if (r.has("weights_in"))
+    n.weightsIn = resolvePath(folder, r["weights_in"].text());
+  if (r.has("weights_out"))
+    n.weightsOut = resolvePath(folder, r["weights_out"].text());
+}
+
+void parseAutopilotKeys(const YamlReader& r, AutopilotSpec& s) {
+  if (r.has("heading"))
+    s.heading = r["heading"].quantity(Quantity::kAngle);
+  if (r.has("kp"))
+    s.kp = r["kp"].nonNegative(Quantity::kDimensionless);
+  if (r.has("ki"))
+    s.ki = r["ki"].nonNegative(Quantity::kDimensionless);
+  if (r.has("kd"))
+    s.kd = r["kd"].nonNegative(Quantity::kTime);
+  if (r.has("integral_limit"))
+    s.integralLimit = r["integral_limit"].nonNegative(Quantity::kAngle);
+}
+
+ControllerSpec entryAt(const YamlReader& r) {
+  ControllerSpec s;
+  s.key = r.path();
+  s.line = r.line();
+  return s;
+}
+
+// One entry of the list form.
+ControllerSpec parseLaw(const YamlReader& r, std::size_t index, const Case& c,
+                        const std::vector<ControllerSpec>& before) {
+  r.requireMap();
+  ControllerSpec s = entryAt(r);
+  const int type = r["type"].choice({"feedback", "autopilot", "learning", "pid"});
+  static const char* kTypes[] = {"feedback", "autopilot", "learning", "pid"};
+  // Default name: the type (the first law of a type keeps the columns it always had, e.g.
+  // heading_error_deg), then the type and the index.
+  s.name = r.textOr("name", std::string(kTypes[type]));
+  bool taken = false;
+  for (const ControllerSpec& other : before)
+    taken = taken || other.name == s.name;
+  if (taken && !r.has("name"))
+    s.name += std::to_string(index);
+  if (r.has("outputs"))
+    s.outputs = parseOutputs(r["outputs"]);
+  switch (type) {
+    case 0:
+      r.allowKeys({"type", "name", "outputs", "gains", "offset"});
+      s.kind = ControllerKind::kFeedback;
+      s.gains = parseGains(r["gains"]);
+      if (r.has("offset"))
+        s.offset = gainValue(r["offset"]);
+      break;
+    case 1:
+      r.allowKeys({"type", "name", "outputs", "heading", "kp", "ki", "kd", "integral_limit"});
+      s.kind = ControllerKind::kAutopilot;
+      parseAutopilotKeys(r, s.autopilot);
+      if (s.outputs.empty())
+        s.outputs = roleCommands(c.appendages, SurfaceRole::kRudder);
+      break;
+    case 2:
+      r.allowKeys({"type", "name", "outputs", "network"});
+      s.kind = ControllerKind::kLearning;
+      if (auto nw = r.optional("network"))
+        parseNetwork(*nw, c.folder, s.neural);
+      if (s.outputs.empty())
+        s.outputs = roleCommands(c.appendages, SurfaceRole::kFin);
+      break;
+    default:
+      r.allowKeys({"type", "name", "outputs", "setpoint", "setpoint_limit", "measured",
+                   "measured_rate", "kp", "ki", "kd"});
+      s.kind = ControllerKind::kPid;
+      if (r.has("setpoint"))
+        s.setpoint = parseGains(r["setpoint"]);
+      s.setpointLimit = r.quantityOr("setpoint_limit", Quantity::kDimensionless, 0.0);
+      if (s.setpointLimit < 0.0)
+        throw r["setpoint_limit"].error("must not be negative");
+      s.measured = r["measured"].text();
+      if (r.has("measured_rate"))
+        s.measuredRate = r["measured_rate"].text();
+      s.kp = r.quantityOr("kp", Quantity::kDimensionless, 0.0);
+      s.ki = r.quantityOr("ki", Quantity::kDimensionless, 0.0);
+      s.kd = r.quantityOr("kd", Quantity::kDimensionless, 0.0);
+      break;
+  }
+  if (s.outputs.empty())
+    throw r.error("controller '" + s.name + "' needs outputs (the commands it writes)");
+  return s;
+}
+
+// The shorthand map: autopilot: {...}, roll_stabiliser: {mode, fin_gain, force_gain,
+// rudder_gain, network}.
+void parseShorthand(const YamlReader& r, Case& c) {
+  r.allowKeys({"autopilot", "roll_stabiliser"});
+  AppendagesSpec& a = c.appendages;
+  bool needsRudder = false;
+  if (auto ap = r.optional("autopilot")) {
+    ap->allowKeys({"enabled", "heading", "kp", "ki", "kd", "integral_limit"});
+    ControllerSpec s = entryAt(*ap);
+    s.kind = ControllerKind::kAutopilot;
+    s.name = "autopilot";
+    parseAutopilotKeys(*ap, s.autopilot);
+    if (!ap->has("enabled") || (*ap)["enabled"].boolean()) {
+      s.outputs = roleCommands(a, SurfaceRole::kRudder);
+      c.control.controllers.push_back(s);
+      needsRudder = true;
+    }
+  }
+  if (auto st = r.optional("roll_stabiliser")) {
+    st->allowKeys({"mode", "fin_gain", "force_gain", "rudder_gain", "network"});
+    enum Mode { kNoFins, kFixedFins, kActiveFins, kForceFins, kRudder, kLearning };
+    int mode = kFixedFins;
+    if (st->has("mode"))
+      mode = (*st)["mode"].choice(
+          {"no_fins", "fixed_fins", "active_fins", "force_fins", "rudder", "learning"});
+    // Every key is read in any mode, so one case can switch modes with --set.
+    NeuralControllerSpec neural;
+    if (auto nw = st->optional("network"))
+      parseNetwork(*nw, c.folder, neural);
+    const double finGain =
+        st->has("fin_gain") ? (*st)["fin_gain"].nonNegative(Quantity::kTime) : 0.0;
+    const double forceGain =
+        st->has("force_gain") ? (*st)["force_gain"].nonNegative(Quantity::kDimensionless) : 0.0;
+    const double rudderGain =
+        st->has("rudder_gain") ? (*st)["rudder_gain"].nonNegative(Quantity::kTime) : 0.0;
+    ControllerSpec s = entryAt(*st);
+    s.shorthand = true;
+    s.name = "roll_stabiliser";
+    if (mode == kNoFins || mode == kRudder) {
+      // The fins are taken off the ship.
+      a.surfaces.erase(
+          std::remove_if(a.surfaces.begin(), a.surfaces.end(),
+                         [](const LiftingSurfaceSpec& f) { return f.role == SurfaceRole::kFin; }),
+          a.surfaces.end());
+    }
+    if (mode == kForceFins) {
+      for (LiftingSurfaceSpec& f : a.surfaces)
+        if (f.role == SurfaceRole::kFin)
+          f.model = LiftModelKind::kIdealForce;
+    }
+    // The laws of the paper's sections 3.3 to 3.5: delta_c = -K p on the fins, F = -K p per
+    // force-specified fin, delta_c += -K p on the rudder, the learner on the fins.
+    if (mode == kActiveFins || mode == kForceFins || mode == kRudder) {
+      const double gain =
+          mode == kActiveFins ? finGain : (mode == kForceFins ? forceGain : rudderGain);
+      s.kind = ControllerKind::kFeedback;
+      s.gains = {{"roll_rate", -gain}};
+      s.outputs = roleCommands(a, mode == kRudder ? SurfaceRole::kRudder : SurfaceRole::kFin);
+      needsRudder = needsRudder || mode == kRudder;
+      c.control.controllers.push_back(s);
+    } else if (mode == kLearning) {
+      s.kind = ControllerKind::kLearning;
+      s.name = "learning";
+      s.shorthand = false;
+      s.neural = neural;
+      s.outputs = roleCommands(a, SurfaceRole::kFin);
+      if (s.outputs.empty())
+        throw st->error("the learning fin controller needs at least one fin (role: fin)");
+      c.control.controllers.push_back(s);
+    }
+  }
+  if (needsRudder && roleCommands(a, SurfaceRole::kRudder).empty())
+    throw r.error("the autopilot and rudder roll stabilisation need a rudder");
+}
+
+}  // namespace
+
+void parseControl(const YamlReader& root, Case& c) {
+  if (!root.has("control"))
+    return;
+  const YamlReader r = root["control"];
+  if (r.isMap()) {
+    parseShorthand(r, c);
+    return;
+  }
+  if (!r.isSequence())
+    throw r.error("expected a list of controllers (or the map of autopilot and roll_stabiliser)");
+  std::vector<ControllerSpec> laws;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    laws.push_back(parseLaw(r.at(i), i, c, laws));
+    for (std::size_t j = 0; j + 1 < laws.size(); ++j)
+      if (laws[j].name == laws.back().name)
+        throw r.at(i).error("controller names must be unique ('" + laws[j].name + "' twice)");
+  }
+  c.control.controllers.insert(c.control.controllers.begin(), laws.begin(), laws.end());
+}
+
+}  // namespace seaway::casefile
