@@ -22,6 +22,12 @@ endif()
 find_package(LAPACK REQUIRED)
 find_library(SEAWAY_LAPACKE_LIBRARY lapacke REQUIRED)
 target_link_libraries(seaway_core PRIVATE ${SEAWAY_LAPACKE_LIBRARY} LAPACK::LAPACK)
+# Controllers users bring (control/external_law.cpp): FMUs are zip archives (libzip) with an XML
+# model description (libxml2) and a shared library (dlopen).
+find_package(LibXml2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SEAWAY_LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip)
+target_link_libraries(seaway_core PRIVATE LibXml2::LibXml2 PkgConfig::SEAWAY_LIBZIP ${CMAKE_DL_LIBS})
 set_target_properties(seaway_core PROPERTIES OUTPUT_NAME seaway_core POSITION_INDEPENDENT_CODE ON)
 target_precompile_headers(seaway_core PRIVATE <Eigen/Dense> <vector> <string> <array>)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake)

@@ -5,12 +5,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The FMUs and plug-ins of the controller tests (C sources in tests/fmu/).
+add_subdirectory(fmu)
+
 add_library(seaway_test_support INTERFACE)
 target_include_directories(seaway_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(seaway_test_support INTERFACE
   SEAWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SEAWAY_BINARY_DIR="${CMAKE_BINARY_DIR}"
-  SEAWAY_CLI="$<TARGET_FILE:seaway>")
+  SEAWAY_CLI="$<TARGET_FILE:seaway>"
+  SEAWAY_TEST_FMU_DIR="${SEAWAY_TEST_FMU_DIR}"
+  SEAWAY_TEST_PD_PLUGIN="$<TARGET_FILE:seaway_pd_plugin>"
+  SEAWAY_TEST_ABI99_PLUGIN="$<TARGET_FILE:seaway_abi99_plugin>")
 target_link_libraries(seaway_test_support INTERFACE seaway::core GTest::gtest GTest::gtest_main
                       seaway_warnings)
 
@@ -23,6 +29,7 @@ function(seaway_add_test_dir dir)
   string(REPLACE "/" "_" name "test_${dir}")
   add_executable(${name} ${srcs})
   target_link_libraries(${name} PRIVATE seaway_test_support ${SEAWAY_TEST_EXTRA_LIBS})
+  add_dependencies(${name} seaway_test_fmus)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARGN}" DISCOVERY_TIMEOUT 120
                        WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endfunction()
@@ -35,6 +42,10 @@ foreach(d ${core_dirs})
     seaway_add_test_dir(${d}/slow slow)
   endif()
 endforeach()
+# The hostile FMUs of the controller tests are written with libzip.
+if(TARGET test_core_control)
+  target_link_libraries(test_core_control PRIVATE PkgConfig::SEAWAY_LIBZIP)
+endif()
 seaway_add_test_dir(verification verification)
 seaway_add_test_dir(verification/slow slow)
 seaway_add_test_dir(cli cli)
@@ -90,7 +101,10 @@ if(SEAWAY_BUILD_BENCH AND benchmark_FOUND)
     get_filename_component(stem ${src} NAME_WE)
     add_executable(${stem} ${src})
     target_link_libraries(${stem} PRIVATE seaway::core benchmark::benchmark seaway_warnings)
-    target_compile_definitions(${stem} PRIVATE SEAWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    target_compile_definitions(${stem} PRIVATE SEAWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                               SEAWAY_TEST_FMU_DIR="${SEAWAY_TEST_FMU_DIR}"
+                               SEAWAY_TEST_PD_PLUGIN="$<TARGET_FILE:seaway_pd_plugin>")
+    add_dependencies(${stem} seaway_test_fmus)
   endforeach()
   set(SEAWAY_BENCH_SUMMARY "benchmark ${benchmark_VERSION}" PARENT_SCOPE)
 else()

@@ -1280,6 +1280,10 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <source>Case</source>
         <translation>Fall</translation>
     </message>
+    <message>
+        <source>not mapped</source>
+        <translation>nicht zugeordnet</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::RaoPanel</name>

@@ -1,5 +1,9 @@
 #include "property_editor.h"
 
+#include <algorithm>
+
+#include <QComboBox>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -7,6 +11,10 @@
 #include <QScrollArea>
 #include <QVBoxLayout>
 
+#include "seaway/case/case.h"
+#include "seaway/control/external_law.h"
+#include "seaway/dynamics/control_system.h"
+#include "seaway/error.h"
 #include "unit_hints.h"
 
 namespace seaway::studio {
@@ -53,14 +61,64 @@ QLineEdit* PropertyEditor::editorFor(const NodePath& path) const {
   return nullptr;
 }
 
+QComboBox* PropertyEditor::choicesFor(const NodePath& path) const {
+  for (const Row& row : m_rows) {
+    if (row.path == path)
+      return row.choices;
+  }
+  return nullptr;
+}
+
+bool PropertyEditor::fmuMapping(QStringList* variables, QStringList* choices) const {
+  if (m_path.size() != 3 || m_path[0] != QLatin1String("control") ||
+      (m_path[2] != QLatin1String("inputs") && m_path[2] != QLatin1String("outputs")))
+    return false;
+  const YAML::Node law = m_doc->node(m_path.mid(0, 2));
+  if (!law.IsMap() || !law["type"].IsScalar() || law["type"].Scalar() != "fmu" ||
+      !law["file"].IsScalar())
+    return false;
+  const bool inputs = m_path[2] == QLatin1String("inputs");
+  // The FMU's variables of that causality, from its model description.
+  const std::string folder = QFileInfo(m_doc->path()).absolutePath().toStdString();
+  const std::string file = law["file"].Scalar();
+  const std::string fmu =
+      !file.empty() && file[0] == '/' ? file : (folder.empty() ? file : folder + "/" + file);
+  try {
+    const control::FmuDescription d = control::describeFmu(fmu);
+    const auto want =
+        inputs ? control::FmuVariable::Causality::kInput : control::FmuVariable::Causality::kOutput;
+    for (const control::FmuVariable& v : d.variables)
+      if (v.causality == want)
+        variables->push_back(QString::fromStdString(v.name));
+  } catch (const std::exception&) {
+    return false;  // not readable: the rows as the case has them
+  }
+  // The signals or commands of the case as written (no model is built for this).
+  std::vector<std::string> names;
+  try {
+    const Case c =
+        parseCase(m_doc->text().toStdString(),
+                  m_doc->path().isEmpty() ? std::string("case.yaml") : m_doc->path().toStdString());
+    names = inputs ? dynamics::caseSignals(c) : dynamics::caseCommands(c);
+  } catch (const std::exception&) {
+    names = inputs ? dynamics::caseSignals(Case{}) : std::vector<std::string>{};
+  }
+  for (const std::string& n : names)
+    choices->push_back(QString::fromStdString(n));
+  return true;
+}
+
 QString PropertyEditor::message() const {
   return m_message->text();
 }
 
 void PropertyEditor::rebuild() {
   // Removes the old rows (their signals first), then one row per scalar under the shown node.
-  for (const Row& row : m_rows)
+  for (const Row& row : m_rows) {
     row.edit->disconnect(this);
+    if (row.choices)
+      row.choices->disconnect(this);
+  }
   while (m_layout->rowCount() > 0)
     m_layout->removeRow(0);
   m_rows.clear();
@@ -79,13 +137,35 @@ void PropertyEditor::rebuild() {
         paths.push_back(child);
     }
   }
+  // An FMU law's mapping: every variable of the FMU, mapped or not, with choices.
+  QStringList fmuVariables, fmuChoices;
+  const bool mapping = fmuMapping(&fmuVariables, &fmuChoices);
+  if (mapping) {
+    for (const QString& var : fmuVariables) {
+      NodePath p = m_path;
+      p.push_back(var);
+      if (std::find(paths.begin(), paths.end(), p) == paths.end())
+        paths.push_back(p);
+    }
+  }
   for (const NodePath& p : paths) {
     Row row;
     row.path = p;
     auto* line = new QWidget(m_form);
     auto* h = new QHBoxLayout(line);
     h->setContentsMargins(0, 0, 0, 0);
-    row.edit = new QLineEdit(m_doc->value(p), line);
+    if (mapping) {
+      row.choices = new QComboBox(line);
+      row.choices->setEditable(true);
+      row.choices->setInsertPolicy(QComboBox::NoInsert);
+      row.choices->addItems(fmuChoices);
+      row.choices->setCurrentText(m_doc->value(p));
+      row.edit = row.choices->lineEdit();
+      if (!m_doc->hasNode(p))
+        row.edit->setPlaceholderText(tr("not mapped"));
+    } else {
+      row.edit = new QLineEdit(m_doc->value(p), line);
+    }
     row.unit = new QLabel(line);
     const QString key =
         m_doc->node(QStringList(p.mid(0, p.size() - 1))).IsSequence() && p.size() >= 2
@@ -96,11 +176,15 @@ void PropertyEditor::rebuild() {
       row.unit->setToolTip(unitHint(*q));
       row.edit->setToolTip(unitHint(*q));
     }
-    h->addWidget(row.edit, 1);
+    h->addWidget(row.choices ? static_cast<QWidget*>(row.choices) : row.edit, 1);
     h->addWidget(row.unit);
     const std::size_t index = m_rows.size();
     connect(row.edit, &QLineEdit::textEdited, this, [this, index] { onEdited(index); });
     connect(row.edit, &QLineEdit::editingFinished, this, [this, index] { onFinished(index); });
+    if (row.choices) {
+      // Choosing an entry commits it as finishing an edit does.
+      connect(row.choices, &QComboBox::activated, this, [this, index] { onFinished(index); });
+    }
     const QString label =
         p.size() >= 2 && m_doc->node(QStringList(p.mid(0, p.size() - 1))).IsSequence()
             ? QStringLiteral("[%1]").arg(p.back())

@@ -21,9 +21,10 @@ set(CMAKE_AUTOMOC ON)
 add_executable(test_studio_document document_test.cpp)
 target_link_libraries(test_studio_document PRIVATE seaway_studio_lib Qt6::Test seaway_warnings)
 target_compile_definitions(test_studio_document PRIVATE
-  SEAWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SEAWAY_CLI="$<TARGET_FILE:seaway>")
+  SEAWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SEAWAY_CLI="$<TARGET_FILE:seaway>"
+  SEAWAY_TEST_FMU_DIR="${SEAWAY_TEST_FMU_DIR}")
 seaway_enable_render(test_studio_document)
-add_dependencies(test_studio_document seaway)
+add_dependencies(test_studio_document seaway seaway_test_fmus)
 add_test(NAME studio_document COMMAND test_studio_document)
 set_tests_properties(studio_document PROPERTIES LABELS unit TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -3,6 +3,7 @@
 // every sample case through the case file that `seaway run` accepts.
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QFile>
 #include <QLineEdit>
@@ -235,6 +236,45 @@ class DocumentTest : public QObject {
     height->selectAll();
     QTest::keyClicks(height, QStringLiteral("-8 m"));
     QVERIFY2(editor.message().contains(QStringLiteral("height")), qPrintable(editor.message()));
+  }
+
+  // An FMU law's inputs and outputs are mapped by choosing: the editor lists the FMU's
+  // variables (from the test suite's PD FMU, tests/fmu/), mapped or not, with the case's
+  // signals or commands to choose from; a choice is an undoable edit.
+  void propertyEditorMapsAnFmuByChoosing() {
+    CaseDocument doc;
+    QVERIFY(doc.load(samplePath(QStringLiteral("stabilisers_s175_fmu_fins.yaml"))));
+    const QString fmu = QStringLiteral(SEAWAY_TEST_FMU_DIR "/seaway_pd_roll.fmu");
+    QVERIFY(doc.setValue({"control", "1", "file"}, fmu));
+    QVERIFY(doc.removeEntry({"control", "1", "inputs", "roll_rate"}));
+    seaway::studio::PropertyEditor editor(&doc);
+    editor.showPath({"control", "1", "inputs"});
+    QVERIFY(editor.editorFor({"control", "1", "inputs", "roll"}) != nullptr);
+    QComboBox* unmapped = editor.choicesFor({"control", "1", "inputs", "roll_rate"});
+    QVERIFY2(unmapped != nullptr, "the FMU's unmapped input is listed");
+    QVERIFY(unmapped->currentText().isEmpty());
+    QVERIFY(unmapped->findText(QStringLiteral("yaw_rate")) >= 0);
+    QVERIFY(unmapped->findText(QStringLiteral("fin.angle")) < 0);  // a command, not a signal
+    const int pick = unmapped->findText(QStringLiteral("roll_rate"));
+    QVERIFY(pick >= 0);
+    unmapped->setCurrentIndex(pick);
+    emit unmapped->activated(pick);
+    QCOMPARE(doc.value({"control", "1", "inputs", "roll_rate"}), QStringLiteral("roll_rate"));
+    QVERIFY2(doc.validate().isEmpty(), qPrintable(doc.validate()));
+    doc.undoStack()->undo();
+    QVERIFY(!doc.hasNode({"control", "1", "inputs", "roll_rate"}));
+    // Outputs: the FMU's outputs with the case's commands.
+    editor.showPath({"control", "1", "outputs"});
+    QComboBox* steps = editor.choicesFor({"control", "1", "outputs", "steps"});
+    QVERIFY(steps != nullptr);
+    QVERIFY(steps->findText(QStringLiteral("fin.angle")) >= 0);
+    QVERIFY(steps->findText(QStringLiteral("rudder.angle")) >= 0);
+    QVERIFY(steps->findText(QStringLiteral("roll")) < 0);
+    QCOMPARE(editor.choicesFor({"control", "1", "outputs", "delta"})->currentText(),
+             QStringLiteral("fin.angle"));
+    // Elsewhere the editor is plain lines.
+    editor.showPath({"ship"});
+    QVERIFY(editor.choicesFor({"ship", "kg"}) == nullptr);
   }
 
   void everySampleRoundTrips() {

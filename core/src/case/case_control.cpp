@@ -106,13 +106,45 @@ ControllerSpec entryAt(const YamlReader& r) {
   return s;
 }
 
+// A law users bring: fmu {file, step, inputs, outputs, parameters, isolate} or plugin
+// {library, ...}.
+void parseExternal(const YamlReader& r, bool fmu, const Case& c, ControllerSpec& s) {
+  r.allowKeys({"type", "name", fmu ? "file" : "library", "step", "inputs", "outputs", "parameters",
+               "isolate"});
+  s.kind = fmu ? ControllerKind::kFmu : ControllerKind::kPlugin;
+  s.file = resolvePath(c.folder, r[fmu ? "file" : "library"].text());
+  s.samplePeriod = r["step"].positive(Quantity::kTime);
+  if (r.has("isolate"))
+    s.isolate = r["isolate"].boolean();
+  if (auto in = r.optional("inputs")) {
+    in->requireMap();
+    for (const std::string& var : in->keys())
+      s.inputMap.emplace_back(var, (*in)[var].text());
+  }
+  const YamlReader out = r["outputs"];
+  out.requireMap();
+  for (const std::string& var : out.keys())
+    s.outputMap.emplace_back(var, parseOutputs(out[var]));
+  if (s.outputMap.empty())
+    throw out.error("map at least one output to a command ({variable: fin.angle})");
+  if (auto p = r.optional("parameters")) {
+    p->requireMap();
+    for (const std::string& name : p->keys()) {
+      const YamlReader v = (*p)[name];
+      const std::string t = v.text();
+      const double value = t == "true" ? 1.0 : (t == "false" ? 0.0 : gainValue(v));
+      s.parameters.emplace_back(name, value);
+    }
+  }
+}
+
 // One entry of the list form.
 ControllerSpec parseLaw(const YamlReader& r, std::size_t index, const Case& c,
                         const std::vector<ControllerSpec>& before) {
   r.requireMap();
   ControllerSpec s = entryAt(r);
-  const int type = r["type"].choice({"feedback", "autopilot", "learning", "pid"});
-  static const char* kTypes[] = {"feedback", "autopilot", "learning", "pid"};
+  const int type = r["type"].choice({"feedback", "autopilot", "learning", "pid", "fmu", "plugin"});
+  static const char* kTypes[] = {"feedback", "autopilot", "learning", "pid", "fmu", "plugin"};
   // Default name: the type (the first law of a type keeps the columns it always had, e.g.
   // heading_error_deg), then the type and the index.
   s.name = r.textOr("name", std::string(kTypes[type]));
@@ -121,16 +153,22 @@ ControllerSpec parseLaw(const YamlReader& r, std::size_t index, const Case& c,
     taken = taken || other.name == s.name;
   if (taken && !r.has("name"))
     s.name += std::to_string(index);
-  if (r.has("outputs"))
+  if (r.has("outputs") && type < 4)
     s.outputs = parseOutputs(r["outputs"]);
   switch (type) {
     case 0:
-      r.allowKeys({"type", "name", "outputs", "gains", "offset"});
+      r.allowKeys({"type", "name", "outputs", "gains", "offset", "sample"});
       s.kind = ControllerKind::kFeedback;
       s.gains = parseGains(r["gains"]);
       if (r.has("offset"))
         s.offset = gainValue(r["offset"]);
+      if (r.has("sample"))
+        s.samplePeriod = r["sample"].positive(Quantity::kTime);
       break;
+    case 4:
+    case 5:
+      parseExternal(r, type == 4, c, s);
+      return s;
     case 1:
       r.allowKeys({"type", "name", "outputs", "heading", "kp", "ki", "kd", "integral_limit"});
       s.kind = ControllerKind::kAutopilot;

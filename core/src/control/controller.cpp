@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "seaway/control/external_law.h"
 #include "seaway/error.h"
 
 namespace seaway::control {
@@ -28,8 +29,11 @@ double weightedSum(const SignalGains& g, const double* in, double start) {
 
 // ---- feedback ----
 
-FeedbackLaw::FeedbackLaw(std::string name, SignalGains gains, double offset)
-    : Controller(std::move(name)), m_gains(std::move(gains)), m_offset(offset) {}
+FeedbackLaw::FeedbackLaw(std::string name, SignalGains gains, double offset, double samplePeriod)
+    : Controller(std::move(name)),
+      m_gains(std::move(gains)),
+      m_offset(offset),
+      m_period(samplePeriod) {}
 
 std::vector<std::string> FeedbackLaw::inputNames() const {
   return gainSignals(m_gains);
@@ -37,7 +41,12 @@ std::vector<std::string> FeedbackLaw::inputNames() const {
 
 void FeedbackLaw::compute(double /*t*/, const double* in, Eigen::Ref<const Eigen::VectorXd> /*z*/,
                           double* out) const {
-  out[0] = weightedSum(m_gains, in, m_offset);
+  out[0] = m_period > 0.0 ? m_held : weightedSum(m_gains, in, m_offset);
+}
+
+void FeedbackLaw::sample(double /*t*/, const double* in, double /*dt*/) {
+  if (m_period > 0.0)
+    m_held = weightedSum(m_gains, in, m_offset);
 }
 
 // ---- autopilot ----
@@ -171,16 +180,20 @@ void PidLaw::columns(double /*t*/, const double* in, Eigen::Ref<const Eigen::Vec
   values.push_back(target(in));
 }
 
-std::unique_ptr<Controller> makeController(const ControllerSpec& spec, double heading) {
+std::unique_ptr<Controller> makeController(const ControllerSpec& spec, double heading,
+                                           const std::string& casePath) {
   switch (spec.kind) {
     case ControllerKind::kFeedback:
-      return std::make_unique<FeedbackLaw>(spec.name, spec.gains, spec.offset);
+      return std::make_unique<FeedbackLaw>(spec.name, spec.gains, spec.offset, spec.samplePeriod);
     case ControllerKind::kAutopilot:
       return std::make_unique<AutopilotLaw>(spec.name, spec.autopilot, heading);
     case ControllerKind::kLearning:
       return std::make_unique<LearningLaw>(spec.name, spec.neural);
     case ControllerKind::kPid:
       return std::make_unique<PidLaw>(spec.name, spec);
+    case ControllerKind::kFmu:
+    case ControllerKind::kPlugin:
+      return makeExternalLaw(spec, casePath);
   }
   return nullptr;
 }

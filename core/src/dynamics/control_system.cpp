@@ -1,6 +1,7 @@
 #include "seaway/dynamics/control_system.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "seaway/dynamics/model.h"
 #include "seaway/error.h"
@@ -10,13 +11,28 @@ namespace seaway::dynamics {
 using system::ChannelKind;
 using system::SignalBus;
 
-ControlSystem::ControlSystem(const std::vector<ControllerSpec>& specs, double heading,
+namespace {
+// The ship's sensors: time, u v w, phi theta psi, p q r, z (the order of declareSignals).
+const char* const kShipSignals[] = {"time",       "surge_speed", "sway_speed", "heave_speed",
+                                    "roll",       "pitch",       "yaw",        "roll_rate",
+                                    "pitch_rate", "yaw_rate",    "heave"};
+}  // namespace
+
+ControlSystem::ControlSystem(const std::vector<ControllerSpec>& specs, double heading, double dt,
                              std::string casePath)
-    : m_casePath(std::move(casePath)) {
+    : m_casePath(std::move(casePath)), m_dt(dt) {
   for (const ControllerSpec& s : specs) {
     Law law;
     law.spec = s;
-    law.controller = control::makeController(s, heading);
+    law.controller = control::makeController(s, heading, m_casePath);
+    law.period = law.controller->samplePeriod();
+    if (law.period > 0.0) {
+      const double ratio = law.period / dt;
+      if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio)
+        throw InputError(
+            "controller '" + s.name + "': its step must be a multiple of the time step", m_casePath,
+            s.line, s.key);
+    }
     law.stateOffset = m_stateCount;
     m_stateCount += law.controller->stateCount();
     law.out.assign(static_cast<std::size_t>(law.controller->outputCount()), 0.0);
@@ -33,17 +49,17 @@ void ControlSystem::initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eige
 }
 
 void ControlSystem::declareSignals(SignalBus& bus) {
-  m_time = bus.declare("time", "s", ChannelKind::kSensor);
-  const char* speeds[3] = {"surge_speed", "sway_speed", "heave_speed"};
-  const char* angles[3] = {"roll", "pitch", "yaw"};
-  const char* rates[3] = {"roll_rate", "pitch_rate", "yaw_rate"};
+  const auto sensor = [&](int i, const char* unit) {
+    return bus.declare(kShipSignals[i], unit, ChannelKind::kSensor);
+  };
+  m_time = sensor(0, "s");
   for (int i = 0; i < 3; ++i)
-    m_speed[static_cast<std::size_t>(i)] = bus.declare(speeds[i], "m/s", ChannelKind::kSensor);
+    m_speed[static_cast<std::size_t>(i)] = sensor(1 + i, "m/s");
   for (int i = 0; i < 3; ++i)
-    m_angle[static_cast<std::size_t>(i)] = bus.declare(angles[i], "rad", ChannelKind::kSensor);
+    m_angle[static_cast<std::size_t>(i)] = sensor(4 + i, "rad");
   for (int i = 0; i < 3; ++i)
-    m_rate[static_cast<std::size_t>(i)] = bus.declare(rates[i], "rad/s", ChannelKind::kSensor);
-  m_heave = bus.declare("heave", "m", ChannelKind::kSensor);
+    m_rate[static_cast<std::size_t>(i)] = sensor(7 + i, "rad/s");
+  m_heave = sensor(10, "m");
 }
 
 void ControlSystem::bindSignals(const SignalBus& bus) {
@@ -62,10 +78,26 @@ void ControlSystem::bindSignals(const SignalBus& bus) {
       units.push_back(bus.channel(i).unit);
     }
     law.in.assign(law.inputs.size(), 0.0);
-    law.controller->setInputUnits(units);
+    try {
+      law.controller->setInputUnits(units);
+    } catch (const InputError& e) {
+      throw InputError(e.what(), m_casePath, s.line, s.key);
+    }
     law.routes.clear();
     double limit = 0.0;
-    for (const std::string& name : s.outputs) {
+    // A law of one output sends it to every command of `outputs`; a law of several (an FMU)
+    // each of its variables to the commands the case maps it to.
+    std::vector<std::pair<int, std::string>> wanted;
+    if (law.controller->outputVariables().empty()) {
+      for (const std::string& name : s.outputs)
+        wanted.emplace_back(0, name);
+    } else {
+      for (std::size_t k = 0; k < s.outputMap.size(); ++k)
+        for (const std::string& name : s.outputMap[k].second)
+          wanted.emplace_back(static_cast<int>(k), name);
+    }
+    std::vector<std::string> outputUnits(static_cast<std::size_t>(law.controller->outputCount()));
+    for (const auto& [output, name] : wanted) {
       const int i = bus.find(name);
       if (i < 0 || bus.channel(i).kind != ChannelKind::kCommand) {
         if (s.shorthand)
@@ -73,15 +105,22 @@ void ControlSystem::bindSignals(const SignalBus& bus) {
         fail("no actuator command '" + name +
              "' (commands: " + channelList(bus, ChannelKind::kCommand) + ")");
       }
-      law.routes.emplace_back(0, i);
+      law.routes.emplace_back(output, i);
+      std::string& unit = outputUnits[static_cast<std::size_t>(output)];
+      if (unit.empty())
+        unit = bus.channel(i).unit;
+      else if (unit != bus.channel(i).unit)
+        fail("one output drives commands of different units (" + unit + ", " + bus.channel(i).unit +
+             ")");
       const double l = bus.channel(i).limit;
-      if (l > 0.0)
+      if (output == 0 && l > 0.0)
         limit = limit > 0.0 ? std::min(limit, l) : l;
     }
     if (law.routes.empty() && !s.shorthand)
       fail("it drives no actuator (give outputs)");
     try {
       law.controller->setOutputLimit(limit);
+      law.controller->setOutputUnits(outputUnits);
     } catch (const InputError& e) {
       throw InputError(e.what(), m_casePath, s.line, s.key);
     }
@@ -107,12 +146,24 @@ void ControlSystem::gather(Law& law, const SignalBus& bus) {
     law.in[i] = bus.value(law.inputs[i]);
 }
 
+void ControlSystem::sampleAt(Law& law, const SignalBus& bus, double t) {
+  gather(law, bus);
+  law.controller->sample(t, law.in.data(), law.period);
+  ++law.samples;
+}
+
 void ControlSystem::control(const StageContext& ctx) {
   SignalBus* bus = ctx.ship.bus;
   if (!bus)
     return;
   bus->clearCommands();
   for (Law& law : m_laws) {
+    // A sampled law's first communication point: the start of the run.
+    if (law.period > 0.0 && !law.started) {
+      law.started = true;
+      law.t0 = ctx.ship.t;
+      sampleAt(law, *bus, ctx.ship.t);
+    }
     gather(law, *bus);
     const int ns = law.controller->stateCount();
     law.controller->compute(ctx.ship.t, law.in.data(), ctx.z.segment(law.stateOffset, ns),
@@ -143,8 +194,15 @@ void ControlSystem::afterStep(const StageContext& ctx, double dt) {
   if (!bus)
     return;
   for (Law& law : m_laws) {
-    gather(law, *bus);
-    law.controller->sample(ctx.ship.t, law.in.data(), dt);
+    if (law.period <= 0.0) {
+      gather(law, *bus);
+      law.controller->sample(ctx.ship.t, law.in.data(), dt);
+    } else if (law.started) {
+      // On the law's grid t0 + k period (counted, not summed, so no drift).
+      const double next = law.t0 + static_cast<double>(law.samples) * law.period;
+      if (ctx.ship.t >= next - 1e-9 * law.period)
+        sampleAt(law, *bus, ctx.ship.t);
+    }
   }
   // The sampled laws' new outputs, for the actuators that advance after this model.
   control(ctx);
@@ -173,6 +231,34 @@ void ControlSystem::outputs(const StageContext& ctx, std::vector<double>& values
     const int ns = law.controller->stateCount();
     law.controller->columns(ctx.ship.t, in.data(), ctx.z.segment(law.stateOffset, ns), values);
   }
+}
+
+std::vector<std::string> caseSignals(const Case& c) {
+  std::vector<std::string> s(std::begin(kShipSignals), std::end(kShipSignals));
+  for (const UTubeTankSpec& t : c.devices.tanks) {
+    s.push_back(t.name + ".angle");
+    s.push_back(t.name + ".angle_rate");
+  }
+  for (const MovingMassSpec& m : c.devices.movingMasses) {
+    s.push_back(m.name + ".position");
+    s.push_back(m.name + ".velocity");
+  }
+  return s;
+}
+
+std::vector<std::string> caseCommands(const Case& c) {
+  std::vector<std::string> s;
+  for (const LiftingSurfaceSpec& a : c.appendages.surfaces) {
+    if (a.role != SurfaceRole::kKeel)
+      s.push_back(a.name + (a.model == LiftModelKind::kIdealForce ? ".force" : ".angle"));
+  }
+  for (const UTubeTankSpec& t : c.devices.tanks)
+    if (t.active)
+      s.push_back(t.name + ".pressure");
+  for (const MovingMassSpec& m : c.devices.movingMasses)
+    if (m.mode == MovingMassSpec::Mode::kActive)
+      s.push_back(m.name + ".force");
+  return s;
 }
 
 void connectSignals(Model& m) {

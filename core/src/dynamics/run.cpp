@@ -176,7 +176,9 @@ RunSummary Run::execute(Recorder& recorder, const RunOptions& options) {
     if (!st.ok) {
       summary.reason = st.reason;
       std::ostringstream msg;
-      msg << st.message << " at t = " << m_state.t + dt << " s";
+      msg << st.message;
+      if (st.reason != StopReason::kFailed)  // a model's failure says when itself
+        msg << " at t = " << m_state.t + dt << " s";
       summary.message = msg.str();
       if (st.reason != StopReason::kFailed)
         record();

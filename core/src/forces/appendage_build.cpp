@@ -16,7 +16,8 @@ void addAppendageModels(const Case& c, BuiltModel& built) {
   // the bus when the vortex-lattice fins advance after a step), then the lifting surfaces and
   // their servos.
   if (!c.control.controllers.empty())
-    m.add(std::make_unique<ControlSystem>(c.control.controllers, m.course, c.path));
+    m.add(
+        std::make_unique<ControlSystem>(c.control.controllers, m.course, c.simulation.dt, c.path));
   if (!a.surfaces.empty())
     m.add(std::make_unique<forces::AppendageSystem>(a, m.rho));
   // Resistance and thrust: the wetted area and length of the hull at equilibrium by default.

@@ -50,6 +50,8 @@ enum class ControllerKind {
   kAutopilot,  // PID course keeping (AutopilotSpec) on yaw and yaw_rate
   kLearning,   // the neural-network fin controller, sampled once per step
   kPid,        // PID on a measured signal toward a set point made of signals
+  kFmu,        // an FMI 2.0 co-simulation FMU (control/external_law.h)
+  kPlugin,     // a shared library with Seaway's C plug-in ABI (seaway/plugin.h)
 };
 
 struct ControllerSpec {
@@ -67,6 +69,18 @@ struct ControllerSpec {
   // kFeedback.
   SignalGains gains;
   double offset = 0.0;
+  // kFeedback, kFmu, kPlugin: the communication step (s): the law is evaluated at t = 0 and
+  // then every `samplePeriod` (a multiple of the time step), its outputs held in between.
+  // 0: continuous (a feedback law at every integrator stage).
+  double samplePeriod = 0.0;
+  // kFmu, kPlugin: the file (the .fmu, the shared library), its variables fed from signals
+  // (variable -> signal), its outputs sent to commands (variable -> commands), parameters set
+  // before initialization (name -> value, SI), and whether it runs in a child process.
+  std::string file;
+  std::vector<std::pair<std::string, std::string>> inputMap;
+  std::vector<std::pair<std::string, std::vector<std::string>>> outputMap;
+  std::vector<std::pair<std::string, double>> parameters;
+  bool isolate = false;
   // kAutopilot.
   AutopilotSpec autopilot;
   // kLearning.

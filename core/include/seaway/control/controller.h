@@ -30,12 +30,22 @@ class Controller {
   virtual std::vector<std::string> inputNames() const = 0;
   // Number of outputs (compute() writes out[0 .. outputCount()-1]).
   virtual int outputCount() const { return 1; }
+  // Names of the outputs of a law with several (an FMU's output variables), in order; empty
+  // for a law of one output (the case's `outputs` list all take it).
+  virtual std::vector<std::string> outputVariables() const { return {}; }
+  // The communication step of a sampled law (s): sample() at t = 0 and every period after,
+  // compute() returning what it holds. 0: sample() after every accepted step (the learner),
+  // compute() at every stage.
+  virtual double samplePeriod() const { return 0.0; }
   // Called once when the outputs are bound: the smallest limit of the actuators output 0
   // drives (0: none), for saturation and anti-windup. Throws InputError when the law cannot
   // work with them (the learner needs a limited fin).
   virtual void setOutputLimit(double /*limit*/) {}
-  // Called once when the inputs are bound: the SI unit of each input ("m", "rad/s").
+  // Called once when the inputs are bound: the SI unit of each input ("m", "rad/s"); and of
+  // each output (the unit of the commands it drives; empty where it drives none). Throw
+  // InputError where a declared unit disagrees.
   virtual void setInputUnits(const std::vector<std::string>& /*units*/) {}
+  virtual void setOutputUnits(const std::vector<std::string>& /*units*/) {}
   virtual int stateCount() const { return 0; }
   virtual void initialState(Eigen::Ref<Eigen::VectorXd> z) const { z.setZero(); }
   // The outputs at an integrator stage from the inputs and the own states. Must not allocate.
@@ -61,16 +71,21 @@ class Controller {
 
 // command = offset + sum gain_i signal_i: active fins (delta_c = -K p), rudder roll
 // stabilisation, a force-specified fin, a tank pump's pressure, a moving mass's set point.
+// With a sample period, the law is evaluated at the communication points and held.
 class FeedbackLaw : public Controller {
  public:
-  FeedbackLaw(std::string name, SignalGains gains, double offset);
+  FeedbackLaw(std::string name, SignalGains gains, double offset, double samplePeriod = 0.0);
   std::vector<std::string> inputNames() const override;
+  double samplePeriod() const override { return m_period; }
   void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
                double* out) const override;
+  void sample(double t, const double* in, double dt) override;
 
  private:
   SignalGains m_gains;
   double m_offset;
+  double m_period;
+  double m_held = 0.0;
 };
 
 // PID course keeping (control/autopilot.h) on yaw and yaw_rate, saturating at the rudders'
@@ -145,7 +160,9 @@ class PidLaw : public Controller {
   double m_limit = 0.0;
 };
 
-// The law a case entry describes (heading: the autopilot's default course).
-std::unique_ptr<Controller> makeController(const ControllerSpec& spec, double heading);
+// The law a case entry describes (heading: the autopilot's default course; casePath names the
+// case in messages). Throws InputError for an FMU or plug-in that cannot be loaded.
+std::unique_ptr<Controller> makeController(const ControllerSpec& spec, double heading,
+                                           const std::string& casePath = {});
 
 }  // namespace seaway::control

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "seaway/case/case.h"
 #include "seaway/case/control_spec.h"
 #include "seaway/control/controller.h"
 #include "seaway/dynamics/force_model.h"
@@ -22,8 +23,10 @@ namespace seaway::dynamics {
 
 class ControlSystem : public ForceModel {
  public:
-  // heading: the autopilots' default course (rad); casePath names the case in messages.
-  ControlSystem(const std::vector<ControllerSpec>& specs, double heading, std::string casePath);
+  // heading: the autopilots' default course (rad); dt: the run's time step (a sampled law's
+  // period is a multiple of it); casePath names the case in messages.
+  ControlSystem(const std::vector<ControllerSpec>& specs, double heading, double dt,
+                std::string casePath);
 
   std::string name() const override { return "control"; }
   int stateCount() const override { return m_stateCount; }
@@ -49,12 +52,19 @@ class ControlSystem : public ForceModel {
     std::vector<int> inputs;                  // bus channels, in the law's input order
     std::vector<std::pair<int, int>> routes;  // (output index, command channel)
     std::vector<double> in, out;              // workspace
+    double period = 0.0;                      // sampled law: its communication step
+    bool started = false;                     // sampled at t = 0
+    long samples = 0;                         // communication points so far
+    double t0 = 0.0;
   };
+  // Samples a law at a communication point.
+  void sampleAt(Law& law, const system::SignalBus& bus, double t);
   // Reads a law's inputs from the bus into its workspace.
   static void gather(Law& law, const system::SignalBus& bus);
 
   std::vector<Law> m_laws;
   std::string m_casePath;
+  double m_dt = 0.0;
   int m_stateCount = 0;
   // Ship sensor channels: time, u v w, phi theta psi, p q r, z.
   int m_time = -1;
@@ -66,5 +76,10 @@ class ControlSystem : public ForceModel {
 
 // Declares and binds the signals of every model of m (once, after the model is built).
 void connectSignals(Model& m);
+
+// The signals and the commands a case's laws may name, from the case alone (no model built:
+// for the studio's choices): the ship's sensors, each device's, each actuator's command.
+std::vector<std::string> caseSignals(const Case& c);
+std::vector<std::string> caseCommands(const Case& c);
 
 }  // namespace seaway::dynamics
