@@ -667,6 +667,10 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <translation>&amp;Bewegliche Masse</translation>
     </message>
     <message>
+        <source>&amp;Gyrostabiliser</source>
+        <translation>&amp;Kreiselstabilisator</translation>
+    </message>
+    <message>
         <source>&amp;Run</source>
         <translation>&amp;Rechnen</translation>
     </message>

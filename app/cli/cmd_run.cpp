@@ -17,7 +17,7 @@ namespace {
 
 const char* kHelp =
     "usage: seaway run CASE.yaml [--out DIR] [--set key=value ...] [--stats-from T]\n"
-    "                  [--threads N] [--quiet]\n"
+    "                  [--threads N] [--quiet] [--checkpoint-every T] [--resume FILE]\n"
     "\n"
     "Runs the time-domain simulation of a case and writes\n"
     "  DIR/timeseries.csv  one row per output interval (time_s, surge_m, sway_m, heave_m,\n"
@@ -36,6 +36,11 @@ const char* kHelp =
     "never overwrites earlier results; summary.json comes last and names the size and\n"
     "FNV-1a hash of timeseries.csv (a pair cut apart by a kill between the renames does not\n"
     "match). Progress goes to stderr.\n"
+    "--checkpoint-every T: every T simulated seconds the whole run state goes to\n"
+    "DIR/checkpoint.bin (written atomically); --resume FILE continues from one with the same\n"
+    "case and --set values, and writes the same timeseries.csv as an uninterrupted run, bit\n"
+    "for bit (a case with an FMU or a plug-in cannot be checkpointed: their state is inside\n"
+    "their binary; an error says so).\n"
     "Exit status: 0 completed (also when the ship capsizes: that is a result), 1 the run\n"
     "diverged (the record up to then is kept), 2 bad input.\n";
 
@@ -47,6 +52,8 @@ int runCase(Args& args) {
   const int threads = args.integer("threads", 1, 1, 256);
   const double statsFrom =
       args.number("stats-from", static_cast<int>(Quantity::kTime)).value_or(0.0);
+  const auto checkpointEvery = args.number("checkpoint-every", static_cast<int>(Quantity::kTime));
+  const auto resume = args.value("resume");
   args.finish();
   const Case c = loadCase(path, sets);
   if (!(statsFrom >= 0.0) || statsFrom >= c.simulation.duration)
@@ -70,6 +77,20 @@ int runCase(Args& args) {
   dynamics::CsvRecorder recorder(csv.stream());
   dynamics::RunOptions opt;
   opt.statsFrom = statsFrom;
+  // The case as run: its bytes and the overrides (a resume checks that they are the same).
+  opt.fingerprint = dynamics::fileHash(path);
+  for (const std::string& s : sets)
+    opt.fingerprint += "\n" + s;
+  if (checkpointEvery) {
+    if (!(*checkpointEvery >= c.simulation.dt) || *checkpointEvery > c.simulation.duration)
+      throw InputError("the checkpoint interval must be between the time step and the duration", "",
+                       0, "--checkpoint-every");
+    opt.checkpointEvery = *checkpointEvery;
+    opt.checkpointPath = (dir / "checkpoint.bin").string();
+    refuseOverwritingInput(opt.checkpointPath, {path}, "--out");
+  }
+  if (resume)
+    opt.resumeFrom = *resume;
   if (!quiet) {
     opt.progress = [](double t, double duration) {
       std::cerr << "seaway run: t = " << static_cast<int>(t) << " / " << duration << " s\r"

@@ -469,7 +469,8 @@ void MainWindow::buildActions() {
       {tr("&Rudder"), Placement::kRudder},
       {tr("&Bilge keels"), Placement::kBilgeKeel},
       {tr("U-tube &tank"), Placement::kTank},
-      {tr("&Moving mass"), Placement::kMovingMass}};
+      {tr("&Moving mass"), Placement::kMovingMass},
+      {tr("&Gyrostabiliser"), Placement::kGyrostabiliser}};
   for (const auto& [label, what] : placements) {
     const Placement w = what;
     place->addAction(label, this, [this, w] { beginPlacement(w); });
@@ -1208,7 +1209,7 @@ void MainWindow::onRunFinished(const RunResultPtr& result) {
   // Playback of this run: framed from its start, shown at its end.
   if (!result->states.empty() && result->run) {
     m_playback = result;
-    result->run->state() = result->states.front();
+    result->restoreFrame(0);
     m_framer = std::make_unique<scene::RunFramer>(*result->run);
     const QSignalBlocker block(m_slider);
     m_slider->setRange(0, static_cast<int>(result->states.size()) - 1);
@@ -1228,8 +1229,8 @@ void MainWindow::showFrame(int frame) {
   if (!m_playback || frame < 0 || frame >= frameCount())
     return;
   dynamics::Run& run = *m_playback->run;
-  run.state() = m_playback->states[static_cast<std::size_t>(frame)];
   try {
+    m_playback->restoreFrame(static_cast<std::size_t>(frame));
     m_view->setScene(m_framer->frame(run), false);
     m_shownEta = run.state().eta();
   } catch (const std::exception& e) {
@@ -1441,6 +1442,24 @@ void MainWindow::place(Placement what, const Vec3& p) {
                   .arg(n)
                   .arg(lengthList(placed), metres(z.massStroke));
       break;
+    case Placement::kGyrostabiliser: {
+      // Sized as the marine units are: about 0.3 N m s of angular momentum per kilogram of
+      // displacement (0.6 L B T of water), a gimbal of 2 % of it (kg m2 per N m s), and a
+      // precession damper that adds h^2 / B_p = h of roll damping.
+      list = QStringLiteral("devices");
+      placed = inside;
+      const double lbt = hull ? hull->length * hull->beam * hull->draft : 60.0;
+      const double h = 0.3 * 0.6 * 1025.0 * lbt;
+      entry = QStringLiteral(
+                  "{type: gyrostabiliser, name: gyro%1, position: %2, angular_momentum: %3, "
+                  "gimbal_inertia: %4, damping: %3, stiffness: %5, max_precession: 70 deg}")
+                  .arg(n)
+                  .arg(lengthList(placed))
+                  .arg(h, 0, 'g', 3)
+                  .arg(0.02 * h, 0, 'g', 3)
+                  .arg(0.05 * h, 0, 'g', 3);
+      break;
+    }
   }
   const YAML::Node existing = m_doc.node({list});
   if (existing.IsDefined() && !existing.IsNull() && !existing.IsSequence()) {
@@ -1612,7 +1631,7 @@ bool MainWindow::exportVideo(const QString& path, const VideoOptions& options, Q
           *error = tr("the video export was cancelled");
         return false;
       }
-      run.state() = states[frames[i]];
+      m_playback->restoreFrame(frames[i]);
       writer.addFrame(m_framer->frame(run));
     }
     progress.setValue(static_cast<int>(frames.size()));

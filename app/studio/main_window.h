@@ -98,7 +98,7 @@ struct VideoOptions {
 std::vector<std::size_t> videoFrames(const std::vector<double>& times, const VideoOptions& o);
 
 // What a placement adds to the case at a picked hull point.
-enum class Placement { kFin, kRudder, kBilgeKeel, kTank, kMovingMass };
+enum class Placement { kFin, kRudder, kBilgeKeel, kTank, kMovingMass, kGyrostabiliser };
 
 class MainWindow : public QMainWindow {
   Q_OBJECT

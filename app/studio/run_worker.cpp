@@ -12,6 +12,15 @@
 
 namespace seaway::studio {
 
+bool RunResult::restoreFrame(std::size_t frame) const {
+  if (!run || frame >= states.size())
+    return false;
+  run->state() = states[frame];
+  if (frame < drawnStates.size())
+    run->restoreDrawnState(drawnStates[frame]);
+  return true;
+}
+
 int RunResult::column(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (columns[i] == name)
@@ -66,6 +75,9 @@ class StreamingRecorder : public dynamics::Recorder {
   void row(const std::vector<double>& values) override {
     m_result->rows.push_back(values);
     m_result->states.push_back(m_run->state());
+    std::vector<double> drawn = m_run->drawnState();
+    if (!drawn.empty())
+      m_result->drawnStates.push_back(std::move(drawn));
     m_pending.push_back(QVector<double>(values.begin(), values.end()));
     if (m_clock.elapsed() > 100)
       flush();

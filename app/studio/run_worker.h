@@ -32,6 +32,9 @@ struct RunResult {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
   std::vector<dynamics::State> states;  // the state at each recorded row (playback)
+  // With each state, what the scene draws of the models' own state (wakes, water on deck;
+  // empty when nothing of it is drawn).
+  std::vector<std::vector<double>> drawnStates;
   dynamics::RunSummary summary;
   std::shared_ptr<dynamics::Run> run;  // the simulator at the end, for playback scenes
   QString error;                       // why it did not run (bad input), else empty
@@ -40,6 +43,9 @@ struct RunResult {
 
   // The column's index, or -1.
   int column(const std::string& name) const;
+  // Puts the simulator at the end (run) back to recorded frame's state, the drawn model state
+  // with it, for its scene. False when there is no such frame.
+  bool restoreFrame(std::size_t frame) const;
   // Writes the rows as the command line's timeseries.csv. False when it cannot be written.
   bool writeCsv(const QString& path, QString* why) const;
 };

@@ -354,14 +354,22 @@ class GuiTest : public QObject {
   void placesDevicesAndAppendages() {
     MainWindow& w = *m_window;
     auto* doc = w.document();
+    // The Place menu offers every placement, the gyrostabiliser among them.
+    bool gyroListed = false;
+    for (QAction* menu : w.menuBar()->actions())
+      if (menu->menu())
+        for (QAction* a : menu->menu()->actions())
+          gyroListed = gyroListed || a->text() == QStringLiteral("&Gyrostabiliser");
+    QVERIFY(gyroListed);
     const int steps = doc->undoStack()->index();
     for (Placement p : {Placement::kFin, Placement::kRudder, Placement::kBilgeKeel,
-                        Placement::kTank, Placement::kMovingMass}) {
+                        Placement::kTank, Placement::kMovingMass, Placement::kGyrostabiliser}) {
       w.place(p, seaway::Vec3(-10.0, -11.0, -6.0));
       QVERIFY2(doc->validate().isEmpty(), qPrintable(doc->validate()));
     }
     QCOMPARE(doc->node({"appendages"}).size(), std::size_t{3});
-    QCOMPARE(doc->node({"devices"}).size(), std::size_t{2});
+    QCOMPARE(doc->node({"devices"}).size(), std::size_t{3});
+    QCOMPARE(doc->value({"devices", "2", "type"}), QStringLiteral("gyrostabiliser"));
     QCOMPARE(doc->value({"appendages", "0", "position", "1"}), QStringLiteral("11.00 m"));
     QCOMPARE(doc->value({"devices", "0", "position", "0"}), QStringLiteral("-10.00 m"));
     // The placed entries make a model that runs.
@@ -375,7 +383,7 @@ class GuiTest : public QObject {
       QVERIFY(run.columns().size() > seaway::dynamics::standardColumns().size() + 5);
     }
     // Each placement is one undoable step.
-    QCOMPARE(doc->undoStack()->index(), steps + 5);
+    QCOMPARE(doc->undoStack()->index(), steps + 6);
     while (doc->undoStack()->index() > steps)
       doc->undoStack()->undo();
     QVERIFY(!doc->hasNode({"appendages"}));

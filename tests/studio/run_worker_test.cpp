@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "run_worker.h"
+#include "seaway/scene/run_scene.h"
 
 using seaway::studio::LiveFramePtr;
 using seaway::studio::RowBatch;
@@ -194,4 +195,53 @@ int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
+}
+
+// Playback restores each frame's whole state: with vortex-lattice fins, two frames of one run
+// show different wakes (not the wakes at the end of the run in every frame), and a frame shown
+// again shows the same wake as the first time.
+TEST(StudioRunWorker, PlaybackShowsEachFramesOwnWakes) {
+  QString text = finsCase(QStringLiteral("60 s"));
+  ASSERT_FALSE(text.isEmpty());
+  text.replace(QStringLiteral("mode: fixed_fins"), QStringLiteral("mode: active_fins"));
+  text.replace(QStringLiteral("lift: {model: low-aspect-ratio, stall_angle: 25 deg, "
+                              "cross_flow_drag: 0.9}"),
+               QStringLiteral("lift: {model: vortex-lattice}"));
+  ASSERT_TRUE(text.contains(QStringLiteral("vortex-lattice")));
+  RunController c;
+  Seen seen;
+  watch(c, seen);
+  ASSERT_TRUE(c.start(text, kCasePath, QStringLiteral("wakes")));
+  ASSERT_TRUE(waitFor([&] { return seen.result != nullptr; }, 600000));
+  const RunResultPtr r = seen.result;
+  ASSERT_TRUE(r->error.isEmpty()) << r->error.toStdString();
+  ASSERT_EQ(r->drawnStates.size(), r->states.size());
+  // A digest of the wakes' circulations drawn at a frame (not their vertices: the pose alone
+  // moves those).
+  const auto digestOf = [](const seaway::scene::Scene& s) {
+    double digest = 0.0;
+    int found = 0;
+    for (const auto& m : s.meshes) {
+      if (m.name.find("_wake") == std::string::npos)
+        continue;
+      ++found;
+      double k = 1.0;
+      for (const double x : m.scalar.values)
+        digest += (k += 1.0) * x;
+    }
+    EXPECT_EQ(found, 2);  // the mirrored pair
+    return digest;
+  };
+  const auto wakes = [&](std::size_t frame) {
+    EXPECT_TRUE(r->restoreFrame(frame));
+    return digestOf(seaway::scene::sceneOfRun(*r->run));
+  };
+  const std::size_t a = r->states.size() / 3, b = 2 * r->states.size() / 3;
+  const double wakeA = wakes(a);
+  const double wakeB = wakes(b);
+  EXPECT_NE(wakeA, wakeB);
+  EXPECT_EQ(wakes(a), wakeA);
+  // The rigid-body state alone would leave the last restored wakes in both frames.
+  r->run->state() = r->states[b];
+  EXPECT_EQ(digestOf(seaway::scene::sceneOfRun(*r->run)), wakeA);
 }

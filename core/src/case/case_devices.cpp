@@ -177,6 +177,54 @@ MovingMassSpec parseMovingMass(const YamlReader& r, std::size_t index, ControlSp
   return s;
 }
 
+// One roll gyrostabiliser: {name, position, angular_momentum | (spin_inertia, spin_rate),
+// gimbal_inertia, damping, stiffness, max_precession, max_precession_rate, control: torque,
+// max_torque, initial_precession}.
+GyrostabiliserSpec parseGyro(const YamlReader& r, std::size_t index) {
+  r.allowKeys({"type", "name", "position", "angular_momentum", "spin_inertia", "spin_rate",
+               "gimbal_inertia", "damping", "stiffness", "max_precession", "max_precession_rate",
+               "control", "max_torque", "initial_precession"});
+  GyrostabiliserSpec g;
+  g.name = r.textOr("name", "gyro" + std::to_string(index));
+  g.key = r.path();
+  g.line = r.line();
+  if (r.has("position"))
+    g.position = r["position"].vec3(Quantity::kLength);
+  const bool spin = r.has("spin_inertia") || r.has("spin_rate");
+  if (spin == r.has("angular_momentum"))
+    throw r.error("give 'angular_momentum' (N m s) or 'spin_inertia' and 'spin_rate'");
+  if (spin)
+    g.angularMomentum = r["spin_inertia"].positive(Quantity::kDimensionless) *
+                        r["spin_rate"].positive(Quantity::kAngularRate);
+  else
+    g.angularMomentum = r["angular_momentum"].positive(Quantity::kDimensionless);
+  g.gimbalInertia = r["gimbal_inertia"].positive(Quantity::kDimensionless);
+  g.damping = r.quantityOr("damping", Quantity::kDimensionless, 0.0);
+  g.stiffness = r.quantityOr("stiffness", Quantity::kDimensionless, 0.0);
+  if (g.damping < 0.0 || g.stiffness < 0.0)
+    throw r.error("damping and stiffness must not be negative");
+  if (r.has("max_precession")) {
+    g.maxPrecession = r["max_precession"].nonNegative(Quantity::kAngle);
+    if (g.maxPrecession >= deg2rad(90.0))
+      throw r["max_precession"].error("below 90 deg (the spin axis would lie flat)");
+  }
+  if (r.has("max_precession_rate"))
+    g.maxPrecessionRate = r["max_precession_rate"].positive(Quantity::kAngularRate);
+  if (r.has("control")) {
+    r["control"].choice({"torque"});
+    g.commanded = true;
+  }
+  if (r.has("max_torque")) {
+    if (!g.commanded)
+      throw r["max_torque"].error("only with control: torque");
+    g.maxTorque = r["max_torque"].positive(Quantity::kMoment);
+  }
+  g.initialPrecession = r.quantityOr("initial_precession", Quantity::kAngle, 0.0);
+  if (g.maxPrecession > 0.0 && std::abs(g.initialPrecession) > g.maxPrecession)
+    throw r["initial_precession"].error("beyond max_precession");
+  return g;
+}
+
 }  // namespace
 
 void parseDevices(const YamlReader& root, Case& c) {
@@ -188,11 +236,13 @@ void parseDevices(const YamlReader& root, Case& c) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YamlReader d = list.at(i);
     d.requireMap();
-    const int type = d["type"].choice({"u-tube-tank", "moving-mass"});
+    const int type = d["type"].choice({"u-tube-tank", "moving-mass", "gyrostabiliser"});
     if (type == 0)
       c.devices.tanks.push_back(parseTank(d, i, c.control));
-    else
+    else if (type == 1)
       c.devices.movingMasses.push_back(parseMovingMass(d, i, c.control));
+    else
+      c.devices.gyrostabilisers.push_back(parseGyro(d, i));
   }
 }
 

@@ -106,6 +106,16 @@ void LearningLaw::finish() {
     m_net->save(m_spec.weightsOut);
 }
 
+void LearningLaw::saveRunState(std::vector<double>& out) const {
+  out.push_back(m_command);
+  m_net->saveRunState(out);
+}
+
+void LearningLaw::loadRunState(system::RunStateReader& in) {
+  m_command = in.next();
+  m_net->loadRunState(in);
+}
+
 std::vector<std::string> LearningLaw::columnNames() const {
   const std::string prefix = name() == "learning" ? std::string("learning") : name();
   return {prefix + "_command_deg", prefix + "_cost"};

@@ -765,6 +765,10 @@ class ExternalLaw : public Controller {
   void sample(double t, const double* in, double dt) override {
     m_stepper->step(t, dt, in, m_held.data());
   }
+  std::string checkpointObstacle() const override {
+    return kindName() + " '" + name() +
+           "' keeps its state inside its binary, which checkpoints cannot save";
+  }
   std::vector<std::string> columnNames() const override {
     std::vector<std::string> n;
     for (const std::string& v : m_outputs)

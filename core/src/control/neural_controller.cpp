@@ -172,4 +172,26 @@ void NeuralController::load(const std::string& path) {
   }
 }
 
+void NeuralController::saveRunState(std::vector<double>& out) const {
+  for (const auto& layer : m_w)
+    out.insert(out.end(), layer.begin(), layer.end());
+  for (const auto& layer : m_act)
+    out.insert(out.end(), layer.begin(), layer.end());
+  out.push_back(m_haveForward ? 1.0 : 0.0);
+  out.push_back(m_lastCommand);
+  out.push_back(m_lastCost);
+  out.push_back(static_cast<double>(m_updates));
+}
+
+void NeuralController::loadRunState(system::RunStateReader& in) {
+  for (auto& layer : m_w)
+    in.next(layer.data(), layer.size());
+  for (auto& layer : m_act)
+    in.next(layer.data(), layer.size());
+  m_haveForward = in.next() != 0.0;
+  m_lastCommand = in.next();
+  m_lastCost = in.next();
+  m_updates = static_cast<long>(in.next());
+}
+
 }  // namespace seaway::control

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "../dynamics/model_sections.h"
+#include "seaway/devices/gyrostabiliser.h"
 #include "seaway/devices/moving_mass.h"
 #include "seaway/devices/utube_tank.h"
 #include "seaway/error.h"
@@ -73,6 +74,23 @@ void addDeviceModels(const Case& c, BuiltModel& built) {
     p.servoTime = s.servoTime;
     p.maxForce = s.maxForce;
     m.add(std::make_unique<devices::MovingMass>(s.name, p, m.g));
+  }
+  for (const GyrostabiliserSpec& s : c.devices.gyrostabilisers) {
+    devices::GyrostabiliserParams p;
+    p.angularMomentum = s.angularMomentum;
+    p.gimbalInertia = s.gimbalInertia;
+    p.damping = s.damping;
+    p.stiffness = s.stiffness;
+    p.maxPrecession = s.maxPrecession;
+    p.maxPrecessionRate = s.maxPrecessionRate;
+    p.commanded = s.commanded;
+    p.maxTorque = s.maxTorque;
+    p.initialPrecession = s.initialPrecession;
+    try {
+      m.add(std::make_unique<devices::Gyrostabiliser>(s.name, p));
+    } catch (const InputError& e) {
+      throw InputError(e.what(), c.path, s.line, s.key);
+    }
   }
 }
 

@@ -213,6 +213,33 @@ void ControlSystem::finish(const StageContext& /*ctx*/) {
     law.controller->finish();
 }
 
+void ControlSystem::saveRunState(std::vector<double>& out) const {
+  for (const Law& law : m_laws) {
+    out.push_back(law.started ? 1.0 : 0.0);
+    out.push_back(static_cast<double>(law.samples));
+    out.push_back(law.t0);
+    law.controller->saveRunState(out);
+  }
+}
+
+void ControlSystem::loadRunState(RunStateReader& in) {
+  for (Law& law : m_laws) {
+    law.started = in.next() != 0.0;
+    law.samples = static_cast<long>(in.next());
+    law.t0 = in.next();
+    law.controller->loadRunState(in);
+  }
+}
+
+std::string ControlSystem::checkpointObstacle() const {
+  for (const Law& law : m_laws) {
+    const std::string why = law.controller->checkpointObstacle();
+    if (!why.empty())
+      return why;
+  }
+  return {};
+}
+
 std::vector<std::string> ControlSystem::outputNames() const {
   std::vector<std::string> names;
   for (const Law& law : m_laws)
@@ -243,6 +270,10 @@ std::vector<std::string> caseSignals(const Case& c) {
     s.push_back(m.name + ".position");
     s.push_back(m.name + ".velocity");
   }
+  for (const GyrostabiliserSpec& g : c.devices.gyrostabilisers) {
+    s.push_back(g.name + ".precession");
+    s.push_back(g.name + ".precession_rate");
+  }
   return s;
 }
 
@@ -258,6 +289,9 @@ std::vector<std::string> caseCommands(const Case& c) {
   for (const MovingMassSpec& m : c.devices.movingMasses)
     if (m.mode == MovingMassSpec::Mode::kActive)
       s.push_back(m.name + ".force");
+  for (const GyrostabiliserSpec& g : c.devices.gyrostabilisers)
+    if (g.commanded)
+      s.push_back(g.name + ".torque");
   return s;
 }
 

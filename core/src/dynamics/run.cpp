@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -10,6 +11,7 @@
 #include <sstream>
 
 #include "../common/fnv.h"
+#include "seaway/atomic_file.h"
 #include "seaway/error.h"
 #include "seaway/frames.h"
 #include "seaway/json.h"
@@ -143,13 +145,24 @@ RunSummary Run::execute(Recorder& recorder, const RunOptions& options) {
   const long every = std::max(1L, std::lround(m_case.output.every / dt));
   std::vector<double> row;
   row.reserve(summary.columns.size());
+  // With checkpoints every row is kept (a checkpoint holds the record so far).
+  const bool checkpointing = options.checkpointEvery > 0.0 && !options.checkpointPath.empty();
+  if (checkpointing || !options.resumeFrom.empty())
+    refuseCheckpointObstacles();
+  std::vector<double> kept;
+  // A row to the recorder and the statistics (the time is its first value).
+  auto take = [&](const std::vector<double>& values) {
+    recorder.row(values);
+    if (values[0] + 1e-9 >= options.statsFrom) {
+      for (std::size_t i = 1; i < values.size(); ++i)
+        summary.stats[summary.columns[i]].add(values[i]);
+    }
+    if (checkpointing)
+      kept.insert(kept.end(), values.begin(), values.end());
+  };
   auto recordRow = [&]() {
     currentRow(row);
-    recorder.row(row);
-    if (m_state.t + 1e-9 >= options.statsFrom) {
-      for (std::size_t i = 1; i < row.size(); ++i)
-        summary.stats[summary.columns[i]].add(row[i]);
-    }
+    take(row);
   };
   // A model that cannot go on while the row is made (a controller's FMU at its first
   // communication point) stops the run there, the record so far kept.
@@ -165,8 +178,26 @@ RunSummary Run::execute(Recorder& recorder, const RunOptions& options) {
       return false;
     }
   };
-  bool going = record();
-  for (long n = 1; going && n <= nSteps; ++n) {
+  long first = 1;
+  bool going = true;
+  if (!options.resumeFrom.empty()) {
+    // The run so far from the checkpoint: its rows replayed (so the record and the statistics
+    // come out as an uninterrupted run's), its state and the models' histories restored.
+    std::vector<double> rows;
+    const long done =
+        loadCheckpoint(options.resumeFrom, options.fingerprint, summary.columns, rows);
+    const std::size_t width = summary.columns.size();
+    for (std::size_t r = 0; r + width <= rows.size(); r += width)
+      take(std::vector<double>(rows.begin() + static_cast<long>(r),
+                               rows.begin() + static_cast<long>(r + width)));
+    summary.steps = done;
+    first = done + 1;
+  } else {
+    going = record();
+  }
+  const long checkpointSteps =
+      checkpointing ? std::max(1L, std::lround(options.checkpointEvery / dt)) : 0;
+  for (long n = first; going && n <= nSteps; ++n) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
       summary.reason = StopReason::kCancelled;
       summary.message = "cancelled";
@@ -187,6 +218,8 @@ RunSummary Run::execute(Recorder& recorder, const RunOptions& options) {
     ++summary.steps;
     if (n % every == 0)
       going = record();
+    if (going && checkpointing && n % checkpointSteps == 0 && n < nSteps)
+      saveCheckpoint(options.checkpointPath, options.fingerprint, summary.columns, n, kept);
     if (options.progress) {
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - lastProgress).count() > options.progressInterval) {
@@ -203,6 +236,193 @@ RunSummary Run::execute(Recorder& recorder, const RunOptions& options) {
   if (summary.reason == StopReason::kCompleted)
     summary.message = "completed";
   return summary;
+}
+
+namespace {
+
+// The checkpoint file: "SEAWAYCK", a version, then numbers and strings in a fixed order
+// (lengths as 64-bit counts, doubles as their 8 bytes; this machine's byte order, checked by
+// a marker). Written atomically; read with every length checked against what is left.
+constexpr char kCheckpointMagic[8] = {'S', 'E', 'A', 'W', 'A', 'Y', 'C', 'K'};
+constexpr std::uint32_t kCheckpointVersion = 1;
+constexpr double kByteOrderMarker = 1.0 / 3.0;
+
+void putCount(std::ostream& out, std::uint64_t n) {
+  out.write(reinterpret_cast<const char*>(&n), sizeof n);
+}
+void putString(std::ostream& out, const std::string& s) {
+  putCount(out, s.size());
+  out.write(s.data(), static_cast<std::streamsize>(s.size()));
+}
+void putNumbers(std::ostream& out, const double* v, std::size_t n) {
+  putCount(out, n);
+  out.write(reinterpret_cast<const char*>(v), static_cast<std::streamsize>(n * sizeof(double)));
+}
+
+class CheckpointReader {
+ public:
+  explicit CheckpointReader(const std::string& path) : m_path(path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+      throw InputError("cannot read the checkpoint", path, 0, "--resume");
+    m_bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  void bytes(void* out, std::size_t n) {
+    if (m_bytes.size() - m_at < n)
+      fail("it ends early (cut off?)");
+    std::memcpy(out, m_bytes.data() + m_at, n);
+    m_at += n;
+  }
+  std::uint64_t count(std::uint64_t most) {
+    std::uint64_t n = 0;
+    bytes(&n, sizeof n);
+    if (n > most)
+      fail("a length of " + std::to_string(n) + " is beyond what the file holds");
+    return n;
+  }
+  std::string string() {
+    std::string s(count(m_bytes.size() - m_at), '\0');
+    bytes(s.data(), s.size());
+    return s;
+  }
+  std::vector<double> numbers() {
+    std::vector<double> v(count((m_bytes.size() - m_at) / sizeof(double)));
+    bytes(v.data(), v.size() * sizeof(double));
+    return v;
+  }
+  bool atEnd() const { return m_at == m_bytes.size(); }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw InputError("not a usable checkpoint: " + why, m_path, 0, "--resume");
+  }
+
+ private:
+  std::string m_path;
+  std::string m_bytes;
+  std::size_t m_at = 0;
+};
+
+}  // namespace
+
+std::vector<double> Run::drawnState() const {
+  std::vector<double> out, blob;
+  for (const ModelSlot& slot : m_built.model->forces) {
+    if (!slot.model->drawsRunState())
+      continue;
+    blob.clear();
+    slot.model->saveRunState(blob);
+    out.push_back(static_cast<double>(blob.size()));
+    out.insert(out.end(), blob.begin(), blob.end());
+  }
+  return out;
+}
+
+void Run::restoreDrawnState(const std::vector<double>& numbers) {
+  std::size_t at = 0;
+  for (ModelSlot& slot : m_built.model->forces) {
+    if (!slot.model->drawsRunState() || at >= numbers.size())
+      continue;
+    const auto n = static_cast<std::size_t>(numbers[at++]);
+    if (n > numbers.size() - at)
+      throw InputError("a drawn state of another run");
+    RunStateReader in(numbers.data() + at, n);
+    slot.model->loadRunState(in);
+    at += n;
+  }
+}
+
+void Run::refuseCheckpointObstacles() const {
+  for (const ModelSlot& slot : m_built.model->forces) {
+    const std::string why = slot.model->checkpointObstacle();
+    if (!why.empty())
+      throw InputError("checkpoints cannot be used with this case: " + why, m_case.path, 0,
+                       "--checkpoint-every");
+  }
+}
+
+void Run::saveCheckpoint(const std::string& path, const std::string& fingerprint,
+                         const std::vector<std::string>& columns, long done,
+                         const std::vector<double>& rows) {
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
+  out.write(kCheckpointMagic, sizeof kCheckpointMagic);
+  out.write(reinterpret_cast<const char*>(&kCheckpointVersion), sizeof kCheckpointVersion);
+  out.write(reinterpret_cast<const char*>(&kByteOrderMarker), sizeof kByteOrderMarker);
+  putString(out, fingerprint);
+  putCount(out, columns.size());
+  for (const std::string& c : columns)
+    putString(out, c);
+  putCount(out, static_cast<std::uint64_t>(done));
+  const double t = m_state.t;
+  putNumbers(out, &t, 1);
+  putNumbers(out, m_state.x.data(), static_cast<std::size_t>(m_state.x.size()));
+  std::vector<double> blob;
+  m_sim->saveRunState(blob);
+  putNumbers(out, blob.data(), blob.size());
+  putCount(out, m_built.model->forces.size());
+  for (const ModelSlot& slot : m_built.model->forces) {
+    blob.clear();
+    slot.model->saveRunState(blob);
+    putString(out, slot.model->name());
+    putNumbers(out, blob.data(), blob.size());
+  }
+  putNumbers(out, rows.data(), rows.size());
+  file.commit();
+}
+
+long Run::loadCheckpoint(const std::string& path, const std::string& fingerprint,
+                         const std::vector<std::string>& columns, std::vector<double>& rows) {
+  CheckpointReader in(path);
+  char magic[sizeof kCheckpointMagic];
+  in.bytes(magic, sizeof magic);
+  if (std::memcmp(magic, kCheckpointMagic, sizeof magic) != 0)
+    in.fail("not a Seaway checkpoint");
+  std::uint32_t version = 0;
+  in.bytes(&version, sizeof version);
+  if (version != kCheckpointVersion)
+    in.fail("version " + std::to_string(version) + " (this Seaway writes version " +
+            std::to_string(kCheckpointVersion) + ")");
+  double marker = 0.0;
+  in.bytes(&marker, sizeof marker);
+  if (marker != kByteOrderMarker)
+    in.fail("written on a machine of another byte order");
+  if (in.string() != fingerprint)
+    in.fail("written for another case or other --set values (resume with the same ones)");
+  const std::uint64_t nColumns = in.count(1u << 20);
+  if (nColumns != columns.size())
+    in.fail("its record has other columns");
+  for (const std::string& c : columns)
+    if (in.string() != c)
+      in.fail("its record has other columns");
+  const std::uint64_t done = in.count(std::uint64_t(1) << 62);
+  const std::vector<double> t = in.numbers();
+  const std::vector<double> x = in.numbers();
+  if (t.size() != 1 || x.size() != static_cast<std::size_t>(m_state.x.size()))
+    in.fail("its state has another size");
+  const std::vector<double> simBlob = in.numbers();
+  const std::uint64_t nModels = in.count(1u << 20);
+  if (nModels != m_built.model->forces.size())
+    in.fail("it holds other models");
+  std::vector<std::vector<double>> blobs;
+  for (const ModelSlot& slot : m_built.model->forces) {
+    if (in.string() != slot.model->name())
+      in.fail("it holds other models");
+    blobs.push_back(in.numbers());
+  }
+  rows = in.numbers();
+  if (!in.atEnd() || rows.size() % columns.size() != 0)
+    in.fail("damaged (its record does not fill whole rows)");
+  // Everything read: restore.
+  m_state.t = t[0];
+  m_state.x = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+  RunStateReader simIn(simBlob.data(), simBlob.size());
+  m_sim->loadRunState(simIn);
+  for (std::size_t i = 0; i < blobs.size(); ++i) {
+    RunStateReader r(blobs[i].data(), blobs[i].size());
+    m_built.model->forces[i].model->loadRunState(r);
+    if (!r.done())
+      in.fail("it holds more of '" + m_built.model->forces[i].model->name() + "' than it keeps");
+  }
+  return static_cast<long>(done);
 }
 
 std::string fileHash(const std::string& path) {

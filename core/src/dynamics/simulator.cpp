@@ -245,6 +245,20 @@ void Simulator::integrate(State& s, double dt) {
   }
 }
 
+void Simulator::saveRunState(std::vector<double>& out) const {
+  out.push_back(static_cast<double>(m_historyCount));
+  out.push_back(m_lastDt);
+  for (const Eigen::VectorXd& h : m_history)
+    out.insert(out.end(), h.data(), h.data() + h.size());
+}
+
+void Simulator::loadRunState(RunStateReader& in) {
+  m_historyCount = static_cast<int>(in.next());
+  m_lastDt = in.next();
+  for (Eigen::VectorXd& h : m_history)
+    in.next(h.data(), static_cast<std::size_t>(h.size()));
+}
+
 void Simulator::updateSignals(const ShipKinematics& kin, const Eigen::VectorXd& x) {
   forEachModel(kin, x,
                [](const ModelSlot& slot, const StageContext& ctx) { slot.model->publish(ctx); });

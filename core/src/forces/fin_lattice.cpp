@@ -297,4 +297,38 @@ scene::SceneMesh wakeSceneMesh(const FinLattice& fin, const Vec3& origin_E, cons
       [&](int k, int j) { return fin.wakeCirculation(k, j); });
 }
 
+namespace {
+void putVector(std::vector<double>& out, const Eigen::VectorXd& v) {
+  out.insert(out.end(), v.data(), v.data() + v.size());
+}
+void putVec3(std::vector<double>& out, const Vec3& v) {
+  out.insert(out.end(), v.data(), v.data() + 3);
+}
+}  // namespace
+
+void FinLattice::saveState(std::vector<double>& out) const {
+  putVector(out, m_gamma);
+  putVector(out, m_gammaOld);
+  putVector(out, m_wakeGamma);
+  putVector(out, m_wakeNormal);
+  out.push_back(m_time);
+  putVec3(out, m_loads.force);
+  putVec3(out, m_loads.moment);
+  out.insert(out.end(),
+             {m_loads.lift, m_loads.drag, m_loads.inducedDrag, m_loads.speed, m_loads.cl});
+}
+
+void FinLattice::loadState(system::RunStateReader& in) {
+  for (Eigen::VectorXd* v : {&m_gamma, &m_gammaOld, &m_wakeGamma, &m_wakeNormal})
+    in.next(v->data(), static_cast<std::size_t>(v->size()));
+  m_time = in.next();
+  in.next(m_loads.force.data(), 3);
+  in.next(m_loads.moment.data(), 3);
+  m_loads.lift = in.next();
+  m_loads.drag = in.next();
+  m_loads.inducedDrag = in.next();
+  m_loads.speed = in.next();
+  m_loads.cl = in.next();
+}
+
 }  // namespace seaway::forces

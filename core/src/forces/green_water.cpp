@@ -381,4 +381,62 @@ void GreenWaterForce::outputs(const dynamics::StageContext& /*ctx*/,
   values.push_back(m_breakwaterLoad / 1000.0);
 }
 
+void GreenWaterForce::saveRunState(std::vector<double>& out) const {
+  // Each list with its length (some are sized at the first step).
+  const auto put = [&](const double* p, std::size_t n) { out.insert(out.end(), p, p + n); };
+  for (const std::vector<double>* v :
+       {&m_sw.h(), &m_sw.hu(), &m_sw.hv(), &m_hu0, &m_hv0, &m_outRequest}) {
+    out.push_back(static_cast<double>(v->size()));
+    put(v->data(), v->size());
+  }
+  out.push_back(static_cast<double>(m_flows.size()));
+  for (const Flow& f : m_flows) {
+    out.push_back(f.volume);
+    put(f.u.data(), 2);
+  }
+  out.push_back(m_mass);
+  put(m_first.data(), 3);
+  put(m_second.data(), 9);
+  put(m_relForce.data(), 3);
+  put(m_relMoment.data(), 3);
+  put(m_nuPrev.data(), 6);
+  out.insert(out.end(), {m_havePrev ? 1.0 : 0.0, m_in, m_out, m_deckLoad, m_breakwaterLoad, m_gn});
+}
+
+void GreenWaterForce::loadRunState(dynamics::RunStateReader& in) {
+  const std::size_t cells = m_sw.h().size();
+  const auto length = [&](std::size_t most) {
+    const double n = in.next();
+    if (!(n >= 0.0) || n > static_cast<double>(most))
+      throw InputError("the checkpoint's deck has another size (another case?)");
+    return static_cast<std::size_t>(n);
+  };
+  for (std::vector<double>* v : {&m_sw.h(), &m_sw.hu(), &m_sw.hv()}) {
+    if (length(cells) != cells)
+      throw InputError("the checkpoint's deck has another size (another case?)");
+    in.next(v->data(), v->size());
+  }
+  for (std::vector<double>* v : {&m_hu0, &m_hv0, &m_outRequest}) {
+    v->resize(length(std::max<std::size_t>(cells, m_edges.size()) * 4));
+    in.next(v->data(), v->size());
+  }
+  m_flows.resize(length(m_edges.size() * 4 + 4));
+  for (Flow& f : m_flows) {
+    f.volume = in.next();
+    in.next(f.u.data(), 2);
+  }
+  m_mass = in.next();
+  in.next(m_first.data(), 3);
+  in.next(m_second.data(), 9);
+  in.next(m_relForce.data(), 3);
+  in.next(m_relMoment.data(), 3);
+  in.next(m_nuPrev.data(), 6);
+  m_havePrev = in.next() != 0.0;
+  m_in = in.next();
+  m_out = in.next();
+  m_deckLoad = in.next();
+  m_breakwaterLoad = in.next();
+  m_gn = in.next();
+}
+
 }  // namespace seaway::forces

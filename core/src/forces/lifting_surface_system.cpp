@@ -199,6 +199,51 @@ void AppendageSystem::afterStep(const dynamics::StageContext& ctx, double dt) {
   }
 }
 
+void AppendageSystem::saveRunState(std::vector<double>& out) const {
+  for (const Surface& s : m_surfaces) {
+    if (!s.lattice)
+      continue;
+    const LatticeSurface& lat = *s.lattice;
+    out.push_back(lat.fin ? 1.0 : 0.0);
+    if (lat.fin) {
+      // Built at the first step: its reference speed and step, then its state.
+      out.push_back(lat.fin->referenceSpeed());
+      out.push_back(lat.fin->dt());
+      lat.fin->saveState(out);
+    }
+    out.insert(out.end(), lat.load.tau.data(), lat.load.tau.data() + 6);
+    out.insert(out.end(), {lat.load.alpha, lat.load.lift, lat.load.drag, lat.load.speed});
+  }
+}
+
+bool AppendageSystem::drawsRunState() const {
+  for (const Surface& s : m_surfaces)
+    if (s.lattice)
+      return true;
+  return false;
+}
+
+void AppendageSystem::loadRunState(dynamics::RunStateReader& in) {
+  for (Surface& s : m_surfaces) {
+    if (!s.lattice)
+      continue;
+    LatticeSurface& lat = *s.lattice;
+    if (in.next() != 0.0) {
+      const double uRef = in.next();
+      const double dt = in.next();
+      lat.fin.emplace(lat.planform, lat.options, uRef, dt, lat.zeroLiftDrag, lat.rootWall);
+      lat.fin->loadState(in);
+    } else {
+      lat.fin.reset();
+    }
+    in.next(lat.load.tau.data(), 6);
+    lat.load.alpha = in.next();
+    lat.load.lift = in.next();
+    lat.load.drag = in.next();
+    lat.load.speed = in.next();
+  }
+}
+
 std::vector<scene::SceneMesh> AppendageSystem::wakeMeshes(const Vec3& p_EB,
                                                           const Mat3& R_EB) const {
   std::vector<scene::SceneMesh> out;

@@ -104,6 +104,26 @@ void RadiationMemoryForce::afterStep(const dynamics::StageContext& ctx, double /
   m_tLast = ctx.ship.t;
 }
 
+void RadiationMemoryForce::saveRunState(std::vector<double>& out) const {
+  // The velocity history ring, where it stands and how full it is, and the last time.
+  out.push_back(static_cast<double>(m_history.size()));
+  out.push_back(static_cast<double>(m_head));
+  out.push_back(static_cast<double>(m_count));
+  out.push_back(m_tLast);
+  for (const Vec6& v : m_history)
+    out.insert(out.end(), v.data(), v.data() + 6);
+}
+
+void RadiationMemoryForce::loadRunState(dynamics::RunStateReader& in) {
+  if (static_cast<std::size_t>(in.next()) != m_history.size())
+    throw InputError("the checkpoint's radiation memory has another length (another case?)");
+  m_head = static_cast<std::size_t>(in.next());
+  m_count = static_cast<std::size_t>(in.next());
+  m_tLast = in.next();
+  for (Vec6& v : m_history)
+    in.next(v.data(), 6);
+}
+
 std::vector<std::string> RadiationMemoryForce::outputNames() const {
   return {"memory_heave_n", "memory_roll_nm", "memory_pitch_nm"};
 }

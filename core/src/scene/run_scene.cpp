@@ -31,6 +31,9 @@ Colour tankColour() {
 Colour massColour() {
   return {0.10, 0.70, 0.30};
 }
+Colour gyroColour() {
+  return {0.80, 0.20, 0.75};
+}
 
 double scaleBarLength(double shipLength) {
   const double most = 0.5 * shipLength;
@@ -213,9 +216,13 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
       }
     }
   }
-  // Devices: the moving masses at their track position, the tanks at their duct centre.
+  // Devices: the moving masses at their track position, the tanks at their duct centre, the
+  // gyrostabilisers where they sit.
   if (options.showDevices) {
-    MarkerSet tanks, masses;
+    MarkerSet tanks, masses, gyros;
+    gyros.name = "gyrostabilisers";
+    gyros.size = 12.0;
+    gyros.colour = gyroColour();
     tanks.name = "tanks";
     tanks.size = 12.0;
     tanks.colour = tankColour();
@@ -231,8 +238,12 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
     }
     if (!tanks.points.empty())
       scene.markers.push_back(std::move(tanks));
+    for (const auto& gyro : d.gyrostabilisers)
+      gyros.points.push_back(R * gyro.position + p0);
     if (!masses.points.empty())
       scene.markers.push_back(std::move(masses));
+    if (!gyros.points.empty())
+      scene.markers.push_back(std::move(gyros));
   }
   if (options.hullOpacity < 1.0)
     scene.meshes.front().opacity = std::clamp(options.hullOpacity, 0.05, 1.0);

@@ -111,6 +111,20 @@ TEST(RunScene, WaveArrowScaleBarDevicesAndSeeThroughHull) {
   EXPECT_TRUE(tank);
 }
 
+// A gyrostabiliser is drawn where it sits, in its own colour.
+TEST(RunScene, GyrostabiliserMarker) {
+  const Case c = loadCase(test::sourcePath("resources/cases/boat45_beam_seas_gyro.yaml"),
+                          {"ship.hull.panels=300"});
+  dynamics::Run run(c);
+  const scene::Scene s = scene::sceneOfRun(run, scene::RunSceneOptions{});
+  scene::validate(s);
+  bool gyro = false;
+  for (const auto& m : s.markers)
+    gyro = gyro || (m.name == "gyrostabilisers" && m.colour.r == scene::gyroColour().r &&
+                    m.points.size() == 1);
+  EXPECT_TRUE(gyro);
+}
+
 // The wave patch goes on as calm sea to 25 times its size, one mesh sharing the patch's edge
 // vertices (no seam, no overlap), its faces facing up.
 TEST(RunScene, TheSeaReachesTheHorizon) {

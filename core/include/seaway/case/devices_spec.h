@@ -73,9 +73,28 @@ struct MovingMassSpec {
   double maxForce = 0.0;   // N (0: no limit)
 };
 
+// Roll gyrostabiliser (devices/gyrostabiliser.h): a flywheel spinning about the vertical in a
+// gimbal precessing about the athwartships axis.
+struct GyrostabiliserSpec {
+  std::string name;
+  std::string key;  // dotted key and line of the entry, for messages
+  int line = 0;
+  Vec3 position = Vec3::Zero();  // where it sits (drawn there; the moments do not depend on it)
+  double angularMomentum = 0.0;  // h, N m s (or spin inertia x spin rate)
+  double gimbalInertia = 0.0;    // I_p, kg m2
+  double damping = 0.0;          // B_p, N m s/rad
+  double stiffness = 0.0;        // C_p, N m/rad
+  double maxPrecession = deg2rad(70.0);
+  double maxPrecessionRate = 0.0;  // rad/s (0: none)
+  bool commanded = false;          // `control`: a law writes <name>.torque
+  double maxTorque = 0.0;          // N m (0: none)
+  double initialPrecession = 0.0;
+};
+
 struct DevicesSpec {
   std::vector<UTubeTankSpec> tanks;
   std::vector<MovingMassSpec> movingMasses;
+  std::vector<GyrostabiliserSpec> gyrostabilisers;
 };
 
 }  // namespace seaway

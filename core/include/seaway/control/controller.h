@@ -15,6 +15,7 @@
 #include "seaway/case/control_spec.h"
 #include "seaway/control/autopilot.h"
 #include "seaway/control/neural_controller.h"
+#include "seaway/system/run_state.h"
 
 namespace seaway::control {
 
@@ -60,6 +61,11 @@ class Controller {
   virtual void sample(double /*t*/, const double* /*in*/, double /*dt*/) {}
   // The end of a run (save what was learned).
   virtual void finish() {}
+  // Checkpoints: what the law keeps between steps beyond its states z (a held output, learned
+  // weights), and why it cannot be saved (empty: it can).
+  virtual void saveRunState(std::vector<double>& /*out*/) const {}
+  virtual void loadRunState(system::RunStateReader& /*in*/) {}
+  virtual std::string checkpointObstacle() const { return {}; }
   // Time-series columns (names with units) and their values at a recorded instant.
   virtual std::vector<std::string> columnNames() const { return {}; }
   virtual void columns(double /*t*/, const double* /*in*/, Eigen::Ref<const Eigen::VectorXd> /*z*/,
@@ -80,6 +86,8 @@ class FeedbackLaw : public Controller {
   void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
                double* out) const override;
   void sample(double t, const double* in, double dt) override;
+  void saveRunState(std::vector<double>& out) const override { out.push_back(m_held); }
+  void loadRunState(system::RunStateReader& in) override { m_held = in.next(); }
 
  private:
   SignalGains m_gains;
@@ -124,6 +132,8 @@ class LearningLaw : public Controller {
   std::vector<std::string> columnNames() const override;
   void columns(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
                std::vector<double>& values) const override;
+  void saveRunState(std::vector<double>& out) const override;
+  void loadRunState(system::RunStateReader& in) override;
 
  private:
   NeuralControllerSpec m_spec;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "seaway/case/control_spec.h"
+#include "seaway/system/run_state.h"
 
 namespace seaway::control {
 
@@ -46,6 +47,10 @@ class NeuralController {
   double lastCommand() const { return m_lastCommand; }
   double lastCost() const { return m_lastCost; }
   long updates() const { return m_updates; }
+  // Checkpoints: the weights, the activations of the last forward pass (the next update's
+  // gradient starts there) and the counters, as numbers in a fixed order.
+  void saveRunState(std::vector<double>& out) const;
+  void loadRunState(system::RunStateReader& in);
 
  private:
   void forward(double roll, double rollRate);

@@ -41,6 +41,9 @@ class ControlSystem : public ForceModel {
   void finish(const StageContext& ctx) override;
   std::vector<std::string> outputNames() const override;
   void outputs(const StageContext& ctx, std::vector<double>& values) const override;
+  void saveRunState(std::vector<double>& out) const override;
+  void loadRunState(RunStateReader& in) override;
+  std::string checkpointObstacle() const override;
 
   int controllerCount() const { return static_cast<int>(m_laws.size()); }
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "seaway/frames.h"
+#include "seaway/system/run_state.h"
 #include "seaway/system/signals.h"
 
 namespace seaway::waves {
@@ -25,6 +26,8 @@ class WaveField;
 namespace seaway::dynamics {
 
 struct Model;
+
+using system::RunStateReader;
 
 // The ship's kinematics at one integrator stage, shared by all models.
 struct ShipKinematics {
@@ -127,6 +130,15 @@ class ForceModel {
   virtual void outputs(const StageContext& /*ctx*/, std::vector<double>& /*values*/) const {}
   // Energy stored in this model (kinetic + potential of device DOF), for conservation checks.
   virtual double energy(const StageContext& /*ctx*/) const { return 0.0; }
+  // Checkpoints (seaway run --checkpoint-every, --resume): the run state this model keeps
+  // beyond the integrated state (histories, held commands, learned weights), as numbers, and
+  // read back in the same order. checkpointObstacle: why it cannot be saved (empty: it can).
+  virtual void saveRunState(std::vector<double>& /*out*/) const {}
+  virtual void loadRunState(RunStateReader& /*in*/) {}
+  virtual std::string checkpointObstacle() const { return {}; }
+  // Whether the scene draws some of that run state (wakes, water on deck): a playback then
+  // keeps it with each frame's state.
+  virtual bool drawsRunState() const { return false; }
 };
 
 }  // namespace seaway::dynamics

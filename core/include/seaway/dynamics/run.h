@@ -74,6 +74,16 @@ struct RunOptions {
   double progressInterval = 2.0;  // wall seconds between progress calls
   // Statistics are taken after this time (skip the start-up transient).
   double statsFrom = 0.0;
+  // Checkpoints: every checkpointEvery simulated seconds (rounded to whole steps) the whole run
+  // state (the integrated state, the integrator's and the models' histories, the rows recorded
+  // so far) is written to checkpointPath, atomically; resumeFrom continues a run from one, the
+  // rows replayed to the recorder, so the record equals an uninterrupted run's bit for bit.
+  // fingerprint (of the case as run: its bytes and overrides) is stored and checked on resume.
+  // A model whose state cannot be saved (an FMU) makes either an InputError.
+  double checkpointEvery = 0.0;
+  std::string checkpointPath;
+  std::string resumeFrom;
+  std::string fingerprint;
 };
 
 struct RunSummary {
@@ -104,8 +114,23 @@ class Run {
   // The values of one recorded row at the current state.
   void currentRow(std::vector<double>& values);
   std::vector<std::string> columns() const;
+  // The run state the scene draws beyond the integrated state (vortex-lattice wakes, the water
+  // on deck), as numbers (empty when it draws none): a playback keeps it with each frame's
+  // state and restores both, so every frame shows its own wakes.
+  std::vector<double> drawnState() const;
+  void restoreDrawnState(const std::vector<double>& numbers);
 
  private:
+  // Checkpoints (RunOptions): an InputError when a model cannot save its state; the file of
+  // the run after `done` steps with the rows so far; the state restored from one (its rows out,
+  // the steps done returned). A checkpoint of another case or a damaged one: InputError.
+  void refuseCheckpointObstacles() const;
+  void saveCheckpoint(const std::string& path, const std::string& fingerprint,
+                      const std::vector<std::string>& columns, long done,
+                      const std::vector<double>& rows);
+  long loadCheckpoint(const std::string& path, const std::string& fingerprint,
+                      const std::vector<std::string>& columns, std::vector<double>& rows);
+
   Case m_case;
   BuiltModel m_built;
   std::unique_ptr<Simulator> m_sim;

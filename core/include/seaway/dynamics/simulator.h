@@ -48,6 +48,9 @@ class Simulator {
   // system writes the commands (done at every stage; call it before reading the models'
   // outputs at a recorded instant).
   void updateSignals(const ShipKinematics& kin, const Eigen::VectorXd& x);
+  // Checkpoints: the integrator's own history (the multistep method's past derivatives).
+  void saveRunState(std::vector<double>& out) const;
+  void loadRunState(RunStateReader& in);
   // Calls finish on every model (the end of a run).
   void finish(const State& s);
 

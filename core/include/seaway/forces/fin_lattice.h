@@ -25,6 +25,7 @@
 #include "seaway/forces/vortex_lattice.h"
 #include "seaway/frames.h"
 #include "seaway/scene/scene.h"
+#include "seaway/system/run_state.h"
 
 namespace seaway::forces {
 
@@ -62,6 +63,11 @@ class FinLattice {
   // symmetric loading; otherwise the root is a free edge.
   FinLattice(const Planform& planform, const LatticeOptions& lattice, double referenceSpeed,
              double dt, double zeroLiftDrag = 0.0, bool rootWall = false);
+
+  // Checkpoints: the circulations (bound, previous, wake), the wake's normal wash, the time
+  // and the loads, as numbers; read back into a lattice of the same planform and step.
+  void saveState(std::vector<double>& out) const;
+  void loadState(system::RunStateReader& in);
 
   // Clears the circulations (the next step is an impulsive start).
   void reset();

@@ -70,6 +70,11 @@ class GreenWaterForce : public dynamics::ForceModel {
   GreenWaterForce(GreenWaterDeck deck, double rho, double g);
   std::string name() const override { return "green water"; }
   void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  // Checkpoints: the water on deck (depths, discharges), what is held over a step, the
+  // totals in and out.
+  void saveRunState(std::vector<double>& out) const override;
+  void loadRunState(dynamics::RunStateReader& in) override;
+  bool drawsRunState() const override { return true; }
   void afterStep(const dynamics::StageContext& ctx, double dt) override;
   std::vector<std::string> outputNames() const override;
   void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;

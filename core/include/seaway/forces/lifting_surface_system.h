@@ -35,6 +35,11 @@ class AppendageSystem : public dynamics::ForceModel {
   void declareSignals(system::SignalBus& bus) override;
   // Vortex-lattice surfaces advance with the accepted step.
   void afterStep(const dynamics::StageContext& ctx, double dt) override;
+  // Checkpoints: the vortex-lattice surfaces' wakes and held loads (the quasi-steady ones keep
+  // nothing between steps).
+  void saveRunState(std::vector<double>& out) const override;
+  void loadRunState(dynamics::RunStateReader& in) override;
+  bool drawsRunState() const override;
 
   // Wakes of the vortex-lattice surfaces for the ship at (p_EB, R_EB), as render-neutral
   // meshes in E with their circulation (none before the first accepted step).

@@ -42,6 +42,8 @@ class RadiationMemoryForce : public dynamics::ForceModel {
   std::string name() const override { return "radiation (impulse response memory)"; }
   void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
   void afterStep(const dynamics::StageContext& ctx, double dt) override;
+  void saveRunState(std::vector<double>& out) const override;
+  void loadRunState(dynamics::RunStateReader& in) override;
   std::vector<std::string> outputNames() const override;
   void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
 

@@ -29,12 +29,14 @@ struct RunSceneOptions {
   bool showAnnotations = true;
 };
 
-// The colours that tell the parts apart: rudders, fins, keels, U-tube tanks, moving masses.
+// The colours that tell the parts apart: rudders, fins, keels, U-tube tanks, moving masses,
+// gyrostabilisers.
 Colour rudderColour();
 Colour finColour();
 Colour keelColour();
 Colour tankColour();
 Colour massColour();
+Colour gyroColour();
 
 // The round length of a scale bar for a ship this long: 1, 2 or 5 times a power of ten, at
 // most half of it.
