@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "seaway/case/case.h"
+#include "seaway/control/controller.h"
 #include "seaway/dynamics/run.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
@@ -34,6 +35,11 @@ std::string pdFmu(const std::string& extra = "", const std::string& file = fmu("
          ", step: 0.1 s, inputs: {roll: roll, roll_rate: roll_rate}, outputs: {delta: fin.angle}, "
          "parameters: {kp: 0.5, kd: 4}" +
          extra + "}";
+}
+
+// A law of the PD FMU with the given keys after its file ("step: ..., inputs: ..., ...").
+std::string pdFmuWith(const std::string& keys) {
+  return "{type: fmu, file: " + fmu("seaway_pd_roll") + ", " + keys + "}";
 }
 
 struct Result {
@@ -136,6 +142,31 @@ TEST(ExternalLaw, PiFmuWithStateFollowsTheLawWrittenHere) {
   EXPECT_GT(std::abs(integral), 0.0);
 }
 
+// An Integer output (the FMU's step count) and the Real one through the law's own interface:
+// fmi2GetInteger and fmi2GetReal after each fmi2DoStep, the values held.
+TEST(ExternalLaw, IntegerAndRealOutputsAreHeldAfterEachStep) {
+  ControllerSpec spec;
+  spec.kind = ControllerKind::kFmu;
+  spec.name = "pd";
+  spec.file = fmu("seaway_pd_roll");
+  spec.samplePeriod = 0.1;
+  spec.inputMap = {{"roll", "roll"}, {"roll_rate", "roll_rate"}};
+  spec.outputMap = {{"delta", {"fin.angle"}}, {"steps", {}}};
+  spec.parameters = {{"kp", 0.5}, {"kd", 4.0}};
+  const auto law = control::makeController(spec, 0.0);
+  ASSERT_EQ(law->outputCount(), 2);
+  EXPECT_EQ(law->outputVariables(), (std::vector<std::string>{"delta", "steps"}));
+  const double in[2] = {0.02, -0.01};
+  double out[2] = {0.0, 0.0};
+  const Eigen::VectorXd z;
+  for (int k = 0; k < 3; ++k)
+    law->sample(0.1 * k, in, 0.1);
+  law->compute(0.3, in, z, out);
+  EXPECT_EQ(out[0], -(0.5 * 0.02) + -(4.0 * -0.01));
+  EXPECT_EQ(out[1], 3.0);
+  EXPECT_EQ(law->columnNames(), (std::vector<std::string>{"pd_delta", "pd_steps"}));
+}
+
 std::string buildError(const std::string& law) {
   try {
     const Case c = loadCase(test::sourcePath(kCase), {"control=[" + law + "]"});
@@ -175,26 +206,25 @@ TEST_F(ExternalLawErrors, EachFaultIsAClearErrorAtTheBuild) {
   EXPECT_TRUE(says(buildError(pdFmu("", fmu("no_binary"))), "no linux64 binary"));
   EXPECT_TRUE(says(buildError(pdFmu("", fmu("deg_units"))), "declared in deg"));
   // Names and causalities.
+  EXPECT_TRUE(says(
+      buildError(pdFmuWith("step: 0.1 s, inputs: {pitch: pitch}, outputs: {delta: fin.angle}")),
+      "no variable 'pitch'"));
   EXPECT_TRUE(
-      says(buildError("{type: fmu, file: " + fmu("seaway_pd_roll") +
-                      ", step: 0.1 s, inputs: {pitch: pitch}, outputs: {delta: fin.angle}}"),
-           "no variable 'pitch'"));
-  EXPECT_TRUE(says(buildError("{type: fmu, file: " + fmu("seaway_pd_roll") +
-                              ", step: 0.1 s, inputs: {delta: roll}, outputs: {delta: fin.angle}}"),
-                   "'delta' is output, not input"));
-  EXPECT_TRUE(says(buildError("{type: fmu, file: " + fmu("seaway_pd_roll") +
-                              ", step: 0.1 s, inputs: {roll: roll}, outputs: {roll: fin.angle}}"),
-                   "'roll' is input, not output"));
-  EXPECT_TRUE(says(buildError("{type: fmu, file: " + fmu("seaway_pd_roll") +
-                              ", step: 0.1 s, inputs: {roll: roll}, outputs: {delta: fin.angle}, "
-                              "parameters: {roll: 1}}"),
-                   "'roll' is input, not parameter"));
-  EXPECT_TRUE(says(buildError("{type: fmu, file: " + fmu("seaway_pd_roll") +
-                              ", step: 0.15 s, inputs: {roll: roll}, outputs: {delta: fin.angle}}"),
-                   "multiple of the time step"));
-  EXPECT_TRUE(says(buildError("{type: fmu, file: " + fmu("seaway_pd_roll") +
-                              ", step: 0.1 s, inputs: {roll: heel}, outputs: {delta: fin.angle}}"),
-                   "no signal 'heel'"));
+      says(buildError(pdFmuWith("step: 0.1 s, inputs: {delta: roll}, outputs: {delta: fin.angle}")),
+           "'delta' is output, not input"));
+  EXPECT_TRUE(
+      says(buildError(pdFmuWith("step: 0.1 s, inputs: {roll: roll}, outputs: {roll: fin.angle}")),
+           "'roll' is input, not output"));
+  EXPECT_TRUE(says(
+      buildError(pdFmuWith(
+          "step: 0.1 s, inputs: {roll: roll}, outputs: {delta: fin.angle}, parameters: {roll: 1}")),
+      "'roll' is input, not parameter"));
+  EXPECT_TRUE(
+      says(buildError(pdFmuWith("step: 0.15 s, inputs: {roll: roll}, outputs: {delta: fin.angle}")),
+           "multiple of the time step"));
+  EXPECT_TRUE(
+      says(buildError(pdFmuWith("step: 0.1 s, inputs: {roll: heel}, outputs: {delta: fin.angle}")),
+           "no signal 'heel'"));
   // Plug-ins.
   EXPECT_TRUE(says(buildError("{type: plugin, library: " + std::string(SEAWAY_TEST_ABI99_PLUGIN) +
                               ", step: 0.1 s, inputs: {roll: roll}, outputs: {delta: fin.angle}}"),
