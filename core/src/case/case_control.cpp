@@ -35,7 +35,7 @@ std::vector<std::string> roleCommands(const AppendagesSpec& a, SurfaceRole role)
   std::vector<std::string> out;
   for (const LiftingSurfaceSpec& s : a.surfaces) {
     if (s.role == role)
-      out.push_back(s.name + (s.model == LiftModelKind::kIdealForce ? ".force" : ".angle"));
+      out.push_back(surfaceCommand(s));
   }
   return out;
 }

@@ -187,9 +187,10 @@ class TempFolder {
   fs::path m_path;
 };
 
-// Extracts every entry of the zip into `into` (names that climb out of it refused); returns
-// the text of modelDescription.xml.
-std::string unzip(const std::string& fmu, const fs::path& into) {
+using ZipArchive = std::unique_ptr<zip_t, int (*)(zip_t*)>;
+
+// The FMU opened as a zip archive; InputError (with libzip's reason) when it is none.
+ZipArchive openFmu(const std::string& fmu) {
   int err = 0;
   zip_t* z = zip_open(fmu.c_str(), ZIP_RDONLY, &err);
   if (!z) {
@@ -199,13 +200,33 @@ std::string unzip(const std::string& fmu, const fs::path& into) {
     zip_error_fini(&ze);
     throw InputError("not a readable FMU (a zip archive): " + why, fmu);
   }
-  std::unique_ptr<zip_t, int (*)(zip_t*)> guard(z, zip_close);
+  return ZipArchive(z, zip_close);
+}
+
+// The bytes of entry `index` of `size` bytes (from its stat); false when it cannot be read
+// whole (a damaged archive).
+bool readEntry(zip_t* z, zip_uint64_t index, std::uint64_t size, std::string& bytes) {
+  zip_file_t* f = zip_fopen_index(z, index, 0);
+  if (!f)
+    return false;
+  bytes.assign(static_cast<std::size_t>(size), '\0');
+  const zip_int64_t got = bytes.empty() ? 0 : zip_fread(f, bytes.data(), bytes.size());
+  zip_fclose(f);
+  return got >= 0 && static_cast<std::uint64_t>(got) == size;
+}
+
+// Extracts every entry of the zip into `into` (names that climb out of it refused); returns
+// the text of modelDescription.xml.
+std::string unzip(const std::string& fmu, const fs::path& into) {
+  const ZipArchive archive = openFmu(fmu);
+  zip_t* z = archive.get();
   std::string description;
   bool haveDescription = false;
   const zip_int64_t n = zip_get_num_entries(z, 0);
   std::uint64_t total = 0;
   for (zip_int64_t i = 0; i < n; ++i) {
-    const char* rawName = zip_get_name(z, static_cast<zip_uint64_t>(i), 0);
+    const auto index = static_cast<zip_uint64_t>(i);
+    const char* rawName = zip_get_name(z, index, 0);
     if (!rawName)
       continue;
     const std::string name = rawName;
@@ -217,19 +238,13 @@ std::string unzip(const std::string& fmu, const fs::path& into) {
       continue;
     }
     zip_stat_t st;
-    if (zip_stat_index(z, static_cast<zip_uint64_t>(i), 0, &st) != 0)
+    if (zip_stat_index(z, index, 0, &st) != 0)
       throw InputError("a damaged entry in the FMU: " + name, fmu);
     total += st.size;
     if (total > (std::uint64_t(2) << 30))
       throw InputError("the FMU unpacks to more than 2 GB", fmu);
-    zip_file_t* f = zip_fopen_index(z, static_cast<zip_uint64_t>(i), 0);
-    if (!f)
-      throw InputError("a damaged entry in the FMU: " + name, fmu);
     std::string bytes;
-    bytes.resize(static_cast<std::size_t>(st.size));
-    const zip_int64_t got = bytes.empty() ? 0 : zip_fread(f, bytes.data(), bytes.size());
-    zip_fclose(f);
-    if (got < 0 || static_cast<std::uint64_t>(got) != st.size)
+    if (!readEntry(z, index, st.size, bytes))
       throw InputError("a damaged entry in the FMU: " + name, fmu);
     fs::create_directories((into / rel).parent_path());
     std::ofstream out(into / rel, std::ios::binary);
@@ -249,21 +264,15 @@ std::string unzip(const std::string& fmu, const fs::path& into) {
 }  // namespace
 
 FmuDescription describeFmu(const std::string& fmuPath) {
-  int err = 0;
-  zip_t* z = zip_open(fmuPath.c_str(), ZIP_RDONLY, &err);
-  if (!z)
-    throw InputError("not a readable FMU (a zip archive)", fmuPath);
-  std::unique_ptr<zip_t, int (*)(zip_t*)> guard(z, zip_close);
+  const ZipArchive archive = openFmu(fmuPath);
+  zip_t* z = archive.get();
+  const zip_int64_t index = zip_name_locate(z, "modelDescription.xml", 0);
   zip_stat_t st;
-  if (zip_stat(z, "modelDescription.xml", 0, &st) != 0 || st.size > (64u << 20))
+  if (index < 0 || zip_stat_index(z, static_cast<zip_uint64_t>(index), 0, &st) != 0 ||
+      st.size > (64u << 20))
     throw InputError("no modelDescription.xml in the FMU", fmuPath);
-  zip_file_t* f = zip_fopen(z, "modelDescription.xml", 0);
-  if (!f)
-    throw InputError("a damaged modelDescription.xml in the FMU", fmuPath);
-  std::string xml(static_cast<std::size_t>(st.size), '\0');
-  const zip_int64_t got = xml.empty() ? 0 : zip_fread(f, xml.data(), xml.size());
-  zip_fclose(f);
-  if (got < 0 || static_cast<std::uint64_t>(got) != st.size)
+  std::string xml;
+  if (!readEntry(z, static_cast<zip_uint64_t>(index), st.size, xml))
     throw InputError("a damaged modelDescription.xml in the FMU", fmuPath);
   return readModelDescription(xml, fmuPath);
 }
@@ -790,6 +799,8 @@ class ExternalLaw : public Controller {
                       m_spec.key);
   }
   std::string kindName() const { return m_spec.kind == ControllerKind::kFmu ? "FMU" : "plug-in"; }
+  // The stepper `make` builds, in this process or (isolate) in a child that builds it.
+  void start(const std::function<std::unique_ptr<ExternalStepper>()>& make);
   void checkUnits(const std::vector<std::string>& units,
                   const std::vector<const FmuVariable*>& vars, const char* what,
                   const std::vector<std::string>& signals) const {
@@ -856,31 +867,23 @@ void ExternalLaw::loadFmu(const std::string& file) {
     m_fmuInputs.push_back(m_description.find(v->name));
   for (const FmuVariable* v : setup.outputs)
     m_fmuOutputs.push_back(m_description.find(v->name));
-  try {
-    if (m_spec.isolate) {
-      m_stepper =
-          std::make_unique<ChildStepper>(name(), setup.inputs.size(), setup.outputs.size(),
-                                         [setup]() { return std::make_unique<FmuStepper>(setup); });
-    } else {
-      m_stepper = std::make_unique<FmuStepper>(setup);
-    }
-  } catch (const InputError& e) {
-    throw error(e.what());
-  }
+  start([setup]() { return std::make_unique<FmuStepper>(setup); });
 }
 
 void ExternalLaw::loadPlugin(const std::string& file) {
   if (!fs::is_regular_file(file))
     throw error("no plug-in library " + file);
   const ControllerSpec spec = m_spec;
+  start([spec, file]() { return std::make_unique<PluginStepper>(spec, file); });
+}
+
+void ExternalLaw::start(const std::function<std::unique_ptr<ExternalStepper>()>& make) {
   try {
-    if (m_spec.isolate) {
-      m_stepper = std::make_unique<ChildStepper>(
-          name(), spec.inputMap.size(), spec.outputMap.size(),
-          [spec, file]() { return std::make_unique<PluginStepper>(spec, file); });
-    } else {
-      m_stepper = std::make_unique<PluginStepper>(spec, file);
-    }
+    if (m_spec.isolate)
+      m_stepper = std::make_unique<ChildStepper>(name(), m_spec.inputMap.size(),
+                                                 m_spec.outputMap.size(), make);
+    else
+      m_stepper = make();
   } catch (const InputError& e) {
     throw error(e.what());
   }

@@ -281,7 +281,7 @@ std::vector<std::string> caseCommands(const Case& c) {
   std::vector<std::string> s;
   for (const LiftingSurfaceSpec& a : c.appendages.surfaces) {
     if (a.role != SurfaceRole::kKeel)
-      s.push_back(a.name + (a.model == LiftModelKind::kIdealForce ? ".force" : ".angle"));
+      s.push_back(surfaceCommand(a));
   }
   for (const UTubeTankSpec& t : c.devices.tanks)
     if (t.active)

@@ -73,6 +73,12 @@ struct LiftingSurfaceSpec {
   ServoSpec servo;
 };
 
+// The command channel of a rudder or fin on the signal bus (forces/lifting_surface_system.h
+// declares it): <name>.angle, or <name>.force for an ideal-force fin.
+inline std::string surfaceCommand(const LiftingSurfaceSpec& s) {
+  return s.name + (s.model == LiftModelKind::kIdealForce ? ".force" : ".angle");
+}
+
 // Calm-water resistance R(u).
 enum class ResistanceKind { kNone, kIttc57, kTable };
 
