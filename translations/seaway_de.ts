@@ -9,6 +9,21 @@
     </message>
 </context>
 <context>
+    <name>Components</name>
+    <message>
+        <source>U-tube &amp;tank</source>
+        <translation>U-Rohr-&amp;Tank</translation>
+    </message>
+    <message>
+        <source>&amp;Moving mass</source>
+        <translation>&amp;Bewegliche Masse</translation>
+    </message>
+    <message>
+        <source>&amp;Gyrostabiliser</source>
+        <translation>&amp;Kreiselstabilisator</translation>
+    </message>
+</context>
+<context>
     <name>RunResult</name>
     <message>
         <source>cannot write %1: %2</source>
@@ -657,18 +672,6 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     <message>
         <source>&amp;Bilge keels</source>
         <translation>&amp;Schlingerkiele</translation>
-    </message>
-    <message>
-        <source>U-tube &amp;tank</source>
-        <translation>U-Rohr-&amp;Tank</translation>
-    </message>
-    <message>
-        <source>&amp;Moving mass</source>
-        <translation>&amp;Bewegliche Masse</translation>
-    </message>
-    <message>
-        <source>&amp;Gyrostabiliser</source>
-        <translation>&amp;Kreiselstabilisator</translation>
     </message>
     <message>
         <source>&amp;Run</source>

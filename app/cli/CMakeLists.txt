@@ -14,3 +14,13 @@ if(TARGET seaway::render)
   set_target_properties(seaway PROPERTIES ENABLE_EXPORTS ON)
 endif()
 install(TARGETS seaway RUNTIME DESTINATION bin COMPONENT runtime)
+
+# The device reference (each registered type's paragraph and key table), generated from the
+# component registry by the program itself, installed with the docs.
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/doc/devices.md
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/doc
+                   COMMAND seaway devices --markdown --out ${CMAKE_BINARY_DIR}/doc/devices.md
+                   DEPENDS seaway
+                   COMMENT "device reference doc/devices.md from the registry")
+add_custom_target(device_docs ALL DEPENDS ${CMAKE_BINARY_DIR}/doc/devices.md)
+install(FILES ${CMAKE_BINARY_DIR}/doc/devices.md DESTINATION share/doc/seaway COMPONENT runtime)

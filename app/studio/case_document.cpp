@@ -547,9 +547,7 @@ QVariant CaseDocument::data(const QModelIndex& index, int role) const {
       case kUnitColumn: {
         if (!scalar)
           return {};
-        const QString key =
-            item->parent && item->parent->node.IsSequence() ? item->parent->key : item->key;
-        const auto q = quantityOf(key, text);
+        const auto q = quantityAt(pathOf(index), text);
         return q ? quantityLabel(*q) : QString();
       }
       default:
@@ -557,9 +555,7 @@ QVariant CaseDocument::data(const QModelIndex& index, int role) const {
     }
   }
   if (role == Qt::ToolTipRole && scalar) {
-    const QString key =
-        item->parent && item->parent->node.IsSequence() ? item->parent->key : item->key;
-    const auto q = quantityOf(key, text);
+    const auto q = quantityAt(pathOf(index), text);
     return q ? unitHint(*q) : QVariant();
   }
   return {};
@@ -572,13 +568,18 @@ bool CaseDocument::setData(const QModelIndex& index, const QVariant& value, int 
   if (item == nullptr || !item->node.IsScalar())
     return false;
   // A value of a quantity must stay one (a speed typed for a length is refused).
-  const QString key =
-      item->parent && item->parent->node.IsSequence() ? item->parent->key : item->key;
   const QString text = value.toString().trimmed();
-  if (const auto q = quantityOf(key, QString::fromStdString(item->node.Scalar())))
+  if (const auto q = quantityAt(pathOf(index), QString::fromStdString(item->node.Scalar())))
     if (!checkQuantity(text, *q).isEmpty())
       return false;
   return setValue(pathOf(index), text);
+}
+
+std::optional<Quantity> CaseDocument::quantityAt(const NodePath& path, const QString& text) const {
+  QString deviceType;
+  if (path.size() >= 3 && path[0] == QStringLiteral("devices"))
+    deviceType = value({path[0], path[1], QStringLiteral("type")});
+  return studio::quantityAt(path, text, deviceType);
 }
 
 Qt::ItemFlags CaseDocument::flags(const QModelIndex& index) const {

@@ -10,9 +10,12 @@
 #include <QUndoStack>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
+
+#include "seaway/units.h"
 
 namespace seaway::studio {
 
@@ -56,6 +59,9 @@ class CaseDocument : public QAbstractItemModel {
   YAML::Node node(const NodePath& path) const;
   bool hasNode(const NodePath& path) const;
   QString value(const NodePath& path) const;
+  // The quantity of the scalar at path holding text (unit_hints.h quantityAt, with the type of
+  // the `devices` entry the path is in).
+  std::optional<Quantity> quantityAt(const NodePath& path, const QString& text) const;
   // Sets the scalar at path (an undoable step). False when path is not a scalar or a missing
   // key of an existing mapping (which it adds).
   bool setValue(const NodePath& path, const QString& value);

@@ -467,13 +467,16 @@ void MainWindow::buildActions() {
   const std::vector<std::pair<QString, Placement>> placements = {
       {tr("&Fin pair"), Placement::kFin},
       {tr("&Rudder"), Placement::kRudder},
-      {tr("&Bilge keels"), Placement::kBilgeKeel},
-      {tr("U-tube &tank"), Placement::kTank},
-      {tr("&Moving mass"), Placement::kMovingMass},
-      {tr("&Gyrostabiliser"), Placement::kGyrostabiliser}};
+      {tr("&Bilge keels"), Placement::kBilgeKeel}};
   for (const auto& [label, what] : placements) {
     const Placement w = what;
     place->addAction(label, this, [this, w] { beginPlacement(w); });
+  }
+  // Every registered device type (case/components.h), its menu text translated where the
+  // translation has it.
+  for (const DeviceType* type : deviceTypes()) {
+    place->addAction(QCoreApplication::translate("Components", type->menu.c_str()), this,
+                     [this, type] { beginPlacement(Placement::kDevice, type); });
   }
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -900,18 +903,49 @@ bool MainWindow::applyImportedHull(const QString& hullYaml, const QString& draft
       root.remove("control");
       done << tr("appendages, devices and their control removed");
     } else if (change == HullChange::kRescale) {
-      for (const char* list : {"appendages", "devices"}) {
-        YAML::Node items = root[list];
-        if (!items.IsSequence())
-          continue;
-        for (std::size_t i = 0; i < items.size(); ++i) {
-          YAML::Node item = items[i];
+      YAML::Node appendages = root["appendages"];
+      if (appendages.IsSequence()) {
+        for (std::size_t i = 0; i < appendages.size(); ++i) {
+          YAML::Node item = appendages[i];
           scaleList(item["position"], Quantity::kLength, lambda, "m");
-          for (const char* key : {"span", "root_chord", "tip_chord", "centre_distance",
-                                  "reservoir_width", "fill_height", "duct_height", "stroke"})
+          for (const char* key : {"span", "root_chord", "tip_chord"})
             scaleScalar(item[key], Quantity::kLength, lambda, "m");
-          for (const char* key : {"natural_period", "tuning_period"})
-            scaleScalar(item[key], Quantity::kTime, std::sqrt(lambda), "s");
+        }
+      }
+      // A device's keys by the quantities its type declares (case/components.h), Froude
+      // scaled: lengths by lambda, times by sqrt(lambda), masses and forces by lambda^3,
+      // moments by lambda^4, angular rates by 1/sqrt(lambda).
+      YAML::Node devices = root["devices"];
+      if (devices.IsSequence()) {
+        for (std::size_t i = 0; i < devices.size(); ++i) {
+          YAML::Node item = devices[i];
+          const DeviceType* type =
+              item["type"].IsScalar() ? findDeviceType(item["type"].Scalar()) : nullptr;
+          if (!type)
+            continue;
+          for (const ComponentKey& key : type->keys) {
+            if (!key.quantity)
+              continue;
+            const Quantity q = *key.quantity;
+            const auto scale = [&](double factor, const char* unit) {
+              if (item[key.name].IsSequence())
+                scaleList(item[key.name], q, factor, unit);
+              else
+                scaleScalar(item[key.name], q, factor, unit);
+            };
+            if (q == Quantity::kLength)
+              scale(lambda, "m");
+            else if (q == Quantity::kTime)
+              scale(std::sqrt(lambda), "s");
+            else if (q == Quantity::kMass)
+              scale(std::pow(lambda, 3.0), "kg");
+            else if (q == Quantity::kForce)
+              scale(std::pow(lambda, 3.0), "N");
+            else if (q == Quantity::kMoment)
+              scale(std::pow(lambda, 4.0), "N m");
+            else if (q == Quantity::kAngularRate)
+              scale(1.0 / std::sqrt(lambda), "rad/s");
+          }
         }
       }
       done << tr("appendages and devices rescaled");
@@ -1329,8 +1363,9 @@ void MainWindow::updateReductionTable() {
   }
 }
 
-void MainWindow::beginPlacement(Placement what) {
+void MainWindow::beginPlacement(Placement what, const DeviceType* device) {
   m_placing = what;
+  m_placingDevice = device;
   m_view->setPickMode(true);
   m_status->setText(tr("Click on the hull in the 3D view to place it"));
 }
@@ -1341,13 +1376,16 @@ void MainWindow::onPicked(const Vec3& pointEarth) {
   const Vec6 eta = m_shownEta;
   const Mat3 R = rotationEB(eta[3], eta[4], eta[5]);
   const Vec3 body = R.transpose() * (pointEarth - eta.head<3>());
-  place(m_placing, body);
+  if (m_placing == Placement::kDevice && m_placingDevice)
+    placeDevice(*m_placingDevice, body);
+  else
+    place(m_placing, body);
 }
 
 PlacementSizes placementSizes(double length, double beam, double draft) {
   // The S175's defaults (L 175 m, B 25.4 m, T 9.5 m), scaled: spans and chords of fins with the
-  // length, rudders with the draft and the length, bilge keels with the beam and the length,
-  // tanks and masses with the beam and the draft. A hull of unknown size keeps them.
+  // length, rudders with the draft and the length, bilge keels with the beam and the length
+  // (each device type sizes its own entry). A hull of unknown size keeps them.
   PlacementSizes s;
   if (!(length > 0.0 && beam > 0.0 && draft > 0.0))
     return s;
@@ -1360,10 +1398,6 @@ PlacementSizes placementSizes(double length, double beam, double draft) {
   s.rudderTipChord *= l;
   s.keelSpan *= b;
   s.keelLength *= l;
-  s.tankCentreDistance *= b;
-  s.tankReservoirWidth *= b;
-  s.tankFillHeight *= t;
-  s.massStroke *= b;
   return s;
 }
 
@@ -1376,24 +1410,19 @@ QString metres(double v) {
 
 }  // namespace
 
+int MainWindow::placedCount() const {
+  return static_cast<int>(m_doc.node({QStringLiteral("appendages")}).size() +
+                          m_doc.node({QStringLiteral("devices")}).size()) +
+         1;
+}
+
 void MainWindow::place(Placement what, const Vec3& p) {
   // A starting entry at the point, sized for this hull, to be adjusted in the property editor.
-  const int n = static_cast<int>(m_doc.node({QStringLiteral("appendages")}).size() +
-                                 m_doc.node({QStringLiteral("devices")}).size()) +
-                1;
+  const int n = placedCount();
   const CasePreview* hull = m_preview.get();
   const PlacementSizes z =
       hull ? placementSizes(hull->length, hull->beam, hull->draft) : PlacementSizes{};
   const Vec3 side(p.x(), std::abs(p.y()), p.z());
-  // Tanks and masses go inside the hull on the centre plane: a tank a fifth of the draft above
-  // the keel (its fill height above that), a mass at the waterline (a pick on the deck or the
-  // bottom gives only the station).
-  Vec3 inside(p.x(), 0.0, p.z());
-  if (hull && hull->draft > 0.0) {
-    const double waterline = hull->keelZ + hull->draft;
-    inside.z() = what == Placement::kTank ? hull->keelZ + 0.2 * hull->draft : waterline;
-  }
-  QString list = QStringLiteral("appendages");
   QString entry;
   Vec3 placed = side;
   switch (what) {
@@ -1421,46 +1450,28 @@ void MainWindow::place(Placement what, const Vec3& p) {
                   .arg(n)
                   .arg(lengthList(side), metres(z.keelSpan), metres(z.keelLength));
       break;
-    case Placement::kTank:
-      list = QStringLiteral("devices");
-      placed = inside;
-      entry = QStringLiteral(
-                  "{type: u-tube-tank, name: tank%1, position: %2, "
-                  "centre_distance: %3, reservoir_width: %4, fill_height: %5, "
-                  "mass_fraction: 0.5 %, natural_period: 20 s, damping_ratio: 0.25}")
-                  .arg(n)
-                  .arg(lengthList(placed), metres(z.tankCentreDistance),
-                       metres(z.tankReservoirWidth), metres(z.tankFillHeight));
-      break;
-    case Placement::kMovingMass:
-      list = QStringLiteral("devices");
-      placed = inside;
-      entry = QStringLiteral(
-                  "{type: moving-mass, name: mass%1, mode: passive, "
-                  "mass_fraction: 0.5 %, position: %2, direction: [0, 1, 0], "
-                  "stroke: %3, tuning_period: 20 s, damping_ratio: 0.2}")
-                  .arg(n)
-                  .arg(lengthList(placed), metres(z.massStroke));
-      break;
-    case Placement::kGyrostabiliser: {
-      // Sized as the marine units are: about 0.3 N m s of angular momentum per kilogram of
-      // displacement (0.6 L B T of water), a gimbal of 2 % of it (kg m2 per N m s), and a
-      // precession damper that adds h^2 / B_p = h of roll damping.
-      list = QStringLiteral("devices");
-      placed = inside;
-      const double lbt = hull ? hull->length * hull->beam * hull->draft : 60.0;
-      const double h = 0.3 * 0.6 * 1025.0 * lbt;
-      entry = QStringLiteral(
-                  "{type: gyrostabiliser, name: gyro%1, position: %2, angular_momentum: %3, "
-                  "gimbal_inertia: %4, damping: %3, stiffness: %5, max_precession: 70 deg}")
-                  .arg(n)
-                  .arg(lengthList(placed))
-                  .arg(h, 0, 'g', 3)
-                  .arg(0.02 * h, 0, 'g', 3)
-                  .arg(0.05 * h, 0, 'g', 3);
-      break;
-    }
+    case Placement::kDevice:
+      return;  // placeDevice
   }
+  addPlaced(QStringLiteral("appendages"), entry, placed);
+}
+
+void MainWindow::placeDevice(const DeviceType& type, const Vec3& p) {
+  // The type's own entry (case/components.h), sized for this hull.
+  PlaceContext context;
+  context.index = placedCount();
+  context.picked = p;
+  if (const CasePreview* hull = m_preview.get()) {
+    context.length = hull->length;
+    context.beam = hull->beam;
+    context.draft = hull->draft;
+    context.keelZ = hull->keelZ;
+  }
+  const PlacedEntry placed = type.place(context);
+  addPlaced(QStringLiteral("devices"), QString::fromStdString(placed.yaml), placed.position);
+}
+
+void MainWindow::addPlaced(const QString& list, const QString& entry, const Vec3& placed) {
   const YAML::Node existing = m_doc.node({list});
   if (existing.IsDefined() && !existing.IsNull() && !existing.IsSequence()) {
     appendLog(tr("Cannot place: %1 is not a list").arg(list));

@@ -14,6 +14,7 @@
 #include "case_document.h"
 #include "response_panels.h"
 #include "run_worker.h"
+#include "seaway/case/components.h"
 #include "seaway/frames.h"
 #include "seaway/scene/scene.h"
 
@@ -78,8 +79,6 @@ struct PlacementSizes {
   double finSpan = 3.0, finRootChord = 2.5, finTipChord = 2.0;
   double rudderSpan = 6.0, rudderRootChord = 4.0, rudderTipChord = 3.5;
   double keelSpan = 0.6, keelLength = 30.0;
-  double tankCentreDistance = 16.0, tankReservoirWidth = 3.0, tankFillHeight = 2.0;
-  double massStroke = 5.0;
 };
 PlacementSizes placementSizes(double length, double beam, double draft);
 
@@ -97,8 +96,9 @@ struct VideoOptions {
 // recorded time.
 std::vector<std::size_t> videoFrames(const std::vector<double>& times, const VideoOptions& o);
 
-// What a placement adds to the case at a picked hull point.
-enum class Placement { kFin, kRudder, kBilgeKeel, kTank, kMovingMass, kGyrostabiliser };
+// What a placement adds to the case at a picked hull point: an appendage, or an entry of a
+// registered device type (case/components.h).
+enum class Placement { kFin, kRudder, kBilgeKeel, kDevice };
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -181,7 +181,8 @@ class MainWindow : public QMainWindow {
   // Places a device or appendage at a point in the body frame (as a pick on the hull does);
   // beginPlacement waits for the pick in the 3D view.
   void place(Placement what, const Vec3& pointBody);
-  void beginPlacement(Placement what);
+  void placeDevice(const DeviceType& type, const Vec3& pointBody);
+  void beginPlacement(Placement what, const DeviceType* device = nullptr);
   // Sets ship.hull (YAML) and, when given, ship.draft, as one undoable step.
   bool applyHull(const QString& hullYaml, const QString& draft);
   // What happens to the appendages and devices of the old hull when a hull of another size
@@ -236,6 +237,9 @@ class MainWindow : public QMainWindow {
   void onPicked(const Vec3& pointEarth);
   void editHull();
   void appendLog(const QString& line);
+  // The number of the next placed entry, and the entry added to a list as one undoable step.
+  int placedCount() const;
+  void addPlaced(const QString& list, const QString& entry, const Vec3& placed);
   void treeContextMenu(const QPoint& at);
 
   CaseDocument m_doc;
@@ -278,6 +282,7 @@ class MainWindow : public QMainWindow {
   bool m_previewPending = false;
   bool m_cameraReset = true;
   Placement m_placing = Placement::kFin;
+  const DeviceType* m_placingDevice = nullptr;
   int m_runCount = 0;
   int m_liveFrames = 0;
 };

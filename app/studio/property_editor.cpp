@@ -167,11 +167,7 @@ void PropertyEditor::rebuild() {
       row.edit = new QLineEdit(m_doc->value(p), line);
     }
     row.unit = new QLabel(line);
-    const QString key =
-        m_doc->node(QStringList(p.mid(0, p.size() - 1))).IsSequence() && p.size() >= 2
-            ? p[p.size() - 2]
-            : p.back();
-    if (const auto q = quantityOf(key, row.edit->text())) {
+    if (const auto q = m_doc->quantityAt(p, row.edit->text())) {
       row.unit->setText(quantityLabel(*q));
       row.unit->setToolTip(unitHint(*q));
       row.edit->setToolTip(unitHint(*q));
@@ -207,14 +203,9 @@ void PropertyEditor::refreshValues() {
 }
 
 QString PropertyEditor::check(const Row& row, const QString& text, QString* caseMessage) const {
-  const QString key =
-      row.path.size() >= 2 &&
-              m_doc->node(QStringList(row.path.mid(0, row.path.size() - 1))).IsSequence()
-          ? row.path[row.path.size() - 2]
-          : row.path.back();
   // The quantity of the value as it was (its unit), then the typed text as that quantity.
   QString unitMessage;
-  if (const auto q = quantityOf(key, m_doc->value(row.path)))
+  if (const auto q = m_doc->quantityAt(row.path, m_doc->value(row.path)))
     unitMessage = checkQuantity(text, *q);
   if (caseMessage)
     *caseMessage = unitMessage.isEmpty() ? m_doc->validateWith(row.path, text) : QString();

@@ -4,11 +4,14 @@
 #include <QHash>
 #include <exception>
 
+#include "seaway/case/components.h"
+
 namespace seaway::studio {
 
 namespace {
 
-// Case-file keys with a physical quantity (doc/case-file.md), for values written bare.
+// Case-file keys with a physical quantity (doc/case-file.md), for values written bare, outside
+// the `devices` list (its types declare their own keys, case/components.h).
 const QHash<QString, Quantity>& keyQuantities() {
   static const QHash<QString, Quantity> table = {
       {"draft", Quantity::kLength},
@@ -24,13 +27,7 @@ const QHash<QString, Quantity>& keyQuantities() {
       {"tip_chord", Quantity::kLength},
       {"chord", Quantity::kLength},
       {"diameter", Quantity::kLength},
-      {"stroke", Quantity::kLength},
       {"position", Quantity::kLength},
-      {"centre_distance", Quantity::kLength},
-      {"reservoir_width", Quantity::kLength},
-      {"fill_height", Quantity::kLength},
-      {"duct_height", Quantity::kLength},
-      {"tank_length", Quantity::kLength},
       {"amplitude", Quantity::kLength},
       {"depth", Quantity::kLength},
       {"bilge_keel_length", Quantity::kLength},
@@ -50,14 +47,10 @@ const QHash<QString, Quantity>& keyQuantities() {
       {"period", Quantity::kTime},
       {"time_constant", Quantity::kTime},
       {"wave_ramp", Quantity::kTime},
-      {"natural_period", Quantity::kTime},
-      {"servo_time", Quantity::kTime},
       {"frequency", Quantity::kAngularRate},
       {"rate", Quantity::kAngularRate},
       {"mass", Quantity::kMass},
       {"rho", Quantity::kDensity},
-      {"max_force", Quantity::kForce},
-      {"mass_fraction", Quantity::kDimensionless},
   };
   return table;
 }
@@ -75,9 +68,16 @@ bool hasUnit(const QString& text) {
   return false;
 }
 
-}  // namespace
+// Keys whose quantity depends on where they are: the last two parts of the path.
+const QHash<QString, Quantity>& pathQuantities() {
+  static const QHash<QString, Quantity> table = {
+      {"ikeda.amplitude", Quantity::kAngle},  // a roll amplitude, not a wave's
+      {"ikeda.frequency", Quantity::kAngularRate},
+  };
+  return table;
+}
 
-std::optional<Quantity> quantityOf(const QString& key, const QString& text) {
+std::optional<Quantity> unitQuantity(const QString& text) {
   if (hasUnit(text)) {
     for (Quantity q : {Quantity::kLength, Quantity::kSpeed, Quantity::kAngle, Quantity::kTime,
                        Quantity::kAngularRate, Quantity::kMass, Quantity::kForce, Quantity::kMoment,
@@ -87,6 +87,40 @@ std::optional<Quantity> quantityOf(const QString& key, const QString& text) {
         return q;
     }
   }
+  return std::nullopt;
+}
+
+bool isIndex(const QString& part) {
+  bool ok = false;
+  part.toUInt(&ok);
+  return ok;
+}
+
+}  // namespace
+
+std::optional<Quantity> quantityAt(const QStringList& path, const QString& text,
+                                   const QString& deviceType) {
+  if (const auto q = unitQuantity(text))
+    return q;
+  if (path.isEmpty())
+    return std::nullopt;
+  if (path.size() >= 3 && path[0] == QStringLiteral("devices") && isIndex(path[1]))
+    return deviceKeyQuantity(deviceType.toStdString(), path[2].toStdString());
+  // An element of a list takes its list's key ("position" for position.1).
+  QStringList keys = path;
+  if (keys.size() >= 2 && isIndex(keys.back()))
+    keys.removeLast();
+  if (keys.size() >= 2) {
+    const auto it = pathQuantities().find(keys[keys.size() - 2] + '.' + keys.back());
+    if (it != pathQuantities().end())
+      return it.value();
+  }
+  return quantityOf(keys.back(), QString());
+}
+
+std::optional<Quantity> quantityOf(const QString& key, const QString& text) {
+  if (const auto q = unitQuantity(text))
+    return q;
   const auto it = keyQuantities().find(key);
   if (it != keyQuantities().end())
     return it.value();

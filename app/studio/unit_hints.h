@@ -3,6 +3,7 @@
 // it is written with, else from its key), and whether a typed text is a value of it.
 
 #include <QString>
+#include <QStringList>
 #include <optional>
 
 #include "seaway/units.h"
@@ -12,6 +13,14 @@ namespace seaway::studio {
 // The quantity of the value at key holding text: the quantity of the unit in text when it has
 // one ("10 kn" is a speed), else the quantity case files use for that key name, else none.
 std::optional<Quantity> quantityOf(const QString& key, const QString& text);
+
+// The quantity of the value at a path of the case (its parts: keys and list indices) holding
+// text: its unit's quantity when it has one; for a key of a `devices` entry (deviceType that
+// entry's type) the quantity its registered type declares (case/components.h); elsewhere the
+// quantity of the key where it is (`damping.roll.ikeda.amplitude` an angle) or of its name (an
+// element of a list by the list's key).
+std::optional<Quantity> quantityAt(const QStringList& path, const QString& text,
+                                   const QString& deviceType = QString());
 
 // The quantity's name in the interface language ("length").
 QString quantityLabel(Quantity q);

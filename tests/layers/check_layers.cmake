@@ -1,6 +1,8 @@
 # The layer check of core (doc/architecture.md): includes point downwards only,
-#   common -> geometry, waves -> system -> hydro, forces, devices, control -> dynamics -> case
-#   -> build -> scene, analysis
+#   common -> geometry, waves -> system -> hydro, forces, control -> dynamics -> case
+#   -> build, devices -> scene, analysis
+# (devices: each device type is a component that parses its case entry, builds its model and
+# draws itself, case/components.h, so it sits above the case)
 # (one level may include its own level and any below). Every #include "seaway/<folder>/..." or
 # "../<folder>/..." in core/include/seaway/<folder>/ and core/src/<folder>/ is checked against
 # it; a file at the top of core/include/seaway/ (error.h, units.h, ...) is common.
@@ -17,8 +19,8 @@ if(NOT SOURCE)
   message(FATAL_ERROR "usage: cmake -DSOURCE=<repository> -P check_layers.cmake")
 endif()
 
-set(levels common geometry:1 waves:1 system:2 hydro:3 forces:3 devices:3 control:3
-    dynamics:4 case:5 build:6 scene:7 analysis:7)
+set(levels common geometry:1 waves:1 system:2 hydro:3 forces:3 control:3
+    dynamics:4 case:5 build:6 devices:6 scene:7 analysis:7)
 set(common_level 0)
 foreach(entry ${levels})
   if(entry MATCHES "^([a-z_]+):([0-9]+)$")
@@ -29,7 +31,6 @@ endforeach()
 # folder>included: the upward includes of today (found 2026-12-23), to be removed.
 set(KNOWN
   control>case
-  devices>dynamics
   dynamics>case
   forces>case
   forces>dynamics

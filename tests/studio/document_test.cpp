@@ -201,6 +201,29 @@ class DocumentTest : public QObject {
     QVERIFY(checkQuantity(QStringLiteral("12"), Quantity::kSpeed).isEmpty());
     QVERIFY(!checkQuantity(QStringLiteral("12 m"), Quantity::kSpeed).isEmpty());
     QVERIFY(!checkQuantity(QStringLiteral("fast"), Quantity::kSpeed).isEmpty());
+    // By where the key is: a device's keys as its registered type declares them
+    // (case/components.h), a roll amplitude an angle and a wave's a length.
+    using seaway::studio::quantityAt;
+    const auto at = [](const QString& dotted, const QString& text, const QString& type = {}) {
+      return quantityAt(dotted.split('.'), text, type);
+    };
+    QCOMPARE(at("devices.0.centre_distance", "16", "u-tube-tank"), Quantity::kLength);
+    QCOMPARE(at("devices.1.position.2", "0.5", "u-tube-tank"), Quantity::kLength);
+    QCOMPARE(at("devices.0.initial_angle", "0.1", "u-tube-tank"), Quantity::kAngle);
+    QCOMPARE(at("devices.0.max_force", "5e3", "moving-mass"), Quantity::kForce);
+    QVERIFY(!at("devices.0.mode", "passive", "moving-mass").has_value());
+    QVERIFY(!at("devices.0.stroke", "2", "no-such-type").has_value());
+    QCOMPARE(at("devices.0.stroke", "2 m", "no-such-type"), Quantity::kLength);  // its unit
+    QCOMPARE(at("damping.roll.ikeda.amplitude", "0.2"), Quantity::kAngle);
+    QCOMPARE(at("waves.amplitude", "1.5"), Quantity::kLength);
+    QCOMPARE(at("ship.gyradius.1", "6"), Quantity::kLength);
+    // The document finds the entry's type itself.
+    CaseDocument doc;
+    QVERIFY(doc.load(samplePath(QStringLiteral("s175_beam_seas_tank_passive.yaml"))));
+    QCOMPARE(doc.quantityAt({"devices", "0", "natural_period"}, QStringLiteral("20")),
+             Quantity::kTime);
+    QCOMPARE(doc.data(doc.indexOf({"devices", "0", "damping_ratio"}).siblingAtColumn(2)).toString(),
+             seaway::studio::quantityLabel(Quantity::kDimensionless));
   }
 
   void propertyEditorChecksAsYouType() {

@@ -354,22 +354,32 @@ class GuiTest : public QObject {
   void placesDevicesAndAppendages() {
     MainWindow& w = *m_window;
     auto* doc = w.document();
-    // The Place menu offers every placement, the gyrostabiliser among them.
-    bool gyroListed = false;
+    // The Place menu offers the appendages and every registered device type
+    // (case/components.h), each placed as its type writes it.
+    QStringList listed;
     for (QAction* menu : w.menuBar()->actions())
       if (menu->menu())
         for (QAction* a : menu->menu()->actions())
-          gyroListed = gyroListed || a->text() == QStringLiteral("&Gyrostabiliser");
-    QVERIFY(gyroListed);
+          listed << a->text();
+    const auto& types = seaway::deviceTypes();
+    QVERIFY(types.size() >= 2);
+    for (const seaway::DeviceType* t : types)
+      QVERIFY2(listed.contains(QCoreApplication::translate("Components", t->menu.c_str())),
+               t->type.c_str());
     const int steps = doc->undoStack()->index();
-    for (Placement p : {Placement::kFin, Placement::kRudder, Placement::kBilgeKeel,
-                        Placement::kTank, Placement::kMovingMass, Placement::kGyrostabiliser}) {
+    for (Placement p : {Placement::kFin, Placement::kRudder, Placement::kBilgeKeel}) {
       w.place(p, seaway::Vec3(-10.0, -11.0, -6.0));
       QVERIFY2(doc->validate().isEmpty(), qPrintable(doc->validate()));
     }
+    for (const seaway::DeviceType* t : types) {
+      w.placeDevice(*t, seaway::Vec3(-10.0, -11.0, -6.0));
+      QVERIFY2(doc->validate().isEmpty(), qPrintable(doc->validate()));
+    }
     QCOMPARE(doc->node({"appendages"}).size(), std::size_t{3});
-    QCOMPARE(doc->node({"devices"}).size(), std::size_t{3});
-    QCOMPARE(doc->value({"devices", "2", "type"}), QStringLiteral("gyrostabiliser"));
+    QCOMPARE(doc->node({"devices"}).size(), types.size());
+    for (std::size_t i = 0; i < types.size(); ++i)
+      QCOMPARE(doc->value({"devices", QString::number(i), "type"}),
+               QString::fromStdString(types[i]->type));
     QCOMPARE(doc->value({"appendages", "0", "position", "1"}), QStringLiteral("11.00 m"));
     QCOMPARE(doc->value({"devices", "0", "position", "0"}), QStringLiteral("-10.00 m"));
     // The placed entries make a model that runs.
@@ -383,7 +393,7 @@ class GuiTest : public QObject {
       QVERIFY(run.columns().size() > seaway::dynamics::standardColumns().size() + 5);
     }
     // Each placement is one undoable step.
-    QCOMPARE(doc->undoStack()->index(), steps + 6);
+    QCOMPARE(doc->undoStack()->index(), steps + 3 + static_cast<int>(types.size()));
     while (doc->undoStack()->index() > steps)
       doc->undoStack()->undo();
     QVERIFY(!doc->hasNode({"appendages"}));
@@ -562,11 +572,12 @@ class GuiTest : public QObject {
     const auto small = seaway::studio::placementSizes(6.0, 6.0 * 25.4 / 175.0, 6.0 * 9.5 / 175.0);
     const seaway::studio::PlacementSizes ship;
     QVERIFY(std::abs(small.finRootChord - ship.finRootChord * 6.0 / 175.0) < 1e-9);
-    QVERIFY(std::abs(small.tankCentreDistance - ship.tankCentreDistance * 6.0 / 175.0) < 1e-9);
+    QVERIFY(std::abs(small.keelSpan - ship.keelSpan * 6.0 / 175.0) < 1e-9);
     MainWindow& w = *m_window;
     auto* doc = w.document();
     const int steps = doc->undoStack()->index();
-    w.place(Placement::kTank, seaway::Vec3(-10.0, -6.62, 5.9));  // a point on the deck
+    w.placeDevice(*seaway::findDeviceType("u-tube-tank"),
+                  seaway::Vec3(-10.0, -6.62, 5.9));  // a point on the deck
     const QString tank = QString::number(doc->node({"devices"}).size() - 1);
     const double y = seaway::parseQuantity(
         doc->value({"devices", tank, "position", "1"}).toStdString(), seaway::Quantity::kLength);

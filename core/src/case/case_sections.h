@@ -9,8 +9,13 @@ namespace seaway::casefile {
 
 // `appendages`, `propulsion` and `control` (core/src/case/case_appendages.cpp).
 void parseAppendages(const YamlReader& root, Case& c);
-// `devices` (core/src/case/case_devices.cpp).
+// `devices` (core/src/case/case_devices.cpp): each entry parsed by its registered type.
 void parseDevices(const YamlReader& root, Case& c);
+// For the devices' parsers: the gains {angle_gain, rate_gain} of a roll feedback (bare SI
+// numbers, the weights of roll and roll_rate), and a law written by a device's shorthand (a
+// tank's pump gains, a moving mass's PID).
+SignalGains rollFeedback(const YamlReader& r);
+ControllerSpec shorthandLaw(const YamlReader& r, const std::string& name, ControllerKind kind);
 // After the appendages (the default outputs of a law are the rudders or the fins).
 void parseControl(const YamlReader& root, Case& c);
 // `green_water` (core/src/case/case_green_water.cpp).

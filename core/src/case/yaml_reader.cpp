@@ -66,6 +66,10 @@ std::vector<std::string> YamlReader::keys() const {
 }
 
 void YamlReader::allowKeys(std::initializer_list<const char*> keys) const {
+  allowKeys(std::vector<std::string>(keys.begin(), keys.end()));
+}
+
+void YamlReader::allowKeys(const std::vector<std::string>& keys) const {
   requireMap();
   for (const auto& kv : m_node) {
     if (!kv.first.IsScalar()) {
@@ -76,12 +80,12 @@ void YamlReader::allowKeys(std::initializer_list<const char*> keys) const {
     }
     const std::string k = kv.first.Scalar();
     bool ok = false;
-    for (const char* a : keys)
+    for (const std::string& a : keys)
       ok = ok || k == a;
     if (!ok) {
       std::string list;
-      for (const char* a : keys)
-        list += std::string(list.empty() ? "" : ", ") + a;
+      for (const std::string& a : keys)
+        list += (list.empty() ? "" : ", ") + a;
       const YAML::Mark mk = kv.first.Mark();
       throw InputError("unknown key (expected one of: " + list + ")", *m_file,
                        mk.is_null() ? line() : mk.line + 1, m_path.empty() ? k : m_path + "." + k);

@@ -38,6 +38,7 @@ class YamlReader {
 
   // Rejects keys not in the list (typos are errors, not silently ignored).
   void allowKeys(std::initializer_list<const char*> keys) const;
+  void allowKeys(const std::vector<std::string>& keys) const;
   void requireMap() const;
   // The keys of a map in the order written (each a plain name).
   std::vector<std::string> keys() const;

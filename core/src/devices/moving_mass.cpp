@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
+
+#include "../case/case_sections.h"
+#include "seaway/dynamics/model.h"
+#include "seaway/error.h"
 
 namespace seaway::devices {
 
@@ -132,6 +137,195 @@ void MovingMass::outputs(const dynamics::StageContext& ctx, std::vector<double>&
   values.push_back(ctx.xiDot[0]);
   if (m_p.mode == Mode::kActive)
     values.push_back(ctx.z[0]);
+}
+
+// The case entry, its keys, parser, builder, drawing and placement (case/components.h).
+
+namespace {
+
+std::unique_ptr<DeviceEntry> parseMovingMass(const casefile::YamlReader& r, std::size_t index,
+                                             ControlSpec& control) {
+  r.allowKeys(movingMassType().keyNames());
+  auto e = std::make_unique<MovingMassEntry>();
+  MovingMassParams& s = e->params;
+  e->name = r.textOr("name", "mass" + std::to_string(index));
+  e->key = r.path();
+  e->line = r.line();
+  if (r.has("mode")) {
+    const int k = r["mode"].choice({"passive", "active", "locked"});
+    s.mode = k == 0 ? Mode::kPassive : (k == 1 ? Mode::kActive : Mode::kLocked);
+  }
+  if (r.has("mass") == r.has("mass_fraction"))
+    throw r.error("give one of 'mass' or 'mass_fraction'");
+  if (r.has("mass"))
+    s.mass = r["mass"].positive(Quantity::kMass);
+  else
+    e->massFraction = r["mass_fraction"].positive(Quantity::kDimensionless);
+  if (r.has("position"))
+    s.origin = r["position"].vec3(Quantity::kLength);
+  if (r.has("direction")) {
+    s.direction = r["direction"].vec3(Quantity::kDimensionless);
+    if (!(s.direction.norm() > 0.0))
+      throw r["direction"].error("the track direction must not be zero");
+    s.direction.normalize();
+  }
+  s.stroke = r.quantityOr("stroke", Quantity::kLength, 0.0);
+  if (s.stroke < 0.0)
+    throw r["stroke"].error("must not be negative");
+  if (r.has("stop_stiffness"))
+    s.stopStiffness = r["stop_stiffness"].positive(Quantity::kDimensionless);
+  s.initialPosition = r.quantityOr("initial_position", Quantity::kLength, 0.0);
+  if (s.stroke > 0.0 && std::abs(s.initialPosition) > s.stroke)
+    throw r["initial_position"].error("outside the stroke");
+  if (r.has("stiffness") && r.has("tuning_period"))
+    throw r.error("give one of 'stiffness' or 'tuning_period'");
+  if (r.has("stiffness"))
+    s.stiffness = r["stiffness"].nonNegative(Quantity::kDimensionless);
+  if (r.has("tuning_period"))
+    e->tuningPeriod = r["tuning_period"].positive(Quantity::kTime);
+  if (r.has("damping") && r.has("damping_ratio"))
+    throw r.error("give one of 'damping' or 'damping_ratio'");
+  if (r.has("damping"))
+    s.damping = r["damping"].nonNegative(Quantity::kDimensionless);
+  if (r.has("damping_ratio"))
+    e->dampingRatio = r["damping_ratio"].nonNegative(Quantity::kDimensionless);
+  const bool active = s.mode == Mode::kActive;
+  for (const char* key : {"target", "pid", "servo_time", "max_force"}) {
+    if (r.has(key) && !active)
+      throw r[key].error("only for an active moving mass (mode: active)");
+  }
+  if (active) {
+    if (r.has("stiffness") || r.has("tuning_period") || r.has("damping") || r.has("damping_ratio"))
+      throw r.error("an active moving mass has no spring or damper (use 'pid')");
+    // The target from roll feedback and the PID on the position error: a PID law on the drive
+    // force (without them the force is what the control section's laws command).
+    if (r.has("target") || r.has("pid")) {
+      ControllerSpec law = casefile::shorthandLaw(r, e->name, ControllerKind::kPid);
+      law.setpoint = {{"roll", 0.0}, {"roll_rate", 0.0}};
+      if (r.has("target"))
+        law.setpoint = casefile::rollFeedback(r["target"]);
+      law.setpointLimit = s.stroke;
+      law.measured = e->name + ".position";
+      law.measuredRate = e->name + ".velocity";
+      if (r.has("pid")) {
+        const casefile::YamlReader p = r["pid"];
+        p.requireMap();
+        p.allowKeys({"kp", "ki", "kd"});
+        law.kp = p.quantityOr("kp", Quantity::kDimensionless, 0.0);
+        law.ki = p.quantityOr("ki", Quantity::kDimensionless, 0.0);
+        law.kd = p.quantityOr("kd", Quantity::kDimensionless, 0.0);
+      }
+      law.outputs = {e->name + ".force"};
+      control.controllers.push_back(law);
+    }
+    if (r.has("servo_time"))
+      s.servoTime = r["servo_time"].positive(Quantity::kTime);
+    if (r.has("max_force"))
+      s.maxForce = r["max_force"].positive(Quantity::kForce);
+  }
+  return e;
+}
+
+PlacedEntry placeMovingMass(const PlaceContext& c) {
+  // On the centre plane at the waterline (a pick on the deck or the bottom gives only the
+  // station), a stroke of 5 m and a tuning period of 20 s scaled from the S175's beam of
+  // 25.4 m (the period as Froude scaling does).
+  const bool known = c.length > 0.0 && c.beam > 0.0 && c.draft > 0.0;
+  const double b = known ? c.beam / 25.4 : 1.0;
+  char period[32];
+  std::snprintf(period, sizeof period, "%.3g s", 20.0 * std::sqrt(b));
+  PlacedEntry e;
+  e.position = Vec3(c.picked.x(), 0.0, known ? c.keelZ + c.draft : c.picked.z());
+  e.yaml = "{type: moving-mass, name: mass" + std::to_string(c.index) +
+           ", mode: passive, mass_fraction: 0.5 %, position: " + placedPoint(e.position) +
+           ", direction: [0, 1, 0], stroke: " + placedMetres(5.0 * b) +
+           ", tuning_period: " + period + ", damping_ratio: 0.2}";
+  return e;
+}
+
+}  // namespace
+
+std::vector<std::string> MovingMassEntry::sensors() const {
+  return {name + ".position", name + ".velocity"};
+}
+
+std::vector<std::string> MovingMassEntry::commands() const {
+  if (params.mode != Mode::kActive)
+    return {};
+  return {name + ".force"};
+}
+
+void MovingMassEntry::build(const Case& c, dynamics::Model& m) const {
+  // Fractions of the case's ship mass: the loaded ship with its devices at rest.
+  const double displacement = m.body.mass;
+  MovingMassParams p = params;
+  if (massFraction)
+    p.mass = *massFraction * displacement;
+  if (p.mass >= displacement)
+    throw InputError("the moving mass outweighs the ship", c.path, line, key);
+  if (tuningPeriod) {
+    const double w = 2.0 * kPi / *tuningPeriod;
+    p.stiffness = p.mass * w * w;
+  }
+  if (dampingRatio)
+    p.damping = 2.0 * *dampingRatio * std::sqrt(p.stiffness * p.mass);
+  m.add(std::make_unique<MovingMass>(name, p, m.g));
+}
+
+void MovingMassEntry::draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const {
+  // At its track position in the frame shown.
+  const double x = column(name + "_position_m").value_or(0.0);
+  out.push_back(
+      {"moving masses", {0.10, 0.70, 0.30}, 10.0, params.origin + x * params.direction.normalized()});
+}
+
+const DeviceType& movingMassType() {
+  static const DeviceType type = [] {
+    DeviceType t;
+    t.type = "moving-mass";
+    t.menu = "&Moving mass";
+    t.summary =
+        "`type: moving-mass` (`seaway/devices/moving_mass.h`): a point mass on a straight "
+        "ship-fixed track, position x along `direction` from `position`. Columns "
+        "`<name>_position_m`, `<name>_velocity_m_s`, and `<name>_force_n` (the drive's force) "
+        "when active, `<name>_target_m` from its PID law; signals `<name>.position`, "
+        "`<name>.velocity`, and the command `<name>.force` (N) when active.";
+    const auto L = Quantity::kLength;
+    const auto N = Quantity::kDimensionless;
+    t.keys = {
+        {"name", std::nullopt, "prefix of the time-series columns and signals", "`mass<index>`"},
+        {"mode", std::nullopt,
+         "`passive` (spring, damper), `active` (a drive that follows the command "
+         "`<name>.force`), `locked` (held at `initial_position`)",
+         "passive"},
+        {"mass", Quantity::kMass, "the moving mass", "required (or `mass_fraction`)"},
+        {"mass_fraction", N, "the moving mass as a fraction of the ship mass", "-"},
+        {"position", L, "track origin (neutral position), body frame", "[0, 0, 0]"},
+        {"direction", N, "track direction, body frame", "[0, 1, 0]"},
+        {"stroke", L, "travel either side of the origin; elastic end stops beyond (0: unlimited)",
+         "0"},
+        {"stop_stiffness", N, "N/m of the end stops", "100 max(k, m)"},
+        {"initial_position", L, "x at time 0", "0 m"},
+        {"stiffness", N, "passive spring, N/m", "0"},
+        {"tuning_period", Quantity::kTime, "passive spring k = m (2 pi / T)^2", "-"},
+        {"damping", N, "passive damper, N s/m", "0"},
+        {"damping_ratio", N, "passive damper as a fraction of critical of m on k", "-"},
+        {"target", std::nullopt,
+         "active: `{angle_gain: m/rad, rate_gain: m s/rad}`, target = angle_gain phi + "
+         "rate_gain p, clamped to the stroke (with `pid`, the shorthand of a `pid` law, see "
+         "`control`)",
+         "-"},
+        {"pid", std::nullopt,
+         "active: `{kp: N/m, ki: N/(m s), kd: N s/m}` on the position error (derivative on "
+         "velocity)",
+         "-"},
+        {"servo_time", Quantity::kTime, "active: actuator lag", "0.2 s"},
+        {"max_force", Quantity::kForce, "active: force limit", "none"}};
+    t.parse = parseMovingMass;
+    t.place = placeMovingMass;
+    return t;
+  }();
+  return type;
 }
 
 }  // namespace seaway::devices

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
+#include "../case/case_sections.h"
+#include "seaway/dynamics/model.h"
 #include "seaway/error.h"
 
 namespace seaway::devices {
@@ -253,6 +256,182 @@ void UTubeTank::outputs(const dynamics::StageContext& ctx, std::vector<double>& 
   values.push_back(m_geom.centreDistance * ctx.xi[0]);
   if (m_pump.active)
     values.push_back(ctx.z[0]);
+}
+
+// The case entry, its keys, parser, builder, drawing and placement (case/components.h).
+
+namespace {
+
+std::unique_ptr<DeviceEntry> parseTank(const casefile::YamlReader& r, std::size_t index,
+                                       ControlSpec& control) {
+  r.allowKeys(uTubeTankType().keyNames());
+  auto t = std::make_unique<UTubeTankEntry>();
+  t->name = r.textOr("name", "tank" + std::to_string(index));
+  t->key = r.path();
+  t->line = r.line();
+  UTubeGeometry& g = t->geometry;
+  g.density = 0.0;
+  if (r.has("position"))
+    g.position = r["position"].vec3(Quantity::kLength);
+  g.centreDistance = r["centre_distance"].positive(Quantity::kLength);
+  g.reservoirWidth = r["reservoir_width"].positive(Quantity::kLength);
+  g.fillHeight = r["fill_height"].positive(Quantity::kLength);
+  if (r.has("density"))
+    g.density = r["density"].positive(Quantity::kDensity);
+  const bool sized = r.has("mass_fraction") || r.has("natural_period");
+  if (sized) {
+    if (!r.has("mass_fraction") || !r.has("natural_period"))
+      throw r.error("sizing needs both 'mass_fraction' and 'natural_period'");
+    if (r.has("duct_height") || r.has("tank_length"))
+      throw r.error("give 'duct_height' and 'tank_length', or the sizing keys, not both");
+    t->massFraction = r["mass_fraction"].nonNegative(Quantity::kDimensionless);
+    if (*t->massFraction >= 0.2)
+      throw r["mass_fraction"].error("a tank of 20 % of the displacement or more is not sensible");
+    t->naturalPeriod = r["natural_period"].positive(Quantity::kTime);
+  } else {
+    g.ductHeight = r["duct_height"].positive(Quantity::kLength);
+    g.tankLength = r["tank_length"].positive(Quantity::kLength);
+  }
+  UTubeLosses& l = t->losses;
+  l.dampingRatio = r.quantityOr("damping_ratio", Quantity::kDimensionless, 0.0);
+  if (l.dampingRatio < 0.0)
+    throw r["damping_ratio"].error("must not be negative");
+  if (r.has("wall_friction"))
+    l.wallFriction = r["wall_friction"].boolean();
+  if (r.has("viscosity"))
+    l.viscosity = r["viscosity"].positive(Quantity::kDimensionless);
+  if (r.has("elbow_loss"))
+    l.elbowLoss = r["elbow_loss"].nonNegative(Quantity::kDimensionless);
+  if (r.has("valve_loss"))
+    l.valveLoss = r["valve_loss"].nonNegative(Quantity::kDimensionless);
+  t->initialAngle = r.quantityOr("initial_angle", Quantity::kAngle, 0.0);
+  if (std::abs(t->initialAngle) * g.centreDistance / 2.0 >= g.fillHeight)
+    throw r["initial_angle"].error("empties a reservoir");
+  if (r.has("pump")) {
+    const casefile::YamlReader p = r["pump"];
+    p.requireMap();
+    p.allowKeys({"angle_gain", "rate_gain", "time", "max_pressure"});
+    t->pump.active = true;
+    // The gains: pressure command = angle_gain phi + rate_gain p, a feedback law.
+    if (p.has("angle_gain") || p.has("rate_gain")) {
+      ControllerSpec law = casefile::shorthandLaw(p, t->name + "_pump", ControllerKind::kFeedback);
+      law.gains = {{"roll", p.quantityOr("angle_gain", Quantity::kDimensionless, 0.0)},
+                   {"roll_rate", p.quantityOr("rate_gain", Quantity::kDimensionless, 0.0)}};
+      law.outputs = {t->name + ".pressure"};
+      control.controllers.push_back(law);
+    }
+    if (p.has("time"))
+      t->pump.time = p["time"].positive(Quantity::kTime);
+    if (p.has("max_pressure"))
+      t->pump.maxPressure = p["max_pressure"].nonNegative(Quantity::kDimensionless);
+  }
+  return t;
+}
+
+PlacedEntry placeTank(const PlaceContext& c) {
+  // Inside the hull on the centre plane, a fifth of the draft above the keel; sized from the
+  // S175's (W 16 m, w_r 3 m, h_r 2 m, tuned to 20 s) by the beam and the draft, the period
+  // Froude scaled with the beam.
+  const bool known = c.length > 0.0 && c.beam > 0.0 && c.draft > 0.0;
+  const double b = known ? c.beam / 25.4 : 1.0, t = known ? c.draft / 9.5 : 1.0;
+  char period[32];
+  std::snprintf(period, sizeof period, "%.3g s", 20.0 * std::sqrt(b));
+  PlacedEntry e;
+  e.position = Vec3(c.picked.x(), 0.0, known ? c.keelZ + 0.2 * c.draft : c.picked.z());
+  e.yaml = "{type: u-tube-tank, name: tank" + std::to_string(c.index) +
+           ", position: " + placedPoint(e.position) + ", centre_distance: " + placedMetres(16.0 * b) +
+           ", reservoir_width: " + placedMetres(3.0 * b) + ", fill_height: " + placedMetres(2.0 * t) +
+           ", mass_fraction: 0.5 %, natural_period: " + period + ", damping_ratio: 0.25}";
+  return e;
+}
+
+}  // namespace
+
+std::vector<std::string> UTubeTankEntry::sensors() const {
+  return {name + ".angle", name + ".angle_rate"};
+}
+
+std::vector<std::string> UTubeTankEntry::commands() const {
+  if (!pump.active)
+    return {};
+  return {name + ".pressure"};
+}
+
+void UTubeTankEntry::build(const Case& c, dynamics::Model& m) const {
+  // The case's ship mass is the loaded ship with its devices at rest: the displacement that
+  // the mass fraction refers to.
+  const double displacement = m.body.mass;
+  UTubeGeometry g = geometry;
+  if (!(g.density > 0.0))
+    g.density = m.rho;
+  if (massFraction) {
+    // A zero fraction leaves the tank out (the "no tank" point of a sweep).
+    if (*massFraction <= 0.0)
+      return;
+    try {
+      g = sizeTank(g, *massFraction * displacement, *naturalPeriod, m.g);
+    } catch (const InputError& e) {
+      throw InputError(e.what(), c.path, line, key);
+    }
+  }
+  if (g.fluidMass() >= displacement)
+    throw InputError("the tank fluid outweighs the ship", c.path, line, key);
+  m.add(std::make_unique<UTubeTank>(name, g, losses, pump, m.g, initialAngle));
+}
+
+void UTubeTankEntry::draw(const ColumnLookup&, std::vector<DeviceMarker>& out) const {
+  // At the duct centre.
+  out.push_back({"tanks", {0.10, 0.45, 0.95}, 12.0, geometry.position});
+}
+
+const DeviceType& uTubeTankType() {
+  static const DeviceType type = [] {
+    DeviceType t;
+    t.type = "u-tube-tank";
+    t.menu = "U-tube &tank";
+    t.summary =
+        "`type: u-tube-tank` (Lloyd 1989 ch. 13; Holden, Perez & Fossen 2011; "
+        "`seaway/devices/utube_tank.h`): reservoirs at y = +-W/2 joined by a cross duct along "
+        "y; fluid angle tau (port level h_r + W tau / 2). Columns `<name>_tau_deg`, "
+        "`<name>_tau_rate_deg_s`, `<name>_level_difference_m`, and `<name>_pump_pa` when "
+        "active; signals `<name>.angle`, `<name>.angle_rate`, and the command `<name>.pressure` "
+        "(Pa) of an active tank.";
+    const auto L = Quantity::kLength;
+    const auto N = Quantity::kDimensionless;
+    t.keys = {
+        {"name", std::nullopt, "prefix of the time-series columns and signals", "`tank<index>`"},
+        {"position", L, "duct centreline midway between the reservoirs, body frame",
+         "[0, 0, 0]"},
+        {"centre_distance", L, "W, between the reservoir centrelines", "required"},
+        {"reservoir_width", L, "w_r, athwartships", "required"},
+        {"fill_height", L, "h_r, fluid height above the duct centreline at rest", "required"},
+        {"duct_height", L, "h_d", "required unless sized"},
+        {"tank_length", L, "x_t, along the ship", "required unless sized"},
+        {"mass_fraction", N,
+         "sizing: fluid mass as a fraction of the ship mass (with `natural_period`, gives h_d "
+         "from w_t^2 = 2g/(2h_r + W w_r/h_d) and x_t from the mass); `0 %` leaves the tank out",
+         "-"},
+        {"natural_period", Quantity::kTime, "sizing: the tank's undamped period", "-"},
+        {"density", Quantity::kDensity, "fluid density", "the case's water"},
+        {"damping_ratio", N, "extra linear damping, fraction of critical sqrt(a_tt c_tt)", "0"},
+        {"wall_friction", std::nullopt,
+         "Darcy wall shear in duct and reservoirs (laminar 64/Re, Haaland smooth)", "true"},
+        {"viscosity", N, "kinematic viscosity, m2/s", "1.19e-6"},
+        {"elbow_loss", N, "loss coefficient K of each of the two elbows at the duct velocity",
+         "0.3"},
+        {"valve_loss", N, "loss coefficient K of a valve in the duct", "0"},
+        {"initial_angle", Quantity::kAngle, "tau at time 0", "0 deg"},
+        {"pump", std::nullopt,
+         "active tank: `{time: s, max_pressure: Pa}`, a pump that follows the command "
+         "`<name>.pressure` (positive pushes fluid to port) with a first-order lag, within the "
+         "limit; `angle_gain: Pa/rad, rate_gain: Pa s/rad` add the law pressure = angle_gain "
+         "phi + rate_gain p (see `control`)",
+         "passive"}};
+    t.parse = parseTank;
+    t.place = placeTank;
+    return t;
+  }();
+  return type;
 }
 
 }  // namespace seaway::devices

@@ -298,7 +298,9 @@ BuiltModel buildModel(const Case& c) {
   addRadiationModels(c, out);
   // Appendages, propulsion, controllers and internal devices.
   addAppendageModels(c, out);
-  addDeviceModels(c, out);
+  // Internal devices: each entry builds its own models (case/components.h).
+  for (const auto& device : c.devices.entries)
+    device->build(c, *out.model);
   addGreenWaterModel(c, out);
   // Viscous roll damping.
   const RollDampingSpec& rd = c.rollDamping;

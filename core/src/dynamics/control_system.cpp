@@ -262,18 +262,9 @@ void ControlSystem::outputs(const StageContext& ctx, std::vector<double>& values
 
 std::vector<std::string> caseSignals(const Case& c) {
   std::vector<std::string> s(std::begin(kShipSignals), std::end(kShipSignals));
-  for (const UTubeTankSpec& t : c.devices.tanks) {
-    s.push_back(t.name + ".angle");
-    s.push_back(t.name + ".angle_rate");
-  }
-  for (const MovingMassSpec& m : c.devices.movingMasses) {
-    s.push_back(m.name + ".position");
-    s.push_back(m.name + ".velocity");
-  }
-  for (const GyrostabiliserSpec& g : c.devices.gyrostabilisers) {
-    s.push_back(g.name + ".precession");
-    s.push_back(g.name + ".precession_rate");
-  }
+  for (const auto& device : c.devices.entries)
+    for (std::string& n : device->sensors())
+      s.push_back(std::move(n));
   return s;
 }
 
@@ -283,15 +274,9 @@ std::vector<std::string> caseCommands(const Case& c) {
     if (a.role != SurfaceRole::kKeel)
       s.push_back(surfaceCommand(a));
   }
-  for (const UTubeTankSpec& t : c.devices.tanks)
-    if (t.active)
-      s.push_back(t.name + ".pressure");
-  for (const MovingMassSpec& m : c.devices.movingMasses)
-    if (m.mode == MovingMassSpec::Mode::kActive)
-      s.push_back(m.name + ".force");
-  for (const GyrostabiliserSpec& g : c.devices.gyrostabilisers)
-    if (g.commanded)
-      s.push_back(g.name + ".torque");
+  for (const auto& device : c.devices.entries)
+    for (std::string& n : device->commands())
+      s.push_back(std::move(n));
   return s;
 }
 

@@ -17,8 +17,6 @@ void addRadiationModels(const Case& c, BuiltModel& built);
 
 // Appendages, propulsion and controllers (core/src/forces/appendage_build.cpp).
 void addAppendageModels(const Case& c, BuiltModel& built);
-// Internal devices: tanks, moving masses (core/src/devices/device_build.cpp).
-void addDeviceModels(const Case& c, BuiltModel& built);
 // Water on deck (core/src/forces/green_water_build.cpp).
 void addGreenWaterModel(const Case& c, BuiltModel& built);
 

@@ -25,15 +25,6 @@ Colour finColour() {
 Colour keelColour() {
   return {0.85, 0.75, 0.15};
 }
-Colour tankColour() {
-  return {0.10, 0.45, 0.95};
-}
-Colour massColour() {
-  return {0.10, 0.70, 0.30};
-}
-Colour gyroColour() {
-  return {0.80, 0.20, 0.75};
-}
 
 double scaleBarLength(double shipLength) {
   const double most = 0.5 * shipLength;
@@ -216,34 +207,25 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
       }
     }
   }
-  // Devices: the moving masses at their track position, the tanks at their duct centre, the
-  // gyrostabilisers where they sit.
+  // Devices: each entry's markers (its drawing hook, case/components.h) at the frame shown,
+  // one marker set per name.
   if (options.showDevices) {
-    MarkerSet tanks, masses, gyros;
-    gyros.name = "gyrostabilisers";
-    gyros.size = 12.0;
-    gyros.colour = gyroColour();
-    tanks.name = "tanks";
-    tanks.size = 12.0;
-    tanks.colour = tankColour();
-    masses.name = "moving masses";
-    masses.size = 10.0;
-    masses.colour = massColour();
-    const DevicesSpec& d = run.spec().devices;
-    for (const auto& tank : d.tanks)
-      tanks.points.push_back(R * tank.position + p0);
-    for (const auto& mass : d.movingMasses) {
-      const double x = column(mass.name + "_position_m").value_or(0.0);
-      masses.points.push_back(R * (mass.position + x * mass.direction.normalized()) + p0);
+    std::vector<DeviceMarker> marks;
+    for (const auto& device : run.spec().devices.entries)
+      device->draw(column, marks);
+    for (const DeviceMarker& mark : marks) {
+      auto set = std::find_if(scene.markers.begin(), scene.markers.end(),
+                              [&](const MarkerSet& existing) { return existing.name == mark.set; });
+      if (set == scene.markers.end()) {
+        MarkerSet fresh;
+        fresh.name = mark.set;
+        fresh.size = mark.size;
+        fresh.colour = {mark.colour[0], mark.colour[1], mark.colour[2]};
+        scene.markers.push_back(std::move(fresh));
+        set = scene.markers.end() - 1;
+      }
+      set->points.push_back(R * mark.position + p0);
     }
-    if (!tanks.points.empty())
-      scene.markers.push_back(std::move(tanks));
-    for (const auto& gyro : d.gyrostabilisers)
-      gyros.points.push_back(R * gyro.position + p0);
-    if (!masses.points.empty())
-      scene.markers.push_back(std::move(masses));
-    if (!gyros.points.empty())
-      scene.markers.push_back(std::move(gyros));
   }
   if (options.hullOpacity < 1.0)
     scene.meshes.front().opacity = std::clamp(options.hullOpacity, 0.05, 1.0);

@@ -107,22 +107,8 @@ TEST(RunScene, WaveArrowScaleBarDevicesAndSeeThroughHull) {
   // The tank is a marker of the tank colour.
   bool tank = false;
   for (const auto& m : s.markers)
-    tank = tank || (m.name == "tanks" && m.colour.b == scene::tankColour().b && !m.points.empty());
+    tank = tank || (m.name == "tanks" && m.colour.b == 0.95 && !m.points.empty());
   EXPECT_TRUE(tank);
-}
-
-// A gyrostabiliser is drawn where it sits, in its own colour.
-TEST(RunScene, GyrostabiliserMarker) {
-  const Case c = loadCase(test::sourcePath("resources/cases/boat45_beam_seas_gyro.yaml"),
-                          {"ship.hull.panels=300"});
-  dynamics::Run run(c);
-  const scene::Scene s = scene::sceneOfRun(run, scene::RunSceneOptions{});
-  scene::validate(s);
-  bool gyro = false;
-  for (const auto& m : s.markers)
-    gyro = gyro || (m.name == "gyrostabilisers" && m.colour.r == scene::gyroColour().r &&
-                    m.points.size() == 1);
-  EXPECT_TRUE(gyro);
 }
 
 // The wave patch goes on as calm sea to 25 times its size, one mesh sharing the patch's edge

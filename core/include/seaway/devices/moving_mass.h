@@ -12,6 +12,9 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "seaway/case/components.h"
 #include "seaway/dynamics/force_model.h"
 
 namespace seaway::devices {
@@ -60,5 +63,19 @@ class MovingMass : public dynamics::ForceModel {
   double m_g;
   int m_positionSignal = -1, m_velocitySignal = -1, m_forceCommand = -1;
 };
+
+// One `type: moving-mass` entry of the case: the mass given or a fraction of the ship's, the
+// spring and damper given or from a tuning period and a damping ratio (resolved when built).
+struct MovingMassEntry : DeviceEntry {
+  MovingMassParams params;  // mass 0 when given as a fraction
+  std::optional<double> massFraction;
+  std::optional<double> tuningPeriod;  // s
+  std::optional<double> dampingRatio;
+  std::vector<std::string> sensors() const override;
+  std::vector<std::string> commands() const override;
+  void build(const Case& c, dynamics::Model& m) const override;
+  void draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const override;
+};
+const DeviceType& movingMassType();
 
 }  // namespace seaway::devices

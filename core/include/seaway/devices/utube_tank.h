@@ -12,6 +12,9 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "seaway/case/components.h"
 #include "seaway/dynamics/force_model.h"
 
 namespace seaway::devices {
@@ -112,5 +115,21 @@ class UTubeTank : public dynamics::ForceModel {
   double m_linearDamping = 0.0;
   double m_ductDiameter = 0.0, m_reservoirDiameter = 0.0;
 };
+
+// One `type: u-tube-tank` entry of the case: the geometry given in full, or sized from a fluid
+// mass fraction and a natural period (duct height and tank length zero until built).
+struct UTubeTankEntry : DeviceEntry {
+  UTubeGeometry geometry;  // density 0: the case's water
+  std::optional<double> massFraction;
+  std::optional<double> naturalPeriod;  // s
+  UTubeLosses losses;
+  UTubePump pump;
+  double initialAngle = 0.0;  // rad
+  std::vector<std::string> sensors() const override;
+  std::vector<std::string> commands() const override;
+  void build(const Case& c, dynamics::Model& m) const override;
+  void draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const override;
+};
+const DeviceType& uTubeTankType();
 
 }  // namespace seaway::devices

@@ -29,14 +29,11 @@ struct RunSceneOptions {
   bool showAnnotations = true;
 };
 
-// The colours that tell the parts apart: rudders, fins, keels, U-tube tanks, moving masses,
-// gyrostabilisers.
+// The colours that tell the appendages apart: rudders, fins, keels (each device type draws
+// itself in its own, case/components.h).
 Colour rudderColour();
 Colour finColour();
 Colour keelColour();
-Colour tankColour();
-Colour massColour();
-Colour gyroColour();
 
 // The round length of a scale bar for a ship this long: 1, 2 or 5 times a power of ten, at
 // most half of it.

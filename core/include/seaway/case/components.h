@@ -1,0 +1,112 @@
+#pragma once
+// The component registry of the case's `devices` list. Each device type is one file pair in
+// core/include/seaway/devices/ and core/src/devices/ holding its physics (a force model), its
+// case keys with their quantities, defaults and meanings, its parser, its builder, its drawing
+// hook and the entry the studio places; one explicit list in core/src/devices/registry.cpp
+// registers the built-ins. The case parser, the model builder, the signal lists, the scene,
+// the studio's Place menu and unit hints, and the key tables of `seaway devices` (the docs)
+// all read it, so adding a device edits no other file.
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seaway/frames.h"
+#include "seaway/units.h"
+
+namespace seaway {
+
+struct Case;
+struct ControlSpec;
+namespace dynamics {
+struct Model;
+}
+namespace casefile {
+class YamlReader;
+}
+
+// One key of a device entry, for the docs and the studio.
+struct ComponentKey {
+  std::string name;                  // the key ("centre_distance"; "a or b" for alternatives)
+  std::optional<Quantity> quantity;  // of its number, for unit hints (none: text, map, list)
+  std::string meaning;               // one line, with its units where they are not a quantity
+  std::string fallback;              // its default as the docs show it, or "required"
+};
+
+// A marker the scene draws for a device: a point of the named set, in the body frame.
+struct DeviceMarker {
+  std::string set;                 // the legend entry ("tanks")
+  std::array<double, 3> colour{};  // RGB in [0, 1]
+  double size = 10.0;              // pixels
+  Vec3 position = Vec3::Zero();
+};
+
+// The recorded columns of the frame a scene shows (none where the column is not recorded).
+using ColumnLookup = std::function<std::optional<double>(const std::string&)>;
+
+// One parsed entry of `devices`.
+class DeviceEntry {
+ public:
+  virtual ~DeviceEntry() = default;
+  std::string name;
+  std::string key;  // dotted key of the entry ("devices.1"), for messages
+  int line = 0;
+  // The channels it publishes and the commands it takes (seaway/system/signals.h), as the
+  // studio offers them to control laws before a model is built.
+  virtual std::vector<std::string> sensors() const { return {}; }
+  virtual std::vector<std::string> commands() const { return {}; }
+  // Adds its force models to the model being built (the ship's mass, the water and gravity
+  // are set); errors name the case's file, this entry's line and key.
+  virtual void build(const Case& c, dynamics::Model& m) const = 0;
+  // Its markers at the frame shown.
+  virtual void draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const = 0;
+};
+
+// Where the studio places a new entry: the entry's number, the picked hull point (body frame)
+// and the hull's size (zeros when not known).
+struct PlaceContext {
+  int index = 1;
+  Vec3 picked = Vec3::Zero();
+  double length = 0.0, beam = 0.0, draft = 0.0;
+  double keelZ = 0.0;  // z of the keel in the body frame
+};
+
+// The entry placed (a YAML flow map) and where it sits.
+struct PlacedEntry {
+  std::string yaml;
+  Vec3 position = Vec3::Zero();
+};
+
+struct DeviceType {
+  std::string type;     // the value of `type:`
+  std::string menu;     // the studio's Place menu text, with its mnemonic ("U-tube &tank")
+  std::string summary;  // the docs' paragraph (markdown)
+  std::vector<ComponentKey> keys;  // besides `type`
+  // Parses one entry (`index` its place in the list); shorthand laws go into `control`.
+  std::function<std::unique_ptr<DeviceEntry>(const casefile::YamlReader&, std::size_t index,
+                                             ControlSpec& control)>
+      parse;
+  std::function<PlacedEntry(const PlaceContext&)> place;
+  // The key names an entry may carry ("type" and every name of `keys`, alternatives split).
+  std::vector<std::string> keyNames() const;
+};
+
+// The text of a placed entry: a length with 3 significant digits ("2.5 m"), a point in metres
+// with 2 decimals ("[1.00 m, 0.00 m, -2.00 m]"), a number with 3 significant digits.
+std::string placedMetres(double v);
+std::string placedPoint(const Vec3& p);
+std::string placedNumber(double v);
+
+// The registered device types, in the order of the explicit list.
+const std::vector<const DeviceType*>& deviceTypes();
+const DeviceType* findDeviceType(const std::string& type);
+// The quantity of a key of a device type (none for an unknown type or key, or a key that is
+// not a number).
+std::optional<Quantity> deviceKeyQuantity(const std::string& type, const std::string& key);
+// The docs of the registered types: each type's paragraph and its key table (markdown).
+std::string deviceDocs();
+
+}  // namespace seaway

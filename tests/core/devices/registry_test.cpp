@@ -1,0 +1,159 @@
+// The device registry (case/components.h): every registered type, whatever it is, parses the
+// entry it places, builds a model that runs, publishes the signals and takes the commands it
+// lists, draws itself where it sits, and is documented key by key; the parser's errors name
+// the registered types and keys. A new type registered in core/src/devices/registry.cpp is
+// checked here without a line of this file changing.
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "seaway/case/case.h"
+#include "seaway/case/components.h"
+#include "seaway/dynamics/run.h"
+#include "seaway/error.h"
+#include "seaway/scene/run_scene.h"
+
+namespace seaway {
+namespace {
+
+// A 45 ft Wigley hull, body-nonlinear Froude-Krylov, beam seas; the entry appended.
+std::string boatWith(const std::string& entry) {
+  return R"(name: registry
+ship:
+  hull: {generate: "wigley:45 ft,4.2 m,1.1 m,0.2,0,1,2.4 m", panels: 300}
+  kg: 1.25 m
+  gyradius: [1.7 m, 3.4 m, 3.4 m]
+waves: {type: regular, height: 0.3 m, period: 4 s, heading: 90 deg}
+hydrodynamics:
+  level: body-nonlinear-fk
+  added_mass: {diagonal: [1.8e3, 2.9e4, 3.6e4, 2.1e4, 4.2e5, 3.4e5]}
+  damping: {diagonal: [0, 5.0e3, 6.8e4, 0, 7.9e5, 1.0e5]}
+simulation: {duration: 2 s, dt: 0.02 s, dofs: [heave, roll, pitch], wave_ramp: 1 s}
+devices:
+  - )" + entry + "\n";
+}
+
+TEST(DeviceRegistry, TypesAreUniqueAndDocumentedKeyByKey) {
+  const auto& types = deviceTypes();
+  ASSERT_GE(types.size(), 2u);
+  const std::string docs = deviceDocs();
+  std::set<std::string> names;
+  for (const DeviceType* t : types) {
+    SCOPED_TRACE(t->type);
+    EXPECT_TRUE(names.insert(t->type).second) << "registered twice";
+    EXPECT_EQ(findDeviceType(t->type), t);
+    EXPECT_FALSE(t->menu.empty());
+    EXPECT_NE(docs.find("`type: " + t->type + "`"), std::string::npos);
+    ASSERT_TRUE(t->parse && t->place);
+    std::set<std::string> keys;
+    for (const ComponentKey& k : t->keys) {
+      EXPECT_TRUE(keys.insert(k.name).second) << k.name << " declared twice";
+      EXPECT_NE(docs.find("| `" + k.name + "` |"), std::string::npos) << k.name;
+      EXPECT_FALSE(k.meaning.empty()) << k.name;
+      EXPECT_FALSE(k.fallback.empty()) << k.name;
+      EXPECT_EQ(deviceKeyQuantity(t->type, k.name), k.quantity) << k.name;
+    }
+    EXPECT_EQ(t->keyNames().size(), t->keys.size() + 1);  // and `type`
+  }
+  EXPECT_FALSE(findDeviceType("bilge-pump"));
+  EXPECT_FALSE(deviceKeyQuantity("bilge-pump", "position"));
+  EXPECT_EQ(deviceKeyQuantity("u-tube-tank", "centre_distance"), Quantity::kLength);
+  EXPECT_EQ(deviceKeyQuantity("moving-mass", "servo_time"), Quantity::kTime);
+  EXPECT_FALSE(deviceKeyQuantity("moving-mass", "mode"));
+}
+
+TEST(DeviceRegistry, EveryPlacedEntryParsesBuildsRunsAndIsDrawnWhereItSits) {
+  for (const DeviceType* t : deviceTypes()) {
+    SCOPED_TRACE(t->type);
+    PlaceContext where;
+    where.index = 4;
+    where.picked = Vec3(-1.5, 1.0, 0.3);
+    where.length = 13.716;
+    where.beam = 4.2;
+    where.draft = 1.1;
+    where.keelZ = -1.1;
+    const PlacedEntry placed = t->place(where);
+    const Case c = parseCase(boatWith(placed.yaml), "registry.yaml");
+    ASSERT_EQ(c.devices.entries.size(), 1u);
+    const DeviceEntry& entry = *c.devices.entries[0];
+    EXPECT_EQ(entry.key, "devices.0");
+    EXPECT_EQ(entry.line, 13);
+    EXPECT_NE(entry.name.find('4'), std::string::npos) << entry.name;  // numbered as placed
+    // Its channels are on the built model's bus, of the kind it says.
+    dynamics::Run run(c);
+    const system::SignalBus& bus = run.built().model->bus;
+    for (const std::string& s : entry.sensors()) {
+      ASSERT_GE(bus.find(s), 0) << s;
+      EXPECT_EQ(bus.channel(bus.find(s)).kind, system::ChannelKind::kSensor) << s;
+    }
+    for (const std::string& s : entry.commands()) {
+      ASSERT_GE(bus.find(s), 0) << s;
+      EXPECT_EQ(bus.channel(bus.find(s)).kind, system::ChannelKind::kCommand) << s;
+    }
+    // The run completes and records the device's columns.
+    dynamics::MemoryRecorder recorder;
+    const auto summary = run.execute(recorder);
+    EXPECT_EQ(summary.reason, dynamics::StopReason::kCompleted) << summary.message;
+    bool hasColumn = false;
+    for (const std::string& col : run.columns())
+      hasColumn = hasColumn || col.rfind(entry.name + "_", 0) == 0;
+    EXPECT_TRUE(hasColumn);
+    // Drawn by its hook at the last recorded frame: a marker at its position carried by the
+    // ship's pose.
+    std::vector<double> row;
+    run.currentRow(row);
+    const std::vector<std::string> columns = run.columns();
+    std::vector<DeviceMarker> marks;
+    entry.draw(
+        [&](const std::string& name) -> std::optional<double> {
+          for (std::size_t i = 0; i < columns.size(); ++i)
+            if (columns[i] == name)
+              return row[i];
+          return std::nullopt;
+        },
+        marks);
+    ASSERT_FALSE(marks.empty());
+    const scene::Scene s = scene::sceneOfRun(run, scene::RunSceneOptions{});
+    const auto kin = run.simulator().kinematics(run.state().t, run.state().x);
+    const Vec3 expected = kin.R_EB * marks[0].position + kin.eta.head<3>();
+    bool drawn = false;
+    for (const auto& set : s.markers) {
+      if (set.name != marks[0].set)
+        continue;
+      for (const Vec3& p : set.points)
+        drawn = drawn || (p - expected).norm() < 1e-6;
+    }
+    EXPECT_TRUE(drawn) << marks[0].set;
+  }
+}
+
+TEST(DeviceRegistry, ErrorsNameTheRegisteredTypesAndKeys) {
+  try {
+    parseCase(boatWith("{type: bilge-pump}"), "registry.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("registry.yaml:13"), std::string::npos) << m;
+    EXPECT_NE(m.find("devices.0.type"), std::string::npos) << m;
+    for (const DeviceType* t : deviceTypes())
+      EXPECT_NE(m.find(t->type), std::string::npos) << m;
+  }
+  for (const DeviceType* t : deviceTypes()) {
+    PlacedEntry placed = t->place(PlaceContext{});
+    placed.yaml.insert(placed.yaml.size() - 1, ", colour: red");
+    try {
+      parseCase(boatWith(placed.yaml), "registry.yaml");
+      ADD_FAILURE() << t->type;
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("devices.0.colour"), std::string::npos) << m;
+      for (const ComponentKey& k : t->keys)
+        EXPECT_NE(m.find(k.name), std::string::npos) << m;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace seaway
