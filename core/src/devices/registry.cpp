@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "seaway/case/components.h"
+#include "seaway/devices/gyrostabiliser.h"
 #include "seaway/devices/moving_mass.h"
 #include "seaway/devices/utube_tank.h"
 
@@ -14,6 +15,7 @@ const std::vector<const DeviceType*>& deviceTypes() {
   static const std::vector<const DeviceType*> types = {
       &devices::uTubeTankType(),
       &devices::movingMassType(),
+      &devices::gyrostabiliserType(),
   };
   return types;
 }
