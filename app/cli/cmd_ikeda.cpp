@@ -11,7 +11,7 @@
 
 #include "command.h"
 #include "seaway/case/case.h"
-#include "seaway/dynamics/build.h"
+#include "seaway/build/build.h"
 #include "seaway/error.h"
 #include "seaway/hydro/rao.h"
 #include "seaway/json.h"
@@ -75,7 +75,7 @@ int runIkeda(Args& args) {
   } else {
     amplitudes.push_back(rd.ikedaRollAmplitude);
   }
-  const dynamics::BuiltModel built = dynamics::buildModel(c);
+  const build::BuiltModel built = build::buildModel(c);
   const double w = omega.value_or(built.ikeda->input.ship.omega);
   const Mat6 mass = built.model->body.massMatrix() + c.hydro.addedMass;
   double i44 = mass(kRoll, kRoll);
@@ -84,7 +84,7 @@ int runIkeda(Args& args) {
   const double critical = 2.0 * std::sqrt(i44 * built.restoring(kRoll, kRoll));
   std::vector<forces::IkedaResult> results;
   for (double a : amplitudes)
-    results.push_back(dynamics::ikedaEstimate(built, a, w));
+    results.push_back(build::ikedaEstimate(built, a, w));
   for (const std::string& warning : results.front().warnings)
     std::cerr << "seaway ikeda: warning: " << warning << "\n";
   const char* name = built.ikeda->original ? "original" : "simplified";

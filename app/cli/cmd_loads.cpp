@@ -9,7 +9,7 @@
 
 #include "command.h"
 #include "seaway/atomic_file.h"
-#include "seaway/dynamics/build.h"
+#include "seaway/build/build.h"
 #include "seaway/error.h"
 #include "seaway/geometry/girder_loads.h"
 #include "seaway/json.h"
@@ -47,10 +47,10 @@ int runLoads(Args& args) {
   if (!spec.enabled)
     throw InputError("the case has no `loads` section (stations and mass items)", c.path, 0,
                      "loads");
-  const geometry::Mesh hull = dynamics::caseHull(c);
+  const geometry::Mesh hull = build::caseHull(c);
   const geometry::BoundingBox box = hull.bounds();
   // The ship's mass and centre of gravity as the model builder takes them.
-  const dynamics::CaseMass ship = dynamics::caseMass(c, hull);
+  const build::CaseMass ship = build::caseMass(c, hull);
   const double shipMass = ship.mass;
   const Vec3 cog = ship.cog;
   std::vector<geometry::MassItem> items;

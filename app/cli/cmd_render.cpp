@@ -15,7 +15,7 @@
 #include "command.h"
 #include "seaway/atomic_file.h"
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/error.h"
 #include "seaway/frames.h"
 #include "seaway/geometry/hull_spec.h"
@@ -23,8 +23,8 @@
 #include "seaway/render/renderer.h"
 #include "seaway/render/video_writer.h"
 #include "seaway/scene/builders.h"
-#include "seaway/scene/run_frames.h"
-#include "seaway/scene/run_scene.h"
+#include "seaway/view/run_frames.h"
+#include "seaway/view/run_scene.h"
 #include "seaway/units.h"
 
 namespace seaway::cli {
@@ -109,7 +109,7 @@ int renderCase(Args& args) {
   const int height = args.integer("height", 720, 16, 16384);
   const render::Backend backend = render::parseBackend(args.valueOr("backend", "auto"));
   const bool quiet = args.flag("quiet");
-  scene::RunSceneOptions sceneOptions;
+  view::RunSceneOptions sceneOptions;
   if (args.flag("see-through"))
     sceneOptions.hullOpacity = 0.35;
   if (args.flag("no-annotations"))
@@ -138,7 +138,7 @@ int renderCase(Args& args) {
   }
   if (video && !(t1 > t0))
     throw InputError("must be after --from", "", 0, "--to");
-  auto runPtr = std::make_unique<dynamics::Run>(c);
+  auto runPtr = std::make_unique<build::Run>(c);
   const double dt = c.simulation.dt;
   // Steps the run to time t (whole steps); false when the run stopped early. Progress goes to
   // stderr twice a second (simulated time, and frames when writing a video).
@@ -164,7 +164,7 @@ int renderCase(Args& args) {
     return true;
   };
   // The framing (camera box, colour range) stays fixed through a video.
-  const scene::RunFramer framer(*runPtr, camera, sceneOptions);
+  const view::RunFramer framer(*runPtr, camera, sceneOptions);
   auto frame = [&]() { return framer.frame(*runPtr); };
   if (png) {
     const bool ok = advanceTo(tPicture);
@@ -180,7 +180,7 @@ int renderCase(Args& args) {
   }
   if (video) {
     if (runPtr->state().t > t0 + 1e-9)
-      runPtr = std::make_unique<dynamics::Run>(c);
+      runPtr = std::make_unique<build::Run>(c);
     render::VideoWriter writer;
     writer.open(*video, width, height, fps, backend);
     const long frames = std::max(1L, std::lround((t1 - t0) * fps / speedup));

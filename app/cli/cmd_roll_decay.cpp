@@ -9,7 +9,7 @@
 #include "roll_decay_fit.h"
 #include "seaway/atomic_file.h"
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/error.h"
 #include "seaway/units.h"
 
@@ -41,7 +41,7 @@ int simulate(Args& args) {
   if (duration)
     sets.push_back("simulation.duration=" + *duration);
   const Case c = loadCase(path, sets);
-  dynamics::Run run(c);
+  build::Run run(c);
   const std::filesystem::path file = outOpt
                                          ? std::filesystem::path(*outOpt)
                                          : std::filesystem::path("out") / c.name / "roll_decay.csv";
@@ -49,8 +49,8 @@ int simulate(Args& args) {
     std::filesystem::create_directories(file.parent_path());
   refuseOverwritingInput(file, {path}, "--out");
   AtomicFile out(file);
-  dynamics::CsvRecorder rec(out.stream());
-  const dynamics::RunSummary s = run.execute(rec);
+  build::CsvRecorder rec(out.stream());
+  const build::RunSummary s = run.execute(rec);
   out.commit();
   std::cout << "seaway roll-decay: " << c.name << ": released from " << rad2deg(roll) << " deg, "
             << s.simulatedTime << " s simulated (" << s.message << "); natural roll "

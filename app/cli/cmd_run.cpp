@@ -7,7 +7,7 @@
 #include "command.h"
 #include "seaway/atomic_file.h"
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/error.h"
 #include "seaway/parallel.h"
 #include "seaway/units.h"
@@ -61,7 +61,7 @@ int runCase(Args& args) {
                          std::to_string(c.simulation.duration) + " s)",
                      "", 0, "--stats-from");
   setStageThreads(threads);
-  dynamics::Run run(c);
+  build::Run run(c);
   for (const std::string& w : run.built().warnings)
     std::cerr << "seaway run: warning: " << w << "\n";
   const std::filesystem::path dir =
@@ -74,11 +74,11 @@ int runCase(Args& args) {
   for (const char* name : {"timeseries.csv", "summary.json"})
     refuseOverwritingInput(dir / name, {path}, "--out");
   AtomicFile csv(dir / "timeseries.csv");
-  dynamics::CsvRecorder recorder(csv.stream());
-  dynamics::RunOptions opt;
+  build::CsvRecorder recorder(csv.stream());
+  build::RunOptions opt;
   opt.statsFrom = statsFrom;
   // The case as run: its bytes and the overrides (a resume checks that they are the same).
-  opt.fingerprint = dynamics::fileHash(path);
+  opt.fingerprint = build::fileHash(path);
   for (const std::string& s : sets)
     opt.fingerprint += "\n" + s;
   if (checkpointEvery) {
@@ -97,14 +97,14 @@ int runCase(Args& args) {
                 << std::flush;
     };
   }
-  const dynamics::RunSummary s = run.execute(recorder, opt);
+  const build::RunSummary s = run.execute(recorder, opt);
   if (!quiet)
     std::cerr << "\n";
   csv.commit();
   AtomicFile json(dir / "summary.json");
   // Written after the CSV, naming its hash: a summary and a CSV of two runs do not pass as
   // one set.
-  dynamics::writeSummaryJson(json.stream(), c, run.built(), s, (dir / "timeseries.csv").string());
+  build::writeSummaryJson(json.stream(), c, run.built(), s, (dir / "timeseries.csv").string());
   json.commit();
   std::cout << "seaway run: " << c.name << ": " << s.message << ", " << s.simulatedTime
             << " s simulated in " << s.wallTime << " s (" << s.realtimeFactor

@@ -56,7 +56,7 @@
 #include "seaway/case/case.h"
 #include "seaway/render/renderer.h"
 #include "seaway/render/video_writer.h"
-#include "seaway/scene/run_frames.h"
+#include "seaway/view/run_frames.h"
 #include "seaway/units.h"
 #include "sweep_panel.h"
 #include "unit_hints.h"
@@ -619,8 +619,8 @@ void MainWindow::refreshPreview() {
   m_previewWatcher.setFuture(QtConcurrent::run([text, path]() -> std::shared_ptr<CasePreview> {
     try {
       const Case c = parseCase(text.toStdString(), path.toStdString());
-      dynamics::Run run(c);
-      const scene::RunFramer framer(run);
+      build::Run run(c);
+      const view::RunFramer framer(run);
       auto preview = std::make_shared<CasePreview>();
       preview->text = text;
       preview->scene = framer.frame(run);
@@ -1244,7 +1244,7 @@ void MainWindow::onRunFinished(const RunResultPtr& result) {
   if (!result->states.empty() && result->run) {
     m_playback = result;
     result->restoreFrame(0);
-    m_framer = std::make_unique<scene::RunFramer>(*result->run);
+    m_framer = std::make_unique<view::RunFramer>(*result->run);
     const QSignalBlocker block(m_slider);
     m_slider->setRange(0, static_cast<int>(result->states.size()) - 1);
     m_slider->setEnabled(true);
@@ -1262,7 +1262,7 @@ int MainWindow::frameCount() const {
 void MainWindow::showFrame(int frame) {
   if (!m_playback || frame < 0 || frame >= frameCount())
     return;
-  dynamics::Run& run = *m_playback->run;
+  build::Run& run = *m_playback->run;
   try {
     m_playback->restoreFrame(static_cast<std::size_t>(frame));
     m_view->setScene(m_framer->frame(run), false);
@@ -1603,7 +1603,7 @@ bool MainWindow::exportVideo(const QString& path, const VideoOptions& options, Q
     return false;
   }
   try {
-    dynamics::Run& run = *m_playback->run;
+    build::Run& run = *m_playback->run;
     const auto& states = m_playback->states;
     std::vector<double> times;
     times.reserve(states.size());

@@ -32,7 +32,7 @@ class QTreeView;
 class QToolButton;
 QT_END_NAMESPACE
 
-namespace seaway::scene {
+namespace seaway::view {
 class RunFramer;
 }
 
@@ -275,7 +275,7 @@ class MainWindow : public QMainWindow {
   QAction* m_cancelAction = nullptr;
   std::vector<RunResultPtr> m_results;
   RunResultPtr m_playback;
-  std::unique_ptr<scene::RunFramer> m_framer;
+  std::unique_ptr<view::RunFramer> m_framer;
   QFutureWatcher<std::shared_ptr<CasePreview>> m_previewWatcher;
   Vec6 m_shownEta = Vec6::Zero();
   std::shared_ptr<CasePreview> m_preview;  // the last preview built (hull dimensions)

@@ -22,7 +22,7 @@ constexpr double kMaxPoints = 2000.0;
 bool isActuatorColumn(const QString& name) {
   static const QStringList standard = [] {
     QStringList out;
-    for (const std::string& c : seaway::dynamics::standardColumns())
+    for (const std::string& c : seaway::build::standardColumns())
       out << QString::fromStdString(c);
     return out;
   }();

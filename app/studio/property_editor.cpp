@@ -11,6 +11,7 @@
 #include <QScrollArea>
 #include <QVBoxLayout>
 
+#include "seaway/build/build.h"
 #include "seaway/case/case.h"
 #include "seaway/control/external_law.h"
 #include "seaway/dynamics/control_system.h"
@@ -99,9 +100,9 @@ bool PropertyEditor::fmuMapping(QStringList* variables, QStringList* choices) co
     const Case c =
         parseCase(m_doc->text().toStdString(),
                   m_doc->path().isEmpty() ? std::string("case.yaml") : m_doc->path().toStdString());
-    names = inputs ? dynamics::caseSignals(c) : dynamics::caseCommands(c);
+    names = inputs ? build::caseSignals(c) : build::caseCommands(c);
   } catch (const std::exception&) {
-    names = inputs ? dynamics::caseSignals(Case{}) : std::vector<std::string>{};
+    names = inputs ? build::caseSignals(Case{}) : std::vector<std::string>{};
   }
   for (const std::string& n : names)
     choices->push_back(QString::fromStdString(n));

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "seaway/case/case.h"
-#include "seaway/scene/run_frames.h"
+#include "seaway/view/run_frames.h"
 
 namespace seaway::studio {
 
@@ -32,7 +32,7 @@ int RunResult::column(const std::string& name) const {
 bool RunResult::writeCsv(const QString& path, QString* why) const {
   // The command line's recorder writes the rows, through a temporary file.
   std::ostringstream text;
-  dynamics::CsvRecorder recorder(text);
+  build::CsvRecorder recorder(text);
   recorder.begin(columns);
   for (const auto& row : rows)
     recorder.row(row);
@@ -55,9 +55,9 @@ namespace {
 
 // Keeps the rows and states and sends the new rows to the GUI thread every tenth of a second,
 // and the scene of the present state four times a second (the 3D view follows the run).
-class StreamingRecorder : public dynamics::Recorder {
+class StreamingRecorder : public build::Recorder {
  public:
-  StreamingRecorder(RunController* controller, RunResult* result, dynamics::Run* run)
+  StreamingRecorder(RunController* controller, RunResult* result, build::Run* run)
       : m_controller(controller), m_result(result), m_run(run) {
     m_clock.start();
   }
@@ -69,7 +69,7 @@ class StreamingRecorder : public dynamics::Recorder {
     const double duration = m_run->spec().simulation.duration;
     RunController* c = m_controller;
     m_controller->post([c, names, duration] { emit c->started(names, duration); });
-    m_framer = std::make_unique<scene::RunFramer>(*m_run);
+    m_framer = std::make_unique<view::RunFramer>(*m_run);
     m_sceneClock.start();
   }
   void row(const std::vector<double>& values) override {
@@ -104,16 +104,16 @@ class StreamingRecorder : public dynamics::Recorder {
  private:
   RunController* m_controller;
   RunResult* m_result;
-  dynamics::Run* m_run;
+  build::Run* m_run;
   RowBatch m_pending;
   QElapsedTimer m_clock;
-  std::unique_ptr<scene::RunFramer> m_framer;
+  std::unique_ptr<view::RunFramer> m_framer;
   QElapsedTimer m_sceneClock;
 };
 
 }  // namespace
 
-QString stopText(const dynamics::RunSummary& s) {
+QString stopText(const build::RunSummary& s) {
   // The reason in the interface language; the core's own words (which say where and why a run
   // stopped early) follow in parentheses.
   switch (s.reason) {
@@ -213,9 +213,9 @@ void RunController::execute(const Request& request) {
   try {
     const Case c = parseCase(request.caseText.toStdString(), request.casePath.toStdString());
     say(tr("Building the model of %1").arg(QString::fromStdString(c.name)));
-    result->run = std::make_shared<dynamics::Run>(c);
+    result->run = std::make_shared<build::Run>(c);
     StreamingRecorder recorder(this, result.get(), result->run.get());
-    dynamics::RunOptions options;
+    build::RunOptions options;
     options.cancel = &m_cancel;
     options.progressInterval = 0.1;
     options.progress = [this](double t, double duration) {

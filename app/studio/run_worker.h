@@ -19,7 +19,7 @@
 #include <thread>
 #include <vector>
 
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/scene/scene.h"
 
 namespace seaway::studio {
@@ -31,12 +31,12 @@ struct RunResult {
   QString casePath;
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
-  std::vector<dynamics::State> states;  // the state at each recorded row (playback)
+  std::vector<system::State> states;  // the state at each recorded row (playback)
   // With each state, what the scene draws of the models' own state (wakes, water on deck;
   // empty when nothing of it is drawn).
   std::vector<std::vector<double>> drawnStates;
-  dynamics::RunSummary summary;
-  std::shared_ptr<dynamics::Run> run;  // the simulator at the end, for playback scenes
+  build::RunSummary summary;
+  std::shared_ptr<build::Run> run;  // the simulator at the end, for playback scenes
   QString error;                       // why it did not run (bad input), else empty
   bool cancelled = false;
   bool baseline = false;  // run by "Run baseline": the case with every stabiliser off
@@ -61,7 +61,7 @@ using LiveFramePtr = std::shared_ptr<const LiveFrame>;
 using RowBatch = QVector<QVector<double>>;
 
 // How a run ended, in the interface language.
-QString stopText(const dynamics::RunSummary& summary);
+QString stopText(const build::RunSummary& summary);
 
 // Runs one case at a time in a worker thread (a std::thread, so that every hand-over between
 // the threads goes through std::mutex and ThreadSanitizer sees it: Qt's own mutexes are futexes

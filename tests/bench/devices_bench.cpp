@@ -28,7 +28,7 @@ constexpr double kDisplacement = 2.4e7;  // kg, S175 at the parametric-roll load
 
 // The ship and device state of one stage, varied with the iteration so nothing is constant.
 struct Stage {
-  seaway::dynamics::ShipKinematics ship;
+  seaway::system::ShipKinematics ship;
   Eigen::VectorXd xi = Eigen::VectorXd::Zero(1), xiDot = Eigen::VectorXd::Zero(1);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(2), zDot = Eigen::VectorXd::Zero(2);
   Eigen::VectorXd f = Eigen::VectorXd::Zero(7);
@@ -57,8 +57,8 @@ void evaluateStages(benchmark::State& state, Device& device, double amplitude) {
     s.set(t, amplitude);
     s.f.setZero();
     s.M.setZero();
-    const seaway::dynamics::StageContext ctx{s.ship, s.xi, s.xiDot, s.z.head(device.stateCount())};
-    seaway::dynamics::StageOutput out{s.f, s.M, s.zDot.head(device.stateCount()), 6};
+    const seaway::system::StageContext ctx{s.ship, s.xi, s.xiDot, s.z.head(device.stateCount())};
+    seaway::system::StageOutput out{s.f, s.M, s.zDot.head(device.stateCount()), 6};
     device.evaluate(ctx, out);
     benchmark::DoNotOptimize(s.f.data());
     benchmark::DoNotOptimize(s.M.data());

@@ -16,7 +16,7 @@
 #include <ctime>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/parallel.h"
 
 namespace {
@@ -38,7 +38,7 @@ simulation: {duration: DURATION, dt: 0.05 s, integrator: rk4, dofs: [heave, roll
 output: {every: 0.5 s}
 )";
 
-class NullRecorder : public seaway::dynamics::Recorder {
+class NullRecorder : public seaway::build::Recorder {
  public:
   void begin(const std::vector<std::string>&) override {}
   void row(const std::vector<double>&) override {}
@@ -70,7 +70,7 @@ void runCase(benchmark::State& state, const Setting& s) {
   long vertices = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    seaway::dynamics::Run run(c);
+    seaway::build::Run run(c);
     NullRecorder rec;
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();

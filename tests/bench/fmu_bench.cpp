@@ -13,7 +13,7 @@
 
 #include "seaway/case/case.h"
 #include "seaway/control/controller.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 
 namespace {
 
@@ -79,8 +79,8 @@ void BM_StabiliserRunRealtimeFactor(benchmark::State& state) {
            laws[state.range(0)] + "]"});
   double simulated = 0.0, wall = 0.0;
   for (auto _ : state) {
-    seaway::dynamics::Run run(c);
-    seaway::dynamics::MemoryRecorder rec;
+    seaway::build::Run run(c);
+    seaway::build::MemoryRecorder rec;
     const auto s = run.execute(rec);
     simulated += s.simulatedTime;
     wall += s.wallTime;

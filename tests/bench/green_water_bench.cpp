@@ -7,11 +7,11 @@
 #include <chrono>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 
 namespace {
 
-class NullRecorder : public seaway::dynamics::Recorder {
+class NullRecorder : public seaway::build::Recorder {
  public:
   void begin(const std::vector<std::string>&) override {}
   void row(const std::vector<double>&) override {}
@@ -24,7 +24,7 @@ void runSample(benchmark::State& state, bool greenWater) {
   double simulated = 0.0, wall = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
-    seaway::dynamics::Run run(c);
+    seaway::build::Run run(c);
     NullRecorder rec;
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();

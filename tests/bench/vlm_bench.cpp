@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/forces/fin_lattice.h"
 #include "seaway/forces/vortex_lattice.h"
 
@@ -120,7 +120,7 @@ void twoFinLatticesStep(benchmark::State& state) {
 }
 BENCHMARK(twoFinLatticesStep)->Unit(benchmark::kMicrosecond);
 
-class NullRecorder : public seaway::dynamics::Recorder {
+class NullRecorder : public seaway::build::Recorder {
  public:
   void begin(const std::vector<std::string>&) override {}
   void row(const std::vector<double>&) override {}
@@ -138,11 +138,11 @@ void shipStep(benchmark::State& state, const std::string& liftModel) {
   double cpu = 0.0, steps = 0.0, finLift = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
-    seaway::dynamics::Run run(c);
+    seaway::build::Run run(c);
     NullRecorder rec;
     state.ResumeTiming();
     const std::clock_t c0 = std::clock();
-    const seaway::dynamics::RunSummary s = run.execute(rec);
+    const seaway::build::RunSummary s = run.execute(rec);
     cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     steps += static_cast<double>(s.steps);
     const auto lift = s.stats.find("fin_a_lift_kN");

@@ -1,15 +1,16 @@
 # The layer check of core (doc/architecture.md): includes point downwards only,
-#   common -> geometry, waves -> system -> hydro, forces, control -> dynamics -> case
-#   -> build, devices -> scene, analysis
-# (devices: each device type is a component that parses its case entry, builds its model and
-# draws itself, case/components.h, so it sits above the case)
+#   common -> geometry, waves, scene -> system -> hydro, forces, control -> dynamics -> case
+#   -> build, devices -> view, analysis
+# (scene: the render-neutral scene data the models draw into; devices: each device type is a
+# component that parses its case entry, builds its model and draws itself,
+# case/components.h, so it sits above the case; view: the scene of a run)
 # (one level may include its own level and any below). Every #include "seaway/<folder>/..." or
 # "../<folder>/..." in core/include/seaway/<folder>/ and core/src/<folder>/ is checked against
 # it; a file at the top of core/include/seaway/ (error.h, units.h, ...) is common.
 #
-# The upward includes that exist today are listed in KNOWN below, each to go with the components
-# issue (the system/build split); a new upward pair fails the check, and so does a listed pair
-# that no longer occurs (take it off the list: the check only tightens).
+# No include runs upwards (the last known pairs went with the system/build split); KNOWN
+# stays for a pair that must be tolerated for a while: a listed pair that no longer occurs
+# fails too, so the list only shrinks.
 #
 #   cmake -DSOURCE=<repository> -P tests/layers/check_layers.cmake
 #   ... -DPLANT=<file> -DPLANT_LAYER=<folder>   also checks <file> as if it were in <folder>
@@ -19,8 +20,8 @@ if(NOT SOURCE)
   message(FATAL_ERROR "usage: cmake -DSOURCE=<repository> -P check_layers.cmake")
 endif()
 
-set(levels common geometry:1 waves:1 system:2 hydro:3 forces:3 control:3
-    dynamics:4 case:5 build:6 devices:6 scene:7 analysis:7)
+set(levels common geometry:1 waves:1 scene:1 system:2 hydro:3 forces:3 control:3
+    dynamics:4 case:5 build:6 devices:6 view:7 analysis:7)
 set(common_level 0)
 foreach(entry ${levels})
   if(entry MATCHES "^([a-z_]+):([0-9]+)$")
@@ -28,14 +29,8 @@ foreach(entry ${levels})
   endif()
 endforeach()
 
-# folder>included: the upward includes of today (found 2026-12-23), to be removed.
-set(KNOWN
-  control>case
-  dynamics>case
-  forces>case
-  forces>dynamics
-  forces>scene
-  hydro>dynamics)
+# folder>included: tolerated upward includes (none).
+set(KNOWN "")
 
 file(GLOB_RECURSE files RELATIVE ${SOURCE}
      ${SOURCE}/core/include/seaway/*.h ${SOURCE}/core/src/*.h ${SOURCE}/core/src/*.cpp)

@@ -1,3 +1,3 @@
 // Not compiled: the layer check reads it as if it were in core/include/seaway/geometry/ (the
 // test layer_check_catches_an_upward_include), to show that an upward include fails the check.
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"

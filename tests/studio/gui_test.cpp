@@ -31,7 +31,7 @@
 #include "plot_panel.h"
 #include "scene_view.h"
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/render/renderer.h"
 #include "seaway/units.h"
 #include "sweep_panel.h"
@@ -386,11 +386,11 @@ class GuiTest : public QObject {
     {
       const seaway::Case c = seaway::parseCase(doc->text().toStdString(), doc->path().toStdString(),
                                                {"simulation.duration=2 s"});
-      seaway::dynamics::Run run(c);
-      seaway::dynamics::MemoryRecorder recorder;
+      seaway::build::Run run(c);
+      seaway::build::MemoryRecorder recorder;
       const auto summary = run.execute(recorder);
       QVERIFY2(summary.reason == seaway::dynamics::StopReason::kCompleted, summary.message.c_str());
-      QVERIFY(run.columns().size() > seaway::dynamics::standardColumns().size() + 5);
+      QVERIFY(run.columns().size() > seaway::build::standardColumns().size() + 5);
     }
     // Each placement is one undoable step.
     QCOMPARE(doc->undoStack()->index(), steps + 3 + static_cast<int>(types.size()));
@@ -556,7 +556,7 @@ class GuiTest : public QObject {
           doc->value({"appendages", index, "position", QString::number(k)}).toStdString(),
           seaway::Quantity::kLength);
     const seaway::Case c = seaway::parseCase(doc->text().toStdString(), doc->path().toStdString());
-    const seaway::dynamics::Run run(c);
+    const seaway::build::Run run(c);
     const double distance = distanceToHull(run.built().model->hull, placed);
     QVERIFY2(distance < 0.5, qPrintable(QStringLiteral("fin at %1 m from the hull (%2, %3, %4)")
                                             .arg(distance)
@@ -946,9 +946,9 @@ class GuiTest : public QObject {
     QVERIFY(doc->value({"appendages", "0", "span"}) != finSpanBefore);
     const seaway::Case c = seaway::parseCase(doc->text().toStdString(), doc->path().toStdString(),
                                              {"simulation.duration=10 s"});
-    seaway::dynamics::Run run(c);
+    seaway::build::Run run(c);
     QVERIFY2(run.built().gmt > 0.5, qPrintable(QString::number(run.built().gmt)));
-    seaway::dynamics::MemoryRecorder recorder;
+    seaway::build::MemoryRecorder recorder;
     const auto summary = run.execute(recorder);
     QVERIFY2(summary.reason == seaway::dynamics::StopReason::kCompleted, summary.message.c_str());
     doc->undoStack()->undo();

@@ -18,7 +18,7 @@
 #include <thread>
 
 #include "run_worker.h"
-#include "seaway/scene/run_scene.h"
+#include "seaway/view/run_scene.h"
 
 using seaway::studio::LiveFramePtr;
 using seaway::studio::RowBatch;
@@ -234,7 +234,7 @@ TEST(StudioRunWorker, PlaybackShowsEachFramesOwnWakes) {
   };
   const auto wakes = [&](std::size_t frame) {
     EXPECT_TRUE(r->restoreFrame(frame));
-    return digestOf(seaway::scene::sceneOfRun(*r->run));
+    return digestOf(seaway::view::sceneOfRun(*r->run));
   };
   const std::size_t a = r->states.size() / 3, b = 2 * r->states.size() / 3;
   const double wakeA = wakes(a);
@@ -243,5 +243,5 @@ TEST(StudioRunWorker, PlaybackShowsEachFramesOwnWakes) {
   EXPECT_EQ(wakes(a), wakeA);
   // The rigid-body state alone would leave the last restored wakes in both frames.
   r->run->state() = r->states[b];
-  EXPECT_EQ(digestOf(seaway::scene::sceneOfRun(*r->run)), wakeA);
+  EXPECT_EQ(digestOf(seaway::view::sceneOfRun(*r->run)), wakeA);
 }

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/geometry/hull_spec.h"
 #include "seaway/geometry/hydrostatics.h"
 #include "seaway_test.h"
@@ -45,8 +45,8 @@ void checkDecay(const std::string& yaml, const geometry::Mesh& hull, double kg, 
     std::vector<std::string> sets = {std::string("simulation.dofs=[") + names[dof] + "]",
                                      std::string("ship.initial.") + names[dof] + "=" + offset};
     const Case c = parseCase(yaml, "decay.yaml", sets);
-    dynamics::Run run(c);
-    dynamics::MemoryRecorder rec;
+    build::Run run(c);
+    build::MemoryRecorder rec;
     const auto s = run.execute(rec);
     ASSERT_EQ(s.reason, dynamics::StopReason::kCompleted);
     const char* column = dof == kHeave ? "heave_m" : (dof == kRoll ? "roll_deg" : "pitch_deg");
@@ -128,8 +128,8 @@ simulation: {duration: 240 s, dt: 0.05 s, dofs: [heave, roll, pitch], wave_ramp:
 )";
   auto steady = [&](const char* level, const char* column) {
     const Case c = parseCase(yaml, "levels.yaml", {std::string("hydrodynamics.level=") + level});
-    dynamics::Run run(c);
-    dynamics::MemoryRecorder rec;
+    build::Run run(c);
+    build::MemoryRecorder rec;
     run.execute(rec);
     const auto t = rec.series("time_s");
     const auto x = rec.series(column);
@@ -161,8 +161,8 @@ TEST(BeamSeas, BodyLinearBargeDoesNotDriftSideways) {
   for (const char* height : {"0.5 m", "5 m"}) {
     const Case c = loadCase(path, {std::string("waves.height=") + height,
                                    "simulation.duration=400 s", "simulation.wave_ramp=0 s"});
-    dynamics::Run run(c);
-    dynamics::MemoryRecorder rec;
+    build::Run run(c);
+    build::MemoryRecorder rec;
     ASSERT_EQ(run.execute(rec).reason, dynamics::StopReason::kCompleted);
     const std::vector<double> t = rec.series("time_s"), y = rec.series("sway_m");
     std::size_t i200 = 0;
@@ -185,8 +185,8 @@ TEST(LockedDofs, StayFixedInTheSteadyCourseFrame) {
     const Case c = loadCase(
         test::sourcePath("resources/cases/s175_parametric_roll.yaml"),
         {"simulation.duration=400 s", "ship.hull.panels=800", std::string("ship.speed=") + speed});
-    dynamics::Run run(c);
-    dynamics::MemoryRecorder rec;
+    build::Run run(c);
+    build::MemoryRecorder rec;
     ASSERT_NE(run.execute(rec).reason, dynamics::StopReason::kDiverged);
     const std::vector<double> t = rec.series("time_s"), x = rec.series("surge_m"),
                               y = rec.series("sway_m"), yaw = rec.series("yaw_deg"),

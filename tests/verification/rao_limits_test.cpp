@@ -22,11 +22,11 @@
 #include <sstream>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/build.h"
+#include "seaway/build/build.h"
 #include "seaway/hydro/rao.h"
 #include "seaway_test.h"
 
-namespace seaway::dynamics {
+namespace seaway::build {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -218,4 +218,4 @@ TEST(RaoLimits, RollResonanceWithEquivalentLinearDamping) {
 }
 
 }  // namespace
-}  // namespace seaway::dynamics
+}  // namespace seaway::build

@@ -3,20 +3,20 @@
 #include <cmath>
 #include <cstdio>
 
-#include "seaway/dynamics/build.h"
+#include "seaway/build/build.h"
 #include "seaway/error.h"
 #include "seaway/frames.h"
 
 namespace seaway::analysis {
 
-hydro::RaoSpec caseRaoSpec(const Case& c, const dynamics::BuiltModel& built) {
-  const dynamics::Model& m = *built.model;
+hydro::RaoSpec caseRaoSpec(const Case& c, const build::BuiltModel& built) {
+  const system::Model& m = *built.model;
   hydro::RaoSpec spec;
   spec.mass = m.body.massMatrix() + c.hydro.addedMass;
   spec.restoring = built.restoring;
   spec.extraDamping = c.hydro.damping;
   spec.rollDamping = [&built](double w, double amplitude) {
-    return dynamics::equivalentRollDamping(built, w, amplitude);
+    return build::equivalentRollDamping(built, w, amplitude);
   };
   spec.speed = m.speed;
   spec.depth = c.waves.depth;
@@ -32,7 +32,7 @@ CaseRaos caseRaos(const Case& c, const std::vector<double>& headingsIn,
   std::vector<double> headings = headingsIn;
   if (headings.empty())
     headings = {c.waves.type != waves::WaveType::kCalm ? c.waves.heading : kPi};
-  const dynamics::BuiltModel built = dynamics::buildModel(c);
+  const build::BuiltModel built = build::buildModel(c);
   hydro::RaoSpec spec = caseRaoSpec(c, built);
   spec.waveAmplitude =
       waveAmplitude.value_or(c.waves.type == waves::WaveType::kRegular ? c.waves.amplitude : 1.0);

@@ -9,7 +9,7 @@
 
 #include "../case/yaml_reader.h"
 #include "../common/text_fields.h"
-#include "seaway/dynamics/build.h"
+#include "seaway/build/build.h"
 #include "seaway/error.h"
 #include "seaway/waves/spectrum.h"
 
@@ -121,7 +121,7 @@ std::vector<OperabilityCase> operability(const Case& base, const ScatterDiagram&
     if (!(atSpeed.waves.tp > 0.0))
       atSpeed.waves.tp =
           peakPeriodForTz(atSpeed.waves.spectrum, atSpeed.waves.gamma, scatter.tz.front());
-    const dynamics::BuiltModel built = dynamics::buildModel(atSpeed);
+    const build::BuiltModel built = build::buildModel(atSpeed);
     for (const double heading : headings) {
       OperabilityCase oc;
       oc.speed = speed;

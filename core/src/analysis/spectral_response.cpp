@@ -5,7 +5,7 @@
 #include <complex>
 
 #include "seaway/analysis/case_raos.h"
-#include "seaway/dynamics/build.h"
+#include "seaway/build/build.h"
 #include "seaway/error.h"
 #include "seaway/frames.h"
 #include "seaway/waves/spectrum.h"
@@ -34,10 +34,10 @@ void checkSpectralCase(const Case& c) {
 SpectralResponse spectralResponse(const Case& c, int frequencies,
                                   const std::vector<ShipPoint>& shipPoints) {
   checkSpectralCase(c);
-  return spectralResponse(c, dynamics::buildModel(c), frequencies, shipPoints);
+  return spectralResponse(c, build::buildModel(c), frequencies, shipPoints);
 }
 
-SpectralResponse spectralResponse(const Case& c, const dynamics::BuiltModel& built, int frequencies,
+SpectralResponse spectralResponse(const Case& c, const build::BuiltModel& built, int frequencies,
                                   const std::vector<ShipPoint>& shipPoints) {
   checkSpectralCase(c);
   if (frequencies < 100)

@@ -147,9 +147,9 @@ SweepSpec loadSweep(const std::string& path) {
   return s;
 }
 
-double summaryMetric(const dynamics::RunSummary& s, const std::string& name) {
-  auto channel = [&](const std::string& col) -> const dynamics::ChannelStats& {
-    static const dynamics::ChannelStats empty;
+double summaryMetric(const build::RunSummary& s, const std::string& name) {
+  auto channel = [&](const std::string& col) -> const build::ChannelStats& {
+    static const build::ChannelStats empty;
     auto it = s.stats.find(col);
     return it == s.stats.end() ? empty : it->second;
   };
@@ -229,12 +229,12 @@ void checkSweepMetrics(const SweepSpec& spec, const std::vector<SweepRun>& runs)
   // tank's, in a sweep that leaves the tank out at 0 %) is fine if one of the two has it.
   const std::size_t total = runs.size();
   if (total > 0) {
-    dynamics::RunSummary columns;
+    build::RunSummary columns;
     for (const std::size_t k : {std::size_t{0}, total - 1}) {
       try {
-        const dynamics::Run probe(loadCase(spec.casePath, runs[k].sets));
+        const build::Run probe(loadCase(spec.casePath, runs[k].sets));
         for (const std::string& col : probe.columns())
-          columns.stats[col] = dynamics::ChannelStats{};
+          columns.stats[col] = build::ChannelStats{};
       } catch (const std::exception&) {
         // A point that cannot be built says so in its own row.
       }
@@ -255,7 +255,7 @@ void runSweepCase(const std::function<Case()>& load, double statsFrom,
                   const std::atomic<bool>* cancel, SweepPoint& p) {
   try {
     const Case c = load();
-    dynamics::Run run(c);
+    build::Run run(c);
     if (const auto* w = run.built().model->waves.get()) {
       const auto& comps = w->components();
       std::size_t best = 0;
@@ -270,11 +270,11 @@ void runSweepCase(const std::function<Case()>& load, double statsFrom,
                                                        std::cos(wc.direction - c.ship.heading));
       }
     }
-    class NullRecorder : public dynamics::Recorder {
+    class NullRecorder : public build::Recorder {
       void begin(const std::vector<std::string>&) override {}
       void row(const std::vector<double>&) override {}
     } sink;
-    dynamics::RunOptions opt;
+    build::RunOptions opt;
     opt.statsFrom = statsFrom;
     opt.cancel = cancel;
     p.summary = run.execute(sink, opt);

@@ -99,7 +99,7 @@ void referencedFiles(const YAML::Node& node, const std::string& folder,
     const std::string path = casefile::resolvePath(folder, s);
     std::error_code ec;
     if (fs::is_regular_file(path, ec))
-      out[s] = dynamics::fileHash(path);
+      out[s] = build::fileHash(path);
   } else if (node.IsSequence()) {
     for (const auto& child : node)
       referencedFiles(child, folder, out);
@@ -467,7 +467,7 @@ std::optional<CaseResult> readResult(const fs::path& dir, const std::string& has
       const YamlReader v = r["stats"][col];
       if (!v.isSequence() || v.size() != 6)
         return std::nullopt;
-      dynamics::ChannelStats st;
+      build::ChannelStats st;
       st.maxAbs = readExact(v.at(0));
       st.min = readExact(v.at(1));
       st.max = readExact(v.at(2));

@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "../case/case_sections.h"
-#include "seaway/dynamics/model.h"
+#include "seaway/system/model.h"
 #include "seaway/error.h"
 
 namespace seaway::devices {
@@ -32,7 +32,7 @@ Vec3 Gyrostabiliser::gyroMoment(double alpha, double alphaDot, const Vec3& omega
   return -m_p.angularMomentum * (alphaDot * Vec3(c, 0.0, -s) + omega.cross(spin));
 }
 
-double Gyrostabiliser::gimbalTorque(const dynamics::StageContext& ctx) const {
+double Gyrostabiliser::gimbalTorque(const system::StageContext& ctx) const {
   const double a = ctx.xi[0], aDot = ctx.xiDot[0];
   double tau = -m_p.damping * aDot - m_p.stiffness * a;
   if (m_p.maxPrecession > 0.0 && std::abs(a) > m_p.maxPrecession) {
@@ -52,7 +52,7 @@ double Gyrostabiliser::gimbalTorque(const dynamics::StageContext& ctx) const {
   return tau;
 }
 
-void Gyrostabiliser::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) {
+void Gyrostabiliser::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
   const int d = out.deviceOffset;
   const double a = ctx.xi[0], aDot = ctx.xiDot[0];
   const Vec3 w = ctx.ship.nu.tail<3>();
@@ -68,7 +68,7 @@ void Gyrostabiliser::evaluate(const dynamics::StageContext& ctx, dynamics::Stage
   out.f[d] += m_p.angularMomentum * (w.x() * std::cos(a) - w.z() * std::sin(a)) + gimbalTorque(ctx);
 }
 
-double Gyrostabiliser::energy(const dynamics::StageContext& ctx) const {
+double Gyrostabiliser::energy(const system::StageContext& ctx) const {
   const double a = ctx.xi[0];
   double e = 0.5 * m_p.stiffness * a * a;
   if (m_p.maxPrecession > 0.0 && std::abs(a) > m_p.maxPrecession) {
@@ -86,7 +86,7 @@ void Gyrostabiliser::declareSignals(system::SignalBus& bus) {
         bus.declare(m_label + ".torque", "N m", system::ChannelKind::kCommand, m_p.maxTorque);
 }
 
-void Gyrostabiliser::publish(const dynamics::StageContext& ctx) const {
+void Gyrostabiliser::publish(const system::StageContext& ctx) const {
   if (!ctx.ship.bus || m_angleSignal < 0)
     return;
   ctx.ship.bus->set(m_angleSignal, ctx.xi[0]);
@@ -98,7 +98,7 @@ std::vector<std::string> Gyrostabiliser::outputNames() const {
           m_label + "_roll_moment_kNm"};
 }
 
-void Gyrostabiliser::outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const {
+void Gyrostabiliser::outputs(const system::StageContext& ctx, std::vector<double>& values) const {
   values.push_back(rad2deg(ctx.xi[0]));
   values.push_back(rad2deg(ctx.xiDot[0]));
   values.push_back(gyroMoment(ctx.xi[0], ctx.xiDot[0], ctx.ship.nu.tail<3>()).x() / 1e3);
@@ -182,7 +182,7 @@ std::vector<std::string> GyrostabiliserEntry::commands() const {
   return {name + ".torque"};
 }
 
-void GyrostabiliserEntry::build(const Case& c, dynamics::Model& m) const {
+void GyrostabiliserEntry::build(const Case& c, system::Model& m) const {
   try {
     m.add(std::make_unique<Gyrostabiliser>(name, params));
   } catch (const InputError& e) {

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "../case/case_sections.h"
-#include "seaway/dynamics/model.h"
+#include "seaway/system/model.h"
 #include "seaway/error.h"
 
 namespace seaway::devices {
@@ -52,20 +52,20 @@ void MovingMass::declareSignals(system::SignalBus& bus) {
         bus.declare(m_label + ".force", "N", system::ChannelKind::kCommand, m_p.maxForce);
 }
 
-void MovingMass::publish(const dynamics::StageContext& ctx) const {
+void MovingMass::publish(const system::StageContext& ctx) const {
   if (!ctx.ship.bus || m_positionSignal < 0)
     return;
   ctx.ship.bus->set(m_positionSignal, ctx.xi[0]);
   ctx.ship.bus->set(m_velocitySignal, ctx.xiDot[0]);
 }
 
-double MovingMass::actuatorCommand(const dynamics::StageContext& ctx) const {
+double MovingMass::actuatorCommand(const system::StageContext& ctx) const {
   // The commanded drive force within the limit.
   const double f = ctx.ship.bus ? ctx.ship.bus->value(m_forceCommand) : 0.0;
   return m_p.maxForce > 0.0 ? std::clamp(f, -m_p.maxForce, m_p.maxForce) : f;
 }
 
-void MovingMass::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) {
+void MovingMass::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
   const double x = ctx.xi[0];
   const double xDot = ctx.xiDot[0];
   const int d = out.deviceOffset;
@@ -118,7 +118,7 @@ void MovingMass::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutp
   out.f[d] += force + m * e.dot(gB) - m * e.dot(wv + w.cross(w.cross(r)));
 }
 
-double MovingMass::energy(const dynamics::StageContext& ctx) const {
+double MovingMass::energy(const system::StageContext& ctx) const {
   // Spring, end stops and the weight shift m g (R_EB e x)_z relative to the track origin.
   const double x = ctx.xi[0];
   const double spring = m_p.mode == Mode::kPassive ? 0.5 * m_p.stiffness * x * x : 0.0;
@@ -132,7 +132,7 @@ std::vector<std::string> MovingMass::outputNames() const {
   return n;
 }
 
-void MovingMass::outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const {
+void MovingMass::outputs(const system::StageContext& ctx, std::vector<double>& values) const {
   values.push_back(ctx.xi[0]);
   values.push_back(ctx.xiDot[0]);
   if (m_p.mode == Mode::kActive)
@@ -255,7 +255,7 @@ std::vector<std::string> MovingMassEntry::commands() const {
   return {name + ".force"};
 }
 
-void MovingMassEntry::build(const Case& c, dynamics::Model& m) const {
+void MovingMassEntry::build(const Case& c, system::Model& m) const {
   // Fractions of the case's ship mass: the loaded ship with its devices at rest.
   const double displacement = m.body.mass;
   MovingMassParams p = params;

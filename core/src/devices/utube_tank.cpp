@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "../case/case_sections.h"
-#include "seaway/dynamics/model.h"
+#include "seaway/system/model.h"
 #include "seaway/error.h"
 
 namespace seaway::devices {
@@ -177,21 +177,21 @@ void UTubeTank::declareSignals(system::SignalBus& bus) {
         bus.declare(m_label + ".pressure", "Pa", system::ChannelKind::kCommand, m_pump.maxPressure);
 }
 
-void UTubeTank::publish(const dynamics::StageContext& ctx) const {
+void UTubeTank::publish(const system::StageContext& ctx) const {
   if (!ctx.ship.bus || m_angleSignal < 0)
     return;
   ctx.ship.bus->set(m_angleSignal, ctx.xi[0]);
   ctx.ship.bus->set(m_rateSignal, ctx.xiDot[0]);
 }
 
-double UTubeTank::pumpCommand(const dynamics::ShipKinematics& ship) const {
+double UTubeTank::pumpCommand(const system::ShipKinematics& ship) const {
   const double cmd = ship.bus ? ship.bus->value(m_pressureCommand) : 0.0;
   if (m_pump.maxPressure > 0.0)
     return std::clamp(cmd, -m_pump.maxPressure, m_pump.maxPressure);
   return cmd;
 }
 
-void UTubeTank::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) {
+void UTubeTank::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
   const double tau = ctx.xi[0];
   const double tauDot = ctx.xiDot[0];
   const int d = out.deviceOffset;
@@ -236,7 +236,7 @@ void UTubeTank::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutpu
   out.f[d] += ft;
 }
 
-double UTubeTank::energy(const dynamics::StageContext& ctx) const {
+double UTubeTank::energy(const system::StageContext& ctx) const {
   // Potential of the fluid's weight relative to rest, -(S1 - S1_0).g_B.
   const Vec3 gB = ctx.ship.R_EB.transpose() * Vec3(0.0, 0.0, -m_g);
   return -(distribution(ctx.xi[0]).s1 - m_rest.s1).dot(gB);
@@ -250,7 +250,7 @@ std::vector<std::string> UTubeTank::outputNames() const {
   return n;
 }
 
-void UTubeTank::outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const {
+void UTubeTank::outputs(const system::StageContext& ctx, std::vector<double>& values) const {
   values.push_back(rad2deg(ctx.xi[0]));
   values.push_back(rad2deg(ctx.xiDot[0]));
   values.push_back(m_geom.centreDistance * ctx.xi[0]);
@@ -357,7 +357,7 @@ std::vector<std::string> UTubeTankEntry::commands() const {
   return {name + ".pressure"};
 }
 
-void UTubeTankEntry::build(const Case& c, dynamics::Model& m) const {
+void UTubeTankEntry::build(const Case& c, system::Model& m) const {
   // The case's ship mass is the loaded ship with its devices at rest: the displacement that
   // the mass fraction refers to.
   const double displacement = m.body.mass;

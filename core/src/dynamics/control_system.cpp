@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "seaway/dynamics/model.h"
+#include "seaway/system/model.h"
 #include "seaway/error.h"
 
 namespace seaway::dynamics {
@@ -17,6 +17,10 @@ const char* const kShipSignals[] = {"time",       "surge_speed", "sway_speed", "
                                     "roll",       "pitch",       "yaw",        "roll_rate",
                                     "pitch_rate", "yaw_rate",    "heave"};
 }  // namespace
+
+std::vector<std::string> shipSignals() {
+  return {std::begin(kShipSignals), std::end(kShipSignals)};
+}
 
 ControlSystem::ControlSystem(const std::vector<ControllerSpec>& specs, double heading, double dt,
                              std::string casePath)
@@ -258,26 +262,6 @@ void ControlSystem::outputs(const StageContext& ctx, std::vector<double>& values
     const int ns = law.controller->stateCount();
     law.controller->columns(ctx.ship.t, in.data(), ctx.z.segment(law.stateOffset, ns), values);
   }
-}
-
-std::vector<std::string> caseSignals(const Case& c) {
-  std::vector<std::string> s(std::begin(kShipSignals), std::end(kShipSignals));
-  for (const auto& device : c.devices.entries)
-    for (std::string& n : device->sensors())
-      s.push_back(std::move(n));
-  return s;
-}
-
-std::vector<std::string> caseCommands(const Case& c) {
-  std::vector<std::string> s;
-  for (const LiftingSurfaceSpec& a : c.appendages.surfaces) {
-    if (a.role != SurfaceRole::kKeel)
-      s.push_back(surfaceCommand(a));
-  }
-  for (const auto& device : c.devices.entries)
-    for (std::string& n : device->commands())
-      s.push_back(std::move(n));
-  return s;
 }
 
 void connectSignals(Model& m) {

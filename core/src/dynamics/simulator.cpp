@@ -8,6 +8,9 @@
 #include "seaway/error.h"
 
 namespace seaway::dynamics {
+
+using system::eulerRateMatrix;
+using system::eulerRateMatrixDot;
 namespace {
 const char* kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 }  // namespace

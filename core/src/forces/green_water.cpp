@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
-#include "seaway/dynamics/model.h"
+#include "seaway/system/model.h"
 #include "seaway/error.h"
 #include "seaway/waves/wave_field.h"
 
@@ -207,7 +208,7 @@ void GreenWaterForce::updateDistribution() {
   m_breakwaterLoad = bw;
 }
 
-void GreenWaterForce::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) {
+void GreenWaterForce::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
   if (m_mass <= 0.0)
     return;
   const Vec3 v = ctx.ship.nu.head<3>();
@@ -225,7 +226,7 @@ void GreenWaterForce::evaluate(const dynamics::StageContext& ctx, dynamics::Stag
       m_first.cross(gB) - m_first.cross(wv) - w.cross(m_second * w) - m_relMoment;
 }
 
-Vec6 GreenWaterForce::restingLoad(const dynamics::ShipKinematics& ship) const {
+Vec6 GreenWaterForce::restingLoad(const system::ShipKinematics& ship) const {
   const Vec3 gB = ship.R_EB.transpose() * Vec3(0.0, 0.0, -m_g);
   Vec6 f;
   f.head<3>() = m_mass * gB - m_relForce;
@@ -233,10 +234,10 @@ Vec6 GreenWaterForce::restingLoad(const dynamics::ShipKinematics& ship) const {
   return f;
 }
 
-void GreenWaterForce::exchange(const dynamics::StageContext& ctx, double dt, double gn) {
+void GreenWaterForce::exchange(const system::StageContext& ctx, double dt, double gn) {
   const ShallowWaterGrid& gr = m_deck.grid;
   const double area = gr.dx * gr.dy;
-  const dynamics::ShipKinematics& s = ctx.ship;
+  const system::ShipKinematics& s = ctx.ship;
   const Vec3 p = s.eta.head<3>();
   const Vec3 v = s.nu.head<3>();
   const Vec3 w = s.nu.tail<3>();
@@ -322,10 +323,10 @@ void GreenWaterForce::exchange(const dynamics::StageContext& ctx, double dt, dou
   }
 }
 
-void GreenWaterForce::afterStep(const dynamics::StageContext& ctx, double dt) {
+void GreenWaterForce::afterStep(const system::StageContext& ctx, double dt) {
   if (!(dt > 0.0))
     return;
-  const dynamics::ShipKinematics& s = ctx.ship;
+  const system::ShipKinematics& s = ctx.ship;
   const Vec3 v = s.nu.head<3>();
   const Vec3 w = s.nu.tail<3>();
   const Vec6 nuDot = m_havePrev ? Vec6((s.nu - m_nuPrev) / dt) : Vec6::Zero();
@@ -372,7 +373,7 @@ std::vector<std::string> GreenWaterForce::outputNames() const {
           "breakwater_load_kN"};
 }
 
-void GreenWaterForce::outputs(const dynamics::StageContext& /*ctx*/,
+void GreenWaterForce::outputs(const system::StageContext& /*ctx*/,
                               std::vector<double>& values) const {
   values.push_back(m_sw.volume());
   values.push_back(m_in);
@@ -403,7 +404,7 @@ void GreenWaterForce::saveRunState(std::vector<double>& out) const {
   out.insert(out.end(), {m_havePrev ? 1.0 : 0.0, m_in, m_out, m_deckLoad, m_breakwaterLoad, m_gn});
 }
 
-void GreenWaterForce::loadRunState(dynamics::RunStateReader& in) {
+void GreenWaterForce::loadRunState(system::RunStateReader& in) {
   const std::size_t cells = m_sw.h().size();
   const auto length = [&](std::size_t most) {
     const double n = in.next();
@@ -437,6 +438,70 @@ void GreenWaterForce::loadRunState(dynamics::RunStateReader& in) {
   m_deckLoad = in.next();
   m_breakwaterLoad = in.next();
   m_gn = in.next();
+}
+
+void GreenWaterForce::draw(const system::DrawContext& ctx, scene::Scene& scene) const {
+  if (!ctx.greenWater)
+    return;
+  for (scene::SceneMesh& water : greenWaterMeshes(*this, ctx.R_EB, ctx.p_EB, ctx.rho))
+    scene.meshes.push_back(std::move(water));
+  char line[96];
+  std::snprintf(line, sizeof line, "water on deck %.1f m3  deck load %.0f kN", volume(),
+                deckLoad() / 1000.0);
+  scene.overlay.emplace_back(line);
+}
+
+std::vector<scene::SceneMesh> greenWaterMeshes(const GreenWaterForce& gw, const Mat3& R_EB,
+                                        const Vec3& p_E, double rho, double thinnest) {
+  // Depth bands, from light to deep blue.
+  struct Band {
+    double upTo;
+    const char* name;
+    scene::Colour colour;
+  };
+  const Band bands[] = {{0.25, "green water < 0.25 m", {0.62, 0.86, 0.96}},
+                        {0.5, "green water 0.25-0.5 m", {0.38, 0.68, 0.92}},
+                        {1.0, "green water 0.5-1 m", {0.20, 0.48, 0.85}},
+                        {2.0, "green water 1-2 m", {0.10, 0.30, 0.72}},
+                        {1e300, "green water > 2 m", {0.04, 0.14, 0.52}}};
+  std::vector<scene::SceneMesh> meshes(std::size(bands));
+  for (std::size_t b = 0; b < meshes.size(); ++b) {
+    scene::SceneMesh& w = meshes[b];
+    w.name = bands[b].name;
+    w.role = scene::MeshRole::kWaveSurface;
+    w.colour = bands[b].colour;
+    w.opacity = 0.9;
+    // Its own scalar: with the hull's colour range (to the keel's pressure) a deck's water
+    // would be the colour of the dry deck.
+    w.scalar.name = "deck pressure";
+    w.scalar.unit = "kPa";
+    w.scalar.location = scene::ScalarLocation::kFace;
+  }
+  const GreenWaterDeck& d = gw.deck();
+  const ShallowWaterGrid& g = d.grid;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const auto k = static_cast<std::size_t>(g.index(i, j));
+      const double h = gw.water().h()[k];
+      if (!(h >= thinnest))
+        continue;
+      std::size_t b = 0;
+      while (h >= bands[b].upTo)
+        ++b;
+      scene::SceneMesh& water = meshes[b];
+      const double z = d.height + d.bed[k] + h;
+      const double x0 = g.cellX(i) - 0.5 * g.dx, x1 = x0 + g.dx;
+      const double y0 = g.cellY(j) - 0.5 * g.dy, y1 = y0 + g.dy;
+      const int base = static_cast<int>(water.vertices.size());
+      for (const Vec3& c : {Vec3(x0, y0, z), Vec3(x1, y0, z), Vec3(x1, y1, z), Vec3(x0, y1, z)})
+        water.vertices.push_back(R_EB * c + p_E);
+      water.faces.push_back(geometry::Face{{base, base + 1, base + 2, base + 3}});
+      water.scalar.values.push_back(rho * gw.normalGravity() * h / 1000.0);
+    }
+  meshes.erase(std::remove_if(meshes.begin(), meshes.end(),
+                              [](const scene::SceneMesh& m) { return m.faces.empty(); }),
+               meshes.end());
+  return meshes;
 }
 
 }  // namespace seaway::forces

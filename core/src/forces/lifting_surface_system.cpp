@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "seaway/dynamics/model.h"
+#include "seaway/system/model.h"
 #include "seaway/error.h"
 #include "seaway/waves/wave_field.h"
 
@@ -78,7 +78,7 @@ void AppendageSystem::declareSignals(system::SignalBus& bus) {
     f.channel = bus.declare(f.entry + ".force", "N", system::ChannelKind::kCommand);
 }
 
-double AppendageSystem::idealForce(const IdealFin& f, const dynamics::StageContext& ctx) const {
+double AppendageSystem::idealForce(const IdealFin& f, const system::StageContext& ctx) const {
   return ctx.ship.bus ? ctx.ship.bus->value(f.channel) : 0.0;
 }
 
@@ -94,19 +94,19 @@ void AppendageSystem::initialState(Eigen::Ref<Eigen::VectorXd> xi,
   }
 }
 
-double AppendageSystem::command(const Entry& e, const dynamics::StageContext& ctx) const {
+double AppendageSystem::command(const Entry& e, const system::StageContext& ctx) const {
   // The fixed setting plus what the control laws command (the sum of every law on it).
   const double c = ctx.ship.bus ? ctx.ship.bus->value(e.channel) : 0.0;
   return e.fixedAngle + c;
 }
 
-double AppendageSystem::deflection(const Entry& e, const dynamics::StageContext& ctx) const {
+double AppendageSystem::deflection(const Entry& e, const system::StageContext& ctx) const {
   return e.servo ? e.servo->angle(ctx.z[e.state]) : e.fixedAngle;
 }
 
-void AppendageSystem::inflow(const Surface& s, const dynamics::StageContext& ctx, Vec3& vSurface,
+void AppendageSystem::inflow(const Surface& s, const system::StageContext& ctx, Vec3& vSurface,
                              Vec3& vWater) const {
-  const dynamics::ShipKinematics& k = ctx.ship;
+  const system::ShipKinematics& k = ctx.ship;
   const Vec3 r = s.geometry.centre;
   vSurface = k.nu.head<3>() + k.nu.tail<3>().cross(r);
   vWater = Vec3::Zero();
@@ -117,7 +117,7 @@ void AppendageSystem::inflow(const Surface& s, const dynamics::StageContext& ctx
   }
 }
 
-SurfaceLoad AppendageSystem::load(const Surface& s, const dynamics::StageContext& ctx) const {
+SurfaceLoad AppendageSystem::load(const Surface& s, const system::StageContext& ctx) const {
   // Vortex-lattice surfaces: the load of the last accepted step (a one-step lag).
   if (s.lattice)
     return s.lattice->load;
@@ -132,10 +132,10 @@ SurfaceLoad AppendageSystem::load(const Surface& s, const dynamics::StageContext
 // velocity there, uniform over the fin), the hull's rotation rate, and the servo's deflection
 // and rate. The first step (or a change of step) builds the lattice and starts it from the
 // steady solution, so a run does not begin with an impulsive start.
-void AppendageSystem::advanceLattice(Surface& s, const dynamics::StageContext& ctx, double dt) {
+void AppendageSystem::advanceLattice(Surface& s, const system::StageContext& ctx, double dt) {
   LatticeSurface& lat = *s.lattice;
   const Entry& e = m_entries[static_cast<std::size_t>(s.entry)];
-  const dynamics::ShipKinematics& k = ctx.ship;
+  const system::ShipKinematics& k = ctx.ship;
   Vec3 vSurface, vWater;
   inflow(s, ctx, vSurface, vWater);
   const Mat3& rBF = lat.mount.rotation;
@@ -177,7 +177,7 @@ void AppendageSystem::advanceLattice(Surface& s, const dynamics::StageContext& c
   out.alpha = surfaceLoad(s.geometry, s.curve, kin.deflection, vSurface, vWater, m_rho).alpha;
 }
 
-void AppendageSystem::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) {
+void AppendageSystem::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
   // Servo rates toward the commands (own states).
   for (const Entry& e : m_entries) {
     if (e.servo)
@@ -191,7 +191,7 @@ void AppendageSystem::evaluate(const dynamics::StageContext& ctx, dynamics::Stag
     out.f[kRoll] += idealForce(f, ctx) * f.lever;
 }
 
-void AppendageSystem::afterStep(const dynamics::StageContext& ctx, double dt) {
+void AppendageSystem::afterStep(const system::StageContext& ctx, double dt) {
   // Vortex-lattice surfaces advance with the accepted step.
   for (Surface& s : m_surfaces) {
     if (s.lattice)
@@ -223,7 +223,7 @@ bool AppendageSystem::drawsRunState() const {
   return false;
 }
 
-void AppendageSystem::loadRunState(dynamics::RunStateReader& in) {
+void AppendageSystem::loadRunState(system::RunStateReader& in) {
   for (Surface& s : m_surfaces) {
     if (!s.lattice)
       continue;
@@ -242,6 +242,13 @@ void AppendageSystem::loadRunState(dynamics::RunStateReader& in) {
     lat.load.drag = in.next();
     lat.load.speed = in.next();
   }
+}
+
+void AppendageSystem::draw(const system::DrawContext& ctx, scene::Scene& scene) const {
+  if (!ctx.appendages)
+    return;
+  for (scene::SceneMesh& w : wakeMeshes(ctx.p_EB, ctx.R_EB))
+    scene.meshes.push_back(std::move(w));
 }
 
 std::vector<scene::SceneMesh> AppendageSystem::wakeMeshes(const Vec3& p_EB,
@@ -274,7 +281,7 @@ std::vector<std::string> AppendageSystem::outputNames() const {
   return names;
 }
 
-void AppendageSystem::outputs(const dynamics::StageContext& ctx,
+void AppendageSystem::outputs(const system::StageContext& ctx,
                               std::vector<double>& values) const {
   for (const Entry& e : m_entries) {
     values.push_back(rad2deg(deflection(e, ctx)));

@@ -104,7 +104,7 @@ double PropulsionForce::thrust(double u) const {
   return 0.0;
 }
 
-void PropulsionForce::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) {
+void PropulsionForce::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
   const double u = ctx.ship.nu[kSurge];
   out.f[kSurge] += (1.0 - m_thrust.thrustDeduction) * thrust(u) - m_resistance.at(u);
 }
@@ -113,7 +113,7 @@ std::vector<std::string> PropulsionForce::outputNames() const {
   return {"resistance_kN", "thrust_kN"};
 }
 
-void PropulsionForce::outputs(const dynamics::StageContext& ctx,
+void PropulsionForce::outputs(const system::StageContext& ctx,
                               std::vector<double>& values) const {
   const double u = ctx.ship.nu[kSurge];
   values.push_back(m_resistance.at(u) / 1e3);

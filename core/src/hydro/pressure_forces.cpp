@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "seaway/dynamics/model.h"
+#include "seaway/system/model.h"
 #include "seaway/geometry/clip.h"
 #include "seaway/parallel.h"
 #include "seaway/waves/dispersion.h"
@@ -11,8 +11,8 @@
 
 namespace seaway::hydro {
 
-using dynamics::StageContext;
-using dynamics::StageOutput;
+using system::StageContext;
+using system::StageOutput;
 
 namespace {
 
@@ -229,7 +229,7 @@ LinearRestoringForce::LinearRestoringForce(const Mat6& restoring, const Vec6& et
                                            const Vec6& tau0)
     : m_C(restoring), m_eta0(eta0), m_tau0(tau0) {}
 
-Vec6 LinearRestoringForce::delta(const dynamics::ShipKinematics& ship) const {
+Vec6 LinearRestoringForce::delta(const system::ShipKinematics& ship) const {
   // Only heave, roll and pitch have hydrostatic stiffness; the horizontal position and yaw
   // enter through the columns of C, which are zero.
   Vec6 d = ship.eta - m_eta0;
@@ -243,7 +243,7 @@ void LinearRestoringForce::evaluate(const StageContext& ctx, StageOutput& out) {
   // J = diag(R_EB, T(phi, theta)) the kinematic transform (eta_dot = J nu). For small angles
   // this is tau0 - C d; the form keeps the model exactly conservative at any attitude.
   const Vec6 grad = m_C * delta(ctx.ship) - m_tau0;
-  dynamics::addPoseForce(ctx.ship, -grad, out.f);
+  system::addPoseForce(ctx.ship, -grad, out.f);
 }
 
 double LinearRestoringForce::energy(const StageContext& ctx) const {
@@ -276,7 +276,7 @@ Vec6 LinearFroudeKrylovForce::force(double t) const {
 }
 
 void LinearFroudeKrylovForce::evaluate(const StageContext& ctx, StageOutput& out) {
-  dynamics::addPoseForce(ctx.ship, ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t),
+  system::addPoseForce(ctx.ship, ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t),
                          out.f);
 }
 
@@ -291,8 +291,8 @@ double GravityForce::energy(const StageContext& ctx) const {
 }
 
 void ConstantRadiationForce::evaluate(const StageContext& ctx, StageOutput& out) {
-  // In the radiation frame (dynamics::radiationFrame): F = -A nu_u' - B nu_u,perturbation.
-  const dynamics::RadiationFrame rf = dynamics::radiationFrame(ctx.ship);
+  // In the radiation frame (system::radiationFrame): F = -A nu_u' - B nu_u,perturbation.
+  const system::RadiationFrame rf = system::radiationFrame(ctx.ship);
   out.M.topLeftCorner<6, 6>() += rf.Q.transpose() * m_A * rf.Q;
   out.f.head<6>() -=
       rf.Q.transpose() * (m_A * rf.qDotNu + m_B * (rf.Q * ctx.ship.nuPerturbation()));

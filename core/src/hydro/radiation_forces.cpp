@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "seaway/dynamics/model.h"
+#include "seaway/system/model.h"
 #include "seaway/error.h"
 #include "seaway/hydro/rao.h"
 #include "seaway/waves/dispersion.h"
@@ -88,18 +88,18 @@ Vec6 RadiationMemoryForce::memoryForce(double t, const Vec6& nu) const {
   return f;
 }
 
-void RadiationMemoryForce::evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) {
-  // In the radiation frame (dynamics::radiationFrame): the memory acts on the perturbation
+void RadiationMemoryForce::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
+  // In the radiation frame (system::radiationFrame): the memory acts on the perturbation
   // velocities there, A_inf on their rate.
-  const dynamics::RadiationFrame rf = dynamics::radiationFrame(ctx.ship);
+  const system::RadiationFrame rf = system::radiationFrame(ctx.ship);
   out.M.topLeftCorner<6, 6>() += rf.Q.transpose() * m_Ainf * rf.Q;
   out.f.head<6>() += rf.Q.transpose() * (memoryForce(ctx.ship.t, rf.Q * ctx.ship.nuPerturbation()) -
                                          m_Ainf * rf.qDotNu);
 }
 
-void RadiationMemoryForce::afterStep(const dynamics::StageContext& ctx, double /*dt*/) {
+void RadiationMemoryForce::afterStep(const system::StageContext& ctx, double /*dt*/) {
   m_head = (m_head + 1) % m_history.size();
-  m_history[m_head] = dynamics::radiationFrame(ctx.ship).Q * ctx.ship.nuPerturbation();
+  m_history[m_head] = system::radiationFrame(ctx.ship).Q * ctx.ship.nuPerturbation();
   m_count = std::min(m_count + 1, m_history.size());
   m_tLast = ctx.ship.t;
 }
@@ -114,7 +114,7 @@ void RadiationMemoryForce::saveRunState(std::vector<double>& out) const {
     out.insert(out.end(), v.data(), v.data() + 6);
 }
 
-void RadiationMemoryForce::loadRunState(dynamics::RunStateReader& in) {
+void RadiationMemoryForce::loadRunState(system::RunStateReader& in) {
   if (static_cast<std::size_t>(in.next()) != m_history.size())
     throw InputError("the checkpoint's radiation memory has another length (another case?)");
   m_head = static_cast<std::size_t>(in.next());
@@ -128,7 +128,7 @@ std::vector<std::string> RadiationMemoryForce::outputNames() const {
   return {"memory_heave_n", "memory_roll_nm", "memory_pitch_nm"};
 }
 
-void RadiationMemoryForce::outputs(const dynamics::StageContext& ctx,
+void RadiationMemoryForce::outputs(const system::StageContext& ctx,
                                    std::vector<double>& values) const {
   const Vec6 f = memoryForce(ctx.ship.t, ctx.ship.nuPerturbation());
   values.push_back(f[kHeave]);
@@ -156,9 +156,9 @@ Vec6 LinearScatteringForce::force(double t) const {
   return harmonicSum(m_components, t);
 }
 
-void LinearScatteringForce::evaluate(const dynamics::StageContext& ctx,
-                                     dynamics::StageOutput& out) {
-  dynamics::addPoseForce(ctx.ship, ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t),
+void LinearScatteringForce::evaluate(const system::StageContext& ctx,
+                                     system::StageOutput& out) {
+  system::addPoseForce(ctx.ship, ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t),
                          out.f);
 }
 

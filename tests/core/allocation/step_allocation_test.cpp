@@ -15,7 +15,7 @@
 
 #include "lamp2_controlled_case.h"
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway_test.h"
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
@@ -99,17 +99,17 @@ control:
 simulation: {duration: 30 s, dt: 0.1 s, integrator: rk4, dofs: [heave, roll, pitch]}
 )";
   const Case c = parseCase(text, path("step_allocation.yaml"));
-  dynamics::Run run(c);
+  build::Run run(c);
   // The model has what the test is about.
   std::vector<std::string> names;
-  for (const dynamics::ModelSlot& slot : run.built().model->forces)
+  for (const system::ModelSlot& slot : run.built().model->forces)
     names.push_back(slot.model->name());
   for (const char* expected :
        {"pressure (body-nonlinear Froude-Krylov)", "radiation (impulse response memory)", "control",
         "appendages", "U-tube tank tank"})
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   dynamics::Simulator& sim = run.simulator();
-  dynamics::State& state = run.state();
+  system::State& state = run.state();
   // Under way: the first steps may size what they keep (the memory's history is sized at
   // the build; nothing here should grow, but the count starts after them).
   for (int i = 0; i < 5; ++i)

@@ -11,7 +11,7 @@
 
 #include "seaway/case/case.h"
 #include "seaway/control/controller.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
 
@@ -21,7 +21,7 @@ namespace {
 const char* const kCase = "resources/cases/stabilisers_s175_fins.yaml";
 
 struct Recorded {
-  dynamics::MemoryRecorder rec;
+  build::MemoryRecorder rec;
   std::vector<std::string> columns;
   double rmsRoll = 0.0;
 };
@@ -29,12 +29,12 @@ struct Recorded {
 Recorded runCase(const std::string& path, std::vector<std::string> overrides) {
   overrides.insert(overrides.begin(), {"simulation.duration=200 s", "ship.hull.panels=600"});
   const Case c = loadCase(test::sourcePath(path), overrides);
-  dynamics::Run run(c);
+  build::Run run(c);
   Recorded r;
   r.columns = run.columns();
-  dynamics::RunOptions options;
+  build::RunOptions options;
   options.statsFrom = 100.0;
-  const dynamics::RunSummary s = run.execute(r.rec, options);
+  const build::RunSummary s = run.execute(r.rec, options);
   EXPECT_EQ(s.reason, dynamics::StopReason::kCompleted) << s.message;
   r.rmsRoll = s.stats.at("roll_deg").rms();
   return r;
@@ -139,7 +139,7 @@ TEST(ControlSystem, UnknownSignalsAndCommandsAreInputErrors) {
   const auto buildError = [](const std::string& law) -> std::string {
     const Case c = parseControl(law);
     try {
-      dynamics::Run run(c);
+      build::Run run(c);
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.file()).find("stabilisers_s175_fins.yaml"), std::string::npos);
       EXPECT_EQ(e.key(), "control.0");

@@ -14,7 +14,7 @@
 
 #include "seaway/case/case.h"
 #include "seaway/control/controller.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
 
@@ -43,8 +43,8 @@ std::string pdFmuWith(const std::string& keys) {
 }
 
 struct Result {
-  dynamics::MemoryRecorder rec;
-  dynamics::RunSummary summary;
+  build::MemoryRecorder rec;
+  build::RunSummary summary;
 };
 
 Result run(const std::string& law, double duration = 120.0, std::vector<std::string> more = {}) {
@@ -53,7 +53,7 @@ Result run(const std::string& law, double duration = 120.0, std::vector<std::str
                                 "control=[" + kAutopilot + ", " + law + "]"};
   o.insert(o.end(), more.begin(), more.end());
   const Case c = loadCase(test::sourcePath(kCase), o);
-  dynamics::Run r(c);
+  build::Run r(c);
   Result res;
   res.summary = r.execute(res.rec);
   return res;
@@ -170,7 +170,7 @@ TEST(ExternalLaw, IntegerAndRealOutputsAreHeldAfterEachStep) {
 std::string buildError(const std::string& law) {
   try {
     const Case c = loadCase(test::sourcePath(kCase), {"control=[" + law + "]"});
-    dynamics::Run r(c);
+    build::Run r(c);
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "control.0") << e.what();
     EXPECT_NE(e.file().find("stabilisers_s175_fins.yaml"), std::string::npos) << e.what();

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
 
@@ -41,7 +41,7 @@ class HostileFmu : public test::ScratchFolderTest {
           loadCase(test::sourcePath("resources/cases/stabilisers_s175_fins.yaml"),
                    {"control=[{type: fmu, file: " + fmu +
                     ", step: 0.1 s, inputs: {roll: roll}, outputs: {delta: fin.angle}}]"});
-      dynamics::Run run(c);
+      build::Run run(c);
     } catch (const InputError& e) {
       return e.what();
     }

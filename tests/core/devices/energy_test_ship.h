@@ -5,13 +5,13 @@
 
 #include <memory>
 
-#include "seaway/dynamics/model.h"
+#include "seaway/system/model.h"
 #include "seaway/hydro/pressure_forces.h"
 
 namespace seaway::devices {
 
 // Sets up m as that ship and returns its roll stiffness C44 (N m/rad).
-inline double makeEnergyTestShip(dynamics::Model& m) {
+inline double makeEnergyTestShip(system::Model& m) {
   m.body.mass = 2.4e7;
   m.body.cog = Vec3(0.0, 0.0, 1.0);
   m.body.inertiaCog = m.body.mass * Vec3(8.33 * 8.33, 42.0 * 42.0, 42.0 * 42.0).asDiagonal();

@@ -25,16 +25,16 @@
 namespace seaway::devices {
 namespace {
 
-using dynamics::Model;
+using system::Model;
 using dynamics::Simulator;
-using dynamics::State;
+using system::State;
 
 // A harmonic roll moment M cos(w t).
-class HarmonicRollMoment : public dynamics::ForceModel {
+class HarmonicRollMoment : public system::ForceModel {
  public:
   HarmonicRollMoment(double amplitude, double omega) : m_a(amplitude), m_w(omega) {}
   std::string name() const override { return "harmonic roll moment"; }
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override {
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override {
     out.f[kRoll] += m_a * std::cos(m_w * ctx.ship.t);
   }
 

@@ -6,7 +6,7 @@
 #include "energy_test_ship.h"
 #include "seaway/case/case.h"
 #include "seaway/control/controller.h"
-#include "seaway/dynamics/build.h"
+#include "seaway/build/build.h"
 #include "seaway/dynamics/simulator.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
@@ -14,9 +14,9 @@
 namespace seaway::devices {
 namespace {
 
-using dynamics::Model;
+using system::Model;
 using dynamics::Simulator;
-using dynamics::State;
+using system::State;
 
 // The S175 of the sample cases at the body-linear level with a locked mass moved 10 m to port
 // and heavy roll damping, run to rest.
@@ -39,7 +39,7 @@ devices:
 simulation: {duration: 300 s, dt: 0.1 s, dofs: [heave, roll, pitch]}
 )";
   const Case c = parseCase(text, "heel.yaml");
-  dynamics::BuiltModel built = dynamics::buildModel(c);
+  build::BuiltModel built = build::buildModel(c);
   const double delta = built.model->body.mass;
   *expectedTan = massTonnes * 1e3 * 10.0 / (delta * built.gmt);
   Simulator sim(*built.model, IntegratorKind::kRk4);

@@ -11,9 +11,9 @@
 
 #include "seaway/case/case.h"
 #include "seaway/case/components.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/error.h"
-#include "seaway/scene/run_scene.h"
+#include "seaway/view/run_scene.h"
 
 namespace seaway {
 namespace {
@@ -82,7 +82,7 @@ TEST(DeviceRegistry, EveryPlacedEntryParsesBuildsRunsAndIsDrawnWhereItSits) {
     EXPECT_EQ(entry.line, 13);
     EXPECT_NE(entry.name.find('4'), std::string::npos) << entry.name;  // numbered as placed
     // Its channels are on the built model's bus, of the kind it says.
-    dynamics::Run run(c);
+    build::Run run(c);
     const system::SignalBus& bus = run.built().model->bus;
     for (const std::string& s : entry.sensors()) {
       ASSERT_GE(bus.find(s), 0) << s;
@@ -93,7 +93,7 @@ TEST(DeviceRegistry, EveryPlacedEntryParsesBuildsRunsAndIsDrawnWhereItSits) {
       EXPECT_EQ(bus.channel(bus.find(s)).kind, system::ChannelKind::kCommand) << s;
     }
     // The run completes and records the device's columns.
-    dynamics::MemoryRecorder recorder;
+    build::MemoryRecorder recorder;
     const auto summary = run.execute(recorder);
     EXPECT_EQ(summary.reason, dynamics::StopReason::kCompleted) << summary.message;
     bool hasColumn = false;
@@ -115,7 +115,7 @@ TEST(DeviceRegistry, EveryPlacedEntryParsesBuildsRunsAndIsDrawnWhereItSits) {
         },
         marks);
     ASSERT_FALSE(marks.empty());
-    const scene::Scene s = scene::sceneOfRun(run, scene::RunSceneOptions{});
+    const scene::Scene s = view::sceneOfRun(run, view::RunSceneOptions{});
     const auto kin = run.simulator().kinematics(run.state().t, run.state().x);
     const Vec3 expected = kin.R_EB * marks[0].position + kin.eta.head<3>();
     bool drawn = false;

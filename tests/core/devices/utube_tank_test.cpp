@@ -12,9 +12,9 @@
 namespace seaway::devices {
 namespace {
 
-using dynamics::Model;
+using system::Model;
 using dynamics::Simulator;
-using dynamics::State;
+using system::State;
 
 // The example geometry of tests/data/reference/utube_tank_example.csv (illustrative tank;
 // Lloyd 1989 ch. 13 / Holden, Perez & Fossen 2011 coefficient forms) as name -> value.
@@ -75,12 +75,12 @@ TEST(UTubeTank, SmallMotionsRecoverLinearEquation) {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(7), z(0), zDot(0);
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(7, 7);
   Eigen::VectorXd xi = Eigen::VectorXd::Zero(1), xiDot = Eigen::VectorXd::Zero(1);
-  dynamics::ShipKinematics ship;
+  system::ShipKinematics ship;
   const double phi = 1e-5;
   ship.eta[kRoll] = phi;
   ship.R_EB = rotationEB(phi, 0.0, 0.0);
-  dynamics::StageContext ctx{ship, xi, xiDot, z};
-  dynamics::StageOutput out{f, M, zDot, 6};
+  system::StageContext ctx{ship, xi, xiDot, z};
+  system::StageOutput out{f, M, zDot, 6};
   tank.evaluate(ctx, out);
   EXPECT_REL_NEAR(M(6, 6), c.att, 1e-12);
   EXPECT_REL_NEAR(M(6, 3), c.q * (g.fillHeight - g.position.z()), 1e-12);

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
 #include "text_fuzz.h"
@@ -66,8 +66,8 @@ TEST(CaseFuzz, DamagedCasesBuildAndRunOrGiveAnInputError) {
         continue;  // the parse test above covers these
       }
       try {
-        dynamics::Run run(c);
-        dynamics::MemoryRecorder rec;
+        build::Run run(c);
+        build::MemoryRecorder rec;
         run.execute(rec);
         ++ran;
       } catch (const InputError& e) {

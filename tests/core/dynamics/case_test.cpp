@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "seaway/dynamics/build.h"
+#include "seaway/build/build.h"
 
 #include "seaway/error.h"
 #include "seaway/units.h"
@@ -112,8 +112,8 @@ TEST(CaseFile, IkedaRollDampingFromTheHullForm) {
 hydrodynamics: {added_mass: {diagonal: [0, 0, 2.5e7, 3.4e8, 3.5e10, 0]}}
 )";
   const auto bare =
-      dynamics::buildModel(parseCase(base + "damping: {roll: {ikeda: true}}\n", "a.yaml"));
-  const auto keels = dynamics::buildModel(parseCase(
+      build::buildModel(parseCase(base + "damping: {roll: {ikeda: true}}\n", "a.yaml"));
+  const auto keels = build::buildModel(parseCase(
       base + "damping: {roll: {ikeda: {bilge_keel_length: 43.75 m, bilge_keel_breadth: 0.45 m}}}\n",
       "b.yaml"));
   EXPECT_GT(bare.rollDampingB1, 0.0);

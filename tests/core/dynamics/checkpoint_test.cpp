@@ -14,7 +14,7 @@
 
 #include "lamp2_controlled_case.h"
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
 
@@ -33,11 +33,11 @@ output: {every: 0.2 s}
 class Checkpoint : public test::ScratchFolderTest {
  protected:
   struct Result {
-    dynamics::MemoryRecorder rec;
-    dynamics::RunSummary summary;
+    build::MemoryRecorder rec;
+    build::RunSummary summary;
   };
-  Result runIt(const Case& c, dynamics::RunOptions o, double stopAt = -1.0) {
-    dynamics::Run run(c);
+  Result runIt(const Case& c, build::RunOptions o, double stopAt = -1.0) {
+    build::Run run(c);
     Result r;
     std::atomic<bool> cancel{false};
     if (stopAt > 0.0) {
@@ -58,13 +58,13 @@ class Checkpoint : public test::ScratchFolderTest {
   void expectResumeEqualsUninterrupted(const Case& c, double every, double stopAt) {
     const Result whole = runIt(c, {});
     ASSERT_EQ(whole.summary.reason, dynamics::StopReason::kCompleted) << whole.summary.message;
-    dynamics::RunOptions save;
+    build::RunOptions save;
     save.checkpointEvery = every;
     save.checkpointPath = path("checkpoint.bin");
     save.fingerprint = "case A";
     const Result stopped = runIt(c, save, stopAt);  // stopped after a checkpoint
     ASSERT_EQ(stopped.summary.reason, dynamics::StopReason::kCancelled);
-    dynamics::RunOptions resume;
+    build::RunOptions resume;
     resume.resumeFrom = path("checkpoint.bin");
     resume.fingerprint = "case A";
     const Result resumed = runIt(c, resume);
@@ -110,13 +110,13 @@ TEST_F(Checkpoint, ResumedMultistepRunEqualsTheUninterruptedOne) {
 
 TEST_F(Checkpoint, AnotherCaseADamagedFileAndAnFmuAreRefused) {
   const Case c = parseCase(kCase, path("case.yaml"));
-  dynamics::RunOptions save;
+  build::RunOptions save;
   save.checkpointEvery = 10.0;
   save.checkpointPath = path("checkpoint.bin");
   save.fingerprint = "case A";
   runIt(c, save, 15.0);
   const auto resumeError = [&](const std::string& file, const std::string& fingerprint) {
-    dynamics::RunOptions o;
+    build::RunOptions o;
     o.resumeFrom = file;
     o.fingerprint = fingerprint;
     try {

@@ -1,4 +1,4 @@
-#include "seaway/scene/run_scene.h"
+#include "seaway/view/run_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,10 +16,10 @@ namespace {
 TEST(RunScene, HullPressureAppendagesAndDevices) {
   const Case c = loadCase(test::sourcePath("resources/cases/stabilisers_s175_fins.yaml"),
                           {"control.roll_stabiliser.mode=active_fins", "ship.hull.panels=400"});
-  dynamics::Run run(c);
+  build::Run run(c);
   for (int i = 0; i < 40; ++i)
     ASSERT_TRUE(run.simulator().step(run.state(), 0.05).ok);
-  const scene::Scene s = scene::sceneOfRun(run);
+  const scene::Scene s = view::sceneOfRun(run);
   scene::validate(s);
   const scene::SceneMesh* hull = nullptr;
   const scene::SceneMesh* fins = nullptr;
@@ -41,7 +41,7 @@ TEST(RunScene, HullPressureAppendagesAndDevices) {
   ASSERT_NE(rudders, nullptr);
   // Rudders and fins in colours of their own.
   EXPECT_NE(fins->colour.r, rudders->colour.r);
-  EXPECT_EQ(fins->colour.g, scene::finColour().g);
+  EXPECT_EQ(fins->colour.g, view::finColour().g);
   // Pressure: zero at the highest vertex (deck), largest near the keel.
   std::size_t top = 0, bottom = 0;
   for (std::size_t i = 0; i < hull->vertices.size(); ++i) {
@@ -67,10 +67,10 @@ TEST(RunScene, HullPressureAppendagesAndDevices) {
 TEST(RunScene, WaveArrowScaleBarDevicesAndSeeThroughHull) {
   const Case c = loadCase(test::sourcePath("resources/cases/s175_beam_seas_tank_passive.yaml"),
                           {"ship.hull.panels=400"});
-  dynamics::Run run(c);
-  scene::RunSceneOptions options;
+  build::Run run(c);
+  view::RunSceneOptions options;
   options.hullOpacity = 0.35;
-  const scene::Scene s = scene::sceneOfRun(run, options);
+  const scene::Scene s = view::sceneOfRun(run, options);
   scene::validate(s);
   EXPECT_DOUBLE_EQ(s.meshes.front().opacity, 0.35);
   EXPECT_TRUE(s.compass);
@@ -116,9 +116,9 @@ TEST(RunScene, WaveArrowScaleBarDevicesAndSeeThroughHull) {
 TEST(RunScene, TheSeaReachesTheHorizon) {
   const Case c = loadCase(test::sourcePath("resources/cases/stabilisers_s175_fins.yaml"),
                           {"ship.hull.panels=400"});
-  dynamics::Run run(c);
-  scene::RunSceneOptions options;
-  const scene::Scene s = scene::sceneOfRun(run, options);
+  build::Run run(c);
+  view::RunSceneOptions options;
+  const scene::Scene s = view::sceneOfRun(run, options);
   const scene::SceneMesh* sea = nullptr;
   for (const auto& m : s.meshes) {
     if (m.role == scene::MeshRole::kWaveSurface)
@@ -153,12 +153,12 @@ TEST(RunScene, TheSeaReachesTheHorizon) {
 }
 
 TEST(RunScene, ScaleBarLengthsAreRound) {
-  EXPECT_DOUBLE_EQ(scene::scaleBarLength(175.0), 50.0);
-  EXPECT_DOUBLE_EQ(scene::scaleBarLength(100.0), 50.0);
-  EXPECT_DOUBLE_EQ(scene::scaleBarLength(99.0), 20.0);
-  EXPECT_DOUBLE_EQ(scene::scaleBarLength(6.0), 2.0);
-  EXPECT_DOUBLE_EQ(scene::scaleBarLength(2.0), 1.0);
-  EXPECT_DOUBLE_EQ(scene::scaleBarLength(0.3), 0.1);
+  EXPECT_DOUBLE_EQ(view::scaleBarLength(175.0), 50.0);
+  EXPECT_DOUBLE_EQ(view::scaleBarLength(100.0), 50.0);
+  EXPECT_DOUBLE_EQ(view::scaleBarLength(99.0), 20.0);
+  EXPECT_DOUBLE_EQ(view::scaleBarLength(6.0), 2.0);
+  EXPECT_DOUBLE_EQ(view::scaleBarLength(2.0), 1.0);
+  EXPECT_DOUBLE_EQ(view::scaleBarLength(0.3), 0.1);
 }
 
 // Fins with the vortex-lattice lift model show their shed wakes, with circulation, trailing
@@ -167,11 +167,11 @@ TEST(RunScene, VortexLatticeFinWakes) {
   const Case c = loadCase(test::sourcePath("resources/cases/stabilisers_s175_fins.yaml"),
                           {"control.roll_stabiliser.mode=active_fins", "ship.hull.panels=400",
                            "appendages.1.lift={model: vortex-lattice}"});
-  dynamics::Run run(c);
+  build::Run run(c);
   for (int i = 0; i < 40; ++i) {
     ASSERT_TRUE(run.simulator().step(run.state(), 0.05).ok);
   }
-  const scene::Scene s = scene::sceneOfRun(run);
+  const scene::Scene s = view::sceneOfRun(run);
   scene::validate(s);
   int wakes = 0;
   for (const auto& m : s.meshes) {
@@ -205,8 +205,8 @@ namespace {
 TEST(RunScene, GreenWaterOnDeckWithItsPressure) {
   const Case c = loadCase(test::sourcePath("resources/cases/box_barge_trapped_water.yaml"),
                           {"ship.initial.roll=0 deg", "waves.height=0.01 m"});
-  dynamics::Run run(c);
-  const scene::Scene s = scene::sceneOfRun(run);
+  build::Run run(c);
+  const scene::Scene s = view::sceneOfRun(run);
   scene::validate(s);
   const scene::SceneMesh* water = nullptr;
   int bands = 0;
@@ -227,9 +227,9 @@ TEST(RunScene, GreenWaterOnDeckWithItsPressure) {
   const double z = water->vertices[0].z() - run.state().eta()[kHeave];
   EXPECT_NEAR(z, 1.08, 1e-9);
   EXPECT_NE(s.overlay.back().find("water on deck 57.6 m3"), std::string::npos) << s.overlay.back();
-  scene::RunSceneOptions o;
+  view::RunSceneOptions o;
   o.showGreenWater = false;
-  for (const auto& m : scene::sceneOfRun(run, o).meshes)
+  for (const auto& m : view::sceneOfRun(run, o).meshes)
     EXPECT_NE(m.name.rfind("green water", 0), 0u);
 }
 

@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway_test.h"
 
 namespace seaway {
@@ -21,9 +21,9 @@ const char* const kCase = "resources/cases/stabilisers_s175_fins.yaml";
 
 std::vector<std::vector<double>> runRows(const std::vector<std::string>& overrides) {
   const Case c = loadCase(test::sourcePath(kCase), overrides);
-  dynamics::Run run(c);
-  dynamics::MemoryRecorder recorder;
-  const dynamics::RunSummary s = run.execute(recorder);
+  build::Run run(c);
+  build::MemoryRecorder recorder;
+  const build::RunSummary s = run.execute(recorder);
   EXPECT_EQ(s.reason, dynamics::StopReason::kCompleted) << s.message;
   return recorder.rows();
 }
@@ -53,11 +53,11 @@ TEST(RunThreads, CancelFromAnotherThreadStopsTheRun) {
       loadCase(test::sourcePath(kCase), {"simulation.duration=100000 s", "ship.hull.panels=300"});
   std::atomic<bool> cancel{false};
   std::atomic<double> reached{0.0};
-  dynamics::RunSummary summary;
+  build::RunSummary summary;
   std::thread worker([&] {
-    dynamics::Run run(c);
-    dynamics::MemoryRecorder recorder;
-    dynamics::RunOptions options;
+    build::Run run(c);
+    build::MemoryRecorder recorder;
+    build::RunOptions options;
     options.cancel = &cancel;
     options.progressInterval = 0.01;
     options.progress = [&](double t, double) { reached = t; };

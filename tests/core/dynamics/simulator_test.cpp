@@ -8,6 +8,9 @@
 #include "seaway_test.h"
 
 namespace seaway::dynamics {
+
+using system::eulerRateMatrix;
+using system::eulerRateMatrixDot;
 namespace {
 
 using test::CsvTable;

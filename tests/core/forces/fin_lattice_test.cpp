@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "seaway/dynamics/force_model.h"
+#include "seaway/system/force_model.h"
 #include "seaway/error.h"
 #include "seaway/forces/fin_lattice.h"
 #include "seaway/forces/lifting_surface.h"
@@ -320,16 +320,16 @@ TEST(FinLattice, AppendageSystemHoldsTheLatticeLoadOfTheLastStep) {
   vlmSpec.surfaces[0].latticeRootWall = false;  // as the quasi-steady fin's geometric A
   forces::AppendageSystem qs(qsSpec, kRhoSeaWater), vlm(vlmSpec, kRhoSeaWater);
   EXPECT_EQ(vlm.outputNames(), qs.outputNames());
-  dynamics::ShipKinematics ship;
+  system::ShipKinematics ship;
   ship.nu << 6.0, 0.0, 0.0, 0.0, 0.0, 0.0;
   ship.nuSteady = ship.nu;
   Eigen::VectorXd xi(0), xiDot(0), z(qs.stateCount());
   qs.initialState(xi, xiDot, z);
-  const dynamics::StageContext ctx{ship, xi, xiDot, z};
+  const system::StageContext ctx{ship, xi, xiDot, z};
   const auto force = [&](forces::AppendageSystem& a) {
     Eigen::VectorXd f = Eigen::VectorXd::Zero(6), zDot = Eigen::VectorXd::Zero(z.size());
     Eigen::MatrixXd m = Eigen::MatrixXd::Zero(6, 6);
-    dynamics::StageOutput out{f, m, zDot, 6};
+    system::StageOutput out{f, m, zDot, 6};
     a.evaluate(ctx, out);
     return Vec6(f.head<6>());
   };

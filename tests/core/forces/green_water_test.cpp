@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "seaway/dynamics/model.h"
+#include "seaway/system/model.h"
 #include "seaway/forces/green_water.h"
 #include "seaway/waves/wave_field.h"
 
@@ -21,9 +21,9 @@ namespace {
 constexpr double rho = 1025.0, g = 9.81;
 
 struct Ship {
-  dynamics::ShipKinematics kin;
+  system::ShipKinematics kin;
   Eigen::VectorXd none = Eigen::VectorXd::Zero(0);
-  dynamics::StageContext ctx() const { return {kin, none, none, none}; }
+  system::StageContext ctx() const { return {kin, none, none, none}; }
 };
 
 Ship heeled(double phi) {

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <numbers>
 
-#include "seaway/dynamics/force_model.h"
+#include "seaway/system/force_model.h"
 #include "seaway/geometry/generators.h"
 #include "seaway/hydro/bem.h"
 #include "seaway/hydro/bem_cache.h"
@@ -98,14 +98,14 @@ TEST(ImpulseResponse, RoundTripReproducesTheCoefficients) {
 void driveHarmonically(RadiationMemoryForce& f, double dt, double tEnd, double w,
                        std::initializer_list<int> modes) {
   Eigen::VectorXd empty(0);
-  dynamics::ShipKinematics k;
+  system::ShipKinematics k;
   const int n = static_cast<int>(std::lround(tEnd / dt));
   for (int i = 1; i <= n; ++i) {
     k.t = i * dt;
     k.nu = Vec6::Zero();
     for (int m : modes)
       k.nu[m] = std::cos(w * k.t);
-    const dynamics::StageContext ctx{k, empty, empty, empty};
+    const system::StageContext ctx{k, empty, empty, empty};
     f.afterStep(ctx, dt);
   }
 }

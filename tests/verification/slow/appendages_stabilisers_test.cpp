@@ -9,7 +9,7 @@
 #include <string>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway_test.h"
 
 namespace seaway {
@@ -31,9 +31,9 @@ constexpr double kStatsFrom = 300.0;
 ModeResult runMode(const std::string& mode) {
   const Case c = loadCase(test::sourcePath("resources/cases/stabilisers_s175_fins.yaml"),
                           {"control.roll_stabiliser.mode=" + mode});
-  dynamics::Run run(c);
-  dynamics::MemoryRecorder rec;
-  const dynamics::RunSummary s = run.execute(rec);
+  build::Run run(c);
+  build::MemoryRecorder rec;
+  const build::RunSummary s = run.execute(rec);
   EXPECT_EQ(s.reason, dynamics::StopReason::kCompleted) << mode << ": " << s.message;
   const auto t = rec.series("time_s");
   const auto roll = rec.series("roll_deg");

@@ -12,7 +12,7 @@
 
 #include "seaway/analysis/sweep.h"
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway_test.h"
 
 namespace seaway {
@@ -22,12 +22,12 @@ namespace {
 const std::vector<std::string> kCoarse{"ship.hull.panels=1000", "simulation.dt=0.2 s"};
 
 // Summary of a full run of a case with the CI resolution and further overrides.
-dynamics::RunSummary runCase(const std::string& file, std::vector<std::string> sets) {
+build::RunSummary runCase(const std::string& file, std::vector<std::string> sets) {
   sets.insert(sets.begin(), kCoarse.begin(), kCoarse.end());
   const Case c = loadCase(test::sourcePath("resources/cases/" + file), sets);
-  dynamics::Run run(c);
+  build::Run run(c);
   std::ostringstream sink;
-  dynamics::CsvRecorder rec(sink);
+  build::CsvRecorder rec(sink);
   return run.execute(rec);
 }
 
@@ -131,10 +131,10 @@ TEST(DevicesVerification, SeaState8TankReducesMaximumRollMoreThanTwofold) {
   const Case without = loadCase(test::sourcePath("resources/cases/s175_sea_state8_tank.yaml"),
                                 {"devices.0.mass_fraction=0"});
   std::ostringstream sink1, sink2;
-  dynamics::CsvRecorder rec1(sink1), rec2(sink2);
-  dynamics::Run r1(withTank);
+  build::CsvRecorder rec1(sink1), rec2(sink2);
+  build::Run r1(withTank);
   const auto tank = r1.execute(rec1);
-  dynamics::Run r2(without);
+  build::Run r2(without);
   const auto bare = r2.execute(rec2);
   const double maxTank = tank.stats.at("roll_deg").maxAbs;
   const double maxBare = bare.stats.at("roll_deg").maxAbs;

@@ -11,22 +11,22 @@
 #include <sstream>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway_test.h"
 
 namespace seaway {
 namespace {
 
 struct Result {
-  dynamics::RunSummary summary;
+  build::RunSummary summary;
   double maxFin = 0.0;
 };
 
 Result run(const std::vector<std::string>& sets) {
   const Case c = loadCase(test::sourcePath("resources/cases/boat45_beam_seas_fins.yaml"), sets);
-  dynamics::Run r(c);
+  build::Run r(c);
   std::ostringstream sink;
-  dynamics::CsvRecorder rec(sink);
+  build::CsvRecorder rec(sink);
   Result out;
   out.summary = r.execute(rec);
   // Both fins follow one servo; no column without fins.

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway_test.h"
 
 namespace seaway {
@@ -20,8 +20,8 @@ struct Result {
 Result runAt(const std::string& frequency) {
   const Case c = loadCase(test::sourcePath("resources/cases/s175_parametric_roll.yaml"),
                           {"waves.frequency=" + frequency, "simulation.duration=700 s"});
-  dynamics::Run run(c);
-  dynamics::MemoryRecorder rec;
+  build::Run run(c);
+  build::MemoryRecorder rec;
   const auto s = run.execute(rec);
   EXPECT_NE(s.reason, dynamics::StopReason::kDiverged) << s.message;
   const auto t = rec.series("time_s");

@@ -13,7 +13,7 @@
 #include <filesystem>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/hydro/irf.h"
 #include "seaway/hydro/rao.h"
 #include "seaway/waves/dispersion.h"
@@ -48,10 +48,10 @@ void timeDomainAgainstRaos(const std::vector<std::string>& extra) {
     sets.insert(sets.end(), extra.begin(), extra.end());
     sets.push_back("waves.frequency=" + std::to_string(w) + " rad/s");
     const Case c = loadCase(file, sets);
-    dynamics::Run run(c);
-    dynamics::MemoryRecorder rec;
+    build::Run run(c);
+    build::MemoryRecorder rec;
     run.execute(rec);
-    const dynamics::BuiltModel& built = run.built();
+    const build::BuiltModel& built = run.built();
     ASSERT_TRUE(built.coefficients);
     EXPECT_GT(built.memoryDuration, 10.0);
     // A_inf two ways: the direct infinite-frequency solve and Ogilvie's relation over the band.

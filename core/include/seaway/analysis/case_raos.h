@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/build.h"
+#include "seaway/build/build.h"
 #include "seaway/hydro/rao.h"
 
 namespace seaway::analysis {
@@ -25,7 +25,7 @@ struct CaseRaos {
 // The RAO problem of a case: its mass matrix with the constant added mass, the restoring at
 // equilibrium, the constant damping, the viscous roll damping linearised at the response, speed,
 // depth and free DOFs (spec.rollDamping refers to `built`, which must outlive the spec).
-hydro::RaoSpec caseRaoSpec(const Case& c, const dynamics::BuiltModel& built);
+hydro::RaoSpec caseRaoSpec(const Case& c, const build::BuiltModel& built);
 
 // headings relative to the ship (rad; empty: the case's wave heading, else head seas);
 // waveAmplitude (m; empty: the case's regular wave amplitude, else 1 m). Throws InputError

@@ -24,7 +24,7 @@ struct RunStatistics {
   std::optional<double> meanMassPower;                         // W
 };
 
-// Rows as the run records them (columns named by dynamics::Run::columns(): time_s, roll_deg,
+// Rows as the run records them (columns named by build::Run::columns(): time_s, roll_deg,
 // fin_deg, rudder_deg, tank_tau_deg, mass_force_n, mass_velocity_m_s). Throws InputError when
 // there is no time_s or roll_deg column, or `from` is not finite.
 RunStatistics runStatistics(const std::vector<std::string>& columns,

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/build.h"
+#include "seaway/build/build.h"
 #include "seaway/frames.h"
 
 namespace seaway::analysis {
@@ -56,7 +56,7 @@ SpectralResponse spectralResponse(const Case& c, int frequencies = 4000,
 // The same with the model already built (buildModel of a case that differs from c in the
 // waves' height, period and heading at most: what an operability assessment varies), so that a
 // run over many sea states builds it once.
-SpectralResponse spectralResponse(const Case& c, const dynamics::BuiltModel& built, int frequencies,
+SpectralResponse spectralResponse(const Case& c, const build::BuiltModel& built, int frequencies,
                                   const std::vector<ShipPoint>& points = {});
 
 }  // namespace seaway::analysis

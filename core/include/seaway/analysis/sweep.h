@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 
 namespace seaway::analysis {
 
@@ -48,7 +48,7 @@ struct SweepPoint {
   std::optional<long> seed;         // of a Monte Carlo sweep
   double encounterFrequency = 0.0;  // rad/s of the dominant wave component (0 in calm water)
   double waveFrequency = 0.0;       // rad/s
-  dynamics::RunSummary summary;
+  build::RunSummary summary;
   std::string error;     // bad input of this point (the others still run)
   int exitStatus = 0;    // with an error: 2 bad input, 1 failed otherwise
   bool missing = false;  // a manifest's entry with no result yet (merge of a partial sweep)
@@ -78,7 +78,7 @@ void runSweepCase(const std::function<Case()>& load, double statsFrom,
 // A metric of a summary by name: max_abs_roll_deg, rms_roll_deg, std_roll_deg,
 // max_abs_pitch_deg, rms_pitch_deg, max_abs_heave_m, rms_heave_m, or "<column>.<stat>" with
 // stat one of max_abs, max, min, mean, rms, std.
-double summaryMetric(const dynamics::RunSummary& s, const std::string& name);
+double summaryMetric(const build::RunSummary& s, const std::string& name);
 
 // The index of each point's baseline point (points in runSweep's order; the same seed), or -1
 // for all when the spec has no baseline.

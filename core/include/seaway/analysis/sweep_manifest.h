@@ -63,7 +63,7 @@ struct CaseResult {
   double waveFrequency = 0.0;
   double encounterFrequency = 0.0;
   double wallTime = 0.0;  // s, kept for cost estimates; never part of the table
-  dynamics::RunSummary summary;
+  build::RunSummary summary;
 };
 
 // Runs one entry in this thread (its loops on this thread alone, so that every engine gives

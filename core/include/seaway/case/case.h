@@ -7,12 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/appendages_spec.h"
-#include "seaway/case/control_spec.h"
+#include "seaway/forces/appendages_spec.h"
+#include "seaway/control/control_spec.h"
 #include "seaway/case/devices_spec.h"
 #include "seaway/case/green_water_spec.h"
 #include "seaway/case/loads_spec.h"
 #include "seaway/frames.h"
+#include "seaway/system/integrator.h"
 #include "seaway/waves/wave_spec.h"
 
 namespace seaway {
@@ -93,8 +94,6 @@ struct ShipSpec {
   Vec6 initialOffset = Vec6::Zero();    // surge sway heave roll pitch yaw
   Vec6 initialVelocity = Vec6::Zero();  // u v w p q r perturbations
 };
-
-enum class IntegratorKind { kRk4, kAbm4 };
 
 struct SimulationSpec {
   double duration = 100.0;  // s

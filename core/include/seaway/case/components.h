@@ -21,7 +21,7 @@ namespace seaway {
 
 struct Case;
 struct ControlSpec;
-namespace dynamics {
+namespace system {
 struct Model;
 }
 namespace casefile {
@@ -60,7 +60,7 @@ class DeviceEntry {
   virtual std::vector<std::string> commands() const { return {}; }
   // Adds its force models to the model being built (the ship's mass, the water and gravity
   // are set); errors name the case's file, this entry's line and key.
-  virtual void build(const Case& c, dynamics::Model& m) const = 0;
+  virtual void build(const Case& c, system::Model& m) const = 0;
   // Its markers at the frame shown.
   virtual void draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const = 0;
 };

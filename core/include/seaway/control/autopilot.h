@@ -5,7 +5,7 @@
 // saturated in the direction the error would drive it) and |ki I| bounded. A positive command
 // turns the bow to starboard (the rudder convention of forces/lifting_surface.h).
 
-#include "seaway/case/control_spec.h"
+#include "seaway/control/control_spec.h"
 
 namespace seaway::control {
 

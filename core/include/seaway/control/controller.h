@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/control_spec.h"
+#include "seaway/control/control_spec.h"
 #include "seaway/control/autopilot.h"
 #include "seaway/control/neural_controller.h"
 #include "seaway/system/run_state.h"

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/control_spec.h"
+#include "seaway/control/control_spec.h"
 #include "seaway/system/run_state.h"
 
 namespace seaway::control {

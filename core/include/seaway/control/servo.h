@@ -2,7 +2,7 @@
 // Rudder and fin servo (PHYSICS.md section 6; the paper's "rudder dynamics" of sections 2.5
 // and 3.4): delta_dot = clamp((delta_c - delta) / T, +-rate_max) with |delta| <= delta_max.
 
-#include "seaway/case/appendages_spec.h"
+#include "seaway/forces/appendages_spec.h"
 
 namespace seaway::control {
 

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "seaway/case/components.h"
-#include "seaway/dynamics/force_model.h"
+#include "seaway/system/force_model.h"
 
 namespace seaway::devices {
 
@@ -36,7 +36,7 @@ struct GyrostabiliserParams {
   double initialPrecession = 0.0;  // rad
 };
 
-class Gyrostabiliser : public dynamics::ForceModel {
+class Gyrostabiliser : public system::ForceModel {
  public:
   // Throws InputError for a non-positive angular momentum or gimbal inertia.
   Gyrostabiliser(std::string label, const GyrostabiliserParams& params);
@@ -44,21 +44,21 @@ class Gyrostabiliser : public dynamics::ForceModel {
   int deviceDofCount() const override { return 1; }
   void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,
                     Eigen::Ref<Eigen::VectorXd> z) const override;
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
   // Sensors <label>.precession (rad), <label>.precession_rate (rad/s); with a command, the
   // command <label>.torque (N m).
   void declareSignals(system::SignalBus& bus) override;
-  void publish(const dynamics::StageContext& ctx) const override;
+  void publish(const system::StageContext& ctx) const override;
   std::vector<std::string> outputNames() const override;
-  void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
+  void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
   // Spring and end-stop energy of the gimbal (the gyroscopic pair stores none).
-  double energy(const dynamics::StageContext& ctx) const override;
+  double energy(const system::StageContext& ctx) const override;
   const GyrostabiliserParams& params() const { return m_p; }
 
  private:
   // The gyroscopic moment on the ship (B) at a state.
   Vec3 gyroMoment(double alpha, double alphaDot, const Vec3& omega) const;
-  double gimbalTorque(const dynamics::StageContext& ctx) const;
+  double gimbalTorque(const system::StageContext& ctx) const;
   std::string m_label;
   GyrostabiliserParams m_p;
   double m_stopStiffness = 0.0;
@@ -71,7 +71,7 @@ struct GyrostabiliserEntry : DeviceEntry {
   Vec3 position = Vec3::Zero();  // where it sits (drawn there; the moments do not depend on it)
   std::vector<std::string> sensors() const override;
   std::vector<std::string> commands() const override;
-  void build(const Case& c, dynamics::Model& m) const override;
+  void build(const Case& c, system::Model& m) const override;
   void draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const override;
 };
 const DeviceType& gyrostabiliserType();

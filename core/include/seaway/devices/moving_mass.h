@@ -15,7 +15,7 @@
 #include <optional>
 
 #include "seaway/case/components.h"
-#include "seaway/dynamics/force_model.h"
+#include "seaway/system/force_model.h"
 
 namespace seaway::devices {
 
@@ -34,7 +34,7 @@ struct MovingMassParams {
   double maxForce = 0.0;           // N (0: no limit)
 };
 
-class MovingMass : public dynamics::ForceModel {
+class MovingMass : public system::ForceModel {
  public:
   MovingMass(std::string label, const MovingMassParams& params, double gravity);
   std::string name() const override { return "moving mass " + m_label; }
@@ -43,21 +43,21 @@ class MovingMass : public dynamics::ForceModel {
   int stateCount() const override { return m_p.mode == MovingMassParams::Mode::kActive ? 1 : 0; }
   void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,
                     Eigen::Ref<Eigen::VectorXd> z) const override;
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
   std::vector<std::string> outputNames() const override;
-  void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
-  double energy(const dynamics::StageContext& ctx) const override;
+  void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
+  double energy(const system::StageContext& ctx) const override;
 
   const MovingMassParams& params() const { return m_p; }
   // Sensors <label>.position (m), <label>.velocity (m/s); an active mass's command
   // <label>.force (N).
   void declareSignals(system::SignalBus& bus) override;
-  void publish(const dynamics::StageContext& ctx) const override;
+  void publish(const system::StageContext& ctx) const override;
 
  private:
   double stopForce(double x, double xDot) const;
   double stopEnergy(double x) const;
-  double actuatorCommand(const dynamics::StageContext& ctx) const;
+  double actuatorCommand(const system::StageContext& ctx) const;
   std::string m_label;
   MovingMassParams m_p;
   double m_g;
@@ -73,7 +73,7 @@ struct MovingMassEntry : DeviceEntry {
   std::optional<double> dampingRatio;
   std::vector<std::string> sensors() const override;
   std::vector<std::string> commands() const override;
-  void build(const Case& c, dynamics::Model& m) const override;
+  void build(const Case& c, system::Model& m) const override;
   void draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const override;
 };
 const DeviceType& movingMassType();

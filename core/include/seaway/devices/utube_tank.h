@@ -15,7 +15,7 @@
 #include <optional>
 
 #include "seaway/case/components.h"
-#include "seaway/dynamics/force_model.h"
+#include "seaway/system/force_model.h"
 
 namespace seaway::devices {
 
@@ -65,7 +65,7 @@ struct UTubePump {
   double maxPressure = 0.0;  // Pa (0: no limit)
 };
 
-class UTubeTank : public dynamics::ForceModel {
+class UTubeTank : public system::ForceModel {
  public:
   UTubeTank(std::string label, const UTubeGeometry& geometry, const UTubeLosses& losses,
             const UTubePump& pump, double gravity, double initialAngle);
@@ -74,14 +74,14 @@ class UTubeTank : public dynamics::ForceModel {
   int stateCount() const override { return m_pump.active ? 1 : 0; }
   void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,
                     Eigen::Ref<Eigen::VectorXd> z) const override;
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
   std::vector<std::string> outputNames() const override;
-  void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
-  double energy(const dynamics::StageContext& ctx) const override;
+  void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
+  double energy(const system::StageContext& ctx) const override;
   // Sensors <label>.angle (rad), <label>.angle_rate (rad/s); an active tank's command
   // <label>.pressure (Pa).
   void declareSignals(system::SignalBus& bus) override;
-  void publish(const dynamics::StageContext& ctx) const override;
+  void publish(const system::StageContext& ctx) const override;
 
   const UTubeGeometry& geometry() const { return m_geom; }
   const UTubeLinearCoefficients& coefficients() const { return m_lin; }
@@ -99,7 +99,7 @@ class UTubeTank : public dynamics::ForceModel {
     Mat3 gm;  // rho A_r W/2 * integral of t r^T ds
   };
   Distribution distribution(double tau) const;
-  double pumpCommand(const dynamics::ShipKinematics& ship) const;
+  double pumpCommand(const system::ShipKinematics& ship) const;
   int m_angleSignal = -1, m_rateSignal = -1, m_pressureCommand = -1;
 
   std::string m_label;
@@ -127,7 +127,7 @@ struct UTubeTankEntry : DeviceEntry {
   double initialAngle = 0.0;  // rad
   std::vector<std::string> sensors() const override;
   std::vector<std::string> commands() const override;
-  void build(const Case& c, dynamics::Model& m) const override;
+  void build(const Case& c, system::Model& m) const override;
   void draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const override;
 };
 const DeviceType& uTubeTankType();

@@ -14,12 +14,22 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/case.h"
-#include "seaway/case/control_spec.h"
+#include "seaway/control/control_spec.h"
 #include "seaway/control/controller.h"
-#include "seaway/dynamics/force_model.h"
+#include "seaway/system/force_model.h"
+#include "seaway/system/model.h"
 
 namespace seaway::dynamics {
+
+// The system layer's interfaces the simulator drives (seaway/system/force_model.h, model.h).
+using system::ForceModel;
+using system::Model;
+using system::ModelSlot;
+using system::RunStateReader;
+using system::ShipKinematics;
+using system::StageContext;
+using system::StageOutput;
+using system::State;
 
 class ControlSystem : public ForceModel {
  public:
@@ -80,9 +90,7 @@ class ControlSystem : public ForceModel {
 // Declares and binds the signals of every model of m (once, after the model is built).
 void connectSignals(Model& m);
 
-// The signals and the commands a case's laws may name, from the case alone (no model built:
-// for the studio's choices): the ship's sensors, each device's, each actuator's command.
-std::vector<std::string> caseSignals(const Case& c);
-std::vector<std::string> caseCommands(const Case& c);
+// The ship's sensors the control system publishes: time, u v w, phi theta psi, p q r, z.
+std::vector<std::string> shipSignals();
 
 }  // namespace seaway::dynamics

@@ -20,7 +20,7 @@
 
 #include <Eigen/Dense>
 
-#include "seaway/case/appendages_spec.h"
+#include "seaway/forces/appendages_spec.h"
 #include "seaway/forces/lifting_surface.h"
 #include "seaway/forces/vortex_lattice.h"
 #include "seaway/frames.h"

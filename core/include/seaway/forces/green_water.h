@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "seaway/dynamics/force_model.h"
+#include "seaway/system/force_model.h"
 #include "seaway/forces/shallow_water.h"
 #include "seaway/geometry/mesh.h"
 
@@ -65,19 +65,22 @@ GreenWaterDeck deckFromHull(const geometry::Mesh& hull, int nx, int ny, double h
                             double camber, const double* xAft, const double* xFore,
                             const double* breadth);
 
-class GreenWaterForce : public dynamics::ForceModel {
+class GreenWaterForce : public system::ForceModel {
  public:
   GreenWaterForce(GreenWaterDeck deck, double rho, double g);
   std::string name() const override { return "green water"; }
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
   // Checkpoints: the water on deck (depths, discharges), what is held over a step, the
   // totals in and out.
   void saveRunState(std::vector<double>& out) const override;
-  void loadRunState(dynamics::RunStateReader& in) override;
+  void loadRunState(system::RunStateReader& in) override;
   bool drawsRunState() const override { return true; }
-  void afterStep(const dynamics::StageContext& ctx, double dt) override;
+  // The water's surface (greenWaterMeshes) and its volume and deck load in the overlay (with
+  // green water shown).
+  void draw(const system::DrawContext& ctx, scene::Scene& scene) const override;
+  void afterStep(const system::StageContext& ctx, double dt) override;
   std::vector<std::string> outputNames() const override;
-  void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
+  void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
 
   const ShallowWater& water() const { return m_sw; }
   ShallowWater& water() { return m_sw; }
@@ -87,7 +90,7 @@ class GreenWaterForce : public dynamics::ForceModel {
   double outflowVolume() const { return m_out; }  // m3 since the start
   // The water's resultant on the ship (B, about the origin) at a stage, as evaluate adds it
   // less its mass-matrix part: for a ship at rest, all of it.
-  Vec6 restingLoad(const dynamics::ShipKinematics& ship) const;
+  Vec6 restingLoad(const system::ShipKinematics& ship) const;
   // Force of the deck water normal to the deck (N, positive down on the deck) at the last step.
   double deckLoad() const { return m_deckLoad; }
   double breakwaterLoad() const { return m_breakwaterLoad; }  // N, positive pushing forward
@@ -103,7 +106,7 @@ class GreenWaterForce : public dynamics::ForceModel {
     int port = -1;              // index of a freeing port here
     double portArea = 0.0;      // its share of the port's area, m2
   };
-  void exchange(const dynamics::StageContext& ctx, double dt, double gn);
+  void exchange(const system::StageContext& ctx, double dt, double gn);
   void updateDistribution();
   Vec3 cellPosition(int k) const;
 
@@ -130,5 +133,13 @@ class GreenWaterForce : public dynamics::ForceModel {
   double m_in = 0.0, m_out = 0.0;
   double m_deckLoad = 0.0, m_breakwaterLoad = 0.0, m_gn = 0.0;
 };
+
+// The water on a deck in the earth frame: a quad at the surface of each cell at least
+// `thinnest` deep, one mesh per depth band ("green water < 0.25 m", "0.25-0.5 m", "0.5-1 m",
+// "1-2 m", "> 2 m", light to deep blue; empty bands left out), with its pressure on the deck
+// rho g_n h (kPa) per face as the scalar "deck pressure".
+std::vector<scene::SceneMesh> greenWaterMeshes(const GreenWaterForce& gw, const Mat3& R_EB,
+                                               const Vec3& p_E, double rho,
+                                               double thinnest = 0.01);
 
 }  // namespace seaway::forces

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/appendages_spec.h"
+#include "seaway/forces/appendages_spec.h"
 #include "seaway/frames.h"
 
 namespace seaway::forces {

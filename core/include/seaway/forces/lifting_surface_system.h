@@ -11,15 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/appendages_spec.h"
+#include "seaway/forces/appendages_spec.h"
 #include "seaway/control/servo.h"
-#include "seaway/dynamics/force_model.h"
+#include "seaway/system/force_model.h"
 #include "seaway/forces/fin_lattice.h"
 #include "seaway/forces/lifting_surface.h"
 
 namespace seaway::forces {
 
-class AppendageSystem : public dynamics::ForceModel {
+class AppendageSystem : public system::ForceModel {
  public:
   // Throws InputError for bad geometry or servo limits.
   AppendageSystem(const AppendagesSpec& spec, double rho);
@@ -28,18 +28,20 @@ class AppendageSystem : public dynamics::ForceModel {
   int stateCount() const override { return m_stateCount; }
   void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,
                     Eigen::Ref<Eigen::VectorXd> z) const override;
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
   std::vector<std::string> outputNames() const override;
-  void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
+  void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
   // The command channels of the rudders and fins.
   void declareSignals(system::SignalBus& bus) override;
   // Vortex-lattice surfaces advance with the accepted step.
-  void afterStep(const dynamics::StageContext& ctx, double dt) override;
+  void afterStep(const system::StageContext& ctx, double dt) override;
   // Checkpoints: the vortex-lattice surfaces' wakes and held loads (the quasi-steady ones keep
   // nothing between steps).
   void saveRunState(std::vector<double>& out) const override;
-  void loadRunState(dynamics::RunStateReader& in) override;
+  void loadRunState(system::RunStateReader& in) override;
   bool drawsRunState() const override;
+  // The wakes of its vortex-lattice surfaces (with appendages shown).
+  void draw(const system::DrawContext& ctx, scene::Scene& scene) const override;
 
   // Wakes of the vortex-lattice surfaces for the ship at (p_EB, R_EB), as render-neutral
   // meshes in E with their circulation (none before the first accepted step).
@@ -87,14 +89,14 @@ class AppendageSystem : public dynamics::ForceModel {
     int channel = -1;
   };
   // The force an ideal fin is commanded (N).
-  double idealForce(const IdealFin& f, const dynamics::StageContext& ctx) const;
-  double command(const Entry& e, const dynamics::StageContext& ctx) const;
-  double deflection(const Entry& e, const dynamics::StageContext& ctx) const;
-  SurfaceLoad load(const Surface& s, const dynamics::StageContext& ctx) const;
+  double idealForce(const IdealFin& f, const system::StageContext& ctx) const;
+  double command(const Entry& e, const system::StageContext& ctx) const;
+  double deflection(const Entry& e, const system::StageContext& ctx) const;
+  SurfaceLoad load(const Surface& s, const system::StageContext& ctx) const;
   // Velocity of the surface centre through space and the wave orbital velocity there, in B.
-  void inflow(const Surface& s, const dynamics::StageContext& ctx, Vec3& vSurface,
+  void inflow(const Surface& s, const system::StageContext& ctx, Vec3& vSurface,
               Vec3& vWater) const;
-  void advanceLattice(Surface& s, const dynamics::StageContext& ctx, double dt);
+  void advanceLattice(Surface& s, const system::StageContext& ctx, double dt);
 
   AppendagesSpec m_spec;
   double m_rho;

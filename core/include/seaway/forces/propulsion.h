@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/appendages_spec.h"
-#include "seaway/dynamics/force_model.h"
+#include "seaway/forces/appendages_spec.h"
+#include "seaway/system/force_model.h"
 
 namespace seaway::forces {
 
@@ -32,15 +32,15 @@ class Resistance {
   double m_rho, m_area, m_length;
 };
 
-class PropulsionForce : public dynamics::ForceModel {
+class PropulsionForce : public system::ForceModel {
  public:
   // speed: the case speed (m/s) at which a default thrust balances the resistance.
   PropulsionForce(const ResistanceSpec& resistance, const ThrustSpec& thrust, double rho,
                   double wettedArea, double length, double speed);
   std::string name() const override { return "resistance and thrust"; }
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
   std::vector<std::string> outputNames() const override;
-  void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
+  void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
   // Propeller thrust (N) at surge speed u.
   double thrust(double u) const;
   double resistance(double u) const { return m_resistance.at(u); }

@@ -4,15 +4,15 @@
 
 #include <cmath>
 
-#include "seaway/dynamics/force_model.h"
+#include "seaway/system/force_model.h"
 
 namespace seaway::forces {
 
-class RollDampingForce : public dynamics::ForceModel {
+class RollDampingForce : public system::ForceModel {
  public:
   RollDampingForce(double b1, double b2, double b3) : m_b1(b1), m_b2(b2), m_b3(b3) {}
   std::string name() const override { return "viscous roll damping"; }
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override {
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override {
     const double p = ctx.ship.nu[kRoll];
     out.f[kRoll] -= m_b1 * p + m_b2 * p * std::abs(p) + m_b3 * p * p * p;
   }

@@ -10,7 +10,7 @@
 #include <complex>
 #include <vector>
 
-#include "seaway/dynamics/force_model.h"
+#include "seaway/system/force_model.h"
 #include "seaway/geometry/mesh.h"
 #include "seaway/hydro/harmonic_excitation.h"
 
@@ -20,11 +20,11 @@ namespace seaway::hydro {
 // hull clipped against the incident wave surface each stage (PHYSICS.md 3: F = -int p n dS,
 // M = -int p (r x n) dS). Pressure and the wetted indicator z - eta are evaluated at the hull
 // vertices and interpolated linearly over each clipped triangle, which integrates exactly.
-class NonlinearPressureForce : public dynamics::ForceModel {
+class NonlinearPressureForce : public system::ForceModel {
  public:
   NonlinearPressureForce(const geometry::Mesh& hullBody, double rho, double g);
   std::string name() const override { return "pressure (body-nonlinear Froude-Krylov)"; }
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
 
   // Force and moment (about the body origin, in B) at a pose and time; calm water if waves is
   // null. The wetted volume and waterplane are by-products.
@@ -63,16 +63,16 @@ class NonlinearPressureForce : public dynamics::ForceModel {
 
 // Linear restoring about the equilibrium pose: tau = tau0 - C (eta - eta0) for heave, roll
 // and pitch (gravity included in C), the static imbalance tau0 when the ship is not at rest.
-class LinearRestoringForce : public dynamics::ForceModel {
+class LinearRestoringForce : public system::ForceModel {
  public:
   LinearRestoringForce(const Mat6& restoring, const Vec6& eta0, const Vec6& tau0);
   std::string name() const override { return "restoring (body-linear)"; }
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
-  double energy(const dynamics::StageContext& ctx) const override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  double energy(const system::StageContext& ctx) const override;
   const Mat6& restoring() const { return m_C; }
 
  private:
-  Vec6 delta(const dynamics::ShipKinematics& ship) const;
+  Vec6 delta(const system::ShipKinematics& ship) const;
   Mat6 m_C;
   Vec6 m_eta0, m_tau0;
 };
@@ -88,7 +88,7 @@ Vec6c froudeKrylovUnit(const geometry::Mesh& triangulated, const Mat3& R, const 
 // Linear Froude-Krylov excitation on the mean wetted surface: the complex force of each wave
 // component is integrated once over the mean surface in the steadily moving frame, and the
 // time signal is the sum of the components at their encounter frequencies.
-class LinearFroudeKrylovForce : public dynamics::ForceModel {
+class LinearFroudeKrylovForce : public system::ForceModel {
  public:
   // meanWetted: the hull clipped at the mean waterline, in B, for the equilibrium pose eta0
   // (heave, roll, pitch offsets; the course gives the yaw).
@@ -96,7 +96,7 @@ class LinearFroudeKrylovForce : public dynamics::ForceModel {
                           const waves::WaveField& waves, double rho, double g, double speed,
                           double course);
   std::string name() const override { return "Froude-Krylov (body-linear)"; }
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
   Vec6 force(double t) const;
 
  private:
@@ -105,12 +105,12 @@ class LinearFroudeKrylovForce : public dynamics::ForceModel {
 
 // Gravity on the ship's mass, exact at any attitude: weight along -z of E at the centre of
 // gravity.
-class GravityForce : public dynamics::ForceModel {
+class GravityForce : public system::ForceModel {
  public:
   GravityForce(double mass, const Vec3& cog, double g) : m_mass(mass), m_cog(cog), m_g(g) {}
   std::string name() const override { return "gravity"; }
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
-  double energy(const dynamics::StageContext& ctx) const override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  double energy(const system::StageContext& ctx) const override;
 
  private:
   double m_mass;
@@ -120,12 +120,12 @@ class GravityForce : public dynamics::ForceModel {
 
 // Constant added mass and linear damping on the perturbation velocities (the radiation model
 // until frequency-dependent coefficients are given).
-class ConstantRadiationForce : public dynamics::ForceModel {
+class ConstantRadiationForce : public system::ForceModel {
  public:
   ConstantRadiationForce(const Mat6& addedMass, const Mat6& damping)
       : m_A(addedMass), m_B(damping) {}
   std::string name() const override { return "radiation (constant coefficients)"; }
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
 
  private:
   Mat6 m_A, m_B;

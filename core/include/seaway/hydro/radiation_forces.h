@@ -24,7 +24,7 @@
 #include <complex>
 #include <vector>
 
-#include "seaway/dynamics/force_model.h"
+#include "seaway/system/force_model.h"
 #include "seaway/hydro/irf.h"
 #include "seaway/hydro/wamit.h"
 
@@ -34,18 +34,18 @@ class WaveField;
 
 namespace seaway::hydro {
 
-class RadiationMemoryForce : public dynamics::ForceModel {
+class RadiationMemoryForce : public system::ForceModel {
  public:
   // dt: the simulation's fixed step (the history is kept on it); speed: the steady forward
   // speed U of the reference frame (m/s).
   RadiationMemoryForce(const ImpulseResponse& irf, double dt, double speed = 0.0);
   std::string name() const override { return "radiation (impulse response memory)"; }
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
-  void afterStep(const dynamics::StageContext& ctx, double dt) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  void afterStep(const system::StageContext& ctx, double dt) override;
   void saveRunState(std::vector<double>& out) const override;
-  void loadRunState(dynamics::RunStateReader& in) override;
+  void loadRunState(system::RunStateReader& in) override;
   std::vector<std::string> outputNames() const override;
-  void outputs(const dynamics::StageContext& ctx, std::vector<double>& values) const override;
+  void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
 
   // The memory force at time t for the current velocity nu (perturbation), from the history.
   Vec6 memoryForce(double t, const Vec6& nu) const;
@@ -64,7 +64,7 @@ class RadiationMemoryForce : public dynamics::ForceModel {
   std::size_t m_steps = 0;                           // N: history steps inside the truncation
 };
 
-class LinearScatteringForce : public dynamics::ForceModel {
+class LinearScatteringForce : public system::ForceModel {
  public:
   // Scattering per unit wave amplitude from the database's `scattering` table (for WAMIT
   // files, which hold totals, the model builder fills it as X - X_FK of the case's mesh).
@@ -72,7 +72,7 @@ class LinearScatteringForce : public dynamics::ForceModel {
   LinearScatteringForce(const CoefficientDatabase& db, const waves::WaveField& waves, double speed,
                         double course);
   std::string name() const override { return "diffraction (linear scattering)"; }
-  void evaluate(const dynamics::StageContext& ctx, dynamics::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
   Vec6 force(double t) const;
 
  private:

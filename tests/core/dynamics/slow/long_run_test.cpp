@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway_test.h"
 
 namespace seaway {
@@ -46,13 +46,13 @@ simulation: {duration: 3 h, dt: 0.1 s, dofs: [heave, roll, pitch], wave_ramp: 60
 output: {every: 0.5 s}
 )";
   const Case c = parseCase(yaml, "long.yaml");
-  dynamics::Run run(c);
+  build::Run run(c);
   const auto path = std::filesystem::temp_directory_path() /
                     ("seaway_long_run_" + std::to_string(::getpid()) + ".csv");
   std::ofstream out(path);
-  dynamics::CsvRecorder rec(out);
+  build::CsvRecorder rec(out);
   long rssEarly = 0, rssLate = 0;
-  dynamics::RunOptions opt;
+  build::RunOptions opt;
   opt.progressInterval = 0.0;
   opt.progress = [&](double t, double) {
     if (rssEarly == 0 && t > 1800.0)

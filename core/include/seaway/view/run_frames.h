@@ -7,27 +7,27 @@
 
 #include <Eigen/Dense>
 
-#include "seaway/dynamics/run.h"
-#include "seaway/scene/run_scene.h"
+#include "seaway/build/run.h"
+#include "seaway/view/run_scene.h"
 #include "seaway/scene/scene.h"
 
-namespace seaway::scene {
+namespace seaway::view {
 
 class RunFramer {
  public:
   // Takes the framing from the run's present state (its start, for a run not yet stepped).
-  explicit RunFramer(dynamics::Run& run, CameraPreset camera = CameraPreset::kThreeQuarter,
+  explicit RunFramer(build::Run& run, scene::CameraPreset camera = scene::CameraPreset::kThreeQuarter,
                      const RunSceneOptions& options = {});
   // The framed scene of the run's present state (the run is not advanced).
-  Scene frame(dynamics::Run& run) const;
-  CameraPreset camera() const { return m_camera; }
+  scene::Scene frame(build::Run& run) const;
+  scene::CameraPreset camera() const { return m_camera; }
 
  private:
-  CameraPreset m_camera;
+  scene::CameraPreset m_camera;
   RunSceneOptions m_options;
   geometry::BoundingBox m_box;
   double m_keelPressure = 0.0;  // kPa
   Eigen::Vector2d m_start = Eigen::Vector2d::Zero();
 };
 
-}  // namespace seaway::scene
+}  // namespace seaway::view

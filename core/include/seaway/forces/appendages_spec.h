@@ -1,7 +1,7 @@
 #pragma once
 // The `appendages` and `propulsion` sections of a case (see doc/case-file.md), parsed by
 // core/src/case/case_appendages.cpp and turned into force models by the model builder
-// (core/src/forces/appendage_build.cpp); their control laws are in case/control_spec.h.
+// (core/src/build/appendage_build.cpp); their control laws are in case/control_spec.h.
 // Values are SI and radians.
 
 #include <optional>

@@ -12,10 +12,14 @@
 #include <vector>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/build.h"
+#include "seaway/build/build.h"
 #include "seaway/dynamics/simulator.h"
 
-namespace seaway::dynamics {
+namespace seaway::build {
+
+using dynamics::Simulator;
+using dynamics::StopReason;
+using system::State;
 
 // Running statistics of one recorded channel.
 struct ChannelStats {
@@ -149,4 +153,4 @@ void writeSummaryJson(std::ostream& out, const Case& c, const BuiltModel& built,
 void writeSummaryJson(std::ostream& out, const Case& c, const BuiltModel& built,
                       const RunSummary& s);
 
-}  // namespace seaway::dynamics
+}  // namespace seaway::build

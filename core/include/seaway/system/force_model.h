@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "seaway/frames.h"
+#include "seaway/scene/scene.h"
 #include "seaway/system/run_state.h"
 #include "seaway/system/signals.h"
 
@@ -23,11 +24,19 @@ namespace seaway::waves {
 class WaveField;
 }
 
-namespace seaway::dynamics {
+namespace seaway::system {
 
 struct Model;
 
-using system::RunStateReader;
+// Where and what a model draws (ForceModel::draw): the ship's pose, the water's density, and
+// the parts the viewer asked for.
+struct DrawContext {
+  Vec3 p_EB = Vec3::Zero();
+  Mat3 R_EB = Mat3::Identity();
+  double rho = kRhoSeaWater;
+  bool appendages = true;  // rudders and fins (their wakes)
+  bool greenWater = true;  // water on deck
+};
 
 // The ship's kinematics at one integrator stage, shared by all models.
 struct ShipKinematics {
@@ -139,6 +148,10 @@ class ForceModel {
   // Whether the scene draws some of that run state (wakes, water on deck): a playback then
   // keeps it with each frame's state.
   virtual bool drawsRunState() const { return false; }
+  // The drawing hook: what the model shows of itself in the scene of a run (a vortex-lattice
+  // fin's wake, the water on deck), in the earth frame, with its lines for the overlay
+  // (view/run_scene.h calls it for every model, in the model's order).
+  virtual void draw(const DrawContext& /*ctx*/, scene::Scene& /*scene*/) const {}
 };
 
-}  // namespace seaway::dynamics
+}  // namespace seaway::system

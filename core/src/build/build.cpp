@@ -1,4 +1,4 @@
-#include "seaway/dynamics/build.h"
+#include "seaway/build/build.h"
 
 #include "seaway/dynamics/control_system.h"
 
@@ -20,7 +20,7 @@
 #include "seaway/waves/dispersion.h"
 #include "seaway/waves/wave_factory.h"
 
-namespace seaway::dynamics {
+namespace seaway::build {
 namespace {
 
 // Loads the hull of a case in the body frame: a mesh file with its mapping, or a generator
@@ -404,4 +404,4 @@ double ikedaCountedDamping(const BuiltModel& built, const forces::IkedaResult& r
   return (r.total - (wave ? r.wave : 0.0)) * r.scale;
 }
 
-}  // namespace seaway::dynamics
+}  // namespace seaway::build

@@ -1,4 +1,4 @@
-#include "../dynamics/model_sections.h"
+#include "model_sections.h"
 
 #include <memory>
 
@@ -7,7 +7,7 @@
 #include "seaway/forces/propulsion.h"
 #include "seaway/geometry/hydrostatics.h"
 
-namespace seaway::dynamics {
+namespace seaway::build {
 
 void addAppendageModels(const Case& c, BuiltModel& built) {
   const AppendagesSpec& a = c.appendages;
@@ -38,4 +38,4 @@ void addAppendageModels(const Case& c, BuiltModel& built) {
   }
 }
 
-}  // namespace seaway::dynamics
+}  // namespace seaway::build

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "seaway/dynamics/force_model.h"
+#include "seaway/system/force_model.h"
 #include "seaway/frames.h"
 #include "seaway/geometry/mesh.h"
 
@@ -17,7 +17,7 @@ namespace seaway::waves {
 class WaveField;
 }
 
-namespace seaway::dynamics {
+namespace seaway::system {
 
 struct RigidBody {
   double mass = 0.0;               // kg
@@ -90,4 +90,4 @@ Mat3 eulerRateMatrix(double phi, double theta);
 // Its time derivative for Euler-angle rates phiDot, thetaDot (analytic).
 Mat3 eulerRateMatrixDot(double phi, double theta, double phiDot, double thetaDot);
 
-}  // namespace seaway::dynamics
+}  // namespace seaway::system

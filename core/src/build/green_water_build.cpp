@@ -2,11 +2,11 @@
 #include <cmath>
 #include <memory>
 
-#include "../dynamics/model_sections.h"
+#include "model_sections.h"
 #include "seaway/error.h"
 #include "seaway/forces/green_water.h"
 
-namespace seaway::dynamics {
+namespace seaway::build {
 
 void addGreenWaterModel(const Case& c, BuiltModel& built) {
   const GreenWaterSpec& s = c.greenWater;
@@ -65,4 +65,4 @@ void addGreenWaterModel(const Case& c, BuiltModel& built) {
   }
 }
 
-}  // namespace seaway::dynamics
+}  // namespace seaway::build

@@ -4,14 +4,10 @@
 // wetted surface; dry panels at zero), the incident wave surface around the ship, and an
 // overlay with time and motions.
 
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 #include "seaway/scene/scene.h"
 
-namespace seaway::forces {
-class GreenWaterForce;
-}
-
-namespace seaway::scene {
+namespace seaway::view {
 
 struct RunSceneOptions {
   int waveGrid = 80;        // quads along each side of the wave patch
@@ -31,22 +27,15 @@ struct RunSceneOptions {
 
 // The colours that tell the appendages apart: rudders, fins, keels (each device type draws
 // itself in its own, case/components.h).
-Colour rudderColour();
-Colour finColour();
-Colour keelColour();
+scene::Colour rudderColour();
+scene::Colour finColour();
+scene::Colour keelColour();
 
 // The round length of a scale bar for a ship this long: 1, 2 or 5 times a power of ten, at
 // most half of it.
 double scaleBarLength(double shipLength);
 
-// The water on a deck in the earth frame: a quad at the surface of each cell at least
-// `thinnest` deep, one mesh per depth band ("green water < 0.25 m", "0.25-0.5 m", "0.5-1 m",
-// "1-2 m", "> 2 m", light to deep blue; empty bands left out), with its pressure on the deck
-// rho g_n h (kPa) per face as the scalar "deck pressure".
-std::vector<SceneMesh> greenWaterMeshes(const forces::GreenWaterForce& gw, const Mat3& R_EB,
-                                        const Vec3& p_E, double rho, double thinnest = 0.01);
-
 // Builds the scene of the run's current state (the run is not advanced).
-Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options = {});
+scene::Scene sceneOfRun(build::Run& run, const RunSceneOptions& options = {});
 
-}  // namespace seaway::scene
+}  // namespace seaway::view

@@ -1,4 +1,4 @@
-#include "seaway/dynamics/run.h"
+#include "seaway/build/run.h"
 
 #include <chrono>
 #include <cmath>
@@ -17,7 +17,14 @@
 #include "seaway/json.h"
 #include "seaway/waves/wave_field.h"
 
-namespace seaway::dynamics {
+namespace seaway::build {
+
+using dynamics::StepStatus;
+using dynamics::stopReasonName;
+using system::ModelSlot;
+using system::RunStateReader;
+using system::ShipKinematics;
+using system::StageContext;
 
 void ChannelStats::add(double v) {
   if (count == 0) {
@@ -542,4 +549,4 @@ void writeSummaryJson(std::ostream& o, const Case& c, const BuiltModel& built,
   o << "\n  }\n}\n";
 }
 
-}  // namespace seaway::dynamics
+}  // namespace seaway::build

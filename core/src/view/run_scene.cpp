@@ -1,4 +1,4 @@
-#include "seaway/scene/run_scene.h"
+#include "seaway/view/run_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,14 +7,26 @@
 #include <string>
 #include <vector>
 
-#include "seaway/forces/green_water.h"
 #include "seaway/forces/lifting_surface.h"
-#include "seaway/forces/lifting_surface_system.h"
 #include "seaway/hydro/pressure_forces.h"
 #include "seaway/scene/builders.h"
 #include "seaway/waves/wave_field.h"
 
-namespace seaway::scene {
+namespace seaway::view {
+
+using scene::CameraPreset;
+using scene::Label;
+using scene::LineSet;
+using scene::MeshRole;
+using scene::Rect;
+using scene::ScalarLocation;
+using scene::ScalarRange;
+using scene::surroundingRect;
+using scene::waveSurfacePatch;
+using scene::Colour;
+using scene::MarkerSet;
+using scene::Scene;
+using scene::SceneMesh;
 
 Colour rudderColour() {
   return {0.78, 0.12, 0.12};
@@ -38,63 +50,11 @@ double scaleBarLength(double shipLength) {
   return decade;
 }
 
-std::vector<SceneMesh> greenWaterMeshes(const forces::GreenWaterForce& gw, const Mat3& R_EB,
-                                        const Vec3& p_E, double rho, double thinnest) {
-  // Depth bands, from light to deep blue.
-  struct Band {
-    double upTo;
-    const char* name;
-    Colour colour;
-  };
-  const Band bands[] = {{0.25, "green water < 0.25 m", {0.62, 0.86, 0.96}},
-                        {0.5, "green water 0.25-0.5 m", {0.38, 0.68, 0.92}},
-                        {1.0, "green water 0.5-1 m", {0.20, 0.48, 0.85}},
-                        {2.0, "green water 1-2 m", {0.10, 0.30, 0.72}},
-                        {1e300, "green water > 2 m", {0.04, 0.14, 0.52}}};
-  std::vector<SceneMesh> meshes(std::size(bands));
-  for (std::size_t b = 0; b < meshes.size(); ++b) {
-    SceneMesh& w = meshes[b];
-    w.name = bands[b].name;
-    w.role = MeshRole::kWaveSurface;
-    w.colour = bands[b].colour;
-    w.opacity = 0.9;
-    // Its own scalar: with the hull's colour range (to the keel's pressure) a deck's water
-    // would be the colour of the dry deck.
-    w.scalar.name = "deck pressure";
-    w.scalar.unit = "kPa";
-    w.scalar.location = ScalarLocation::kFace;
-  }
-  const forces::GreenWaterDeck& d = gw.deck();
-  const forces::ShallowWaterGrid& g = d.grid;
-  for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) {
-      const auto k = static_cast<std::size_t>(g.index(i, j));
-      const double h = gw.water().h()[k];
-      if (!(h >= thinnest))
-        continue;
-      std::size_t b = 0;
-      while (h >= bands[b].upTo)
-        ++b;
-      SceneMesh& water = meshes[b];
-      const double z = d.height + d.bed[k] + h;
-      const double x0 = g.cellX(i) - 0.5 * g.dx, x1 = x0 + g.dx;
-      const double y0 = g.cellY(j) - 0.5 * g.dy, y1 = y0 + g.dy;
-      const int base = static_cast<int>(water.vertices.size());
-      for (const Vec3& c : {Vec3(x0, y0, z), Vec3(x1, y0, z), Vec3(x1, y1, z), Vec3(x0, y1, z)})
-        water.vertices.push_back(R_EB * c + p_E);
-      water.faces.push_back(geometry::Face{{base, base + 1, base + 2, base + 3}});
-      water.scalar.values.push_back(rho * gw.normalGravity() * h / 1000.0);
-    }
-  meshes.erase(std::remove_if(meshes.begin(), meshes.end(),
-                              [](const SceneMesh& m) { return m.faces.empty(); }),
-               meshes.end());
-  return meshes;
-}
 
-Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
-  const dynamics::Model& m = run.simulator().model();
-  const dynamics::State& s = run.state();
-  const dynamics::ShipKinematics kin = run.simulator().kinematics(s.t, s.x);
+Scene sceneOfRun(build::Run& run, const RunSceneOptions& options) {
+  const system::Model& m = run.simulator().model();
+  const system::State& s = run.state();
+  const system::ShipKinematics kin = run.simulator().kinematics(s.t, s.x);
   // Total pressure at the hull vertices for the current pose: the same integration the
   // body-nonlinear level uses (p = -rho g z + p_incident, zero where dry).
   hydro::NonlinearPressureForce pressure(m.hull, m.rho, m.g);
@@ -187,25 +147,22 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
       if (!part.faces.empty())
         scene.meshes.push_back(std::move(part));
     }
-    // Shed wakes of the vortex-lattice fins and rudders, with their circulation.
-    for (const dynamics::ModelSlot& slot : run.built().model->forces) {
-      if (const auto* a = dynamic_cast<const forces::AppendageSystem*>(slot.model.get())) {
-        for (SceneMesh& w : a->wakeMeshes(p0, R))
-          scene.meshes.push_back(std::move(w));
-      }
-    }
   }
-  // Water on deck: each wet cell's surface, coloured by its depth, with its pressure on the
-  // deck; its volume in the overlay.
-  const forces::GreenWaterForce* greenWater = nullptr;
-  if (options.showGreenWater) {
-    for (const dynamics::ModelSlot& slot : run.built().model->forces) {
-      if (const auto* gw = dynamic_cast<const forces::GreenWaterForce*>(slot.model.get())) {
-        for (SceneMesh& water : greenWaterMeshes(*gw, R, p0, m.rho))
-          scene.meshes.push_back(std::move(water));
-        greenWater = gw;
-      }
-    }
+  // What the models draw of themselves (their drawing hook: the shed wakes of vortex-lattice
+  // fins and rudders with their circulation, the water on deck coloured by its depth with its
+  // pressure on the deck); their overlay lines come after the time and motions.
+  system::DrawContext draw;
+  draw.p_EB = p0;
+  draw.R_EB = R;
+  draw.rho = m.rho;
+  draw.appendages = options.showAppendages;
+  draw.greenWater = options.showGreenWater;
+  std::vector<std::string> modelLines;
+  for (const system::ModelSlot& slot : run.built().model->forces) {
+    slot.model->draw(draw, scene);
+    for (std::string& line : scene.overlay)
+      modelLines.push_back(std::move(line));
+    scene.overlay.clear();
   }
   // Devices: each entry's markers (its drawing hook, case/components.h) at the frame shown,
   // one marker set per name.
@@ -290,11 +247,8 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
                 rad2deg(kin.eta[kRoll]), rad2deg(kin.eta[kPitch]),
                 kin.eta[kHeave] - run.built().equilibrium[kHeave]);
   scene.overlay.emplace_back(line);
-  if (greenWater) {
-    std::snprintf(line, sizeof line, "water on deck %.1f m3  deck load %.0f kN",
-                  greenWater->volume(), greenWater->deckLoad() / 1000.0);
-    scene.overlay.emplace_back(line);
-  }
+  for (std::string& l : modelLines)
+    scene.overlay.push_back(std::move(l));
   scene.state.valid = true;
   scene.state.time = s.t;
   scene.state.roll = kin.eta[kRoll];
@@ -304,4 +258,4 @@ Scene sceneOfRun(dynamics::Run& run, const RunSceneOptions& options) {
   return scene;
 }
 
-}  // namespace seaway::scene
+}  // namespace seaway::view

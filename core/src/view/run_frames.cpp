@@ -1,10 +1,21 @@
-#include "seaway/scene/run_frames.h"
+#include "seaway/view/run_frames.h"
 
 #include <algorithm>
 
-namespace seaway::scene {
+namespace seaway::view {
 
-RunFramer::RunFramer(dynamics::Run& run, CameraPreset camera, const RunSceneOptions& options)
+using scene::CameraPreset;
+using scene::Label;
+using scene::LineSet;
+using scene::MeshRole;
+using scene::ScalarLocation;
+using scene::ScalarRange;
+using scene::Colour;
+using scene::MarkerSet;
+using scene::Scene;
+using scene::SceneMesh;
+
+RunFramer::RunFramer(build::Run& run, CameraPreset camera, const RunSceneOptions& options)
     : m_camera(camera), m_options(options) {
   // The camera box and colour range stay fixed through the run: the hull at rest, grown.
   const Scene first = sceneOfRun(run, m_options);
@@ -17,7 +28,7 @@ RunFramer::RunFramer(dynamics::Run& run, CameraPreset camera, const RunSceneOpti
   m_start = run.state().x.head<2>();
 }
 
-Scene RunFramer::frame(dynamics::Run& run) const {
+Scene RunFramer::frame(build::Run& run) const {
   Scene s = sceneOfRun(run, m_options);
   s.camera = m_camera;
   // The camera follows the ship's horizontal motion (forward speed, drift).
@@ -31,4 +42,4 @@ Scene RunFramer::frame(dynamics::Run& run) const {
   return s;
 }
 
-}  // namespace seaway::scene
+}  // namespace seaway::view

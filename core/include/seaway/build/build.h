@@ -9,11 +9,13 @@
 #include <vector>
 
 #include "seaway/case/case.h"
-#include "seaway/dynamics/model.h"
+#include "seaway/system/model.h"
 #include "seaway/forces/ikeda.h"
 #include "seaway/hydro/wamit.h"
 
-namespace seaway::dynamics {
+namespace seaway::build {
+
+using system::Model;
 
 // What an Ikeda roll-damping estimate of the case needs at any amplitude and frequency: the
 // particulars and sections of the hull at its equilibrium, the method, and whether the wave
@@ -57,6 +59,12 @@ struct BuiltModel {
 // Throws InputError for inconsistent input (a hull that cannot float at the given loading).
 BuiltModel buildModel(const Case& c);
 
+// The signals and the commands a case's laws may name, from the case alone (no model built:
+// for the studio's choices): the ship's sensors, each device's, each actuator's command
+// (core/src/build/case_signals.cpp).
+std::vector<std::string> caseSignals(const Case& c);
+std::vector<std::string> caseCommands(const Case& c);
+
 // The case's hull in the body frame (a mesh file with its mapping, or a generator with the
 // case's panel count); InputError naming the case file and the hull's key.
 geometry::Mesh caseHull(const Case& c);
@@ -94,4 +102,4 @@ double equivalentRollDamping(const BuiltModel& built, double omega, double ampli
 Vec6 calmWaterForce(const geometry::Mesh& hull, double rho, double g, double mass, const Vec3& cog,
                     const Vec6& pose);
 
-}  // namespace seaway::dynamics
+}  // namespace seaway::build

@@ -4,7 +4,7 @@
 #include <complex>
 #include <sstream>
 
-#include "../dynamics/model_sections.h"
+#include "model_sections.h"
 #include "seaway/error.h"
 #include "seaway/hydro/bem_cache.h"
 #include "seaway/hydro/irf.h"
@@ -12,7 +12,7 @@
 #include "seaway/hydro/radiation_forces.h"
 #include "seaway/waves/dispersion.h"
 
-namespace seaway::dynamics {
+namespace seaway::build {
 namespace {
 
 // The hull at its equilibrium heave, roll and pitch, in axes with z = 0 the mean free surface
@@ -138,4 +138,4 @@ void addRadiationModels(const Case& c, BuiltModel& built) {
   }
 }
 
-}  // namespace seaway::dynamics
+}  // namespace seaway::build

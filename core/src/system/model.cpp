@@ -1,8 +1,8 @@
-#include "seaway/dynamics/model.h"
+#include "seaway/system/model.h"
 
 #include <cmath>
 
-namespace seaway::dynamics {
+namespace seaway::system {
 
 Mat3 RigidBody::inertiaOrigin() const {
   // Parallel axes: I_o = I_g - m S(r_g)^2 (Fossen 2011, eq. 3.37).
@@ -73,4 +73,4 @@ Mat3 eulerRateMatrixDot(double phi, double theta, double phiDot, double thetaDot
   return phiDot * dPhi + thetaDot * dTheta;
 }
 
-}  // namespace seaway::dynamics
+}  // namespace seaway::system
