@@ -113,8 +113,13 @@ Vec6 calmWaterForce(const geometry::Mesh& hull, double rho, double g, double mas
   return tau;
 }
 
-BuiltModel buildModel(const Case& c) {
-  BuiltModel out;
+namespace {
+
+// The steps of buildModel, in their order. Each reads what the steps before it filled in.
+
+// The model's settings from the case, the hull, and the rigid body: mass (the displacement by
+// default), centre of gravity (the LCB and kg by default) and gyradii.
+void startModel(const Case& c, BuiltModel& out) {
   out.model = std::make_unique<Model>();
   Model& m = *out.model;
   m.name = c.name;
@@ -126,50 +131,54 @@ BuiltModel buildModel(const Case& c) {
   m.divergenceAngle = c.simulation.divergenceAngle;
   m.waveRamp = c.simulation.waveRamp;
   m.hull = loadCaseHull(c);
-  const geometry::BoundingBox box = m.hull.bounds();
-  const double zBase = box.min.z();
-  const double rhoG = m.rho * m.g;
-  // Mass properties: mass defaults to the displacement, LCG to the LCB (no trim).
   const CaseMass mass = caseMass(c, m.hull);
-  const double draft = mass.draft;
-  const Vec3 cob = mass.centreOfBuoyancy;
-  // The equilibrium's search starts from the case's draft, upright.
-  const Vec3 start(-zBase - draft, 0.0, 0.0);
-  hydro::NonlinearPressureForce pressure(m.hull, m.rho, m.g);
-  RigidBody& body = m.body;
+  out.centreOfBuoyancy = mass.centreOfBuoyancy;
+  system::RigidBody& body = m.body;
   body.mass = mass.mass;
   body.cog = mass.cog;
   const Vec3 k = c.ship.gyradius;
   body.inertiaCog = body.mass * Vec3(k.x() * k.x(), k.y() * k.y(), k.z() * k.z()).asDiagonal();
+}
 
-  // Calm-water equilibrium of heave, roll and pitch: Newton with a finite-difference
-  // Jacobian of pressure + gravity.
-  const double size = box.extent().norm();
+// Heave, roll and pitch of pressure plus gravity in calm water at (z, phi, theta), and its
+// finite-difference Jacobian.
+Vec3 calmResidual(const Model& m, const Vec3& x) {
+  return heaveRollPitch(calmWaterForce(m.hull, m.rho, m.g, m.body.mass, m.body.cog, poseOf(x, 0.0)));
+}
+
+Mat3 calmJacobian(const Model& m, const Vec3& x) {
   const Vec3 steps(1e-3, 1e-4, 1e-4);
-  auto residual = [&](const Vec3& x) {
-    return heaveRollPitch(calmWaterForce(m.hull, m.rho, m.g, body.mass, body.cog, poseOf(x, 0.0)));
-  };
-  auto jacobian = [&](const Vec3& x) {
-    Mat3 J;
-    for (int j = 0; j < 3; ++j) {
-      Vec3 a = x, b = x;
-      a[j] += steps[j];
-      b[j] -= steps[j];
-      J.col(j) = (residual(a) - residual(b)) / (2.0 * steps[j]);
-    }
-    return J;
-  };
-  Vec3 x = start;
-  const double weight = body.mass * m.g;
+  Mat3 J;
+  for (int j = 0; j < 3; ++j) {
+    Vec3 a = x, b = x;
+    a[j] += steps[j];
+    b[j] -= steps[j];
+    J.col(j) = (calmResidual(m, a) - calmResidual(m, b)) / (2.0 * steps[j]);
+  }
+  return J;
+}
+
+// The calm-water equilibrium of heave, roll and pitch (Newton from the case's draft,
+// upright), the keel's clearance of the sea bottom, and the linearised restoring there
+// (C = -d(tau)/d(eta)) with the displaced volume and the metacentric heights. Returns
+// (z, phi, theta).
+Vec3 findEquilibrium(const Case& c, BuiltModel& out) {
+  const Model& m = *out.model;
+  const geometry::BoundingBox box = m.hull.bounds();
+  const double zBase = box.min.z();
+  const double draft = c.ship.draft.value_or(-zBase);
+  const double size = box.extent().norm();
+  Vec3 x(-zBase - draft, 0.0, 0.0);
+  const double weight = m.body.mass * m.g;
   bool converged = false;
   for (int it = 0; it < 60; ++it) {
-    const Vec3 r = residual(x);
+    const Vec3 r = calmResidual(m, x);
     if (std::abs(r[0]) < 1e-9 * weight && std::abs(r[1]) < 1e-9 * weight * size &&
         std::abs(r[2]) < 1e-9 * weight * size) {
       converged = true;
       break;
     }
-    const Mat3 J = jacobian(x);
+    const Mat3 J = calmJacobian(m, x);
     Vec3 dx = -J.fullPivLu().solve(r);
     // Limit the step: 10 % of the hull size in heave, 0.1 rad in the angles.
     const double scale = std::max(
@@ -199,16 +208,15 @@ BuiltModel buildModel(const Case& c) {
                        c.path, 0, "waves.depth");
     }
   }
-
-  // Linearised restoring at the equilibrium: C = -d(tau)/d(eta) for heave, roll, pitch.
-  const Mat3 J = jacobian(x);
+  const Mat3 J = calmJacobian(m, x);
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j)
       out.restoring(2 + i, 2 + j) = -J(i, j);
   }
+  const double rhoG = m.rho * m.g;
+  hydro::NonlinearPressureForce pressure(m.hull, m.rho, m.g);
   const Vec6 eqForce = pressure.force(0.0, Vec3(0, 0, x[0]), rotationEB(x[1], x[2], 0.0), nullptr);
   out.displacedVolume = eqForce[kHeave] / rhoG;  // upright-axis approximation
-  out.centreOfBuoyancy = cob;
   out.gmt = out.restoring(kRoll, kRoll) / (rhoG * out.displacedVolume);
   out.gml = out.restoring(kPitch, kPitch) / (rhoG * out.displacedVolume);
   if (out.restoring(kRoll, kRoll) <= 0.0) {
@@ -216,14 +224,15 @@ BuiltModel buildModel(const Case& c) {
                          " m); lower the centre of gravity",
                      c.path, 0, "ship.kg");
   }
+  return x;
+}
 
-  // Frequency-dependent coefficients (panel method or WAMIT files) when asked for.
-  loadRadiationCoefficients(c, out);
-
-  // Natural periods from the generalized eigenproblem of (M_RB + A, C), heave-roll-pitch. With
-  // frequency-dependent coefficients, A_inf off the diagonal and A_ii at each mode's own
-  // natural frequency (fixed point of omega = sqrt(C_ii / (M_ii + A_ii(omega)))).
-  Mat6 Mtot = body.massMatrix() + c.hydro.addedMass;
+// Natural periods from the generalized eigenproblem of (M_RB + A, C), heave-roll-pitch. With
+// frequency-dependent coefficients, A_inf off the diagonal and A_ii at each mode's own
+// natural frequency (fixed point of omega = sqrt(C_ii / (M_ii + A_ii(omega)))). Returns that
+// mass matrix M_RB + A.
+Mat6 findNaturalPeriods(const Case& c, BuiltModel& out) {
+  Mat6 Mtot = out.model->body.massMatrix() + c.hydro.addedMass;
   if (out.coefficients) {
     const hydro::CoefficientDatabase& db = *out.coefficients;
     const Mat6 Mrb = Mtot;
@@ -248,38 +257,43 @@ BuiltModel buildModel(const Case& c) {
     const double w2 = eig.eigenvalues()[mode];
     out.naturalPeriods[dof] = w2 > 0.0 ? 2.0 * kPi / std::sqrt(w2) : 0.0;
   }
-  // The time step against the fastest free mode: an explicit integrator diverges once omega dt
-  // passes its stability limit (classic RK4 near 2.8 for an undamped oscillator; the
-  // Adams-Bashforth-Moulton predictor-corrector far earlier), which a run would report as a
-  // capsize or as a heave of tens of metres. Refused beyond omega dt = 2 (RK4) or 0.5.
-  {
-    const double limit = c.simulation.integrator == IntegratorKind::kRk4 ? 2.0 : 0.5;
-    const char* names[3] = {"heave", "roll", "pitch"};
-    for (int d = 0; d < 3; ++d) {
-      const double t = out.naturalPeriods[d];
-      if (!(t > 0.0) || !c.simulation.freeDofs[static_cast<std::size_t>(kHeave + d)])
-        continue;
-      const double wdt = 2.0 * kPi / t * c.simulation.dt;
-      if (wdt > limit) {
-        std::ostringstream msg;
-        msg << "the time step " << c.simulation.dt << " s is too long for the " << names[d]
-            << " period of " << t << " s (omega dt = " << wdt << ", the integrator is stable to "
-            << limit << "): use at most " << limit * t / (2.0 * kPi) << " s, better " << t / 20.0
-            << " s";
-        throw InputError(msg.str(), c.path, 0, "simulation.dt");
-      }
+  return Mtot;
+}
+
+// The time step against the fastest free mode: an explicit integrator diverges once omega dt
+// passes its stability limit (classic RK4 near 2.8 for an undamped oscillator; the
+// Adams-Bashforth-Moulton predictor-corrector far earlier), which a run would report as a
+// capsize or as a heave of tens of metres. Refused beyond omega dt = 2 (RK4) or 0.5.
+void checkTimeStep(const Case& c, const BuiltModel& out) {
+  const double limit = c.simulation.integrator == IntegratorKind::kRk4 ? 2.0 : 0.5;
+  const char* names[3] = {"heave", "roll", "pitch"};
+  for (int d = 0; d < 3; ++d) {
+    const double t = out.naturalPeriods[d];
+    if (!(t > 0.0) || !c.simulation.freeDofs[static_cast<std::size_t>(kHeave + d)])
+      continue;
+    const double wdt = 2.0 * kPi / t * c.simulation.dt;
+    if (wdt > limit) {
+      std::ostringstream msg;
+      msg << "the time step " << c.simulation.dt << " s is too long for the " << names[d]
+          << " period of " << t << " s (omega dt = " << wdt << ", the integrator is stable to "
+          << limit << "): use at most " << limit * t / (2.0 * kPi) << " s, better " << t / 20.0
+          << " s";
+      throw InputError(msg.str(), c.path, 0, "simulation.dt");
     }
   }
+}
 
-  // Waves.
+// The waves, the hydrostatic and Froude-Krylov forces at the case's level (on the
+// instantaneous wetted hull, or linear about the equilibrium x), and the constant added mass
+// and damping.
+void addWaveAndPressureModels(const Case& c, BuiltModel& out, const Vec3& x) {
+  Model& m = *out.model;
   if (c.waves.type != waves::WaveType::kCalm) {
     m.waves = waves::makeWaveField(c.waves);
   }
-
-  // Hydrostatic and Froude-Krylov forces at the chosen level.
   if (c.hydro.level == HydroLevel::kBodyNonlinearFk) {
     m.add(std::make_unique<hydro::NonlinearPressureForce>(m.hull, m.rho, m.g));
-    m.add(std::make_unique<hydro::GravityForce>(body.mass, body.cog, m.g));
+    m.add(std::make_unique<hydro::GravityForce>(m.body.mass, m.body.cog, m.g));
   } else {
     m.add(std::make_unique<hydro::LinearRestoringForce>(out.restoring, out.equilibrium,
                                                         Vec6::Zero()));
@@ -290,19 +304,17 @@ BuiltModel buildModel(const Case& c) {
                                                              m.rho, m.g, m.speed, m.course));
     }
   }
-  // Radiation: constant added mass and damping.
   if (!c.hydro.addedMass.isZero() || !c.hydro.damping.isZero()) {
     m.add(std::make_unique<hydro::ConstantRadiationForce>(c.hydro.addedMass, c.hydro.damping));
   }
-  // Radiation memory (impulse responses) and linear scattering.
-  addRadiationModels(c, out);
-  // Appendages, propulsion, controllers and internal devices.
-  addAppendageModels(c, out);
-  // Internal devices: each entry builds its own models (case/components.h).
-  for (const auto& device : c.devices.entries)
-    device->build(c, *out.model);
-  addGreenWaterModel(c, out);
-  // Viscous roll damping.
+}
+
+// Viscous roll damping: the case's linear (or fraction of critical, with the mass matrix
+// Mtot), quadratic and cubic terms, plus Ikeda's estimate from the form at the equilibrium x,
+// split by component into B1 and B2 at the case's amplitude and frequency
+// (forces::componentSplit).
+void addRollDamping(const Case& c, BuiltModel& out, const Vec3& x, const Mat6& Mtot) {
+  Model& m = *out.model;
   const RollDampingSpec& rd = c.rollDamping;
   double b1 = rd.linear;
   if (rd.linearCriticalFraction) {
@@ -313,8 +325,8 @@ BuiltModel buildModel(const Case& c) {
   out.caseRollB1 = b1;
   out.caseRollB2 = b2;
   if (rd.ikeda) {
-    // Ikeda's estimate from the form at the equilibrium, split by component into B1 and B2 at
-    // the case's amplitude and frequency (forces::componentSplit).
+    const double zBase = m.hull.bounds().min.z();
+    const double draft = c.ship.draft.value_or(-zBase);
     geometry::HydrostaticsOptions hopt;
     hopt.rho = m.rho;
     hopt.g = m.g;
@@ -326,7 +338,7 @@ BuiltModel buildModel(const Case& c) {
     in.draft = h.wettedDepth;
     in.cb = h.cb;
     in.cm = h.cm;
-    in.og = in.draft - (body.cog.z() - zBase);
+    in.og = in.draft - (m.body.cog.z() - zBase);
     in.omega = rd.ikedaFrequency > 0.0 ? rd.ikedaFrequency
                                        : 2.0 * kPi / std::max(out.naturalPeriods[1], 1e-6);
     in.speed = m.speed;
@@ -371,9 +383,31 @@ BuiltModel buildModel(const Case& c) {
   if (b1 != 0.0 || b2 != 0.0 || rd.cubic != 0.0) {
     m.add(std::make_unique<forces::RollDampingForce>(b1, b2, rd.cubic));
   }
+}
+
+}  // namespace
+
+BuiltModel buildModel(const Case& c) {
+  BuiltModel out;
+  startModel(c, out);
+  const Vec3 x = findEquilibrium(c, out);
+  // Frequency-dependent coefficients (panel method or WAMIT files) when asked for.
+  loadRadiationCoefficients(c, out);
+  const Mat6 Mtot = findNaturalPeriods(c, out);
+  checkTimeStep(c, out);
+  addWaveAndPressureModels(c, out, x);
+  // Radiation memory (impulse responses) and linear scattering.
+  addRadiationModels(c, out);
+  // Appendages, propulsion and their controllers.
+  addAppendageModels(c, out);
+  // Internal devices: each entry builds its own models (case/components.h).
+  for (const auto& device : c.devices.entries)
+    device->build(c, *out.model);
+  addGreenWaterModel(c, out);
+  addRollDamping(c, out, x, Mtot);
   // The signal bus: sensors and commands declared by their models, then the control laws bound
   // to them (an unknown signal or command is an InputError naming the law's case entry).
-  connectSignals(m);
+  connectSignals(*out.model);
   return out;
 }
 
