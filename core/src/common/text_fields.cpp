@@ -1,16 +1,21 @@
 #include "text_fields.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 
 namespace seaway::text {
 
+std::string_view trimView(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front())))
+    s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back())))
+    s.remove_suffix(1);
+  return s;
+}
+
 std::string trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string::npos)
-    return {};
-  const auto last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
+  return std::string(trimView(s));
 }
 
 std::vector<std::string> splitFields(const std::string& line) {

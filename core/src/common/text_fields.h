@@ -2,13 +2,18 @@
 // Field-level helpers of the project's CSV readers (private to core).
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace seaway::text {
 
-// Removes leading and trailing blanks (and a trailing carriage return).
+// Removes leading and trailing white space (blanks, tabs, a carriage return). The one trim of
+// core's readers: units, offsets tables, measured seas, time series and the tables of the
+// analyses.
+std::string_view trimView(std::string_view s);
 std::string trim(const std::string& s);
-// Splits a CSV line at commas, trimming each field and dropping surrounding quotes.
+// Splits a CSV line at commas, trimming each field; a double-quoted part keeps its commas and
+// loses its quotes. The one field splitter of core's CSV readers.
 std::vector<std::string> splitFields(const std::string& line);
 // Parses a whole field as a finite number ('.' decimals whatever the locale).
 bool parseNumber(const std::string& field, double& value);

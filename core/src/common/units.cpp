@@ -7,6 +7,7 @@
 #include <string>
 
 #include "seaway/error.h"
+#include "text_fields.h"
 #include "seaway/frames.h"
 
 namespace seaway {
@@ -68,14 +69,6 @@ constexpr std::array kUnits{
     UnitDef{"MN m", Quantity::kMoment, 1e6},
     UnitDef{"m/s2", Quantity::kAcceleration, 1.0},
 };
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front())))
-    s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back())))
-    s.remove_suffix(1);
-  return s;
-}
 
 }  // namespace
 
@@ -147,7 +140,7 @@ std::string QuantityProblem::message() const {
 QuantityProblem diagnoseQuantity(std::string_view text, Quantity q, double* si) {
   QuantityProblem p;
   p.expected = q;
-  const std::string_view s = trim(text);
+  const std::string_view s = text::trimView(text);
   p.text = std::string(s);
   using Kind = QuantityProblem::Kind;
   if (s.empty()) {
@@ -164,7 +157,7 @@ QuantityProblem diagnoseQuantity(std::string_view text, Quantity q, double* si) 
     p.kind = Kind::kNotFinite;
     return p;
   }
-  const std::string_view unit = trim(number->second);
+  const std::string_view unit = text::trimView(number->second);
   p.unit = std::string(unit);
   if (unit.empty()) {
     if (si)

@@ -88,19 +88,25 @@ ShipKinematics Simulator::kinematics(double t, const Eigen::VectorXd& x) const {
   return k;
 }
 
-void Simulator::assemble(double t, const Eigen::VectorXd& x, Eigen::VectorXd* zDot) {
-  const ShipKinematics kin = kinematics(t, x);
-  // Rigid-body inertia and Coriolis-centripetal terms about the body origin
-  // (Fossen 2011, eqs. 3.44-3.47): f = -C_RB(nu) nu.
-  m_M.setZero();
-  m_M.topLeftCorner<6, 6>() = m_massRigid;
-  m_f.setZero();
+Vec6 Simulator::rigidBodyCoriolis(const ShipKinematics& kin) const {
+  // Fossen 2011, eqs. 3.44-3.47, about the body origin with the centre of gravity at r_g.
   const Vec3 v = kin.nu.head<3>();
   const Vec3 w = kin.nu.tail<3>();
   const Vec3& rg = m_model.body.cog;
   const double m = m_model.body.mass;
-  m_f.head<3>() = -m * (w.cross(v) + w.cross(w.cross(rg)));
-  m_f.segment<3>(3) = -(w.cross(m_inertiaOrigin * w) + m * rg.cross(w.cross(v)));
+  Vec6 f;
+  f.head<3>() = -m * (w.cross(v) + w.cross(w.cross(rg)));
+  f.tail<3>() = -(w.cross(m_inertiaOrigin * w) + m * rg.cross(w.cross(v)));
+  return f;
+}
+
+void Simulator::assemble(double t, const Eigen::VectorXd& x, Eigen::VectorXd* zDot) {
+  const ShipKinematics kin = kinematics(t, x);
+  // Rigid-body inertia and Coriolis-centripetal terms about the body origin.
+  m_M.setZero();
+  m_M.topLeftCorner<6, 6>() = m_massRigid;
+  m_f.setZero();
+  m_f.head<6>() = rigidBodyCoriolis(kin);
   // Every force model adds its forces, inertia and own-state derivatives.
   if (zDot)
     zDot->setZero();
@@ -285,14 +291,8 @@ void Simulator::finish(const State& s) {
 Vec6 Simulator::modelForces(const State& s) {
   assemble(s.t, s.x, nullptr);
   // Remove the rigid-body Coriolis terms that assemble() put in first.
-  const ShipKinematics kin = kinematics(s.t, s.x);
-  const Vec3 v = kin.nu.head<3>();
-  const Vec3 w = kin.nu.tail<3>();
-  const Vec3& rg = m_model.body.cog;
-  const double m = m_model.body.mass;
   Vec6 f = m_f.head<6>();
-  f.head<3>() += m * (w.cross(v) + w.cross(w.cross(rg)));
-  f.tail<3>() += w.cross(m_inertiaOrigin * w) + m * rg.cross(w.cross(v));
+  f -= rigidBodyCoriolis(kinematics(s.t, s.x));
   return f;
 }
 

@@ -10,35 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "../common/text_fields.h"
 #include "mesh_build.h"
 #include "seaway/error.h"
 
 namespace seaway::geometry {
 namespace {
-
-// Strips spaces, tabs and carriage returns at both ends.
-std::string_view trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos)
-    return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
-// The comma-separated fields of a line, trimmed.
-std::vector<std::string_view> splitFields(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    out.push_back(trim(line.substr(
-        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos)
-      break;
-    start = comma + 1;
-  }
-  return out;
-}
 
 // A finite number, or InputError naming the file, line and column.
 double parseNumber(std::string_view s, const std::string& file, int line, const std::string& key) {
@@ -256,14 +233,14 @@ SectionOffsets parseSectionOffsets(std::string_view text, const std::string& fil
         text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
     pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
     ++lineNo;
-    const std::string_view line = trim(raw);
+    const std::string_view line = text::trimView(raw);
     if (line.empty())
       continue;
     if (line[0] == '#') {
-      out.header.emplace_back(trim(line.substr(1)));
+      out.header.emplace_back(text::trimView(line.substr(1)));
       continue;
     }
-    const std::vector<std::string_view> fields = splitFields(line);
+    const std::vector<std::string> fields = text::splitFields(std::string(line));
     // The first other line names the columns.
     if (column.empty()) {
       headerLine = lineNo;
@@ -280,7 +257,9 @@ SectionOffsets parseSectionOffsets(std::string_view text, const std::string& fil
         if (static_cast<std::size_t>(it->second) >= fields.size()) {
           throw InputError("row has no value in this column", file, lineNo, name);
         }
-        return std::make_pair(std::string(name), fields[static_cast<std::size_t>(it->second)]);
+        // A view of the row's own field (which outlives the lambda's use of it).
+        return std::pair<std::string, std::string_view>(
+            name, fields[static_cast<std::size_t>(it->second)]);
       }
       if (required) {
         throw InputError("missing column (the header line names the columns)", file, headerLine,

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "../common/text_fields.h"
 #include "seaway/error.h"
 #include "seaway/units.h"
 #include "seaway/waves/dispersion.h"
@@ -16,31 +17,6 @@
 namespace seaway::waves {
 
 namespace {
-
-std::string trim(const std::string& s) {
-  std::size_t a = 0;
-  std::size_t b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a])) != 0) {
-    ++a;
-  }
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1])) != 0) {
-    --b;
-  }
-  return s.substr(a, b - a);
-}
-
-std::vector<std::string> splitFields(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma - start)));
-    if (comma == std::string::npos) {
-      return out;
-    }
-    start = comma + 1;
-  }
-}
 
 // Parses a whole field as a finite number.
 bool parseNumber(const std::string& field, double& value) {
@@ -97,11 +73,11 @@ ElevationRecord readElevationCsv(const std::string& path) {
   // One line at a time: comments and blank lines skipped, an optional header, then data.
   while (std::getline(in, line)) {
     ++lineNo;
-    const std::string t = trim(line);
+    const std::string t = text::trim(line);
     if (t.empty() || t[0] == '#') {
       continue;
     }
-    const std::vector<std::string> fields = splitFields(t);
+    const std::vector<std::string> fields = text::splitFields(t);
     if (!seenFirst) {
       seenFirst = true;
       double dummy = 0.0;

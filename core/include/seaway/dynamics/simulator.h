@@ -85,6 +85,9 @@ class Simulator {
 
  private:
   void assemble(double t, const Eigen::VectorXd& x, Eigen::VectorXd* zDot);
+  // The rigid body's Coriolis-centripetal force -C_RB(nu) nu about the body origin (the one
+  // place it is written).
+  Vec6 rigidBodyCoriolis(const ShipKinematics& kin) const;
   StepStatus checkState(const Eigen::VectorXd& x) const;
   void rk4(double t, Eigen::VectorXd& x, double dt);
   // One step of the integrator on s.x (not s.t).
