@@ -45,6 +45,8 @@ const QHash<QString, Quantity>& keyQuantities() {
       {"every", Quantity::kTime},
       {"tp", Quantity::kTime},
       {"period", Quantity::kTime},
+      {"lag", Quantity::kTime},
+      {"noise_period", Quantity::kTime},
       {"time_constant", Quantity::kTime},
       {"wave_ramp", Quantity::kTime},
       {"frequency", Quantity::kAngularRate},

@@ -15,7 +15,8 @@ void addAppendageModels(const Case& c, BuiltModel& built) {
   // The control laws (before the actuators they command: a sampled law's new command is on
   // the bus when the vortex-lattice fins advance after a step), then the lifting surfaces and
   // their servos.
-  if (!c.control.controllers.empty())
+  // (With sensors but no law, the control system still publishes the ship's signals.)
+  if (!c.control.controllers.empty() || !c.control.sensors.empty())
     m.add(
         std::make_unique<ControlSystem>(c.control.controllers, m.course, c.simulation.dt, c.path));
   if (!a.surfaces.empty())

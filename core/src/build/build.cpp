@@ -10,6 +10,7 @@
 
 #include "model_sections.h"
 #include "seaway/dynamics/control_system.h"
+#include "seaway/control/sensor.h"
 #include "seaway/error.h"
 #include "seaway/forces/ikeda.h"
 #include "seaway/forces/roll_damping.h"
@@ -404,6 +405,9 @@ BuiltModel buildModel(const Case& c) {
   for (const auto& device : c.devices.entries)
     device->build(c, *out.model);
   addGreenWaterModel(c, out);
+  // Sensors last: each reads a signal that a model built before it publishes.
+  for (const SensorSpec& sensor : c.control.sensors)
+    out.model->add(std::make_unique<control::Sensor>(sensor, c.simulation.dt, c.path));
   addRollDamping(c, out, x, Mtot);
   // The signal bus: sensors and commands declared by their models, then the control laws bound
   // to them (an unknown signal or command is an InputError naming the law's case entry).

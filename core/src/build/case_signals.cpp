@@ -12,6 +12,8 @@ std::vector<std::string> caseSignals(const Case& c) {
   for (const auto& device : c.devices.entries)
     for (std::string& n : device->sensors())
       s.push_back(std::move(n));
+  for (const SensorSpec& sensor : c.control.sensors)
+    s.push_back(sensor.name);
   return s;
 }
 

@@ -308,7 +308,8 @@ Case parseCase(const std::string& yamlText, const std::string& path,
   auto file = std::make_shared<const std::string>(path);
   const YamlReader r(root, "", file);
   r.allowKeys({"name", "ship", "waves", "hydrodynamics", "damping", "simulation", "output",
-               "appendages", "propulsion", "control", "devices", "green_water", "loads"});
+               "appendages", "propulsion", "control", "sensors", "devices", "green_water",
+               "loads"});
   Case c;
   c.path = path;
   c.folder = std::filesystem::path(path).parent_path().string();
@@ -329,6 +330,7 @@ Case parseCase(const std::string& yamlText, const std::string& path,
     c.waves = casefile::parseWaves(r["waves"], c);
   casefile::parseAppendages(r, c);
   casefile::parseControl(r, c);
+  casefile::parseSensors(r, c);
   casefile::parseDevices(r, c);
   casefile::parseGreenWater(r, c);
   casefile::parseLoads(r, c);

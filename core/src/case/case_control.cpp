@@ -303,4 +303,66 @@ void parseControl(const YamlReader& root, Case& c) {
   c.control.controllers.insert(c.control.controllers.begin(), laws.begin(), laws.end());
 }
 
+namespace {
+
+// The quantity of a signal's values, for the units of a sensor's noise and bias: the ship's
+// motions by name, a device's by its suffix, else a bare SI number.
+Quantity signalQuantity(const std::string& signal) {
+  const auto ends = [&](const char* suffix) {
+    const std::string s(suffix);
+    return signal.size() >= s.size() && signal.compare(signal.size() - s.size(), s.size(), s) == 0;
+  };
+  if (signal == "roll" || signal == "pitch" || signal == "yaw" || ends(".angle") ||
+      ends(".precession"))
+    return Quantity::kAngle;
+  if (ends("_rate"))
+    return Quantity::kAngularRate;
+  if (ends("_speed") || ends(".velocity"))
+    return Quantity::kSpeed;
+  if (signal == "heave" || ends(".position"))
+    return Quantity::kLength;
+  if (signal == "time")
+    return Quantity::kTime;
+  return Quantity::kDimensionless;
+}
+
+}  // namespace
+
+void parseSensors(const YamlReader& root, Case& c) {
+  if (!root.has("sensors"))
+    return;
+  const YamlReader list = root["sensors"];
+  if (!list.isSequence())
+    throw list.error("expected a list of sensors");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YamlReader r = list.at(i);
+    r.requireMap();
+    r.allowKeys({"name", "signal", "lag", "noise", "noise_period", "bias", "period", "seed"});
+    SensorSpec s;
+    s.name = r["name"].text();
+    if (s.name.empty())
+      throw r["name"].error("a sensor needs a name (the channel its reading is published as)");
+    s.key = r.path();
+    s.line = r.line();
+    s.signal = r["signal"].text();
+    const Quantity q = signalQuantity(s.signal);
+    if (r.has("lag"))
+      s.lag = r["lag"].nonNegative(Quantity::kTime);
+    if (r.has("noise"))
+      s.noise = r["noise"].nonNegative(q);
+    if (r.has("noise_period"))
+      s.noisePeriod = r["noise_period"].positive(Quantity::kTime);
+    if (r.has("bias"))
+      s.bias = r["bias"].quantity(q);
+    if (r.has("period"))
+      s.period = r["period"].positive(Quantity::kTime);
+    if (r.has("seed"))
+      s.seed = static_cast<std::uint64_t>(r["seed"].integer(0, 2147483647));
+    for (const SensorSpec& other : c.control.sensors)
+      if (other.name == s.name)
+        throw r["name"].error("sensor names must be unique ('" + s.name + "' twice)");
+    c.control.sensors.push_back(s);
+  }
+}
+
 }  // namespace seaway::casefile

@@ -9,6 +9,8 @@ namespace seaway::casefile {
 
 // `appendages`, `propulsion` and `control` (core/src/case/case_appendages.cpp).
 void parseAppendages(const YamlReader& root, Case& c);
+// `sensors` (core/src/case/case_control.cpp).
+void parseSensors(const YamlReader& root, Case& c);
 // `devices` (core/src/case/case_devices.cpp): each entry parsed by its registered type.
 void parseDevices(const YamlReader& root, Case& c);
 // For the devices' parsers: the gains {angle_gain, rate_gain} of a roll feedback (bare SI

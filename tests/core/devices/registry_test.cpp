@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "boat45_case.h"
 #include "seaway/case/case.h"
 #include "seaway/case/components.h"
 #include "seaway/build/run.h"
@@ -20,18 +21,9 @@ namespace {
 
 // A 45 ft Wigley hull, body-nonlinear Froude-Krylov, beam seas; the entry appended.
 std::string boatWith(const std::string& entry) {
-  return R"(name: registry
-ship:
-  hull: {generate: "wigley:45 ft,4.2 m,1.1 m,0.2,0,1,2.4 m", panels: 300}
-  kg: 1.25 m
-  gyradius: [1.7 m, 3.4 m, 3.4 m]
-waves: {type: regular, height: 0.3 m, period: 4 s, heading: 90 deg}
-hydrodynamics:
-  level: body-nonlinear-fk
-  added_mass: {diagonal: [1.8e3, 2.9e4, 3.6e4, 2.1e4, 4.2e5, 3.4e5]}
-  damping: {diagonal: [0, 5.0e3, 6.8e4, 0, 7.9e5, 1.0e5]}
-simulation: {duration: 2 s, dt: 0.02 s, dofs: [heave, roll, pitch], wave_ramp: 1 s}
-devices:
+  return "name: registry\n" + test::kBoat45BeamSeas +
+         "simulation: {duration: 2 s, dt: 0.02 s, dofs: [heave, roll, pitch], wave_ramp: 1 s}\n"
+         R"(devices:
   - )" + entry + "\n";
 }
 

@@ -104,6 +104,21 @@ TEST_F(Checkpoint, VortexLatticeWakesAndGreenWaterResume) {
       20.0, 45.0);
 }
 
+// A sensor's lag, held noise, sampling clock and generator continue where they were.
+TEST_F(Checkpoint, SensorsWithLagAndNoiseResume) {
+  const Case c = parseCase("name: checkpoint\n" + test::kLamp2ControlledShip + R"(
+sensors:
+  - {name: gyro, signal: roll_rate, lag: 0.3 s, noise: 0.2 deg/s, noise_period: 0.4 s,
+     period: 0.2 s, seed: 5}
+control:
+  - {type: feedback, name: rate, gains: {gyro: -2 s}, outputs: [fin.angle]}
+simulation: {duration: 36 s, dt: 0.1 s, integrator: rk4, dofs: [heave, roll, pitch]}
+output: {every: 0.2 s}
+)",
+                           path("case.yaml"));
+  expectResumeEqualsUninterrupted(c, 10.0, 25.0);
+}
+
 TEST_F(Checkpoint, ResumedMultistepRunEqualsTheUninterruptedOne) {
   expectResumeEqualsUninterrupted("abm4");
 }

@@ -95,8 +95,26 @@ struct ControllerSpec {
   double kp = 0.0, ki = 0.0, kd = 0.0;
 };
 
+// A sensor (the case's `sensors` list; control/sensor.h): it samples a published signal every
+// `period` (0: every time step) and publishes its reading as the channel `name`, the signal
+// through a first-order lag, plus a bias and white noise held for `noisePeriod`; laws read the
+// reading instead of the true value.
+struct SensorSpec {
+  std::string name;
+  std::string key;  // dotted key of the entry and its line, for messages
+  int line = 0;
+  std::string signal;        // what it measures
+  double lag = 0.0;          // s, time constant of the first-order lag (0: none)
+  double noise = 0.0;        // standard deviation, SI units of the signal
+  double noisePeriod = 0.0;  // s, each noise value held this long (0: the sample period)
+  double bias = 0.0;         // SI units of the signal
+  double period = 0.0;       // s, sampling (0: every time step)
+  std::uint64_t seed = 1;
+};
+
 struct ControlSpec {
   std::vector<ControllerSpec> controllers;
+  std::vector<SensorSpec> sensors;
 };
 
 }  // namespace seaway

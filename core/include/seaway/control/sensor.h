@@ -1,0 +1,61 @@
+#pragma once
+// A sensor between the ship and its controllers: it samples a published signal u (a motion, a
+// device's coordinate) at t0 + k h and publishes its reading y = x + b + n as a new channel,
+// held until the next sample, where
+//   x_k = x_{k-1} + (1 - exp(-h / T)) (u_k - x_{k-1})
+// is the first-order lag of time constant T discretised exactly for an input held over the
+// sample (x = u with T = 0; x_0 = u_0, a sensor settled at the start), b a bias and n zero-mean
+// Gaussian white noise of standard deviation sigma, drawn afresh every noise period (a
+// multiple of h) from its own seeded generator (mt19937_64 and the Box-Muller transform, the
+// same numbers on every platform). The reading changes at samples only, so a law that reads it
+// sees a sampled, delayed, noisy measurement, as from a real gyro or inclinometer.
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "seaway/control/control_spec.h"
+#include "seaway/system/force_model.h"
+
+namespace seaway::control {
+
+class Sensor : public system::ForceModel {
+ public:
+  // dt: the run's time step (the sample and noise periods are whole multiples of it).
+  // Throws InputError (casePath, the entry's line and key) for periods that are not.
+  Sensor(const SensorSpec& spec, double dt, const std::string& casePath);
+  std::string name() const override { return "sensor " + m_spec.name; }
+  void evaluate(const system::StageContext&, system::StageOutput&) override {}
+  // Declares the reading with the unit of the signal it measures (which must be declared
+  // before, by a model built earlier).
+  void declareSignals(system::SignalBus& bus) override;
+  void bindSignals(const system::SignalBus& bus) override;
+  void publish(const system::StageContext& ctx) const override;
+  void afterStep(const system::StageContext& ctx, double dt) override;
+  // The reading in degrees for an angle or a rate of one, else in its SI unit.
+  std::vector<std::string> outputNames() const override;
+  void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
+  void saveRunState(std::vector<double>& out) const override;
+  void loadRunState(system::RunStateReader& in) override;
+
+ private:
+  double drawNoise();
+  double uniform01();
+  SensorSpec m_spec;
+  std::string m_casePath;
+  double m_dt = 0.0;
+  long long m_sampleSteps = 1, m_noiseSteps = 1;  // periods in time steps
+  int m_source = -1, m_reading = -1;
+  std::string m_unit;
+  // The run state: the lag's state, the held noise and reading, the steps taken, whether the
+  // first sample was taken, and how many uniform numbers the generator has given.
+  mutable bool m_started = false;
+  mutable double m_lagged = 0.0, m_held = 0.0;
+  double m_noise = 0.0;
+  long long m_steps = 0;
+  std::uint64_t m_drawn = 0;
+  std::mt19937_64 m_rng;
+};
+
+}  // namespace seaway::control

@@ -1,0 +1,141 @@
+#include "seaway/control/sensor.h"
+
+#include <cmath>
+
+#include "seaway/error.h"
+
+namespace seaway::control {
+namespace {
+
+// A period as a whole number (>= 1) of steps of dt, or 0 where it is none.
+long long stepsOf(double period, double dt) {
+  const double ratio = period / dt;
+  const double whole = std::round(ratio);
+  if (!(whole >= 1.0) || std::abs(ratio - whole) > 1e-9 * whole)
+    return 0;
+  return static_cast<long long>(whole);
+}
+
+}  // namespace
+
+Sensor::Sensor(const SensorSpec& spec, double dt, const std::string& casePath)
+    : m_spec(spec), m_casePath(casePath), m_dt(dt), m_rng(spec.seed) {
+  const auto fail = [&](const std::string& what) {
+    throw InputError("sensor '" + m_spec.name + "': " + what, m_casePath, m_spec.line,
+                     m_spec.key);
+  };
+  const double sample = m_spec.period > 0.0 ? m_spec.period : dt;
+  m_sampleSteps = stepsOf(sample, dt);
+  if (m_sampleSteps == 0)
+    fail("its period must be a whole multiple of the time step " + std::to_string(dt) + " s");
+  const double noise = m_spec.noisePeriod > 0.0 ? m_spec.noisePeriod : sample;
+  m_noiseSteps = stepsOf(noise, dt);
+  if (m_noiseSteps == 0 || m_noiseSteps % m_sampleSteps != 0)
+    fail("its noise period must be a whole multiple of its sample period");
+  m_noise = drawNoise();
+}
+
+double Sensor::uniform01() {
+  ++m_drawn;
+  return static_cast<double>(m_rng() >> 11) * 0x1.0p-53;
+}
+
+double Sensor::drawNoise() {
+  if (!(m_spec.noise > 0.0))
+    return 0.0;
+  // Box-Muller: u1 in (0, 1], u2 in [0, 1).
+  const double u1 = 1.0 - uniform01();
+  const double u2 = uniform01();
+  return m_spec.noise * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+}
+
+void Sensor::declareSignals(system::SignalBus& bus) {
+  const int source = bus.find(m_spec.signal);
+  if (source < 0) {
+    throw InputError("sensor '" + m_spec.name + "': no signal '" + m_spec.signal +
+                         "' (known: " + system::channelList(bus, system::ChannelKind::kSensor) +
+                         ")",
+                     m_casePath, m_spec.line, m_spec.key + ".signal");
+  }
+  m_unit = bus.channel(source).unit;
+  m_reading = bus.declare(m_spec.name, m_unit, system::ChannelKind::kSensor);
+  if (m_reading < 0 || m_reading == source)
+    throw InputError("sensor '" + m_spec.name + "': its name is taken by another channel",
+                     m_casePath, m_spec.line, m_spec.key + ".name");
+}
+
+void Sensor::bindSignals(const system::SignalBus& bus) {
+  m_source = bus.find(m_spec.signal);
+}
+
+void Sensor::publish(const system::StageContext& ctx) const {
+  system::SignalBus* bus = ctx.ship.bus;
+  if (!bus || m_reading < 0)
+    return;
+  if (!m_started) {
+    // The first sample, at the start: settled on the signal.
+    m_lagged = bus->value(m_source);
+    m_held = m_lagged + m_spec.bias + m_noise;
+    m_started = true;
+  }
+  bus->set(m_reading, m_held);
+}
+
+void Sensor::afterStep(const system::StageContext& ctx, double /*dt*/) {
+  system::SignalBus* bus = ctx.ship.bus;
+  if (!bus || m_source < 0)
+    return;
+  ++m_steps;
+  if (m_steps % m_sampleSteps != 0)
+    return;
+  if (m_steps % m_noiseSteps == 0)
+    m_noise = drawNoise();
+  const double u = bus->value(m_source);
+  if (m_spec.lag > 0.0) {
+    const double h = static_cast<double>(m_sampleSteps) * m_dt;
+    m_lagged += -std::expm1(-h / m_spec.lag) * (u - m_lagged);
+  } else {
+    m_lagged = u;
+  }
+  m_held = m_lagged + m_spec.bias + m_noise;
+}
+
+std::vector<std::string> Sensor::outputNames() const {
+  if (m_unit == "rad")
+    return {m_spec.name + "_deg"};
+  if (m_unit == "rad/s")
+    return {m_spec.name + "_deg_s"};
+  std::string unit = m_unit;
+  for (char& c : unit)
+    if (c == '/' || c == ' ')
+      c = '_';
+  return {m_spec.name + (unit.empty() ? std::string() : "_" + unit)};
+}
+
+void Sensor::outputs(const system::StageContext& ctx, std::vector<double>& values) const {
+  const double y = ctx.ship.bus && m_reading >= 0 ? ctx.ship.bus->value(m_reading) : m_held;
+  values.push_back(m_unit == "rad" || m_unit == "rad/s" ? rad2deg(y) : y);
+}
+
+void Sensor::saveRunState(std::vector<double>& out) const {
+  out.push_back(m_started ? 1.0 : 0.0);
+  out.push_back(m_lagged);
+  out.push_back(m_held);
+  out.push_back(m_noise);
+  out.push_back(static_cast<double>(m_steps));
+  out.push_back(static_cast<double>(m_drawn));
+}
+
+void Sensor::loadRunState(system::RunStateReader& in) {
+  m_started = in.next() != 0.0;
+  m_lagged = in.next();
+  m_held = in.next();
+  m_noise = in.next();
+  m_steps = static_cast<long long>(in.next());
+  const auto drawn = static_cast<std::uint64_t>(in.next());
+  m_rng.seed(m_spec.seed);
+  m_rng.discard(drawn);
+  m_drawn = drawn;
+}
+
+}  // namespace seaway::control
