@@ -216,6 +216,12 @@ TEST_F(Hostile, HullAndOutputFolderErrorsNameTheFileAndKey) {
   r = runSeaway("run " + write("c.yaml", kCase) + " --quiet --out " + path("plain/sub"));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("'--out'"), std::string::npos) << r.output;
+  // A folder where a file is to be written: bad input, said before writing, nothing left.
+  std::filesystem::create_directories(path("docs.md"));
+  r = runSeaway("devices --markdown --out " + path("docs.md"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("is a folder"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(path("docs.md.partial")));
 }
 
 // A hull turned inside out is said to be one (it was "not immersed at draft 1 m").

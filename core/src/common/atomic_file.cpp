@@ -94,6 +94,11 @@ AtomicFile::AtomicFile(std::filesystem::path path) : AtomicFile(std::move(path),
 
 AtomicFile::AtomicFile(std::filesystem::path path, const std::string& temporarySuffix)
     : m_path(std::move(path)), m_tmp(m_path.string() + temporarySuffix) {
+  // A folder in the way is the user's mistake, said before anything is written (the rename
+  // would fail only after the whole file was written beside it).
+  std::error_code ec;
+  if (std::filesystem::is_directory(m_path, ec))
+    throw InputError("is a folder, not a file to write", m_path.string());
   const int fd = ::open(m_tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0)
     throw InputError("cannot write" + reason(errno), m_path.string());

@@ -11,7 +11,8 @@ namespace {
 long long stepsOf(double period, double dt) {
   const double ratio = period / dt;
   const double whole = std::round(ratio);
-  if (!(whole >= 1.0) || std::abs(ratio - whole) > 1e-9 * whole)
+  // At most 1e12 steps (a longer period never samples in a run, and would not fit the count).
+  if (!(whole >= 1.0 && whole <= 1e12) || std::abs(ratio - whole) > 1e-9 * whole)
     return 0;
   return static_cast<long long>(whole);
 }
@@ -27,7 +28,8 @@ Sensor::Sensor(const SensorSpec& spec, double dt, const std::string& casePath)
   const double sample = m_spec.period > 0.0 ? m_spec.period : dt;
   m_sampleSteps = stepsOf(sample, dt);
   if (m_sampleSteps == 0)
-    fail("its period must be a whole multiple of the time step " + std::to_string(dt) + " s");
+    fail("its period must be a whole multiple of the time step " + std::to_string(dt) +
+         " s (at most 1e12 of them)");
   const double noise = m_spec.noisePeriod > 0.0 ? m_spec.noisePeriod : sample;
   m_noiseSteps = stepsOf(noise, dt);
   if (m_noiseSteps == 0 || m_noiseSteps % m_sampleSteps != 0)

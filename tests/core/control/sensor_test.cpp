@@ -159,6 +159,8 @@ TEST(Sensor, BadEntriesNameFileLineAndKey) {
   EXPECT_NE(error("{name: g, signal: roll, noise: 2 m}").find("sensors.0.noise"),
             std::string::npos);
   EXPECT_NE(error("{name: roll, signal: roll}").find("taken"), std::string::npos);
+  EXPECT_NE(error("{name: g, signal: roll, period: 1e300 s}").find("at most 1e12"),
+            std::string::npos);
   EXPECT_NE(error("{name: g, signal: roll, colour: red}").find("sensors.0.colour"),
             std::string::npos);
 }
