@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "command.h"
-#include "seaway/case/case.h"
 #include "seaway/build/build.h"
+#include "seaway/case/case.h"
 #include "seaway/error.h"
 #include "seaway/hydro/rao.h"
 #include "seaway/json.h"

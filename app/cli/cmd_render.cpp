@@ -14,8 +14,8 @@
 
 #include "command.h"
 #include "seaway/atomic_file.h"
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway/error.h"
 #include "seaway/frames.h"
 #include "seaway/geometry/hull_spec.h"
@@ -23,9 +23,9 @@
 #include "seaway/render/renderer.h"
 #include "seaway/render/video_writer.h"
 #include "seaway/scene/builders.h"
+#include "seaway/units.h"
 #include "seaway/view/run_frames.h"
 #include "seaway/view/run_scene.h"
-#include "seaway/units.h"
 
 namespace seaway::cli {
 namespace {

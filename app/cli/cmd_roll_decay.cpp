@@ -8,8 +8,8 @@
 #include "command.h"
 #include "roll_decay_fit.h"
 #include "seaway/atomic_file.h"
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway/error.h"
 #include "seaway/units.h"
 

@@ -6,8 +6,8 @@
 
 #include "command.h"
 #include "seaway/atomic_file.h"
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway/error.h"
 #include "seaway/parallel.h"
 #include "seaway/units.h"

@@ -56,8 +56,8 @@
 #include "seaway/case/case.h"
 #include "seaway/render/renderer.h"
 #include "seaway/render/video_writer.h"
-#include "seaway/view/run_frames.h"
 #include "seaway/units.h"
+#include "seaway/view/run_frames.h"
 #include "sweep_panel.h"
 #include "unit_hints.h"
 

@@ -37,7 +37,7 @@ struct RunResult {
   std::vector<std::vector<double>> drawnStates;
   build::RunSummary summary;
   std::shared_ptr<build::Run> run;  // the simulator at the end, for playback scenes
-  QString error;                       // why it did not run (bad input), else empty
+  QString error;                    // why it did not run (bad input), else empty
   bool cancelled = false;
   bool baseline = false;  // run by "Run baseline": the case with every stabiliser off
 

@@ -15,8 +15,8 @@
 #include <chrono>
 #include <ctime>
 
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway/parallel.h"
 
 namespace {

@@ -11,9 +11,9 @@
 
 #include <string>
 
+#include "seaway/build/run.h"
 #include "seaway/case/case.h"
 #include "seaway/control/controller.h"
-#include "seaway/build/run.h"
 
 namespace {
 

@@ -6,8 +6,8 @@
 
 #include <chrono>
 
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 
 namespace {
 

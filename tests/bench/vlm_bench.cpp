@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway/forces/fin_lattice.h"
 #include "seaway/forces/vortex_lattice.h"
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway/geometry/hull_spec.h"
 #include "seaway/geometry/hydrostatics.h"
 #include "seaway_test.h"

@@ -21,8 +21,8 @@
 #include <map>
 #include <sstream>
 
-#include "seaway/case/case.h"
 #include "seaway/build/build.h"
+#include "seaway/case/case.h"
 #include "seaway/hydro/rao.h"
 #include "seaway_test.h"
 

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "model_sections.h"
-#include "seaway/dynamics/control_system.h"
 #include "seaway/control/sensor.h"
+#include "seaway/dynamics/control_system.h"
 #include "seaway/error.h"
 #include "seaway/forces/ikeda.h"
 #include "seaway/forces/roll_damping.h"
@@ -144,7 +144,8 @@ void startModel(const Case& c, BuiltModel& out) {
 // Heave, roll and pitch of pressure plus gravity in calm water at (z, phi, theta), and its
 // finite-difference Jacobian.
 Vec3 calmResidual(const Model& m, const Vec3& x) {
-  return heaveRollPitch(calmWaterForce(m.hull, m.rho, m.g, m.body.mass, m.body.cog, poseOf(x, 0.0)));
+  return heaveRollPitch(
+      calmWaterForce(m.hull, m.rho, m.g, m.body.mass, m.body.cog, poseOf(x, 0.0)));
 }
 
 Mat3 calmJacobian(const Model& m, const Vec3& x) {

@@ -3,8 +3,8 @@
 // models of its case section to the built model (after the hull, waves and mass properties are
 // known: built.model, built.equilibrium, built.restoring are filled in).
 
-#include "seaway/case/case.h"
 #include "seaway/build/build.h"
+#include "seaway/case/case.h"
 #include "seaway/dynamics/control_system.h"
 
 namespace seaway::build {

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "seaway/error.h"
-#include "text_fields.h"
 #include "seaway/frames.h"
+#include "text_fields.h"
 
 namespace seaway {
 namespace {

@@ -22,8 +22,7 @@ long long stepsOf(double period, double dt) {
 Sensor::Sensor(const SensorSpec& spec, double dt, const std::string& casePath)
     : m_spec(spec), m_casePath(casePath), m_dt(dt), m_rng(spec.seed) {
   const auto fail = [&](const std::string& what) {
-    throw InputError("sensor '" + m_spec.name + "': " + what, m_casePath, m_spec.line,
-                     m_spec.key);
+    throw InputError("sensor '" + m_spec.name + "': " + what, m_casePath, m_spec.line, m_spec.key);
   };
   const double sample = m_spec.period > 0.0 ? m_spec.period : dt;
   m_sampleSteps = stepsOf(sample, dt);
@@ -54,9 +53,8 @@ double Sensor::drawNoise() {
 void Sensor::declareSignals(system::SignalBus& bus) {
   const int source = bus.find(m_spec.signal);
   if (source < 0) {
-    throw InputError("sensor '" + m_spec.name + "': no signal '" + m_spec.signal +
-                         "' (known: " + system::channelList(bus, system::ChannelKind::kSensor) +
-                         ")",
+    throw InputError("sensor '" + m_spec.name + "': no signal '" + m_spec.signal + "' (known: " +
+                         system::channelList(bus, system::ChannelKind::kSensor) + ")",
                      m_casePath, m_spec.line, m_spec.key + ".signal");
   }
   m_unit = bus.channel(source).unit;

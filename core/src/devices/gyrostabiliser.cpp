@@ -5,8 +5,8 @@
 #include <utility>
 
 #include "../case/case_sections.h"
-#include "seaway/system/model.h"
 #include "seaway/error.h"
+#include "seaway/system/model.h"
 
 namespace seaway::devices {
 

@@ -6,8 +6,8 @@
 #include <utility>
 
 #include "../case/case_sections.h"
-#include "seaway/system/model.h"
 #include "seaway/error.h"
+#include "seaway/system/model.h"
 
 namespace seaway::devices {
 
@@ -275,8 +275,10 @@ void MovingMassEntry::build(const Case& c, system::Model& m) const {
 void MovingMassEntry::draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const {
   // At its track position in the frame shown.
   const double x = column(name + "_position_m").value_or(0.0);
-  out.push_back(
-      {"moving masses", {0.10, 0.70, 0.30}, 10.0, params.origin + x * params.direction.normalized()});
+  out.push_back({"moving masses",
+                 {0.10, 0.70, 0.30},
+                 10.0,
+                 params.origin + x * params.direction.normalized()});
 }
 
 const DeviceType& movingMassType() {

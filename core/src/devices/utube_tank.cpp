@@ -6,8 +6,8 @@
 #include <utility>
 
 #include "../case/case_sections.h"
-#include "seaway/system/model.h"
 #include "seaway/error.h"
+#include "seaway/system/model.h"
 
 namespace seaway::devices {
 namespace {
@@ -338,10 +338,11 @@ PlacedEntry placeTank(const PlaceContext& c) {
   std::snprintf(period, sizeof period, "%.3g s", 20.0 * std::sqrt(b));
   PlacedEntry e;
   e.position = Vec3(c.picked.x(), 0.0, known ? c.keelZ + 0.2 * c.draft : c.picked.z());
-  e.yaml = "{type: u-tube-tank, name: tank" + std::to_string(c.index) +
-           ", position: " + placedPoint(e.position) + ", centre_distance: " + placedMetres(16.0 * b) +
-           ", reservoir_width: " + placedMetres(3.0 * b) + ", fill_height: " + placedMetres(2.0 * t) +
-           ", mass_fraction: 0.5 %, natural_period: " + period + ", damping_ratio: 0.25}";
+  e.yaml =
+      "{type: u-tube-tank, name: tank" + std::to_string(c.index) +
+      ", position: " + placedPoint(e.position) + ", centre_distance: " + placedMetres(16.0 * b) +
+      ", reservoir_width: " + placedMetres(3.0 * b) + ", fill_height: " + placedMetres(2.0 * t) +
+      ", mass_fraction: 0.5 %, natural_period: " + period + ", damping_ratio: 0.25}";
   return e;
 }
 
@@ -400,8 +401,7 @@ const DeviceType& uTubeTankType() {
     const auto N = Quantity::kDimensionless;
     t.keys = {
         {"name", std::nullopt, "prefix of the time-series columns and signals", "`tank<index>`"},
-        {"position", L, "duct centreline midway between the reservoirs, body frame",
-         "[0, 0, 0]"},
+        {"position", L, "duct centreline midway between the reservoirs, body frame", "[0, 0, 0]"},
         {"centre_distance", L, "W, between the reservoir centrelines", "required"},
         {"reservoir_width", L, "w_r, athwartships", "required"},
         {"fill_height", L, "h_r, fluid height above the duct centreline at rest", "required"},

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "seaway/system/model.h"
 #include "seaway/error.h"
+#include "seaway/system/model.h"
 
 namespace seaway::dynamics {
 

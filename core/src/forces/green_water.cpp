@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "seaway/system/model.h"
 #include "seaway/error.h"
+#include "seaway/system/model.h"
 #include "seaway/waves/wave_field.h"
 
 namespace seaway::forces {
@@ -452,7 +452,7 @@ void GreenWaterForce::draw(const system::DrawContext& ctx, scene::Scene& scene) 
 }
 
 std::vector<scene::SceneMesh> greenWaterMeshes(const GreenWaterForce& gw, const Mat3& R_EB,
-                                        const Vec3& p_E, double rho, double thinnest) {
+                                               const Vec3& p_E, double rho, double thinnest) {
   // Depth bands, from light to deep blue.
   struct Band {
     double upTo;

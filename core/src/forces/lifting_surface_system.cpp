@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "seaway/system/model.h"
 #include "seaway/error.h"
+#include "seaway/system/model.h"
 #include "seaway/waves/wave_field.h"
 
 namespace seaway::forces {
@@ -281,8 +281,7 @@ std::vector<std::string> AppendageSystem::outputNames() const {
   return names;
 }
 
-void AppendageSystem::outputs(const system::StageContext& ctx,
-                              std::vector<double>& values) const {
+void AppendageSystem::outputs(const system::StageContext& ctx, std::vector<double>& values) const {
   for (const Entry& e : m_entries) {
     values.push_back(rad2deg(deflection(e, ctx)));
     if (e.servo) {

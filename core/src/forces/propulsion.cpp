@@ -113,8 +113,7 @@ std::vector<std::string> PropulsionForce::outputNames() const {
   return {"resistance_kN", "thrust_kN"};
 }
 
-void PropulsionForce::outputs(const system::StageContext& ctx,
-                              std::vector<double>& values) const {
+void PropulsionForce::outputs(const system::StageContext& ctx, std::vector<double>& values) const {
   const double u = ctx.ship.nu[kSurge];
   values.push_back(m_resistance.at(u) / 1e3);
   values.push_back(thrust(u) / 1e3);

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "seaway/system/model.h"
 #include "seaway/geometry/clip.h"
 #include "seaway/parallel.h"
+#include "seaway/system/model.h"
 #include "seaway/waves/dispersion.h"
 #include "seaway/waves/wave_field.h"
 
@@ -276,8 +276,7 @@ Vec6 LinearFroudeKrylovForce::force(double t) const {
 }
 
 void LinearFroudeKrylovForce::evaluate(const StageContext& ctx, StageOutput& out) {
-  system::addPoseForce(ctx.ship, ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t),
-                         out.f);
+  system::addPoseForce(ctx.ship, ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t), out.f);
 }
 
 void GravityForce::evaluate(const StageContext& ctx, StageOutput& out) {

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "seaway/system/model.h"
 #include "seaway/error.h"
 #include "seaway/hydro/rao.h"
+#include "seaway/system/model.h"
 #include "seaway/waves/dispersion.h"
 #include "seaway/waves/wave_field.h"
 
@@ -156,10 +156,8 @@ Vec6 LinearScatteringForce::force(double t) const {
   return harmonicSum(m_components, t);
 }
 
-void LinearScatteringForce::evaluate(const system::StageContext& ctx,
-                                     system::StageOutput& out) {
-  system::addPoseForce(ctx.ship, ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t),
-                         out.f);
+void LinearScatteringForce::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
+  system::addPoseForce(ctx.ship, ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t), out.f);
 }
 
 }  // namespace seaway::hydro

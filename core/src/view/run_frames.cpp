@@ -5,13 +5,13 @@
 namespace seaway::view {
 
 using scene::CameraPreset;
+using scene::Colour;
 using scene::Label;
 using scene::LineSet;
+using scene::MarkerSet;
 using scene::MeshRole;
 using scene::ScalarLocation;
 using scene::ScalarRange;
-using scene::Colour;
-using scene::MarkerSet;
 using scene::Scene;
 using scene::SceneMesh;
 

@@ -15,18 +15,18 @@
 namespace seaway::view {
 
 using scene::CameraPreset;
+using scene::Colour;
 using scene::Label;
 using scene::LineSet;
+using scene::MarkerSet;
 using scene::MeshRole;
 using scene::Rect;
 using scene::ScalarLocation;
 using scene::ScalarRange;
-using scene::surroundingRect;
-using scene::waveSurfacePatch;
-using scene::Colour;
-using scene::MarkerSet;
 using scene::Scene;
 using scene::SceneMesh;
+using scene::surroundingRect;
+using scene::waveSurfacePatch;
 
 Colour rudderColour() {
   return {0.78, 0.12, 0.12};
@@ -49,7 +49,6 @@ double scaleBarLength(double shipLength) {
   }
   return decade;
 }
-
 
 Scene sceneOfRun(build::Run& run, const RunSceneOptions& options) {
   const system::Model& m = run.simulator().model();

@@ -9,9 +9,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "seaway/build/run.h"
 #include "seaway/case/case.h"
 #include "seaway/control/controller.h"
-#include "seaway/build/run.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
 

@@ -12,9 +12,9 @@
 #include <cmath>
 #include <fstream>
 
+#include "seaway/build/run.h"
 #include "seaway/case/case.h"
 #include "seaway/control/controller.h"
-#include "seaway/build/run.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
 

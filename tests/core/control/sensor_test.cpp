@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numeric>
 
-#include "seaway/build/run.h"
 #include "boat45_case.h"
+#include "seaway/build/run.h"
 #include "seaway/case/case.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
@@ -116,8 +116,9 @@ TEST(Sensor, TheSameSeedGivesTheSameNoiseAndALawReadsTheReading) {
      mirrored: true, servo: {time_constant: 0.1 s, rate: 30 deg/s, max_angle: 25 deg}}
 )";
   const auto law = [&](const std::string& input, const std::string& seed) {
-    return boat(fins + "sensors:\n  - {name: gyro, signal: roll_rate, lag: 0.05 s, noise: 1 deg/s, "
-                       "seed: " +
+    return boat(fins +
+                "sensors:\n  - {name: gyro, signal: roll_rate, lag: 0.05 s, noise: 1 deg/s, "
+                "seed: " +
                 seed + "}\ncontrol:\n  - {type: feedback, name: fins, gains: {" + input +
                 ": -1 s}, outputs: [fin.angle]}\n");
   };
@@ -153,9 +154,9 @@ TEST(Sensor, BadEntriesNameFileLineAndKey) {
   EXPECT_NE(error("{name: g, signal: rol}").find("roll_rate"), std::string::npos);  // the known
   EXPECT_NE(error("{name: g, signal: roll, period: 0.03 s}").find("sensors.yaml:16"),
             std::string::npos);
-  EXPECT_NE(error("{name: g, signal: roll, noise_period: 0.05 s, period: 0.04 s}")
-                .find("noise period"),
-            std::string::npos);
+  EXPECT_NE(
+      error("{name: g, signal: roll, noise_period: 0.05 s, period: 0.04 s}").find("noise period"),
+      std::string::npos);
   EXPECT_NE(error("{name: g, signal: roll, noise: 2 m}").find("sensors.0.noise"),
             std::string::npos);
   EXPECT_NE(error("{name: roll, signal: roll}").find("taken"), std::string::npos);

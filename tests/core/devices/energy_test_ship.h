@@ -5,8 +5,8 @@
 
 #include <memory>
 
-#include "seaway/system/model.h"
 #include "seaway/hydro/pressure_forces.h"
+#include "seaway/system/model.h"
 
 namespace seaway::devices {
 

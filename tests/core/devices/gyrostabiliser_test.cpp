@@ -25,8 +25,8 @@
 namespace seaway::devices {
 namespace {
 
-using system::Model;
 using dynamics::Simulator;
+using system::Model;
 using system::State;
 
 // A harmonic roll moment M cos(w t).

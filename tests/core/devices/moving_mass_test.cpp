@@ -4,9 +4,9 @@
 #include <memory>
 
 #include "energy_test_ship.h"
+#include "seaway/build/build.h"
 #include "seaway/case/case.h"
 #include "seaway/control/controller.h"
-#include "seaway/build/build.h"
 #include "seaway/dynamics/simulator.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
@@ -14,8 +14,8 @@
 namespace seaway::devices {
 namespace {
 
-using system::Model;
 using dynamics::Simulator;
+using system::Model;
 using system::State;
 
 // The S175 of the sample cases at the body-linear level with a locked mass moved 10 m to port

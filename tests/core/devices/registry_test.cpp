@@ -10,9 +10,9 @@
 #include <string>
 
 #include "boat45_case.h"
+#include "seaway/build/run.h"
 #include "seaway/case/case.h"
 #include "seaway/case/components.h"
-#include "seaway/build/run.h"
 #include "seaway/error.h"
 #include "seaway/view/run_scene.h"
 
@@ -24,7 +24,8 @@ std::string boatWith(const std::string& entry) {
   return "name: registry\n" + test::kBoat45BeamSeas +
          "simulation: {duration: 2 s, dt: 0.02 s, dofs: [heave, roll, pitch], wave_ramp: 1 s}\n"
          R"(devices:
-  - )" + entry + "\n";
+  - )" + entry +
+         "\n";
 }
 
 TEST(DeviceRegistry, TypesAreUniqueAndDocumentedKeyByKey) {

@@ -12,8 +12,8 @@
 namespace seaway::devices {
 namespace {
 
-using system::Model;
 using dynamics::Simulator;
+using system::Model;
 using system::State;
 
 // The example geometry of tests/data/reference/utube_tank_example.csv (illustrative tank;

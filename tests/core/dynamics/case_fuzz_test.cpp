@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
 #include "text_fuzz.h"

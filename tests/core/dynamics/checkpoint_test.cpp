@@ -13,8 +13,8 @@
 #include <fstream>
 
 #include "lamp2_controlled_case.h"
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway/error.h"
 #include "seaway_test.h"
 

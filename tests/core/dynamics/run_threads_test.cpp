@@ -10,8 +10,8 @@
 #include <chrono>
 #include <thread>
 
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway_test.h"
 
 namespace seaway {

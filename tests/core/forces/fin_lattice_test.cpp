@@ -8,12 +8,12 @@
 #include <functional>
 #include <vector>
 
-#include "seaway/system/force_model.h"
 #include "seaway/error.h"
 #include "seaway/forces/fin_lattice.h"
 #include "seaway/forces/lifting_surface.h"
 #include "seaway/forces/lifting_surface_system.h"
 #include "seaway/forces/vortex_lattice.h"
+#include "seaway/system/force_model.h"
 #include "seaway_test.h"
 
 namespace seaway::test {

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "seaway/system/model.h"
 #include "seaway/forces/green_water.h"
+#include "seaway/system/model.h"
 #include "seaway/waves/wave_field.h"
 
 namespace seaway::forces {

@@ -10,12 +10,12 @@
 #include <filesystem>
 #include <numbers>
 
-#include "seaway/system/force_model.h"
 #include "seaway/geometry/generators.h"
 #include "seaway/hydro/bem.h"
 #include "seaway/hydro/bem_cache.h"
 #include "seaway/hydro/radiation_forces.h"
 #include "seaway/hydro/rao.h"
+#include "seaway/system/force_model.h"
 #include "seaway_test.h"
 
 namespace seaway::hydro {

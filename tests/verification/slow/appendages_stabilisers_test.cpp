@@ -8,8 +8,8 @@
 #include <map>
 #include <string>
 
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway_test.h"
 
 namespace seaway {

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "seaway/analysis/sweep.h"
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway_test.h"
 
 namespace seaway {

@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway_test.h"
 
 namespace seaway {

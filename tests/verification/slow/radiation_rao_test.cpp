@@ -12,8 +12,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway/hydro/irf.h"
 #include "seaway/hydro/rao.h"
 #include "seaway/waves/dispersion.h"

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/case.h"
 #include "seaway/build/build.h"
+#include "seaway/case/case.h"
 #include "seaway/hydro/rao.h"
 
 namespace seaway::analysis {

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/case.h"
 #include "seaway/build/build.h"
+#include "seaway/case/case.h"
 #include "seaway/frames.h"
 
 namespace seaway::analysis {

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "seaway/case/case.h"
-#include "seaway/system/model.h"
 #include "seaway/forces/ikeda.h"
 #include "seaway/hydro/wamit.h"
+#include "seaway/system/model.h"
 
 namespace seaway::build {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "seaway/case/case.h"
 #include "seaway/build/build.h"
+#include "seaway/case/case.h"
 #include "seaway/dynamics/simulator.h"
 
 namespace seaway::build {

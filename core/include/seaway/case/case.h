@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "seaway/forces/appendages_spec.h"
-#include "seaway/control/control_spec.h"
 #include "seaway/case/devices_spec.h"
 #include "seaway/case/green_water_spec.h"
 #include "seaway/case/loads_spec.h"
+#include "seaway/control/control_spec.h"
+#include "seaway/forces/appendages_spec.h"
 #include "seaway/frames.h"
 #include "seaway/system/integrator.h"
 #include "seaway/waves/wave_spec.h"

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "seaway/control/control_spec.h"
 #include "seaway/control/autopilot.h"
+#include "seaway/control/control_spec.h"
 #include "seaway/control/neural_controller.h"
 #include "seaway/system/run_state.h"
 

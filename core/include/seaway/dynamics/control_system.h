@@ -16,20 +16,9 @@
 
 #include "seaway/control/control_spec.h"
 #include "seaway/control/controller.h"
-#include "seaway/system/force_model.h"
-#include "seaway/system/model.h"
+#include "seaway/dynamics/system_types.h"
 
 namespace seaway::dynamics {
-
-// The system layer's interfaces the simulator drives (seaway/system/force_model.h, model.h).
-using system::ForceModel;
-using system::Model;
-using system::ModelSlot;
-using system::RunStateReader;
-using system::ShipKinematics;
-using system::StageContext;
-using system::StageOutput;
-using system::State;
 
 class ControlSystem : public ForceModel {
  public:

@@ -7,20 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "seaway/dynamics/system_types.h"
 #include "seaway/system/integrator.h"
-#include "seaway/system/model.h"
 
 namespace seaway::dynamics {
-
-// The system layer's interfaces the simulator drives (seaway/system/force_model.h, model.h).
-using system::ForceModel;
-using system::Model;
-using system::ModelSlot;
-using system::RunStateReader;
-using system::ShipKinematics;
-using system::StageContext;
-using system::StageOutput;
-using system::State;
 
 // kFailed: a model stopped the run (ModelFailure: a controller's FMU returned an error).
 enum class StopReason { kCompleted, kCapsized, kDiverged, kCancelled, kFailed };

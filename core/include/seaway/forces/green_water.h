@@ -28,9 +28,9 @@
 #include <string>
 #include <vector>
 
-#include "seaway/system/force_model.h"
 #include "seaway/forces/shallow_water.h"
 #include "seaway/geometry/mesh.h"
+#include "seaway/system/force_model.h"
 
 namespace seaway::forces {
 
@@ -139,7 +139,6 @@ class GreenWaterForce : public system::ForceModel {
 // "1-2 m", "> 2 m", light to deep blue; empty bands left out), with its pressure on the deck
 // rho g_n h (kPa) per face as the scalar "deck pressure".
 std::vector<scene::SceneMesh> greenWaterMeshes(const GreenWaterForce& gw, const Mat3& R_EB,
-                                               const Vec3& p_E, double rho,
-                                               double thinnest = 0.01);
+                                               const Vec3& p_E, double rho, double thinnest = 0.01);
 
 }  // namespace seaway::forces

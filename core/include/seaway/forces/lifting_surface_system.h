@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "seaway/forces/appendages_spec.h"
 #include "seaway/control/servo.h"
-#include "seaway/system/force_model.h"
+#include "seaway/forces/appendages_spec.h"
 #include "seaway/forces/fin_lattice.h"
 #include "seaway/forces/lifting_surface.h"
+#include "seaway/system/force_model.h"
 
 namespace seaway::forces {
 

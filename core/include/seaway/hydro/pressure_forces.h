@@ -10,9 +10,9 @@
 #include <complex>
 #include <vector>
 
-#include "seaway/system/force_model.h"
 #include "seaway/geometry/mesh.h"
 #include "seaway/hydro/harmonic_excitation.h"
+#include "seaway/system/force_model.h"
 
 namespace seaway::hydro {
 

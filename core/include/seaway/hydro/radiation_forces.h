@@ -24,9 +24,9 @@
 #include <complex>
 #include <vector>
 
-#include "seaway/system/force_model.h"
 #include "seaway/hydro/irf.h"
 #include "seaway/hydro/wamit.h"
+#include "seaway/system/force_model.h"
 
 namespace seaway::waves {
 class WaveField;

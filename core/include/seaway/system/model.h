@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "seaway/system/force_model.h"
 #include "seaway/frames.h"
 #include "seaway/geometry/mesh.h"
+#include "seaway/system/force_model.h"
 
 namespace seaway::waves {
 class WaveField;

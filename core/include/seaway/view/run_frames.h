@@ -8,15 +8,16 @@
 #include <Eigen/Dense>
 
 #include "seaway/build/run.h"
-#include "seaway/view/run_scene.h"
 #include "seaway/scene/scene.h"
+#include "seaway/view/run_scene.h"
 
 namespace seaway::view {
 
 class RunFramer {
  public:
   // Takes the framing from the run's present state (its start, for a run not yet stepped).
-  explicit RunFramer(build::Run& run, scene::CameraPreset camera = scene::CameraPreset::kThreeQuarter,
+  explicit RunFramer(build::Run& run,
+                     scene::CameraPreset camera = scene::CameraPreset::kThreeQuarter,
                      const RunSceneOptions& options = {});
   // The framed scene of the run's present state (the run is not advanced).
   scene::Scene frame(build::Run& run) const;

@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "seaway/case/case.h"
 #include "seaway/build/run.h"
+#include "seaway/case/case.h"
 #include "seaway_test.h"
 
 namespace seaway {
