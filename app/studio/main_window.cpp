@@ -67,12 +67,9 @@ namespace {
 
 constexpr int kMaxRecent = 8;
 
-// A YAML length list [x m, y m, z m] of a point.
+// A YAML length list [x m, y m, z m] of a point, as placed entries write it.
 QString lengthList(const Vec3& p) {
-  return QStringLiteral("[%1 m, %2 m, %3 m]")
-      .arg(p.x(), 0, 'f', 2)
-      .arg(p.y(), 0, 'f', 2)
-      .arg(p.z(), 0, 'f', 2);
+  return QString::fromStdString(placedPoint(p));
 }
 
 }  // namespace
@@ -1405,7 +1402,7 @@ namespace {
 
 // A length with 3 significant digits and its unit, for the case file.
 QString metres(double v) {
-  return QStringLiteral("%1 m").arg(v, 0, 'g', 3);
+  return QString::fromStdString(placedMetres(v));
 }
 
 }  // namespace

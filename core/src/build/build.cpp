@@ -119,8 +119,9 @@ namespace {
 // The steps of buildModel, in their order. Each reads what the steps before it filled in.
 
 // The model's settings from the case, the hull, and the rigid body: mass (the displacement by
-// default), centre of gravity (the LCB and kg by default) and gyradii.
-void startModel(const Case& c, BuiltModel& out) {
+// default), centre of gravity (the LCB and kg by default) and gyradii. Returns the case's draft
+// (the design draft by default).
+double startModel(const Case& c, BuiltModel& out) {
   out.model = std::make_unique<Model>();
   Model& m = *out.model;
   m.name = c.name;
@@ -139,6 +140,7 @@ void startModel(const Case& c, BuiltModel& out) {
   body.cog = mass.cog;
   const Vec3 k = c.ship.gyradius;
   body.inertiaCog = body.mass * Vec3(k.x() * k.x(), k.y() * k.y(), k.z() * k.z()).asDiagonal();
+  return mass.draft;
 }
 
 // Heave, roll and pitch of pressure plus gravity in calm water at (z, phi, theta), and its
@@ -164,11 +166,10 @@ Mat3 calmJacobian(const Model& m, const Vec3& x) {
 // upright), the keel's clearance of the sea bottom, and the linearised restoring there
 // (C = -d(tau)/d(eta)) with the displaced volume and the metacentric heights. Returns
 // (z, phi, theta).
-Vec3 findEquilibrium(const Case& c, BuiltModel& out) {
+Vec3 findEquilibrium(const Case& c, BuiltModel& out, double draft) {
   const Model& m = *out.model;
   const geometry::BoundingBox box = m.hull.bounds();
   const double zBase = box.min.z();
-  const double draft = c.ship.draft.value_or(-zBase);
   const double size = box.extent().norm();
   Vec3 x(-zBase - draft, 0.0, 0.0);
   const double weight = m.body.mass * m.g;
@@ -315,7 +316,7 @@ void addWaveAndPressureModels(const Case& c, BuiltModel& out, const Vec3& x) {
 // Mtot), quadratic and cubic terms, plus Ikeda's estimate from the form at the equilibrium x,
 // split by component into B1 and B2 at the case's amplitude and frequency
 // (forces::componentSplit).
-void addRollDamping(const Case& c, BuiltModel& out, const Vec3& x, const Mat6& Mtot) {
+void addRollDamping(const Case& c, BuiltModel& out, double draft, const Vec3& x, const Mat6& Mtot) {
   Model& m = *out.model;
   const RollDampingSpec& rd = c.rollDamping;
   double b1 = rd.linear;
@@ -328,7 +329,6 @@ void addRollDamping(const Case& c, BuiltModel& out, const Vec3& x, const Mat6& M
   out.caseRollB2 = b2;
   if (rd.ikeda) {
     const double zBase = m.hull.bounds().min.z();
-    const double draft = c.ship.draft.value_or(-zBase);
     geometry::HydrostaticsOptions hopt;
     hopt.rho = m.rho;
     hopt.g = m.g;
@@ -391,8 +391,8 @@ void addRollDamping(const Case& c, BuiltModel& out, const Vec3& x, const Mat6& M
 
 BuiltModel buildModel(const Case& c) {
   BuiltModel out;
-  startModel(c, out);
-  const Vec3 x = findEquilibrium(c, out);
+  const double draft = startModel(c, out);
+  const Vec3 x = findEquilibrium(c, out, draft);
   // Frequency-dependent coefficients (panel method or WAMIT files) when asked for.
   loadRadiationCoefficients(c, out);
   const Mat6 Mtot = findNaturalPeriods(c, out);
@@ -409,7 +409,7 @@ BuiltModel buildModel(const Case& c) {
   // Sensors last: each reads a signal that a model built before it publishes.
   for (const SensorSpec& sensor : c.control.sensors)
     out.model->add(std::make_unique<control::Sensor>(sensor, c.simulation.dt, c.path));
-  addRollDamping(c, out, x, Mtot);
+  addRollDamping(c, out, draft, x, Mtot);
   // The signal bus: sensors and commands declared by their models, then the control laws bound
   // to them (an unknown signal or command is an InputError naming the law's case entry).
   connectSignals(*out.model);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <utility>
 
 #include "../case/case_sections.h"
@@ -232,14 +231,12 @@ PlacedEntry placeMovingMass(const PlaceContext& c) {
   // 25.4 m (the period as Froude scaling does).
   const bool known = c.length > 0.0 && c.beam > 0.0 && c.draft > 0.0;
   const double b = known ? c.beam / 25.4 : 1.0;
-  char period[32];
-  std::snprintf(period, sizeof period, "%.3g s", 20.0 * std::sqrt(b));
   PlacedEntry e;
   e.position = Vec3(c.picked.x(), 0.0, known ? c.keelZ + c.draft : c.picked.z());
   e.yaml = "{type: moving-mass, name: mass" + std::to_string(c.index) +
            ", mode: passive, mass_fraction: 0.5 %, position: " + placedPoint(e.position) +
            ", direction: [0, 1, 0], stroke: " + placedMetres(5.0 * b) +
-           ", tuning_period: " + period + ", damping_ratio: 0.2}";
+           ", tuning_period: " + placedSeconds(20.0 * std::sqrt(b)) + ", damping_ratio: 0.2}";
   return e;
 }
 

@@ -48,6 +48,12 @@ std::string placedMetres(double v) {
   return text;
 }
 
+std::string placedSeconds(double v) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.3g s", v);
+  return text;
+}
+
 std::string placedPoint(const Vec3& p) {
   char text[128];
   std::snprintf(text, sizeof text, "[%.2f m, %.2f m, %.2f m]", p.x(), p.y(), p.z());

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <utility>
 
 #include "../case/case_sections.h"
@@ -334,15 +333,14 @@ PlacedEntry placeTank(const PlaceContext& c) {
   // Froude scaled with the beam.
   const bool known = c.length > 0.0 && c.beam > 0.0 && c.draft > 0.0;
   const double b = known ? c.beam / 25.4 : 1.0, t = known ? c.draft / 9.5 : 1.0;
-  char period[32];
-  std::snprintf(period, sizeof period, "%.3g s", 20.0 * std::sqrt(b));
   PlacedEntry e;
   e.position = Vec3(c.picked.x(), 0.0, known ? c.keelZ + 0.2 * c.draft : c.picked.z());
   e.yaml =
       "{type: u-tube-tank, name: tank" + std::to_string(c.index) +
       ", position: " + placedPoint(e.position) + ", centre_distance: " + placedMetres(16.0 * b) +
       ", reservoir_width: " + placedMetres(3.0 * b) + ", fill_height: " + placedMetres(2.0 * t) +
-      ", mass_fraction: 0.5 %, natural_period: " + period + ", damping_ratio: 0.25}";
+      ", mass_fraction: 0.5 %, natural_period: " + placedSeconds(20.0 * std::sqrt(b)) +
+      ", damping_ratio: 0.25}";
   return e;
 }
 

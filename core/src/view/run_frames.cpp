@@ -5,15 +5,8 @@
 namespace seaway::view {
 
 using scene::CameraPreset;
-using scene::Colour;
-using scene::Label;
-using scene::LineSet;
-using scene::MarkerSet;
-using scene::MeshRole;
-using scene::ScalarLocation;
 using scene::ScalarRange;
 using scene::Scene;
-using scene::SceneMesh;
 
 RunFramer::RunFramer(build::Run& run, CameraPreset camera, const RunSceneOptions& options)
     : m_camera(camera), m_options(options) {

@@ -14,7 +14,6 @@
 
 namespace seaway::view {
 
-using scene::CameraPreset;
 using scene::Colour;
 using scene::Label;
 using scene::LineSet;
@@ -22,7 +21,6 @@ using scene::MarkerSet;
 using scene::MeshRole;
 using scene::Rect;
 using scene::ScalarLocation;
-using scene::ScalarRange;
 using scene::Scene;
 using scene::SceneMesh;
 using scene::surroundingRect;
@@ -156,13 +154,10 @@ Scene sceneOfRun(build::Run& run, const RunSceneOptions& options) {
   draw.rho = m.rho;
   draw.appendages = options.showAppendages;
   draw.greenWater = options.showGreenWater;
-  std::vector<std::string> modelLines;
-  for (const system::ModelSlot& slot : run.built().model->forces) {
+  for (const system::ModelSlot& slot : run.built().model->forces)
     slot.model->draw(draw, scene);
-    for (std::string& line : scene.overlay)
-      modelLines.push_back(std::move(line));
-    scene.overlay.clear();
-  }
+  std::vector<std::string> modelLines = std::move(scene.overlay);
+  scene.overlay.clear();
   // Devices: each entry's markers (its drawing hook, case/components.h) at the frame shown,
   // one marker set per name.
   if (options.showDevices) {

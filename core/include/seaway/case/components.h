@@ -94,9 +94,11 @@ struct DeviceType {
   std::vector<std::string> keyNames() const;
 };
 
-// The text of a placed entry: a length with 3 significant digits ("2.5 m"), a point in metres
-// with 2 decimals ("[1.00 m, 0.00 m, -2.00 m]"), a number with 3 significant digits.
+// The text of a placed entry: a length with 3 significant digits ("2.5 m"), a time likewise
+// ("8.13 s"), a point in metres with 2 decimals ("[1.00 m, 0.00 m, -2.00 m]"), a number with 3
+// significant digits.
 std::string placedMetres(double v);
+std::string placedSeconds(double v);
 std::string placedPoint(const Vec3& p);
 std::string placedNumber(double v);
 
