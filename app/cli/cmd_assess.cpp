@@ -25,13 +25,20 @@ const char* kHelp =
     "  speeds: [0 kn, 10 kn]\n"
     "  headings: {from: 0 deg, to: 180 deg, count: 7}   # or a list; relative to the ship\n"
     "  points: {bridge: [-60 m, 0 m, 20 m]}             # optional, body frame\n"
-    "  criteria: {roll_deg: 4, bridge_vertical_acceleration_m_s2: 1.0}\n"
-    "                                   # RMS limits in the channel's unit (seaway spectral)\n"
+    "  criteria:                        # RMS limits in the channel's unit (seaway spectral)\n"
+    "    roll_deg: 4\n"
+    "    bridge_vertical_acceleration_m_s2: 1.0\n"
+    "    bridge_msi_pct: 10              # motion sickness incidence in 2 h (O'Hanlon-McCauley)\n"
+    "    bridge_msdv: {limit: 30, hours: 2}   # ISO 2631-1 dose value, m/s^1.5\n"
+    "    bridge_mii_per_min: {limit: 1, tipping: 0.25}  # interruptions (Graham) a minute;\n"
+    "                                   # tipping: half the stance over the height of the\n"
+    "                                   # person's centre of gravity, l / h\n"
     "For every speed, heading and Tz of the diagram, the responses in a 1 m sea (the spectrum's\n"
-    "peak period from Tz through its own moments) give each criterion's limiting Hs = limit /\n"
-    "RMS (motions linear in the wave height). Writes DIR/limiting_hs.csv (speed, heading, Tz,\n"
-    "limiting Hs per criterion and overall) and DIR/operability.csv (speed, heading, percent of\n"
-    "the diagram's probability operable per criterion and by all of them).\n";
+    "peak period from Tz through its own moments) give each criterion's limiting Hs (motions\n"
+    "linear in the wave height: limit / RMS for an RMS limit). Writes DIR/limiting_hs.csv\n"
+    "(speed, heading, Tz, limiting Hs per criterion and overall) and DIR/operability.csv\n"
+    "(speed, heading, percent of the diagram's probability operable per criterion and by all\n"
+    "of them).\n";
 
 int runAssess(Args& args) {
   const std::string path = args.positional(0, "assessment file");
@@ -52,7 +59,7 @@ int runAssess(Args& args) {
     auto& o = out.stream();
     o << "speed_kn,heading_deg,tz_s";
     for (const auto& c : a.criteria)
-      o << "," << c.channel << "_hs_m";
+      o << "," << c.name << "_hs_m";
     o << ",overall_hs_m\n" << std::setprecision(6);
     for (const auto& oc : cases) {
       for (std::size_t j = 0; j < a.scatter.tz.size(); ++j) {
@@ -72,7 +79,7 @@ int runAssess(Args& args) {
     auto& o = out.stream();
     o << "speed_kn,heading_deg";
     for (const auto& c : a.criteria)
-      o << "," << c.channel << "_pct";
+      o << "," << c.name << "_pct";
     o << ",overall_pct\n" << std::setprecision(6);
     for (const auto& oc : cases) {
       o << oc.speed / knot << "," << rad2deg(oc.heading);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "seaway/analysis/crew_criteria.h"
 #include "seaway/analysis/spectral_response.h"
 #include "seaway/error.h"
 #include "seaway/json.h"
@@ -28,9 +29,19 @@ const char* kHelp =
     "the RMS roll. Each --point (body frame, m or with units: x forward, y to port, z up from\n"
     "the reference point) adds NAME_vertical_m, NAME_vertical_acceleration_m_s2 and\n"
     "NAME_lateral_acceleration_m_s2 (along the deck's y, with gravity's component g roll: the\n"
-    "force per unit mass on what stands there). The case needs hydrodynamics.radiation (bem or\n"
+    "force per unit mass on what stands there). For the vertical accelerations also the RMS\n"
+    "weighted by ISO 2631-1's Wf, the motion sickness dose value of two hours in this sea and\n"
+    "O'Hanlon and McCauley's incidence in two hours (percent; its mean absolute acceleration\n"
+    "sqrt(2 / pi) sigma at the frequency sqrt(m2 / m0)). The case needs hydrodynamics.radiation "
+    "(bem or\n"
     "wamit). Compare with the time domain: seaway run with several waves.seed, then seaway\n"
     "stats.\n";
+
+bool isVerticalAcceleration(const std::string& name) {
+  const std::string tail = "vertical_acceleration_m_s2";
+  return name.size() >= tail.size() &&
+         name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+}
 
 int runSpectral(Args& args) {
   const std::string path = args.positional(0, "case file");
@@ -70,7 +81,13 @@ int runSpectral(Args& args) {
     for (std::size_t i = 0; i < r.channels.size(); ++i) {
       const auto& ch = r.channels[i];
       o << (i ? ", " : "") << jsonString(ch.name) << ": {\"rms\": " << jsonNumber(ch.rms)
-        << ", \"tz_s\": " << jsonNumber(ch.tz) << "}";
+        << ", \"tz_s\": " << jsonNumber(ch.tz);
+      if (isVerticalAcceleration(ch.name)) {
+        o << ", \"wf_rms\": " << jsonNumber(std::sqrt(ch.m0Wf))
+          << ", \"msdv_2h\": " << jsonNumber(std::sqrt(ch.m0Wf * 7200.0))
+          << ", \"msi_2h_pct\": " << jsonNumber(analysis::gaussianIncidence(ch.m0, ch.m2));
+      }
+      o << "}";
     }
     o << "}}\n";
     std::cout << o.str();
@@ -79,9 +96,15 @@ int runSpectral(Args& args) {
   std::cout << std::setprecision(5) << "seaway spectral: " << r.source << "; " << r.frequencies
             << " frequencies " << r.omegaLow << " - " << r.omegaHigh << " rad/s holding "
             << 100.0 * r.waveM0 / r.waveM0Total << " % of the wave variance\n";
-  for (const auto& ch : r.channels)
+  for (const auto& ch : r.channels) {
     std::cout << "  " << std::left << std::setw(36) << ch.name << std::right << " rms "
-              << std::setw(11) << ch.rms << "   Tz " << std::setw(8) << ch.tz << " s\n";
+              << std::setw(11) << ch.rms << "   Tz " << std::setw(8) << ch.tz << " s";
+    if (isVerticalAcceleration(ch.name))
+      std::cout << "   Wf rms " << std::sqrt(ch.m0Wf) << ", MSDV 2 h "
+                << std::sqrt(ch.m0Wf * 7200.0) << ", MSI 2 h "
+                << analysis::gaussianIncidence(ch.m0, ch.m2) << " %";
+    std::cout << "\n";
+  }
   return 0;
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "seaway/analysis/crew_criteria.h"
 #include "seaway/analysis/response_statistics.h"
 #include "seaway/analysis/time_series_csv.h"
 #include "seaway/error.h"
@@ -20,7 +21,8 @@ namespace {
 
 const char* kHelp =
     "usage: seaway stats RUN.csv [RUN2.csv ...] --column NAME [--from T] [--threshold A,B,...]\n"
-    "                    [--confidence C] [--hours H] [--block S] [--json]\n"
+    "                    [--confidence C] [--hours H] [--block S] [--sickness]\n"
+    "                    [--exposure H] [--tipping K] [--json]\n"
     "\n"
     "Statistics of one column of runs' timeseries.csv (seaway run), the runs being records of\n"
     "the same condition (other seeds) pooled: after --from (default 0 s, the transient skipped),\n"
@@ -31,7 +33,16 @@ const char* kHelp =
     "--confidence (default 0.95) and the Rayleigh value exp(-a^2 / (2 sigma^2)) beside it; a\n"
     "Weibull fit of the peaks and a Gumbel fit of the maxima of blocks of --block seconds\n"
     "(default 20 Tz), each with the most probable maximum in --hours (default 3) and its\n"
-    "standard error. --json writes one JSON object instead of the table.\n";
+    "standard error. --json writes one JSON object instead of the table.\n"
+    "Crew criteria (crew_criteria.h gives the models and their sources): --sickness, for a\n"
+    "vertical acceleration (m/s2, a point's NAME_vertical_acceleration_m_s2), gives the motion\n"
+    "sickness dose value of ISO 2631-1 (the column weighted by Wf, from --from on) over the\n"
+    "records and over --exposure hours (default 2) at the same rate, the standard's estimate\n"
+    "of the percentage who vomit (MSDV / 3) and O'Hanlon and McCauley's incidence in two hours\n"
+    "from the mean absolute acceleration and its frequency 2 pi / Tz. --tipping K, for a\n"
+    "lateral specific force (a point's NAME_lateral_acceleration_m_s2), counts Graham's\n"
+    "tipping interruptions (the force beyond K g either way, K = l / h) per minute, beside\n"
+    "Rice's rate for a Gaussian response of the records' sigma and Tz.\n";
 
 int runStats(Args& args) {
   const std::vector<std::string> paths = args.positionals();
@@ -41,8 +52,15 @@ int runStats(Args& args) {
   const double confidence = args.number("confidence").value_or(0.95);
   const double hours = args.number("hours").value_or(3.0);
   const auto blockOpt = args.number("block", static_cast<int>(Quantity::kTime));
+  const bool sickness = args.flag("sickness");
+  const double exposure = args.number("exposure").value_or(2.0);
+  const auto tipping = args.number("tipping");
   const bool json = args.flag("json");
   args.finish();
+  if (!(exposure > 0.0 && exposure <= 1e6))
+    throw InputError("must be a positive number of hours", "", 0, "--exposure");
+  if (tipping && !(*tipping > 0.0 && *tipping < 10.0))
+    throw InputError("must be a positive tipping coefficient l / h", "", 0, "--tipping");
   if (paths.empty())
     throw InputError("no time series given (RUN.csv ...)", "", 0, "stats");
   if (!std::isfinite(from))
@@ -108,6 +126,33 @@ int runStats(Args& args) {
   } catch (const InputError& e) {
     gumbelWhy = e.detail();
   }
+  // Crew criteria.
+  double msdv = 0.0, msdvExposure = 0.0, meanAbs = 0.0, msiOm = 0.0;
+  if (sickness) {
+    msdv = analysis::motionSicknessDoseValue(records);
+    msdvExposure = msdv * std::sqrt(3600.0 * exposure / s.duration);
+    long n = 0;
+    for (const auto& r : records) {
+      for (const double v : r.values) {
+        meanAbs += std::abs(v - s.mean);
+        ++n;
+      }
+    }
+    meanAbs /= static_cast<double>(n);
+    msiOm =
+        s.tz > 0.0 ? analysis::motionSicknessIncidence(meanAbs, 2.0 * std::acos(-1.0) / s.tz) : 0.0;
+  }
+  long tips = 0;
+  double tipsPerMinute = 0.0, riceTipsPerMinute = 0.0;
+  if (tipping) {
+    tips = analysis::countTips(records, *tipping);
+    tipsPerMinute = 60.0 * static_cast<double>(tips) / s.duration;
+    if (s.tz > 0.0) {
+      const double w = 2.0 * std::acos(-1.0) / s.tz;
+      riceTipsPerMinute =
+          60.0 * analysis::tippingRate(s.std * s.std, w * w * s.std * s.std, *tipping);
+    }
+  }
   auto rayleigh = [&](double a) {
     return s.std > 0.0 ? std::exp(-a * a / (2.0 * s.std * s.std)) : 0.0;
   };
@@ -148,6 +193,19 @@ int runStats(Args& args) {
         << ", \"most_probable_max\": " << jsonNumber(gumbelMax->value)
         << ", \"most_probable_max_std\": " << jsonNumber(gumbelMax->std) << "}";
     }
+    if (sickness) {
+      o << ", \"sickness\": {\"msdv\": " << jsonNumber(msdv)
+        << ", \"exposure_h\": " << jsonNumber(exposure)
+        << ", \"msdv_exposure\": " << jsonNumber(msdvExposure)
+        << ", \"iso_vomiting_pct\": " << jsonNumber(msdvExposure / 3.0)
+        << ", \"mean_abs\": " << jsonNumber(meanAbs) << ", \"msi_2h_pct\": " << jsonNumber(msiOm)
+        << "}";
+    }
+    if (tipping) {
+      o << ", \"tipping\": {\"coefficient\": " << jsonNumber(*tipping) << ", \"tips\": " << tips
+        << ", \"per_minute\": " << jsonNumber(tipsPerMinute)
+        << ", \"rice_per_minute\": " << jsonNumber(riceTipsPerMinute) << "}";
+    }
     o << "}\n";
     std::cout << o.str();
     return 0;
@@ -180,6 +238,16 @@ int runStats(Args& args) {
               << " h: " << gumbelMax->value << " +- " << gumbelMax->std << "\n";
   } else {
     std::cout << "  Gumbel maxima: " << gumbelWhy << "\n";
+  }
+  if (sickness) {
+    std::cout << "  motion sickness dose (ISO 2631-1, Wf): " << msdv << " m/s^1.5 over "
+              << s.duration << " s, " << msdvExposure << " over " << exposure << " h: vomiting "
+              << msdvExposure / 3.0 << " % (Annex D); O'Hanlon-McCauley MSI in 2 h " << msiOm
+              << " % (mean |a| " << meanAbs << ")\n";
+  }
+  if (tipping) {
+    std::cout << "  tipping interruptions (l/h " << *tipping << "): " << tips << ", "
+              << tipsPerMinute << " a minute; Rice " << riceTipsPerMinute << " a minute\n";
   }
   return 0;
 }

@@ -127,5 +127,80 @@ criteria: {rol_deg: 1.0}
   EXPECT_NE(damaged.output.find("scatter.csv:2"), std::string::npos) << damaged.output;
 }
 
+// The crew criteria of an assessment: at each one's limiting height, seaway spectral in that sea
+// gives the limit: the two-hour motion sickness dose and incidence at the bridge, and Rice's
+// tipping rate from the container's lateral force (its RMS and Tz) for the coefficient given.
+TEST(CliAssess, CrewCriteriaHoldAtTheirLimitingHeights) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("seaway_cli_assess_crew_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  writeText(dir / "s175.yaml", kShip);
+  writeText(dir / "scatter.csv", "# made up for this test\nhs_m\\tz_s,8\n1,10\n3,5\n5,1\n");
+  writeText(dir / "assess.yaml", R"(case: s175.yaml
+scatter: scatter.csv
+speeds: [0 kn]
+headings: [150 deg]
+points: {bridge: [-60 m, 0 m, 20 m], box: [40 m, -12 m, 15 m]}
+criteria:
+  bridge_msi_pct: 5
+  bridge_msdv: {limit: 20, hours: 2}
+  box_mii_per_min: {limit: 0.5, tipping: 0.05}
+)");
+  const std::string cache = "SEAWAY_CACHE_DIR=" + (dir / "cache").string() + " ";
+  const RunResult r = runCommand(cache + SEAWAY_CLI + " assess " + (dir / "assess.yaml").string() +
+                                 " --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto limits = readCsv(dir / "out" / "limiting_hs.csv");
+  ASSERT_EQ(limits.size(), 2u);
+  ASSERT_EQ(limits[0].size(), 7u);
+  EXPECT_EQ(limits[0][3], "bridge_msi_pct_hs_m");
+  EXPECT_EQ(limits[0][5], "box_mii_per_min_hs_m");
+  const double tp = analysis::peakPeriodForTz(waves::SpectrumType::kJonswap, 3.3, 8.0);
+  auto spectral = [&](double hs) {
+    std::ostringstream cmd;
+    cmd.precision(17);
+    cmd << cache << SEAWAY_CLI << " spectral " << (dir / "s175.yaml").string()
+        << " --frequencies 1000 --json --set waves.heading=150deg --set waves.hs=" << hs
+        << " --set waves.tp=" << tp << " --point bridge=-60,0,20 --point box=40,-12,15";
+    const RunResult check = runCommand(cmd.str());
+    EXPECT_EQ(check.status, 0) << check.output;
+    return check.output;
+  };
+  auto field = [](const std::string& json, const std::string& channel, const std::string& key) {
+    std::smatch m;
+    const std::regex re("\"" + channel + "\": \\{[^}]*\"" + key + "\": ([-+0-9.eE]+)");
+    return std::regex_search(json, m, re) ? std::stod(m[1]) : std::nan("");
+  };
+  const std::string atMsi = spectral(std::stod(limits[1][3]));
+  EXPECT_NEAR(field(atMsi, "bridge_vertical_acceleration_m_s2", "msi_2h_pct"), 5.0, 1e-3);
+  const std::string atMsdv = spectral(std::stod(limits[1][4]));
+  EXPECT_NEAR(field(atMsdv, "bridge_vertical_acceleration_m_s2", "msdv_2h"), 20.0, 1e-3);
+  const std::string atMii = spectral(std::stod(limits[1][5]));
+  const double rms = field(atMii, "box_lateral_acceleration_m_s2", "rms");
+  const double tz = field(atMii, "box_lateral_acceleration_m_s2", "tz_s");
+  const double level = 0.05 * 9.80665;
+  EXPECT_NEAR(60.0 * 2.0 / tz * std::exp(-level * level / (2.0 * rms * rms)), 0.5, 1e-4);
+  // The overall limit is the least of the three.
+  const double least =
+      std::min({std::stod(limits[1][3]), std::stod(limits[1][4]), std::stod(limits[1][5])});
+  EXPECT_DOUBLE_EQ(std::stod(limits[1][6]), least);
+  // Bad crew criteria, named by line: no tipping coefficient; an incidence of 100 %.
+  for (const char* bad : {"  box_mii_per_min: 1\n", "  bridge_msi_pct: 100\n",
+                          "  bridge_msdv: {limit: 20, hour: 2}\n"}) {
+    writeText(dir / "bad.yaml", std::string(R"(case: s175.yaml
+scatter: scatter.csv
+speeds: [0 kn]
+headings: [150 deg]
+points: {bridge: [-60 m, 0 m, 20 m], box: [40 m, -12 m, 15 m]}
+criteria:
+)") + bad);
+    const RunResult b = runCommand(cache + SEAWAY_CLI + " assess " + (dir / "bad.yaml").string() +
+                                   " --out " + (dir / "bad").string());
+    EXPECT_EQ(b.status, 2) << bad << b.output;
+    EXPECT_NE(b.output.find("bad.yaml:7"), std::string::npos) << bad << b.output;
+  }
+}
+
 }  // namespace
 }  // namespace seaway::test

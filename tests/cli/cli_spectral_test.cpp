@@ -6,6 +6,9 @@
 // 3 %, and so do the vertical motion and acceleration and the lateral force per unit mass (with
 // gravity's component) at a point on the bridge and at a container on the starboard side, the
 // time domain's from the exact rigid-body position of the point (R_EB r) differenced twice.
+// The crew criteria too: the motion sickness dose (Wf in the frequency domain, the digital
+// filter over the records in the time domain), O'Hanlon and McCauley's incidence and the
+// tipping interruptions (Rice's rate against the tips counted by seaway stats).
 // Both use the same coefficient database, so this is a consistency check of the two
 // methods (spectral integration, the sea's discretisation, the radiation memory), not a
 // verification of the coefficients (the panel method has its own, tests/verification).
@@ -15,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,7 +44,8 @@ hydrodynamics:
 damping: {roll: {linear: 0.05 critical}}
 simulation: {duration: 1900 s, dt: 0.05 s, integrator: rk4, dofs: [sway, heave, roll, pitch],
              wave_ramp: 30 s}
-output: {every: 0.1 s}
+output: {every: 0.1 s, points: [{name: bridge, position: [-60 m, 0 m, 20 m]},
+                                {name: box, position: [40 m, -12 m, 15 m]}]}
 )";
 
 double channelRms(const std::string& json, const std::string& name) {
@@ -138,6 +143,51 @@ TEST(CliSpectral, FrequencyDomainRmsEqualsTheTimeDomains) {
         << name << "\n"
         << fd.output;
   }
+  // Crew criteria: seaway stats over the 6 records (after 100 s) against the frequency domain.
+  std::string records;
+  for (int s = 1; s <= seeds; ++s)
+    records += " " + (dir / ("seed" + std::to_string(s)) / "timeseries.csv").string();
+  const double duration = seeds * 1800.0;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      fd.output, m,
+      std::regex("\"bridge_vertical_acceleration_m_s2\": \\{\"rms\": ([-+0-9.eE]+), \"tz_s\": "
+                 "([-+0-9.eE]+), \"wf_rms\": ([-+0-9.eE]+), \"msdv_2h\": ([-+0-9.eE]+), "
+                 "\"msi_2h_pct\": ([-+0-9.eE]+)")))
+      << fd.output;
+  const double fdWf = std::stod(m[3]), fdMsi = std::stod(m[5]);
+  EXPECT_REL_NEAR(std::stod(m[4]), fdWf * std::sqrt(7200.0), 1e-6);
+  const RunResult sick = runCommand(std::string(SEAWAY_CLI) + " stats" + records +
+                                    " --column bridge_vertical_acceleration_m_s2 --from 100 "
+                                    "--sickness --json");
+  ASSERT_EQ(sick.status, 0) << sick.output;
+  std::smatch d;
+  ASSERT_TRUE(std::regex_search(
+      sick.output, d, std::regex("\"msdv\": ([-+0-9.eE]+).*\"msi_2h_pct\": ([-+0-9.eE]+)")))
+      << sick.output;
+  EXPECT_REL_NEAR(std::stod(d[1]), fdWf * std::sqrt(duration), 0.03) << sick.output;
+  EXPECT_REL_NEAR(std::stod(d[2]), fdMsi, 0.10) << sick.output << fd.output;
+  // Tipping at 1.5 sigma of the container's lateral force: Rice's rate from the frequency
+  // domain's RMS and Tz against the tips counted in the records.
+  const double lateral = channelRms(fd.output, "box_lateral_acceleration_m_s2");
+  ASSERT_TRUE(std::regex_search(
+      fd.output, m,
+      std::regex("\"box_lateral_acceleration_m_s2\": \\{\"rms\": [-+0-9.eE]+, \"tz_s\": "
+                 "([-+0-9.eE]+)")));
+  const double tz = std::stod(m[1]);
+  const double kappa = 1.5 * lateral / 9.80665;
+  const double rice = 2.0 / tz * std::exp(-1.125) * 60.0;  // per minute
+  std::ostringstream tipCmd;
+  tipCmd.precision(17);
+  tipCmd << SEAWAY_CLI << " stats" << records
+         << " --column box_lateral_acceleration_m_s2 --from 100 --json --tipping " << kappa;
+  const RunResult tip = runCommand(tipCmd.str());
+  ASSERT_EQ(tip.status, 0) << tip.output;
+  ASSERT_TRUE(std::regex_search(tip.output, d,
+                                std::regex("\"tips\": ([0-9]+), \"per_minute\": ([-+0-9.eE]+)")))
+      << tip.output;
+  EXPECT_GT(std::stol(d[1]), 300) << tip.output;
+  EXPECT_REL_NEAR(std::stod(d[2]), rice, 0.12) << tip.output;
   // Cases it cannot take: a regular sea; no frequency-domain coefficients.
   const RunResult regular =
       runCommand(cache + SEAWAY_CLI + " spectral " + (dir / "s175.yaml").string() +

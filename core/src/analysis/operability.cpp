@@ -9,6 +9,7 @@
 
 #include "../case/yaml_reader.h"
 #include "../common/text_fields.h"
+#include "seaway/analysis/crew_criteria.h"
 #include "seaway/build/build.h"
 #include "seaway/error.h"
 #include "seaway/waves/spectrum.h"
@@ -90,6 +91,110 @@ ScatterDiagram readScatterDiagram(const std::string& path) {
   return s;
 }
 
+namespace {
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// The point's channel of a crew criterion NAME<suffix> (the reference point's without a name).
+std::string pointChannel(const std::string& name, const std::string& suffix,
+                         const std::string& channel) {
+  const std::string point = name.substr(0, name.size() - suffix.size());
+  if (point.empty())
+    return channel;
+  if (point.back() != '_')
+    return "";
+  return point + channel;
+}
+
+}  // namespace
+
+Criterion makeCriterion(const std::string& name, double limit, double hours, double tipping) {
+  Criterion c;
+  c.name = name;
+  c.channel = name;
+  c.limit = limit;
+  c.hours = hours;
+  c.tipping = tipping;
+  const struct {
+    const char* suffix;
+    CriterionKind kind;
+    const char* channel;
+  } crew[] = {
+      {"msi_pct", CriterionKind::kMsi, "vertical_acceleration_m_s2"},
+      {"msdv", CriterionKind::kMsdv, "vertical_acceleration_m_s2"},
+      {"mii_per_min", CriterionKind::kMii, "lateral_acceleration_m_s2"},
+  };
+  for (const auto& k : crew) {
+    if (endsWith(name, k.suffix)) {
+      const std::string ch = pointChannel(name, k.suffix, k.channel);
+      if (ch.empty())
+        continue;
+      c.kind = k.kind;
+      c.channel = ch;
+      if (ch == "lateral_acceleration_m_s2")
+        throw InputError("'" + name +
+                         "' needs a point (NAME_mii_per_min): the lateral force is a "
+                         "point's");
+    }
+  }
+  if (!(limit > 0.0) || !std::isfinite(limit))
+    throw InputError("the limit of '" + name + "' must be positive");
+  if (c.kind == CriterionKind::kMsi && !(limit < 100.0))
+    throw InputError("the limit of '" + name + "' is a percentage below 100");
+  if (c.kind == CriterionKind::kMsdv && !(hours > 0.0 && std::isfinite(hours)))
+    throw InputError("the exposure of '" + name + "' must be a positive number of hours");
+  if (c.kind == CriterionKind::kMii && !(tipping > 0.0 && tipping < 10.0))
+    throw InputError("'" + name +
+                     "' needs its tipping coefficient (tipping: l / h, half the "
+                     "stance over the height of the person's centre of gravity)");
+  return c;
+}
+
+double limitingHs(const Criterion& c, const SpectralChannel& unitSea) {
+  const double inf = std::numeric_limits<double>::infinity();
+  switch (c.kind) {
+    case CriterionKind::kRms:
+      return unitSea.rms > 0.0 ? c.limit / unitSea.rms : inf;
+    case CriterionKind::kMsi: {
+      if (!(unitSea.m0 > 0.0) || !(unitSea.m2 > 0.0))
+        return inf;
+      const double omega = std::sqrt(unitSea.m2 / unitSea.m0);
+      const double meanAbs = std::sqrt(2.0 * unitSea.m0 / std::acos(-1.0));
+      return accelerationForIncidence(c.limit, omega) / meanAbs;
+    }
+    case CriterionKind::kMsdv:
+      return unitSea.m0Wf > 0.0 ? c.limit / std::sqrt(unitSea.m0Wf * c.hours * 3600.0) : inf;
+    case CriterionKind::kMii: {
+      // rate(Hs) = 2 nu0 exp(-(kappa g)^2 / (2 Hs^2 m0)) rises to 2 nu0 as Hs grows.
+      if (!(unitSea.m0 > 0.0) || !(unitSea.m2 > 0.0))
+        return inf;
+      const double perMinute =
+          60.0 * 2.0 * std::sqrt(unitSea.m2 / unitSea.m0) / (2.0 * std::acos(-1.0));
+      if (!(perMinute > c.limit))
+        return inf;
+      const double level = c.tipping * kStandardGravity;
+      return level / std::sqrt(2.0 * unitSea.m0 * std::log(perMinute / c.limit));
+    }
+  }
+  return inf;
+}
+
+double criterionValue(const Criterion& c, const SpectralChannel& unitSea, double hs) {
+  switch (c.kind) {
+    case CriterionKind::kRms:
+      return hs * unitSea.rms;
+    case CriterionKind::kMsi:
+      return gaussianIncidence(hs * hs * unitSea.m0, hs * hs * unitSea.m2);
+    case CriterionKind::kMsdv:
+      return hs * std::sqrt(unitSea.m0Wf * c.hours * 3600.0);
+    case CriterionKind::kMii:
+      return 60.0 * tippingRate(hs * hs * unitSea.m0, hs * hs * unitSea.m2, c.tipping);
+  }
+  return 0.0;
+}
+
 double peakPeriodForTz(waves::SpectrumType shape, double gamma, double tz) {
   if (!(tz > 0.0) || !std::isfinite(tz))
     throw InputError("a zero-up-crossing period must be positive");
@@ -107,10 +212,8 @@ std::vector<OperabilityCase> operability(const Case& base, const ScatterDiagram&
                                          const std::vector<Criterion>& criteria, int frequencies) {
   if (criteria.empty())
     throw InputError("an operability assessment needs at least one criterion");
-  for (const Criterion& c : criteria) {
-    if (!(c.rmsLimit > 0.0) || !std::isfinite(c.rmsLimit))
-      throw InputError("the limit of '" + c.channel + "' must be positive");
-  }
+  for (const Criterion& c : criteria)
+    makeCriterion(c.name, c.limit, c.hours, c.tipping);  // its checks
   std::vector<OperabilityCase> out;
   for (const double speed : speeds) {
     // The model depends on the speed, not on the sea state: built once per speed.
@@ -145,8 +248,7 @@ std::vector<OperabilityCase> operability(const Case& base, const ScatterDiagram&
             throw InputError("no response '" + criteria[k].channel + "' (the responses: " + names +
                              ")");
           }
-          oc.limitingHs[j][k] = ch->rms > 0.0 ? criteria[k].rmsLimit / ch->rms
-                                              : std::numeric_limits<double>::infinity();
+          oc.limitingHs[j][k] = limitingHs(criteria[k], *ch);
         }
       }
       oc.operable.assign(criteria.size(), 0.0);
@@ -230,10 +332,24 @@ Assessment loadAssessment(const std::string& path) {
   const casefile::YamlReader crit = r["criteria"];
   crit.requireMap();
   for (const auto& kv : YAML::Node(root["criteria"])) {
-    Criterion c;
-    c.channel = kv.first.Scalar();
-    c.rmsLimit = crit[c.channel].positive(Quantity::kDimensionless);
-    a.criteria.push_back(c);
+    const std::string name = kv.first.Scalar();
+    const casefile::YamlReader v = crit[name];
+    double limit = 0.0, hours = 2.0, tipping = 0.0;
+    if (v.isMap()) {
+      v.allowKeys({"limit", "hours", "tipping"});
+      limit = v["limit"].positive(Quantity::kDimensionless);
+      if (v.has("hours"))
+        hours = v["hours"].positive(Quantity::kDimensionless);
+      if (v.has("tipping"))
+        tipping = v["tipping"].positive(Quantity::kDimensionless);
+    } else {
+      limit = v.positive(Quantity::kDimensionless);
+    }
+    try {
+      a.criteria.push_back(makeCriterion(name, limit, hours, tipping));
+    } catch (const InputError& e) {
+      throw v.error(e.detail());
+    }
   }
   if (a.criteria.empty())
     throw crit.error("name at least one criterion (channel: RMS limit)");

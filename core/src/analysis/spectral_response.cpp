@@ -5,6 +5,7 @@
 #include <complex>
 
 #include "seaway/analysis/case_raos.h"
+#include "seaway/analysis/crew_criteria.h"
 #include "seaway/build/build.h"
 #include "seaway/error.h"
 #include "seaway/frames.h"
@@ -139,14 +140,18 @@ SpectralResponse spectralResponse(const Case& c, const build::BuiltModel& built,
     const double weight = trapezoid(p.omega) * spectrum->density(p.omega);
     out.waveM0 += weight;
     const double we2 = p.omegaE * p.omegaE;
+    const double wf = motionSicknessWeighting(p.omegaE / (2.0 * kPi));
+    const double wf2 = wf * wf;
     for (int d = 0; d < 6; ++d) {
       const double scale = d >= 3 ? rad2deg(1.0) : 1.0;
       const double h2 = std::norm(p.motion[d]) * scale * scale;
       out.channels[d].m0 += weight * h2;
+      out.channels[d].m0Wf += weight * h2 * wf2;
       out.channels[d].m2 += weight * h2 * we2;
     }
     const double a2 = std::norm(p.motion[kHeave]) * we2 * we2;
     out.channels[6].m0 += weight * a2;
+    out.channels[6].m0Wf += weight * a2 * wf2;
     out.channels[6].m2 += weight * a2 * we2;
     // A point's small displacement: the translation plus theta x r (theta = roll, pitch, yaw).
     for (std::size_t q = 0; q < shipPoints.size(); ++q) {
@@ -160,10 +165,13 @@ SpectralResponse spectralResponse(const Case& c, const build::BuiltModel& built,
       const double v2 = std::norm(vertical);
       const double l2 = std::norm(lateralForce);
       out.channels[7 + 3 * q].m0 += weight * v2;
+      out.channels[7 + 3 * q].m0Wf += weight * v2 * wf2;
       out.channels[7 + 3 * q].m2 += weight * v2 * we2;
       out.channels[8 + 3 * q].m0 += weight * v2 * we2 * we2;
+      out.channels[8 + 3 * q].m0Wf += weight * v2 * we2 * we2 * wf2;
       out.channels[8 + 3 * q].m2 += weight * v2 * we2 * we2 * we2;
       out.channels[9 + 3 * q].m0 += weight * l2;
+      out.channels[9 + 3 * q].m0Wf += weight * l2 * wf2;
       out.channels[9 + 3 * q].m2 += weight * l2 * we2;
     }
     for (int j = 0; j < nd; ++j) {
@@ -171,6 +179,7 @@ SpectralResponse spectralResponse(const Case& c, const build::BuiltModel& built,
       const double h2 = std::norm(p.devices[j]) * scale * scale;
       SpectralChannel& ch = out.channels[deviceBase + static_cast<std::size_t>(j)];
       ch.m0 += weight * h2;
+      ch.m0Wf += weight * h2 * wf2;
       ch.m2 += weight * h2 * we2;
     }
   }

@@ -29,13 +29,38 @@ struct ScatterDiagram {
 // positive and increasing, a probability negative or not finite, all zero.
 ScatterDiagram readScatterDiagram(const std::string& path);
 
-// An RMS limit on a channel of spectralResponse (roll_deg, pitch_deg,
-// vertical_acceleration_m_s2, NAME_vertical_acceleration_m_s2, NAME_lateral_acceleration_m_s2
-// of a point, ...).
+// A limit on a response of spectralResponse. By the name it has in the assessment file:
+// - a channel (roll_deg, pitch_deg, vertical_acceleration_m_s2, NAME_vertical_acceleration_m_s2,
+//   NAME_lateral_acceleration_m_s2 of a point, ...): its RMS, in the channel's unit;
+// - NAME_msi_pct (msi_pct at the reference point): the motion sickness incidence of
+//   O'Hanlon and McCauley in two hours, percent, of the point's vertical acceleration;
+// - NAME_msdv (msdv): ISO 2631-1's motion sickness dose value, m/s^1.5, over `hours`;
+// - NAME_mii_per_min (mii_per_min): motion induced interruptions per minute, both sides, of the
+//   point's lateral specific force, for the tipping coefficient `tipping` (l / h).
+// (crew_criteria.h states each model and its source.)
+enum class CriterionKind { kRms, kMsi, kMsdv, kMii };
 struct Criterion {
-  std::string channel;
-  double rmsLimit = 0.0;
+  std::string name;     // the criterion's name in the file and in the outputs
+  std::string channel;  // the spectral channel it reads
+  CriterionKind kind = CriterionKind::kRms;
+  double limit = 0.0;    // RMS in the channel's unit; percent; m/s^1.5; per minute
+  double hours = 2.0;    // MSDV's exposure
+  double tipping = 0.0;  // MII's tipping coefficient
 };
+// The criterion of a name and limit: the kind and channel from the name's suffix. Throws
+// InputError for a limit out of range (an MSI is a percentage below 100).
+Criterion makeCriterion(const std::string& name, double limit, double hours = 2.0,
+                        double tipping = 0.0);
+
+// The largest significant wave height (m) at which the criterion holds, from the channel's
+// response in a sea of Hs = 1 m (the motions are linear in Hs): limit / RMS for an RMS; the
+// mean absolute acceleration of the limiting incidence over sqrt(2 / pi) sigma for an MSI
+// (its frequency is the acceleration's mean zero-up-crossing frequency, independent of Hs);
+// limit / (sigma_w sqrt(hours)) for an MSDV; the Hs at which Rice's rate equals the limit for
+// MII. Infinite where the criterion never limits.
+double limitingHs(const Criterion& c, const SpectralChannel& unitSea);
+// The criterion's value in a sea of height hs, from the same unit-sea response.
+double criterionValue(const Criterion& c, const SpectralChannel& unitSea, double hs);
 
 struct OperabilityCase {
   double speed = 0.0, heading = 0.0;            // m/s, rad (wave direction relative to the ship)
@@ -62,8 +87,12 @@ std::vector<OperabilityCase> operability(const Case& base, const ScatterDiagram&
 //   speeds: [0 kn, 10 kn]
 //   headings: {from: 0 deg, to: 180 deg, count: 7}   # or a list; relative to the ship
 //   points: {bridge: [-60 m, 0 m, 20 m]}             # optional
-//   criteria: {roll_deg: 4, bridge_vertical_acceleration_m_s2: 1.0}  # RMS limits, in the
-//                                                     # channel's own unit
+//   criteria:                        # RMS limits in the channel's own unit, or crew criteria
+//     roll_deg: 4
+//     bridge_vertical_acceleration_m_s2: 1.0
+//     bridge_msi_pct: 10             # percent in two hours
+//     bridge_msdv: {limit: 30, hours: 4}              # m/s^1.5 over the exposure (default 2 h)
+//     bridge_mii_per_min: {limit: 1, tipping: 0.25}   # the tipping coefficient l / h
 //   frequencies: 1000                                # optional
 struct Assessment {
   std::string path;

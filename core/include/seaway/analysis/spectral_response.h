@@ -28,17 +28,19 @@ struct ShipPoint {
 };
 
 struct SpectralChannel {
-  std::string name;  // surge_m, sway_m, heave_m, roll_deg, pitch_deg, yaw_deg,
-                     // vertical_acceleration_m_s2 (at the origin: omega_e^2 heave), and per
-                     // point NAME_vertical_m, NAME_vertical_acceleration_m_s2 and
-                     // NAME_lateral_acceleration_m_s2 (along body y with gravity's component
-                     // g phi: the force per unit mass a lashing or a standing person takes),
-                     // then each passive device's coordinate under its time-series column
-                     // name (tank_tau_deg: a tank's fluid angle)
-  double m0 = 0.0;   // variance (unit^2)
-  double m2 = 0.0;   // (unit rad/s)^2
-  double rms = 0.0;  // sqrt m0 (the responses have zero mean)
-  double tz = 0.0;   // s; 0 where the response is zero
+  std::string name;   // surge_m, sway_m, heave_m, roll_deg, pitch_deg, yaw_deg,
+                      // vertical_acceleration_m_s2 (at the origin: omega_e^2 heave), and per
+                      // point NAME_vertical_m, NAME_vertical_acceleration_m_s2 and
+                      // NAME_lateral_acceleration_m_s2 (along body y with gravity's component
+                      // g phi: the force per unit mass a lashing or a standing person takes),
+                      // then each passive device's coordinate under its time-series column
+                      // name (tank_tau_deg: a tank's fluid angle)
+  double m0 = 0.0;    // variance (unit^2)
+  double m2 = 0.0;    // (unit rad/s)^2
+  double m0Wf = 0.0;  // variance weighted by ISO 2631-1's Wf at the encounter frequency
+                      // (meaningful for accelerations: the motion sickness dose's)
+  double rms = 0.0;   // sqrt m0 (the responses have zero mean)
+  double tz = 0.0;    // s; 0 where the response is zero
 };
 
 struct SpectralResponse {
