@@ -1,6 +1,7 @@
 # CPack: DEB and TGZ packages with the command line, the studio, sample hulls and cases, and
 # the desktop integration (desktop entry, icon, AppStream metadata).
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/resources/cases ${CMAKE_SOURCE_DIR}/resources/hulls
+                  ${CMAKE_SOURCE_DIR}/resources/assessments
         DESTINATION share/seaway COMPONENT assets OPTIONAL)
 if(TARGET seaway-studio)
   install(FILES ${CMAKE_SOURCE_DIR}/resources/org.seaway.Studio.desktop

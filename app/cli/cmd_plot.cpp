@@ -28,6 +28,8 @@ namespace {
 const char* kHelp =
     "usage: seaway plot RUN.csv [RUN2.csv ...] --columns C1,C2,... --png FILE [options]\n"
     "       seaway plot SWEEP.csv --x KEY --y METRIC[,METRIC2] [--group KEY] --png FILE\n"
+    "       seaway plot LIMITING_HS.csv [MORE.csv ...] --polar COLUMN[,COLUMN2] [--tz T]\n"
+    "                   --png FILE\n"
     "\n"
     "Draws one panel per column, stacked, with time on the horizontal axis and each run a\n"
     "line of its own colour (dashed past eight runs), the legend right of the data. The CSVs\n"
@@ -38,6 +40,12 @@ const char* kHelp =
     "key KEY (its values' numbers; the unit goes to the axis title), one line per value of\n"
     "the --group key, points marked (the paper's Figure 3: --x waves.frequency\n"
     "--y max_abs_roll_deg --group devices.0.mass_fraction).\n"
+    "With --polar, the CSVs are seaway assess's limiting_hs.csv (one per ship variant: with\n"
+    "and without a stabiliser, or one with a variant column): a polar diagram per file (or\n"
+    "variant) and COLUMN (overall_hs_m, or a\n"
+    "criterion's NAME_hs_m) at the zero-crossing period --tz (needed when the table has\n"
+    "several), speed radial, heading angular (180 deg at the top), side by side with one\n"
+    "colour scale (--max its top; the top colour also stands for never limiting).\n"
     "\n"
     "options:\n"
     "  --columns LIST  the columns to plot, comma separated (roll_deg,pitch_deg,heave_m)\n"
@@ -46,6 +54,7 @@ const char* kHelp =
     "                  from the summary.json beside each timeseries.csv, else the file name)\n"
     "  --from T, --to T  only the rows in this time range\n"
     "  --x KEY, --y LIST, --group KEY  a sweep plot (see above)\n"
+    "  --polar LIST, --tz T, --max H  a polar diagram of limiting heights (see above)\n"
     "  --title T       a title above the plot\n"
     "  --width W       picture width in pixels (default 1280)\n"
     "  --height H      picture height in pixels (default 300 per panel, at least 480)\n"
@@ -104,10 +113,13 @@ std::vector<std::string> defaultLabels(const std::vector<std::string>& paths) {
 }
 
 int runSweepPlot(Args& args, const std::string& xKey);
+int runPolarPlot(Args& args, const std::string& columns);
 
 int runPlot(Args& args) {
   if (const auto x = args.value("x"))
     return runSweepPlot(args, *x);
+  if (const auto polar = args.value("polar"))
+    return runPolarPlot(args, *polar);
   const std::vector<std::string> paths = args.positionals();
   const std::vector<std::string> columns = splitList(args.required("columns"));
   const double from = args.number("from", static_cast<int>(Quantity::kTime))
@@ -224,6 +236,19 @@ SweepTable readSweepTable(const std::string& path) {
   return t;
 }
 
+// The index of a table's column, or bad input naming the file, the option and the columns.
+std::size_t tableColumn(const SweepTable& t, const std::string& name, const std::string& path,
+                        const char* option) {
+  const auto it = std::find(t.names.begin(), t.names.end(), name);
+  if (it == t.names.end()) {
+    std::string known;
+    for (const std::string& n : t.names)
+      known += (known.empty() ? "" : ", ") + n;
+    throw InputError("no column '" + name + "' (columns: " + known + ")", path, 1, option);
+  }
+  return static_cast<std::size_t>(it - t.names.begin());
+}
+
 int runSweepPlot(Args& args, const std::string& xKey) {
   const std::vector<std::string> paths = args.positionals();
   const std::vector<std::string> metrics = splitList(args.required("y"));
@@ -244,15 +269,7 @@ int runSweepPlot(Args& args, const std::string& xKey) {
     throw InputError("no metric given", "", 0, "--y");
   const SweepTable t = readSweepTable(paths.front());
   auto columnOf = [&](const std::string& name, const char* option) {
-    const auto it = std::find(t.names.begin(), t.names.end(), name);
-    if (it == t.names.end()) {
-      std::string known;
-      for (const std::string& n : t.names)
-        known += (known.empty() ? "" : ", ") + n;
-      throw InputError("no column '" + name + "' (columns: " + known + ")", paths.front(), 1,
-                       option);
-    }
-    return static_cast<std::size_t>(it - t.names.begin());
+    return tableColumn(t, name, paths.front(), option);
   };
   const std::size_t xc = columnOf(xKey, "--x");
   // The group's column (a plain index and a flag: GCC 12 warns of an optional<size_t> here).
@@ -317,6 +334,117 @@ int runSweepPlot(Args& args, const std::string& xKey) {
   render::plotToPng(panels, png, options);
   std::cout << "wrote " << png << " (" << options.width << "x" << options.height << ", "
             << metrics.size() << " panels, " << groups.size() << " groups)\n";
+  return 0;
+}
+
+// A number of a table's cell ("inf" for a criterion that never limits).
+double cellNumber(const std::string& cell, const std::string& path, int line) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(cell, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != cell.size() || std::isnan(v))
+    throw InputError("not a number: '" + cell + "'", path, line);
+  return v;
+}
+
+int runPolarPlot(Args& args, const std::string& columnList) {
+  const std::vector<std::string> paths = args.positionals();
+  const std::vector<std::string> columns = splitList(columnList);
+  const std::string png = args.required("png");
+  const auto tzOpt = args.number("tz", static_cast<int>(Quantity::kTime));
+  const std::optional<std::string> labelsOpt = args.value("labels");
+  render::PolarOptions options;
+  options.title = args.valueOr("title", "");
+  options.max = args.number("max", static_cast<int>(Quantity::kLength)).value_or(0.0);
+  options.width = args.integer("width", 1600, 16, 16384);
+  options.height = args.integer("height", 800, 16, 16384);
+  options.backend = render::parseBackend(args.valueOr("backend", "auto"));
+  args.finish();
+  if (paths.empty())
+    throw InputError("no limiting_hs.csv given (seaway assess writes it)");
+  if (columns.empty())
+    throw InputError("no column given", "", 0, "--polar");
+  if (!(options.max >= 0.0 && std::isfinite(options.max)))
+    throw InputError("must be a positive height", "", 0, "--max");
+  refuseOverwritingInput(png, {paths.begin(), paths.end()}, "--png");
+  const std::vector<std::string> labels = labelsOpt ? splitList(*labelsOpt) : defaultLabels(paths);
+  if (labels.size() != paths.size())
+    throw InputError("needs one label per file", "", 0, "--labels");
+  std::vector<render::PolarPanel> panels;
+  for (std::size_t f = 0; f < paths.size(); ++f) {
+    const std::string& path = paths[f];
+    const SweepTable t = readSweepTable(path);
+    auto columnOf = [&](const std::string& name, const char* option) {
+      return tableColumn(t, name, path, option);
+    };
+    const std::size_t sc = columnOf("speed_kn", "--polar"), hc = columnOf("heading_deg", "--polar"),
+                      tc = columnOf("tz_s", "--polar");
+    // The speeds, headings and Tz of the table, in their order of appearance, sorted.
+    std::set<double> speeds, headings, tzs;
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      const int line = static_cast<int>(r) + 2;
+      speeds.insert(cellNumber(t.rows[r][sc], path, line));
+      headings.insert(cellNumber(t.rows[r][hc], path, line));
+      tzs.insert(cellNumber(t.rows[r][tc], path, line));
+    }
+    double tz = *tzs.begin();
+    if (tzOpt) {
+      tz = *tzOpt;
+      if (!tzs.count(tz)) {
+        std::string known;
+        for (const double v : tzs)
+          known += (known.empty() ? "" : ", ") + std::to_string(v);
+        throw InputError("the table has no Tz " + std::to_string(tz) + " s (its: " + known + ")",
+                         path, 0, "--tz");
+      }
+    } else if (tzs.size() > 1) {
+      throw InputError("the table has several zero-crossing periods: choose one", path, 0, "--tz");
+    }
+    const std::vector<double> s(speeds.begin(), speeds.end()), h(headings.begin(), headings.end());
+    // The variants of one assessment (its first column) each get their panels.
+    const auto vit = std::find(t.names.begin(), t.names.end(), "variant");
+    const bool variants = vit != t.names.end();
+    const std::size_t varc = variants ? static_cast<std::size_t>(vit - t.names.begin()) : 0;
+    std::vector<std::string> names;
+    for (const auto& row : t.rows) {
+      const std::string name = variants ? row[varc] : labels[f];
+      if (std::find(names.begin(), names.end(), name) == names.end())
+        names.push_back(name);
+    }
+    for (const std::string& name : names) {
+      for (const std::string& column : columns) {
+        const std::size_t vc = columnOf(column, "--polar");
+        render::PolarPanel panel;
+        panel.title = columns.size() > 1 ? name + ": " + column : name;
+        panel.speeds = s;
+        panel.headingsDeg = h;
+        panel.values.assign(s.size(), std::vector<double>(h.size(), std::nan("")));
+        for (std::size_t r = 0; r < t.rows.size(); ++r) {
+          const int line = static_cast<int>(r) + 2;
+          if (cellNumber(t.rows[r][tc], path, line) != tz || (variants && t.rows[r][varc] != name))
+            continue;
+          const auto i = static_cast<std::size_t>(
+              std::find(s.begin(), s.end(), cellNumber(t.rows[r][sc], path, line)) - s.begin());
+          const auto k = static_cast<std::size_t>(
+              std::find(h.begin(), h.end(), cellNumber(t.rows[r][hc], path, line)) - h.begin());
+          panel.values[i][k] = cellNumber(t.rows[r][vc], path, line);
+        }
+        panels.push_back(std::move(panel));
+      }
+    }
+    if (options.title.empty()) {
+      std::ostringstream title;
+      title << "limiting significant wave height at Tz " << tz << " s";
+      options.title = title.str();
+    }
+  }
+  render::polarToPng(panels, png, options);
+  std::cout << "wrote " << png << " (" << options.width << "x" << options.height << ", "
+            << panels.size() << " polar diagram" << (panels.size() == 1 ? "" : "s") << ")\n";
   return 0;
 }
 

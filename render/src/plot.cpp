@@ -1,10 +1,8 @@
 #include "seaway/render/plot.h"
 
 #include <vtkAxis.h>
-#include <vtkCallbackCommand.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
-#include <vtkCommand.h>
 #include <vtkContextActor.h>
 #include <vtkContextScene.h>
 #include <vtkDoubleArray.h>
@@ -18,9 +16,6 @@
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
-#include <vtkUnsignedCharArray.h>
-
-#include <dlfcn.h>
 
 #include <algorithm>
 #include <array>
@@ -28,13 +23,11 @@
 #include <limits>
 #include <utility>
 
-#include "gl_context.h"
+#include "offscreen_window.h"
 
 namespace seaway::render {
 
 namespace {
-
-constexpr int kMaxSize = 16384;
 
 // Line colours of the runs, in order (a colour-blind-safe qualitative palette).
 constexpr std::array<std::array<unsigned char, 3>, 8> kPalette = {{{0, 114, 178},
@@ -69,11 +62,7 @@ std::string spaced(std::string text) {
 
 // Checks the panels and the picture size.
 void validate(const std::vector<PlotPanel>& panels, const PlotOptions& options) {
-  if (options.width <= 0 || options.height <= 0 || options.width > kMaxSize ||
-      options.height > kMaxSize) {
-    throw InputError("picture size must be between 1 and " + std::to_string(kMaxSize) +
-                     " pixels a side");
-  }
+  detail::checkPictureSize(options.width, options.height);
   if (panels.empty())
     throw InputError("nothing to plot: no panels");
   for (const PlotPanel& panel : panels) {
@@ -149,41 +138,10 @@ std::string axisTitleFromColumn(const std::string& column) {
 
 Image plotTimeHistories(const std::vector<PlotPanel>& panels, const PlotOptions& options) {
   validate(panels, options);
-  // The GL loader interposer must be in the executable (seaway_enable_render in CMake).
-  if (dlsym(RTLD_DEFAULT, "seawayRenderGlInterposer") == nullptr) {
-    throw Error(
-        "this program cannot plot: it was not linked with the GL loader interposer "
-        "(call seaway_enable_render(<target>) in its CMakeLists.txt)");
-  }
   const int width = options.width;
   const int height = options.height;
-  std::unique_ptr<detail::GlContext> context =
-      detail::createContext(options.backend, width, height);
-
-  // A generic window on that context, as the Renderer makes it.
-  auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
-  window->SetOwnContext(false);
-  window->SetIsCurrent(true);
-  window->SetReadyForRendering(true);
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetForceMaximumHardwareLineWidth(1.0f);
-  window->SetSize(width, height);
-  vtkNew<vtkCallbackCommand> makeCurrent;
-  makeCurrent->SetClientData(context.get());
-  makeCurrent->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    static_cast<detail::GlContext*>(client)->makeCurrent();
-  });
-  window->AddObserver(vtkCommand::WindowMakeCurrentEvent, makeCurrent);
-  std::string vtkError;
-  vtkNew<vtkCallbackCommand> onError;
-  onError->SetClientData(&vtkError);
-  onError->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    auto* message = static_cast<std::string*>(client);
-    if (message->empty() && call != nullptr)
-      *message = static_cast<const char*>(call);
-  });
-  window->AddObserver(vtkCommand::ErrorEvent, onError);
+  detail::OffscreenWindow offscreen(options.backend, width, height, "plot");
+  vtkGenericOpenGLRenderWindow* window = offscreen.window();
 
   // A white renderer carrying the 2D scene of the charts.
   vtkNew<vtkRenderer> renderer;
@@ -282,25 +240,7 @@ Image plotTimeHistories(const std::vector<PlotPanel>& panels, const PlotOptions&
     actor->GetScene()->AddItem(chart);
   }
 
-  // Render and read the colour buffer back (rows bottom-up) into the image.
-  context->makeCurrent();
-  window->Render();
-  if (!vtkError.empty()) {
-    throw BackendError(std::string("backend '") + backendName(context->backend()) +
-                       "' failed to draw the plot: " + vtkError);
-  }
-  Image image;
-  image.width = width;
-  image.height = height;
-  const std::size_t size = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
-  vtkNew<vtkUnsignedCharArray> pixels;
-  pixels->SetNumberOfComponents(3);
-  window->GetPixelData(0, 0, width - 1, height - 1, 0, pixels, 0);
-  const auto* begin = pixels->GetPointer(0);
-  image.rgb.assign(begin, begin + size);
-  context->makeCurrent();
-  window->Finalize();
-  return image;
+  return offscreen.render("plot");
 }
 
 void plotToPng(const std::vector<PlotPanel>& panels, const std::string& path,

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -200,6 +201,60 @@ criteria:
     EXPECT_EQ(b.status, 2) << bad << b.output;
     EXPECT_NE(b.output.find("bad.yaml:7"), std::string::npos) << bad << b.output;
   }
+}
+
+// Variants of one assessment (cases:): their rows in the tables under a variant column, and the
+// report's one table of the overall operable share with each variant's gain over the first,
+// the same numbers as operability.csv. The second variant is the ship with more roll damping:
+// never less operable by roll.
+TEST(CliAssess, VariantsInOneReport) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("seaway_cli_assess_variants_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  writeText(dir / "s175.yaml", kShip);
+  std::string damped = kShip;
+  damped.replace(damped.find("linear: 0.05 critical"), 21, "linear: 0.15 critical");
+  writeText(dir / "s175_damped.yaml", damped);
+  writeText(dir / "scatter.csv",
+            "# made up for this test\nhs_m\\tz_s,6,8,10\n1,10,20,10\n3,5,30,15\n5,0,5,5\n");
+  writeText(dir / "assess.yaml", R"(cases: {bare: s175.yaml, damped: s175_damped.yaml}
+scatter: scatter.csv
+speeds: [0 kn]
+headings: [90 deg, 150 deg]
+criteria: {roll_deg: 1.0}
+)");
+  const std::string cache = "SEAWAY_CACHE_DIR=" + (dir / "cache").string() + " ";
+  const RunResult r = runCommand(cache + SEAWAY_CLI + " assess " + (dir / "assess.yaml").string() +
+                                 " --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto share = readCsv(dir / "out" / "operability.csv");
+  ASSERT_EQ(share.size(), 5u);
+  EXPECT_EQ(share[0][0], "variant");
+  EXPECT_EQ(share[1][0], "bare");
+  EXPECT_EQ(share[3][0], "damped");
+  EXPECT_EQ(readCsv(dir / "out" / "limiting_hs.csv").size(), 1u + 2 * 2 * 3);
+  const std::string report = fileText((dir / "out" / "report.md").string());
+  for (int h = 0; h < 2; ++h) {
+    const double bare = std::stod(share[1 + h][4]), more = std::stod(share[3 + h][4]);
+    EXPECT_GE(more, bare) << h;
+    // "| 0 | 90 | bare | damped | damped - bare |" with the numbers to 4 digits.
+    std::ostringstream row;
+    row << std::setprecision(4) << "| 0 | " << share[1 + h][2] << " | " << bare << " | " << more
+        << " | " << std::showpos << more - bare << " |";
+    EXPECT_NE(report.find(row.str()), std::string::npos) << row.str() << "\n" << report;
+  }
+  EXPECT_NE(report.find("made up for this test"), std::string::npos) << report;
+  const std::string json = fileText((dir / "out" / "report.json").string());
+  EXPECT_NE(json.find("\"name\": \"damped\""), std::string::npos) << json;
+  // Both case: and cases:, or neither, is bad input naming the file.
+  writeText(dir / "both.yaml",
+            "case: s175.yaml\ncases: {a: s175.yaml}\nscatter: scatter.csv\n"
+            "speeds: [0 kn]\nheadings: [90 deg]\ncriteria: {roll_deg: 1}\n");
+  const RunResult both = runCommand(cache + SEAWAY_CLI + " assess " + (dir / "both.yaml").string() +
+                                    " --out " + (dir / "bad").string());
+  EXPECT_EQ(both.status, 2) << both.output;
+  EXPECT_NE(both.output.find("both.yaml"), std::string::npos) << both.output;
 }
 
 }  // namespace

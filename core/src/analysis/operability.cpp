@@ -44,8 +44,13 @@ ScatterDiagram readScatterDiagram(const std::string& path) {
   while (std::getline(in, line)) {
     ++n;
     const std::string t = text::trim(line);
-    if (t.empty() || t[0] == '#')
+    if (t.empty())
       continue;
+    if (t[0] == '#') {
+      if (!header)
+        s.notes.push_back(text::trim(t.substr(1)));
+      continue;
+    }
     const std::vector<std::string> cells = text::splitFields(t);
     if (!header) {
       if (cells.size() < 2 || cells[0] != "hs_m\\tz_s")
@@ -277,14 +282,45 @@ Assessment loadAssessment(const std::string& path) {
   if (!root.IsMap())
     throw InputError("an assessment file is a mapping (case, scatter, speeds, ...)", path, 1);
   const casefile::YamlReader r(root, "", std::make_shared<const std::string>(path));
-  r.allowKeys({"case", "scatter", "speeds", "headings", "points", "criteria", "frequencies"});
+  r.allowKeys(
+      {"case", "cases", "scatter", "speeds", "headings", "points", "criteria", "frequencies"});
   Assessment a;
   a.path = path;
   const std::string folder = std::filesystem::path(path).parent_path().string();
   const std::string dir = folder.empty() ? "." : folder;
-  a.ship = loadCase(casefile::resolvePath(dir, r["case"].text()));
+  // A file the assessment names: missing is the assessment's error (its line and key); what
+  // is wrong inside an existing one names that file.
+  auto named = [&](const casefile::YamlReader& key) {
+    const std::string file = casefile::resolvePath(dir, key.text());
+    if (!std::filesystem::is_regular_file(file))
+      throw key.error("no such file: " + file);
+    return file;
+  };
+  if (r.has("case") == r.has("cases"))
+    throw r.error("give the ship as case: FILE or its variants as cases: {NAME: FILE, ...}");
+  if (r.has("case")) {
+    Variant v;
+    v.ship = loadCase(named(r["case"]));
+    v.name = v.ship.name.empty() ? std::filesystem::path(v.ship.path).stem().string() : v.ship.name;
+    a.variants.push_back(std::move(v));
+  } else {
+    const casefile::YamlReader cases = r["cases"];
+    cases.requireMap();
+    for (const auto& kv : YAML::Node(root["cases"])) {
+      Variant v;
+      v.name = kv.first.Scalar();
+      for (const char ch : v.name) {
+        if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
+          throw cases[v.name].error("a variant's name is letters, digits, '_' and '-'");
+      }
+      v.ship = loadCase(named(cases[v.name]));
+      a.variants.push_back(std::move(v));
+    }
+    if (a.variants.empty())
+      throw cases.error("name at least one variant (NAME: case file)");
+  }
   try {
-    a.scatter = readScatterDiagram(casefile::resolvePath(dir, r["scatter"].text()));
+    a.scatter = readScatterDiagram(named(r["scatter"]));
   } catch (const InputError& e) {
     if (!e.file().empty())
       throw;

@@ -81,6 +81,11 @@ SpectralResponse spectralResponse(const Case& c, const build::BuiltModel& built,
   const int nd = spec.deviceDofs;
   Eigen::VectorXd rates = Eigen::VectorXd::Zero(nd);
   std::vector<hydro::RaoPoint> points;
+  // The responses of the last solve: when a solve at a new amplitude gives the same ones, the
+  // damping does not depend on it (a linear damping, linear devices) and there is nothing to
+  // iterate (the amplitude's own relaxation would take some 20 solves to settle).
+  double previousNext = -1.0;
+  Eigen::VectorXd previousRates = Eigen::VectorXd::Constant(nd, -1.0);
   for (out.iterations = 1; out.iterations <= 100; ++out.iterations) {
     spec.rollDamping = [&](double w, double) { return baseRollDamping(w, amplitude); };
     if (baseDeviceDamping) {
@@ -98,10 +103,15 @@ SpectralResponse spectralResponse(const Case& c, const build::BuiltModel& built,
     }
     const double next = std::max(std::sqrt(2.0 * m0), 1e-9);
     double change = std::abs(next - amplitude) / amplitude;
+    double responseChange = std::abs(next - previousNext) / next;
+    previousNext = next;
     amplitude = std::sqrt(amplitude * next);
     if (baseDeviceDamping) {
       for (int j = 0; j < nd; ++j) {
         const double nextRate = std::sqrt(rateM0[j]);
+        responseChange = std::max(
+            responseChange, std::abs(nextRate - previousRates[j]) / std::max(nextRate, 1e-300));
+        previousRates[j] = nextRate;
         if (rates[j] > 0.0) {
           change = std::max(change, std::abs(nextRate - rates[j]) / rates[j]);
           rates[j] = std::sqrt(rates[j] * nextRate);
@@ -111,7 +121,7 @@ SpectralResponse spectralResponse(const Case& c, const build::BuiltModel& built,
         }
       }
     }
-    if (change < 1e-6)
+    if (change < 1e-6 || responseChange < 1e-9)
       break;
   }
   out.rollAmplitude = amplitude;

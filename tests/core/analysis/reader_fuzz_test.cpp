@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "seaway/analysis/operability.h"
 #include "seaway/analysis/optimise.h"
 #include "seaway/analysis/roll1dof.h"
 #include "seaway/analysis/roll_decay.h"
@@ -110,6 +111,37 @@ TEST_F(SweepFuzz, DamagedSampleOptimisations) {
                                                damagedPath, [&](const std::string& text) {
                                                  test::writeText(damagedPath, text);
                                                  analysis::loadOptimise(damagedPath);
+                                               });
+    std::printf("%s: %d read, %d refused\n", e.path().filename().c_str(), t.accepted, t.refused);
+    EXPECT_GT(t.refused, 0);
+    EXPECT_GT(t.accepted, 0);
+  }
+  EXPECT_GE(files, 1);
+}
+
+TEST_F(SweepFuzz, DamagedSampleAssessments) {
+  // The ship variants and the scatter diagram beside the damaged copy, as in the repository.
+  const std::filesystem::path root = test::sourcePath("resources");
+  std::filesystem::create_directories(m_dir / "cases");
+  std::filesystem::create_directories(m_dir / "assessments");
+  for (const char* folder : {"cases", "assessments"}) {
+    for (const auto& e : std::filesystem::directory_iterator(root / folder))
+      std::filesystem::copy_file(e.path(), m_dir / folder / e.path().filename(),
+                                 std::filesystem::copy_options::overwrite_existing);
+  }
+  std::mt19937 rng(31);
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(root / "assessments")) {
+    if (e.path().extension() != ".yaml")
+      continue;
+    ++files;
+    // A sample reads as it is.
+    EXPECT_NO_THROW(analysis::loadAssessment(e.path().string())) << e.path();
+    const std::string damagedPath = (m_dir / "assessments" / "damaged.yaml").string();
+    const test::FuzzTally t = test::fuzzReader(test::fileText(e.path().string()), 300, rng,
+                                               damagedPath, [&](const std::string& text) {
+                                                 test::writeText(damagedPath, text);
+                                                 analysis::loadAssessment(damagedPath);
                                                });
     std::printf("%s: %d read, %d refused\n", e.path().filename().c_str(), t.accepted, t.refused);
     EXPECT_GT(t.refused, 0);

@@ -22,6 +22,7 @@ namespace seaway::analysis {
 // the Tz class centres (s), then one row per Hs class centre (m): "H, p1, p2, ...".
 struct ScatterDiagram {
   std::string path;
+  std::vector<std::string> notes;  // the '#' lines before the header (its source), trimmed
   std::vector<double> hs, tz;
   std::vector<std::vector<double>> p;  // p[hs][tz]
 };
@@ -83,6 +84,8 @@ std::vector<OperabilityCase> operability(const Case& base, const ScatterDiagram&
 
 // An assessment file (seaway assess):
 //   case: s175.yaml                  # the ship (relative to this file); its spectrum shape
+//   # or, to compare stabilisers, ship variants by name (each a case file):
+//   # cases: {bare: s175.yaml, tank: s175_tank.yaml}
 //   scatter: north_atlantic.csv      # the scatter diagram (relative to this file)
 //   speeds: [0 kn, 10 kn]
 //   headings: {from: 0 deg, to: 180 deg, count: 7}   # or a list; relative to the ship
@@ -94,9 +97,13 @@ std::vector<OperabilityCase> operability(const Case& base, const ScatterDiagram&
 //     bridge_msdv: {limit: 30, hours: 4}              # m/s^1.5 over the exposure (default 2 h)
 //     bridge_mii_per_min: {limit: 1, tipping: 0.25}   # the tipping coefficient l / h
 //   frequencies: 1000                                # optional
+struct Variant {
+  std::string name;  // the key under cases:, or the case's name
+  Case ship;
+};
 struct Assessment {
   std::string path;
-  Case ship;
+  std::vector<Variant> variants;  // one with case:, in the file's order with cases:
   ScatterDiagram scatter;
   std::vector<double> speeds, headings;
   std::vector<ShipPoint> points;

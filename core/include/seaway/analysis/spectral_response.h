@@ -37,10 +37,10 @@ struct SpectralChannel {
                       // name (tank_tau_deg: a tank's fluid angle)
   double m0 = 0.0;    // variance (unit^2)
   double m2 = 0.0;    // (unit rad/s)^2
-  double m0Wf = 0.0;  // variance weighted by ISO 2631-1's Wf at the encounter frequency
-                      // (meaningful for accelerations: the motion sickness dose's)
   double rms = 0.0;   // sqrt m0 (the responses have zero mean)
   double tz = 0.0;    // s; 0 where the response is zero
+  double m0Wf = 0.0;  // variance weighted by ISO 2631-1's Wf at the encounter frequency
+                      // (meaningful for accelerations: the motion sickness dose's)
 };
 
 struct SpectralResponse {

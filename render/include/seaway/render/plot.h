@@ -50,4 +50,34 @@ Image plotTimeHistories(const std::vector<PlotPanel>& panels, const PlotOptions&
 void plotToPng(const std::vector<PlotPanel>& panels, const std::string& path,
                const PlotOptions& options = {});
 
+// A polar diagram of a value over speed and heading (a limiting significant wave height):
+// speed radial, one ring per speed from the centre out, heading angular (0 deg at the bottom,
+// 90 deg to the right, 180 deg, head seas in the case's convention, at the top); each
+// (speed, heading) a sector coloured by its value. Headings all within 0-180 deg are also
+// drawn mirrored on the left (a ship symmetric port and starboard).
+struct PolarPanel {
+  std::string title;
+  std::vector<double> speeds;  // ring labels, in speedUnit
+  std::string speedUnit = "kn";
+  std::vector<double> headingsDeg;          // increasing
+  std::vector<std::vector<double>> values;  // [speed][heading]; inf drawn at the scale's top,
+                                            // NaN left blank
+};
+
+struct PolarOptions {
+  int width = 1600;
+  int height = 800;
+  Backend backend = Backend::kAuto;
+  std::string title;
+  std::string scalarTitle = "limiting Hs (m)";
+  double max = 0.0;  // the top of the colour scale; 0: from the largest finite value
+};
+
+// The panels side by side with one colour bar. Throws InputError for no panels, a panel
+// whose values do not match its speeds and headings, headings not increasing, or a bad size;
+// BackendError if the backend cannot be used.
+Image plotPolar(const std::vector<PolarPanel>& panels, const PolarOptions& options = {});
+void polarToPng(const std::vector<PolarPanel>& panels, const std::string& path,
+                const PolarOptions& options = {});
+
 }  // namespace seaway::render
