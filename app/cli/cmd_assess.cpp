@@ -26,6 +26,7 @@ namespace {
 
 const char* kHelp =
     "usage: seaway assess ASSESSMENT.yaml [--out DIR] [--polar [--backend B]]\n"
+    "       seaway assess ASSESSMENT.yaml --time [--jobs N] [--out DIR] [--quiet]\n"
     "\n"
     "Operability in the frequency domain. An assessment file:\n"
     "  case: s175.yaml                  # the ship and its sea's spectrum shape (relative)\n"
@@ -51,7 +52,15 @@ const char* kHelp =
     "report.json: the criteria, the overall operable share per speed and heading of each\n"
     "variant and its gain over the first, each criterion's mean share. --polar also draws\n"
     "DIR/polar_tz<T>s.png per Tz: the overall limiting Hs, speed radial and heading angular,\n"
-    "the variants side by side (seaway plot --polar draws others).\n";
+    "the variants side by side (seaway plot --polar draws others).\n"
+    "--time checks the conditions that matter in the time domain (the nonlinear simulation,\n"
+    "what the linear method cannot see: fins, control laws, large motions):\n"
+    "  conditions: [{speed: 10 kn, heading: 90 deg, hs: 4 m, tz: 9 s}]\n"
+    "  seeds: 4           duration: 1800 s (after)  transient: 100 s\n"
+    "each variant's case runs seeds times per condition (on --jobs threads, progress on\n"
+    "stderr), the criteria over the records pooled, the frequency domain's value beside where\n"
+    "it can take the variant -> DIR/conditions.csv and conditions.md; each run's records are\n"
+    "kept in DIR/runs, so a killed assessment run again goes on where it stopped.\n";
 
 // One variant's cases.
 struct VariantResult {
@@ -176,9 +185,95 @@ void writeReport(const std::filesystem::path& dir, const analysis::Assessment& a
   }
 }
 
+// The time domain's check of the conditions: conditions.csv (each criterion's time-domain and
+// frequency-domain value, operable or not) and conditions.md.
+int runTimeDomain(const analysis::Assessment& a, const std::filesystem::path& dir, int jobs,
+                  bool quiet, const std::vector<std::filesystem::path>& inputs) {
+  for (const char* name : {"conditions.csv", "conditions.md"})
+    refuseOverwritingInput(dir / name, inputs, "--out");
+  std::filesystem::create_directories(dir);
+  auto progress = [&](int done, int total, double seconds) {
+    if (quiet)
+      return;
+    std::cerr << "\r  runs " << done << " of " << total << ", " << std::lround(seconds) << " s";
+    if (done < total)
+      std::cerr << ", about " << std::lround(seconds / done * (total - done)) << " s left   ";
+    else
+      std::cerr << "                    \n";
+    std::cerr.flush();
+  };
+  const auto results = analysis::timeDomainConditions(a, dir.string(), jobs, progress);
+  {
+    AtomicFile out(dir / "conditions.csv");
+    auto& o = out.stream();
+    o << "variant,speed_kn,heading_deg,hs_m,tz_s";
+    for (const auto& c : a.criteria)
+      o << "," << c.name << "_td," << c.name << "_fd";
+    o << ",operable,stop\n" << std::setprecision(6);
+    for (const auto& r : results) {
+      o << r.variant << "," << r.condition.speed / kKnot << "," << rad2deg(r.condition.heading)
+        << "," << r.condition.hs << "," << r.condition.tz;
+      for (std::size_t k = 0; k < a.criteria.size(); ++k)
+        o << "," << r.timeDomain[k] << "," << r.frequencyDomain[k];
+      o << "," << (r.operable ? "yes" : "no") << "," << r.stop << "\n";
+    }
+    out.commit();
+  }
+  std::ostringstream md;
+  md << std::setprecision(4)
+     << "# Time-domain check: " << std::filesystem::path(a.path).filename().string() << "\n\n"
+     << a.seeds << " seeds of " << a.duration << " s after " << a.transient
+     << " s per condition (the nonlinear simulation of each variant's case); each criterion's "
+        "value over the seeds pooled, the frequency domain's at the same sea state beside it "
+        "(- where it cannot take the variant).\n\n| variant | speed (kn) | heading (deg) | Hs (m) "
+        "| Tz (s) |";
+  for (const auto& c : a.criteria)
+    md << " " << c.name << " (limit " << c.limit << ") |";
+  md << " operable |\n|---|---|---|---|---|";
+  for (std::size_t k = 0; k <= a.criteria.size(); ++k)
+    md << "---|";
+  md << "\n";
+  for (const auto& r : results) {
+    md << "| " << r.variant << " | " << r.condition.speed / kKnot << " | "
+       << rad2deg(r.condition.heading) << " | " << r.condition.hs << " | " << r.condition.tz
+       << " |";
+    for (std::size_t k = 0; k < a.criteria.size(); ++k) {
+      md << " " << r.timeDomain[k] << " (FD ";
+      if (std::isnan(r.frequencyDomain[k]))
+        md << "-";
+      else
+        md << r.frequencyDomain[k];
+      md << ") |";
+    }
+    md << " " << (r.operable ? "yes" : "no") << (r.stop == "completed" ? "" : ", " + r.stop)
+       << " |\n";
+  }
+  for (const auto& r : results) {
+    if (!r.frequencyDomainWhy.empty()) {
+      md << "\nNo frequency domain for " << r.variant << ": " << r.frequencyDomainWhy << "\n";
+      break;
+    }
+  }
+  {
+    AtomicFile out(dir / "conditions.md");
+    out.stream() << md.str();
+    out.commit();
+  }
+  int ran = 0;
+  for (const auto& r : results)
+    ran += r.runsDone;
+  std::cout << "seaway assess --time: " << results.size() << " conditions, " << ran
+            << " runs made (the others read back from " << (dir / "runs").string() << ") -> "
+            << (dir / "conditions.md").string() << "\n";
+  return 0;
+}
+
 int runAssess(Args& args) {
   const std::string path = args.positional(0, "assessment file");
   const auto outOpt = args.value("out");
+  const bool time = args.flag("time");
+  const int jobs = args.integer("jobs", 1, 1, 1024);
+  const bool quiet = args.flag("quiet");
 #ifdef SEAWAY_HAVE_RENDER
   const bool polar = args.flag("polar");
   const render::Backend backend = render::parseBackend(args.valueOr("backend", "auto"));
@@ -191,6 +286,13 @@ int runAssess(Args& args) {
   std::vector<std::filesystem::path> inputs{path, a.scatter.path};
   for (const auto& v : a.variants)
     inputs.push_back(v.ship.path);
+  if (time)
+    return runTimeDomain(a, dir, jobs, quiet, inputs);
+  if (a.scatter.hs.empty())
+    throw InputError(
+        "the frequency domain's assessment needs scatter:, speeds: and headings: "
+        "(this file has conditions only: seaway assess --time)",
+        path, 0, "scatter");
   for (const char* name : {"operability.csv", "limiting_hs.csv", "report.md", "report.json"})
     refuseOverwritingInput(dir / name, inputs, "--out");
   std::vector<VariantResult> results;

@@ -203,19 +203,26 @@ criteria:
   }
 }
 
-// Variants of one assessment (cases:): their rows in the tables under a variant column, and the
-// report's one table of the overall operable share with each variant's gain over the first,
-// the same numbers as operability.csv. The second variant is the ship with more roll damping:
-// never less operable by roll.
-TEST(CliAssess, VariantsInOneReport) {
+// A fresh folder with the ship (s175.yaml) and the same with three times its roll damping
+// (s175_damped.yaml).
+fs::path twoVariants(const std::string& tag) {
   const fs::path dir =
-      fs::temp_directory_path() / ("seaway_cli_assess_variants_" + std::to_string(::getpid()));
+      fs::temp_directory_path() / ("seaway_cli_assess_" + tag + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   writeText(dir / "s175.yaml", kShip);
   std::string damped = kShip;
   damped.replace(damped.find("linear: 0.05 critical"), 21, "linear: 0.15 critical");
   writeText(dir / "s175_damped.yaml", damped);
+  return dir;
+}
+
+// Variants of one assessment (cases:): their rows in the tables under a variant column, and the
+// report's one table of the overall operable share with each variant's gain over the first,
+// the same numbers as operability.csv. The second variant is the ship with more roll damping:
+// never less operable by roll.
+TEST(CliAssess, VariantsInOneReport) {
+  const fs::path dir = twoVariants("variants");
   writeText(dir / "scatter.csv",
             "# made up for this test\nhs_m\\tz_s,6,8,10\n1,10,20,10\n3,5,30,15\n5,0,5,5\n");
   writeText(dir / "assess.yaml", R"(cases: {bare: s175.yaml, damped: s175_damped.yaml}
@@ -255,6 +262,69 @@ criteria: {roll_deg: 1.0}
                                     " --out " + (dir / "bad").string());
   EXPECT_EQ(both.status, 2) << both.output;
   EXPECT_NE(both.output.find("both.yaml"), std::string::npos) << both.output;
+}
+
+// The time domain's check (--time): two variants in one condition, 3 seeds of 1,000 s. The roll
+// RMS of the simulation against the frequency domain's at the same sea state (this ship is
+// body-linear: the two agree, within the seeds' sampling); the runs' records are kept and a
+// second call reads them back (no run), one record removed (a kill before it was written) or
+// damaged is run again, and the table comes out byte for byte the same.
+TEST(CliAssess, TimeDomainConditionsResumeToTheSameTable) {
+  const fs::path dir = twoVariants("time");
+  writeText(dir / "time.yaml", R"(cases: {bare: s175.yaml, damped: s175_damped.yaml}
+conditions: [{speed: 0 kn, heading: 120 deg, hs: 2 m, tz: 8 s}]
+seeds: 3
+duration: 1000 s
+transient: 100 s
+points: {bridge: [-60 m, 0 m, 20 m]}
+criteria:
+  roll_deg: 1.0
+  bridge_msdv: {limit: 30, hours: 2}
+  bridge_mii_per_min: {limit: 1, tipping: 0.02}
+)");
+  const std::string cache = "SEAWAY_CACHE_DIR=" + (dir / "cache").string() + " ";
+  const std::string cmd = cache + SEAWAY_CLI + " assess " + (dir / "time.yaml").string() +
+                          " --time --jobs 2 --out " + (dir / "out").string();
+  const RunResult r = runCommand(cmd);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("6 runs made"), std::string::npos) << r.output;
+  const auto table = readCsv(dir / "out" / "conditions.csv");
+  ASSERT_EQ(table.size(), 3u);
+  ASSERT_EQ(table[0][5], "roll_deg_td");
+  for (int v = 1; v <= 2; ++v) {
+    const double td = std::stod(table[v][5]), fd = std::stod(table[v][6]);
+    EXPECT_REL_NEAR(td, fd, 0.10) << table[v][0];
+    EXPECT_REL_NEAR(std::stod(table[v][7]), std::stod(table[v][8]), 0.10) << "MSDV";
+  }
+  // More damping, less roll.
+  EXPECT_LT(std::stod(table[2][5]), std::stod(table[1][5]));
+  const std::string first = fileText((dir / "out" / "conditions.csv").string());
+  const RunResult again = runCommand(cmd);
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("0 runs made"), std::string::npos) << again.output;
+  fs::remove(dir / "out" / "runs" / "bare_c1_s2.csv");
+  writeText(dir / "out" / "runs" / "damped_c1_s3.csv", "# seaway assess run 0 completed\n");
+  const RunResult resumed = runCommand(cmd);
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("2 runs made"), std::string::npos) << resumed.output;
+  EXPECT_EQ(fileText((dir / "out" / "conditions.csv").string()), first);
+  // A criterion on a channel the time domain does not record: bad input before any run.
+  writeText(dir / "origin.yaml", R"(case: s175.yaml
+conditions: [{speed: 0 kn, heading: 120 deg, hs: 2 m, tz: 8 s}]
+criteria: {vertical_acceleration_m_s2: 1.0}
+)");
+  const RunResult origin =
+      runCommand(cache + SEAWAY_CLI + " assess " + (dir / "origin.yaml").string() +
+                 " --time --out " + (dir / "origin").string());
+  EXPECT_EQ(origin.status, 2) << origin.output;
+  EXPECT_NE(origin.output.find("name one at"), std::string::npos) << origin.output;
+  EXPECT_FALSE(fs::exists(dir / "origin" / "runs" / "s175_assess_c1_s1.csv"));
+  // Conditions only, no scatter: the frequency domain's assessment says what it needs.
+  const RunResult screening =
+      runCommand(cache + SEAWAY_CLI + " assess " + (dir / "origin.yaml").string() + " --out " +
+                 (dir / "origin").string());
+  EXPECT_EQ(screening.status, 2) << screening.output;
+  EXPECT_NE(screening.output.find("--time"), std::string::npos) << screening.output;
 }
 
 }  // namespace

@@ -282,8 +282,8 @@ Assessment loadAssessment(const std::string& path) {
   if (!root.IsMap())
     throw InputError("an assessment file is a mapping (case, scatter, speeds, ...)", path, 1);
   const casefile::YamlReader r(root, "", std::make_shared<const std::string>(path));
-  r.allowKeys(
-      {"case", "cases", "scatter", "speeds", "headings", "points", "criteria", "frequencies"});
+  r.allowKeys({"case", "cases", "scatter", "speeds", "headings", "points", "criteria",
+               "frequencies", "conditions", "seeds", "duration", "transient"});
   Assessment a;
   a.path = path;
   const std::string folder = std::filesystem::path(path).parent_path().string();
@@ -319,12 +319,18 @@ Assessment loadAssessment(const std::string& path) {
     if (a.variants.empty())
       throw cases.error("name at least one variant (NAME: case file)");
   }
-  try {
-    a.scatter = readScatterDiagram(named(r["scatter"]));
-  } catch (const InputError& e) {
-    if (!e.file().empty())
-      throw;
-    throw r["scatter"].error(e.detail());
+  // The scatter diagram, speeds and headings of the frequency domain's assessment; a file of
+  // time-domain conditions only may leave them out.
+  const bool screening =
+      r.has("scatter") || r.has("speeds") || r.has("headings") || !r.has("conditions");
+  if (screening) {
+    try {
+      a.scatter = readScatterDiagram(named(r["scatter"]));
+    } catch (const InputError& e) {
+      if (!e.file().empty())
+        throw;
+      throw r["scatter"].error(e.detail());
+    }
   }
   // A list of values with units, or {from, to, count}.
   auto series = [&](const char* key, Quantity q) {
@@ -346,12 +352,14 @@ Assessment loadAssessment(const std::string& path) {
       throw v.error("needs at least one value");
     return out;
   };
-  a.speeds = series("speeds", Quantity::kSpeed);
-  for (const double v : a.speeds) {
-    if (!(v >= 0.0))
-      throw r["speeds"].error("speeds must not be negative");
+  if (screening) {
+    a.speeds = series("speeds", Quantity::kSpeed);
+    for (const double v : a.speeds) {
+      if (!(v >= 0.0))
+        throw r["speeds"].error("speeds must not be negative");
+    }
+    a.headings = series("headings", Quantity::kAngle);
   }
-  a.headings = series("headings", Quantity::kAngle);
   if (auto pts = r.optional("points")) {
     pts->requireMap();
     for (const auto& kv : YAML::Node(root["points"])) {
@@ -391,6 +399,32 @@ Assessment loadAssessment(const std::string& path) {
     throw crit.error("name at least one criterion (channel: RMS limit)");
   if (r.has("frequencies"))
     a.frequencies = r["frequencies"].integer(100, 100000);
+  if (auto list = r.optional("conditions")) {
+    if (!list->isSequence())
+      throw list->error("a list of {speed, heading, hs, tz}");
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const casefile::YamlReader e = list->at(i);
+      e.requireMap();
+      e.allowKeys({"speed", "heading", "hs", "tz"});
+      Condition c;
+      c.speed = e["speed"].quantity(Quantity::kSpeed);
+      if (!(c.speed >= 0.0))
+        throw e["speed"].error("a speed must not be negative");
+      c.heading = e["heading"].quantity(Quantity::kAngle);
+      c.hs = e["hs"].positive(Quantity::kLength);
+      c.tz = e["tz"].positive(Quantity::kTime);
+      a.conditions.push_back(c);
+    }
+  }
+  if (r.has("seeds"))
+    a.seeds = r["seeds"].integer(1, 10000);
+  if (r.has("duration"))
+    a.duration = r["duration"].positive(Quantity::kTime);
+  if (r.has("transient")) {
+    a.transient = r["transient"].quantity(Quantity::kTime);
+    if (!(a.transient >= 0.0) || !std::isfinite(a.transient))
+      throw r["transient"].error("a transient must be a time of 0 s or more");
+  }
   return a;
 }
 

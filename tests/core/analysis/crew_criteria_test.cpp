@@ -231,5 +231,26 @@ TEST(CrewCriteria, AnAssessmentsCriteriaHoldAtTheirLimitingHeight) {
   EXPECT_EQ(makeCriterion("xmsi_pct", 10.0).kind, CriterionKind::kRms);
 }
 
+// The time domain's criterion values over records: a sinusoid's RMS, its dose scaled to the
+// criterion's hours, O'Hanlon-McCauley from its mean absolute value and frequency, the tips of
+// a sinusoid crossing the level twice a period counted per minute.
+TEST(CrewCriteria, ValuesOfRecords) {
+  Record r;
+  r.dt = 0.1;
+  const double f = 0.2, amplitude = 1.5;
+  for (int i = 0; i < 36000; ++i)
+    r.values.push_back(amplitude * std::sin(2.0 * kPi * f * i * r.dt));
+  const double duration = 36000 * r.dt;
+  EXPECT_REL_NEAR(criterionValueOfRecords(makeCriterion("roll_deg", 1.0), {r}),
+                  amplitude / std::sqrt(2.0), 1e-3);
+  EXPECT_REL_NEAR(criterionValueOfRecords(makeCriterion("bridge_msdv", 30.0, 4.0), {r}),
+                  motionSicknessDoseValue({r}) * std::sqrt(4.0 * 3600.0 / duration), 1e-9);
+  EXPECT_REL_NEAR(criterionValueOfRecords(makeCriterion("bridge_msi_pct", 10.0), {r}),
+                  motionSicknessIncidence(2.0 / kPi * amplitude, 2.0 * kPi * f), 0.01);
+  // Level 1.0 below the amplitude: a tip each way each period, 2 f a second.
+  const Criterion tips = makeCriterion("deck_mii_per_min", 1.0, 2.0, 1.0 / kStandardGravity);
+  EXPECT_NEAR(criterionValueOfRecords(tips, {r}), 60.0 * 2.0 * f, 0.05);
+}
+
 }  // namespace
 }  // namespace seaway::analysis

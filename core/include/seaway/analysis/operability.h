@@ -9,8 +9,11 @@
 // Exact where the motions are linear: a viscous roll damping that depends on the amplitude is
 // linearised at the response in a 1 m sea, and the limiting heights scale that.
 
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "seaway/analysis/response_statistics.h"
 
 #include "seaway/analysis/spectral_response.h"
 #include "seaway/case/case.h"
@@ -97,6 +100,12 @@ std::vector<OperabilityCase> operability(const Case& base, const ScatterDiagram&
 //     bridge_msdv: {limit: 30, hours: 4}              # m/s^1.5 over the exposure (default 2 h)
 //     bridge_mii_per_min: {limit: 1, tipping: 0.25}   # the tipping coefficient l / h
 //   frequencies: 1000                                # optional
+// A sea state the time domain checks (seaway assess --time).
+struct Condition {
+  double speed = 0.0, heading = 0.0;  // m/s, rad
+  double hs = 0.0, tz = 0.0;          // m, s
+};
+
 struct Variant {
   std::string name;  // the key under cases:, or the case's name
   Case ship;
@@ -109,8 +118,47 @@ struct Assessment {
   std::vector<ShipPoint> points;
   std::vector<Criterion> criteria;
   int frequencies = 1000;
+  // The time domain (seaway assess --time), for the conditions that matter:
+  //   conditions: [{speed: 10 kn, heading: 90 deg, hs: 4 m, tz: 9 s}, ...]
+  //   seeds: 4            # realisations of each condition
+  //   duration: 1800 s    # recorded per seed after the transient
+  //   transient: 100 s    # run first and left out (the case's wave_ramp within it)
+  std::vector<Condition> conditions;
+  int seeds = 4;
+  double duration = 1800.0, transient = 100.0;
 };
 // Throws InputError naming the file, line and key.
 Assessment loadAssessment(const std::string& path);
+
+// A criterion's value over records of its channel (the seeds of one condition, after the
+// transient): the RMS about zero; O'Hanlon and McCauley's incidence from the mean absolute
+// value about the mean and the mean zero-up-crossing frequency; the dose over `hours` at the
+// records' rate (their dose scaled by sqrt(hours / duration)); the tips counted, per minute.
+double criterionValueOfRecords(const Criterion& c, const std::vector<Record>& records);
+
+struct ConditionResult {
+  std::string variant;
+  Condition condition;
+  std::vector<double> timeDomain;       // per criterion, over the seeds pooled (NaN if stopped)
+  std::vector<double> frequencyDomain;  // per criterion at the same sea state; NaN where the
+                                        // frequency domain cannot take the variant (fins)
+  std::string frequencyDomainWhy;       // why not, then
+  bool operable = false;                // every run completed and every criterion within limit
+  std::string stop = "completed";       // or the first run's reason for stopping early
+  int runsDone = 0;                     // run in this call (the others read back)
+};
+
+// The assessment's conditions for each variant in the time domain: `seeds` runs of transient +
+// duration each (waves.seed 1..seeds, the sea's Tp from Tz by the spectrum's moments, the
+// assessment's points recorded every 0.1 s or the nearest multiple of dt), the criteria over the
+// pooled records after the transient, beside the frequency domain's at the same sea state. Each
+// run's records of the criteria's channels are kept in `folder` (runs/VARIANT_cK_sS.csv, written
+// atomically with a fingerprint of the case file and the run's settings) and read back by a later
+// call instead of running again: a killed assessment resumes. Runs go on `jobs` threads;
+// progress(done, total, seconds) after each. Throws InputError for no conditions or a criterion
+// on a channel the runs do not record (vertical_acceleration_m_s2 at the origin: name a point).
+std::vector<ConditionResult> timeDomainConditions(
+    const Assessment& a, const std::string& folder, int jobs,
+    const std::function<void(int, int, double)>& progress = {});
 
 }  // namespace seaway::analysis
