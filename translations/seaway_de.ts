@@ -181,6 +181,45 @@
     </message>
 </context>
 <context>
+    <name>seaway::studio::AssessmentPanel</name>
+    <message>
+        <source>No assessment yet: Run &gt; Run assessment...</source>
+        <translation>Noch keine Bewertung: Rechnen &gt; Bewertung rechnen...</translation>
+    </message>
+    <message>
+        <source>Tz</source>
+        <translation>Tz</translation>
+    </message>
+    <message>
+        <source>%1: limiting Hs, all criteria (polar: speed radial, heading angular, 180 deg head seas at the top); the share of the scatter diagram operable (%)</source>
+        <translation>%1: begrenzende Hs, alle Kriterien (polar: Geschwindigkeit radial, Begegnungswinkel im Umfang, 180 Grad Gegensee oben); der betriebsfähige Anteil des Streudiagramms (%)</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>variant</source>
+        <translation>Variante</translation>
+    </message>
+    <message>
+        <source>speed (kn)</source>
+        <translation>Geschwindigkeit (kn)</translation>
+    </message>
+    <message>
+        <source>heading (deg)</source>
+        <translation>Begegnungswinkel (Grad)</translation>
+    </message>
+    <message>
+        <source>all (%)</source>
+        <translation>alle (%)</translation>
+    </message>
+    <message>
+        <source>%1 (%)</source>
+        <translation>%1 (%)</translation>
+    </message>
+</context>
+<context>
     <name>seaway::studio::CaseDocument</name>
     <message>
         <source>a case file is a YAML mapping (name:, ship:, waves: ...)</source>
@@ -1261,6 +1300,38 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
         <source>&amp;See-through hull</source>
         <translation>Rumpf &amp;durchsichtig</translation>
     </message>
+    <message>
+        <source>Assessment</source>
+        <translation>Bewertung</translation>
+    </message>
+    <message>
+        <source>Run &amp;assessment...</source>
+        <translation>&amp;Bewertung rechnen...</translation>
+    </message>
+    <message>
+        <source>Run assessment</source>
+        <translation>Bewertung rechnen</translation>
+    </message>
+    <message>
+        <source>Assessment files (*.yaml *.yml)</source>
+        <translation>Bewertungsdateien (*.yaml *.yml)</translation>
+    </message>
+    <message>
+        <source>The assessment cannot run: %1</source>
+        <translation>Die Bewertung kann nicht gerechnet werden: %1</translation>
+    </message>
+    <message>
+        <source>an assessment is in progress</source>
+        <translation>eine Bewertung läuft</translation>
+    </message>
+    <message>
+        <source>Assessment %1: %2 variants, %3 speeds, %4 headings, %5 periods</source>
+        <translation>Bewertung %1: %2 Varianten, %3 Geschwindigkeiten, %4 Begegnungswinkel, %5 Perioden</translation>
+    </message>
+    <message>
+        <source>Assessment %1 is complete</source>
+        <translation>Bewertung %1 ist fertig</translation>
+    </message>
 </context>
 <context>
     <name>seaway::studio::PlotPanel</name>
@@ -1279,6 +1350,21 @@ Tiefgang %5 m: Volumen %6 m3, Verdrängung %7 t, KB %8 m, LCB %9 m, Wasserlinien
     <message>
         <source>Actuators over time (s)</source>
         <translation>Stellglieder über der Zeit (s)</translation>
+    </message>
+</context>
+<context>
+    <name>seaway::studio::PolarView</name>
+    <message>
+        <source> kn</source>
+        <translation> kn</translation>
+    </message>
+    <message>
+        <source>%1 deg</source>
+        <translation>%1 Grad</translation>
+    </message>
+    <message>
+        <source>Hs (m)</source>
+        <translation>Hs (m)</translation>
     </message>
 </context>
 <context>

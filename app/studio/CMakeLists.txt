@@ -35,6 +35,7 @@ set(studio_sources
   property_editor.cpp property_editor.h
   response_panels.cpp response_panels.h
   scene_view.cpp scene_view.h
+  assessment_panel.cpp assessment_panel.h
   sweep_panel.cpp sweep_panel.h
   table_files.cpp table_files.h
   unit_hints.cpp unit_hints.h)

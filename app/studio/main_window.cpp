@@ -46,14 +46,17 @@
 #include <thread>
 #include <tuple>
 
+#include "assessment_panel.h"
 #include "hull_dialog.h"
 #include "plot_panel.h"
 #include "property_editor.h"
 #include "scene_view.h"
 #include "seaway/analysis/case_raos.h"
+#include "seaway/analysis/operability.h"
 #include "seaway/analysis/run_statistics.h"
 #include "seaway/analysis/sweep.h"
 #include "seaway/case/case.h"
+#include "seaway/error.h"
 #include "seaway/render/renderer.h"
 #include "seaway/render/video_writer.h"
 #include "seaway/units.h"
@@ -292,6 +295,15 @@ void MainWindow::buildDocks() {
   hydroDock->setWidget(m_hydrostatics);
   addDockWidget(Qt::BottomDockWidgetArea, hydroDock);
   tabifyDockWidget(raoDock, hydroDock);
+  m_assessments = new AssessmentPanel(this);
+  auto* assessmentDock = new QDockWidget(tr("Assessment"), this);
+  assessmentDock->setObjectName(QStringLiteral("assessmentDock"));
+  assessmentDock->setWidget(m_assessments);
+  addDockWidget(Qt::BottomDockWidgetArea, assessmentDock);
+  tabifyDockWidget(hydroDock, assessmentDock);
+  m_assessmentDock = assessmentDock;
+  connect(&m_assessmentWatcher, &QFutureWatcherBase::finished, this,
+          &MainWindow::onAssessmentFinished);
   compareDock->raise();
   connect(&m_raoWatcher, &QFutureWatcherBase::finished, this, [this] {
     const RaoOutcome out = m_raoWatcher.result();
@@ -532,6 +544,14 @@ void MainWindow::buildActions() {
     QString error;
     if (!path.isEmpty() && !startSweep(path, &error))
       QMessageBox::warning(this, tr("Run sweep"), error);
+  });
+  run->addAction(tr("Run &assessment..."), this, [this] {
+    const QString dir = m_doc.path().isEmpty() ? QString() : QFileInfo(m_doc.path()).absolutePath();
+    const QString path = QFileDialog::getOpenFileName(this, tr("Run assessment"), dir,
+                                                      tr("Assessment files (*.yaml *.yml)"));
+    QString error;
+    if (!path.isEmpty() && !startAssessment(path, &error))
+      QMessageBox::warning(this, tr("Run assessment"), error);
   });
   m_cancelAction = run->addAction(tr("&Cancel"), this, &MainWindow::cancelRun);
   m_cancelAction->setShortcut(QKeySequence(Qt::Key_Escape));
@@ -1141,6 +1161,76 @@ void MainWindow::onSweepFinished() {
                 .arg(out.failed)
                 .arg(out.cancelled ? tr(", cancelled") : QString()));
   m_status->setText(out.cancelled ? tr("The sweep was cancelled") : tr("The sweep is complete"));
+}
+
+bool MainWindow::startAssessment(const QString& path, QString* errorOut) {
+  auto fail = [&](const QString& why) {
+    appendLog(tr("The assessment cannot run: %1").arg(why));
+    if (errorOut)
+      *errorOut = why;
+    return false;
+  };
+  if (m_assessmentRunning)
+    return fail(tr("an assessment is in progress"));
+  analysis::Assessment a;
+  try {
+    a = analysis::loadAssessment(path.toStdString());
+    if (a.scatter.hs.empty())
+      throw InputError(
+          "the assessment has no scatter diagram (its conditions are the time "
+          "domain's: seaway assess --time)",
+          a.path, 0, "scatter");
+  } catch (const std::exception& e) {
+    return fail(QString::fromStdString(e.what()));
+  }
+  m_assessmentRunning = true;
+  appendLog(tr("Assessment %1: %2 variants, %3 speeds, %4 headings, %5 periods")
+                .arg(QFileInfo(path).fileName())
+                .arg(a.variants.size())
+                .arg(a.speeds.size())
+                .arg(a.headings.size())
+                .arg(a.scatter.tz.size()));
+  m_assessmentWatcher.setFuture(QtConcurrent::run([a, path]() {
+    AssessmentOutcome out;
+    out.path = path;
+    try {
+      auto r = std::make_shared<AssessmentResults>();
+      r->path = path;
+      for (const auto& c : a.criteria)
+        r->criteria << QString::fromStdString(c.name);
+      const double knot = 1852.0 / 3600.0;
+      for (const double v : a.speeds)
+        r->speedsKn.push_back(v / knot);
+      for (const double h : a.headings)
+        r->headingsDeg.push_back(h * 180.0 / 3.14159265358979323846);
+      r->tz = a.scatter.tz;
+      const auto& hs = a.scatter.hs;
+      r->top = hs.size() > 1 ? hs.back() + 0.5 * (hs.back() - hs[hs.size() - 2]) : 1.25 * hs.back();
+      for (const auto& v : a.variants) {
+        r->variants.push_back({QString::fromStdString(v.name),
+                               analysis::operability(v.ship, a.scatter, a.speeds, a.headings,
+                                                     a.points, a.criteria, a.frequencies)});
+      }
+      out.results = r;
+    } catch (const std::exception& e) {
+      out.error = QString::fromStdString(e.what());
+    }
+    return out;
+  }));
+  return true;
+}
+
+void MainWindow::onAssessmentFinished() {
+  const AssessmentOutcome out = m_assessmentWatcher.result();
+  m_assessmentRunning = false;
+  if (!out.error.isEmpty()) {
+    appendLog(tr("The assessment cannot run: %1").arg(out.error));
+    return;
+  }
+  m_assessments->setResults(*out.results);
+  m_assessmentDock->show();
+  m_assessmentDock->raise();
+  appendLog(tr("Assessment %1 is complete").arg(QFileInfo(out.path).fileName()));
 }
 
 bool MainWindow::computeRaos(const std::vector<double>& headingsDeg, QString* errorOut) {

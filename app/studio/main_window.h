@@ -42,8 +42,17 @@ class PlotPanel;
 class PropertyEditor;
 class SceneView;
 class SweepPanel;
+class AssessmentPanel;
+struct AssessmentResults;
 
 // A sweep run in the studio: its table as `seaway sweep` writes it, or why it did not run.
+// An operability assessment computed in the background (Run > Run assessment...).
+struct AssessmentOutcome {
+  QString path;
+  QString error;  // bad input (the assessment, its cases, the scatter)
+  std::shared_ptr<AssessmentResults> results;
+};
+
 struct SweepOutcome {
   QString path;   // the sweep file
   QString csv;    // sweep.csv
@@ -132,6 +141,7 @@ class MainWindow : public QMainWindow {
   const std::vector<RunResultPtr>& results() const { return m_results; }
   QTableWidget* reductionTable() { return m_table; }
   SweepPanel* sweeps() { return m_sweeps; }
+  AssessmentPanel* assessments() { return m_assessments; }
   RaoPanel* raos() { return m_raos; }
   HydrostaticsPanel* hydrostatics() { return m_hydrostatics; }
   QListWidget* runList() { return m_runList; }
@@ -165,6 +175,11 @@ class MainWindow : public QMainWindow {
   // reason when the file cannot be read or a run or sweep is in progress.
   bool startSweep(const QString& path, QString* error = nullptr);
   bool sweepRunning() const { return m_sweepRunning; }
+  // Operability: an assessment file (seaway assess's) computed in the frequency domain in the
+  // background, shown in the Assessment dock (polar diagrams and the table). False with the
+  // reason when something is running or the file cannot be read.
+  bool startAssessment(const QString& path, QString* error = nullptr);
+  bool assessmentRunning() const { return m_assessmentRunning; }
   // Shows a sweep table written by `seaway sweep` (sweep.csv) in the Sweep dock.
   bool openSweepTable(const QString& path, QString* error = nullptr);
 
@@ -227,6 +242,7 @@ class MainWindow : public QMainWindow {
   void onRunStarted(const QStringList& columns, double duration);
   void onRunFinished(const RunResultPtr& result);
   void onSweepFinished();
+  void onAssessmentFinished();
   // Reads a table file (at most 64 MB) and hands its text to a panel; on success shows the
   // panel's dock and logs `opened`, else logs and returns the reason.
   bool openTableFile(const QString& path, const QString& tooLarge,
@@ -259,6 +275,10 @@ class MainWindow : public QMainWindow {
   bool m_raoRunning = false;
   HydrostaticsPanel* m_hydrostatics = nullptr;
   QWidget* m_sweepDock = nullptr;
+  AssessmentPanel* m_assessments = nullptr;
+  QWidget* m_assessmentDock = nullptr;
+  QFutureWatcher<AssessmentOutcome> m_assessmentWatcher;
+  bool m_assessmentRunning = false;
   QFutureWatcher<SweepOutcome> m_sweepWatcher;
   std::atomic<bool> m_sweepCancel{false};
   bool m_sweepRunning = false;

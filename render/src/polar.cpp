@@ -40,25 +40,6 @@ std::string number(double v) {
   return o.str();
 }
 
-// A sector's angular bounds (deg) about each heading: halfway to its neighbours, the ends half
-// a step out, kept within 0-180 when all headings are.
-std::vector<std::pair<double, double>> sectorBounds(const std::vector<double>& h) {
-  std::vector<std::pair<double, double>> out;
-  const bool half = h.front() >= 0.0 && h.back() <= 180.0;
-  const std::size_t n = h.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const double step = n > 1 ? (k + 1 < n ? h[k + 1] - h[k] : h[k] - h[k - 1]) : 30.0;
-    const double back = n > 1 ? (k > 0 ? h[k] - h[k - 1] : h[k + 1] - h[k]) : 30.0;
-    double lo = h[k] - 0.5 * back, hi = h[k] + 0.5 * step;
-    if (half) {
-      lo = std::max(lo, 0.0);
-      hi = std::min(hi, 180.0);
-    }
-    out.emplace_back(lo, hi);
-  }
-  return out;
-}
-
 vtkSmartPointer<vtkTextActor> text(vtkRenderer* renderer, const std::string& s, double x, double y,
                                    int size, int hJustify, bool bold = false) {
   auto t = vtkSmartPointer<vtkTextActor>::New();
@@ -103,6 +84,31 @@ void validate(const std::vector<PolarPanel>& panels, const PolarOptions& options
 }
 
 }  // namespace
+
+std::vector<std::pair<double, double>> polarSectorBounds(const std::vector<double>& h) {
+  std::vector<std::pair<double, double>> out;
+  const bool half = polarMirrored(h);
+  const std::size_t n = h.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double step = n > 1 ? (k + 1 < n ? h[k + 1] - h[k] : h[k] - h[k - 1]) : 30.0;
+    const double back = n > 1 ? (k > 0 ? h[k] - h[k - 1] : h[k + 1] - h[k]) : 30.0;
+    double lo = h[k] - 0.5 * back, hi = h[k] + 0.5 * step;
+    if (half) {
+      lo = std::max(lo, 0.0);
+      hi = std::min(hi, 180.0);
+    }
+    out.emplace_back(lo, hi);
+  }
+  return out;
+}
+
+bool polarMirrored(const std::vector<double>& h) {
+  return !h.empty() && h.front() >= 0.0 && h.back() <= 180.0;
+}
+
+std::array<double, 3> viridisColour(double t) {
+  return detail::colourMapColour(scene::ColourMap::kViridis, t);
+}
 
 Image plotPolar(const std::vector<PolarPanel>& panels, const PolarOptions& options) {
   validate(panels, options);
@@ -166,8 +172,8 @@ Image plotPolar(const std::vector<PolarPanel>& panels, const PolarOptions& optio
     const PolarPanel& panel = panels[p];
     const double cx = (static_cast<double>(p) + 0.5) * cell;
     const double cy = 0.5 * (height - titleRoom) - 0.5 * f;
-    const auto bounds = sectorBounds(panel.headingsDeg);
-    const bool mirror = panel.headingsDeg.front() >= 0.0 && panel.headingsDeg.back() <= 180.0;
+    const auto bounds = polarSectorBounds(panel.headingsDeg);
+    const bool mirror = polarMirrored(panel.headingsDeg);
     const std::size_t rings = panel.speeds.size();
     // Heading h at radius r: 0 deg at the bottom, 90 to the right, 180 at the top.
     auto at = [&](double hDeg, double r) {

@@ -163,6 +163,11 @@ vtkSmartPointer<vtkPolyData> markersPolyData(const scene::MarkerSet& markers) {
   return data;
 }
 
+std::array<double, 3> colourMapColour(scene::ColourMap map, double t) {
+  return sample(map == scene::ColourMap::kDiverging ? kCoolWarm : kViridis,
+                std::clamp(t, 0.0, 1.0));
+}
+
 void fillLookupTable(scene::ColourMap map, vtkLookupTable* table) {
   const auto& points = map == scene::ColourMap::kDiverging ? kCoolWarm : kViridis;
   constexpr int kEntries = 256;

@@ -7,6 +7,7 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ void fillPolyData(const scene::SceneMesh& mesh, const std::string& colouredName,
 // Polylines as VTK lines; markers as vertices.
 vtkSmartPointer<vtkPolyData> linesPolyData(const scene::LineSet& lines);
 vtkSmartPointer<vtkPolyData> markersPolyData(const scene::MarkerSet& markers);
+
+// A resolved colour map's colour (RGB in 0..1) at t in 0..1.
+std::array<double, 3> colourMapColour(scene::ColourMap map, double t);
 
 // A 256-entry lookup table for a resolved colour map (not kAuto).
 void fillLookupTable(scene::ColourMap map, vtkLookupTable* table);

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <map>
 
+#include "assessment_panel.h"
 #include "hull_dialog.h"
 #include "main_window.h"
 #include "plot_panel.h"
@@ -640,6 +641,56 @@ class GuiTest : public QObject {
     auto* dock = w.findChild<QWidget*>(QStringLiteral("comparisonDock"));
     QVERIFY(dock);
     QVERIFY(dock->grab().save(outputPath(QStringLiteral("comparison_en.png"))));
+  }
+
+  // An assessment in the studio: the sample (the S175 bare and with a U-tube tank) computed in
+  // the background; the Assessment dock's table holds a row per variant, speed and heading with
+  // the overall and per-criterion shares (the overall never above a criterion's), the polar
+  // view draws both variants, another Tz draws another picture; a file that is not an
+  // assessment is refused with its reason.
+  void runsAnAssessmentAndShowsItsPolarDiagrams() {
+    MainWindow& w = *m_window;
+    const QString path =
+        QStringLiteral(SEAWAY_SOURCE_DIR "/resources/assessments/s175_operability_assessment.yaml");
+    QString error;
+    QVERIFY2(w.startAssessment(path, &error), qPrintable(error));
+    QVERIFY(w.assessmentRunning());
+    QVERIFY(!w.startAssessment(path));  // one at a time
+    QTRY_VERIFY_WITH_TIMEOUT(!w.assessmentRunning(), 600000);
+    seaway::studio::AssessmentPanel* panel = w.assessments();
+    QCOMPARE(static_cast<int>(panel->results().variants.size()), 2);
+    QTableWidget* table = panel->table();
+    QCOMPARE(table->rowCount(), 2 * 3 * 7);
+    QCOMPARE(table->columnCount(), 4 + 4);
+    for (int r = 0; r < table->rowCount(); ++r) {
+      const double all = table->item(r, 3)->text().toDouble();
+      for (int c = 4; c < table->columnCount(); ++c)
+        QVERIFY(all <= table->item(r, c)->text().toDouble() + 1e-9);
+    }
+    QCOMPARE(table->item(0, 0)->text(), QStringLiteral("bare"));
+    QCOMPARE(table->item(21, 0)->text(), QStringLiteral("tank"));
+    QCOMPARE(panel->tzBox()->count(), 9);
+    auto* dock = w.findChild<QWidget*>(QStringLiteral("assessmentDock"));
+    QVERIFY(dock && dock->isVisible());
+    panel->polar()->resize(900, 420);
+    const QImage first = panel->polar()->grab().toImage();
+    // Coloured sectors: far from uniform white.
+    int coloured = 0;
+    for (int y = 0; y < first.height(); y += 4) {
+      for (int x = 0; x < first.width(); x += 4) {
+        const QColor c = first.pixelColor(x, y);
+        coloured += (c.red() < 200 || c.green() < 200 || c.blue() < 200) ? 1 : 0;
+      }
+    }
+    QVERIFY2(coloured > first.width() * first.height() / 16 / 5,
+             qPrintable(QString::number(coloured)));
+    panel->tzBox()->setCurrentIndex(8);
+    const QImage last = panel->polar()->grab().toImage();
+    QVERIFY(differingFraction(first, last, 8) > 0.01);
+    QVERIFY(dock->grab().save(outputPath(QStringLiteral("assessment_en.png"))));
+    // Not an assessment: refused with the reason.
+    QVERIFY(!w.startAssessment(samplePath(QStringLiteral("s175_roll_decay.yaml")), &error));
+    QVERIFY2(error.contains(QStringLiteral("s175_roll_decay.yaml")), qPrintable(error));
   }
 
   // Sweeps in the studio, the paper's Figure 3 in one action: the parametric roll case over

@@ -3,7 +3,9 @@
 // vertically in one picture, each run a line of its own colour with a legend. Uses the same
 // off-screen contexts as the Renderer (egl, osmesa, glx).
 
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "seaway/render/image.h"
@@ -72,6 +74,14 @@ struct PolarOptions {
   std::string scalarTitle = "limiting Hs (m)";
   double max = 0.0;  // the top of the colour scale; 0: from the largest finite value
 };
+
+// The layout every polar drawing shares (this one and the studio's): each heading's sector
+// (deg) halfway to its neighbours, the ends half a step out, kept within 0-180 when all
+// headings are; and whether the headings are drawn mirrored to port (all within 0-180).
+std::vector<std::pair<double, double>> polarSectorBounds(const std::vector<double>& headingsDeg);
+bool polarMirrored(const std::vector<double>& headingsDeg);
+// The viridis colour (RGB in 0..1) at t in 0..1, the pictures' colour scale.
+std::array<double, 3> viridisColour(double t);
 
 // The panels side by side with one colour bar. Throws InputError for no panels, a panel
 // whose values do not match its speeds and headings, headings not increasing, or a bad size;
