@@ -4,7 +4,10 @@
 // RMS; the operable share is the diagram's probability below the limiting heights, summed here
 // from the two tables.
 
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +15,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "seaway/analysis/operability.h"
@@ -308,6 +312,41 @@ criteria:
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("2 runs made"), std::string::npos) << resumed.output;
   EXPECT_EQ(fileText((dir / "out" / "conditions.csv").string()), first);
+  // A real kill: SIGKILL once two of the six runs are saved; the same command then makes the
+  // others and writes the same table.
+  const fs::path killed = dir / "killed";
+  const std::string cacheDir = (dir / "cache").string(), file = (dir / "time.yaml").string();
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::setenv("SEAWAY_CACHE_DIR", cacheDir.c_str(), 1);
+    ::execl(SEAWAY_CLI, SEAWAY_CLI, "assess", file.c_str(), "--time", "--jobs", "1", "--quiet",
+            "--out", killed.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  auto saved = [&] {
+    int n = 0;
+    if (fs::exists(killed / "runs")) {
+      for (const auto& e : fs::directory_iterator(killed / "runs"))
+        n += e.path().extension() == ".csv" ? 1 : 0;
+    }
+    return n;
+  };
+  for (int i = 0; i < 100000 && saved() < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const int before = saved();
+  ASSERT_GE(before, 2);
+  ASSERT_LT(before, 6) << "the assessment finished before the kill";
+  EXPECT_FALSE(fs::exists(killed / "conditions.csv"));
+  const RunResult after = runCommand(cache + SEAWAY_CLI + " assess " + file +
+                                     " --time --jobs 2 --out " + killed.string());
+  ASSERT_EQ(after.status, 0) << after.output;
+  EXPECT_NE(after.output.find(std::to_string(6 - before) + " runs made"), std::string::npos)
+      << after.output;
+  EXPECT_EQ(fileText((killed / "conditions.csv").string()), first);
   // A criterion on a channel the time domain does not record: bad input before any run.
   writeText(dir / "origin.yaml", R"(case: s175.yaml
 conditions: [{speed: 0 kn, heading: 120 deg, hs: 2 m, tz: 8 s}]
