@@ -24,6 +24,7 @@
 #include <complex>
 #include <filesystem>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "seaway_test.h"
@@ -142,6 +143,50 @@ TEST(CliOptimise, APassiveTankIsTunedToTheShipsRollFrequencyFromAPoorStart) {
 // of 2,000 s of the nonlinear time domain at the optimum and 8 % either side, the optimum's RMS
 // roll the least. (With sway free the optimum lies some 9 % below the roll period, in both domains:
 // the fluid is driven by the lateral acceleration as well as by the roll; doc/statistics.md.)
+// A crew criterion as a frequency-domain objective: the motion sickness incidence at a point of
+// the case's output.points (the S175 with its tank, quartering seas). The value the
+// optimisation keeps for its best candidate is seaway spectral's for that candidate and point.
+TEST(CliOptimise, AMotionSicknessObjectiveIsTheSpectralIncidenceAtThePoint) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("seaway_cli_optimise_msi_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string cache = "SEAWAY_CACHE_DIR=" + (dir / "cache").string() + " ";
+  const std::string ship = sourcePath("resources/cases/s175_operability_tank.yaml");
+  writeText(dir / "opt.yaml", "case: " + ship + R"(
+set:
+  output.points: [{name: bridge, position: [-70 m, 0 m, 22 m]}]
+  waves.hs: 4 m
+  waves.tp: 12 s
+  waves.heading: 150 deg
+method: frequency
+parameters:
+  devices.0.natural_period: {min: 12 s, max: 24 s, start: 18 s, step: 3 s}
+objective: {bridge_vertical_acceleration_m_s2.msi_pct: 1, roll_deg.rms: 0.1}
+max_evaluations: 4
+)");
+  const RunResult r = runCommand(cache + SEAWAY_CLI + " optimise \"" + (dir / "opt.yaml").string() +
+                                 "\" --out \"" + (dir / "o").string() + "\" --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string optimum = readText(dir / "o" / "optimum.json");
+  const double period = jsonValue(optimum, "devices.0.natural_period");
+  const double msi = jsonValue(optimum, "bridge_vertical_acceleration_m_s2.msi_pct");
+  EXPECT_GT(msi, 0.0) << optimum;
+  std::ostringstream cmd;
+  cmd.precision(17);
+  cmd << cache << SEAWAY_CLI << " spectral \"" << ship << "\" --json --point bridge=-70,0,22"
+      << " --set waves.hs=4m --set waves.tp=12s --set waves.heading=150deg"
+      << " --set devices.0.natural_period=" << period << "s";
+  const RunResult check = runCommand(cmd.str());
+  ASSERT_EQ(check.status, 0) << check.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      check.output, m,
+      std::regex("\"bridge_vertical_acceleration_m_s2\": \\{[^}]*\"msi_2h_pct\": ([-+0-9.eE]+)")))
+      << check.output;
+  EXPECT_NEAR(std::stod(m[1]), msi, 1e-6 * msi) << check.output;
+}
+
 TEST(CliOptimise, AFrequencyDomainOptimumIsTheTimeDomainsToo) {
   const fs::path dir =
       fs::temp_directory_path() / ("seaway_cli_optimise_fd_" + std::to_string(::getpid()));

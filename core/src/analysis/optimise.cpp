@@ -13,6 +13,7 @@
 #include "../case/yaml_reader.h"
 #include "../common/fnv.h"
 #include "../common/text_fields.h"
+#include "seaway/analysis/crew_criteria.h"
 #include "seaway/analysis/spectral_response.h"
 #include "seaway/analysis/sweep.h"
 #include "seaway/case/case.h"
@@ -229,16 +230,31 @@ double spectralMetric(const SpectralResponse& r, const std::string& name) {
     const auto dot = name.rfind('.');
     if (dot == std::string::npos)
       throw InputError("unknown frequency-domain metric '" + name +
-                       "' (rms_roll_deg, rms_pitch_deg, rms_heave_m or <channel>.rms, .std, .tz)");
+                       "' (rms_roll_deg, rms_pitch_deg, rms_heave_m or <channel>.rms, .std, .tz, "
+                       ".wf_rms, .msdv_2h, .msi_pct)");
     channel = name.substr(0, dot);
     stat = name.substr(dot + 1);
-    if (stat != "rms" && stat != "std" && stat != "tz")
-      throw InputError("the frequency domain gives rms, std and tz of a channel, not '" + stat +
-                       "' ('" + name + "')");
+    if (stat != "rms" && stat != "std" && stat != "tz" && stat != "wf_rms" && stat != "msdv_2h" &&
+        stat != "msi_pct")
+      throw InputError(
+          "the frequency domain gives rms, std, tz, wf_rms, msdv_2h and msi_pct of a "
+          "channel, not '" +
+          stat + "' ('" + name + "')");
   }
   for (const SpectralChannel& c : r.channels) {
-    if (c.name == channel)
-      return stat == "tz" ? c.tz : c.rms;
+    if (c.name != channel)
+      continue;
+    if (stat == "tz")
+      return c.tz;
+    // The crew criteria of an acceleration (crew_criteria.h): Wf-weighted RMS, the dose of two
+    // hours, O'Hanlon and McCauley's incidence in two hours.
+    if (stat == "wf_rms")
+      return std::sqrt(c.m0Wf);
+    if (stat == "msdv_2h")
+      return std::sqrt(c.m0Wf * 7200.0);
+    if (stat == "msi_pct")
+      return gaussianIncidence(c.m0, c.m2);
+    return c.rms;
   }
   std::string names;
   for (const SpectralChannel& c : r.channels)
@@ -254,7 +270,11 @@ namespace {
 CandidateEvaluator spectralEvaluator(const OptimiseSpec& spec) {
   auto evaluate = [spec](const std::vector<double>& x) {
     const Case c = loadCase(spec.casePath, spec.sets(x, std::nullopt));
-    const SpectralResponse r = spectralResponse(c);
+    // The case's recorded points are the spectral response's too (their crew criteria).
+    std::vector<ShipPoint> points;
+    for (const OutputPoint& p : c.output.points)
+      points.push_back({p.name, p.position});
+    const SpectralResponse r = spectralResponse(c, 4000, points);
     std::vector<double> out;
     for (const std::string& m : spec.metrics())
       out.push_back(spectralMetric(r, m));

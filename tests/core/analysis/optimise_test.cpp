@@ -12,6 +12,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "seaway/analysis/crew_criteria.h"
 #include "seaway/analysis/optimise.h"
 #include "seaway/analysis/spectral_response.h"
 #include "seaway/error.h"
@@ -183,6 +184,14 @@ TEST(Optimise, FrequencyDomainMetricsAreSpectralChannels) {
   EXPECT_EQ(spectralMetric(r, "roll_deg.std"), 2.0);
   EXPECT_EQ(spectralMetric(r, "tank_tau_deg.rms"), 3.0);
   EXPECT_EQ(spectralMetric(r, "tank_tau_deg.tz"), 9.4);
+  // The crew criteria of an acceleration: Wf RMS, two hours' dose, O'Hanlon-McCauley.
+  SpectralChannel acc{"bridge_vertical_acceleration_m_s2", 0.25, 0.25 * 0.64, 0.5, 7.85, 0.16};
+  r.channels.push_back(acc);
+  EXPECT_DOUBLE_EQ(spectralMetric(r, "bridge_vertical_acceleration_m_s2.wf_rms"), 0.4);
+  EXPECT_DOUBLE_EQ(spectralMetric(r, "bridge_vertical_acceleration_m_s2.msdv_2h"),
+                   0.4 * std::sqrt(7200.0));
+  EXPECT_DOUBLE_EQ(spectralMetric(r, "bridge_vertical_acceleration_m_s2.msi_pct"),
+                   motionSicknessIncidence(std::sqrt(2.0 / std::acos(-1.0)) * 0.5, 0.8));
   for (const char* bad : {"max_abs_roll_deg", "roll_deg.max_abs", "heave_m.rms", "roll"}) {
     try {
       spectralMetric(r, bad);

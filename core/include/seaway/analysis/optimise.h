@@ -84,7 +84,9 @@ using CandidateEvaluator = std::function<std::vector<double>(const std::vector<d
 // candidate, since its statistics would describe another run. With the frequency-domain
 // method, the case's spectral response instead: metrics rms_roll_deg, rms_pitch_deg,
 // rms_heave_m or <channel>.rms, .std (the same: zero mean) and .tz of a `seaway spectral`
-// channel (roll_deg, tank_tau_deg, a point's ...).
+// channel (roll_deg, tank_tau_deg, a point's of the case's output.points ...), and of an
+// acceleration its crew criteria: .wf_rms (ISO 2631-1 Wf), .msdv_2h (the dose of two hours) and
+// .msi_pct (O'Hanlon and McCauley's incidence in two hours).
 CandidateEvaluator runEvaluator(const OptimiseSpec& spec, int jobs);
 // A frequency-domain metric of a spectral response by name (InputError for another).
 struct SpectralResponse;
