@@ -209,10 +209,11 @@ TEST(CliSpectral, FrequencyDomainRmsEqualsTheTimeDomains) {
 // A passive U-tube tank in the frequency domain (linearised from the time-domain model,
 // build/linear_devices.h) against the time domain (the nonlinear Kane model of the fluid) on
 // the S175 in beam swell at its roll period: the share of the roll the tank takes out and the
-// tank's angle per roll agree within 3 % (4 % for the tank with quadratic losses, linearised
-// statistically), over 6 seeds of 2,400 s. The absolute roll differs by about 5 % in both
-// domains alike, the tank's or not: near the lightly damped roll resonance the bare ship's
-// two methods differ so (measured, noted in doc/statistics.md); the tank's effect does not.
+// tank's angle per roll agree within 3 % (6 % for the tank with quadratic losses, linearised
+// statistically: measured 4.7 %, the time domain's fluid moving 4.3 % more than the Gaussian
+// linearisation gives), and the RMS roll within 3 %, over 6 seeds of 2,400 s. (The roll agreed
+// only within 6 % while the time domain integrated the Froude-Krylov pressure on triangles but
+// added the panel method's scattering; FroudeKrylov.ThePanelMethodsIsTheCentroidRuleOnItsPanels.)
 const char* kTankShip = R"(name: s175_beam_tank
 ship:
   hull: {generate: "s175:15.4", panels: 800}
@@ -301,10 +302,10 @@ TEST(CliSpectral, APassiveTankTakesOutTheSameShareOfRollAsInTheTimeDomain) {
     SCOPED_TRACE(x.name);
     EXPECT_LT(x.fdRoll, 0.7 * bare.fdRoll);  // the tank matters here
     EXPECT_REL_NEAR(x.fdRoll / bare.fdRoll, x.tdRoll / bare.tdRoll, 0.03);
-    EXPECT_REL_NEAR(x.fdTank / x.fdRoll, x.tdTank / x.tdRoll, k == 1 ? 0.03 : 0.04);
-    EXPECT_REL_NEAR(x.fdRoll, x.tdRoll, 0.08);
+    EXPECT_REL_NEAR(x.fdTank / x.fdRoll, x.tdTank / x.tdRoll, k == 1 ? 0.03 : 0.06);
+    EXPECT_REL_NEAR(x.fdRoll, x.tdRoll, 0.03);
   }
-  EXPECT_REL_NEAR(bare.fdRoll, bare.tdRoll, 0.08);
+  EXPECT_REL_NEAR(bare.fdRoll, bare.tdRoll, 0.03);
   fs::remove_all(dir);
 }
 

@@ -16,6 +16,7 @@
 #include "seaway/forces/roll_damping.h"
 #include "seaway/geometry/hull_spec.h"
 #include "seaway/geometry/hydrostatics.h"
+#include "seaway/hydro/bem.h"
 #include "seaway/hydro/pressure_forces.h"
 #include "seaway/hydro/rao.h"
 #include "seaway/waves/dispersion.h"
@@ -301,8 +302,25 @@ void addWaveAndPressureModels(const Case& c, BuiltModel& out, const Vec3& x) {
     m.add(std::make_unique<hydro::LinearRestoringForce>(out.restoring, out.equilibrium,
                                                         Vec6::Zero()));
     if (m.waves) {
-      const geometry::Mesh wetted =
-          hydro::clipBelowWaterplane(m.hull, Vec3(0, 0, x[0]), rotationEB(x[1], x[2], 0.0));
+      // The mean wetted surface, in B. With the panel method's coefficients its own panels (its
+      // wetted surface at the equilibrium, brought back to B): the scattering added to this
+      // Froude-Krylov force is the panel method's, and on its panels the two sum to its
+      // excitation, which the frequency domain takes whole. On the hull split into triangles
+      // instead the roll moment differs by a few per cent on a coarse hull (the pressure's
+      // variation across a wide bottom panel sampled otherwise), and the time domain's roll in
+      // beam seas came out about 5 % above the frequency domain's
+      // (FroudeKrylov.ThePanelMethodsIsTheCentroidRuleOnItsPanels).
+      const Mat3 R = rotationEB(x[1], x[2], 0.0);
+      const Vec3 p0(0.0, 0.0, x[0]);
+      geometry::Mesh wetted;
+      if (c.hydro.radiation.source == RadiationSource::kBem && out.coefficients) {
+        geometry::Mesh placed = m.hull;
+        placed.transform(R, p0);
+        wetted = hydro::wettedSurface(placed);
+        wetted.transform(R.transpose(), -(R.transpose() * p0));
+      } else {
+        wetted = hydro::clipBelowWaterplane(m.hull, p0, R).triangulated();
+      }
       m.add(std::make_unique<hydro::LinearFroudeKrylovForce>(wetted, out.equilibrium, *m.waves,
                                                              m.rho, m.g, m.speed, m.course));
     }

@@ -256,11 +256,11 @@ LinearFroudeKrylovForce::LinearFroudeKrylovForce(const geometry::Mesh& meanWette
                                                  double g, double speed, double course) {
   // Each component's pressure amplitude rho g a f(z) e^{i(eps - k (x cos mu + y sin mu))} on the
   // mean surface at t = 0 (ship on its course through the origin), integrated with the panel
-  // centroid rule; the surface moves at `speed` so the phase advances at the encounter
-  // frequency omega - k U cos(mu - course).
+  // centroid rule face by face as given; the surface moves at `speed` so the phase advances at the
+  // encounter frequency omega - k U cos(mu - course).
   const Mat3 Rc = rotationEB(eta0[kRoll], eta0[kPitch], course);
   const Vec3 p0(0.0, 0.0, eta0[kHeave]);
-  const geometry::Mesh tri = meanWetted.triangulated();
+  const geometry::Mesh& tri = meanWetted;
   for (const waves::WaveComponent& wc : waves.components()) {
     HarmonicComponent c;
     c.omegaE = waves::encounterFrequency(wc.omega, wc.waveNumber, speed, wc.direction - course);

@@ -97,7 +97,9 @@ Vec6c froudeKrylovUnit(const geometry::Mesh& triangulated, const Mat3& R, const 
 class LinearFroudeKrylovForce : public system::ForceModel {
  public:
   // meanWetted: the hull clipped at the mean waterline, in B, for the equilibrium pose eta0
-  // (heave, roll, pitch offsets; the course gives the yaw).
+  // (heave, roll, pitch offsets; the course gives the yaw), integrated face by face by the
+  // centroid rule as given: split into triangles, or the panel method's own panels when its
+  // scattering is added (so that the two sum to its excitation, as the frequency domain has it).
   LinearFroudeKrylovForce(const geometry::Mesh& meanWetted, const Vec6& eta0,
                           const waves::WaveField& waves, double rho, double g, double speed,
                           double course);
