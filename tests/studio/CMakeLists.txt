@@ -64,11 +64,12 @@ else()
   message(WARNING "xvfb-run not found: the studio GUI tests are left out")
 endif()
 
-# The German translation is complete: lupdate over the studio's sources into a copy of the
-# .ts file leaves no unfinished entry.
+# The German translation is complete: lupdate over the studio's sources (and the device types'
+# menu texts in core) into a copy of the .ts file leaves no unfinished entry.
 add_test(NAME studio_translations
   COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
-          -DSOURCES=${CMAKE_SOURCE_DIR}/app/studio -DTS_DIR=${CMAKE_SOURCE_DIR}/translations
+          "-DSOURCES=${CMAKE_SOURCE_DIR}/app/studio|${CMAKE_SOURCE_DIR}/core/src/devices"
+          -DTS_DIR=${CMAKE_SOURCE_DIR}/translations
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/translations-check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.cmake)
 set_tests_properties(studio_translations PROPERTIES LABELS unit TIMEOUT 120)

@@ -1,5 +1,7 @@
 # Runs lupdate over SOURCES into a copy of each TS_DIR/*.ts (in WORK) and fails when an entry
 # is unfinished (a string of the sources without a translation) or when there is none at all.
+# SOURCES: folders or files separated by '|' (a ';' would split the test's command line).
+string(REPLACE "|" ";" SOURCES "${SOURCES}")
 file(GLOB TS_FILES ${TS_DIR}/*.ts)
 if(NOT TS_FILES)
   message(FATAL_ERROR "no translations in ${TS_DIR}")
@@ -9,7 +11,9 @@ file(MAKE_DIRECTORY ${WORK})
 foreach(ts ${TS_FILES})
   get_filename_component(name ${ts} NAME)
   configure_file(${ts} ${WORK}/${name} COPYONLY)
-  execute_process(COMMAND ${LUPDATE} -no-obsolete -locations none ${SOURCES} -ts ${WORK}/${name}
+  execute_process(COMMAND ${LUPDATE} -no-obsolete -locations none
+                          -tr-function-alias QT_TRANSLATE_NOOP+=SEAWAY_TRANSLATABLE ${SOURCES}
+                          -ts ${WORK}/${name}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "lupdate failed on ${name}: ${out} ${err}")

@@ -198,7 +198,7 @@ const DeviceType& gyrostabiliserType() {
   static const DeviceType type = [] {
     DeviceType t;
     t.type = "gyrostabiliser";
-    t.menu = "&Gyrostabiliser";
+    t.menu = SEAWAY_TRANSLATABLE("Components", "&Gyrostabiliser");
     t.summary =
         "`type: gyrostabiliser` (Perez & Steinmann 2009; `seaway/devices/gyrostabiliser.h`): a "
         "flywheel of angular momentum h spinning about the ship's vertical at rest, in a gimbal "

@@ -282,7 +282,7 @@ const DeviceType& movingMassType() {
   static const DeviceType type = [] {
     DeviceType t;
     t.type = "moving-mass";
-    t.menu = "&Moving mass";
+    t.menu = SEAWAY_TRANSLATABLE("Components", "&Moving mass");
     t.summary =
         "`type: moving-mass` (`seaway/devices/moving_mass.h`): a point mass on a straight "
         "ship-fixed track, position x along `direction` from `position`. Columns "

@@ -405,7 +405,7 @@ const DeviceType& uTubeTankType() {
   static const DeviceType type = [] {
     DeviceType t;
     t.type = "u-tube-tank";
-    t.menu = "U-tube &tank";
+    t.menu = SEAWAY_TRANSLATABLE("Components", "U-tube &tank");
     t.summary =
         "`type: u-tube-tank` (Lloyd 1989 ch. 13; Holden, Perez & Fossen 2011; "
         "`seaway/devices/utube_tank.h`): reservoirs at y = +-W/2 joined by a cross duct along "

@@ -80,6 +80,11 @@ struct PlacedEntry {
   Vec3 position = Vec3::Zero();
 };
 
+// Marks a text the studio shows translated, with its translation context: the text itself here
+// (core has no Qt); the studio's lupdate reads it as QT_TRANSLATE_NOOP (-tr-function-alias in
+// app/studio/CMakeLists.txt), so translations/seaway_*.ts keep its entry.
+#define SEAWAY_TRANSLATABLE(context, text) text
+
 struct DeviceType {
   std::string type;     // the value of `type:`
   std::string menu;     // the studio's Place menu text, with its mnemonic ("U-tube &tank")
