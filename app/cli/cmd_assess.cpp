@@ -350,9 +350,7 @@ int runAssess(Args& args) {
   if (polar) {
     // The scale's top: the top of the diagram's highest Hs class (above it the ship is
     // operable in every sea state of the diagram).
-    const auto& hs = a.scatter.hs;
-    const double top =
-        hs.size() > 1 ? hs.back() + 0.5 * (hs.back() - hs[hs.size() - 2]) : 1.25 * hs.back();
+    const double top = a.scatter.top();
     for (std::size_t j = 0; j < a.scatter.tz.size(); ++j) {
       std::vector<render::PolarPanel> panels;
       for (const auto& v : results) {

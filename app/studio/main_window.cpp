@@ -1204,8 +1204,7 @@ bool MainWindow::startAssessment(const QString& path, QString* errorOut) {
       for (const double h : a.headings)
         r->headingsDeg.push_back(h * 180.0 / 3.14159265358979323846);
       r->tz = a.scatter.tz;
-      const auto& hs = a.scatter.hs;
-      r->top = hs.size() > 1 ? hs.back() + 0.5 * (hs.back() - hs[hs.size() - 2]) : 1.25 * hs.back();
+      r->top = a.scatter.top();
       for (const auto& v : a.variants) {
         r->variants.push_back({QString::fromStdString(v.name),
                                analysis::operability(v.ship, a.scatter, a.speeds, a.headings,

@@ -28,6 +28,12 @@ struct ScatterDiagram {
   std::vector<std::string> notes;  // the '#' lines before the header (its source), trimmed
   std::vector<double> hs, tz;
   std::vector<std::vector<double>> p;  // p[hs][tz]
+  // The top of the highest Hs class (its centre and half the last class step; 1.25 times the
+  // centre for one class): above it a ship is operable in every sea state of the diagram, the
+  // colour scale's top of a limiting-Hs picture.
+  double top() const {
+    return hs.size() > 1 ? hs.back() + 0.5 * (hs.back() - hs[hs.size() - 2]) : 1.25 * hs.back();
+  }
 };
 // Throws InputError naming the file and line: a header or row malformed, class centres not
 // positive and increasing, a probability negative or not finite, all zero.
