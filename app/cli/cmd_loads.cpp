@@ -11,6 +11,7 @@
 #include "command.h"
 #include "seaway/atomic_file.h"
 #include "seaway/build/build.h"
+#include "seaway/build/hull_girder_loads.h"
 #include "seaway/error.h"
 #include "seaway/geometry/fe_export.h"
 #include "seaway/geometry/girder_loads.h"
@@ -67,33 +68,11 @@ int runLoads(Args& args) {
     throw InputError("the case has no `loads` section (stations and mass items)", c.path, 0,
                      "loads");
   const geometry::Mesh hull = build::caseHull(c);
-  const geometry::BoundingBox box = hull.bounds();
-  // The ship's mass and centre of gravity as the model builder takes them.
-  const build::CaseMass ship = build::caseMass(c, hull);
-  const double shipMass = ship.mass;
-  const Vec3 cog = ship.cog;
-  std::vector<geometry::MassItem> items;
-  double total = 0.0, moment = 0.0;
-  for (const MassItemSpec& m : spec.items) {
-    items.push_back({m.name, m.mass, m.xAft, m.xFore, m.y, m.z.value_or(cog.z()), m.slope});
-    total += m.mass;
-    moment += m.mass * items.back().centreX();
-  }
-  const double length = box.extent().x();
-  if (!(std::abs(total - shipMass) <= 0.005 * shipMass)) {
-    std::ostringstream o;
-    o << "the mass items weigh " << total / 1000.0 << " t; the ship's mass is " << shipMass / 1000.0
-      << " t (they must agree within 0.5 %)";
-    throw InputError(o.str(), c.path, spec.itemsLine, "loads.mass_items");
-  }
-  if (!(std::abs(moment / total - cog.x()) <= 0.005 * length)) {
-    std::ostringstream o;
-    o << "the mass items' centre lies at x = " << moment / total
-      << " m; the ship's centre of gravity at " << cog.x()
-      << " m (they must agree within 0.5 % of the length)";
-    throw InputError(o.str(), c.path, spec.itemsLine, "loads.mass_items");
-  }
-  const double neutral = spec.neutralAxis.value_or(0.5 * (box.min.z() + box.max.z()));
+  // The mass items, checked against the ship's mass and centre of gravity.
+  const build::CaseMassDistribution dist = build::caseMassDistribution(c, hull);
+  const std::vector<geometry::MassItem>& items = dist.items;
+  const double length = dist.length;
+  const double neutral = dist.neutralAxis;
   geometry::FloatOptions fo;
   fo.rho = c.hydro.rho;
   fo.g = c.hydro.g;

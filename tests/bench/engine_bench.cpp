@@ -6,6 +6,11 @@
 //  - BM_Lamp2S175/threads: 3,650 panels (2,020 below), 600 s, on 1 and 2 threads.
 //  - BM_Lamp2Scaling/panels/components: 60 s on one thread over panels below the waterline and
 //    wave components; ns_per_vertex_component shows whether the cost is linear in both.
+//  - BM_Lamp2LoadsS175/loads: the sample resources/cases/s175_loads.yaml (zero speed, the panel
+//    method's radiation memory and scattering, JONSWAP Hs 3 m Tp 12 s from 150 deg, 300 s, rows
+//    every 0.1 s) with the hull-girder loads at its nine stations off (0) and on (1), one
+//    thread: the target is at most 2x slower (build/hull_girder_loads.h). The panel
+//    method's solve with the panel potentials at the run's start is not timed.
 // Run: build/tests/engine_bench [--benchmark_filter=Lamp2S175]. Counters: realtime_factor =
 // simulated s / wall s of the run (on an idle machine), realtime_factor_cpu = simulated s / CPU
 // s of the process (all threads).
@@ -57,14 +62,7 @@ void replace(std::string& text, const std::string& key, const std::string& value
   text.replace(text.find(key), key.size(), value);
 }
 
-void runCase(benchmark::State& state, const Setting& s) {
-  std::string yaml = kCase;
-  replace(yaml, "LEVEL", s.level);
-  replace(yaml, "DURATION", s.duration);
-  replace(yaml, "HS", s.hs);
-  replace(yaml, "PANELS", std::to_string(s.panels));
-  replace(yaml, "COMPONENTS", std::to_string(s.components));
-  const seaway::Case c = seaway::parseCase(yaml, "bench.yaml");
+void runCase(benchmark::State& state, const seaway::Case& c, const Setting& s) {
   seaway::setStageThreads(s.threads);
   double simulated = 0.0, wall = 0.0, cpu = 0.0;
   long vertices = 0;
@@ -93,6 +91,16 @@ void runCase(benchmark::State& state, const Setting& s) {
   state.counters["ns_per_vertex_component"] = wall / evaluations * 1e9;
 }
 
+void runCase(benchmark::State& state, const Setting& s) {
+  std::string yaml = kCase;
+  replace(yaml, "LEVEL", s.level);
+  replace(yaml, "DURATION", s.duration);
+  replace(yaml, "HS", s.hs);
+  replace(yaml, "PANELS", std::to_string(s.panels));
+  replace(yaml, "COMPONENTS", std::to_string(s.components));
+  runCase(state, seaway::parseCase(yaml, "bench.yaml"), s);
+}
+
 void BM_BodyNonlinearFk(benchmark::State& state) {
   runCase(state, Setting{});
 }
@@ -118,12 +126,31 @@ void BM_Lamp2Scaling(benchmark::State& state) {
   runCase(state, s);
 }
 
+void BM_Lamp2LoadsS175(benchmark::State& state) {
+  const seaway::Case c = seaway::loadCase(
+      std::string(SEAWAY_SOURCE_DIR) + "/resources/cases/s175_loads.yaml",
+      {"waves={type: irregular, spectrum: jonswap, hs: 3 m, tp: 12 s, heading: 150 deg, "
+       "components: 100, seed: 1}",
+       "simulation.duration=300 s", "simulation.wave_ramp=20 s",
+       std::string("loads.time_series=") + (state.range(0) ? "true" : "false")});
+  Setting s;
+  s.panels = 800;
+  runCase(state, c, s);
+}
+
 BENCHMARK(BM_BodyNonlinearFk)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_BodyLinear)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Lamp2S175)
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK(BM_Lamp2LoadsS175)
+    ->ArgName("loads")
+    ->Arg(0)
+    ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -1,4 +1,5 @@
 #include "seaway/build/build.h"
+#include "seaway/build/hull_girder_loads.h"
 
 #include "seaway/dynamics/control_system.h"
 
@@ -428,6 +429,8 @@ BuiltModel buildModel(const Case& c) {
   for (const SensorSpec& sensor : c.control.sensors)
     out.model->add(std::make_unique<control::Sensor>(sensor, c.simulation.dt, c.path));
   addRollDamping(c, out, draft, x, Mtot);
+  // The hull-girder loads in the time series (after every model whose forces they place).
+  addHullGirderLoads(c, out);
   // The signal bus: sensors and commands declared by their models, then the control laws bound
   // to them (an unknown signal or command is an InputError naming the law's case entry).
   connectSignals(*out.model);

@@ -63,6 +63,25 @@ std::vector<double> bemFrequencies(const RadiationSpec& rad, const geometry::Mes
 
 }  // namespace
 
+CaseBemProblem caseBemProblem(const Case& c, const BuiltModel& built) {
+  const RadiationSpec& rad = c.hydro.radiation;
+  const Model& m = *built.model;
+  CaseBemProblem p;
+  p.bodyAxes = rotationEB(built.equilibrium[kRoll], built.equilibrium[kPitch], 0.0);
+  p.wetted = hydro::wettedSurface(hullAtEquilibrium(m, built.equilibrium));
+  p.options.rho = m.rho;
+  p.options.g = m.g;
+  p.options.referencePoint = Vec3(0.0, 0.0, built.equilibrium[kHeave]);
+  p.options.lid = rad.lid;
+  // The case's water depth (waves.depth; infinite unless given).
+  p.options.depth = c.waves.depth;
+  const int nh = static_cast<int>(std::lround(2.0 * kPi / rad.headingStep));
+  for (int j = 0; j < nh; ++j)
+    p.headings.push_back(2.0 * kPi * j / nh);
+  p.omegas = bemFrequencies(rad, p.wetted, m.g);
+  return p;
+}
+
 void loadRadiationCoefficients(const Case& c, BuiltModel& built) {
   const RadiationSpec& rad = c.hydro.radiation;
   if (rad.source == RadiationSource::kNone)
@@ -73,20 +92,11 @@ void loadRadiationCoefficients(const Case& c, BuiltModel& built) {
   const Vec3 ref(0.0, 0.0, built.equilibrium[kHeave]);
   auto db = std::make_shared<hydro::CoefficientDatabase>();
   if (rad.source == RadiationSource::kBem) {
-    hydro::BemOptions o;
-    o.rho = m.rho;
-    o.g = m.g;
-    o.referencePoint = ref;
-    o.lid = rad.lid;
-    // The case's water depth (waves.depth; infinite unless given).
-    o.depth = c.waves.depth;
-    std::vector<double> headings;
-    const int nh = static_cast<int>(std::lround(2.0 * kPi / rad.headingStep));
-    for (int j = 0; j < nh; ++j)
-      headings.push_back(2.0 * kPi * j / nh);
+    const CaseBemProblem problem = caseBemProblem(c, built);
+    const std::vector<double>& headings = problem.headings;
     hydro::CachedCoefficients cc;
     try {
-      cc = hydro::cachedBem(wetted, bemFrequencies(rad, wetted, m.g), headings, o);
+      cc = hydro::cachedBem(problem.wetted, problem.omegas, headings, problem.options);
     } catch (const InputError& e) {
       throw InputError(std::string("panel method: ") + e.what(), c.path, 0,
                        "hydrodynamics.radiation");

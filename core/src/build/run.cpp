@@ -12,6 +12,7 @@
 
 #include "../common/fnv.h"
 #include "seaway/atomic_file.h"
+#include "seaway/build/hull_girder_loads.h"
 #include "seaway/error.h"
 #include "seaway/frames.h"
 #include "seaway/json.h"
@@ -97,6 +98,9 @@ Run::Run(const Case& c) : Run(c, buildModel(c)) {}
 
 Run::Run(const Case& c, BuiltModel built) : m_case(c), m_built(std::move(built)) {
   m_sim = std::make_unique<Simulator>(*m_built.model, c.simulation.integrator);
+  for (const ModelSlot& s : m_built.model->forces)
+    if (auto* loads = dynamic_cast<HullGirderLoads*>(s.model.get()))
+      m_loads = loads;
   Vec6 eta0 = m_built.equilibrium + c.ship.initialOffset;
   m_state = m_sim->initialState(eta0, c.ship.initialVelocity);
 }
@@ -112,17 +116,25 @@ std::vector<std::string> Run::columns() const {
     cols.push_back(p.name + "_vertical_acceleration_m_s2");
     cols.push_back(p.name + "_lateral_acceleration_m_s2");
   }
+  if (m_loads)
+    for (const std::string& n : m_loads->columns())
+      cols.push_back(n);
   return cols;
+}
+
+const Vec6& Run::accelerations() {
+  if (m_xDot.size() != m_state.x.size())
+    m_xDot.resize(m_state.x.size());
+  m_sim->derivative(m_state.t, m_state.x, m_xDot);
+  m_nuDot = m_xDot.segment<6>(m_state.nq);
+  return m_nuDot;
 }
 
 void Run::pointValues(const ShipKinematics& kin, std::vector<double>& values) {
   // The point's acceleration in the inertial frame, in body components: v' + w x v + w' x r +
   // w x (w x r) with (v, w) = nu at the body origin; vertical: its earth z; lateral: the force
   // per unit mass a - g along the body's y axis (what a lashing or an accelerometer takes).
-  if (m_xDot.size() != m_state.x.size())
-    m_xDot.resize(m_state.x.size());
-  m_sim->derivative(m_state.t, m_state.x, m_xDot);
-  const Vec6 nuDot = m_xDot.segment<6>(m_state.nq);
+  const Vec6 nuDot = m_nuDot;
   const Vec3 v = kin.nu.head<3>(), w = kin.nu.tail<3>();
   const Vec3 vDot = nuDot.head<3>(), wDot = nuDot.tail<3>();
   const Vec3 gB = kin.R_EB.transpose() * Vec3(0.0, 0.0, -m_built.model->g);
@@ -163,8 +175,20 @@ void Run::currentRow(std::vector<double>& values) {
   m_sim->forEachModel(kin, m_state.x, [&](const ModelSlot& slot, const StageContext& ctx) {
     slot.model->outputs(ctx, values);
   });
+  // The accelerations of this instant (one more evaluation of the model per recorded row) for
+  // the points and the loads.
+  if (!m_case.output.points.empty() || m_loads)
+    accelerations();
   if (!m_case.output.points.empty())
     pointValues(kin, values);
+  if (m_loads) {
+    m_loads->beginInstant();
+    const Eigen::VectorXd accel = m_xDot.segment(m_state.nq, m_state.nq);
+    m_sim->forEachModel(kin, m_state.x, [&](const ModelSlot& slot, const StageContext& ctx) {
+      m_loads->place(*slot.model, ctx, slot.deviceOffset, accel);
+    });
+    m_loads->loads(kin, m_nuDot, values);
+  }
 }
 
 RunSummary Run::execute(Recorder& recorder, const RunOptions& options) {

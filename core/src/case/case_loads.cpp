@@ -12,7 +12,7 @@ void parseLoads(const YamlReader& root, Case& c) {
     return;
   const YamlReader r = root["loads"];
   r.requireMap();
-  r.allowKeys({"stations", "neutral_axis", "mass_items", "weight_curve"});
+  r.allowKeys({"stations", "neutral_axis", "mass_items", "weight_curve", "time_series"});
   LoadsSpec& s = c.loads;
   s.enabled = true;
   s.key = r.path();
@@ -24,6 +24,8 @@ void parseLoads(const YamlReader& root, Case& c) {
     s.stations.push_back(st.at(i).quantity(Quantity::kLength));
   if (r.has("neutral_axis"))
     s.neutralAxis = r["neutral_axis"].quantity(Quantity::kLength);
+  if (r.has("time_series"))
+    s.timeSeries = r["time_series"].boolean();
   if (!r.has("mass_items") && !r.has("weight_curve"))
     throw r.error("give the mass distribution: 'mass_items', 'weight_curve' or both");
   s.itemsLine = r.line();
@@ -31,7 +33,7 @@ void parseLoads(const YamlReader& root, Case& c) {
     // {points: [[x, kg per metre], ...], y, z}: linear between the points, one item a segment.
     const YamlReader wc = r["weight_curve"];
     wc.requireMap();
-    wc.allowKeys({"points", "y", "z"});
+    wc.allowKeys({"points", "y", "z", "roll_radius"});
     const YamlReader pts = wc["points"];
     if (!pts.isSequence() || pts.size() < 2)
       throw pts.error("at least two points [x, kg per metre], in order along the ship");
@@ -47,6 +49,8 @@ void parseLoads(const YamlReader& root, Case& c) {
       p.emplace_back(x, w);
     }
     const double y = wc.quantityOr("y", Quantity::kLength, 0.0);
+    const double rollRadius =
+        wc.has("roll_radius") ? wc["roll_radius"].nonNegative(Quantity::kLength) : 0.0;
     std::optional<double> z;
     if (wc.has("z"))
       z = wc["z"].quantity(Quantity::kLength);
@@ -62,6 +66,7 @@ void parseLoads(const YamlReader& root, Case& c) {
       m.y = y;
       m.z = z;
       m.slope = (p[i + 1].second - p[i].second) / sum;
+      m.rollRadius = rollRadius;
       s.items.push_back(m);
     }
   }
@@ -74,7 +79,7 @@ void parseLoads(const YamlReader& root, Case& c) {
   for (std::size_t i = 0; i < items.size(); ++i) {
     const YamlReader it = items.at(i);
     it.requireMap();
-    it.allowKeys({"name", "mass", "x", "y", "z"});
+    it.allowKeys({"name", "mass", "x", "y", "z", "roll_radius"});
     MassItemSpec m;
     m.name = it.textOr("name", "item" + std::to_string(i));
     m.mass = it["mass"].nonNegative(Quantity::kMass);
@@ -91,6 +96,8 @@ void parseLoads(const YamlReader& root, Case& c) {
     m.y = it.quantityOr("y", Quantity::kLength, 0.0);
     if (it.has("z"))
       m.z = it["z"].quantity(Quantity::kLength);
+    if (it.has("roll_radius"))
+      m.rollRadius = it["roll_radius"].nonNegative(Quantity::kLength);
     s.items.push_back(m);
   }
 }

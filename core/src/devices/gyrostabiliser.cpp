@@ -184,7 +184,9 @@ std::vector<std::string> GyrostabiliserEntry::commands() const {
 
 void GyrostabiliserEntry::build(const Case& c, system::Model& m) const {
   try {
-    m.add(std::make_unique<Gyrostabiliser>(name, params));
+    auto gyro = std::make_unique<Gyrostabiliser>(name, params);
+    gyro->setSeat(position);
+    m.add(std::move(gyro));
   } catch (const InputError& e) {
     throw InputError(e.what(), c.path, line, key);
   }

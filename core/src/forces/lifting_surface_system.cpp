@@ -21,7 +21,8 @@ AppendageSystem::AppendageSystem(const AppendagesSpec& spec, double rho)
         const SurfaceGeometry g = surfaceGeometry(s, side == 0 ? 1 : -1);
         const Vec3 normal = g.span.cross(g.chord);
         const std::string suffix = sides == 2 ? (side == 0 ? "_a" : "_b") : "";
-        m_idealFins.push_back({s.name + suffix, s.name, std::abs(g.centre.cross(normal).x())});
+        m_idealFins.push_back(
+            {s.name + suffix, s.name, std::abs(g.centre.cross(normal).x()), -1, g.centre.x()});
       }
       continue;
     }
@@ -189,6 +190,17 @@ void AppendageSystem::evaluate(const system::StageContext& ctx, system::StageOut
   // Force-specified fins (the paper's section 3.3): the commanded force, no lag, no drag.
   for (const IdealFin& f : m_idealFins)
     out.f[kRoll] += idealForce(f, ctx) * f.lever;
+}
+
+void AppendageSystem::placedForces(const system::StageContext& ctx,
+                                   std::vector<system::PlacedForce>& out) const {
+  for (const Surface& s : m_surfaces)
+    out.push_back({s.geometry.centre.x(), load(s, ctx).tau});
+  for (const IdealFin& f : m_idealFins) {
+    system::PlacedForce p{f.x, Vec6::Zero()};
+    p.force[kRoll] = idealForce(f, ctx) * f.lever;
+    out.push_back(p);
+  }
 }
 
 void AppendageSystem::afterStep(const system::StageContext& ctx, double dt) {

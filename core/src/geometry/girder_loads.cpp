@@ -1,7 +1,9 @@
 #include "seaway/geometry/girder_loads.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 
 #include "seaway/error.h"
 #include "seaway/geometry/clip.h"
@@ -47,6 +49,82 @@ double HullPressure::height(const Vec3& p) const {
 
 double HullPressure::at(const Vec3& p) const {
   return std::max(0.0, -rhoG * height(p));
+}
+
+namespace {
+
+// A triangle mesh from a soup of triangles, vertices closer than 1e-9 of the mesh's size
+// welded into one (the corners a cut plane makes on a shared edge from either side).
+Mesh weldTriangles(const std::vector<std::array<Vec3, 3>>& triangles, double size) {
+  const double grid = 1e-9 * std::max(size, 1e-12);
+  std::map<std::array<long long, 3>, int> index;
+  std::vector<Vec3> verts;
+  std::vector<Face> faces;
+  auto vertex = [&](const Vec3& p) {
+    const std::array<long long, 3> key{std::llround(p.x() / grid), std::llround(p.y() / grid),
+                                       std::llround(p.z() / grid)};
+    const auto [it, added] = index.emplace(key, static_cast<int>(verts.size()));
+    if (added)
+      verts.push_back(p);
+    return it->second;
+  };
+  for (const auto& t : triangles) {
+    const int a = vertex(t[0]), b = vertex(t[1]), c = vertex(t[2]);
+    if (a != b && b != c && c != a)
+      faces.push_back(Face{{a, b, c, -1}});
+  }
+  return Mesh(std::move(verts), std::move(faces));
+}
+
+}  // namespace
+
+std::vector<Mesh> slabsAlongX(const Mesh& hull, const std::vector<double>& cuts) {
+  for (std::size_t k = 1; k < cuts.size(); ++k)
+    if (!(cuts[k] > cuts[k - 1]))
+      throw InputError("the load stations must go forward along the ship");
+  const std::size_t ns = cuts.size() + 1;
+  std::vector<std::vector<std::array<Vec3, 3>>> soup(ns);
+  const auto& vs = hull.vertices();
+  for (const Face& f : hull.faces()) {
+    for (int k = 1; k + 1 < f.size(); ++k) {
+      const Vec3& a = vs[std::size_t(f.v[0])];
+      const Vec3& b = vs[std::size_t(f.v[std::size_t(k)])];
+      const Vec3& c = vs[std::size_t(f.v[std::size_t(k + 1)])];
+      for (std::size_t s = 0; s < ns; ++s) {
+        const double lo = s == 0 ? -1e300 : cuts[s - 1];
+        const double hi = s + 1 == ns ? 1e300 : cuts[s];
+        if (std::max({a.x(), b.x(), c.x()}) <= lo || std::min({a.x(), b.x(), c.x()}) > hi)
+          continue;
+        // Aft of the slab's fore plane, then fore of its aft plane.
+        clipTriangle(a, b, c, a.x() - hi, b.x() - hi, c.x() - hi,
+                     [&](const ClipVertex& u, const ClipVertex& v, const ClipVertex& w) {
+                       clipTriangle(
+                           u.p, v.p, w.p, lo - u.p.x(), lo - v.p.x(), lo - w.p.x(),
+                           [&](const ClipVertex& i, const ClipVertex& j, const ClipVertex& l) {
+                             if ((j.p - i.p).cross(l.p - i.p).squaredNorm() > 0.0)
+                               soup[s].push_back({i.p, j.p, l.p});
+                           });
+                     });
+      }
+    }
+  }
+  const double size = hull.bounds().extent().norm();
+  std::vector<Mesh> out;
+  for (const auto& triangles : soup)
+    out.push_back(weldTriangles(triangles, size));
+  return out;
+}
+
+Mesh joinSlabs(const std::vector<Mesh>& slabs) {
+  std::vector<std::array<Vec3, 3>> all;
+  double size = 0.0;
+  for (const Mesh& m : slabs) {
+    size = std::max(size, m.bounds().extent().norm());
+    const auto& vs = m.vertices();
+    for (const Face& f : m.faces())
+      all.push_back({vs[std::size_t(f.v[0])], vs[std::size_t(f.v[1])], vs[std::size_t(f.v[2])]});
+  }
+  return weldTriangles(all, size);
 }
 
 GirderLoads quasiStaticGirderLoads(const Mesh& hull, const std::vector<MassItem>& items,

@@ -797,6 +797,11 @@ BemFrequency BemSolver::solve(double omega, const std::vector<double>& headings)
   return out;
 }
 
+Complex incidentPressure(const Vec3& x, double k, double omega, double rho, double g, double beta,
+                         double depth) {
+  return Complex(0.0, -omega * rho) * incident(x, k, omega, g, beta, depth).phi;
+}
+
 BemResult solveBem(const geometry::Mesh& wetted, const std::vector<double>& omegas,
                    const std::vector<double>& headings, const BemOptions& options) {
   const BemSolver solver(wetted, options);

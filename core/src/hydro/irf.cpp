@@ -14,6 +14,33 @@ struct Node {
   Mat6 b;
 };
 
+// A_inf of the response: Ogilvie's from A(omega) and the kernel, or the direct one.
+void addedMassLimits(const CoefficientDatabase& db, const ImpulseResponseOptions& options,
+                     ImpulseResponse& irf);
+
+// Decay power of the tail per term: the log-slope of the last two frequencies where it is
+// steeper than the floor (the tail then joins B with a continuous slope), else the floor; or
+// the powers given.
+Mat6 tailPowersOf(const std::vector<double>& omegas, const std::vector<Mat6>& damping,
+                  const ImpulseResponseOptions& o) {
+  if (o.tailPowers)
+    return *o.tailPowers;
+  Mat6 power = Mat6::Constant(o.tailPower);
+  const std::size_t n = omegas.size();
+  const Mat6& bN = damping[n - 1];
+  const Mat6& bPrev = damping[n - 2];
+  const double lw = std::log(omegas[n - 1] / omegas[n - 2]);
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      if (bN(i, j) * bPrev(i, j) > 0.0) {
+        const double slope = -std::log(bN(i, j) / bPrev(i, j)) / lw;
+        power(i, j) = std::clamp(slope, o.tailPower, 12.0);
+      }
+    }
+  }
+  return power;
+}
+
 // B nodes: B(0) = 0, the solved values, then the power-law tail.
 std::vector<Node> dampingNodes(const std::vector<double>& omegas, const std::vector<Mat6>& damping,
                                const ImpulseResponseOptions& o) {
@@ -25,20 +52,7 @@ std::vector<Node> dampingNodes(const std::vector<double>& omegas, const std::vec
   const double wN = omegas.back();
   const Mat6 bN = damping.back();
   if (o.tailFactor > 1.0) {
-    // Decay power per term: the log-slope of the last two frequencies where it is steeper
-    // than the floor (the tail then joins B with a continuous slope), else the floor.
-    Mat6 power = Mat6::Constant(o.tailPower);
-    const std::size_t n = omegas.size();
-    const Mat6& bPrev = damping[n - 2];
-    const double lw = std::log(omegas[n - 1] / omegas[n - 2]);
-    for (int i = 0; i < 6; ++i) {
-      for (int j = 0; j < 6; ++j) {
-        if (bN(i, j) * bPrev(i, j) > 0.0) {
-          const double slope = -std::log(bN(i, j) / bPrev(i, j)) / lw;
-          power(i, j) = std::clamp(slope, o.tailPower, 12.0);
-        }
-      }
-    }
+    const Mat6 power = tailPowersOf(omegas, damping, o);
     const int steps = 48;
     for (int k = 1; k <= steps; ++k) {
       const double w = wN * std::pow(o.tailFactor, double(k) / steps);
@@ -166,7 +180,35 @@ ImpulseResponse impulseResponse(const CoefficientDatabase& db,
   }
   irf.dt = dt;
   irf.kernel = std::move(k);
+  irf.tailPowers = tailPowersOf(db.omegas, db.damping, options);
+  addedMassLimits(db, options, irf);
+  return irf;
+}
 
+ImpulseResponse impulseResponseOfPart(const CoefficientDatabase& part, const ImpulseResponse& whole,
+                                      const ImpulseResponseOptions& options) {
+  checkDatabase(part.omegas, part.damping);
+  if (part.addedMass.size() != part.omegas.size())
+    throw InputError("impulse response: added mass and damping differ in length");
+  ImpulseResponseOptions o = options;
+  o.tailPowers = whole.tailPowers;
+  ImpulseResponse irf;
+  irf.omegaMin = part.omegas.front();
+  irf.omegaMax = part.omegas.back();
+  irf.dt = whole.dt;
+  std::vector<double> times(whole.kernel.size());
+  for (std::size_t j = 0; j < times.size(); ++j)
+    times[j] = double(j) * whole.dt;
+  irf.kernel = retardationFunction(part.omegas, part.damping, times, o);
+  irf.tailPowers = whole.tailPowers;
+  addedMassLimits(part, o, irf);
+  return irf;
+}
+
+namespace {
+
+void addedMassLimits(const CoefficientDatabase& db, const ImpulseResponseOptions& options,
+                     ImpulseResponse& irf) {
   // Ogilvie: A_inf = A(omega) + (1/omega) int_0^Tc K(t) sin(omega t) dt, averaged.
   std::vector<Mat6> est(db.omegas.size());
   Mat6 sum = Mat6::Zero();
@@ -183,8 +225,9 @@ ImpulseResponse impulseResponse(const CoefficientDatabase& db,
   irf.addedMassInfinite = options.preferDirectInfinite && db.addedMassInfinite
                               ? *db.addedMassInfinite
                               : irf.addedMassInfiniteOgilvie;
-  return irf;
 }
+
+}  // namespace
 
 std::vector<Mat6> kernelTailIntegrals(const ImpulseResponse& irf,
                                       const std::vector<double>& times) {

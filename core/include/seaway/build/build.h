@@ -10,6 +10,7 @@
 
 #include "seaway/case/case.h"
 #include "seaway/forces/ikeda.h"
+#include "seaway/hydro/bem.h"
 #include "seaway/hydro/wamit.h"
 #include "seaway/system/model.h"
 
@@ -58,6 +59,19 @@ struct BuiltModel {
 
 // Throws InputError for inconsistent input (a hull that cannot float at the given loading).
 BuiltModel buildModel(const Case& c);
+
+// The panel-method problem of a case with hydrodynamics.radiation: bem, as the model builder
+// solves it: the hull at its calm-water equilibrium cut at z = 0 (the panel method's axes:
+// earth-aligned, z = 0 the free surface, the body origin at the reference point), the
+// frequencies and headings of hydrodynamics.radiation, and the options.
+struct CaseBemProblem {
+  geometry::Mesh wetted;
+  std::vector<double> omegas;    // rad/s
+  std::vector<double> headings;  // rad
+  hydro::BemOptions options;
+  Mat3 bodyAxes = Mat3::Identity();  // body axes into the panel method's (equilibrium heel, trim)
+};
+CaseBemProblem caseBemProblem(const Case& c, const BuiltModel& built);
 
 // The signals and the commands a case's laws may name, from the case alone (no model built:
 // for the studio's choices): the ship's sensors, each device's, each actuator's command

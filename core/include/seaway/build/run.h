@@ -21,6 +21,8 @@ using dynamics::Simulator;
 using dynamics::StopReason;
 using system::State;
 
+class HullGirderLoads;
+
 // Running statistics of one recorded channel.
 struct ChannelStats {
   double maxAbs = 0.0;
@@ -138,12 +140,16 @@ class Run {
   // The recorded points' columns at the current state (output.points): the acceleration from
   // the state's derivative, one more evaluation of the model per recorded row.
   void pointValues(const system::ShipKinematics& kin, std::vector<double>& values);
+  // The body accelerations at the current state, from its derivative (kept in m_nuDot).
+  const Vec6& accelerations();
 
   Case m_case;
   BuiltModel m_built;
   std::unique_ptr<Simulator> m_sim;
   State m_state;
-  Eigen::VectorXd m_xDot;  // the derivative at a recorded row (points)
+  Eigen::VectorXd m_xDot;  // the derivative at a recorded row (points, loads)
+  Vec6 m_nuDot = Vec6::Zero();
+  HullGirderLoads* m_loads = nullptr;  // the model's, when the case records loads
 };
 
 // Writes the summary JSON (keys documented in doc/cli.md).

@@ -18,6 +18,7 @@ struct MassItemSpec {
   double y = 0.0;                  // m in B
   std::optional<double> z;         // m in B; default the ship's centre of gravity
   double slope = 0.0;              // linear density along the span (geometry::MassItem)
+  double rollRadius = 0.0;         // m, each section's radius of gyration about the item's axis
 };
 
 struct LoadsSpec {
@@ -28,6 +29,7 @@ struct LoadsSpec {
   std::optional<double> neutralAxis;  // z in B, m; default midway from baseline to the top
   std::vector<MassItemSpec> items;
   int itemsLine = 0;
+  bool timeSeries = false;  // the loads at the stations in a run's time series
 };
 
 }  // namespace seaway

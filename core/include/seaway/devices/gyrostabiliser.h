@@ -52,6 +52,10 @@ class Gyrostabiliser : public system::ForceModel {
            "case in the time domain";
   }
   int deviceDofCount() const override { return 1; }
+  // The hull-girder loads take its moment on the hull at its seat's x (setSeat).
+  system::LoadPlacement loadPlacement() const override { return system::LoadPlacement::kStation; }
+  double loadStation() const override { return m_seatX; }
+  void setSeat(const Vec3& position) { m_seatX = position.x(); }
   void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,
                     Eigen::Ref<Eigen::VectorXd> z) const override;
   void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
@@ -73,6 +77,7 @@ class Gyrostabiliser : public system::ForceModel {
   GyrostabiliserParams m_p;
   double m_stopStiffness = 0.0;
   int m_angleSignal = -1, m_rateSignal = -1, m_torqueCommand = -1;
+  double m_seatX = 0.0;
 };
 
 // One `type: gyrostabiliser` entry of the case.

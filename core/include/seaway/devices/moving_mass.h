@@ -49,6 +49,9 @@ class MovingMass : public system::ForceModel {
            "yet; run the case in the time domain";
   }
   int deviceDofCount() const override { return 1; }
+  // The hull-girder loads take its force on the hull at its track origin's x.
+  system::LoadPlacement loadPlacement() const override { return system::LoadPlacement::kStation; }
+  double loadStation() const override { return m_p.origin.x(); }
   // Active: the drive force (servo lag).
   int stateCount() const override { return m_p.mode == MovingMassParams::Mode::kActive ? 1 : 0; }
   void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,

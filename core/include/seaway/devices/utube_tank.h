@@ -86,6 +86,9 @@ class UTubeTank : public system::ForceModel {
   }
   int deviceDofCount() const override { return 1; }
   int stateCount() const override { return m_pump.active ? 1 : 0; }
+  // The hull-girder loads take the tank's force on the hull at its duct's x.
+  system::LoadPlacement loadPlacement() const override { return system::LoadPlacement::kStation; }
+  double loadStation() const override { return m_geom.position.x(); }
   void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,
                     Eigen::Ref<Eigen::VectorXd> z) const override;
   void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;

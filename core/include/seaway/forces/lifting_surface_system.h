@@ -50,6 +50,11 @@ class AppendageSystem : public system::ForceModel {
   // meshes in E with their circulation (none before the first accepted step).
   std::vector<scene::SceneMesh> wakeMeshes(const Vec3& p_EB, const Mat3& R_EB) const;
 
+  // Each surface's lift and drag at its centre's x, an ideal fin's roll moment at its own.
+  system::LoadPlacement loadPlacement() const override { return system::LoadPlacement::kParts; }
+  void placedForces(const system::StageContext& ctx,
+                    std::vector<system::PlacedForce>& out) const override;
+
   // Number of lifting surfaces in the force sum (mirrored pairs count twice).
   int surfaceCount() const { return static_cast<int>(m_surfaces.size()); }
 
@@ -90,6 +95,7 @@ class AppendageSystem : public system::ForceModel {
     std::string entry;   // the appendage entry (both sides of a mirrored pair obey it)
     double lever = 0.0;  // m: roll moment per newton of fin force
     int channel = -1;
+    double x = 0.0;  // of its centre, B
   };
   // The force an ideal fin is commanded (N).
   double idealForce(const IdealFin& f, const system::StageContext& ctx) const;

@@ -33,6 +33,9 @@ struct MassItem {
   double xAft = 0.0, xFore = 0.0;
   double y = 0.0, z = 0.0;
   double slope = 0.0;
+  // Radius of gyration of each section about the item's own axis (m): its roll inertia
+  // (hydro/section_loads.h); the static loads do not depend on it.
+  double rollRadius = 0.0;
   // Mass and first moment along x of the part aft of x (kg, kg m).
   void aftOf(double x, double& massAft, double& momentAft) const;
   double centreX() const;
@@ -73,6 +76,15 @@ struct GirderLoads {
   Vec3 pressureForce = Vec3::Zero();
   Vec3 pressureMoment = Vec3::Zero();
 };
+
+// The hull's surface cut by the planes x = cuts[k] (ascending) into slabs: slab 0 aft of the
+// first plane, slab k between planes k - 1 and k, the last fore of the last plane; each a
+// triangle mesh (quads split), the slabs together the whole surface.
+// Vertices within 1e-9 of the hull's size are one (the slabs share their cut corners).
+std::vector<Mesh> slabsAlongX(const Mesh& hull, const std::vector<double>& cuts);
+// The slabs joined into one mesh of the same triangles and vertices (the hull cut at the
+// planes: its pressure integrated slab by slab sums to its pressure integrated whole).
+Mesh joinSlabs(const std::vector<Mesh>& slabs);
 
 // Throws InputError for no items, a non-positive total mass, an item with a negative mass or
 // its span reversed, or a ship that does not float balanced on the wave.

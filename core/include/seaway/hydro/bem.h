@@ -189,6 +189,12 @@ class BemSolver {
   double m_draft = 0.0;   // depth of its lowest point (m)
 };
 
+// The incident wave's pressure per metre of amplitude at x (Pa/m), -i omega rho phi0 =
+// rho g Z(z) e^{-ik(x cos beta + y sin beta)} (above), as the solver takes it at the panel
+// centroids for the Froude-Krylov force; k the wave number of omega in the depth.
+Complex incidentPressure(const Vec3& x, double k, double omega, double rho, double g, double beta,
+                         double depth);
+
 // Radiation and diffraction at every omega (rad/s) and heading (rad), with the two limits.
 BemResult solveBem(const geometry::Mesh& wetted, const std::vector<double>& omegas,
                    const std::vector<double>& headings, const BemOptions& options = {});

@@ -38,6 +38,9 @@ struct ImpulseResponseOptions {
   // A_inf for the time domain: Ogilvie's (consistent with the kernel and A(omega) over the
   // band, whatever the tail of B) unless the direct omega -> infinity solve is preferred.
   bool preferDirectInfinite = false;
+  // The tail's decay power per term instead of the log-slopes (impulseResponseOfPart gives a
+  // part the whole's, so that the parts' responses sum to the whole's).
+  std::optional<Mat6> tailPowers;
 };
 
 struct ImpulseResponse {
@@ -48,6 +51,7 @@ struct ImpulseResponse {
   Mat6 addedMassInfiniteSpread;   // largest deviation of one frequency's estimate from it
   std::optional<Mat6> addedMassInfiniteDirect;
   double omegaMin = 0.0, omegaMax = 0.0;  // the solved band
+  Mat6 tailPowers = Mat6::Zero();         // the decay powers of B's tail used
 
   double duration() const { return kernel.empty() ? 0.0 : dt * double(kernel.size() - 1); }
   // K(t) by linear interpolation (0 beyond the truncation).
@@ -64,6 +68,13 @@ std::vector<Mat6> retardationFunction(const std::vector<double>& omegas,
 // The impulse response of a coefficient database (needs at least three frequencies).
 ImpulseResponse impulseResponse(const CoefficientDatabase& db,
                                 const ImpulseResponseOptions& options = {});
+
+// The impulse response of a part of a body (the coefficients of the pressure on part of its
+// hull, on the whole's frequencies) by the same transform as the whole's: its sampling, its
+// truncation and its tail powers, so that the parts' kernels and Ogilvie's A_inf sum to the
+// whole's (every step is linear in B and A then).
+ImpulseResponse impulseResponseOfPart(const CoefficientDatabase& part, const ImpulseResponse& whole,
+                                      const ImpulseResponseOptions& options = {});
 
 // int_t^Tc K(s) ds of the truncated, piecewise-linear K at each of `times` (0 beyond Tc).
 std::vector<Mat6> kernelTailIntegrals(const ImpulseResponse& irf, const std::vector<double>& times);

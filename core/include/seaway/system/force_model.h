@@ -105,6 +105,24 @@ RadiationFrame radiationFrame(const ShipKinematics& ship);
 //    case, naming the model and frequencyDomainObstacle(), rather than leave it out.
 enum class FrequencyDomainRole { kRepresented, kLinearised, kAbsent };
 
+// Where along the ship a model's force on the hull acts, for the hull-girder loads
+// (build/hull_girder_loads.h):
+//  kNone: the model does not say (the default): the loads refuse a case with it, unless they
+//    place it themselves (the hull's pressure, radiation, scattering and roll damping, gravity)
+//    or it adds no force;
+//  kStation: all of it at one section, ForceModel::loadStation(): the loads take its force as
+//    what evaluate adds to the ship's rows less its mass rows times the accelerations (a
+//    device's inertia on the hull included);
+//  kParts: at several sections, ForceModel::placedForces().
+enum class LoadPlacement { kNone, kStation, kParts };
+
+// A part of a model's force: the x (B) of the section it acts on, and its force and moment
+// about the body origin (B).
+struct PlacedForce {
+  double x = 0.0;
+  Vec6 force = Vec6::Zero();
+};
+
 class ForceModel {
  public:
   virtual ~ForceModel() = default;
@@ -164,6 +182,13 @@ class ForceModel {
   virtual std::string frequencyDomainObstacle() const {
     return "it has no frequency-domain form; run the case in the time domain";
   }
+  // The hull-girder loads' placement of the model's force (LoadPlacement above).
+  virtual LoadPlacement loadPlacement() const { return LoadPlacement::kNone; }
+  // kStation: the x (B) of the section that carries the model's force.
+  virtual double loadStation() const { return 0.0; }
+  // kParts: the parts of the model's force on the ship at a stage, summing to what evaluate
+  // adds to the ship's rows (a model with parts adds no inertia).
+  virtual void placedForces(const StageContext& /*ctx*/, std::vector<PlacedForce>& /*out*/) const {}
   // The drawing hook: what the model shows of itself in the scene of a run (a vortex-lattice
   // fin's wake, the water on deck), in the earth frame, with its lines for the overlay
   // (view/run_scene.h calls it for every model, in the model's order).
