@@ -24,6 +24,7 @@
 #include "seaway/render/video_writer.h"
 #include "seaway/scene/builders.h"
 #include "seaway/units.h"
+#include "seaway/view/paraview.h"
 #include "seaway/view/run_frames.h"
 #include "seaway/view/run_scene.h"
 
@@ -33,6 +34,7 @@ namespace {
 const char* kHelp =
     "usage: seaway render CASE.yaml --png FILE [--time T] [--set key=value ...] [options]\n"
     "       seaway render CASE.yaml --mp4 FILE [--from T0] [--to T1] [--fps F]\n"
+    "       seaway render CASE.yaml --pvd DIR [--from T0] [--to T1] [--every T]\n"
     "                                [--speedup K] [options]\n"
     "       seaway render --hull SPEC --png FILE [options]\n"
     "       seaway render --hull SPEC --mp4 FILE [--frames N] [--fps F] [options]\n"
@@ -59,6 +61,11 @@ const char* kHelp =
     "  --no-annotations (with a case) no wave arrow and scale bar\n"
     "  --png FILE      write a picture\n"
     "  --mp4 FILE      write a video (H.264 through ffmpeg; a .ogv name gives Theora)\n"
+    "  --pvd DIR       write the run from T0 to T1 every T (default output.every) as a\n"
+    "                  ParaView series: DIR/NAME.pvd and per frame a .vtu per mesh, in the\n"
+    "                  earth frame: the hull with its pressure (kPa at the vertices), the\n"
+    "                  wave surface with its elevation (m), appendages, wakes, water on deck\n"
+    "                  (core/include/seaway/view/paraview.h); no display or GPU needed\n"
     "  --frames N      frames of the video (default 60)\n"
     "  --fps F         frames per second of the video (default 30)\n"
     "  --width W       picture width in pixels (default 1280)\n"
@@ -104,6 +111,8 @@ int renderCase(Args& args) {
       scene::parseCameraPreset(args.valueOr("view", "three-quarter"));
   const std::optional<std::string> png = args.value("png");
   const std::optional<std::string> video = args.value("mp4");
+  const std::optional<std::string> pvd = args.value("pvd");
+  const std::optional<double> every = args.number("every", static_cast<int>(Quantity::kTime));
   const double fps = args.number("fps", static_cast<int>(Quantity::kDimensionless)).value_or(30.0);
   const int width = args.integer("width", 1280, 16, 16384);
   const int height = args.integer("height", 720, 16, 16384);
@@ -115,12 +124,16 @@ int renderCase(Args& args) {
   if (args.flag("no-annotations"))
     sceneOptions.showAnnotations = false;
   args.finish();
-  if (!png && !video)
-    throw InputError("nothing to write: give --png FILE or --mp4 FILE");
+  if (!png && !video && !pvd)
+    throw InputError("nothing to write: give --png FILE, --mp4 FILE or --pvd DIR");
   if (png)
     refuseOverwritingInput(*png, {path}, "--png");
   if (video)
     refuseOverwritingInput(*video, {path}, "--mp4");
+  if (pvd)
+    refuseOverwritingInput(*pvd, {path}, "--pvd");
+  if (every && !(*every > 0.0))
+    throw InputError("must be positive", "", 0, "--every");
   if (!(fps > 0.0 && fps <= 240.0))
     throw InputError("must be in (0, 240]", "", 0, "--fps");
   if (!(speedup > 0.0))
@@ -136,7 +149,7 @@ int renderCase(Args& args) {
                        key);
     }
   }
-  if (video && !(t1 > t0))
+  if ((video || pvd) && !(t1 > t0))
     throw InputError("must be after --from", "", 0, "--to");
   auto runPtr = std::make_unique<build::Run>(c);
   const double dt = c.simulation.dt;
@@ -203,6 +216,35 @@ int renderCase(Args& args) {
     std::cout << "wrote " << *video << " (" << written << " frames, t = " << t0 << " to "
               << runPtr->state().t << " s, " << width << "x" << height << " at " << fps << " fps, "
               << used << ")\n";
+  }
+  if (pvd) {
+    // The run's scenes as a ParaView series, unframed (no annotations: they are the picture's).
+    if (runPtr->state().t > t0 + 1e-9)
+      runPtr = std::make_unique<build::Run>(c);
+    view::ParaviewSeries series(*pvd, c.name);
+    view::RunSceneOptions options = sceneOptions;
+    options.showAnnotations = false;
+    options.horizon = 0.0;
+    const double step = every.value_or(c.output.every);
+    const long frames = std::lround(std::floor((t1 - t0) / step + 1e-9)) + 1;
+    framesTotal = frames;
+    bool stopped = false;
+    for (long i = 0; i < frames; ++i) {
+      framesDone = i;
+      if (!advanceTo(t0 + static_cast<double>(i) * step)) {
+        stopped = true;
+        break;
+      }
+      series.add(runPtr->state().t, view::sceneOfRun(*runPtr, options));
+      report(false);
+    }
+    framesDone = series.frames();
+    report(true);
+    if (!quiet)
+      std::cerr << "\n";
+    std::cout << "wrote " << series.collection() << " (" << series.frames() << " frames, t = " << t0
+              << " to " << runPtr->state().t << " s" << (stopped ? ", the run stopped early" : "")
+              << ")\n";
   }
   return 0;
 }

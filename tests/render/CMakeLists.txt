@@ -4,6 +4,9 @@ file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(test_render ${srcs})
 target_link_libraries(test_render PRIVATE seaway_test_support)
 seaway_enable_render(test_render)
+# VTK's own XML reader reads back the ParaView series (cli_paraview_test.cpp).
+find_package(VTK 9.1 REQUIRED COMPONENTS IOXML)
+target_link_libraries(test_render PRIVATE VTK::IOXML)
 # A program that links seaway::render without the interposer, to check the refusal message.
 add_executable(render_no_interposer ${CMAKE_CURRENT_SOURCE_DIR}/probe/no_interposer.cpp)
 target_link_libraries(render_no_interposer PRIVATE seaway::render seaway_warnings)

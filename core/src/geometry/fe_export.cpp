@@ -185,40 +185,62 @@ void writeNastranPressure(std::ostream& out, const Mesh& structure, const Mapped
 void writeVtuPressure(std::ostream& out, const Mesh& structure, const MappedPressure& mapped) {
   if (mapped.vertexPressure.size() != structure.vertexCount())
     throw Error("writeVtuPressure: the pressure is not of this mesh");
-  const auto& vs = structure.vertices();
-  const auto& fs = structure.faces();
+  writeVtu(out, structure.vertices(), structure.faces(), {{"pressure", mapped.vertexPressure}});
+}
+
+void writeVtu(std::ostream& out, const std::vector<Vec3>& points, const std::vector<Face>& faces,
+              const std::vector<VtuField>& fields) {
+  for (const VtuField& f : fields)
+    if (f.values.size() != (f.onCells ? faces.size() : points.size()))
+      throw Error("writeVtu: the field " + f.name + " has the wrong length");
   char buf[96];
+  auto data = [&](bool cells) {
+    const char* tag = cells ? "CellData" : "PointData";
+    bool open = false;
+    for (const VtuField& f : fields) {
+      if (f.onCells != cells)
+        continue;
+      if (!open) {
+        out << "<" << tag << " Scalars=\"" << f.name << "\">\n";
+        open = true;
+      }
+      out << "<DataArray type=\"Float64\" Name=\"" << f.name << "\" format=\"ascii\">\n";
+      for (double v : f.values) {
+        std::snprintf(buf, sizeof buf, "%.10g\n", v);
+        out << buf;
+      }
+      out << "</DataArray>\n";
+    }
+    if (open)
+      out << "</" << tag << ">\n";
+  };
   out << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << vs.size() << "\" NumberOfCells=\""
-      << fs.size() << "\">\n<PointData Scalars=\"pressure\">\n"
-      << "<DataArray type=\"Float64\" Name=\"pressure\" format=\"ascii\">\n";
-  for (double p : mapped.vertexPressure) {
-    std::snprintf(buf, sizeof buf, "%.10g\n", p);
-    out << buf;
-  }
-  out << "</DataArray>\n</PointData>\n<Points>\n"
-      << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const Vec3& v : vs) {
+      << "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\""
+      << faces.size() << "\">\n";
+  data(false);
+  data(true);
+  out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const Vec3& v : points) {
     std::snprintf(buf, sizeof buf, "%.10g %.10g %.10g\n", v.x(), v.y(), v.z());
     out << buf;
   }
   out << "</DataArray>\n</Points>\n<Cells>\n"
       << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (const Face& f : fs) {
+  for (const Face& f : faces) {
     for (int k = 0; k < f.size(); ++k)
       out << (k ? " " : "") << f.v[static_cast<std::size_t>(k)];
     out << '\n';
   }
   out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
   long long offset = 0;
-  for (const Face& f : fs) {
+  for (const Face& f : faces) {
     offset += f.size();
     out << offset << '\n';
   }
   // VTK cell types: 5 triangle, 9 quad.
   out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (const Face& f : fs)
+  for (const Face& f : faces)
     out << (f.isQuad() ? 9 : 5) << '\n';
   out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }

@@ -55,4 +55,15 @@ void writeNastranPressure(std::ostream& out, const Mesh& structure, const Mapped
 // VTK XML unstructured grid with the point data "pressure".
 void writeVtuPressure(std::ostream& out, const Mesh& structure, const MappedPressure& mapped);
 
+// A scalar field of a VTU file: one value per point, or per cell.
+struct VtuField {
+  std::string name;
+  std::vector<double> values;
+  bool onCells = false;
+};
+// A VTK XML unstructured grid (ASCII) of triangles and quads with scalar fields. Throws Error
+// for a field of the wrong length.
+void writeVtu(std::ostream& out, const std::vector<Vec3>& points, const std::vector<Face>& faces,
+              const std::vector<VtuField>& fields);
+
 }  // namespace seaway::geometry
