@@ -144,6 +144,16 @@ TEST_F(HullGirderLoadsRun, AResumedRunRecordsTheSameLoads) {
   build::MemoryRecorder resumed;
   build::Run(c).execute(resumed, again);
   ASSERT_EQ(resumed.rows().size(), whole.rows().size());
+  // The second run read the parts' coefficients from the cache the first one wrote.
+  {
+    build::Run third(c);
+    const build::HullGirderLoads* loads = nullptr;
+    for (const system::ModelSlot& slot : third.built().model->forces)
+      if (auto* l = dynamic_cast<const build::HullGirderLoads*>(slot.model.get()))
+        loads = l;
+    ASSERT_NE(loads, nullptr);
+    EXPECT_TRUE(loads->partsFromCache());
+  }
   EXPECT_EQ(resumed.series("load_0m_My_kNm"), whole.series("load_0m_My_kNm"));
   EXPECT_EQ(resumed.series("load_bow_Qy_kN"), whole.series("load_bow_Qy_kN"));
 }

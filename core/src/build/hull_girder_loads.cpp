@@ -11,6 +11,7 @@
 #include "seaway/error.h"
 #include "seaway/forces/roll_damping.h"
 #include "seaway/hydro/bem.h"
+#include "seaway/hydro/bem_cache.h"
 #include "seaway/hydro/irf.h"
 #include "seaway/hydro/pressure_forces.h"
 #include "seaway/hydro/radiation_forces.h"
@@ -146,16 +147,17 @@ HullGirderLoads::HullGirderLoads(const Case& c, const BuiltModel& built)
           "the time-domain loads need the panel method's pressures on the hull: "
           "hydrodynamics.radiation: bem",
           c.path, line, key);
-    problem.options.keepPanelPotentials = true;
-    hydro::BemResult r;
+    hydro::CachedParts cached;
     try {
-      r = hydro::solveBem(problem.wetted, problem.omegas, problem.headings, problem.options);
+      cached = hydro::cachedPartDatabases(problem.wetted, problem.omegas, problem.headings,
+                                          problem.options, m_stations, dist.neutralAxis,
+                                          problem.bodyAxes);
     } catch (const InputError& e) {
       throw InputError(std::string("panel method: ") + e.what(), c.path, 0,
                        "hydrodynamics.radiation");
     }
-    const std::vector<hydro::CoefficientDatabase> parts =
-        hydro::partDatabases(cuts, problem.wetted, r, m.rho, m.g, problem.options.depth);
+    const std::vector<hydro::CoefficientDatabase>& parts = cached.parts;
+    m_partsFromCache = cached.fromCache;
     hydro::ImpulseResponseOptions io;
     io.duration = c.hydro.radiation.memory;
     const hydro::ImpulseResponse whole = hydro::impulseResponse(*built.coefficients, io);

@@ -11,6 +11,7 @@
 
 #include "seaway/atomic_file.h"
 #include "seaway/error.h"
+#include "seaway/hydro/section_loads.h"
 
 namespace seaway::hydro {
 namespace {
@@ -213,6 +214,65 @@ CachedCoefficients cachedBem(const geometry::Mesh& wetted, const std::vector<dou
   out.database = makeDatabase(r, Mat6::Zero(), options.rho, options.g, 1.0);
   if (!out.cacheFile.empty())
     writeCache(out.cacheFile, key, out.database);
+  return out;
+}
+
+CachedParts cachedPartDatabases(const geometry::Mesh& wetted, const std::vector<double>& omegas,
+                                const std::vector<double>& headings, const BemOptions& options,
+                                const std::vector<double>& stations, double neutralAxisZ,
+                                const Mat3& bodyAxes) {
+  CachedParts out;
+  Fnv f;
+  const std::string base = bemCacheKey(wetted, omegas, headings, options);
+  f.bytes(base.data(), base.size());
+  f.bytes("parts", 5);
+  f.num(static_cast<int>(stations.size()));
+  for (double x : stations)
+    f.num(x);
+  f.num(neutralAxisZ);
+  for (int i = 0; i < 9; ++i)
+    f.num(bodyAxes(i / 3, i % 3));
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(f.h));
+  const std::string key = buf;
+  const std::size_t nc = stations.size() + 1;
+  std::vector<std::string> files;
+  const std::string folder = bemCacheFolder();
+  if (!folder.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (!ec && std::filesystem::is_directory(folder, ec))
+      for (std::size_t k = 0; k < nc; ++k)
+        files.push_back(folder + "/bem-" + key + "-part" + std::to_string(k) + ".txt");
+  }
+  if (!files.empty()) {
+    std::vector<CoefficientDatabase> parts(nc);
+    bool all = true;
+    for (std::size_t k = 0; k < nc && all; ++k)
+      all = readCache(files[k], key + "-part" + std::to_string(k), parts[k]);
+    if (all) {
+      for (CoefficientDatabase& db : parts) {
+        db.rho = options.rho;
+        db.g = options.g;
+        db.depth = options.depth;
+        db.addedMassZero.reset();
+        db.addedMassInfinite.reset();
+      }
+      out.parts = std::move(parts);
+      out.fromCache = true;
+      return out;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  BemOptions o = options;
+  o.keepPanelPotentials = true;
+  const BemResult r = solveBem(wetted, omegas, headings, o);
+  const SectionCuts cuts(wetted, bodyAxes, options.referencePoint, stations, neutralAxisZ);
+  out.parts = partDatabases(cuts, wetted, r, options.rho, options.g, options.depth);
+  out.solveSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (std::size_t k = 0; k < files.size(); ++k)
+    writeCache(files[k], key + "-part" + std::to_string(k), out.parts[k]);
   return out;
 }
 

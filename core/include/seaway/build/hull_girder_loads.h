@@ -107,6 +107,8 @@ class HullGirderLoads : public system::ForceModel {
   // pressure): addHullGirderLoads gives the ship's pressure model this mesh, so that the
   // slabs' pressures sum to the ship's exactly.
   const geometry::Mesh& slabbedHull() const { return m_slabbedHull; }
+  // Whether the parts' coefficients came from the panel-method cache (hydro::cachedPartDatabases).
+  bool partsFromCache() const { return m_partsFromCache; }
 
  private:
   Vec6 partForce(system::ForceModel& model, const system::ShipKinematics& ship, const Vec6& nuDot);
@@ -118,6 +120,7 @@ class HullGirderLoads : public system::ForceModel {
   double m_g = 0.0;
   std::vector<std::unique_ptr<hydro::NonlinearPressureForce>> m_slabs;  // stations + 1
   geometry::Mesh m_slabbedHull;
+  bool m_partsFromCache = false;
   std::vector<std::unique_ptr<hydro::RadiationMemoryForce>> m_radiation;    // per cut
   std::vector<std::unique_ptr<hydro::LinearScatteringForce>> m_scattering;  // per cut
   system::ForceModel* m_rollDamping = nullptr;                              // the ship's, not owned

@@ -31,4 +31,18 @@ std::string bemCacheKey(const geometry::Mesh& wetted, const std::vector<double>&
 CachedCoefficients cachedBem(const geometry::Mesh& wetted, const std::vector<double>& omegas,
                              const std::vector<double>& headings, const BemOptions& options);
 
+// The coefficients of the parts of the wetted hull aft of each cut (hydro/section_loads.h,
+// partDatabases): read from the cache or solved (the panel method with its panel potentials)
+// and cached, one file per part (bem-<key>-part<k>.txt, the key that of the panel method's
+// problem with the cuts' stations, neutral axis and axes). solveSeconds as cachedBem.
+struct CachedParts {
+  std::vector<CoefficientDatabase> parts;
+  bool fromCache = false;
+  double solveSeconds = 0.0;
+};
+CachedParts cachedPartDatabases(const geometry::Mesh& wetted, const std::vector<double>& omegas,
+                                const std::vector<double>& headings, const BemOptions& options,
+                                const std::vector<double>& stations, double neutralAxisZ,
+                                const Mat3& bodyAxes);
+
 }  // namespace seaway::hydro
