@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "seaway/analysis/case_raos.h"
+#include "seaway/analysis/load_raos.h"
 #include "seaway/analysis/operability.h"
 #include "seaway/analysis/sweep.h"
 #include "seaway/analysis/sweep_manifest.h"
@@ -435,6 +436,24 @@ py::tuple raos(const std::optional<std::string>& text, const std::string& path,
   return py::make_tuple(csv, r.source, r.unconverged);
 }
 
+// The hull-girder load RAOs of a case (`seaway rao --loads`): the table's CSV text, the
+// closure past the bow and the mass distribution's and the ship's radii of gyration.
+py::tuple loadRaos(const std::optional<std::string>& text, const std::string& path,
+                   const std::vector<std::string>& overrides, const std::vector<double>& headings,
+                   std::optional<double> waveAmplitude) {
+  const Case c = parse(text, path, overrides);
+  std::string csv;
+  analysis::CaseLoadRaos r;
+  {
+    py::gil_scoped_release release;
+    r = analysis::caseLoadRaos(c, headings, waveAmplitude);
+    csv = analysis::loadRaoCsv(r);
+  }
+  const std::vector<double> radii{r.radii.x(), r.radii.y(), r.radii.z()};
+  const std::vector<double> shipRadii{r.shipRadii.x(), r.shipRadii.y(), r.shipRadii.z()};
+  return py::make_tuple(csv, r.worstClosure, radii, shipRadii);
+}
+
 // Sweeps through the manifest (analysis/sweep_manifest.h): plan into a folder, run entries (on
 // any engine: this process, Dask workers), merge into DIR/sweep.csv, as `seaway sweep` does.
 py::dict sweepPlan(const std::string& sweepPath, const std::string& dir) {
@@ -698,6 +717,8 @@ PYBIND11_MODULE(_seaway, m) {
         py::arg("scale"), py::arg("symmetry"));
   m.def("raos", &raos, py::arg("text"), py::arg("path"), py::arg("overrides"), py::arg("headings"),
         py::arg("wave_amplitude"));
+  m.def("load_raos", &loadRaos, py::arg("text"), py::arg("path"), py::arg("overrides"),
+        py::arg("headings"), py::arg("wave_amplitude"));
   m.def("sweep_plan", &sweepPlan, py::arg("sweep"), py::arg("out"));
   m.def("sweep_run_entry", &sweepRunEntry, py::arg("out"), py::arg("index"));
   m.def("sweep_missing", &sweepMissing, py::arg("out"));

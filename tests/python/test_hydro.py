@@ -128,3 +128,20 @@ def test_raos_are_the_command_lines_table(tmp_path, cache_dir):
         assert np.array_equal(r[n], table[:, k]), n
     roll = r["roll_deg_per_m"][r["heading_deg"] == 90]
     assert roll.max() > 1.0
+
+
+def test_load_raos_are_the_command_lines_table(tmp_path, cache_dir):
+    case = source("resources", "cases", "s175_loads.yaml")
+    seaway_cli("rao", case, "--headings", "180", "--loads", tmp_path / "loads.csv", "--out",
+               tmp_path / "rao.csv")
+    r = seaway.load_raos(case, headings=[math.pi])
+    lines = (tmp_path / "loads.csv").read_text().splitlines()
+    names = lines[0].split(",")
+    assert [n for n in r if n not in ("closure", "radii", "ship_radii")] == names
+    table = np.array([[float(v) for v in l.split(",")] for l in lines[1:]])
+    for k, n in enumerate(names):
+        assert np.array_equal(r[n], table[:, k]), n
+    assert r["closure"] < 0.005
+    assert np.allclose(r["radii"], r["ship_radii"], rtol=0.01)
+    amidships = r["vertical_bending_kNm_per_m"][r["x_m"] == 0]
+    assert amidships.max() > 5e4

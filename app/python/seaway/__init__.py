@@ -228,14 +228,38 @@ def raos(case, headings=None, wave_amplitude=None):
         c.text, c.path, c.overrides,
         [] if headings is None else [float(h) for h in np.atleast_1d(headings)],
         None if wave_amplitude is None else float(wave_amplitude))
+    table = _csv_table(text)
+    table["source"] = source
+    table["unconverged"] = unconverged
+    return table
+
+
+def load_raos(case, headings=None, wave_amplitude=None):
+    """Hull-girder load RAOs of a case (as `seaway rao --loads`): a dict of NumPy arrays keyed
+    by the columns of its table (omega_rad_s, heading_deg, x_m, then amplitude per metre of wave
+    amplitude and phase of the axial force, horizontal and vertical shear, torsion, vertical and
+    horizontal bending, doc/loads.md), with "closure" (what is left past the bow against the
+    largest load) and "radii" and "ship_radii" (the mass distribution's and the ship's radii of
+    gyration, m)."""
+    c = _as_case(case)
+    text, closure, radii, ship_radii = _seaway.load_raos(
+        c.text, c.path, c.overrides,
+        [] if headings is None else [float(h) for h in np.atleast_1d(headings)],
+        None if wave_amplitude is None else float(wave_amplitude))
+    table = _csv_table(text)
+    table["closure"] = closure
+    table["radii"] = np.array(radii)
+    table["ship_radii"] = np.array(ship_radii)
+    return table
+
+
+def _csv_table(text):
+    """A CSV text with a header line as a dict of float arrays keyed by its columns."""
     lines = text.strip().splitlines()
     names = lines[0].split(",")
     values = np.array([[float(v) for v in line.split(",")] for line in lines[1:]],
                       dtype=float).reshape(-1, len(names))
-    table = {n: values[:, i] for i, n in enumerate(names)}
-    table["source"] = source
-    table["unconverged"] = unconverged
-    return table
+    return {n: values[:, i] for i, n in enumerate(names)}
 
 
 def sweep(sweep_file, out, jobs=1, progress=None, cancel=None):
