@@ -45,6 +45,35 @@ loads:
     - {name: ship, mass: 2952 t, x: [-30 m, 30 m], roll_radius: 5 m}
 )";
 
+const char* const kParts[6] = {"N_kN", "Qy_kN", "Qz_kN", "T_kNm", "My_kNm", "Mz_kNm"};
+
+// Per load component of a run's record: its largest value over the barge's stations and the
+// run, and the worst load past the bow against it (at least a thousandth of the largest of its
+// kind, force or moment).
+struct Closure {
+  Vec6 largest = Vec6::Zero();
+  Vec6 worst = Vec6::Zero();
+};
+Closure closureOf(const build::MemoryRecorder& rec) {
+  Closure out;
+  for (int d = 0; d < 6; ++d) {
+    for (double x : {-20.0, -10.0, 0.0, 10.0, 20.0}) {
+      char name[64];
+      std::snprintf(name, sizeof name, "load_%gm_%s", x, kParts[d]);
+      for (double v : rec.series(name))
+        out.largest[d] = std::max(out.largest[d], std::abs(v));
+    }
+  }
+  const double forces = out.largest.head<3>().maxCoeff();
+  const double moments = out.largest.tail<3>().maxCoeff();
+  for (int d = 0; d < 6; ++d) {
+    const double scale = std::max(out.largest[d], 1e-3 * (d < 3 ? forces : moments));
+    for (double v : rec.series(std::string("load_bow_") + kParts[d]))
+      out.worst[d] = std::max(out.worst[d], std::abs(v) / scale);
+  }
+  return out;
+}
+
 class HullGirderLoadsRun : public test::ScratchFolderTest {
  protected:
   void SetUp() override {
@@ -60,27 +89,12 @@ TEST_F(HullGirderLoadsRun, ClosesAtEveryStepOfAnIrregularSea) {
   build::MemoryRecorder rec;
   const build::RunSummary s = run.execute(rec);
   ASSERT_EQ(s.reason, build::StopReason::kCompleted) << s.message;
-  static const char* kParts[6] = {"N_kN", "Qy_kN", "Qz_kN", "T_kNm", "My_kNm", "Mz_kNm"};
-  const std::vector<double> stations = {-20, -10, 0, 10, 20};
-  // The largest load of each component over the stations and the run, and of each kind.
-  Vec6 largest = Vec6::Zero();
+  const Closure closure = closureOf(rec);
   for (int d = 0; d < 6; ++d) {
-    for (double x : stations) {
-      char name[64];
-      std::snprintf(name, sizeof name, "load_%gm_%s", x, kParts[d]);
-      for (double v : rec.series(name))
-        largest[d] = std::max(largest[d], std::abs(v));
-    }
-  }
-  const double forces = largest.head<3>().maxCoeff(), moments = largest.tail<3>().maxCoeff();
-  for (int d = 0; d < 6; ++d) {
-    EXPECT_GT(largest[d], 1.0) << kParts[d];  // every component carries load in bow seas
-    const double scale = std::max(largest[d], 1e-3 * (d < 3 ? forces : moments));
-    double worst = 0.0;
-    for (double v : rec.series(std::string("load_bow_") + kParts[d]))
-      worst = std::max(worst, std::abs(v) / scale);
-    std::printf("%s: largest %.6g, worst closure %.3g of it\n", kParts[d], largest[d], worst);
-    EXPECT_LT(worst, 1e-3) << kParts[d];  // the issue asks 0.5 %
+    EXPECT_GT(closure.largest[d], 1.0) << kParts[d];  // every component carries load in bow seas
+    std::printf("%s: largest %.6g, worst closure %.3g of it\n", kParts[d], closure.largest[d],
+                closure.worst[d]);
+    EXPECT_LT(closure.worst[d], 1e-3) << kParts[d];  // the issue asks 0.5 %
   }
   // The statistics of the summary carry the loads.
   EXPECT_GT(s.stats.at("load_0m_My_kNm").maxAbs, 0.0);
@@ -108,24 +122,11 @@ appendages:
   build::MemoryRecorder rec;
   const build::RunSummary s = run.execute(rec);
   ASSERT_EQ(s.reason, build::StopReason::kCompleted) << s.message;
-  static const char* kParts[6] = {"N_kN", "Qy_kN", "Qz_kN", "T_kNm", "My_kNm", "Mz_kNm"};
-  Vec6 largest = Vec6::Zero();
-  for (int d = 0; d < 6; ++d)
-    for (double x : {-20.0, -10.0, 0.0, 10.0, 20.0}) {
-      char name[64];
-      std::snprintf(name, sizeof name, "load_%gm_%s", x, kParts[d]);
-      for (double v : rec.series(name))
-        largest[d] = std::max(largest[d], std::abs(v));
-    }
-  const double forces = largest.head<3>().maxCoeff(), moments = largest.tail<3>().maxCoeff();
+  const Closure closure = closureOf(rec);
   for (int d = 0; d < 6; ++d) {
-    const double scale = std::max(largest[d], 1e-3 * (d < 3 ? forces : moments));
-    double worst = 0.0;
-    for (double v : rec.series(std::string("load_bow_") + kParts[d]))
-      worst = std::max(worst, std::abs(v) / scale);
     std::printf("with the stabilisers, %s: largest %.6g, worst closure %.3g of it\n", kParts[d],
-                largest[d], worst);
-    EXPECT_LT(worst, 1e-3) << kParts[d];
+                closure.largest[d], closure.worst[d]);
+    EXPECT_LT(closure.worst[d], 1e-3) << kParts[d];
   }
 }
 

@@ -185,7 +185,7 @@ void HullGirderLoads::beginInstant() {
 }
 
 void HullGirderLoads::place(system::ForceModel& model, const system::StageContext& ctx,
-                            int deviceOffset, const Eigen::VectorXd& accelerations) {
+                            int deviceOffset, Eigen::Ref<const Eigen::VectorXd> accelerations) {
   if (std::find(m_placedModels.begin(), m_placedModels.end(), &model) == m_placedModels.end())
     return;
   if (model.loadPlacement() == system::LoadPlacement::kParts) {

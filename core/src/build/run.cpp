@@ -183,9 +183,8 @@ void Run::currentRow(std::vector<double>& values) {
     pointValues(kin, values);
   if (m_loads) {
     m_loads->beginInstant();
-    const Eigen::VectorXd accel = m_xDot.segment(m_state.nq, m_state.nq);
     m_sim->forEachModel(kin, m_state.x, [&](const ModelSlot& slot, const StageContext& ctx) {
-      m_loads->place(*slot.model, ctx, slot.deviceOffset, accel);
+      m_loads->place(*slot.model, ctx, slot.deviceOffset, m_xDot.segment(m_state.nq, m_state.nq));
     });
     m_loads->loads(kin, m_nuDot, values);
   }

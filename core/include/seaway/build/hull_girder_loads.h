@@ -100,7 +100,7 @@ class HullGirderLoads : public system::ForceModel {
   // (kN, kN m), nuDot the body accelerations (the head of accelerations).
   void beginInstant();
   void place(system::ForceModel& model, const system::StageContext& ctx, int deviceOffset,
-             const Eigen::VectorXd& accelerations);
+             Eigen::Ref<const Eigen::VectorXd> accelerations);
   void loads(const system::ShipKinematics& ship, const Vec6& nuDot, std::vector<double>& values);
   const std::vector<double>& stations() const { return m_stations; }
   // The hull cut at the stations (the slabs joined; empty without the body-nonlinear
