@@ -28,6 +28,7 @@
 #include "seaway/analysis/sweep.h"
 #include "seaway/analysis/sweep_manifest.h"
 #include "seaway/atomic_file.h"
+#include "seaway/build/hull_modes.h"
 #include "seaway/build/run.h"
 #include "seaway/case/case.h"
 #include "seaway/error.h"
@@ -454,6 +455,20 @@ py::tuple loadRaos(const std::optional<std::string>& text, const std::string& pa
   return py::make_tuple(csv, r.worstClosure, radii, shipRadii);
 }
 
+// The hull girder's natural modes of a case (`seaway modes`): the --csv and --json texts.
+py::tuple modes(const std::optional<std::string>& text, const std::string& path,
+                const std::vector<std::string>& overrides) {
+  const Case c = parse(text, path, overrides);
+  std::string csv, json;
+  {
+    py::gil_scoped_release release;
+    const build::HullModes hm = build::caseHullModes(c);
+    csv = build::hullModesCsv(hm);
+    json = build::hullModesJson(hm);
+  }
+  return py::make_tuple(csv, json);
+}
+
 // Sweeps through the manifest (analysis/sweep_manifest.h): plan into a folder, run entries (on
 // any engine: this process, Dask workers), merge into DIR/sweep.csv, as `seaway sweep` does.
 py::dict sweepPlan(const std::string& sweepPath, const std::string& dir) {
@@ -719,6 +734,7 @@ PYBIND11_MODULE(_seaway, m) {
         py::arg("wave_amplitude"));
   m.def("load_raos", &loadRaos, py::arg("text"), py::arg("path"), py::arg("overrides"),
         py::arg("headings"), py::arg("wave_amplitude"));
+  m.def("modes", &modes, py::arg("text"), py::arg("path"), py::arg("overrides"));
   m.def("sweep_plan", &sweepPlan, py::arg("sweep"), py::arg("out"));
   m.def("sweep_run_entry", &sweepRunEntry, py::arg("out"), py::arg("index"));
   m.def("sweep_missing", &sweepMissing, py::arg("out"));

@@ -145,3 +145,22 @@ def test_load_raos_are_the_command_lines_table(tmp_path, cache_dir):
     assert np.allclose(r["radii"], r["ship_radii"], rtol=0.01)
     amidships = r["vertical_bending_kNm_per_m"][r["x_m"] == 0]
     assert amidships.max() > 5e4
+
+
+def test_modes_are_the_command_lines(tmp_path, cache_dir):
+    case = source("resources", "cases", "s175_elastic.yaml")
+    seaway_cli("modes", case, "--csv", tmp_path / "modes.csv")
+    m = seaway.modes(case)
+    assert m["wet"] is True
+    assert [(d["plane"], d["nodes"]) for d in m["modes"]] == [("vertical", 2), ("horizontal", 2)]
+    for d in m["modes"]:
+        assert 0 < d["wet_hz"] < d["dry_hz"]
+    lines = (tmp_path / "modes.csv").read_text().splitlines()
+    names = lines[0].split(",")
+    assert list(m["shapes"]) == names
+    table = np.array([[float(v) for v in l.split(",")] for l in lines[1:]])
+    for k, n in enumerate(names):
+        assert np.array_equal(m["shapes"][n], table[:, k]), n
+    # The 2-node mode: the ends up (1 m where largest, the aft end positive), the middle down.
+    w = m["shapes"]["vertical_2node_w_m"]
+    assert 0.5 < w[0] <= 1 + 1e-12 and w[len(w) // 2] < -0.2

@@ -253,6 +253,19 @@ def load_raos(case, headings=None, wave_amplitude=None):
     return table
 
 
+def modes(case):
+    """The hull girder's natural modes of a case (as `seaway modes`, its `loads: elastic:`
+    section): a dict with "modes" (per elastic mode its plane, nodes, dry_hz and dry_mass_t,
+    and wet_hz and wet_mass_t when wet), "beam", "wet" and "panels" as `--json` gives them, and
+    "shapes", the `--csv` table (x_m, then each mode's deflection and bending moment along the
+    ship) as a dict of NumPy arrays (doc/loads.md)."""
+    c = _as_case(case)
+    text, info = _seaway.modes(c.text, c.path, c.overrides)
+    out = json.loads(info)
+    out["shapes"] = _csv_table(text)
+    return out
+
+
 def _csv_table(text):
     """A CSV text with a header line as a dict of float arrays keyed by its columns."""
     lines = text.strip().splitlines()

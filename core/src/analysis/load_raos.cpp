@@ -6,9 +6,11 @@
 #include <complex>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "seaway/build/build.h"
+#include "seaway/build/hull_modes.h"
 #include "seaway/error.h"
 #include "seaway/hydro/bem.h"
 #include "seaway/hydro/rao.h"
@@ -103,6 +105,12 @@ CaseLoadRaos caseLoadRaos(const Case& c, const std::vector<double>& headingsIn,
   }
   // The incident wave's pressure at the panel centroids, as the panel method takes it.
   const std::vector<Vec3> centroids = hydro::panelCentroids(problem.wetted);
+  // The hull girder's modes driven by the loads, with loads.elastic.
+  std::optional<build::ModalResponse> elastic;
+  if (c.loads.elastic.enabled) {
+    elastic.emplace(build::caseHullModes(c, built), out.stations);
+    out.modeNames = elastic->modeNames();
+  }
   const int nf = cuts.faces();
   const double rho = model.rho, g = model.g;
   Vec6 largest = Vec6::Zero(), residual = Vec6::Zero();
@@ -133,6 +141,12 @@ CaseLoadRaos caseLoadRaos(const Case& c, const std::vector<double>& headingsIn,
       lp.heading = headings[h];
       lp.stations.assign(loads.begin(), loads.end() - 1);
       lp.end = loads.back();
+      if (elastic) {
+        build::ModalResponse::Harmonic e = elastic->harmonic(w, lp.stations);
+        lp.modes = std::move(e.modes);
+        lp.myTotal = std::move(e.myTotal);
+        lp.mzTotal = std::move(e.mzTotal);
+      }
       for (const Vec6c& l : lp.stations)
         largest = largest.cwiseMax(l.cwiseAbs());
       residual = residual.cwiseMax(lp.end.cwiseAbs());
@@ -160,6 +174,13 @@ std::string loadRaoCsv(const CaseLoadRaos& loads) {
   std::string text = "omega_rad_s,heading_deg,x_m";
   for (const char* n : kNames)
     text += std::string(",") + n + "_per_m," + n + "_phase_deg";
+  const bool elastic = !loads.modeNames.empty();
+  if (elastic) {
+    for (const char* n : {"vertical_bending_total_kNm", "horizontal_bending_total_kNm"})
+      text += std::string(",") + n + "_per_m," + n + "_phase_deg";
+    for (const std::string& n : loads.modeNames)
+      text += "," + n + "_m_per_m," + n + "_phase_deg";
+  }
   text += "\n";
   char buf[128];
   for (const LoadRaoPoint& p : loads.points) {
@@ -171,6 +192,14 @@ std::string loadRaoCsv(const CaseLoadRaos& loads) {
         const Complex v = p.stations[s][d] / 1000.0;
         std::snprintf(buf, sizeof buf, ",%.8g,%.6g", std::abs(v), rad2deg(std::arg(v)));
         text += buf;
+      }
+      if (elastic) {
+        std::vector<Complex> more = {p.myTotal[s] / 1000.0, p.mzTotal[s] / 1000.0};
+        more.insert(more.end(), p.modes.begin(), p.modes.end());
+        for (const Complex& v : more) {
+          std::snprintf(buf, sizeof buf, ",%.8g,%.6g", std::abs(v), rad2deg(std::arg(v)));
+          text += buf;
+        }
       }
       text += "\n";
     }

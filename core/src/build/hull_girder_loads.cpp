@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "seaway/build/hull_modes.h"
 #include "seaway/control/sensor.h"
 #include "seaway/dynamics/control_system.h"
 #include "seaway/error.h"
@@ -171,6 +172,22 @@ HullGirderLoads::HullGirderLoads(const Case& c, const BuiltModel& built)
     }
   }
   m_slabForce.assign(slabs.size(), Vec6::Zero());
+  m_stationLoads.assign(m_stations.size(), Vec6::Zero());
+  if (c.loads.elastic.enabled) {
+    m_elastic = std::make_unique<ModalResponse>(caseHullModes(c, built), m_stations);
+    // The loads drive the modes at the recorded instants: ten of them per period at least.
+    const double dt = c.simulation.dt;
+    const double h = std::max(1.0, std::round(c.output.every / dt)) * dt;
+    const double period = m_elastic->shortestPeriod();
+    if (h > 0.1 * period) {
+      std::ostringstream o;
+      o << "the elastic modes take the loads at the recorded instants, ten per period of the "
+           "highest mode at least (its period "
+        << period << " s): set output.every to " << 0.1 * period
+        << " s or less, or ask for fewer modes (loads.elastic.modes)";
+      throw InputError(o.str(), c.path, c.loads.elastic.line, "output.every");
+    }
+  }
   const int n = m.dofCount();
   m_fAll = Eigen::VectorXd::Zero(n);
   m_MAll = Eigen::MatrixXd::Zero(n, n);
@@ -223,11 +240,15 @@ void HullGirderLoads::afterStep(const system::StageContext& ctx, double dt) {
 void HullGirderLoads::saveRunState(std::vector<double>& out) const {
   for (const auto& r : m_radiation)
     r->saveRunState(out);
+  if (m_elastic)
+    m_elastic->saveRunState(out);
 }
 
 void HullGirderLoads::loadRunState(system::RunStateReader& in) {
   for (auto& r : m_radiation)
     r->loadRunState(in);
+  if (m_elastic)
+    m_elastic->loadRunState(in);
 }
 
 std::vector<std::string> HullGirderLoads::columns() const {
@@ -243,6 +264,9 @@ std::vector<std::string> HullGirderLoads::columns() const {
     for (const char* p : kParts)
       out.push_back(at + p);
   }
+  if (m_elastic)
+    for (const std::string& n : m_elastic->columns())
+      out.push_back(n);
   return out;
 }
 
@@ -282,7 +306,13 @@ void HullGirderLoads::loads(const system::ShipKinematics& ship, const Vec6& nuDo
       values.push_back(Q[i] / 1e3);
     for (int i = 0; i < 3; ++i)
       values.push_back(M[i] / 1e3);
+    if (c < m_stationLoads.size()) {
+      m_stationLoads[c].head<3>() = Q;
+      m_stationLoads[c].tail<3>() = M;
+    }
   }
+  if (m_elastic)
+    m_elastic->advance(ship.t, m_stationLoads, values);
 }
 
 void addHullGirderLoads(const Case& c, BuiltModel& built) {

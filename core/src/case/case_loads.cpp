@@ -7,12 +7,58 @@
 
 namespace seaway::casefile {
 
+namespace {
+
+// {stiffness: [[x, EI_v, kGA_v, EI_h, kGA_h], ...], modes, damping, elements, rotary_radius,
+// wet}: EI in N m2 (a bare number), kGA a force.
+void parseElastic(const YamlReader& r, ElasticSpec& e) {
+  r.requireMap();
+  r.allowKeys({"stiffness", "modes", "damping", "elements", "rotary_radius", "wet"});
+  e.enabled = true;
+  e.key = r.path();
+  e.line = r.line();
+  const YamlReader st = r["stiffness"];
+  if (!st.isSequence() || st.size() == 0)
+    throw st.error(
+        "rows [x, EI_vertical N m2, kGA_vertical N, EI_horizontal N m2, kGA_horizontal N], in "
+        "order along the ship (one row: a uniform beam)");
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const YamlReader row = st.at(i);
+    if (!row.isSequence() || row.size() != 5)
+      throw row.error("a row is [x, EI_vertical, kGA_vertical, EI_horizontal, kGA_horizontal]");
+    ElasticSpec::Row v;
+    v.x = row.at(0).quantity(Quantity::kLength);
+    v.eiVertical = row.at(1).positive(Quantity::kDimensionless);
+    v.gaVertical = row.at(2).positive(Quantity::kForce);
+    v.eiHorizontal = row.at(3).positive(Quantity::kDimensionless);
+    v.gaHorizontal = row.at(4).positive(Quantity::kForce);
+    if (!e.stiffness.empty() && !(v.x > e.stiffness.back().x))
+      throw row.at(0).error("the rows must go forward along the ship");
+    e.stiffness.push_back(v);
+  }
+  if (r.has("modes"))
+    e.modes = r["modes"].integer(1, 6);
+  if (r.has("damping")) {
+    e.damping = r["damping"].nonNegative(Quantity::kDimensionless);
+    if (!(e.damping < 1.0))
+      throw r["damping"].error("a damping ratio below 1 (e.g. 0.01 or 1 %)");
+  }
+  if (r.has("elements"))
+    e.elements = r["elements"].integer(10, 2000);
+  if (r.has("rotary_radius"))
+    e.rotaryRadius = r["rotary_radius"].nonNegative(Quantity::kLength);
+  if (r.has("wet"))
+    e.wet = r["wet"].boolean();
+}
+
+}  // namespace
+
 void parseLoads(const YamlReader& root, Case& c) {
   if (!root.has("loads"))
     return;
   const YamlReader r = root["loads"];
   r.requireMap();
-  r.allowKeys({"stations", "neutral_axis", "mass_items", "weight_curve", "time_series"});
+  r.allowKeys({"stations", "neutral_axis", "mass_items", "weight_curve", "time_series", "elastic"});
   LoadsSpec& s = c.loads;
   s.enabled = true;
   s.key = r.path();
@@ -26,6 +72,8 @@ void parseLoads(const YamlReader& root, Case& c) {
     s.neutralAxis = r["neutral_axis"].quantity(Quantity::kLength);
   if (r.has("time_series"))
     s.timeSeries = r["time_series"].boolean();
+  if (r.has("elastic"))
+    parseElastic(r["elastic"], s.elastic);
   if (!r.has("mass_items") && !r.has("weight_curve"))
     throw r.error("give the mass distribution: 'mass_items', 'weight_curve' or both");
   s.itemsLine = r.line();

@@ -669,6 +669,28 @@ Mat6 BemSolver::addedMassLimit(bool infinite) const {
   return -m_options.rho * radiationIntegral(phi).real();
 }
 
+Eigen::MatrixXd BemSolver::generalisedAddedMassInfinite(
+    const std::function<Vec3(int, const Vec3&)>& displacement, int modes, bool even) const {
+  // As addedMassLimit: the lid is left out of the limit.
+  const int nb = m_hullPanels;
+  Influence inf = assemble(std::numeric_limits<double>::infinity(), nb);
+  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(nb, modes);
+  for (int i = 0; i < nb; ++i)
+    for (int k = 0; k < modes; ++k)
+      rhs(i, k) = m_panels[i].normal.dot(displacement(k, m_panels[i].centroid));
+  const auto u = static_cast<std::size_t>(m_symmetric && !even ? 1 : 0);
+  double factorSeconds = 0.0;
+  const Eigen::MatrixXcd phi = solvePotentials(inf.a[u], inf.s[u], rhs, factorSeconds);
+  // With symmetry the mirror half adds as much again (both factors of one parity).
+  const double w = m_symmetric ? 2.0 : 1.0;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(modes, modes);
+  for (int i = 0; i < nb; ++i)
+    for (int k = 0; k < modes; ++k)
+      for (int l = 0; l < modes; ++l)
+        A(k, l) -= m_options.rho * w * (phi(i, l) * rhs(i, k)).real() * m_panels[i].area;
+  return A;
+}
+
 Eigen::Matrix<Complex, 6, 6> BemSolver::radiationIntegral(const Eigen::MatrixXcd& phi) const {
   Eigen::Matrix<Complex, 6, 6> sum = Eigen::Matrix<Complex, 6, 6>::Zero();
   for (int i = 0; i < m_hullPanels; ++i) {

@@ -7,6 +7,7 @@
 // zero-speed ones); the case's passive devices and a constant added mass or damping (forces
 // without a place along the ship) are refused.
 
+#include <complex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct LoadRaoPoint {
   // (hydro/section_loads.h).
   std::vector<Vec6c> stations;
   Vec6c end = Vec6c::Zero();  // past the bow: the residual of the ship's equation of motion
+  // With loads.elastic (build::ModalResponse::harmonic): each mode's deflection (m per m) and
+  // per station the vertical and horizontal bending with the modes (N m per m).
+  std::vector<std::complex<double>> modes;
+  std::vector<std::complex<double>> myTotal, mzTotal;
 };
 
 struct CaseLoadRaos {
@@ -46,6 +51,7 @@ struct CaseLoadRaos {
   Vec3 radii = Vec3::Zero(), shipRadii = Vec3::Zero();
   int panels = 0;
   double solveSeconds = 0.0;
+  std::vector<std::string> modeNames;  // with loads.elastic, elastic_<plane>_<n>node
 };
 
 // headings and waveAmplitude as caseRaos. Solves the panel method again on the case's wetted
@@ -58,7 +64,9 @@ CaseLoadRaos caseLoadRaos(const Case& c, const std::vector<double>& headings = {
 // The table `seaway rao --loads` writes: omega_rad_s, heading_deg, x_m, then the amplitude and
 // phase (deg) of each load per metre of wave amplitude: axial_force_kN, horizontal_shear_kN,
 // vertical_shear_kN, torsion_kNm, vertical_bending_kNm, horizontal_bending_kNm (each as
-// <name>_per_m and <name>_phase_deg).
+// <name>_per_m and <name>_phase_deg); with loads.elastic then vertical_bending_total_kNm and
+// horizontal_bending_total_kNm (the modes' dynamic part included) and each mode's deflection
+// elastic_<plane>_<n>node_m, the same for every station of a point.
 std::string loadRaoCsv(const CaseLoadRaos& loads);
 
 }  // namespace seaway::analysis

@@ -56,6 +56,8 @@ class LinearScatteringForce;
 
 namespace seaway::build {
 
+class ModalResponse;
+
 // The mass distribution of a case's `loads` section, checked against the ship: its total
 // within 0.5 % of the ship's mass and its centre within 0.5 % of the length of the ship's
 // centre of gravity along x, or InputError naming loads.mass_items. Items without a height sit
@@ -92,7 +94,8 @@ class HullGirderLoads : public system::ForceModel {
   void loadRunState(system::RunStateReader& in) override;
 
   // Time-series columns: per station load_<x>m_{N_kN, Qy_kN, Qz_kN, T_kNm, My_kNm, Mz_kNm},
-  // then the same for load_bow (past the bow).
+  // then the same for load_bow (past the bow); with loads.elastic then the modes' columns
+  // (ModalResponse::columns).
   std::vector<std::string> columns() const;
   // The loads at a recorded instant: beginInstant, then place for every model of the ship with
   // its stage context and its first device DOF (ModelSlot::deviceOffset), accelerations the
@@ -134,6 +137,10 @@ class HullGirderLoads : public system::ForceModel {
   Eigen::VectorXd m_f, m_zDot, m_empty;
   Eigen::MatrixXd m_M;
   std::vector<Vec6> m_slabForce;
+  // With loads.elastic: the hull girder's modes driven by the loads (build/hull_modes.h), and
+  // the loads at the stations of the instant (N, N m).
+  std::unique_ptr<ModalResponse> m_elastic;
+  std::vector<Vec6> m_stationLoads;
 };
 
 // Adds HullGirderLoads to the model when the case asks for loads in its time series.

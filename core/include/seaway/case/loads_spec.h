@@ -21,6 +21,27 @@ struct MassItemSpec {
   double rollRadius = 0.0;         // m, each section's radius of gyration about the item's axis
 };
 
+// `loads: elastic:` the hull girder as a free-free Timoshenko beam (geometry/hull_beam.h,
+// build/hull_modes.h): stiffness rows [x, EI_vertical, kGA_vertical, EI_horizontal,
+// kGA_horizontal] (m, N m2, N), linear between them; the elastic modes wanted per plane, the
+// structure's damping ratio, the element count, each section's radius of gyration about the
+// neutral axis (the rotary inertia), whether the modes are wet (the panel method's added mass
+// at omega -> infinity and the waterplane's restoring).
+struct ElasticSpec {
+  bool enabled = false;
+  std::string key;
+  int line = 0;
+  struct Row {
+    double x = 0.0, eiVertical = 0.0, gaVertical = 0.0, eiHorizontal = 0.0, gaHorizontal = 0.0;
+  };
+  std::vector<Row> stiffness;
+  int modes = 1;
+  double damping = 0.01;
+  int elements = 120;
+  double rotaryRadius = 0.0;
+  bool wet = true;
+};
+
 struct LoadsSpec {
   bool enabled = false;
   std::string key;  // dotted key and line of the section, for messages
@@ -30,6 +51,7 @@ struct LoadsSpec {
   std::vector<MassItemSpec> items;
   int itemsLine = 0;
   bool timeSeries = false;  // the loads at the stations in a run's time series
+  ElasticSpec elastic;
 };
 
 }  // namespace seaway

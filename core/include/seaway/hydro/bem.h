@@ -45,6 +45,7 @@
 // (Froude-Krylov + scattering), and by the Haskind relation
 // X_k = i omega rho int (phi0 n_k - phi_k dphi0/dn) dS (Newman 1977, eq. 6.172).
 #include <complex>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -150,6 +151,14 @@ class BemSolver {
   // Added mass in the limits omega -> 0 (infinite = false; deep water only, Error otherwise)
   // and omega -> infinity.
   Mat6 addedMassLimit(bool infinite) const;
+  // Added mass in the limit omega -> infinity (phi = 0 on z = 0) of generalised modes of the
+  // hull: mode k's displacement per unit amplitude at a point, u_k(x) (its normal component on
+  // the hull the boundary condition), A_kl = -rho int phi_l (n . u_k) dS over the hull. With a
+  // symmetric solve all the modes must have one parity under y -> -y: even (u_x and u_z even in
+  // y, u_y odd: a vertical bending mode, heave, pitch) or not (a horizontal one, sway, yaw).
+  // For the rigid modes (u = e_j, u = e_j x (x - ref)) this is addedMassLimit(true).
+  Eigen::MatrixXd generalisedAddedMassInfinite(
+      const std::function<Vec3(int mode, const Vec3& x)>& displacement, int modes, bool even) const;
   bool finiteDepth() const;
   // In finite depth, whether omega is solved with the deep-water Green function instead: where
   // the two agree to well below the solver's accuracy, k h >= 8 (the wave part differs by
