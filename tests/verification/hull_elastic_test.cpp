@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <numbers>
 
 #include "seaway/analysis/load_raos.h"
@@ -143,8 +144,8 @@ TEST_F(HullElastic, SpringingInRegularWavesIsTheOscillatorsResonance) {
     std::snprintf(wave, sizeof wave,
                   "{type: regular, height: 0.2 m, frequency: %.9g rad/s, heading: 180 deg}",
                   r * w2);
-    // The panel method's frequencies with the wave's among them: the diffraction of waves this
-    // short turns its phase along the barge faster than a grid of 0.3 rad/s interpolates.
+    // The load RAOs are solved at the panel method's frequencies: the wave's among them for
+    // the comparison (the run interpolates its scattering slab by slab).
     std::string omegas = "hydrodynamics.radiation.bem.omegas=[";
     std::vector<double> grid = {0.3, 0.6, 0.9, 1.2, 1.5, 1.8, 2.1, 2.4, 2.7, 3.0, r * w2};
     std::sort(grid.begin(), grid.end());
@@ -154,7 +155,7 @@ TEST_F(HullElastic, SpringingInRegularWavesIsTheOscillatorsResonance) {
     const double omega = std::stod(std::to_string(r * w2));
     const Case c =
         loadCase(write("barge.yaml", kBarge),
-                 {std::string("waves=") + wave, omegas, "simulation.duration=90 s",
+                 {std::string("waves=") + wave, "simulation.duration=90 s",
                   "simulation.wave_ramp=10 s", "loads.elastic.damping=" + std::to_string(zeta)});
     build::Run run(c);
     build::MemoryRecorder rec;
@@ -189,6 +190,30 @@ TEST_F(HullElastic, SpringingInRegularWavesIsTheOscillatorsResonance) {
       EXPECT_GT(total, 1.5 * rigid);
     }
   }
+}
+
+// A run resumed from a checkpoint records the modes of the uninterrupted run bit for bit (their
+// state is in the checkpoint).
+TEST_F(HullElastic, AResumedRunRecordsTheSameModes) {
+  const Case c =
+      loadCase(write("barge.yaml", kBarge),
+               {"waves={type: regular, height: 0.5 m, frequency: 2.4 rad/s, heading: 180 deg}",
+                "simulation.duration=20 s", "simulation.wave_ramp=5 s"});
+  build::RunOptions first;
+  first.checkpointEvery = 12.0;
+  first.checkpointPath = path("checkpoint.bin");
+  build::MemoryRecorder whole;
+  ASSERT_EQ(build::Run(c).execute(whole, first).reason, build::StopReason::kCompleted);
+  ASSERT_TRUE(std::filesystem::exists(path("checkpoint.bin")));
+  build::RunOptions again;
+  again.resumeFrom = path("checkpoint.bin");
+  build::MemoryRecorder resumed;
+  ASSERT_EQ(build::Run(c).execute(resumed, again).reason, build::StopReason::kCompleted);
+  ASSERT_EQ(resumed.rows().size(), whole.rows().size());
+  const std::vector<double> q = whole.series("elastic_vertical_2node_m");
+  EXPECT_GT(*std::max_element(q.begin(), q.end()) - *std::min_element(q.begin(), q.end()), 0.0);
+  EXPECT_EQ(resumed.series("elastic_vertical_2node_m"), q);
+  EXPECT_EQ(resumed.series("load_0m_My_total_kNm"), whole.series("load_0m_My_total_kNm"));
 }
 
 TEST_F(HullElastic, RefusesRowsTooFarApartForTheModes) {

@@ -162,13 +162,32 @@ HullGirderLoads::HullGirderLoads(const Case& c, const BuiltModel& built)
     hydro::ImpulseResponseOptions io;
     io.duration = c.hydro.radiation.memory;
     const hydro::ImpulseResponse whole = hydro::impulseResponse(*built.coefficients, io);
-    for (const hydro::CoefficientDatabase& part : parts) {
+    for (const hydro::CoefficientDatabase& part : parts)
       if (radiation)
         m_radiation.push_back(std::make_unique<hydro::RadiationMemoryForce>(
             hydro::impulseResponseOfPart(part, whole, io), c.simulation.dt, m.speed));
-      if (scattering)
+    if (scattering) {
+      // The scattering slab by slab (the parts' differences), each interpolated about its
+      // middle (hydro::ScatteringPiece), summed aft of each cut; the ship's own the sum of all
+      // (addHullGirderLoads puts it in place of the ship's).
+      std::vector<hydro::CoefficientDatabase> slabDb(parts.size());
+      std::vector<hydro::ScatteringPiece> pieces;
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        hydro::CoefficientDatabase& d = slabDb[k];
+        d.omegas = parts[k].omegas;
+        d.headings = parts[k].headings;
+        d.scattering = parts[k].scattering;
+        if (k > 0)
+          for (std::size_t i = 0; i < d.scattering.size(); ++i)
+            for (std::size_t h = 0; h < d.scattering[i].size(); ++h)
+              d.scattering[i][h] -= parts[k - 1].scattering[i][h];
+        const double aft = k == 0 ? box.min.x() : m_stations[k - 1];
+        const double fore = k < m_stations.size() ? m_stations[k] : box.max.x();
+        pieces.push_back({&d, 0.5 * (aft + fore)});
         m_scattering.push_back(
-            std::make_unique<hydro::LinearScatteringForce>(part, *m.waves, m.speed, m.course));
+            std::make_unique<hydro::LinearScatteringForce>(pieces, *m.waves, m.course));
+      }
+      m_shipScattering = std::make_unique<hydro::LinearScatteringForce>(pieces, *m.waves, m.course);
     }
   }
   m_slabForce.assign(slabs.size(), Vec6::Zero());
@@ -220,6 +239,10 @@ void HullGirderLoads::place(system::ForceModel& model, const system::StageContex
 }
 
 HullGirderLoads::~HullGirderLoads() = default;
+
+std::unique_ptr<hydro::LinearScatteringForce> HullGirderLoads::takeShipScattering() {
+  return std::move(m_shipScattering);
+}
 
 Vec6 HullGirderLoads::partForce(system::ForceModel& model, const system::ShipKinematics& ship,
                                 const Vec6& nuDot) {
@@ -330,6 +353,14 @@ void addHullGirderLoads(const Case& c, BuiltModel& built) {
       << ") m: the loads do not close past the bow";
     built.warnings.push_back(o.str());
   }
+  // The ship's scattering as the slabs' (each interpolated about its own middle): the parts
+  // aft of the cuts then sum to it exactly.
+  if (std::unique_ptr<hydro::LinearScatteringForce> sc = loads->takeShipScattering())
+    for (system::ModelSlot& slot : built.model->forces)
+      if (dynamic_cast<hydro::LinearScatteringForce*>(slot.model.get())) {
+        slot.model = std::move(sc);
+        break;
+      }
   // The ship's pressure on the hull cut at the stations, the slabs' triangles joined: the
   // slabs' pressures then sum to the ship's exactly (the same surface, split as they are).
   if (!loads->slabbedHull().empty()) {

@@ -152,6 +152,41 @@ LinearScatteringForce::LinearScatteringForce(const CoefficientDatabase& db,
   }
 }
 
+LinearScatteringForce::LinearScatteringForce(const std::vector<ScatteringPiece>& pieces,
+                                             const waves::WaveField& waves, double course) {
+  const double depth = waves.depth(), g = waves.options().gravity;
+  // Each piece's table with the incident wave's phase at its x taken out.
+  std::vector<CoefficientDatabase> referenced;
+  for (const ScatteringPiece& p : pieces) {
+    if (!p.db || p.db->scattering.size() != p.db->omegas.size())
+      throw InputError("the coefficient database has no scattering forces");
+    CoefficientDatabase r;
+    r.omegas = p.db->omegas;
+    r.headings = p.db->headings;
+    r.scattering = p.db->scattering;
+    for (std::size_t i = 0; i < r.omegas.size(); ++i) {
+      const double k = waves::waveNumber(r.omegas[i], depth, g);
+      for (std::size_t h = 0; h < r.headings.size(); ++h)
+        r.scattering[i][h] *= std::polar(1.0, k * p.x * std::cos(r.headings[h]));
+    }
+    referenced.push_back(std::move(r));
+  }
+  for (const waves::WaveComponent& wc : waves.components()) {
+    if (pieces.empty() || wc.omega < pieces.front().db->omegas.front() ||
+        wc.omega > pieces.front().db->omegas.back())
+      continue;  // outside the solved band: scattering neglected there
+    const double beta = wc.direction - course;
+    HarmonicComponent c;
+    c.omegaE = wc.omega;
+    Vec6c x = Vec6c::Zero();
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+      x += interpolateExcitation(referenced[k], wc.omega, beta, true) *
+           std::polar(1.0, -wc.waveNumber * pieces[k].x * std::cos(beta));
+    c.x = wc.amplitude * std::complex<double>(std::cos(wc.phase), std::sin(wc.phase)) * x;
+    m_components.push_back(c);
+  }
+}
+
 Vec6 LinearScatteringForce::force(double t) const {
   return harmonicSum(m_components, t);
 }

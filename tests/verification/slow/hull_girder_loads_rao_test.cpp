@@ -94,3 +94,54 @@ TEST(HullGirderLoadsS175, RegularHeadSeasAgainstTheLoadRaos) {
 
 }  // namespace
 }  // namespace seaway
+
+namespace seaway {
+namespace {
+
+// Between the panel method's frequencies: the S175 sample (0.05 rad/s apart) in 41 m waves at
+// 1.225 rad/s, the loads with the scattering interpolated slab by slab about each slab's
+// middle against the same run with 1.225 rad/s among the frequencies (the interpolation
+// exact there). Interpolating the parts' scattering about the origin put the bending 19 % off
+// amidships and 42 % at -35 m here.
+TEST(HullGirderLoadsS175, ShortWavesBetweenThePanelMethodsFrequencies) {
+  const auto cache = std::filesystem::temp_directory_path() /
+                     ("seaway_loads_cache_grid_" + std::to_string(::getpid()));
+  setenv("SEAWAY_CACHE_DIR", cache.c_str(), 1);
+  const std::string file = test::sourcePath("resources/cases/s175_loads.yaml");
+  const double w = 1.225;
+  std::string grid = "hydrodynamics.radiation.bem={omegas: [";
+  for (int i = 0; i < 25; ++i) {
+    const double o = 0.2 + 0.05 * i;
+    grid += std::to_string(o) + ", ";
+    if (std::abs(o - 1.2) < 1e-9)
+      grid += std::to_string(w) + ", ";
+  }
+  grid.resize(grid.size() - 2);
+  grid += "]}";
+  const std::vector<std::string> sets = {"waves.height=1 m",
+                                         "waves.frequency=" + std::to_string(w) + " rad/s",
+                                         "simulation.duration=100 s"};
+  std::vector<std::string> onGrid = sets;
+  onGrid.push_back(grid);
+  const double period = 2.0 * kPi / w;
+  double between[3] = {}, on[3] = {};
+  const char* names[3] = {"load_-35m_My_kNm", "load_0m_My_kNm", "load_35m_My_kNm"};
+  for (int pass = 0; pass < 2; ++pass) {
+    const Case c = loadCase(file, pass == 0 ? sets : onGrid);
+    build::Run run(c);
+    build::MemoryRecorder rec;
+    ASSERT_EQ(run.execute(rec).reason, build::StopReason::kCompleted);
+    const std::vector<double> t = rec.series("time_s");
+    for (int k = 0; k < 3; ++k)
+      (pass == 0 ? between : on)[k] = lastSwing(t, rec.series(names[k]), 5.0 * period).amplitude();
+  }
+  for (int k = 0; k < 3; ++k) {
+    std::printf("%s: between the frequencies %.6g kN m, among them %.6g (%.2f %%)\n", names[k],
+                between[k], on[k], 100.0 * (between[k] / on[k] - 1.0));
+    EXPECT_REL_NEAR(between[k], on[k], 0.02) << names[k];
+  }
+  std::filesystem::remove_all(cache);
+}
+
+}  // namespace
+}  // namespace seaway

@@ -26,7 +26,9 @@
 //    solved again with its panel potentials), their impulse responses by the whole's transform
 //    (hydro::impulseResponseOfPart), so that the kernels and A_inf of the parts sum to the
 //    ship's;
-//  - the linear scattering with the same part coefficients;
+//  - the linear scattering with the same part coefficients, slab by slab (their differences),
+//    each slab's interpolated in frequency and heading about its middle
+//    (hydro::ScatteringPiece); the ship's scattering is replaced by the sum of the slabs';
 //  - the viscous roll damping, spread along the ship as the mean wetted area (its place along
 //    the hull is not modelled).
 // The radiation's convolution is the ship's own, one 6 x 6 kernel per cut (a cut's memory
@@ -112,6 +114,10 @@ class HullGirderLoads : public system::ForceModel {
   const geometry::Mesh& slabbedHull() const { return m_slabbedHull; }
   // Whether the parts' coefficients came from the panel-method cache (hydro::cachedPartDatabases).
   bool partsFromCache() const { return m_partsFromCache; }
+  // The ship's scattering as the sum of the slabs', each interpolated about its middle
+  // (hydro::ScatteringPiece): addHullGirderLoads puts it in place of the ship's, so that the
+  // parts sum to it exactly. Null without scattering or once taken.
+  std::unique_ptr<hydro::LinearScatteringForce> takeShipScattering();
 
  private:
   Vec6 partForce(system::ForceModel& model, const system::ShipKinematics& ship, const Vec6& nuDot);
@@ -126,7 +132,8 @@ class HullGirderLoads : public system::ForceModel {
   bool m_partsFromCache = false;
   std::vector<std::unique_ptr<hydro::RadiationMemoryForce>> m_radiation;    // per cut
   std::vector<std::unique_ptr<hydro::LinearScatteringForce>> m_scattering;  // per cut
-  system::ForceModel* m_rollDamping = nullptr;                              // the ship's, not owned
+  std::unique_ptr<hydro::LinearScatteringForce> m_shipScattering;
+  system::ForceModel* m_rollDamping = nullptr;  // the ship's, not owned
   // The ship's appendages and devices, whose forces act where they say (not owned), and their
   // parts at the instant.
   std::vector<system::ForceModel*> m_placedModels;

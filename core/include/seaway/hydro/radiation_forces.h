@@ -67,12 +67,28 @@ class RadiationMemoryForce : public system::ForceModel {
   std::size_t m_steps = 0;                           // N: history steps inside the truncation
 };
 
+// A piece of the hull's scattering (a slab between stations): its coefficients and the x
+// about which the incident wave's phase is taken out of them for the interpolation between the
+// solved frequencies and headings: X e^{+i k x cos beta} is interpolated, then turned back with
+// the wave's own k. A short piece's scattering then varies slowly with omega and beta; the
+// phase of a wave over a long hull turns between two frequencies of a coarse grid (at 0.3
+// rad/s, 2.9 rad over a 60 m barge for 25 m waves), which linear interpolation of X itself
+// shrinks and shifts.
+struct ScatteringPiece {
+  const CoefficientDatabase* db = nullptr;
+  double x = 0.0;  // m, in the panel method's axes
+};
+
 class LinearScatteringForce : public system::ForceModel {
  public:
   // Scattering per unit wave amplitude from the database's `scattering` table (for WAMIT
   // files, which hold totals, the model builder fills it as X - X_FK of the case's mesh).
   // Throws InputError when the table is missing.
   LinearScatteringForce(const CoefficientDatabase& db, const waves::WaveField& waves, double speed,
+                        double course);
+  // The sum of pieces, each interpolated about its own x; at zero speed (the time-domain
+  // loads', build/hull_girder_loads.h).
+  LinearScatteringForce(const std::vector<ScatteringPiece>& pieces, const waves::WaveField& waves,
                         double course);
   std::string name() const override { return "diffraction (linear scattering)"; }
   system::FrequencyDomainRole frequencyDomainRole() const override {
