@@ -10,7 +10,9 @@
 //    method's radiation memory and scattering, JONSWAP Hs 3 m Tp 12 s from 150 deg, 300 s, rows
 //    every 0.1 s) with the hull-girder loads at its nine stations off (0) and on (1), one
 //    thread: the target is at most 2x slower (build/hull_girder_loads.h). The panel
-//    method's solve with the panel potentials at the run's start is not timed.
+//    method's solve with the panel potentials at the run's start is not timed. loads:2 records
+//    the loads every 0.05 s, loads:3 with the elastic hull girder's 2-node modes as well
+//    (build/hull_modes.h; the wet modes' solve at the start not timed).
 // Run: build/tests/engine_bench [--benchmark_filter=Lamp2S175]. Counters: realtime_factor =
 // simulated s / wall s of the run (on an idle machine), realtime_factor_cpu = simulated s / CPU
 // s of the process (all threads).
@@ -19,6 +21,8 @@
 
 #include <chrono>
 #include <ctime>
+#include <string>
+#include <vector>
 
 #include "seaway/build/run.h"
 #include "seaway/case/case.h"
@@ -127,12 +131,21 @@ void BM_Lamp2Scaling(benchmark::State& state) {
 }
 
 void BM_Lamp2LoadsS175(benchmark::State& state) {
-  const seaway::Case c = seaway::loadCase(
-      std::string(SEAWAY_SOURCE_DIR) + "/resources/cases/s175_loads.yaml",
-      {"waves={type: irregular, spectrum: jonswap, hs: 3 m, tp: 12 s, heading: 150 deg, "
-       "components: 100, seed: 1}",
-       "simulation.duration=300 s", "simulation.wave_ramp=20 s",
-       std::string("loads.time_series=") + (state.range(0) ? "true" : "false")});
+  std::vector<std::string> sets = {
+      "waves={type: irregular, spectrum: jonswap, hs: 3 m, tp: 12 s, heading: 150 deg, "
+      "components: 100, seed: 1}",
+      "simulation.duration=300 s", "simulation.wave_ramp=20 s",
+      std::string("loads.time_series=") + (state.range(0) ? "true" : "false")};
+  // 2 and 3: rows every 0.05 s (the horizontal 2-node mode's period is 0.95 s), 3 with the
+  // elastic hull girder of resources/cases/s175_elastic.yaml.
+  if (state.range(0) >= 2)
+    sets.push_back("output.every=0.05 s");
+  if (state.range(0) == 3)
+    sets.push_back(
+        "loads.elastic={stiffness: [[0 m, 7.0e12, 4.9e10, 1.4e13, 8.1e10]], modes: 1, damping: "
+        "0.01, rotary_radius: 5 m}");
+  const seaway::Case c =
+      seaway::loadCase(std::string(SEAWAY_SOURCE_DIR) + "/resources/cases/s175_loads.yaml", sets);
   Setting s;
   s.panels = 800;
   runCase(state, c, s);
@@ -151,6 +164,8 @@ BENCHMARK(BM_Lamp2LoadsS175)
     ->ArgName("loads")
     ->Arg(0)
     ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseRealTime();
