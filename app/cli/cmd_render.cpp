@@ -58,6 +58,9 @@ const char* kHelp =
     "                  for a video, the sweep amplitude (default 15 deg)\n"
     "  --view V        three-quarter (default), beam, bow, underwater\n"
     "  --see-through   (with a case) a translucent hull: tanks and masses inside show\n"
+    "  --pressure P    (with a case) the hull coloured with the total pressure (default),\n"
+    "                  its hydrostatic part -rho g z or its Froude-Krylov part (the incident\n"
+    "                  wave's; total less hydrostatic): total, hydrostatic, fk\n"
     "  --no-annotations (with a case) no wave arrow and scale bar\n"
     "  --png FILE      write a picture\n"
     "  --mp4 FILE      write a video (H.264 through ffmpeg; a .ogv name gives Theora)\n"
@@ -119,6 +122,19 @@ int renderCase(Args& args) {
   const render::Backend backend = render::parseBackend(args.valueOr("backend", "auto"));
   const bool quiet = args.flag("quiet");
   view::RunSceneOptions sceneOptions;
+  const std::string part = args.valueOr("pressure", "total");
+  if (part == "hydrostatic")
+    sceneOptions.pressure = view::PressurePart::kHydrostatic;
+  else if (part == "fk")
+    sceneOptions.pressure = view::PressurePart::kFroudeKrylov;
+  else if (part == "radiation" || part == "diffraction")
+    throw InputError("the " + part +
+                         " pressure per panel in time is not built yet (doc/loads.md): "
+                         "--pressure takes total, hydrostatic or fk",
+                     "", 0, "--pressure");
+  else if (part != "total")
+    throw InputError("--pressure takes total, hydrostatic or fk, not '" + part + "'", "", 0,
+                     "--pressure");
   if (args.flag("see-through"))
     sceneOptions.hullOpacity = 0.35;
   if (args.flag("no-annotations"))

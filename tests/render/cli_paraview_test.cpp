@@ -9,6 +9,9 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -98,6 +101,70 @@ TEST_F(CliParaview, ASeriesThatVtkReads) {
   EXPECT_EQ(hullTimes, (std::vector<double>{10, 12, 14, 16}));
   EXPECT_EQ(waves, 4);
   EXPECT_NE(r.output.find("4 frames"), std::string::npos) << r.output;
+}
+
+// The hull's pressure by part (--pressure): at every vertex of a frame the hydrostatic and
+// Froude-Krylov parts add up to the total, the hydrostatic one is -rho g z of the vertex's
+// earth height where the hull is wet, and both are zero where it is dry; radiation and
+// diffraction are refused (not built yet).
+TEST_F(CliParaview, ThePressureByPart) {
+  const std::string c = write("case.yaml", kCase);
+  std::vector<std::vector<double>> values(3);
+  std::vector<double> z;
+  const char* parts[3] = {"total", "hydrostatic", "fk"};
+  const char* arrays[3] = {"pressure_kPa", "hydrostatic_pressure_kPa",
+                           "Froude-Krylov_pressure_kPa"};
+  for (int k = 0; k < 3; ++k) {
+    const std::string dir = path(std::string("series_") + parts[k]);
+    const RunResult r =
+        runSeaway("render " + c + " --pvd " + dir + " --from 12 --to 12.5 --every 1 --pressure " +
+                  parts[k] + " --quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::vector<DataSet> sets = readCollection(dir + "/pvd_case.pvd");
+    for (const DataSet& d : sets) {
+      if (d.group != "hull")
+        continue;
+      vtkNew<vtkXMLUnstructuredGridReader> reader;
+      const std::string file = dir + "/" + d.file;
+      reader->SetFileName(file.c_str());
+      reader->Update();
+      vtkUnstructuredGrid* grid = reader->GetOutput();
+      vtkDataArray* p = grid->GetPointData()->GetArray(arrays[k]);
+      ASSERT_NE(p, nullptr) << file << " " << arrays[k];
+      for (vtkIdType i = 0; i < p->GetNumberOfTuples(); ++i)
+        values[k].push_back(p->GetTuple1(i));
+      if (k == 0)
+        for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
+          z.push_back(grid->GetPoint(i)[2]);
+    }
+  }
+  ASSERT_FALSE(values[0].empty());
+  ASSERT_EQ(values[1].size(), values[0].size());
+  ASSERT_EQ(values[2].size(), values[0].size());
+  int wet = 0, crest = 0;
+  double fkLargest = 0.0;
+  for (std::size_t i = 0; i < values[0].size(); ++i) {
+    EXPECT_NEAR(values[1][i] + values[2][i], values[0][i], 1e-9 * (1.0 + std::abs(values[0][i])));
+    if (values[0][i] > 0.0) {
+      ++wet;
+      EXPECT_NEAR(values[1][i], -1.025 * 9.81 * z[i], 1e-9 * (1.0 + std::abs(values[1][i])));
+      if (z[i] > 0.0)
+        ++crest;  // wet above the mean level: the hydrostatic part negative there
+      fkLargest = std::max(fkLargest, std::abs(values[2][i]));
+    } else {
+      EXPECT_EQ(values[1][i], 0.0);
+      EXPECT_EQ(values[2][i], 0.0);
+    }
+  }
+  EXPECT_GT(wet, 0);
+  // The regular wave's dynamic pressure at most rho g a (0.75 m) near the surface.
+  EXPECT_GT(fkLargest, 0.5);
+  EXPECT_LT(fkLargest, 1.025 * 9.81 * 0.75 * 1.2);
+  std::printf("%d wet vertices, %d of them above the mean level; largest Froude-Krylov %.3f kPa\n",
+              wet, crest, fkLargest);
+  const RunResult no = runSeaway("render " + c + " --pvd " + path("s") + " --pressure radiation");
+  EXPECT_EQ(no.status, 2) << no.output;
+  EXPECT_NE(no.output.find("--pressure"), std::string::npos) << no.output;
 }
 
 TEST_F(CliParaview, Refusals) {

@@ -70,8 +70,19 @@ Scene sceneOfRun(build::Run& run, const RunSceneOptions& options) {
   hull.scalar.location = ScalarLocation::kVertex;
   const Eigen::VectorXd& p = pressure.vertexPressure();
   hull.scalar.values.assign(p.data(), p.data() + p.size());
-  for (double& v : hull.scalar.values)
-    v = std::max(v, 0.0) / 1000.0;
+  for (std::size_t i = 0; i < hull.scalar.values.size(); ++i) {
+    double& v = hull.scalar.values[i];
+    // Wet where the pressure was taken (dry vertices hold zero).
+    const double total = std::max(v, 0.0);
+    const double hydrostatic = total > 0.0 ? -m.rho * m.g * vE(2, Eigen::Index(i)) : 0.0;
+    v = options.pressure == PressurePart::kHydrostatic    ? hydrostatic
+        : options.pressure == PressurePart::kFroudeKrylov ? total - hydrostatic
+                                                          : total;
+    v /= 1000.0;
+  }
+  if (options.pressure != PressurePart::kTotal)
+    hull.scalar.name = options.pressure == PressurePart::kHydrostatic ? "hydrostatic pressure"
+                                                                      : "Froude-Krylov pressure";
   const geometry::BoundingBox box = [&] {
     geometry::BoundingBox b;
     b.min = vE.rowwise().minCoeff();
@@ -248,7 +259,11 @@ Scene sceneOfRun(build::Run& run, const RunSceneOptions& options) {
   scene.state.roll = kin.eta[kRoll];
   scene.state.pitch = kin.eta[kPitch];
   scene.state.heave = kin.eta[kHeave] - run.built().equilibrium[kHeave];
-  scene.colourBy = "pressure";
+  // The hull's part of the pressure (the water on deck, its own pressure, is coloured with the
+  // total only).
+  scene.colourBy = options.pressure == PressurePart::kTotal         ? "pressure"
+                   : options.pressure == PressurePart::kHydrostatic ? "hydrostatic pressure"
+                                                                    : "Froude-Krylov pressure";
   return scene;
 }
 

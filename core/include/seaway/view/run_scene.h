@@ -9,7 +9,16 @@
 
 namespace seaway::view {
 
+// Which part of the hull pressure the hull is coloured with: the total of the case's level
+// (hydrostatic and Froude-Krylov on the instantaneous wetted surface), its hydrostatic part
+// -rho g z (z in the earth frame, negative in the crests above the mean level) or its
+// Froude-Krylov part (the incident wave's dynamic pressure, total less hydrostatic), zero
+// where the hull is dry. The radiation and diffraction pressure per panel in time is not
+// built yet (doc/loads.md).
+enum class PressurePart { kTotal, kHydrostatic, kFroudeKrylov };
+
 struct RunSceneOptions {
+  PressurePart pressure = PressurePart::kTotal;
   int waveGrid = 80;        // quads along each side of the wave patch
   double waveMargin = 0.6;  // patch size around the hull, times its larger side
   bool showWaves = true;
