@@ -59,6 +59,12 @@ CaseMassDistribution caseMassDistribution(const Case& c, const geometry::Mesh& h
   return out;
 }
 
+std::string stationColumns(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "load_%gm_", x);
+  return buf;
+}
+
 Vec3 radiiOfGyration(const Mat3& inertiaCog, double mass) {
   Vec3 r = Vec3::Zero();
   if (mass > 0.0)
@@ -277,13 +283,8 @@ void HullGirderLoads::loadRunState(system::RunStateReader& in) {
 std::vector<std::string> HullGirderLoads::columns() const {
   static const char* kParts[6] = {"N_kN", "Qy_kN", "Qz_kN", "T_kNm", "My_kNm", "Mz_kNm"};
   std::vector<std::string> out;
-  char buf[64];
   for (std::size_t s = 0; s <= m_stations.size(); ++s) {
-    std::string at = "load_bow_";
-    if (s < m_stations.size()) {
-      std::snprintf(buf, sizeof buf, "load_%gm_", m_stations[s]);
-      at = buf;
-    }
+    const std::string at = s < m_stations.size() ? stationColumns(m_stations[s]) : "load_bow_";
     for (const char* p : kParts)
       out.push_back(at + p);
   }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <iomanip>
 #include <limits>
 #include <numbers>
@@ -251,11 +250,9 @@ std::vector<std::string> ModalResponse::columns() const {
     out.push_back(at + "_m");
     out.push_back(at + "_static_m");
   }
-  char buf[64];
   for (double x : m_stations) {
-    std::snprintf(buf, sizeof buf, "load_%gm_", x);
-    out.push_back(std::string(buf) + "My_total_kNm");
-    out.push_back(std::string(buf) + "Mz_total_kNm");
+    out.push_back(stationColumns(x) + "My_total_kNm");
+    out.push_back(stationColumns(x) + "Mz_total_kNm");
   }
   return out;
 }

@@ -76,6 +76,9 @@ struct CaseMassDistribution {
 };
 CaseMassDistribution caseMassDistribution(const Case& c, const geometry::Mesh& hull);
 
+// The head of a station's time-series columns, load_<x>m_ (x as %g).
+std::string stationColumns(double x);
+
 // Radii of gyration of an inertia tensor about the centre of gravity (m), sqrt(I_ii / m).
 Vec3 radiiOfGyration(const Mat3& inertiaCog, double mass);
 
