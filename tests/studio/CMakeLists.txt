@@ -54,9 +54,9 @@ if(SEAWAY_XVFB_RUN)
   # --screenshot with a case that cannot be read: the message on stderr and exit status 2, not a
   # dialog nobody answers (it blocked forever).
   add_test(NAME studio_screenshot_bad_case
-    COMMAND bash -c "${SEAWAY_XVFB_RUN} -a -s '-screen 0 1600x1000x24' \
-      $<TARGET_FILE:seaway-studio> --screenshot ${CMAKE_BINARY_DIR}/studio-output/never.png \
-      ${CMAKE_SOURCE_DIR}/tests/data/no_such_case.yaml; echo exit status $?")
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_under_xvfb.sh ${SEAWAY_XVFB_RUN}
+      $<TARGET_FILE:seaway-studio> --screenshot ${CMAKE_BINARY_DIR}/studio-output/never.png
+      ${CMAKE_SOURCE_DIR}/tests/data/no_such_case.yaml)
   set_tests_properties(studio_screenshot_bad_case PROPERTIES LABELS "studio" TIMEOUT 60
     ENVIRONMENT "QT_QPA_PLATFORM=xcb"
     PASS_REGULAR_EXPRESSION "no_such_case.yaml.*exit status 2")
