@@ -2,16 +2,20 @@
 // the mass distribution of its `loads` section: vertical shear force and bending moment at the
 // stations (geometry/girder_loads.h).
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "command.h"
 #include "seaway/atomic_file.h"
 #include "seaway/build/build.h"
 #include "seaway/build/hull_girder_loads.h"
+#include "seaway/build/hull_pressure.h"
+#include "seaway/build/run.h"
 #include "seaway/error.h"
 #include "seaway/geometry/fe_export.h"
 #include "seaway/geometry/girder_loads.h"
@@ -26,6 +30,8 @@ const char* kHelp =
     "usage: seaway loads CASE.yaml [--set key=value ...] [--wave LENGTH,HEIGHT[,CREST]]\n"
     "                    [--csv FILE] [--json] [--nastran FILE.bdf] [--vtu FILE.vtu]\n"
     "                    [--structure MESH]\n"
+    "       seaway loads CASE.yaml --at T|max:COLUMN [--nastran FILE.bdf] [--vtu FILE.vtu]\n"
+    "                    [--structure MESH] [--set key=value ...]\n"
     "\n"
     "Hull-girder loads of the case's ship with the mass items of its `loads` section (their\n"
     "total within 0.5 % of the ship's mass and their centre within 0.5 % of the length of the\n"
@@ -47,7 +53,133 @@ const char* kHelp =
     "                   default: the case's hull. The balance line compares the mapped\n"
     "                   load's resultant with the ship's weight and centre of gravity (the\n"
     "                   ship is balanced, so they should agree; a mesh that leaves out part\n"
-    "                   of the wetted hull shows here).\n";
+    "                   of the wetted hull shows here).\n"
+    "\n"
+    "With --at: the case is simulated (body-nonlinear level) to the instant T, or to the\n"
+    "recorded row with the largest |COLUMN| of the run's time series (e.g.\n"
+    "max:load_0m_My_kNm with loads.time_series), and the hull's total pressure there is\n"
+    "mapped: hydrostatic and Froude-Krylov on the instantaneous wetted hull, plus the\n"
+    "panels' radiation and diffraction pressure where the case has the panel method at zero\n"
+    "speed (build/hull_pressure.h). The balance line compares the mapped load with the\n"
+    "hull's resultant of the same pressure (percent of the ship's weight, and of weight x\n"
+    "length for the moment).\n";
+
+// The export's files: not each other, not an input.
+void refuseExportPaths(const std::optional<std::string>& nastran,
+                       const std::optional<std::string>& vtu,
+                       const std::vector<std::filesystem::path>& inputs) {
+  if (nastran && vtu && std::filesystem::path(*nastran) == std::filesystem::path(*vtu))
+    throw InputError("--nastran and --vtu name the same file", *vtu, 0, "--vtu");
+  if (nastran)
+    refuseOverwritingInput(*nastran, inputs, "--nastran");
+  if (vtu)
+    refuseOverwritingInput(*vtu, inputs, "--vtu");
+}
+
+// The pressure at an instant of the run mapped onto the structural mesh (seaway loads --at).
+int loadsAtInstant(const std::string& path, const std::vector<std::string>& sets,
+                   const std::string& at, const std::optional<std::string>& nastran,
+                   const std::optional<std::string>& vtu,
+                   const std::optional<std::string>& structurePath) {
+  const Case c = loadCase(path, sets);
+  if (!nastran && !vtu)
+    throw InputError("nothing to write: give --nastran FILE or --vtu FILE", "", 0, "--at");
+  const std::vector<std::filesystem::path> inputs = {path, c.ship.hull.file,
+                                                     structurePath.value_or("")};
+  refuseExportPaths(nastran, vtu, inputs);
+  if (c.hydro.level != HydroLevel::kBodyNonlinearFk)
+    throw InputError(
+        "the pressure at an instant is taken on the instantaneous wetted hull: set "
+        "hydrodynamics.level: body-nonlinear-fk",
+        c.path, 0, "hydrodynamics.level");
+  const double dt = c.simulation.dt;
+  // The instant: a time, or the recorded row of the largest |COLUMN|.
+  double tAt = 0.0;
+  std::string why;
+  if (at.rfind("max:", 0) == 0) {
+    const std::string column = at.substr(4);
+    build::Run first(c);
+    const std::vector<std::string> columns = first.columns();
+    if (std::find(columns.begin(), columns.end(), column) == columns.end())
+      throw InputError("the run records no column '" + column +
+                           "' (the columns of its timeseries.csv; loads need loads.time_series)",
+                       "", 0, "--at");
+    build::MemoryRecorder rec;
+    const build::RunSummary sum = first.execute(rec);
+    if (sum.reason != build::StopReason::kCompleted)
+      std::cerr << "seaway loads: the run stopped at " << sum.simulatedTime << " s: " << sum.message
+                << "\n";
+    const std::vector<double> t = rec.series("time_s"), v = rec.series(column);
+    double largest = -1.0;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (std::abs(v[i]) > largest) {
+        largest = std::abs(v[i]);
+        tAt = t[i];
+      }
+    std::ostringstream o;
+    o << "the largest |" << column << "|, " << largest;
+    why = o.str();
+  } else {
+    std::ostringstream o;
+    o << "takes a time within the run (0 to " << c.simulation.duration << " s) or max:COLUMN, not '"
+      << at << "'";
+    const std::string message = o.str();
+    try {
+      tAt = parseQuantity(at, Quantity::kTime);
+    } catch (const InputError&) {
+      throw InputError(message, "", 0, "--at");
+    }
+    if (!(tAt >= 0.0) || tAt > c.simulation.duration + 1e-9)
+      throw InputError(message, "", 0, "--at");
+  }
+  build::Run run(c);
+  std::unique_ptr<build::HullPressureParts> parts;
+  if (c.hydro.radiation.source == RadiationSource::kBem && c.ship.speed == 0.0)
+    parts = std::make_unique<build::HullPressureParts>(run);
+  bool ok = true;
+  while (ok && run.state().t < tAt - 0.5 * dt)
+    ok = run.simulator().step(run.state(), dt).ok;
+  const build::InstantPressure p = build::instantPressure(run, parts.get());
+  const geometry::Mesh structure =
+      structurePath ? geometry::importMesh(*structurePath) : build::caseHull(c);
+  const geometry::MappedPressure mapped = geometry::mapPressure(structure, p.field);
+  const system::Model& m = run.simulator().model();
+  const double weight = m.body.mass * m.g;
+  const double length = m.hull.bounds().extent().x();
+  const double forceError = (mapped.force - p.force).norm() / weight;
+  const double momentError = (mapped.moment - p.moment).norm() / (weight * length);
+  std::ostringstream title;
+  title << c.name << ": t = " << p.t << " s" << (why.empty() ? "" : " (" + why + ")")
+        << (parts ? ", hydrostatic, Froude-Krylov, radiation and diffraction pressure"
+                  : ", hydrostatic and Froude-Krylov pressure");
+  if (nastran) {
+    AtomicFile f(*nastran);
+    geometry::writeNastranPressure(f.stream(), structure, mapped, 1, title.str());
+    f.commit();
+  }
+  if (vtu) {
+    AtomicFile f(*vtu);
+    geometry::writeVtuPressure(f.stream(), structure, mapped);
+    f.commit();
+  }
+  std::cout << std::setprecision(6) << "seaway loads: " << title.str()
+            << (ok ? "" : " (the run stopped early)") << "\n"
+            << "  hull resultant (body axes, kN): force (" << p.force.x() / 1e3 << ", "
+            << p.force.y() / 1e3 << ", " << p.force.z() / 1e3 << "); of it radiation ("
+            << p.radiation[0] / 1e3 << ", " << p.radiation[1] / 1e3 << ", " << p.radiation[2] / 1e3
+            << "), diffraction (" << p.diffraction[0] / 1e3 << ", " << p.diffraction[1] / 1e3
+            << ", " << p.diffraction[2] / 1e3 << ")\n"
+            << "  balance of the mapped pressure (" << structure.faceCount() << " elements): force "
+            << 100.0 * forceError << " % of the weight, moment " << 100.0 * momentError
+            << " % of weight x length, from the hull's resultant\n";
+  if (forceError > 0.005 || momentError > 0.005)
+    std::cout << "  warning: the mapped load is not the hull's: does the structural mesh cover "
+                 "the wetted hull, in the hull's body frame and metres?\n";
+  for (const std::string& file : {nastran.value_or(""), vtu.value_or("")})
+    if (!file.empty())
+      std::cout << "wrote " << file << "\n";
+  return 0;
+}
 
 int runLoads(Args& args) {
   const std::string path = args.positional(0, "case file");
@@ -58,7 +190,17 @@ int runLoads(Args& args) {
   const std::optional<std::string> nastran = args.value("nastran");
   const std::optional<std::string> vtu = args.value("vtu");
   const std::optional<std::string> structurePath = args.value("structure");
+  const std::optional<std::string> at = args.value("at");
   args.finish();
+  if (at) {
+    if (waveText)
+      throw InputError("--wave is the static wave's; --at takes an instant of the run", "", 0,
+                       "--wave");
+    if (csv || json)
+      throw InputError("--at writes the pressure (--nastran, --vtu), not the static loads", "", 0,
+                       csv ? "--csv" : "--json");
+    return loadsAtInstant(path, sets, *at, nastran, vtu, structurePath);
+  }
   geometry::StaticWave wave{1.0, 0.0, 0.0};
   if (waveText)
     wave = parseStaticWave(*waveText, "--wave");
@@ -97,12 +239,7 @@ int runLoads(Args& args) {
   if (nastran || vtu || structurePath) {
     const std::vector<std::filesystem::path> inputs = {path, c.ship.hull.file,
                                                        structurePath.value_or("")};
-    if (nastran && vtu && std::filesystem::path(*nastran) == std::filesystem::path(*vtu))
-      throw InputError("--nastran and --vtu name the same file", *vtu, 0, "--vtu");
-    if (nastran)
-      refuseOverwritingInput(*nastran, inputs, "--nastran");
-    if (vtu)
-      refuseOverwritingInput(*vtu, inputs, "--vtu");
+    refuseExportPaths(nastran, vtu, inputs);
     const geometry::Mesh structure = structurePath ? geometry::importMesh(*structurePath) : hull;
     const geometry::MappedPressure mapped =
         geometry::mapPressure(structure, [&](const Vec3& p) { return r.pressure.at(p); });

@@ -14,6 +14,7 @@
 
 #include "command.h"
 #include "seaway/atomic_file.h"
+#include "seaway/build/hull_pressure.h"
 #include "seaway/build/run.h"
 #include "seaway/case/case.h"
 #include "seaway/error.h"
@@ -59,8 +60,11 @@ const char* kHelp =
     "  --view V        three-quarter (default), beam, bow, underwater\n"
     "  --see-through   (with a case) a translucent hull: tanks and masses inside show\n"
     "  --pressure P    (with a case) the hull coloured with the total pressure (default),\n"
-    "                  its hydrostatic part -rho g z or its Froude-Krylov part (the incident\n"
-    "                  wave's; total less hydrostatic): total, hydrostatic, fk\n"
+    "                  its hydrostatic part -rho g z, its Froude-Krylov part (the incident\n"
+    "                  wave's), or the panels' radiation or diffraction pressure (linear, on\n"
+    "                  the mean wetted hull; needs hydrodynamics.radiation: bem and zero\n"
+    "                  speed): total, hydrostatic, fk, radiation, diffraction; the total\n"
+    "                  has the radiation and diffraction where the case has them\n"
     "  --no-annotations (with a case) no wave arrow and scale bar\n"
     "  --png FILE      write a picture\n"
     "  --mp4 FILE      write a video (H.264 through ffmpeg; a .ogv name gives Theora)\n"
@@ -127,14 +131,14 @@ int renderCase(Args& args) {
     sceneOptions.pressure = view::PressurePart::kHydrostatic;
   else if (part == "fk")
     sceneOptions.pressure = view::PressurePart::kFroudeKrylov;
-  else if (part == "radiation" || part == "diffraction")
-    throw InputError("the " + part +
-                         " pressure per panel in time is not built yet (doc/loads.md): "
-                         "--pressure takes total, hydrostatic or fk",
-                     "", 0, "--pressure");
+  else if (part == "radiation")
+    sceneOptions.pressure = view::PressurePart::kRadiation;
+  else if (part == "diffraction")
+    sceneOptions.pressure = view::PressurePart::kDiffraction;
   else if (part != "total")
-    throw InputError("--pressure takes total, hydrostatic or fk, not '" + part + "'", "", 0,
-                     "--pressure");
+    throw InputError(
+        "--pressure takes total, hydrostatic, fk, radiation or diffraction, not '" + part + "'", "",
+        0, "--pressure");
   if (args.flag("see-through"))
     sceneOptions.hullOpacity = 0.35;
   if (args.flag("no-annotations"))
@@ -168,6 +172,30 @@ int renderCase(Args& args) {
   if ((video || pvd) && !(t1 > t0))
     throw InputError("must be after --from", "", 0, "--to");
   auto runPtr = std::make_unique<build::Run>(c);
+  // The panels' radiation and diffraction pressure: for those parts, and in the total where the
+  // case has them (the panel method's radiation at zero speed).
+  std::unique_ptr<build::HullPressureParts> parts;
+  const bool linearPart = sceneOptions.pressure == view::PressurePart::kRadiation ||
+                          sceneOptions.pressure == view::PressurePart::kDiffraction;
+  if (linearPart || (sceneOptions.pressure == view::PressurePart::kTotal &&
+                     c.hydro.radiation.source == RadiationSource::kBem && c.ship.speed == 0.0)) {
+    try {
+      parts = std::make_unique<build::HullPressureParts>(*runPtr);
+    } catch (const InputError& e) {
+      if (linearPart)
+        throw;
+      if (!quiet)
+        std::cerr << "seaway render: the total pressure without radiation and diffraction: "
+                  << e.what() << "\n";
+    }
+  }
+  auto newRun = [&]() {
+    runPtr = std::make_unique<build::Run>(c);
+    if (parts)
+      parts = std::make_unique<build::HullPressureParts>(*runPtr, parts->table());
+    sceneOptions.parts = parts.get();
+  };
+  sceneOptions.parts = parts.get();
   const double dt = c.simulation.dt;
   // Steps the run to time t (whole steps); false when the run stopped early. Progress goes to
   // stderr twice a second (simulated time, and frames when writing a video).
@@ -193,8 +221,9 @@ int renderCase(Args& args) {
     return true;
   };
   // The framing (camera box, colour range) stays fixed through a video.
-  const view::RunFramer framer(*runPtr, camera, sceneOptions);
-  auto frame = [&]() { return framer.frame(*runPtr); };
+  std::unique_ptr<view::RunFramer> framer =
+      std::make_unique<view::RunFramer>(*runPtr, camera, sceneOptions);
+  auto frame = [&]() { return framer->frame(*runPtr); };
   if (png) {
     const bool ok = advanceTo(tPicture);
     if (!quiet && tPicture > 0.0) {
@@ -208,8 +237,10 @@ int renderCase(Args& args) {
               << render::backendName(renderer.backend()) << ")\n";
   }
   if (video) {
-    if (runPtr->state().t > t0 + 1e-9)
-      runPtr = std::make_unique<build::Run>(c);
+    if (runPtr->state().t > t0 + 1e-9) {
+      newRun();
+      framer = std::make_unique<view::RunFramer>(*runPtr, camera, sceneOptions);
+    }
     render::VideoWriter writer;
     writer.open(*video, width, height, fps, backend);
     const long frames = std::max(1L, std::lround((t1 - t0) * fps / speedup));
@@ -236,7 +267,7 @@ int renderCase(Args& args) {
   if (pvd) {
     // The run's scenes as a ParaView series, unframed (no annotations: they are the picture's).
     if (runPtr->state().t > t0 + 1e-9)
-      runPtr = std::make_unique<build::Run>(c);
+      newRun();
     view::ParaviewSeries series(*pvd, c.name);
     view::RunSceneOptions options = sceneOptions;
     options.showAnnotations = false;

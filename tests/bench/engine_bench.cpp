@@ -13,6 +13,10 @@
 //    method's solve with the panel potentials at the run's start is not timed. loads:2 records
 //    the loads every 0.05 s, loads:3 with the elastic hull girder's 2-node modes as well
 //    (build/hull_modes.h; the wet modes' solve at the start not timed).
+//  - BM_Lamp2PressureFieldS175/field: the same case with the loads on, stepped and recorded
+//    every 0.1 s, with (1) or without (0) the panels' radiation and diffraction pressure at
+//    every recorded row as well (build/hull_pressure.h; its panel solve or cache read at the
+//    start not timed): the cost of the whole pressure field in time against the loads alone.
 // Run: build/tests/engine_bench [--benchmark_filter=Lamp2S175]. Counters: realtime_factor =
 // simulated s / wall s of the run (on an idle machine), realtime_factor_cpu = simulated s / CPU
 // s of the process (all threads).
@@ -20,10 +24,13 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "seaway/build/hull_pressure.h"
 #include "seaway/build/run.h"
 #include "seaway/case/case.h"
 #include "seaway/parallel.h"
@@ -151,6 +158,48 @@ void BM_Lamp2LoadsS175(benchmark::State& state) {
   runCase(state, c, s);
 }
 
+void BM_Lamp2PressureFieldS175(benchmark::State& state) {
+  const std::vector<std::string> sets = {
+      "waves={type: irregular, spectrum: jonswap, hs: 3 m, tp: 12 s, heading: 150 deg, "
+      "components: 100, seed: 1}",
+      "simulation.duration=300 s", "simulation.wave_ramp=20 s", "loads.time_series=true",
+      "output.every=0.1 s"};
+  const seaway::Case c =
+      seaway::loadCase(std::string(SEAWAY_SOURCE_DIR) + "/resources/cases/s175_loads.yaml", sets);
+  seaway::setStageThreads(1);
+  double simulated = 0.0, wall = 0.0, checksum = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    seaway::build::Run run(c);
+    std::unique_ptr<seaway::build::HullPressureParts> parts;
+    if (state.range(0))
+      parts = std::make_unique<seaway::build::HullPressureParts>(run);
+    std::vector<double> row;
+    state.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
+    const double dt = c.simulation.dt;
+    const long steps = std::lround(c.simulation.duration / dt);
+    const long every = std::lround(c.output.every / dt);
+    for (long n = 1; n <= steps; ++n) {
+      if (!run.simulator().step(run.state(), dt).ok) {
+        state.SkipWithError("the run stopped early");
+        break;
+      }
+      if (n % every == 0) {
+        run.currentRow(row);
+        if (parts) {
+          const seaway::build::HullPressureParts::Instant i = parts->at(run);
+          checksum += i.radiation[0] + i.diffraction[0];
+        }
+      }
+    }
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    simulated += run.state().t;
+  }
+  benchmark::DoNotOptimize(checksum);
+  state.counters["realtime_factor"] = simulated / wall;
+}
+
 BENCHMARK(BM_BodyNonlinearFk)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_BodyLinear)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Lamp2S175)
@@ -166,6 +215,13 @@ BENCHMARK(BM_Lamp2LoadsS175)
     ->Arg(1)
     ->Arg(2)
     ->Arg(3)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK(BM_Lamp2PressureFieldS175)
+    ->ArgName("field")
+    ->Arg(0)
+    ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseRealTime();

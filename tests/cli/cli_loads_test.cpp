@@ -3,6 +3,7 @@
 // a mass distribution that does not agree with the ship refused with its key.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -15,6 +16,14 @@ namespace {
 const std::string kCase = std::string(SEAWAY_SOURCE_DIR) + "/resources/cases/box_barge_loads.yaml";
 
 class CliLoads : public ScratchFolderTest {};
+
+// How often `what` stands in `text`.
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1))
+    ++n;
+  return n;
+}
 
 TEST_F(CliLoads, StillWaterHoggingAndSagging) {
   const RunResult still = runSeaway("loads " + kCase + " --csv " + path("loads.csv"));
@@ -113,12 +122,6 @@ TEST_F(CliLoads, PressureForStructuralAnalysis) {
   for (double p : percent)
     EXPECT_LT(std::abs(p), 0.5) << r.output;
   const std::string bdf = fileText(path("sag.bdf"));
-  auto count = [&](const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1))
-      ++n;
-    return n;
-  };
   EXPECT_GT(count(bdf, "\nGRID*"), 100u);
   EXPECT_EQ(count(bdf, "\nPLOAD4*"), count(bdf, "\nCQUAD4") + count(bdf, "\nCTRIA3"));
   EXPECT_NE(fileText(path("sag.vtu")).find("Name=\"pressure\""), std::string::npos);
@@ -151,6 +154,74 @@ TEST_F(CliLoads, PressureForStructuralAnalysis) {
                                       " --nastran " + path("b.bdf"));
   EXPECT_EQ(missing.status, 2) << missing.output;
   EXPECT_NE(missing.output.find("none.stl"), std::string::npos) << missing.output;
+}
+
+// The pressure at an instant of a run (--at): the barge free in bow seas with the panel method,
+// its total pressure (hydrostatic and Froude-Krylov on the instantaneous wetted hull, the
+// panels' radiation and diffraction) at the row of the largest vertical bending moment amidships
+// mapped onto the hull: the mapped load balances the hull's resultant within 0.5 % of the
+// weight (and of weight x length for the moment), the Nastran file has a PLOAD4 per element.
+TEST_F(CliLoads, PressureAtAnInstantOfTheRun) {
+  setenv("SEAWAY_CACHE_DIR", path("cache").c_str(), 1);
+  const std::string c = write("barge.yaml", R"(name: barge_at_instant
+ship:
+  hull: {generate: "box:60,12,4,8", panels: 600}
+  kg: 4 m
+  gyradius: [5 m, 17.6777 m, 17.6777 m]
+waves: {type: irregular, spectrum: jonswap, hs: 3 m, tp: 7 s, heading: 150 deg, components: 40}
+hydrodynamics:
+  level: body-nonlinear-fk
+  radiation: {bem: {omegas: [0.3, 0.6, 0.9, 1.2, 1.5, 2.0], heading_step: 30 deg}}
+damping: {roll: {linear: 0.05 critical}}
+simulation: {duration: 30 s, dt: 0.05 s, wave_ramp: 10 s}
+output: {every: 0.1 s}
+loads:
+  time_series: true
+  stations: [0 m]
+  neutral_axis: 0 m
+  mass_items:
+    - {name: ship, mass: 2952 t, x: [-30 m, 30 m], roll_radius: 5 m}
+)");
+  const RunResult r = runSeaway("loads " + c + " --at max:load_0m_My_kNm --nastran " +
+                                path("at.bdf") + " --vtu " + path("at.vtu"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("the largest |load_0m_My_kNm|"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("radiation and diffraction pressure"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  const auto at = r.output.find("balance of the mapped pressure");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  std::vector<double> percent;
+  for (auto p = r.output.find(": force ", at); p != std::string::npos;
+       p = r.output.find("moment ", p + 1)) {
+    const auto close = r.output.find(" %", p);
+    if (close == std::string::npos)
+      break;
+    const auto start = r.output.find_last_of(' ', close - 1);
+    percent.push_back(std::stod(r.output.substr(start + 1, close - start - 1)));
+  }
+  ASSERT_EQ(percent.size(), 2u) << r.output;
+  for (double p : percent)
+    EXPECT_LT(std::abs(p), 0.5) << r.output;
+  const std::string bdf = fileText(path("at.bdf"));
+  EXPECT_GT(count(bdf, "\nGRID*"), 100u);
+  EXPECT_EQ(count(bdf, "\nPLOAD4*"), count(bdf, "\nCQUAD4") + count(bdf, "\nCTRIA3"));
+  EXPECT_NE(fileText(path("at.vtu")).find("Name=\"pressure\""), std::string::npos);
+  // An instant given as a time; refusals.
+  const RunResult t = runSeaway("loads " + c + " --at 12.5 --vtu " + path("t.vtu"));
+  ASSERT_EQ(t.status, 0) << t.output;
+  EXPECT_NE(t.output.find("t = 12.5 s"), std::string::npos) << t.output;
+  for (const std::string& bad :
+       {std::string(" --at 31 --vtu ") + path("x.vtu"), " --at max:nothing --vtu " + path("x.vtu"),
+        " --at soon --vtu " + path("x.vtu"), " --at 10 --wave 60,2 --vtu " + path("x.vtu"),
+        std::string(" --at 10")}) {
+    const RunResult b = runSeaway("loads " + c + bad);
+    EXPECT_EQ(b.status, 2) << bad << ": " << b.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(path("x.vtu")));
+  const RunResult linear = runSeaway("loads " + c + " --at 10 --vtu " + path("x.vtu") +
+                                     " --set hydrodynamics.level=body-linear");
+  EXPECT_EQ(linear.status, 2) << linear.output;
+  EXPECT_NE(linear.output.find("hydrodynamics.level"), std::string::npos) << linear.output;
 }
 
 }  // namespace

@@ -162,9 +162,69 @@ TEST_F(CliParaview, ThePressureByPart) {
   EXPECT_LT(fkLargest, 1.025 * 9.81 * 0.75 * 1.2);
   std::printf("%d wet vertices, %d of them above the mean level; largest Froude-Krylov %.3f kPa\n",
               wet, crest, fkLargest);
+  // Constant added mass and damping: no panels' radiation pressure to draw.
   const RunResult no = runSeaway("render " + c + " --pvd " + path("s") + " --pressure radiation");
   EXPECT_EQ(no.status, 2) << no.output;
-  EXPECT_NE(no.output.find("--pressure"), std::string::npos) << no.output;
+  EXPECT_NE(no.output.find("hydrodynamics.radiation"), std::string::npos) << no.output;
+  const RunResult bad = runSeaway("render " + c + " --pvd " + path("s") + " --pressure total2");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--pressure"), std::string::npos) << bad.output;
+}
+
+// With the panel method's radiation: the total is the hydrostatic, Froude-Krylov, radiation and
+// diffraction parts at every vertex; the two linear parts (on the mean wetted hull) are of the
+// wave's order.
+TEST_F(CliParaview, TheRadiationAndDiffractionParts) {
+  const std::string c = write("case.yaml", R"(name: pvd case
+ship:
+  hull: {generate: "box:60,12,3,7", panels: 300}
+  kg: 4 m
+  gyradius: [4 m, 15 m, 15 m]
+waves: {type: regular, height: 1.5 m, period: 6 s, heading: 120 deg}
+hydrodynamics:
+  level: body-nonlinear-fk
+  radiation: {bem: {omegas: [0.4, 0.7, 1.0, 1.3, 1.6], heading_step: 30 deg}}
+damping: {roll: {linear: 0.05 critical}}
+simulation: {duration: 20 s, dt: 0.05 s}
+)");
+  setenv("SEAWAY_CACHE_DIR", path("cache").c_str(), 1);
+  const char* parts[5] = {"total", "hydrostatic", "fk", "radiation", "diffraction"};
+  const char* arrays[5] = {"pressure_kPa", "hydrostatic_pressure_kPa", "Froude-Krylov_pressure_kPa",
+                           "radiation_pressure_kPa", "diffraction_pressure_kPa"};
+  std::vector<std::vector<double>> values(5);
+  for (int k = 0; k < 5; ++k) {
+    const std::string dir = path(std::string("series_") + parts[k]);
+    const RunResult r =
+        runSeaway("render " + c + " --pvd " + dir + " --from 12 --to 12.5 --every 1 --pressure " +
+                  parts[k] + " --quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    for (const DataSet& d : readCollection(dir + "/pvd_case.pvd")) {
+      if (d.group != "hull")
+        continue;
+      vtkNew<vtkXMLUnstructuredGridReader> reader;
+      const std::string file = dir + "/" + d.file;
+      reader->SetFileName(file.c_str());
+      reader->Update();
+      vtkDataArray* p = reader->GetOutput()->GetPointData()->GetArray(arrays[k]);
+      ASSERT_NE(p, nullptr) << file << " " << arrays[k];
+      for (vtkIdType i = 0; i < p->GetNumberOfTuples(); ++i)
+        values[k].push_back(p->GetTuple1(i));
+    }
+  }
+  ASSERT_FALSE(values[0].empty());
+  double radLargest = 0.0, difLargest = 0.0;
+  for (std::size_t i = 0; i < values[0].size(); ++i) {
+    const double sum = values[1][i] + values[2][i] + values[3][i] + values[4][i];
+    EXPECT_NEAR(sum, values[0][i], 1e-9 * (1.0 + std::abs(values[0][i])));
+    radLargest = std::max(radLargest, std::abs(values[3][i]));
+    difLargest = std::max(difLargest, std::abs(values[4][i]));
+  }
+  // rho g a = 7.5 kPa: the scattered and radiated waves' pressure is of that order.
+  std::printf("largest radiation %.3f kPa, diffraction %.3f kPa\n", radLargest, difLargest);
+  EXPECT_GT(radLargest, 0.1);
+  EXPECT_LT(radLargest, 15.0);
+  EXPECT_GT(difLargest, 0.5);
+  EXPECT_LT(difLargest, 15.0);
 }
 
 TEST_F(CliParaview, Refusals) {

@@ -123,9 +123,16 @@ std::vector<std::string> Run::columns() const {
 }
 
 const Vec6& Run::accelerations() {
+  // Once per state: a second call at the same instant (the row's points and loads, then the
+  // panels' pressure) reads it back.
+  if (m_xDot.size() == m_state.x.size() && m_xAtDerivative.size() == m_state.x.size() &&
+      m_tAtDerivative == m_state.t && m_xAtDerivative == m_state.x)
+    return m_nuDot;
   if (m_xDot.size() != m_state.x.size())
     m_xDot.resize(m_state.x.size());
   m_sim->derivative(m_state.t, m_state.x, m_xDot);
+  m_xAtDerivative = m_state.x;
+  m_tAtDerivative = m_state.t;
   m_nuDot = m_xDot.segment<6>(m_state.nq);
   return m_nuDot;
 }

@@ -276,4 +276,124 @@ CachedParts cachedPartDatabases(const geometry::Mesh& wetted, const std::vector<
   return out;
 }
 
+namespace {
+
+constexpr const char kPanelMagic[16] = "seaway-panels 1";
+
+// The payload: the counts, frequencies and headings, then per frequency the radiation
+// (faces x 6) and scattering (faces x headings) pressures, column-major, real and imaginary.
+void panelPayload(const PanelPressureTable& t, std::vector<double>& out) {
+  out.clear();
+  out.push_back(double(t.faces()));
+  out.push_back(double(t.omegas.size()));
+  out.push_back(double(t.headings.size()));
+  out.insert(out.end(), t.omegas.begin(), t.omegas.end());
+  out.insert(out.end(), t.headings.begin(), t.headings.end());
+  for (std::size_t i = 0; i < t.omegas.size(); ++i)
+    for (const Eigen::MatrixXcd* m : {&t.radiation[i], &t.scattering[i]}) {
+      const auto* d = reinterpret_cast<const double*>(m->data());
+      out.insert(out.end(), d, d + 2 * m->size());
+    }
+}
+
+bool readPanelTable(const std::string& path, const std::string& key, PanelPressureTable& t) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return false;
+  char magic[16] = {}, k[16] = {};
+  std::uint64_t count = 0, hash = 0;
+  if (!in.read(magic, 16) || std::memcmp(magic, kPanelMagic, 16) != 0 || !in.read(k, 16) ||
+      std::string(k, 16) != key || !in.read(reinterpret_cast<char*>(&count), sizeof count))
+    return false;
+  const Eigen::Index nf = t.faces();
+  const std::size_t nw = t.omegas.size(), nh = t.headings.size();
+  const std::uint64_t expected = 3 + nw + nh + nw * std::uint64_t(nf) * (6 + nh) * 2;
+  if (count != expected)
+    return false;
+  std::vector<double> data(count);
+  if (!in.read(reinterpret_cast<char*>(data.data()), std::streamsize(count * sizeof(double))) ||
+      !in.read(reinterpret_cast<char*>(&hash), sizeof hash))
+    return false;
+  Fnv f;
+  f.bytes(data.data(), data.size() * sizeof(double));
+  if (f.h != hash || data[0] != double(nf) || data[1] != double(nw) || data[2] != double(nh))
+    return false;
+  std::size_t at = 3;
+  for (std::size_t i = 0; i < nw; ++i)
+    if (data[at++] != t.omegas[i])
+      return false;
+  for (std::size_t h = 0; h < nh; ++h)
+    if (data[at++] != t.headings[h])
+      return false;
+  t.radiation.assign(nw, Eigen::MatrixXcd(nf, 6));
+  t.scattering.assign(nw, Eigen::MatrixXcd(nf, Eigen::Index(nh)));
+  for (std::size_t i = 0; i < nw; ++i)
+    for (Eigen::MatrixXcd* m : {&t.radiation[i], &t.scattering[i]}) {
+      const std::size_t n = 2 * std::size_t(m->size());
+      std::memcpy(reinterpret_cast<double*>(m->data()), data.data() + at, n * sizeof(double));
+      at += n;
+    }
+  return true;
+}
+
+void writePanelTable(const std::string& path, const std::string& key, const PanelPressureTable& t) {
+  std::vector<double> data;
+  panelPayload(t, data);
+  Fnv f;
+  f.bytes(data.data(), data.size() * sizeof(double));
+  const std::uint64_t count = data.size(), hash = f.h;
+  try {
+    AtomicFile out(path);
+    out.stream().write(kPanelMagic, 16);
+    out.stream().write(key.data(), 16);
+    out.stream().write(reinterpret_cast<const char*>(&count), sizeof count);
+    out.stream().write(reinterpret_cast<const char*>(data.data()),
+                       std::streamsize(data.size() * sizeof(double)));
+    out.stream().write(reinterpret_cast<const char*>(&hash), sizeof hash);
+    out.commit();
+  } catch (const Error&) {
+    std::error_code ec;
+    std::filesystem::remove(path + ".partial", ec);
+  }
+}
+
+}  // namespace
+
+CachedPanelTable cachedPanelPressureTable(const geometry::Mesh& wetted,
+                                          const std::vector<double>& omegas,
+                                          const std::vector<double>& headings,
+                                          const BemOptions& options) {
+  CachedPanelTable out;
+  BemOptions o = options;
+  o.keepPanelPotentials = true;
+  o.limits = false;
+  const std::string key = bemCacheKey(wetted, omegas, headings, o);
+  const std::string folder = bemCacheFolder();
+  if (!folder.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (!ec && std::filesystem::is_directory(folder, ec))
+      out.cacheFile = folder + "/bem-" + key + "-panels.bin";
+  }
+  if (!out.cacheFile.empty()) {
+    // The geometry from the mesh, the pressures from the file.
+    BemResult shape;
+    shape.headings = headings;
+    out.table = panelPressureTable(wetted, shape, o);
+    out.table.omegas = omegas;
+    if (readPanelTable(out.cacheFile, key, out.table)) {
+      out.fromCache = true;
+      return out;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const BemResult r = solveBem(wetted, omegas, headings, o);
+  out.table = panelPressureTable(wetted, r, o);
+  out.solveSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!out.cacheFile.empty())
+    writePanelTable(out.cacheFile, key, out.table);
+  return out;
+}
+
 }  // namespace seaway::hydro

@@ -18,9 +18,12 @@ struct Node {
 void addedMassLimits(const CoefficientDatabase& db, const ImpulseResponseOptions& options,
                      ImpulseResponse& irf);
 
-// Decay power of the tail per term: the log-slope of the last two frequencies where it is
-// steeper than the floor (the tail then joins B with a continuous slope), else the floor; or
-// the powers given.
+// Decay power of the tail per mode: the log-slope of the diagonal term B_jj at the last two
+// frequencies where it is steeper than the floor (the tail then joins B_jj with a continuous
+// slope), else the floor, for the whole column j; or the powers given. One power per column
+// keeps the transform additive over the hull's panels: the pressure of mode j on every panel
+// decays alike, so the panels' kernels sum to the body's (hydro/panel_pressure.h); an
+// off-diagonal term's own log-slope is ill-defined where it crosses zero anyway.
 Mat6 tailPowersOf(const std::vector<double>& omegas, const std::vector<Mat6>& damping,
                   const ImpulseResponseOptions& o) {
   if (o.tailPowers)
@@ -30,12 +33,10 @@ Mat6 tailPowersOf(const std::vector<double>& omegas, const std::vector<Mat6>& da
   const Mat6& bN = damping[n - 1];
   const Mat6& bPrev = damping[n - 2];
   const double lw = std::log(omegas[n - 1] / omegas[n - 2]);
-  for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < 6; ++j) {
-      if (bN(i, j) * bPrev(i, j) > 0.0) {
-        const double slope = -std::log(bN(i, j) / bPrev(i, j)) / lw;
-        power(i, j) = std::clamp(slope, o.tailPower, 12.0);
-      }
+  for (int j = 0; j < 6; ++j) {
+    if (bN(j, j) * bPrev(j, j) > 0.0) {
+      const double slope = -std::log(bN(j, j) / bPrev(j, j)) / lw;
+      power.col(j).setConstant(std::clamp(slope, o.tailPower, 12.0));
     }
   }
   return power;
@@ -248,6 +249,60 @@ std::vector<Mat6> kernelTailIntegrals(const ImpulseResponse& irf,
     out[i] = tail[j + 1] + 0.5 * (double(j + 1) * irf.dt - t) * (irf.at(t) + irf.kernel[j + 1]);
   }
   return out;
+}
+
+Eigen::MatrixXd retardationWeights(const std::vector<double>& omegas,
+                                   const std::vector<double>& times, double power,
+                                   const ImpulseResponseOptions& options) {
+  std::vector<Mat6> unit(omegas.size(), Mat6::Zero());
+  checkDatabase(omegas, unit);
+  // The nodes as weights of the values: B(0) = 0, each solved value, then the tail's.
+  const std::size_t n = omegas.size();
+  std::vector<double> nodeOmega;
+  std::vector<std::pair<std::size_t, double>> nodeValue;  // (index, factor); factor 0: zero
+  if (omegas.front() > 0.0) {
+    nodeOmega.push_back(0.0);
+    nodeValue.emplace_back(0, 0.0);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    nodeOmega.push_back(omegas[i]);
+    nodeValue.emplace_back(i, 1.0);
+  }
+  if (options.tailFactor > 1.0) {
+    const int steps = 48;
+    for (int k = 1; k <= steps; ++k) {
+      const double w = omegas.back() * std::pow(options.tailFactor, double(k) / steps);
+      nodeOmega.push_back(w);
+      nodeValue.emplace_back(n - 1, std::pow(omegas.back() / w, power));
+    }
+  }
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(Eigen::Index(times.size()), Eigen::Index(n));
+  for (std::size_t m = 0; m < times.size(); ++m) {
+    const double t = times[m];
+    for (std::size_t q = 0; q + 1 < nodeOmega.size(); ++q) {
+      const double a = nodeOmega[q], b = nodeOmega[q + 1];
+      double wa = 0.5 * (b - a), wb = wa;
+      if (t != 0.0) {
+        const double c = (std::cos(b * t) - std::cos(a * t)) / ((b - a) * t * t);
+        wa = -std::sin(a * t) / t - c;
+        wb = std::sin(b * t) / t + c;
+      }
+      W(Eigen::Index(m), Eigen::Index(nodeValue[q].first)) += wa * nodeValue[q].second;
+      W(Eigen::Index(m), Eigen::Index(nodeValue[q + 1].first)) += wb * nodeValue[q + 1].second;
+    }
+  }
+  return (2.0 / kPi) * W;
+}
+
+Eigen::VectorXd kernelSineWeights(std::size_t samples, double dt, double omega) {
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(Eigen::Index(samples));
+  for (std::size_t j = 0; j + 1 < samples; ++j) {
+    const double a = double(j) * dt, b = double(j + 1) * dt;
+    const double d = (std::sin(b * omega) - std::sin(a * omega)) / ((b - a) * omega * omega);
+    s[Eigen::Index(j)] += std::cos(a * omega) / omega - d;
+    s[Eigen::Index(j + 1)] += -std::cos(b * omega) / omega + d;
+  }
+  return s;
 }
 
 Mat6 dampingFromKernel(const ImpulseResponse& irf, double omega) {

@@ -88,6 +88,12 @@ Vec6 RadiationMemoryForce::memoryForce(double t, const Vec6& nu) const {
   return f;
 }
 
+Vec6 RadiationMemoryForce::historyAt(std::size_t j) const {
+  if (j >= m_count)
+    return Vec6::Zero();
+  return m_history[(m_head + m_history.size() - j) % m_history.size()];
+}
+
 void RadiationMemoryForce::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
   // In the radiation frame (system::radiationFrame): the memory acts on the perturbation
   // velocities there, A_inf on their rate.

@@ -215,10 +215,24 @@ Vec6c interpolateExcitation(const CoefficientDatabase& db, double omega, double 
   if (table.size() != db.omegas.size() || db.headings.empty())
     throw InputError(scatteringOnly ? "the coefficient database has no scattering forces"
                                     : "the coefficient database has no excitation forces");
-  const auto b = bracket(db.omegas, omega);
-  const std::vector<HeadingEntry> t = headingTable(db.headings);
+  Vec6c x = Vec6c::Zero();
+  for (const TableWeight& w : excitationWeights(db.omegas, db.headings, omega, heading)) {
+    if (w.weight == 0.0)
+      continue;
+    const Vec6c& v = table[w.omega].at(w.heading);
+    x += w.weight * (w.mirrored ? mirror(v) : v);
+  }
+  return x;
+}
+
+std::vector<TableWeight> excitationWeights(const std::vector<double>& omegas,
+                                           const std::vector<double>& headings, double omega,
+                                           double heading) {
+  if (headings.empty())
+    throw InputError("the coefficient database has no headings");
+  const auto b = bracket(omegas, omega);
+  const std::vector<HeadingEntry> t = headingTable(headings);
   const double h = wrap(heading);
-  // Neighbours in the periodic table.
   std::size_t hi = 0;
   while (hi < t.size() && t[hi].heading < h)
     ++hi;
@@ -238,15 +252,14 @@ Vec6c interpolateExcitation(const CoefficientDatabase& db, double omega, double 
                        std::to_string(rad2deg(heading)) + " deg");
     }
   }
-  auto value = [&](const HeadingEntry& e) {
-    std::vector<Vec6c> col;
-    col.reserve(db.omegas.size());
-    for (const auto& row : table)
-      col.push_back(row.at(e.index));
-    const Vec6c x = lerp(col, b);
-    return e.mirrored ? mirror(x) : x;
-  };
-  return (1.0 - s) * value(e0) + s * value(e1);
+  std::vector<TableWeight> out;
+  const bool one = omegas.size() == 1;
+  for (const auto& [e, we] : {std::pair{e0, 1.0 - s}, std::pair{e1, s}}) {
+    out.push_back({b.first, e.index, e.mirrored, we * (one ? 1.0 : 1.0 - b.second)});
+    if (!one)
+      out.push_back({b.first + 1, e.index, e.mirrored, we * b.second});
+  }
+  return out;
 }
 
 Vec6c excitationAtSpeed(const CoefficientDatabase& db, double omega, double heading, double omegaE,

@@ -1,6 +1,9 @@
 #include "seaway/view/run_frames.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "seaway/waves/wave_field.h"
 
 namespace seaway::view {
 
@@ -17,7 +20,17 @@ RunFramer::RunFramer(build::Run& run, CameraPreset camera, const RunSceneOptions
   m_box.min -= grow;
   m_box.max += grow;
   const Case& c = run.spec();
-  m_keelPressure = c.hydro.rho * c.hydro.g * std::max(1.0, -m_box.min.z()) / 1000.0;
+  m_range = ScalarRange{0.0, c.hydro.rho * c.hydro.g * std::max(1.0, -m_box.min.z()) / 1000.0};
+  if (options.pressure == PressurePart::kRadiation ||
+      options.pressure == PressurePart::kDiffraction) {
+    double m0 = 0.0;
+    const system::Model& m = run.simulator().model();
+    if (m.waves)
+      for (const waves::WaveComponent& wc : m.waves->components())
+        m0 += 0.5 * wc.amplitude * wc.amplitude;
+    const double r = c.hydro.rho * c.hydro.g * std::max(2.0 * std::sqrt(m0), 0.1) / 1000.0;
+    m_range = ScalarRange{-r, r};
+  }
   m_start = run.state().x.head<2>();
 }
 
@@ -30,7 +43,7 @@ Scene RunFramer::frame(build::Run& run) const {
   moved.min.head<2>() += shift;
   moved.max.head<2>() += shift;
   s.fitBox = moved;
-  s.scalarRange = ScalarRange{0.0, m_keelPressure};
+  s.scalarRange = m_range;
   s.overlay.insert(s.overlay.begin(), run.spec().name);
   return s;
 }

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "seaway/build/hull_pressure.h"
+#include "seaway/error.h"
 #include "seaway/forces/lifting_surface.h"
 #include "seaway/hydro/pressure_forces.h"
 #include "seaway/scene/builders.h"
@@ -34,6 +36,22 @@ Colour finColour() {
 }
 Colour keelColour() {
   return {0.85, 0.75, 0.15};
+}
+
+const char* pressurePartName(PressurePart part) {
+  switch (part) {
+    case PressurePart::kHydrostatic:
+      return "hydrostatic pressure";
+    case PressurePart::kFroudeKrylov:
+      return "Froude-Krylov pressure";
+    case PressurePart::kRadiation:
+      return "radiation pressure";
+    case PressurePart::kDiffraction:
+      return "diffraction pressure";
+    case PressurePart::kTotal:
+      break;
+  }
+  return "pressure";
 }
 
 double scaleBarLength(double shipLength) {
@@ -70,19 +88,43 @@ Scene sceneOfRun(build::Run& run, const RunSceneOptions& options) {
   hull.scalar.location = ScalarLocation::kVertex;
   const Eigen::VectorXd& p = pressure.vertexPressure();
   hull.scalar.values.assign(p.data(), p.data() + p.size());
+  const bool linearPart = options.pressure == PressurePart::kRadiation ||
+                          options.pressure == PressurePart::kDiffraction;
+  if (linearPart && !options.parts)
+    throw Error("sceneOfRun: the radiation and diffraction parts need the panels' pressure");
+  std::vector<double> radiation, diffraction;
+  if (options.parts && (linearPart || options.pressure == PressurePart::kTotal)) {
+    const build::HullPressureParts::Instant now = options.parts->at(run);
+    radiation = options.parts->atHullVertices(now.radiation);
+    diffraction = options.parts->atHullVertices(now.diffraction);
+  }
   for (std::size_t i = 0; i < hull.scalar.values.size(); ++i) {
     double& v = hull.scalar.values[i];
     // Wet where the pressure was taken (dry vertices hold zero).
     const double total = std::max(v, 0.0);
     const double hydrostatic = total > 0.0 ? -m.rho * m.g * vE(2, Eigen::Index(i)) : 0.0;
-    v = options.pressure == PressurePart::kHydrostatic    ? hydrostatic
-        : options.pressure == PressurePart::kFroudeKrylov ? total - hydrostatic
-                                                          : total;
+    const double rad = radiation.empty() ? 0.0 : radiation[i];
+    const double dif = diffraction.empty() ? 0.0 : diffraction[i];
+    switch (options.pressure) {
+      case PressurePart::kHydrostatic:
+        v = hydrostatic;
+        break;
+      case PressurePart::kFroudeKrylov:
+        v = total - hydrostatic;
+        break;
+      case PressurePart::kRadiation:
+        v = rad;
+        break;
+      case PressurePart::kDiffraction:
+        v = dif;
+        break;
+      case PressurePart::kTotal:
+        v = total + rad + dif;
+        break;
+    }
     v /= 1000.0;
   }
-  if (options.pressure != PressurePart::kTotal)
-    hull.scalar.name = options.pressure == PressurePart::kHydrostatic ? "hydrostatic pressure"
-                                                                      : "Froude-Krylov pressure";
+  hull.scalar.name = pressurePartName(options.pressure);
   const geometry::BoundingBox box = [&] {
     geometry::BoundingBox b;
     b.min = vE.rowwise().minCoeff();
@@ -261,9 +303,7 @@ Scene sceneOfRun(build::Run& run, const RunSceneOptions& options) {
   scene.state.heave = kin.eta[kHeave] - run.built().equilibrium[kHeave];
   // The hull's part of the pressure (the water on deck, its own pressure, is coloured with the
   // total only).
-  scene.colourBy = options.pressure == PressurePart::kTotal         ? "pressure"
-                   : options.pressure == PressurePart::kHydrostatic ? "hydrostatic pressure"
-                                                                    : "Froude-Krylov pressure";
+  scene.colourBy = pressurePartName(options.pressure);
   return scene;
 }
 

@@ -125,6 +125,9 @@ class Run {
   // state and restores both, so every frame shows its own wakes.
   std::vector<double> drawnState() const;
   void restoreDrawnState(const std::vector<double>& numbers);
+  // The body accelerations at the current state, from its derivative (one evaluation of the
+  // model; kept for the recorded points and loads).
+  const Vec6& accelerations();
 
  private:
   // Checkpoints (RunOptions): an InputError when a model cannot save its state; the file of
@@ -140,8 +143,6 @@ class Run {
   // The recorded points' columns at the current state (output.points): the acceleration from
   // the state's derivative, one more evaluation of the model per recorded row.
   void pointValues(const system::ShipKinematics& kin, std::vector<double>& values);
-  // The body accelerations at the current state, from its derivative (kept in m_nuDot).
-  const Vec6& accelerations();
 
   Case m_case;
   BuiltModel m_built;
@@ -149,6 +150,8 @@ class Run {
   State m_state;
   Eigen::VectorXd m_xDot;  // the derivative at a recorded row (points, loads)
   Vec6 m_nuDot = Vec6::Zero();
+  Eigen::VectorXd m_xAtDerivative;  // the state m_xDot was taken at, and its time
+  double m_tAtDerivative = 0.0;
   HullGirderLoads* m_loads = nullptr;  // the model's, when the case records loads
 };
 

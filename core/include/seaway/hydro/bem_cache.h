@@ -11,6 +11,7 @@
 
 #include "seaway/geometry/mesh.h"
 #include "seaway/hydro/bem.h"
+#include "seaway/hydro/panel_pressure.h"
 #include "seaway/hydro/wamit.h"
 
 namespace seaway::hydro {
@@ -44,5 +45,21 @@ CachedParts cachedPartDatabases(const geometry::Mesh& wetted, const std::vector<
                                 const std::vector<double>& headings, const BemOptions& options,
                                 const std::vector<double>& stations, double neutralAxisZ,
                                 const Mat3& bodyAxes);
+
+// The panels' radiation and scattering pressures (hydro/panel_pressure.h, panelPressureTable):
+// read from the cache or solved (the panel method with its panel potentials) and cached as
+// bem-<key>-panels.bin (binary doubles, the key that of the panel method's problem; a file of
+// another key, cut short or damaged, whose trailing FNV-1a hash does not match, is solved again
+// and replaced). The S175 sample's (854 faces, 25 frequencies, 24 headings) is 10 MB.
+struct CachedPanelTable {
+  PanelPressureTable table;
+  std::string cacheFile;
+  bool fromCache = false;
+  double solveSeconds = 0.0;
+};
+CachedPanelTable cachedPanelPressureTable(const geometry::Mesh& wetted,
+                                          const std::vector<double>& omegas,
+                                          const std::vector<double>& headings,
+                                          const BemOptions& options);
 
 }  // namespace seaway::hydro

@@ -10,8 +10,8 @@
 //   A(omega) = A_inf - (1 / omega) int_0^inf K(t) sin(omega t) dt.
 //
 // B is taken piecewise linear through the solved frequencies, from B(0) = 0 (infinite depth),
-// continued past the last frequency omega_N by the tail B(omega_N) (omega_N / omega)^p (p the
-// local log-slope at omega_N, at least tailPower) up to
+// continued past the last frequency omega_N by the tail B(omega_N) (omega_N / omega)^p (p per
+// mode: the log-slope of the diagonal term at omega_N, at least tailPower, for its column) up to
 // tailFactor * omega_N, and the integral of each linear piece against cos(omega t) is exact,
 // so no frequency grid of the FFT's kind is needed. K is truncated at a duration where it has
 // decayed (or the frequency spacing stops resolving it: t < 2 pi / d omega).
@@ -31,8 +31,8 @@ struct ImpulseResponseOptions {
   double tolerance = 0.005;
   // Sampling interval of K (s); 0 picks min(pi / (4 omega_tail), Tc / 2000).
   double dt = 0.0;
-  // Tail of B past the last frequency: B_N (omega_N / omega)^p with p the log-slope of the
-  // last two frequencies, but at least tailPower.
+  // Tail of B past the last frequency: B_N (omega_N / omega)^p with p, per column j, the
+  // log-slope of B_jj at the last two frequencies, but at least tailPower.
   double tailPower = 2.0;
   double tailFactor = 8.0;
   // A_inf for the time domain: Ogilvie's (consistent with the kernel and A(omega) over the
@@ -78,6 +78,19 @@ ImpulseResponse impulseResponseOfPart(const CoefficientDatabase& part, const Imp
 
 // int_t^Tc K(s) ds of the truncated, piecewise-linear K at each of `times` (0 beyond Tc).
 std::vector<Mat6> kernelTailIntegrals(const ImpulseResponse& irf, const std::vector<double>& times);
+
+// The transform of retardationFunction as weights, for a scalar damping b given at `omegas`
+// with the tail b_N (omega_N / omega)^power: K(times[m]) = sum_n W(m, n) b_n (the same nodes
+// and pieces). Linear in b, so the panels' pressure kernels (hydro/panel_pressure.h) come from
+// it at the cost of a matrix product.
+Eigen::MatrixXd retardationWeights(const std::vector<double>& omegas,
+                                   const std::vector<double>& times, double power,
+                                   const ImpulseResponseOptions& options = {});
+
+// Weights s_l of the sine transform of a kernel sampled at l dt, l = 0..samples-1, piecewise
+// linear between: int_0^{(samples-1) dt} K(t) sin(omega t) dt = sum_l s_l K(l dt), as
+// addedMassFromKernel and Ogilvie's A_inf take it.
+Eigen::VectorXd kernelSineWeights(std::size_t samples, double dt, double omega);
 
 // Back transforms of the truncated, sampled K (K piecewise linear in t, integrated exactly).
 Mat6 dampingFromKernel(const ImpulseResponse& irf, double omega);

@@ -53,6 +53,14 @@ class RadiationMemoryForce : public system::ForceModel {
   // The memory force at time t for the current velocity nu (perturbation), from the history.
   Vec6 memoryForce(double t, const Vec6& nu) const;
   const Mat6& addedMassInfinite() const { return m_Ainf; }
+  // Its record, for the pressure per panel (hydro/panel_pressure.h): the step, the history
+  // steps N inside the truncation, the time of the newest sample, and the perturbation
+  // velocity in the radiation frame j steps before it (zero before the run began).
+  double step() const { return m_dt; }
+  std::size_t historySteps() const { return m_steps; }
+  double lastTime() const { return m_tLast; }
+  Vec6 historyAt(std::size_t j) const;
+  double speed() const { return m_speed; }
 
  private:
   Mat6 m_Ainf;

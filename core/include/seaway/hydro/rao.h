@@ -58,6 +58,19 @@ Vec6c solveMotions(const Mat6& mass, const Mat6& addedMass, const Mat6& damping,
                    const Mat6& restoring, const Vec6c& excitation, double omegaE,
                    const std::array<bool, 6>& freeDofs);
 
+// The interpolation of interpolateExcitation as weights: the table's value at (omega, heading)
+// is sum_k weight_k T[omega_k][heading_k], the sway, roll and yaw of an entry turned over where
+// mirrored (a heading taken from its mirror image -heading). Throws InputError as it does.
+struct TableWeight {
+  std::size_t omega = 0;
+  std::size_t heading = 0;
+  bool mirrored = false;
+  double weight = 0.0;
+};
+std::vector<TableWeight> excitationWeights(const std::vector<double>& omegas,
+                                           const std::vector<double>& headings, double omega,
+                                           double heading);
+
 // A, B and X of a database at any omega inside its band (linear interpolation) and heading
 // (linear, periodic in 2 pi; a body symmetric about y = 0 whose database holds only headings
 // in [0, pi] is reflected: sway, roll and yaw change sign).

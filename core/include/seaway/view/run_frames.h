@@ -2,8 +2,10 @@
 // Frames of a run for pictures, videos and interactive playback: the scene of the run's
 // current state framed the same way through the whole run. The camera box is the hull at
 // rest grown by 15 % and follows the ship's horizontal motion (forward speed, drift); the
-// pressure colour range is fixed from zero to the hydrostatic pressure at the keel; the case
-// name heads the text overlay.
+// pressure colour range is fixed from zero to the hydrostatic pressure at the keel (for the
+// radiation and diffraction parts, which change sign, from -rho g a to +rho g a with a the
+// waves' significant amplitude 2 sqrt(m0), at least 0.1 m); the case name heads the text
+// overlay.
 
 #include <Eigen/Dense>
 
@@ -27,7 +29,7 @@ class RunFramer {
   scene::CameraPreset m_camera;
   RunSceneOptions m_options;
   geometry::BoundingBox m_box;
-  double m_keelPressure = 0.0;  // kPa
+  scene::ScalarRange m_range;  // kPa
   Eigen::Vector2d m_start = Eigen::Vector2d::Zero();
 };
 

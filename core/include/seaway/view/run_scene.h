@@ -1,24 +1,35 @@
 #pragma once
 // The scene of a simulation at its current state: the hull in the earth frame coloured with
-// the total pressure of the chosen level (hydrostatic + Froude-Krylov on the instantaneous
-// wetted surface; dry panels at zero), the incident wave surface around the ship, and an
-// overlay with time and motions.
+// its pressure (hydrostatic + Froude-Krylov on the instantaneous wetted surface, dry panels at
+// zero, and with the panels' radiation and diffraction pressure where given), the incident
+// wave surface around the ship, and an overlay with time and motions.
 
 #include "seaway/build/run.h"
 #include "seaway/scene/scene.h"
 
+namespace seaway::build {
+class HullPressureParts;
+}
+
 namespace seaway::view {
 
-// Which part of the hull pressure the hull is coloured with: the total of the case's level
-// (hydrostatic and Froude-Krylov on the instantaneous wetted surface), its hydrostatic part
-// -rho g z (z in the earth frame, negative in the crests above the mean level) or its
-// Froude-Krylov part (the incident wave's dynamic pressure, total less hydrostatic), zero
-// where the hull is dry. The radiation and diffraction pressure per panel in time is not
-// built yet (doc/loads.md).
-enum class PressurePart { kTotal, kHydrostatic, kFroudeKrylov };
+// Which part of the hull pressure the hull is coloured with: the total, its hydrostatic part
+// -rho g z (z in the earth frame, negative in the crests above the mean level), its
+// Froude-Krylov part (the incident wave's dynamic pressure), both on the instantaneous wetted
+// surface and zero where the hull is dry, or the panels' radiation or diffraction pressure
+// (build/hull_pressure.h: the linear ones on the mean wetted hull, zero above the mean
+// waterline). The total is the hydrostatic and Froude-Krylov pressure, plus the radiation and
+// diffraction where RunSceneOptions::parts is given.
+enum class PressurePart { kTotal, kHydrostatic, kFroudeKrylov, kRadiation, kDiffraction };
+
+// The scalar's name for a part ("pressure", "hydrostatic pressure", ...).
+const char* pressurePartName(PressurePart part);
 
 struct RunSceneOptions {
   PressurePart pressure = PressurePart::kTotal;
+  // The panels' radiation and diffraction pressure of the run (needed for those parts; with the
+  // total, added to it). Not owned; the run must be at an accepted step.
+  const build::HullPressureParts* parts = nullptr;
   int waveGrid = 80;        // quads along each side of the wave patch
   double waveMargin = 0.6;  // patch size around the hull, times its larger side
   bool showWaves = true;
