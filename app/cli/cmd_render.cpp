@@ -195,6 +195,11 @@ int renderCase(Args& args) {
       parts = std::make_unique<build::HullPressureParts>(*runPtr, parts->table());
     sceneOptions.parts = parts.get();
   };
+  if (parts && sceneOptions.pressure == view::PressurePart::kDiffraction &&
+      !parts->hasDiffraction())
+    throw InputError(
+        "the case has no scattering to draw (calm water, or hydrodynamics.diffraction: false)",
+        c.path, 0, c.waves.type == waves::WaveType::kCalm ? "waves" : "hydrodynamics.diffraction");
   sceneOptions.parts = parts.get();
   const double dt = c.simulation.dt;
   // Steps the run to time t (whole steps); false when the run stopped early. Progress goes to

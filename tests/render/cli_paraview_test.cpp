@@ -225,6 +225,11 @@ simulation: {duration: 20 s, dt: 0.05 s}
   EXPECT_LT(radLargest, 15.0);
   EXPECT_GT(difLargest, 0.5);
   EXPECT_LT(difLargest, 15.0);
+  // No scattering to draw.
+  const RunResult none = runSeaway("render " + c + " --pvd " + path("none") +
+                                   " --pressure diffraction --set hydrodynamics.diffraction=false");
+  EXPECT_EQ(none.status, 2) << none.output;
+  EXPECT_NE(none.output.find("hydrodynamics.diffraction"), std::string::npos) << none.output;
 }
 
 TEST_F(CliParaview, Refusals) {
