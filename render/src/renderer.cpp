@@ -90,7 +90,7 @@ struct Renderer::Impl {
   int height = 0;
 
   void setUpWindow(const RenderOptions& options);
-  void draw(Image& image);
+  void draw(Image& image, bool finish = true);
 };
 
 void Renderer::Impl::setUpWindow(const RenderOptions& options) {
@@ -130,7 +130,7 @@ void Renderer::Impl::setUpWindow(const RenderOptions& options) {
   pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
 }
 
-void Renderer::Impl::draw(Image& image) {
+void Renderer::Impl::draw(Image& image, bool finish) {
   // Render, then read the colour buffer back (rows bottom-up) straight into the image.
   context->makeCurrent();
   window->Render();
@@ -145,7 +145,7 @@ void Renderer::Impl::draw(Image& image) {
     const auto* begin = pixels->GetPointer(0);
     std::copy(begin, begin + size, image.rgb.begin());
   }
-  if (cpuFxaa) {
+  if (cpuFxaa && finish) {
     fxaa.apply(image);
   }
 }
@@ -214,9 +214,21 @@ Image Renderer::render(const scene::Scene& scene) {
 }
 
 void Renderer::render(const scene::Scene& scene, Image& out) {
+  draw(scene, out, true);
+}
+
+void Renderer::renderUnfinished(const scene::Scene& scene, Image& out) {
+  draw(scene, out, false);
+}
+
+bool Renderer::cpuAntiAliasing() const {
+  return m_impl->cpuFxaa;
+}
+
+void Renderer::draw(const scene::Scene& scene, Image& out, bool finish) {
   m_impl->context->makeCurrent();
   m_impl->painter->update(scene, m_impl->width, m_impl->height);
-  m_impl->draw(out);
+  m_impl->draw(out, finish);
   if (!m_impl->vtkError.empty()) {
     const std::string message = m_impl->vtkError;
     m_impl->vtkError.clear();
@@ -226,6 +238,11 @@ void Renderer::render(const scene::Scene& scene, Image& out) {
 
 void Renderer::renderToPng(const scene::Scene& scene, const std::string& path) {
   writePng(render(scene), path);
+}
+
+void smoothEdges(Image& image) {
+  thread_local detail::Fxaa fxaa;
+  fxaa.apply(image);
 }
 
 void renderToPng(const scene::Scene& scene, const std::string& path, int width, int height,

@@ -4,7 +4,8 @@
 //   render_bench [--backend=egl|osmesa|glx] [--full-video] [benchmark flags]
 //
 // BM_VideoExport runs 150 frames (5 s of video) and reports the time a 60 s video (1800
-// frames) would take at that rate; --full-video adds a run of the whole 1800 frames.
+// frames) would take at that rate; --full-video adds a run of the whole 1800 frames
+// (doc/rendering.md has the figures: 51.9 s for the minute with the writer's own thread).
 
 #include <benchmark/benchmark.h>
 

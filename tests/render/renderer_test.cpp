@@ -232,6 +232,21 @@ TEST(Renderer, AntiAliasingSmoothsEdgesOnly) {
   EXPECT_GT(static_cast<double>(between), 0.99 * static_cast<double>(changed));
 }
 
+// A video writer takes software GL's anti-aliasing pass on its own thread: the picture drawn
+// without it and smoothed after is the finished one, bit for bit.
+TEST(Renderer, TheDeferredAntiAliasingPassIsTheSame) {
+  Renderer r(RenderOptions{320, 180, Backend::kAuto, true});
+  const scene::Scene s = boxScene(scene::CameraPreset::kThreeQuarter, true);
+  const Image finished = r.render(s);
+  Image later;
+  r.renderUnfinished(s, later);
+  if (r.cpuAntiAliasing()) {
+    EXPECT_NE(later.rgb, finished.rgb);  // the pass changes the edges
+    smoothEdges(later);
+  }
+  EXPECT_EQ(later.rgb, finished.rgb);
+}
+
 TEST(VideoWriter, WritesOggTheora) {
   const std::string path = test::renderOutput("video_test.ogv");
   std::filesystem::remove(path);

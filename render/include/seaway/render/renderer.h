@@ -73,13 +73,23 @@ class Renderer {
   Image render(const scene::Scene& scene);
   // The same into out, reusing its storage (for a stream of frames).
   void render(const scene::Scene& scene, Image& out);
+  // The same without the anti-aliasing pass that software GL takes on the CPU after reading
+  // back (cpuAntiAliasing(): the picture then needs render::smoothEdges to be finished), so
+  // that a video writer can take that pass on a thread of its own.
+  void renderUnfinished(const scene::Scene& scene, Image& out);
+  bool cpuAntiAliasing() const;
   // Draws the scene and writes it as a PNG. Throws seaway::Error if the file cannot be written.
   void renderToPng(const scene::Scene& scene, const std::string& path);
 
  private:
+  void draw(const scene::Scene& scene, Image& out, bool finish);
   struct Impl;
   std::unique_ptr<Impl> m_impl;
 };
+
+// The CPU anti-aliasing pass of a picture from Renderer::renderUnfinished (FXAA 3.11), in
+// place; work buffers are kept per thread.
+void smoothEdges(Image& image);
 
 // One-shot: a Renderer of that size and backend drawing one PNG.
 void renderToPng(const scene::Scene& scene, const std::string& path, int width, int height,

@@ -38,6 +38,7 @@ class VideoWriter {
   void close();
 
  private:
+  void writeFrame(const Image& image, bool smooth);
   struct Impl;
   std::unique_ptr<Impl> m_impl;
 };
