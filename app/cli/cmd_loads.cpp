@@ -76,6 +76,22 @@ void refuseExportPaths(const std::optional<std::string>& nastran,
     refuseOverwritingInput(*vtu, inputs, "--vtu");
 }
 
+// The mapped pressure as Nastran bulk data (load set 1) and VTU, each written whole or not at all.
+void writeExport(const std::optional<std::string>& nastran, const std::optional<std::string>& vtu,
+                 const geometry::Mesh& structure, const geometry::MappedPressure& mapped,
+                 const std::string& title) {
+  if (nastran) {
+    AtomicFile f(*nastran);
+    geometry::writeNastranPressure(f.stream(), structure, mapped, 1, title);
+    f.commit();
+  }
+  if (vtu) {
+    AtomicFile f(*vtu);
+    geometry::writeVtuPressure(f.stream(), structure, mapped);
+    f.commit();
+  }
+}
+
 // The pressure at an instant of the run mapped onto the structural mesh (seaway loads --at).
 int loadsAtInstant(const std::string& path, const std::vector<std::string>& sets,
                    const std::string& at, const std::optional<std::string>& nastran,
@@ -152,16 +168,7 @@ int loadsAtInstant(const std::string& path, const std::vector<std::string>& sets
   title << c.name << ": t = " << p.t << " s" << (why.empty() ? "" : " (" + why + ")")
         << (parts ? ", hydrostatic, Froude-Krylov, radiation and diffraction pressure"
                   : ", hydrostatic and Froude-Krylov pressure");
-  if (nastran) {
-    AtomicFile f(*nastran);
-    geometry::writeNastranPressure(f.stream(), structure, mapped, 1, title.str());
-    f.commit();
-  }
-  if (vtu) {
-    AtomicFile f(*vtu);
-    geometry::writeVtuPressure(f.stream(), structure, mapped);
-    f.commit();
-  }
+  writeExport(nastran, vtu, structure, mapped, title.str());
   std::cout << std::setprecision(6) << "seaway loads: " << title.str()
             << (ok ? "" : " (the run stopped early)") << "\n"
             << "  hull resultant (body axes, kN): force (" << p.force.x() / 1e3 << ", "
@@ -259,19 +266,10 @@ int runLoads(Args& args) {
       o << "  warning: the mapped load is not the hull's: does the structural mesh cover the "
            "wetted hull, in the hull's body frame and metres?\n";
     balance = o.str();
-    if (nastran) {
-      AtomicFile f(*nastran);
-      std::ostringstream title;
-      title << c.name << ": " << (wave.height > 0.0 ? "static wave" : "still water") << ", draft "
-            << r.position.draft << " m, trim " << rad2deg(r.position.trim) << " deg";
-      geometry::writeNastranPressure(f.stream(), structure, mapped, 1, title.str());
-      f.commit();
-    }
-    if (vtu) {
-      AtomicFile f(*vtu);
-      geometry::writeVtuPressure(f.stream(), structure, mapped);
-      f.commit();
-    }
+    std::ostringstream title;
+    title << c.name << ": " << (wave.height > 0.0 ? "static wave" : "still water") << ", draft "
+          << r.position.draft << " m, trim " << rad2deg(r.position.trim) << " deg";
+    writeExport(nastran, vtu, structure, mapped, title.str());
   }
   if (json) {
     std::ostringstream o;

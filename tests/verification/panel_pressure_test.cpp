@@ -14,6 +14,7 @@
 #include <fstream>
 #include <string>
 
+#include "barge60_case.h"
 #include "seaway/build/hull_pressure.h"
 #include "seaway/build/run.h"
 #include "seaway/case/case.h"
@@ -142,17 +143,8 @@ TEST(PanelPressure, SteadyHeaveGivesEachPanelsFrequencyDomainPressure) {
   EXPECT_LT(kWorst, 1e-10 * kPeak);
 }
 
-const char* kBarge = R"(name: barge_panel_pressure
-ship:
-  hull: {generate: "box:60,12,4,8", panels: 600}
-  kg: 4 m
-  gyradius: [5 m, 17.6777 m, 17.6777 m]
-waves: {type: irregular, spectrum: jonswap, hs: 2 m, tp: 7 s, heading: 150 deg, components: 60}
-hydrodynamics:
-  level: body-nonlinear-fk
-  radiation: {bem: {omegas: [0.3, 0.45, 0.6, 0.75, 0.9, 1.05, 1.2, 1.4, 1.7, 2.0], heading_step: 30 deg}}
-damping:
-  roll: {linear: 0.05 critical}
+// The barge of tests/support/barge60_case.h, 40 s.
+const std::string kBarge = "name: barge_panel_pressure\n" + test::kBarge60IrregularSea + R"(
 simulation: {duration: 40 s, dt: 0.05 s, integrator: rk4, wave_ramp: 10 s}
 )";
 
