@@ -25,6 +25,14 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
+// The export's files: grid points, a PLOAD4 per element, the VTU's pressure.
+void expectPressureFiles(const std::string& bdfPath, const std::string& vtuPath) {
+  const std::string bdf = fileText(bdfPath);
+  EXPECT_GT(count(bdf, "\nGRID*"), 100u) << bdfPath;
+  EXPECT_EQ(count(bdf, "\nPLOAD4*"), count(bdf, "\nCQUAD4") + count(bdf, "\nCTRIA3")) << bdfPath;
+  EXPECT_NE(fileText(vtuPath).find("Name=\"pressure\""), std::string::npos) << vtuPath;
+}
+
 TEST_F(CliLoads, StillWaterHoggingAndSagging) {
   const RunResult still = runSeaway("loads " + kCase + " --csv " + path("loads.csv"));
   ASSERT_EQ(still.status, 0) << still.output;
@@ -121,10 +129,7 @@ TEST_F(CliLoads, PressureForStructuralAnalysis) {
   ASSERT_EQ(percent.size(), 3u) << r.output;
   for (double p : percent)
     EXPECT_LT(std::abs(p), 0.5) << r.output;
-  const std::string bdf = fileText(path("sag.bdf"));
-  EXPECT_GT(count(bdf, "\nGRID*"), 100u);
-  EXPECT_EQ(count(bdf, "\nPLOAD4*"), count(bdf, "\nCQUAD4") + count(bdf, "\nCTRIA3"));
-  EXPECT_NE(fileText(path("sag.vtu")).find("Name=\"pressure\""), std::string::npos);
+  expectPressureFiles(path("sag.bdf"), path("sag.vtu"));
   // Over the case, over each other, a structural mesh that is not there.
   const std::string copy = write("case.yaml", fileText(kCase));
   const RunResult over = runSeaway("loads " + copy + " --nastran " + copy);
@@ -202,10 +207,7 @@ loads:
   ASSERT_EQ(percent.size(), 2u) << r.output;
   for (double p : percent)
     EXPECT_LT(std::abs(p), 0.5) << r.output;
-  const std::string bdf = fileText(path("at.bdf"));
-  EXPECT_GT(count(bdf, "\nGRID*"), 100u);
-  EXPECT_EQ(count(bdf, "\nPLOAD4*"), count(bdf, "\nCQUAD4") + count(bdf, "\nCTRIA3"));
-  EXPECT_NE(fileText(path("at.vtu")).find("Name=\"pressure\""), std::string::npos);
+  expectPressureFiles(path("at.bdf"), path("at.vtu"));
   // An instant given as a time; refusals.
   const RunResult t = runSeaway("loads " + c + " --at 12.5 --vtu " + path("t.vtu"));
   ASSERT_EQ(t.status, 0) << t.output;

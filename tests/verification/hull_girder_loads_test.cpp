@@ -29,13 +29,7 @@ namespace {
 const std::string kBarge = "name: barge_loads_td\n" + test::kBarge60IrregularSea + R"(
 simulation: {duration: 120 s, dt: 0.05 s, integrator: rk4, wave_ramp: 20 s}
 output: {every: 0.1 s}
-loads:
-  time_series: true
-  stations: [-20 m, -10 m, 0 m, 10 m, 20 m]
-  neutral_axis: 0 m
-  mass_items:
-    - {name: ship, mass: 2952 t, x: [-30 m, 30 m], roll_radius: 5 m}
-)";
+)" + test::kBarge60Loads;
 
 const char* const kParts[6] = {"N_kN", "Qy_kN", "Qz_kN", "T_kNm", "My_kNm", "Mz_kNm"};
 

@@ -148,15 +148,6 @@ const std::string kBarge = "name: barge_panel_pressure\n" + test::kBarge60Irregu
 simulation: {duration: 40 s, dt: 0.05 s, integrator: rk4, wave_ramp: 10 s}
 )";
 
-const char* kLoads = R"(
-loads:
-  time_series: true
-  stations: [-20 m, -10 m, 0 m, 10 m, 20 m]
-  neutral_axis: 0 m
-  mass_items:
-    - {name: ship, mass: 2952 t, x: [-30 m, 30 m], roll_radius: 5 m}
-)";
-
 class PanelPressureRun : public test::ScratchFolderTest {
  protected:
   void SetUp() override {
@@ -214,7 +205,7 @@ TEST_F(PanelPressureRun, IntegratesToTheForceModelsAtEveryStep) {
 }
 
 TEST_F(PanelPressureRun, FollowsTheLoadsSlabsScattering) {
-  const Case c = loadCase(write("barge.yaml", std::string(kBarge) + kLoads));
+  const Case c = loadCase(write("barge.yaml", kBarge + test::kBarge60Loads));
   const auto [r, s] = worstDifference(c);
   for (int d = 0; d < 6; ++d) {
     EXPECT_LT(r[d], 1e-6) << "radiation, dof " << d + 1;

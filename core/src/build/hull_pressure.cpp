@@ -128,8 +128,7 @@ HullPressureParts::HullPressureParts(Run& run,
   // The hull's vertices in the panel method's axes, each to the wetted panels meeting there.
   const Mat3 R = problem.bodyAxes;
   const Vec3 shift = problem.options.referencePoint;
-  const geometry::BoundingBox box = m.hull.bounds();
-  const double tol = 1e-6 * std::max(box.extent().norm(), 1e-9);
+  const double tol = m_tolerance = 1e-6 * std::max(m.hull.bounds().extent().norm(), 1e-9);
   using Key = std::tuple<long long, long long, long long>;
   auto key = [&](const Vec3& p) {
     return Key{std::llround(p.x() / tol), std::llround(p.y() / tol), std::llround(p.z() / tol)};
@@ -158,21 +157,28 @@ HullPressureParts::HullPressureParts(Run& run,
       continue;
     }
     // A vertex the waterline cut moved: the nearest panel's.
-    double best = std::numeric_limits<double>::infinity();
-    Eigen::Index nearest = -1;
-    for (std::size_t f = 0; f < table.centroids.size(); ++f) {
-      const double d = (table.centroids[f] - p).squaredNorm();
-      if (table.areas[f] > 0.0 && d < best) {
-        best = d;
-        nearest = Eigen::Index(f);
-      }
-    }
-    if (nearest >= 0)
+    if (const Eigen::Index nearest = panelAt(p); nearest >= 0)
       w.emplace_back(nearest, 1.0);
   }
 }
 
 HullPressureParts::~HullPressureParts() = default;
+
+Eigen::Index HullPressureParts::panelAt(const Vec3& x) const {
+  if (x.z() > m_tolerance)
+    return -1;
+  const hydro::PanelPressureTable& table = *m_table;
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Index nearest = -1;
+  for (std::size_t f = 0; f < table.centroids.size(); ++f) {
+    const double d = (table.centroids[f] - x).squaredNorm();
+    if (table.areas[f] > 0.0 && d < best) {
+      best = d;
+      nearest = Eigen::Index(f);
+    }
+  }
+  return nearest;
+}
 
 HullPressureParts::Instant HullPressureParts::at(Run& run) const {
   const system::State& s = run.state();
@@ -192,8 +198,9 @@ HullPressureParts::Instant HullPressureParts::at(Run& run) const {
   out.diffraction = Eigen::VectorXd::Zero(out.radiation.size());
   if (m_scattering) {
     const double ramp = m.rampFactor(s.t);
-    out.diffraction = ramp * m_scattering->pressure(s.t);
-    out.scatteringIntegral = ramp * m_scattering->force(s.t);
+    const hydro::ScatteringPanelPressure::Evaluation e = m_scattering->at(s.t);
+    out.diffraction = ramp * e.pressure;
+    out.scatteringIntegral = ramp * e.force;
     out.scatteringForce = ramp * m_scatteringModel->force(s.t);
   }
   return out;
@@ -239,30 +246,10 @@ InstantPressure instantPressure(Run& run, const HullPressureParts* parts) {
     };
     out.radiation = toBody(now.radiationIntegral);
     out.diffraction = toBody(now.scatteringIntegral);
-    const hydro::PanelPressureTable& table = *parts->table();
-    std::vector<Vec3> centroids;
-    std::vector<double> values;
-    for (std::size_t f = 0; f < table.centroids.size(); ++f)
-      if (table.areas[f] > 0.0) {
-        centroids.push_back(table.centroids[f]);
-        values.push_back(p[Eigen::Index(f)]);
-      }
     const Vec3 origin = parts->origin();
-    const geometry::BoundingBox box = m.hull.bounds();
-    const double tol = 1e-6 * std::max(box.extent().norm(), 1e-9);
-    linear = [centroids, values, R0, origin, tol](const Vec3& xB) {
-      const Vec3 x = R0 * xB + origin;
-      if (x.z() > tol)
-        return 0.0;
-      double best = std::numeric_limits<double>::infinity(), v = 0.0;
-      for (std::size_t f = 0; f < centroids.size(); ++f) {
-        const double d = (centroids[f] - x).squaredNorm();
-        if (d < best) {
-          best = d;
-          v = values[f];
-        }
-      }
-      return v;
+    linear = [parts, p, R0, origin](const Vec3& xB) {
+      const Eigen::Index f = parts->panelAt(R0 * xB + origin);
+      return f >= 0 ? p[f] : 0.0;
     };
   }
   const double t = s.t;

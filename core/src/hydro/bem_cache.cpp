@@ -186,17 +186,26 @@ std::string bemCacheKey(const geometry::Mesh& wetted, const std::vector<double>&
   return buf;
 }
 
+namespace {
+
+// The cache folder made if need be, or "" where it cannot be used (no cache then).
+std::string usableCacheFolder() {
+  const std::string folder = bemCacheFolder();
+  if (folder.empty())
+    return "";
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  return !ec && std::filesystem::is_directory(folder, ec) ? folder : "";
+}
+
+}  // namespace
+
 CachedCoefficients cachedBem(const geometry::Mesh& wetted, const std::vector<double>& omegas,
                              const std::vector<double>& headings, const BemOptions& options) {
   CachedCoefficients out;
   const std::string key = bemCacheKey(wetted, omegas, headings, options);
-  const std::string folder = bemCacheFolder();
-  if (!folder.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(folder, ec);
-    if (!ec && std::filesystem::is_directory(folder, ec))
-      out.cacheFile = folder + "/bem-" + key + ".txt";
-  }
+  if (const std::string folder = usableCacheFolder(); !folder.empty())
+    out.cacheFile = folder + "/bem-" + key + ".txt";
   if (!out.cacheFile.empty()) {
     CoefficientDatabase db;
     if (readCache(out.cacheFile, key, db)) {
@@ -237,14 +246,9 @@ CachedParts cachedPartDatabases(const geometry::Mesh& wetted, const std::vector<
   const std::string key = buf;
   const std::size_t nc = stations.size() + 1;
   std::vector<std::string> files;
-  const std::string folder = bemCacheFolder();
-  if (!folder.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(folder, ec);
-    if (!ec && std::filesystem::is_directory(folder, ec))
-      for (std::size_t k = 0; k < nc; ++k)
-        files.push_back(folder + "/bem-" + key + "-part" + std::to_string(k) + ".txt");
-  }
+  if (const std::string folder = usableCacheFolder(); !folder.empty())
+    for (std::size_t k = 0; k < nc; ++k)
+      files.push_back(folder + "/bem-" + key + "-part" + std::to_string(k) + ".txt");
   if (!files.empty()) {
     std::vector<CoefficientDatabase> parts(nc);
     bool all = true;
@@ -368,13 +372,8 @@ CachedPanelTable cachedPanelPressureTable(const geometry::Mesh& wetted,
   o.keepPanelPotentials = true;
   o.limits = false;
   const std::string key = bemCacheKey(wetted, omegas, headings, o);
-  const std::string folder = bemCacheFolder();
-  if (!folder.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(folder, ec);
-    if (!ec && std::filesystem::is_directory(folder, ec))
-      out.cacheFile = folder + "/bem-" + key + "-panels.bin";
-  }
+  if (const std::string folder = usableCacheFolder(); !folder.empty())
+    out.cacheFile = folder + "/bem-" + key + "-panels.bin";
   if (!out.cacheFile.empty()) {
     // The geometry from the mesh, the pressures from the file.
     BemResult shape;

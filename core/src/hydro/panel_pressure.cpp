@@ -13,8 +13,13 @@
 
 namespace seaway::hydro {
 
-Normals panelNormals(const geometry::Mesh& mesh, const Vec3& ref) {
-  Normals n = Normals::Zero(6, Eigen::Index(mesh.faceCount()));
+namespace {
+
+// The panel method's panel of each face: its generalised area normal about ref (zero without
+// area), centroid and area.
+void panelGeometry(const geometry::Mesh& mesh, const Vec3& ref, Normals& normals,
+                   std::vector<Vec3>* centroids, std::vector<double>* areas) {
+  normals = Normals::Zero(6, Eigen::Index(mesh.faceCount()));
   Eigen::Index i = 0;
   for (const geometry::Face& f : mesh.faces()) {
     Vec3 v[4];
@@ -22,11 +27,22 @@ Normals panelNormals(const geometry::Mesh& mesh, const Vec3& ref) {
       v[k] = mesh.vertices()[std::size_t(f.v[std::size_t(k)])];
     const Panel p = makePanel(v, f.size());
     if (p.area > 0.0) {
-      n.col(i).head<3>() = p.normal * p.area;
-      n.col(i).tail<3>() = (p.centroid - ref).cross(p.normal) * p.area;
+      normals.col(i).head<3>() = p.normal * p.area;
+      normals.col(i).tail<3>() = (p.centroid - ref).cross(p.normal) * p.area;
     }
+    if (centroids)
+      centroids->push_back(p.centroid);
+    if (areas)
+      areas->push_back(p.area > 0.0 ? p.area : 0.0);
     ++i;
   }
+}
+
+}  // namespace
+
+Normals panelNormals(const geometry::Mesh& mesh, const Vec3& ref) {
+  Normals n;
+  panelGeometry(mesh, ref, n, nullptr, nullptr);
   return n;
 }
 
@@ -37,15 +53,7 @@ PanelPressureTable panelPressureTable(const geometry::Mesh& wetted, const BemRes
   t.rho = options.rho;
   t.g = options.g;
   t.depth = options.depth;
-  t.normals = panelNormals(wetted, options.referencePoint);
-  for (const geometry::Face& f : wetted.faces()) {
-    Vec3 v[4];
-    for (int k = 0; k < f.size(); ++k)
-      v[k] = wetted.vertices()[std::size_t(f.v[std::size_t(k)])];
-    const Panel p = makePanel(v, f.size());
-    t.centroids.push_back(p.centroid);
-    t.areas.push_back(p.area > 0.0 ? p.area : 0.0);
-  }
+  panelGeometry(wetted, options.referencePoint, t.normals, &t.centroids, &t.areas);
   const Eigen::Index nf = t.faces();
   for (const BemFrequency& f : result.frequencies) {
     if (f.radiationPotential.rows() != nf || f.diffractionPotential.rows() != nf)
@@ -238,24 +246,18 @@ std::vector<Eigen::VectorXd> ScatteringPanelPressure::groupPressure(double t) co
   return out;
 }
 
-Eigen::VectorXd ScatteringPanelPressure::pressure(double t) const {
+ScatteringPanelPressure::Evaluation ScatteringPanelPressure::at(double t) const {
   const std::vector<Eigen::VectorXd> gp = groupPressure(t);
-  Eigen::VectorXd p = Eigen::VectorXd::Zero(m_area.size());
+  Evaluation out;
+  out.pressure = Eigen::VectorXd::Zero(m_area.size());
   for (std::size_t k = 0; k < m_groups.size(); ++k)
-    for (Eigen::Index f : m_faces[k])
-      p[f] += m_groups[k].normals.col(f).head<3>().norm() * gp[k][f];
-  for (Eigen::Index f = 0; f < p.size(); ++f)
-    p[f] = m_area[f] > 0.0 ? p[f] / m_area[f] : 0.0;
-  return p;
-}
-
-Vec6 ScatteringPanelPressure::force(double t) const {
-  const std::vector<Eigen::VectorXd> gp = groupPressure(t);
-  Vec6 f = Vec6::Zero();
-  for (std::size_t k = 0; k < m_groups.size(); ++k)
-    for (Eigen::Index i : m_faces[k])
-      f -= m_groups[k].normals.col(i) * gp[k][i];
-  return f;
+    for (Eigen::Index f : m_faces[k]) {
+      out.pressure[f] += m_groups[k].normals.col(f).head<3>().norm() * gp[k][f];
+      out.force -= m_groups[k].normals.col(f) * gp[k][f];
+    }
+  for (Eigen::Index f = 0; f < out.pressure.size(); ++f)
+    out.pressure[f] = m_area[f] > 0.0 ? out.pressure[f] / m_area[f] : 0.0;
+  return out;
 }
 
 }  // namespace seaway::hydro

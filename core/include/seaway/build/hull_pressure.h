@@ -55,6 +55,8 @@ class HullPressureParts {
   double solveSeconds() const { return m_solveSeconds; }  // 0 from the cache or a given table
   bool fromCache() const { return m_fromCache; }
   const std::shared_ptr<const hydro::PanelPressureTable>& table() const { return m_table; }
+  // The wetted panel nearest a point in the panel method's axes, -1 above the mean waterline.
+  Eigen::Index panelAt(const Vec3& x) const;
   // The body axes into the panel method's and the body origin there (caseBemProblem).
   const Mat3& bodyAxes() const { return m_bodyAxes; }
   const Vec3& origin() const { return m_origin; }
@@ -67,6 +69,7 @@ class HullPressureParts {
   std::shared_ptr<const hydro::PanelPressureTable> m_table;
   Mat3 m_bodyAxes = Mat3::Identity();
   Vec3 m_origin = Vec3::Zero();
+  double m_tolerance = 0.0;  // of positions, 1e-6 of the hull's size
   std::unique_ptr<hydro::RadiationPanelPressure> m_radiation;
   std::unique_ptr<hydro::ScatteringPanelPressure> m_scattering;
   const hydro::RadiationMemoryForce* m_memory = nullptr;            // the ship's
@@ -94,7 +97,8 @@ struct InstantPressure {
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();  // the resultant -int p n dA, body axes
   Vec6 nonlinear = Vec6::Zero(), radiation = Vec6::Zero(), diffraction = Vec6::Zero();
 };
-// InputError naming hydrodynamics.level for the body-linear level.
+// InputError naming hydrodynamics.level for the body-linear level. The field reads `parts`
+// (HullPressureParts::panelAt): it is valid while they are.
 InstantPressure instantPressure(Run& run, const HullPressureParts* parts);
 
 }  // namespace seaway::build

@@ -116,12 +116,15 @@ class ScatteringPanelPressure {
   // component needs a heading the table holds only as a mirror image.
   ScatteringPanelPressure(const PanelPressureTable& table, const waves::WaveField& waves,
                           double course, std::vector<ScatteringGroup> groups = {});
-  // The pressure per face at t (Pa, without the run's ramp): per group, and over the groups
-  // weighted with the area each holds of a face.
+  // The pressure per face at t (Pa, without the run's ramp) per group.
   std::vector<Eigen::VectorXd> groupPressure(double t) const;
-  Eigen::VectorXd pressure(double t) const;
-  // -sum over the groups and faces of n p: the scattering force at t (without the ramp).
-  Vec6 force(double t) const;
+  // At t (without the run's ramp): the pressure per face over the groups, weighted with the
+  // area each holds of a face, and -sum over the groups and faces of n p, the scattering force.
+  struct Evaluation {
+    Eigen::VectorXd pressure;
+    Vec6 force = Vec6::Zero();
+  };
+  Evaluation at(double t) const;
 
  private:
   std::vector<ScatteringGroup> m_groups;
