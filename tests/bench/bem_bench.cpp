@@ -2,9 +2,11 @@
 // at the same number of unknowns, measured in the same benchmark (counter `ratio`), the
 // two-thread speed-up of a frequency (counter `speedup`), the cost per panel pair, and the
 // potential formulation against the source formulation (counter `ratio` of bmFormulation),
-// and a frequency's assembly, factorisation and solution apart (bmStages).
+// and a frequency's assembly, factorisation and solution apart (bmStages), and a frequency in
+// finite depth against the same in deep water (counter `ratio` of bmFiniteDepth).
 //
 //   build/tests/bem_bench --benchmark_filter='bmRatio|bmSpeedup|bmPanelPair|bmFormulation|bmStages'
+//   build/tests/bem_bench --benchmark_filter=bmFiniteDepth
 //
 // With symmetry a frequency solves two systems of N unknowns; `ratio` divides by one zgetrf
 // of N and `ratio_per_system` by two.
@@ -28,6 +30,7 @@
 #include "seaway/hydro/bem.h"
 #include "seaway/hydro/green.h"
 #include "seaway/hydro/green_finite_depth.h"
+#include "seaway/waves/dispersion.h"
 
 namespace {
 
@@ -46,19 +49,21 @@ void setThreads(int n) {
   setBlasThreads(n);
 }
 
-// Hemisphere of about `panels` faces, solved on its symmetric half or whole.
-const hydro::BemSolver& solver(
-    int panels, bool symmetric = true,
-    hydro::BemFormulation formulation = hydro::BemFormulation::Potential) {
-  static std::map<std::tuple<int, bool, hydro::BemFormulation>, hydro::BemSolver> cache;
+// Hemisphere of radius 1 and about `panels` faces, solved on its symmetric half or whole, in
+// deep water or water `depth` deep.
+const hydro::BemSolver& solver(int panels, bool symmetric = true,
+                               hydro::BemFormulation formulation = hydro::BemFormulation::Potential,
+                               double depth = waves::kInfiniteDepth) {
+  static std::map<std::tuple<int, bool, hydro::BemFormulation, double>, hydro::BemSolver> cache;
   // Build the Green function table before anything is timed.
   benchmark::DoNotOptimize(hydro::waveTerm(1.0, -1.0));
-  const std::tuple key{panels, symmetric, formulation};
+  const std::tuple key{panels, symmetric, formulation, depth};
   auto it = cache.find(key);
   if (it == cache.end()) {
     hydro::BemOptions o;
     o.useSymmetry = symmetric;
     o.formulation = formulation;
+    o.depth = depth;
     it = cache
              .emplace(key, hydro::BemSolver(
                                hydro::wettedSurface(geometry::makeHemisphere(1.0, panels)), o))
@@ -223,6 +228,42 @@ void bmFormulation(benchmark::State& state) {
   state.counters["ratio"] = potential / source;
 }
 BENCHMARK(bmFormulation)->Args({2048, 1})->Args({2048, 2})->Iterations(3)->Unit(benchmark::kSecond);
+
+// One frequency in finite and in deep water on the same half hemisphere, both timed in each
+// iteration, and each one's assembly apart: {panels, threads, 10 omega}; depth 5 radii, omega
+// 1 and 3 rad/s (k h 0.73 and 4.6, both solved with the finite-depth Green function).
+void bmFiniteDepth(benchmark::State& state) {
+  setThreads(int(state.range(1)));
+  const hydro::BemSolver& deep = solver(int(state.range(0)));
+  const hydro::BemSolver& finite =
+      solver(int(state.range(0)), true, hydro::BemFormulation::Potential, 5.0);
+  const double omega = 0.1 * double(state.range(2));
+  double deepSum = 0.0, finiteSum = 0.0, deepAssembly = 0.0, finiteAssembly = 0.0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    const hydro::BemFrequency d = deep.solve(omega, {0.0});
+    deepSum += seconds(t0);
+    t0 = std::chrono::steady_clock::now();
+    const hydro::BemFrequency f = finite.solve(omega, {0.0});
+    finiteSum += seconds(t0);
+    deepAssembly += d.timings.assembly;
+    finiteAssembly += f.timings.assembly;
+  }
+  const double n = double(state.iterations());
+  state.counters["unknowns"] = finite.unknowns();
+  state.counters["deep_s"] = deepSum / n;
+  state.counters["finite_s"] = finiteSum / n;
+  state.counters["deep_assembly_s"] = deepAssembly / n;
+  state.counters["finite_assembly_s"] = finiteAssembly / n;
+  state.counters["ratio"] = finiteSum / deepSum;
+}
+BENCHMARK(bmFiniteDepth)
+    ->Args({2048, 1, 30})
+    ->Args({2048, 2, 30})
+    ->Args({2048, 1, 10})
+    ->Args({2048, 2, 10})
+    ->Iterations(3)
+    ->Unit(benchmark::kSecond);
 
 // The panels of a 500-face hemisphere.
 std::vector<hydro::Panel> hemispherePanels() {

@@ -14,11 +14,16 @@ namespace seaway::hydro {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// The series serves R >= kSeriesR h; the table spans R <= kTableR h and -4 h <= s <= 0.
+// The series serves R >= kSeriesR h; the tables span R <= kTableR h in kTableSteps steps, the
+// sum table s = z + zeta in [-2 h, 0] and the difference table d = z - zeta in [0, h], in s
+// steps of h / kTableSsteps, each with one node more beyond every edge (at R = -dR the mirror
+// image of R = dR), so that the cubic stencil is centred wherever the tables are read. The image
+// terms hold the k0 pole's e^{k0 s} Y0(k0 R), of amplitude up to e^{-k0 h}, which sets the steps:
+// k0 dR = k0 ds = 0.11 at k0 h = 9.
 constexpr double kSeriesR = 1.5;
 constexpr double kTableR = 1.6;
-constexpr int kTableNr = 65;
-constexpr int kTableNs = 161;
+constexpr int kTableSteps = 128;
+constexpr int kTableSsteps = 80;
 // Evanescent roots kept for the series, and the largest kn R it sums to (K0 ~ e^{-kn R}).
 constexpr int kRoots = 64;
 constexpr double kSeriesReach = 45.0;
@@ -63,6 +68,7 @@ FiniteDepthGreen::FiniteDepthGreen(double nu, double depth) : m_nu(nu), m_h(dept
   const double h = depth;
   m_k0 = waves::waveNumber(std::sqrt(nu), h, 1.0);
   const double e2 = std::exp(-2.0 * m_k0 * h);
+  m_e2k0h = e2;
   m_k0MinusNu = m_k0 * 2.0 * e2 / (1.0 + e2);
   m_a0 = (m_k0 + nu) * 2.0 * m_k0 / (1.0 + e2) / (h * m_k0MinusNu * (m_k0 + nu) + nu);
   for (int n = 1; n <= kRoots; ++n) {
@@ -100,25 +106,136 @@ FiniteDepthGreen::FiniteDepthGreen(double nu, double depth) : m_nu(nu), m_h(dept
       }
     }
   }
-  // The table of dH on (R, s).
-  m_nr = kTableNr;
-  m_ns = kTableNs;
-  m_dr = kTableR * h / (m_nr - 1);
-  m_ds = 4.0 * h / (m_ns - 1);
-  m_table.resize(std::size_t(m_nr) * m_ns);
-#pragma omp parallel for schedule(dynamic, 2)
-  for (int ir = 0; ir < m_nr; ++ir) {
-    const double r = ir * m_dr;
-    std::vector<double> j0(m_k.size()), j1(m_k.size());
-    for (std::size_t q = 0; q < m_k.size(); ++q) {
-      j0[q] = besselJ0(m_k[q] * r);
-      j1[q] = besselJ1(m_k[q] * r);
-    }
-    for (int is = 0; is < m_ns; ++is) {
-      const Correction c = integrate(r, -4.0 * h + is * m_ds, j0, j1);
-      m_table[std::size_t(ir) * m_ns + is] = {c.value, c.dr, c.ds};
+  // The quadrature's sums over the poles' windows (integrate subtracts the poles node by node,
+  // fillTables as these sums times the residues).
+  for (std::size_t q = 0; q < m_k.size(); ++q) {
+    const double k = m_k[q];
+    if (m_poles == 2) {
+      if (k < 2.0 * nu)
+        m_poleSum1 += m_w[q] / (k - nu);
+      if (k < 2.0 * m_k0)
+        m_poleSum2 += m_w[q] / (k - m_k0);
+    } else if (m_poles == 1 && k < 2.0 * nu) {
+      m_poleSum1 += m_w[q] / (k - nu);
+      m_poleSum2 += m_w[q] / ((k - nu) * (k - nu));
     }
   }
+  fillTables();
+}
+
+FiniteDepthGreen::Residues FiniteDepthGreen::residues(double r, double s) const {
+  const double nu = m_nu, h = m_h, k0 = m_k0;
+  const double sigma = s - 2.0 * h;
+  Residues out;
+  if (m_poles == 2) {
+    const double jn0 = besselJ0(nu * r), jn1 = besselJ1(nu * r);
+    const double a = -2.0 * nu * std::exp(nu * s);  // (2 nu)^2 e^{nu sigma} / Dn(nu)
+    out.first = {a * jn0, -a * nu * jn1, a * nu * jn0};
+    const double jk0 = besselJ0(k0 * r), jk1 = besselJ1(k0 * r);
+    const double e2 = std::exp(-2.0 * k0 * h);
+    const double dnPrime = 1.0 - e2 + 2.0 * h * (k0 + nu) * e2;
+    const double b = (k0 + nu) * (k0 + nu) * std::exp(k0 * s) * (1.0 + e2) / (2.0 * k0 * dnPrime);
+    out.second = {b * jk0, -b * k0 * jk1, b * k0 * jk0};
+  } else if (m_poles == 1) {
+    const double jn0 = besselJ0(nu * r), jn1 = besselJ1(nu * r);
+    // The numerators at nu, and dN/dk there: d[(k+nu)^2 e^{k sigma}] = (2 (k+nu) + sigma
+    // (k+nu)^2) e^{k sigma}; X' = -R J1, -kR J0, J0 - kR J1.
+    const double a = 4.0 * nu * nu * std::exp(nu * sigma);
+    out.second = {a * jn0, -a * nu * jn1, a * nu * jn0};
+    const double da = (4.0 * nu + sigma * 4.0 * nu * nu) * std::exp(nu * sigma);
+    out.first = {da * jn0 - a * r * jn1, -da * nu * jn1 - a * nu * r * jn0,
+                 da * nu * jn0 + a * (jn0 - nu * r * jn1)};
+  }
+  return out;
+}
+
+void FiniteDepthGreen::fillTables() {
+  const double nu = m_nu, h = m_h;
+  const double dr = kTableR * h / kTableSteps, ds = h / kTableSsteps;
+  m_sum = {-dr, dr, -2.0 * h - ds, ds, kTableSteps + 3, 2 * kTableSsteps + 3, {}};
+  m_difference = {-dr, dr, -ds, ds, kTableSteps + 3, kTableSsteps + 3, {}};
+  m_sum.node.resize(std::size_t(m_sum.nr) * m_sum.ns);
+  m_difference.node.resize(std::size_t(m_difference.nr) * m_difference.ns);
+  // One column of dH in s at a time, s_i = -4 h - ds + i ds, i = 0 .. 4 kTableSsteps + 2: the
+  // sum node j (s = -2 h - ds + j ds) reads i = kTableSsteps * 2 + j and its image term
+  // -s - 4 h at i = 2 kTableSsteps + 2 - j; the difference node j (d = -ds + j ds) reads
+  // d - 2 h at i = 2 kTableSsteps + j and -d - 2 h at i = 2 kTableSsteps + 2 - j.
+  const int ns = 4 * kTableSsteps + 3, mid = 2 * kTableSsteps;
+  const double s0 = -4.0 * h - ds;
+  const std::size_t nk = m_k.size();
+  // Per k node: w (k + nu)^2 / ((k - nu) Dn(k)), and e^{k ds} to step e^{k sigma} along s.
+  std::vector<double> weight(nk), step(nk);
+  for (std::size_t q = 0; q < nk; ++q) {
+    const double k = m_k[q];
+    const double dn = (k - nu) - (k + nu) * std::exp(-2.0 * k * h);
+    weight[q] = m_w[q] * (k + nu) * (k + nu) / ((k - nu) * dn);
+    step[q] = std::exp(k * ds);
+  }
+#pragma omp parallel for schedule(dynamic, 2)
+  for (int ir = 0; ir < m_sum.nr; ++ir) {
+    // A node at R < 0 holds the mirror image of -R (the value even in R, d/dR odd).
+    const double r = std::abs(m_sum.r0 + ir * dr);
+    const double mirror = m_sum.r0 + ir * dr < 0.0 ? -1.0 : 1.0;
+    // The three numerators' factors X = J0(kR), -k J1(kR), k J0(kR) times the weights, and
+    // e^{k sigma} from the lowest s up (it only grows: no underflow on the way).
+    std::vector<double> x0(nk), x1(nk), x2(nk), e(nk);
+    for (std::size_t q = 0; q < nk; ++q) {
+      const double k = m_k[q];
+      const double j0 = besselJ0(k * r), j1 = besselJ1(k * r);
+      x0[q] = weight[q] * j0;
+      x1[q] = -weight[q] * k * j1;
+      x2[q] = weight[q] * k * j0;
+      e[q] = std::exp(k * (s0 - 2.0 * h));
+    }
+    // dH along the column, and the image terms' whole H where s <= -h + ds.
+    std::vector<Correction> dh(static_cast<std::size_t>(ns)), image(static_cast<std::size_t>(ns));
+    for (int is = 0; is < ns; ++is) {
+      double v0 = 0.0, v1 = 0.0, v2 = 0.0;
+      for (std::size_t q = 0; q < nk; ++q) {
+        v0 += e[q] * x0[q];
+        v1 += e[q] * x1[q];
+        v2 += e[q] * x2[q];
+        e[q] *= step[q];
+      }
+      const double s = s0 + is * ds;
+      const Residues res = residues(r, s);
+      std::array<double, 3> v = {v0, v1, v2};
+      for (int c = 0; c < 3; ++c) {
+        if (m_poles == 2)
+          v[c] -= res.first[c] * m_poleSum1 + res.second[c] * m_poleSum2;
+        else if (m_poles == 1)
+          v[c] -= res.second[c] * m_poleSum2 + res.first[c] * m_poleSum1 + 2.0 * res.second[c] / nu;
+      }
+      dh[std::size_t(is)] = {v[0], v[1], v[2]};
+      if (is <= 3 * kTableSsteps + 2) {
+        const Correction part = imageParts(r, s);
+        image[std::size_t(is)] = {v[0] + part.value, v[1] + part.dr, v[2] + part.ds};
+      }
+    }
+    // Sum table: dH(s) + H(-s - 4 h), d/ds of the second term reversed.
+    for (int j = 0; j < m_sum.ns; ++j) {
+      const Correction& a = dh[std::size_t(mid + j)];
+      const Correction& b = image[std::size_t(mid + 2 - j)];
+      m_sum.node[std::size_t(ir) * m_sum.ns + j] = {a.value + b.value, mirror * (a.dr + b.dr),
+                                                    a.ds - b.ds};
+    }
+    // Difference table: H(d - 2 h) + H(-d - 2 h).
+    for (int j = 0; j < m_difference.ns; ++j) {
+      const Correction& a = image[std::size_t(mid + j)];
+      const Correction& b = image[std::size_t(mid + 2 - j)];
+      m_difference.node[std::size_t(ir) * m_difference.ns + j] = {
+          a.value + b.value, mirror * (a.dr + b.dr), a.ds - b.ds};
+    }
+  }
+}
+
+FiniteDepthGreen::Correction FiniteDepthGreen::imageParts(double r, double s) const {
+  const double nu = m_nu;
+  const WaveTerm w = waveTerm(nu * r, std::min(nu * s, 0.0));
+  const double rho = std::sqrt(r * r + s * s);
+  const double rho3 = rho * rho * rho;
+  return {nu * w.f.real() + 1.0 / rho, nu * nu * w.fx.real() - r / rho3,
+          nu * nu * w.fy.real() - s / rho3};
 }
 
 FiniteDepthGreen::Correction FiniteDepthGreen::integrate(double r, double s,
@@ -131,27 +248,7 @@ FiniteDepthGreen::Correction FiniteDepthGreen::integrate(double r, double s,
     const double a = (k + nu) * (k + nu) * std::exp(k * sigma);
     return std::array<double, 3>{a * jj0, -a * k * jj1, a * k * jj0};
   };
-  // Residues (two simple poles) or the double-pole coefficients at nu.
-  std::array<double, 3> rNu{}, rK0{}, c1{};
-  if (m_poles == 2) {
-    const double jn0 = besselJ0(nu * r), jn1 = besselJ1(nu * r);
-    const double a = -2.0 * nu * std::exp(nu * s);  // (2 nu)^2 e^{nu sigma} / Dn(nu)
-    rNu = {a * jn0, -a * nu * jn1, a * nu * jn0};
-    const double jk0 = besselJ0(k0 * r), jk1 = besselJ1(k0 * r);
-    const double e2 = std::exp(-2.0 * k0 * h);
-    const double dnPrime = 1.0 - e2 + 2.0 * h * (k0 + nu) * e2;
-    const double b = (k0 + nu) * (k0 + nu) * std::exp(k0 * s) * (1.0 + e2) / (2.0 * k0 * dnPrime);
-    rK0 = {b * jk0, -b * k0 * jk1, b * k0 * jk0};
-  } else if (m_poles == 1) {
-    const double jn0 = besselJ0(nu * r), jn1 = besselJ1(nu * r);
-    rNu = numerators(nu, jn0, jn1);
-    // dN/dk at nu: d[(k+nu)^2 e^{k sigma}] = (2 (k+nu) + sigma (k+nu)^2) e^{k sigma};
-    // X' = -R J1, -kR J0, J0 - kR J1.
-    const double a = 4.0 * nu * nu * std::exp(nu * sigma);
-    const double da = (4.0 * nu + sigma * 4.0 * nu * nu) * std::exp(nu * sigma);
-    c1 = {da * jn0 - a * r * jn1, -da * nu * jn1 - a * nu * r * jn0,
-          da * nu * jn0 + a * (jn0 - nu * r * jn1)};
-  }
+  const Residues res = residues(r, s);
   Correction out;
   std::array<double, 3> sum{};
   for (std::size_t q = 0; q < m_k.size(); ++q) {
@@ -162,11 +259,11 @@ FiniteDepthGreen::Correction FiniteDepthGreen::integrate(double r, double s,
       double v = n[c] / ((k - nu) * dn);
       if (m_poles == 2) {
         if (k < 2.0 * nu)
-          v -= rNu[c] / (k - nu);
+          v -= res.first[c] / (k - nu);
         if (k < 2.0 * k0)
-          v -= rK0[c] / (k - k0);
+          v -= res.second[c] / (k - k0);
       } else if (m_poles == 1 && k < 2.0 * nu) {
-        v -= rNu[c] / ((k - nu) * (k - nu)) + c1[c] / (k - nu);
+        v -= res.second[c] / ((k - nu) * (k - nu)) + res.first[c] / (k - nu);
       }
       sum[c] += m_w[q] * v;
     }
@@ -174,7 +271,7 @@ FiniteDepthGreen::Correction FiniteDepthGreen::integrate(double r, double s,
   // Finite part of the double pole over its window [0, 2 nu]: int dk / (k - nu)^2 = -2 / nu.
   if (m_poles == 1) {
     for (int c = 0; c < 3; ++c)
-      sum[c] -= 2.0 * rNu[c] / nu;
+      sum[c] -= 2.0 * res.second[c] / nu;
   }
   out.value = sum[0];
   out.dr = sum[1];
@@ -191,23 +288,48 @@ FiniteDepthGreen::Correction FiniteDepthGreen::correctionDirect(double r, double
   return integrate(r, s, j0, j1);
 }
 
-FiniteDepthGreen::Correction FiniteDepthGreen::correction(double r, double s) const {
-  const double ur = r / m_dr;
-  const double us = (s + 4.0 * m_h) / m_ds;
-  const int i = std::clamp(int(ur) - 1, 0, m_nr - 4);
-  const int j = std::clamp(int(us) - 1, 0, m_ns - 4);
+FiniteDepthGreen::Correction FiniteDepthGreen::lookup(const Table& t, double r, double s) {
+  const double ur = (r - t.r0) / t.dr;
+  const double us = (s - t.s0) / t.ds;
+  const int i = std::clamp(int(ur) - 1, 0, t.nr - 4);
+  const int j = std::clamp(int(us) - 1, 0, t.ns - 4);
   const auto wi = detail::cubicWeights(ur - i);
   const auto wj = detail::cubicWeights(us - j);
   std::array<double, 3> acc{};
   for (int a = 0; a < 4; ++a) {
+    const std::array<double, 3>* row = &t.node[std::size_t(i + a) * t.ns + std::size_t(j)];
+    std::array<double, 3> col{};
     for (int b = 0; b < 4; ++b) {
-      const double w = wi[a] * wj[b];
-      const auto& v = m_table[std::size_t(i + a) * m_ns + std::size_t(j + b)];
       for (int c = 0; c < 3; ++c)
-        acc[c] += w * v[c];
+        col[c] += wj[b] * row[b][c];
     }
+    for (int c = 0; c < 3; ++c)
+      acc[c] += wi[a] * col[c];
   }
   return {acc[0], acc[1], acc[2]};
+}
+
+FiniteDepthGreen::Correction FiniteDepthGreen::sumTermsDirect(double r, double s) const {
+  const Correction a = correctionDirect(r, s);
+  const Correction b = correctionDirect(r, -s - 4.0 * m_h);
+  const Correction p = imageParts(r, -s - 4.0 * m_h);
+  return {a.value + b.value + p.value, a.dr + b.dr + p.dr, a.ds - b.ds - p.ds};
+}
+
+FiniteDepthGreen::Correction FiniteDepthGreen::differenceTermsDirect(double r, double d) const {
+  const double h = m_h;
+  const Correction a = correctionDirect(r, d - 2.0 * h), pa = imageParts(r, d - 2.0 * h);
+  const Correction b = correctionDirect(r, -d - 2.0 * h), pb = imageParts(r, -d - 2.0 * h);
+  return {a.value + pa.value + b.value + pb.value, a.dr + pa.dr + b.dr + pb.dr,
+          a.ds + pa.ds - b.ds - pb.ds};
+}
+
+FiniteDepthGreen::Correction FiniteDepthGreen::sumTerms(double r, double s) const {
+  return lookup(m_sum, r, s);
+}
+
+FiniteDepthGreen::Correction FiniteDepthGreen::differenceTerms(double r, double d) const {
+  return lookup(m_difference, r, d);
 }
 
 PointGreen FiniteDepthGreen::series(const Vec3& x, const Vec3& xi) const {
@@ -261,33 +383,35 @@ PointGreen FiniteDepthGreen::remainder(const Vec3& x, const Vec3& xi) const {
     return g;
   }
   const double z = std::clamp(x.z(), -h, 0.0), zeta = std::clamp(xi.z(), -h, 0.0);
-  const std::array<double, 4> s = {z + zeta, z - zeta - 2.0 * h, zeta - z - 2.0 * h,
-                                   -z - zeta - 4.0 * h};
-  const std::array<double, 4> sz = {1.0, 1.0, -1.0, -1.0};  // ds/dz
-  double value = 0.0, dR = 0.0, dZ = 0.0;
-  for (int m = 0; m < 4; ++m) {
-    const WaveTerm t = waveTerm(nu * r, std::min(nu * s[m], 0.0));
-    value += nu * t.f.real();
-    dR += nu * nu * t.fx.real();
-    dZ += sz[m] * nu * nu * t.fy.real();
-    if (m > 0) {
-      const double rho = std::sqrt(r * r + s[m] * s[m]);
-      const double rho3 = rho * rho * rho;
-      value += 1.0 / rho;
-      dR -= r / rho3;
-      dZ -= sz[m] * s[m] / rho3;
-    }
-    const Correction c = correction(r, s[m]);
-    value += c.value;
-    dR += c.dr;
-    dZ += sz[m] * c.ds;
-  }
-  // The imaginary part in closed form (the residue at k0).
+  // The free-surface image term s = z + zeta (the deep-water wave term and dH) with the image
+  // term -z - zeta - 4 h, from the sum table; the two of z - zeta from the difference table.
+  const double sum = z + zeta;
+  const WaveTerm t = waveTerm(nu * r, std::min(nu * sum, 0.0));
+  const Correction a = sumTerms(r, sum);
+  const Correction b = differenceTerms(r, std::abs(z - zeta));
+  const double sign = z >= zeta ? 1.0 : -1.0;  // d|z - zeta|/dz
+  const double value = nu * t.f.real() + a.value + b.value;
+  const double dR = nu * nu * t.fx.real() + a.dr + b.dr;
+  const double dZ = nu * nu * t.fy.real() + a.ds + sign * b.ds;
+  // The imaginary part in closed form (the residue at k0): sum_m e^{k0 s_m} = A(z) A(zeta) and
+  // its z derivative k0 B(z) A(zeta), A, B = e^{k0 z} +- e^{-k0 (z + 2 h)} (two exponentials
+  // where e^{k0 h} is finite, else four).
   const double k0 = m_k0;
-  const double e1 = std::exp(k0 * s[0]), e2 = std::exp(k0 * s[1]);
-  const double e3 = std::exp(k0 * s[2]), e4 = std::exp(k0 * s[3]);
-  const double e = 0.25 * m_a0 * (e1 + e2 + e3 + e4);
-  const double ez = 0.25 * m_a0 * k0 * (e1 + e2 - e3 - e4);
+  double az, bz, azeta;
+  if (k0 * h < 300.0) {
+    const double ekz = std::exp(k0 * z), ekzeta = std::exp(k0 * zeta);
+    const double e2h = m_e2k0h;
+    az = ekz + e2h / ekz;
+    bz = ekz - e2h / ekz;
+    azeta = ekzeta + e2h / ekzeta;
+  } else {
+    const double ekz = std::exp(k0 * z), fz = std::exp(-k0 * (z + 2.0 * h));
+    az = ekz + fz;
+    bz = ekz - fz;
+    azeta = std::exp(k0 * zeta) + std::exp(-k0 * (zeta + 2.0 * h));
+  }
+  const double e = 0.25 * m_a0 * az * azeta;
+  const double ez = 0.25 * m_a0 * k0 * bz * azeta;
   const double j0 = besselJ0(k0 * r), j1 = besselJ1(k0 * r);
   PointGreen g;
   g.value = Complex(value, -2.0 * kPi * e * j0);

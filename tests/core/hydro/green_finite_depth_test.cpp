@@ -84,20 +84,32 @@ TEST(FiniteDepthGreen, GradientMatchesFiniteDifferences) {
   }
 }
 
-// The table of the bottom correction reproduces its quadrature between the nodes.
-TEST(FiniteDepthGreen, CorrectionTable) {
+// The near field's two tables reproduce their parts (the Rankine term, the deep-water wave
+// term and the bottom correction's quadrature, summed node by node where the tables sum by
+// columns with recurrences) between the nodes: R at odd fractions of the step, where the k0
+// pole's oscillation is least resolved, and s, d near the edges and inside. The scale has 1/h,
+// the size of the Rankine parts that cancel in the terms at small nu h: the reference has the
+// deep-water wave term's own interpolation in it (1.4e-8 at nu h = 0.05, R = 0.013, where the
+// table's nodes agree with their parts to 1e-15).
+TEST(FiniteDepthGreen, NearFieldTables) {
   const double h = 5.0;
+  auto expectClose = [h](const FiniteDepthGreen::Correction& a,
+                         const FiniteDepthGreen::Correction& b) {
+    const double scale = std::abs(b.value) + h * (std::abs(b.dr) + std::abs(b.ds)) + 1.0 / h;
+    EXPECT_NEAR(a.value, b.value, 1e-6 * scale);
+    EXPECT_NEAR(a.dr, b.dr, 1e-6 * scale / h);
+    EXPECT_NEAR(a.ds, b.ds, 1e-6 * scale / h);
+  };
   for (double nuh : kNuH) {
     const FiniteDepthGreen g(nuh / h, h);
-    for (double r : {0.013, 1.7, 4.49, 7.9}) {
-      for (double s : {-0.01, -3.3, -9.87, -19.96}) {
-        const auto a = g.correction(r, s);
-        const auto b = g.correctionDirect(r, s);
-        const double scale = std::abs(b.value) + h * (std::abs(b.dr) + std::abs(b.ds)) + 1e-3 / h;
-        SCOPED_TRACE(testing::Message() << "nu h " << nuh << " r " << r << " s " << s);
-        EXPECT_NEAR(a.value, b.value, 1e-5 * scale);
-        EXPECT_NEAR(a.dr, b.dr, 1e-5 * scale / h);
-        EXPECT_NEAR(a.ds, b.ds, 1e-5 * scale / h);
+    for (double r : {0.013, 1.7, 3.031, 4.49, 7.9}) {
+      for (double s : {-0.01, -3.3, -5.01, -7.13, -9.87, -9.99}) {
+        SCOPED_TRACE(testing::Message() << "nu h " << nuh << " r " << r << " z + zeta " << s);
+        expectClose(g.sumTerms(r, s), g.sumTermsDirect(r, s));
+      }
+      for (double d : {0.0, 0.004, 1.3, 2.52, 4.1, 4.99}) {
+        SCOPED_TRACE(testing::Message() << "nu h " << nuh << " r " << r << " z - zeta " << d);
+        expectClose(g.differenceTerms(r, d), g.differenceTermsDirect(r, d));
       }
     }
   }

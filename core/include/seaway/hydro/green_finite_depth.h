@@ -28,7 +28,12 @@
 // is smooth (its integrand decays like e^{-2kh}); it is integrated once per frequency with its
 // two simple poles (nu and k0) subtracted on symmetric windows, or, when k0 h > 10 and they
 // coincide to 1e-8, as one double pole (Hadamard finite part), and tabulated on a grid in
-// (R, s) with bicubic interpolation. The far field (R >= 1.5 h) uses the series.
+// (R, s) with bicubic interpolation. The image terms below the free-surface one (s <= -h)
+// are smooth as a whole: their H itself, the Rankine, wave and bottom parts together, is
+// tabulated; with dH of the free-surface term and the image term in -z - zeta - 4 h as one
+// function of z + zeta, and the two images in z - zeta as one function of |z - zeta|, a point
+// costs one deep-water wave term and two table look-ups. The tables' quadrature is
+// summed by columns in s with e^{k ds} recurrences. The far field (R >= 1.5 h) uses the series.
 #include <array>
 #include <vector>
 
@@ -54,33 +59,62 @@ class FiniteDepthGreen {
   // John's series alone (R > 0; slow to converge for R << h).
   PointGreen series(const Vec3& x, const Vec3& xi) const;
 
-  // The bottom correction dH(R, s) and its R and s derivatives (0 <= R <= 1.6 h,
-  // -4 h <= s <= 0): by quadrature and from the table.
+  // A function of (R, s) with its R and s derivatives.
   struct Correction {
     double value = 0.0;
     double dr = 0.0;
     double ds = 0.0;
   };
+  // The bottom correction dH(R, s) (0 <= R <= 1.6 h, -4 h <= s <= 0) by quadrature.
   Correction correctionDirect(double r, double s) const;
-  Correction correction(double r, double s) const;
+  // The near field's tables (0 <= R <= 1.6 h), with H(R, s) = 1/rho + nu Re F(nu R, nu s) +
+  // dH(R, s) the whole term of an image below the free-surface one: the terms of s = z + zeta,
+  // dH(R, s) + H(R, -s - 4 h) (-2 h <= s <= 0; d/ds of the whole), and those of d = z - zeta,
+  // H(R, d - 2 h) + H(R, -d - 2 h) (0 <= d <= h; d/dd). From the tables, and from their parts
+  // (correctionDirect and the deep-water wave term).
+  Correction sumTerms(double r, double s) const;
+  Correction differenceTerms(double r, double d) const;
+  Correction sumTermsDirect(double r, double s) const;
+  Correction differenceTermsDirect(double r, double d) const;
 
  private:
+  // A grid of (value, d/dR, d/ds) on [r0, r0 + (nr - 1) dr] x [s0, s0 + (ns - 1) ds].
+  struct Table {
+    double r0 = 0.0, dr = 0.0, s0 = 0.0, ds = 0.0;
+    int nr = 0, ns = 0;
+    std::vector<std::array<double, 3>> node;  // index ir * ns + is
+  };
   // sum over the k nodes for one R (J0, J1 at the nodes precomputed) and one s.
   Correction integrate(double r, double s, const std::vector<double>& j0,
                        const std::vector<double>& j1) const;
+  // Fills the sum and difference tables: dH by columns in s with e^{k ds} recurrences.
+  void fillTables();
+  // The poles' coefficients at (R, s) for the three numerators: two simple poles, first at nu
+  // and second at k0; one double pole at nu, second of 1/(k - nu)^2 and first of 1/(k - nu).
+  struct Residues {
+    std::array<double, 3> first{}, second{};
+  };
+  Residues residues(double r, double s) const;
+  // An image term's parts other than dH: 1/rho + nu Re F(nu R, nu s).
+  Correction imageParts(double r, double s) const;
+  // Bicubic interpolation.
+  static Correction lookup(const Table& t, double r, double s);
   double m_nu = 0.0;
   double m_h = 0.0;
   double m_k0 = 0.0;
   double m_k0MinusNu = 0.0;  // k0 - nu, computed without cancellation
+  double m_e2k0h = 0.0;      // e^{-2 k0 h}
   double m_a0 = 0.0;         // C0 e^{2 k0 h} (so that C0 cosh cosh stays finite)
   std::vector<double> m_kn;  // evanescent roots k_n, n = 1, 2, ...
   std::vector<double> m_cn;  // their C_n
   int m_poles = 0;           // 2: two simple poles, 1: one double pole, 0: none inside
   std::vector<double> m_k;   // quadrature nodes in k
   std::vector<double> m_w;   // and weights
-  double m_dr = 0.0, m_ds = 0.0;
-  int m_nr = 0, m_ns = 0;
-  std::vector<std::array<double, 3>> m_table;  // index ir * m_ns + is
+  // sums over the nodes inside the poles' windows: of w / (k - nu), w / (k - k0) (two simple
+  // poles) or w / (k - nu), w / (k - nu)^2 (one double pole)
+  double m_poleSum1 = 0.0, m_poleSum2 = 0.0;
+  Table m_sum;         // the terms of z + zeta
+  Table m_difference;  // the terms of z - zeta
 };
 
 // Integral of G and of grad_x G over a source panel in depth h: 1/r and the images 1/r1,
