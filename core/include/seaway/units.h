@@ -73,6 +73,10 @@ class QuantityError : public InputError {
   QuantityProblem m_problem;
 };
 
+// The quantity whose SI unit is `unit` as the signal bus writes it ("rad", "rad/s", "m/s",
+// "N m"), or nullopt for a unit that is none of theirs ("Pa", "N/m").
+std::optional<Quantity> quantityOfSiUnit(std::string_view unit);
+
 // Parses "number [unit]" into SI. Throws QuantityError (an InputError without file or line;
 // the caller adds them) for a malformed number, an unknown unit, or a unit of another
 // quantity.

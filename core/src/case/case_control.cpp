@@ -303,31 +303,6 @@ void parseControl(const YamlReader& root, Case& c) {
   c.control.controllers.insert(c.control.controllers.begin(), laws.begin(), laws.end());
 }
 
-namespace {
-
-// The quantity of a signal's values, for the units of a sensor's noise and bias: the ship's
-// motions by name, a device's by its suffix, else a bare SI number.
-Quantity signalQuantity(const std::string& signal) {
-  const auto ends = [&](const char* suffix) {
-    const std::string s(suffix);
-    return signal.size() >= s.size() && signal.compare(signal.size() - s.size(), s.size(), s) == 0;
-  };
-  if (signal == "roll" || signal == "pitch" || signal == "yaw" || ends(".angle") ||
-      ends(".precession"))
-    return Quantity::kAngle;
-  if (ends("_rate"))
-    return Quantity::kAngularRate;
-  if (ends("_speed") || ends(".velocity"))
-    return Quantity::kSpeed;
-  if (signal == "heave" || ends(".position"))
-    return Quantity::kLength;
-  if (signal == "time")
-    return Quantity::kTime;
-  return Quantity::kDimensionless;
-}
-
-}  // namespace
-
 void parseSensors(const YamlReader& root, Case& c) {
   if (!root.has("sensors"))
     return;
@@ -345,15 +320,20 @@ void parseSensors(const YamlReader& root, Case& c) {
     s.key = r.path();
     s.line = r.line();
     s.signal = r["signal"].text();
-    const Quantity q = signalQuantity(s.signal);
     if (r.has("lag"))
       s.lag = r["lag"].nonNegative(Quantity::kTime);
-    if (r.has("noise"))
-      s.noise = r["noise"].nonNegative(q);
+    // Noise and bias are in the signal's quantity, which its model declares with its unit on
+    // the bus: they are read when the sensor is built.
+    if (r.has("noise")) {
+      s.noise = r["noise"].text();
+      s.noiseLine = r["noise"].line();
+    }
     if (r.has("noise_period"))
       s.noisePeriod = r["noise_period"].positive(Quantity::kTime);
-    if (r.has("bias"))
-      s.bias = r["bias"].quantity(q);
+    if (r.has("bias")) {
+      s.bias = r["bias"].text();
+      s.biasLine = r["bias"].line();
+    }
     if (r.has("period"))
       s.period = r["period"].positive(Quantity::kTime);
     if (r.has("seed"))

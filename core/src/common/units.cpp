@@ -72,6 +72,14 @@ constexpr std::array kUnits{
 
 }  // namespace
 
+std::optional<Quantity> quantityOfSiUnit(std::string_view unit) {
+  for (const UnitDef& u : kUnits) {
+    if (u.name == unit && u.factor == 1.0)
+      return u.quantity;
+  }
+  return std::nullopt;
+}
+
 const char* quantityName(Quantity q) {
   switch (q) {
     case Quantity::kDimensionless:

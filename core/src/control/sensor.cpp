@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "../common/text_fields.h"
 #include "seaway/error.h"
+#include "seaway/units.h"
 
 namespace seaway::control {
 namespace {
@@ -33,7 +35,30 @@ Sensor::Sensor(const SensorSpec& spec, double dt, const std::string& casePath)
   m_noiseSteps = stepsOf(noise, dt);
   if (m_noiseSteps == 0 || m_noiseSteps % m_sampleSteps != 0)
     fail("its noise period must be a whole multiple of its sample period");
-  m_noise = drawNoise();
+}
+
+double Sensor::readValue(const std::string& text, int line, const char* key,
+                         bool nonNegative) const {
+  if (text.empty())
+    return 0.0;
+  const std::string where = m_spec.key + "." + key;
+  double v = 0.0;
+  if (const std::optional<Quantity> q = quantityOfSiUnit(m_unit)) {
+    const QuantityProblem problem = diagnoseQuantity(text, *q, &v);
+    if (problem.kind != QuantityProblem::Kind::kNone)
+      throw QuantityError(problem, m_casePath, line, where);
+  } else {
+    // A unit with no quantity of its own (Pa): the number, bare or with that unit.
+    const auto number = leadingNumber(text);
+    if (!number || !std::isfinite(number->first) ||
+        !(text::trimView(number->second).empty() || text::trimView(number->second) == m_unit))
+      throw InputError("expected a number in " + m_unit + ", the unit of '" + m_spec.signal + "'",
+                       m_casePath, line, where);
+    v = number->first;
+  }
+  if (nonNegative && v < 0.0)
+    throw InputError("must not be negative", m_casePath, line, where);
+  return v;
 }
 
 double Sensor::uniform01() {
@@ -42,12 +67,12 @@ double Sensor::uniform01() {
 }
 
 double Sensor::drawNoise() {
-  if (!(m_spec.noise > 0.0))
+  if (!(m_deviation > 0.0))
     return 0.0;
   // Box-Muller: u1 in (0, 1], u2 in [0, 1).
   const double u1 = 1.0 - uniform01();
   const double u2 = uniform01();
-  return m_spec.noise * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+  return m_deviation * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
 }
 
 void Sensor::declareSignals(system::SignalBus& bus) {
@@ -58,6 +83,13 @@ void Sensor::declareSignals(system::SignalBus& bus) {
                      m_casePath, m_spec.line, m_spec.key + ".signal");
   }
   m_unit = bus.channel(source).unit;
+  // The noise and the bias in the quantity of the signal's unit, then the first noise value
+  // (the generator from its seed).
+  m_deviation = readValue(m_spec.noise, m_spec.noiseLine, "noise", true);
+  m_bias = readValue(m_spec.bias, m_spec.biasLine, "bias", false);
+  m_rng.seed(m_spec.seed);
+  m_drawn = 0;
+  m_noise = drawNoise();
   m_reading = bus.declare(m_spec.name, m_unit, system::ChannelKind::kSensor);
   if (m_reading < 0 || m_reading == source)
     throw InputError("sensor '" + m_spec.name + "': its name is taken by another channel",
@@ -65,7 +97,7 @@ void Sensor::declareSignals(system::SignalBus& bus) {
 }
 
 void Sensor::bindSignals(const system::SignalBus& bus) {
-  m_source = bus.find(m_spec.signal);
+  m_source = bus.subscribe(m_spec.signal);
 }
 
 void Sensor::publish(const system::StageContext& ctx) const {
@@ -75,7 +107,7 @@ void Sensor::publish(const system::StageContext& ctx) const {
   if (!m_started) {
     // The first sample, at the start: settled on the signal.
     m_lagged = bus->value(m_source);
-    m_held = m_lagged + m_spec.bias + m_noise;
+    m_held = m_lagged + m_bias + m_noise;
     m_started = true;
   }
   bus->set(m_reading, m_held);
@@ -97,7 +129,7 @@ void Sensor::afterStep(const system::StageContext& ctx, double /*dt*/) {
   } else {
     m_lagged = u;
   }
-  m_held = m_lagged + m_spec.bias + m_noise;
+  m_held = m_lagged + m_bias + m_noise;
 }
 
 std::vector<std::string> Sensor::outputNames() const {

@@ -16,10 +16,22 @@ namespace {
 const char* const kShipSignals[] = {"time",       "surge_speed", "sway_speed", "heave_speed",
                                     "roll",       "pitch",       "yaw",        "roll_rate",
                                     "pitch_rate", "yaw_rate",    "heave"};
+const char* const kAccelerationSignals[] = {"surge_acceleration", "sway_acceleration",
+                                            "heave_acceleration", "roll_acceleration",
+                                            "pitch_acceleration", "yaw_acceleration"};
 }  // namespace
 
 std::vector<std::string> shipSignals() {
-  return {std::begin(kShipSignals), std::end(kShipSignals)};
+  std::vector<std::string> names(std::begin(kShipSignals), std::end(kShipSignals));
+  names.insert(names.end(), std::begin(kAccelerationSignals), std::end(kAccelerationSignals));
+  return names;
+}
+
+bool accelerationsRead(const SignalBus& bus) {
+  for (const char* name : kAccelerationSignals)
+    if (bus.read(bus.find(name)))
+      return true;
+  return false;
 }
 
 ControlSystem::ControlSystem(const std::vector<ControllerSpec>& specs, double heading, double dt,
@@ -64,6 +76,9 @@ void ControlSystem::declareSignals(SignalBus& bus) {
   for (int i = 0; i < 3; ++i)
     m_rate[static_cast<std::size_t>(i)] = sensor(7 + i, "rad/s");
   m_heave = sensor(10, "m");
+  for (std::size_t i = 0; i < 6; ++i)
+    m_acceleration[i] =
+        bus.declare(kAccelerationSignals[i], i < 3 ? "m/s2" : "rad/s2", ChannelKind::kSensor);
 }
 
 void ControlSystem::bindSignals(const SignalBus& bus) {
@@ -75,7 +90,7 @@ void ControlSystem::bindSignals(const SignalBus& bus) {
     law.inputs.clear();
     std::vector<std::string> units;
     for (const std::string& name : law.controller->inputNames()) {
-      const int i = bus.find(name);
+      const int i = bus.subscribe(name);
       if (i < 0 || bus.channel(i).kind != ChannelKind::kSensor)
         fail("no signal '" + name + "' (signals: " + channelList(bus, ChannelKind::kSensor) + ")");
       law.inputs.push_back(i);
@@ -143,6 +158,8 @@ void ControlSystem::publish(const StageContext& ctx) const {
     bus->set(m_rate[static_cast<std::size_t>(i)], k.nu[3 + i]);
   }
   bus->set(m_heave, k.eta[kHeave]);
+  for (std::size_t i = 0; i < 6; ++i)
+    bus->set(m_acceleration[i], k.acceleration[static_cast<int>(i)]);
 }
 
 void ControlSystem::gather(Law& law, const SignalBus& bus) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "seaway/check.h"
+#include "seaway/dynamics/control_system.h"
 #include "seaway/error.h"
 
 namespace seaway::dynamics {
@@ -49,9 +50,10 @@ Simulator::Simulator(Model& model, IntegratorKind kind)
   m_kktRhs.setZero(nk);
   m_kktSol.setZero(nk);
   m_kktLu = Eigen::PartialPivLU<Eigen::MatrixXd>(nk);
-  for (Eigen::VectorXd* k : {&m_k1, &m_k2, &m_k3, &m_k4, &m_tmp, &m_saved})
+  for (Eigen::VectorXd* k : {&m_k1, &m_k2, &m_k3, &m_k4, &m_tmp, &m_saved, &m_kEnd})
     k->setZero(n);
   m_history.assign(4, Eigen::VectorXd::Zero(n));
+  m_accelerationsRead = accelerationsRead(model.bus);
 }
 
 State Simulator::initialState(const Vec6& eta0, const Vec6& nuPerturbation0) const {
@@ -85,6 +87,7 @@ ShipKinematics Simulator::kinematics(double t, const Eigen::VectorXd& x) const {
   k.R_EB = rotationEB(k.eta[kRoll], k.eta[kPitch], k.eta[kYaw]);
   k.nuSteady.setZero();
   k.nuSteady[kSurge] = m_model.speed;
+  k.acceleration = m_acceleration;
   return k;
 }
 
@@ -225,6 +228,14 @@ StepStatus Simulator::step(State& s, double dt) {
   }
   s.t += dt;
   try {
+    if (m_accelerationsRead) {
+      // The accelerations reached at the step's end under the commands held over it, for the
+      // sensors and laws that sample there (and hold them over the next step).
+      derivative(s.t, s.x, m_kEnd);
+      const Vec3 v = s.x.segment<3>(m_nq), w = s.x.segment<3>(m_nq + 3);
+      m_acceleration.head<3>() = m_vdot.head<3>() + w.cross(v);
+      m_acceleration.tail<3>() = m_vdot.segment<3>(3);
+    }
     afterStep(s, dt);
   } catch (const ModelFailure& e) {
     return {false, StopReason::kFailed, e.what(), -1};
@@ -259,6 +270,8 @@ void Simulator::saveRunState(std::vector<double>& out) const {
   out.push_back(m_lastDt);
   for (const Eigen::VectorXd& h : m_history)
     out.insert(out.end(), h.data(), h.data() + h.size());
+  if (m_accelerationsRead)
+    out.insert(out.end(), m_acceleration.data(), m_acceleration.data() + 6);
 }
 
 void Simulator::loadRunState(RunStateReader& in) {
@@ -266,6 +279,8 @@ void Simulator::loadRunState(RunStateReader& in) {
   m_lastDt = in.next();
   for (Eigen::VectorXd& h : m_history)
     in.next(h.data(), static_cast<std::size_t>(h.size()));
+  if (m_accelerationsRead)
+    in.next(m_acceleration.data(), 6);
 }
 
 void Simulator::updateSignals(const ShipKinematics& kin, const Eigen::VectorXd& x) {

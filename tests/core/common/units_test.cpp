@@ -26,6 +26,21 @@ TEST(Units, RejectsWrongOrUnknownUnitsAndBadNumbers) {
   EXPECT_THROW(parseQuantity("nan", Quantity::kLength), InputError);
 }
 
+// The quantity of the SI units the signal bus declares, none for one without a quantity or a
+// unit that is not SI.
+TEST(Units, QuantityOfTheBusUnits) {
+  EXPECT_EQ(quantityOfSiUnit("rad"), Quantity::kAngle);
+  EXPECT_EQ(quantityOfSiUnit("rad/s"), Quantity::kAngularRate);
+  EXPECT_EQ(quantityOfSiUnit("m"), Quantity::kLength);
+  EXPECT_EQ(quantityOfSiUnit("m/s"), Quantity::kSpeed);
+  EXPECT_EQ(quantityOfSiUnit("s"), Quantity::kTime);
+  EXPECT_EQ(quantityOfSiUnit("N"), Quantity::kForce);
+  EXPECT_EQ(quantityOfSiUnit("N m"), Quantity::kMoment);
+  EXPECT_EQ(quantityOfSiUnit("Pa"), std::nullopt);
+  EXPECT_EQ(quantityOfSiUnit("deg"), std::nullopt);
+  EXPECT_EQ(quantityOfSiUnit("%"), std::nullopt);
+}
+
 // The diagnosis in parts (for a front end's own language) says what parseQuantity says.
 TEST(Units, DiagnosisNamesTheProblemInParts) {
   using Kind = QuantityProblem::Kind;

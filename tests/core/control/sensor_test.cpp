@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "boat45_case.h"
@@ -139,6 +141,106 @@ TEST(Sensor, TheSameSeedGivesTheSameNoiseAndALawReadsTheReading) {
   EXPECT_GT(diff, 0.1);
 }
 
+// Noise and bias are read in the quantity of the unit the measured signal is declared with on
+// the bus, whatever its name: a sensor on another sensor's reading (an angular rate named
+// "gyro") takes its bias in deg/s. (It samples the reading the bus holds at the step's end,
+// the first sensor's of the step before.)
+TEST(Sensor, NoiseAndBiasInTheUnitOfTheSignalOnTheBus) {
+  const build::MemoryRecorder rec = runCase(boat(R"(sensors:
+  - {name: gyro, signal: roll_rate, lag: 0.1 s}
+  - {name: gyro_biased, signal: gyro, bias: 0.5 deg/s}
+)"));
+  const std::vector<double> gyro = rec.series("gyro_deg_s");
+  const std::vector<double> biased = rec.series("gyro_biased_deg_s");
+  ASSERT_EQ(gyro.size(), biased.size());
+  ASSERT_GT(gyro.size(), 3000u);
+  for (std::size_t k = 1; k < gyro.size(); k += 97)
+    EXPECT_NEAR(biased[k] - gyro[k - 1], 0.5, 1e-9) << k;
+}
+
+// The acceleration signals hold the body accelerations at each step's end: the linear ones
+// the inertial v_dot + omega x v in B, the angular ones omega_dot. Against central differences
+// of the recorded velocities (every step): the boat in beam seas at rest, and at 8 kn in bow-
+// quartering seas, where omega x v (q u in heave, q w in surge) is a good part of it.
+TEST(Sensor, AccelerationSignalsAreTheDerivativesOfTheVelocities) {
+  const std::string sensors = R"(sensors:
+  - {name: az, signal: heave_acceleration}
+  - {name: ax, signal: surge_acceleration}
+  - {name: roll_acc, signal: roll_acceleration}
+  - {name: pitch_acc, signal: pitch_acceleration}
+)";
+  std::string underway = boat(sensors);
+  underway.replace(underway.find("  kg: 1.25 m\n"), 13, "  kg: 1.25 m\n  speed: 8 kn\n");
+  underway.replace(underway.find("heading: 90 deg"), 15, "heading: 150 deg");
+  for (const std::string& text : {boat(sensors), underway}) {
+    const build::MemoryRecorder rec = runCase(text);
+    const double dt = 0.02;
+    const std::vector<double> t = rec.series("time_s");
+    const std::vector<double> u = rec.series("u_m_s"), v = rec.series("v_m_s");
+    const std::vector<double> w = rec.series("w_m_s");
+    std::vector<double> p = rec.series("p_deg_s"), q = rec.series("q_deg_s");
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      p[k] = deg2rad(p[k]);
+      q[k] = deg2rad(q[k]);
+    }
+    const std::vector<double> az = rec.series("az_m_s2"), ax = rec.series("ax_m_s2");
+    const std::vector<double> rollAcc = rec.series("roll_acc_rad_s2");
+    const std::vector<double> pitchAcc = rec.series("pitch_acc_rad_s2");
+    ASSERT_GT(t.size(), 3000u);
+    // Zero before the first step ends; then the step's end.
+    EXPECT_EQ(az[0], 0.0);
+    std::array<double, 4> peak{}, err{}, coriolis{};
+    for (std::size_t k = 1; k + 1 < t.size(); ++k) {
+      if (t[k] < 6.0)
+        continue;  // past the wave ramp's start
+      const auto d = [&](const std::vector<double>& x) {
+        return (x[k + 1] - x[k - 1]) / (2.0 * dt);
+      };
+      // omega x v: x = q w - r v, z = p v - q u (r = 0: yaw is not free).
+      const std::array<double, 4> fd = {d(w) + p[k] * v[k] - q[k] * u[k], d(u) + q[k] * w[k], d(p),
+                                        d(q)};
+      const std::array<double, 4> got = {az[k], ax[k], rollAcc[k], pitchAcc[k]};
+      for (std::size_t c = 0; c < 4; ++c) {
+        err[c] = std::max(err[c], std::abs(got[c] - fd[c]));
+        peak[c] = std::max(peak[c], std::abs(fd[c]));
+      }
+      coriolis[0] = std::max(coriolis[0], std::abs(p[k] * v[k] - q[k] * u[k]));
+      coriolis[1] = std::max(coriolis[1], std::abs(q[k] * w[k]));
+    }
+    std::printf(
+        "accelerations against central differences (largest difference of largest): "
+        "heave %.2e of %.3f m/s2 (omega x v %.3f), surge %.2e of %.3f (%.3f), roll %.2e "
+        "of %.3f rad/s2, pitch %.2e of %.3f\n",
+        err[0], peak[0], coriolis[0], err[1], peak[1], coriolis[1], err[2], peak[2], err[3],
+        peak[3]);
+    ASSERT_GT(peak[0], 0.05);
+    ASSERT_GT(peak[2], 0.01);
+    EXPECT_LT(err[0], 2e-3 * peak[0]);
+    EXPECT_LT(err[2], 2e-3 * peak[2]);
+    EXPECT_LT(err[3], 2e-3 * peak[3] + 1e-6);
+    EXPECT_LT(err[1], 1e-3 * peak[0]);  // surge is small: against heave's scale
+  }
+}
+
+// A unit with no quantity of its own (a tank's pump pressure in Pa): the number, bare or with
+// that unit, and nothing else.
+TEST(Sensor, ValuesOfASignalWithoutAQuantity) {
+  const std::string tank = test::sourcePath("resources/cases/s175_beam_seas_tank_active.yaml");
+  for (const char* bias : {"200", "200 Pa"}) {
+    const Case c = loadCase(
+        tank, {std::string("sensors=[{name: p, signal: tank.pressure, bias: ") + bias + "}]"});
+    EXPECT_NO_THROW(build::Run run(c)) << bias;
+  }
+  const Case c = loadCase(tank, {"sensors=[{name: p, signal: tank.pressure, bias: 2 m}]"});
+  try {
+    build::Run run(c);
+    ADD_FAILURE() << "no error for a length on a pressure";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "sensors.0.bias");
+    EXPECT_NE(std::string(e.what()).find("expected a number in Pa"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Sensor, BadEntriesNameFileLineAndKey) {
   const auto error = [&](const std::string& entry) -> std::string {
     try {
@@ -159,6 +261,13 @@ TEST(Sensor, BadEntriesNameFileLineAndKey) {
       std::string::npos);
   EXPECT_NE(error("{name: g, signal: roll, noise: 2 m}").find("sensors.0.noise"),
             std::string::npos);
+  EXPECT_NE(error("{name: g, signal: roll, noise: -2 deg}").find("must not be negative"),
+            std::string::npos);
+  // The bias on its own line, named with it.
+  const std::string bias = error("{name: g, signal: roll_rate,\n      bias: 2 m}");
+  EXPECT_NE(bias.find("sensors.yaml:17"), std::string::npos) << bias;
+  EXPECT_NE(bias.find("sensors.0.bias"), std::string::npos) << bias;
+  EXPECT_NE(bias.find("angular rate"), std::string::npos) << bias;
   EXPECT_NE(error("{name: roll, signal: roll}").find("taken"), std::string::npos);
   EXPECT_NE(error("{name: g, signal: roll, period: 1e300 s}").find("at most 1e12"),
             std::string::npos);

@@ -119,6 +119,22 @@ output: {every: 0.2 s}
   expectResumeEqualsUninterrupted(c, 10.0, 25.0);
 }
 
+// The accelerations held from a step's end, which a law reads and a sensor samples, come back
+// with the run state.
+TEST_F(Checkpoint, HeldAccelerationsResume) {
+  const Case c = parseCase("name: checkpoint\n" + test::kLamp2ControlledShip + R"(
+sensors:
+  - {name: accelerometer, signal: heave_acceleration, lag: 0.2 s}
+control:
+  - {type: feedback, name: rate, gains: {roll_rate: -2 s, roll_acceleration: -0.5},
+     outputs: [fin.angle]}
+simulation: {duration: 36 s, dt: 0.1 s, integrator: rk4, dofs: [heave, roll, pitch]}
+output: {every: 0.2 s}
+)",
+                           path("case.yaml"));
+  expectResumeEqualsUninterrupted(c, 10.0, 25.0);
+}
+
 TEST_F(Checkpoint, ResumedMultistepRunEqualsTheUninterruptedOne) {
   expectResumeEqualsUninterrupted("abm4");
 }

@@ -103,11 +103,14 @@ struct SensorSpec {
   std::string name;
   std::string key;  // dotted key of the entry and its line, for messages
   int line = 0;
-  std::string signal;        // what it measures
-  double lag = 0.0;          // s, time constant of the first-order lag (0: none)
-  double noise = 0.0;        // standard deviation, SI units of the signal
+  std::string signal;  // what it measures
+  double lag = 0.0;    // s, time constant of the first-order lag (0: none)
+  // The standard deviation of the noise and the bias as written ("0.2 deg/s"; empty: 0), read
+  // in the quantity of the signal's unit on the bus when the sensor is built, with the lines
+  // they are written on.
+  std::string noise, bias;
+  int noiseLine = 0, biasLine = 0;
   double noisePeriod = 0.0;  // s, each noise value held this long (0: the sample period)
-  double bias = 0.0;         // SI units of the signal
   double period = 0.0;       // s, sampling (0: every time step)
   std::uint64_t seed = 1;
 };

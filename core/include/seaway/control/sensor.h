@@ -31,7 +31,8 @@ class Sensor : public system::ForceModel {
   }
   void evaluate(const system::StageContext&, system::StageOutput&) override {}
   // Declares the reading with the unit of the signal it measures (which must be declared
-  // before, by a model built earlier).
+  // before, by a model built earlier), and reads the noise and the bias in that unit's
+  // quantity (InputError naming the key and line otherwise).
   void declareSignals(system::SignalBus& bus) override;
   void bindSignals(const system::SignalBus& bus) override;
   void publish(const system::StageContext& ctx) const override;
@@ -45,12 +46,15 @@ class Sensor : public system::ForceModel {
  private:
   double drawNoise();
   double uniform01();
+  // A value of the case in the quantity of m_unit (0 when not written).
+  double readValue(const std::string& text, int line, const char* key, bool nonNegative) const;
   SensorSpec m_spec;
   std::string m_casePath;
   double m_dt = 0.0;
   long long m_sampleSteps = 1, m_noiseSteps = 1;  // periods in time steps
   int m_source = -1, m_reading = -1;
   std::string m_unit;
+  double m_deviation = 0.0, m_bias = 0.0;  // of the noise, and the bias (SI)
   // The run state: the lag's state, the held noise and reading, the steps taken, whether the
   // first sample was taken, and how many uniform numbers the generator has given.
   mutable bool m_started = false;

@@ -77,12 +77,18 @@ class ControlSystem : public ForceModel {
   std::array<int, 3> m_angle{-1, -1, -1};
   std::array<int, 3> m_rate{-1, -1, -1};
   int m_heave = -1;
+  // The accelerations (ShipKinematics::acceleration): surge, sway, heave, roll, pitch, yaw.
+  std::array<int, 6> m_acceleration{-1, -1, -1, -1, -1, -1};
 };
 
 // Declares and binds the signals of every model of m (once, after the model is built).
 void connectSignals(Model& m);
 
-// The ship's sensors the control system publishes: time, u v w, phi theta psi, p q r, z.
+// The ship's sensors the control system publishes: time, u v w, phi theta psi, p q r, z, and
+// the accelerations at the last step's end (surge_acceleration ... yaw_acceleration; m/s2 and
+// rad/s2, in B).
 std::vector<std::string> shipSignals();
+// Whether a model reads one of the acceleration signals (then the simulator evaluates them).
+bool accelerationsRead(const system::SignalBus& bus);
 
 }  // namespace seaway::dynamics

@@ -48,7 +48,8 @@ class Simulator {
   // system writes the commands (done at every stage; call it before reading the models'
   // outputs at a recorded instant).
   void updateSignals(const ShipKinematics& kin, const Eigen::VectorXd& x);
-  // Checkpoints: the integrator's own history (the multistep method's past derivatives).
+  // Checkpoints: the integrator's own history (the multistep method's past derivatives) and
+  // the held accelerations where they are read.
   void saveRunState(std::vector<double>& out) const;
   void loadRunState(RunStateReader& in);
   // Calls finish on every model (the end of a run).
@@ -101,6 +102,11 @@ class Simulator {
   std::vector<Eigen::VectorXd> m_history;  // ABM4 derivatives f_n, f_n-1, f_n-2, f_n-3
   int m_historyCount = 0;
   double m_lastDt = 0.0;
+  // The accelerations at the last step's end (ShipKinematics::acceleration), evaluated after
+  // each step when a model reads the acceleration signals.
+  bool m_accelerationsRead = false;
+  Vec6 m_acceleration = Vec6::Zero();
+  Eigen::VectorXd m_kEnd;
 };
 
 }  // namespace seaway::dynamics

@@ -53,6 +53,11 @@ struct ShipKinematics {
   Vec6 nuSteady = Vec6::Zero();
   // Perturbation velocities relative to the steadily moving frame.
   Vec6 nuPerturbation() const { return nu - nuSteady; }
+  // The body origin's acceleration in B at the end of the last step taken, held through the
+  // next: linear parts the inertial acceleration v_dot + omega x v, angular parts omega_dot.
+  // Zero before the first step ends, and where no model reads the acceleration signals (the
+  // simulator evaluates them, one more evaluation of the models a step, only for a reader).
+  Vec6 acceleration = Vec6::Zero();
 };
 
 // What a model sees at one stage: the ship and this model's own slices of the device

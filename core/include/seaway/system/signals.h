@@ -39,8 +39,18 @@ class SignalBus {
     }
     m_channels.push_back({name, unit, kind, limit});
     m_values.push_back(0.0);
+    m_read.push_back(0);
     return static_cast<int>(m_channels.size()) - 1;
   }
+  // find(), noting that a model reads the channel (when it binds its inputs): the simulator
+  // computes a channel that costs work, the ship's accelerations, only where it is read.
+  int subscribe(const std::string& name) const {
+    const int i = find(name);
+    if (i >= 0)
+      m_read[static_cast<std::size_t>(i)] = 1;
+    return i;
+  }
+  bool read(int i) const { return i >= 0 && m_read[static_cast<std::size_t>(i)] != 0; }
   // Index of a channel, -1 when there is none of that name.
   int find(const std::string& name) const {
     for (std::size_t i = 0; i < m_channels.size(); ++i)
@@ -65,6 +75,7 @@ class SignalBus {
  private:
   std::vector<Channel> m_channels;
   std::vector<double> m_values;
+  mutable std::vector<char> m_read;  // subscribed by a reader
 };
 
 // The names of the channels of one kind, for messages ("known: roll, roll_rate, ...").
