@@ -576,10 +576,11 @@ bool CaseDocument::setData(const QModelIndex& index, const QVariant& value, int 
 }
 
 std::optional<Quantity> CaseDocument::quantityAt(const NodePath& path, const QString& text) const {
-  QString deviceType;
-  if (path.size() >= 3 && path[0] == QStringLiteral("devices"))
-    deviceType = value({path[0], path[1], QStringLiteral("type")});
-  return studio::quantityAt(path, text, deviceType);
+  QString entryType;
+  if (path.size() >= 3 &&
+      (path[0] == QStringLiteral("devices") || path[0] == QStringLiteral("control")))
+    entryType = value({path[0], path[1], QStringLiteral("type")});
+  return studio::quantityAt(path, text, entryType);
 }
 
 Qt::ItemFlags CaseDocument::flags(const QModelIndex& index) const {

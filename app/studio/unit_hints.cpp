@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "seaway/case/components.h"
+#include "seaway/case/controller_types.h"
 
 namespace seaway::studio {
 
@@ -101,13 +102,17 @@ bool isIndex(const QString& part) {
 }  // namespace
 
 std::optional<Quantity> quantityAt(const QStringList& path, const QString& text,
-                                   const QString& deviceType) {
+                                   const QString& entryType) {
   if (const auto q = unitQuantity(text))
     return q;
   if (path.isEmpty())
     return std::nullopt;
   if (path.size() >= 3 && path[0] == QStringLiteral("devices") && isIndex(path[1]))
-    return deviceKeyQuantity(deviceType.toStdString(), path[2].toStdString());
+    return deviceKeyQuantity(entryType.toStdString(), path[2].toStdString());
+  // A key of a law of the `control` list, as its type declares it (a map's keys inside it,
+  // gains and setpoints, are signals' names and have none).
+  if (path.size() == 3 && path[0] == QStringLiteral("control") && isIndex(path[1]))
+    return controllerKeyQuantity(entryType.toStdString(), path[2].toStdString());
   // An element of a list takes its list's key ("position" for position.1).
   QStringList keys = path;
   if (keys.size() >= 2 && isIndex(keys.back()))

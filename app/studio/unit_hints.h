@@ -15,12 +15,13 @@ namespace seaway::studio {
 std::optional<Quantity> quantityOf(const QString& key, const QString& text);
 
 // The quantity of the value at a path of the case (its parts: keys and list indices) holding
-// text: its unit's quantity when it has one; for a key of a `devices` entry (deviceType that
-// entry's type) the quantity its registered type declares (case/components.h); elsewhere the
+// text: its unit's quantity when it has one; for a key of a `devices` or `control` entry
+// (entryType that entry's type) the quantity its registered type declares
+// (case/components.h, case/controller_types.h); elsewhere the
 // quantity of the key where it is (`damping.roll.ikeda.amplitude` an angle) or of its name (an
 // element of a list by the list's key).
 std::optional<Quantity> quantityAt(const QStringList& path, const QString& text,
-                                   const QString& deviceType = QString());
+                                   const QString& entryType = QString());
 
 // The quantity's name in the interface language ("length").
 QString quantityLabel(Quantity q);

@@ -214,6 +214,13 @@ class DocumentTest : public QObject {
     QVERIFY(!at("devices.0.mode", "passive", "moving-mass").has_value());
     QVERIFY(!at("devices.0.stroke", "2", "no-such-type").has_value());
     QCOMPARE(at("devices.0.stroke", "2 m", "no-such-type"), Quantity::kLength);  // its unit
+    // A law's keys as its registered type declares them (case/controller_types.h): kd is a
+    // time for the autopilot and a bare gain for a PID; a gain inside a map has none.
+    QCOMPARE(at("control.0.kd", "5", "autopilot"), Quantity::kTime);
+    QCOMPARE(at("control.1.kd", "0.5", "pid"), Quantity::kDimensionless);
+    QCOMPARE(at("control.0.integral_limit", "0.1", "autopilot"), Quantity::kAngle);
+    QCOMPARE(at("control.2.sample", "0.1", "feedback"), Quantity::kTime);
+    QVERIFY(!at("control.2.gains.roll_rate", "-4", "feedback").has_value());
     QCOMPARE(at("damping.roll.ikeda.amplitude", "0.2"), Quantity::kAngle);
     QCOMPARE(at("waves.amplitude", "1.5"), Quantity::kLength);
     QCOMPARE(at("ship.gyradius.1", "6"), Quantity::kLength);
@@ -224,6 +231,8 @@ class DocumentTest : public QObject {
              Quantity::kTime);
     QCOMPARE(doc.data(doc.indexOf({"devices", "0", "damping_ratio"}).siblingAtColumn(2)).toString(),
              seaway::studio::quantityLabel(Quantity::kDimensionless));
+    QVERIFY(doc.load(samplePath(QStringLiteral("stabilisers_s175_rrs_and_fins.yaml"))));
+    QCOMPARE(doc.quantityAt({"control", "0", "kd"}, QStringLiteral("5")), Quantity::kTime);
   }
 
   void propertyEditorChecksAsYouType() {

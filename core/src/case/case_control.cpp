@@ -8,6 +8,7 @@
 #include <string>
 
 #include "case_sections.h"
+#include "seaway/case/controller_types.h"
 
 namespace seaway::casefile {
 namespace {
@@ -109,8 +110,6 @@ ControllerSpec entryAt(const YamlReader& r) {
 // A law users bring: fmu {file, step, inputs, outputs, parameters, isolate} or plugin
 // {library, ...}.
 void parseExternal(const YamlReader& r, bool fmu, const Case& c, ControllerSpec& s) {
-  r.allowKeys({"type", "name", fmu ? "file" : "library", "step", "inputs", "outputs", "parameters",
-               "isolate"});
   s.kind = fmu ? ControllerKind::kFmu : ControllerKind::kPlugin;
   s.file = resolvePath(c.folder, r[fmu ? "file" : "library"].text());
   s.samplePeriod = r["step"].positive(Quantity::kTime);
@@ -138,69 +137,165 @@ void parseExternal(const YamlReader& r, bool fmu, const Case& c, ControllerSpec&
   }
 }
 
+// ---- the registered law types ----
+
+void parseFeedback(const YamlReader& r, const Case& /*c*/, ControllerSpec& s) {
+  s.kind = ControllerKind::kFeedback;
+  s.gains = parseGains(r["gains"]);
+  if (r.has("offset"))
+    s.offset = gainValue(r["offset"]);
+  if (r.has("sample"))
+    s.samplePeriod = r["sample"].positive(Quantity::kTime);
+}
+
+void parseAutopilot(const YamlReader& r, const Case& c, ControllerSpec& s) {
+  s.kind = ControllerKind::kAutopilot;
+  parseAutopilotKeys(r, s.autopilot);
+  if (s.outputs.empty())
+    s.outputs = roleCommands(c.appendages, SurfaceRole::kRudder);
+}
+
+void parseLearning(const YamlReader& r, const Case& c, ControllerSpec& s) {
+  s.kind = ControllerKind::kLearning;
+  if (auto nw = r.optional("network"))
+    parseNetwork(*nw, c.folder, s.neural);
+  if (s.outputs.empty())
+    s.outputs = roleCommands(c.appendages, SurfaceRole::kFin);
+}
+
+void parsePid(const YamlReader& r, const Case& /*c*/, ControllerSpec& s) {
+  s.kind = ControllerKind::kPid;
+  if (r.has("setpoint"))
+    s.setpoint = parseGains(r["setpoint"]);
+  s.setpointLimit = r.quantityOr("setpoint_limit", Quantity::kDimensionless, 0.0);
+  if (s.setpointLimit < 0.0)
+    throw r["setpoint_limit"].error("must not be negative");
+  s.measured = r["measured"].text();
+  if (r.has("measured_rate"))
+    s.measuredRate = r["measured_rate"].text();
+  s.kp = r.quantityOr("kp", Quantity::kDimensionless, 0.0);
+  s.ki = r.quantityOr("ki", Quantity::kDimensionless, 0.0);
+  s.kd = r.quantityOr("kd", Quantity::kDimensionless, 0.0);
+}
+
+const ComponentKey kOutputsRequired{"outputs", std::nullopt,
+                                    "the command or list of commands it writes", "required"};
+
+// The keys of a law users bring (fmu: `file`, plugin: `library`).
+std::vector<ComponentKey> externalKeys(const char* fileKey, const char* what) {
+  return {{fileKey, std::nullopt, what, "required"},
+          {"step", Quantity::kTime,
+           "its communication step: evaluated at 0 and every step (a multiple of dt), held in "
+           "between",
+           "required"},
+          {"inputs", std::nullopt, "map of its input variables to signals", "none"},
+          {"outputs", std::nullopt, "map of its output variables to a command or a list of them",
+           "required"},
+          {"parameters", std::nullopt, "map of parameters set before initialisation (SI)", "none"},
+          {"isolate", std::nullopt, "true: run it in a child process", "false"}};
+}
+
+const ControllerType& feedbackType() {
+  static const ControllerType t{
+      "feedback",
+      {{"gains", std::nullopt,
+        "{signal: gain, ...}: command unit per signal unit (seconds allowed on a rate)",
+        "required"},
+       {"offset", Quantity::kDimensionless, "added to the sum, in the command's unit", "0"},
+       kOutputsRequired,
+       {"sample", Quantity::kTime,
+        "its communication step: evaluated at 0 and every sample (a multiple of dt), held in "
+        "between",
+        "0 (continuous)"}},
+      parseFeedback};
+  return t;
+}
+
+const ControllerType& autopilotType() {
+  static const ControllerType t{
+      "autopilot",
+      {{"heading", Quantity::kAngle, "the course to keep", "ship.heading"},
+       {"kp", Quantity::kDimensionless, "rudder angle per heading error", "1"},
+       {"ki", Quantity::kDimensionless, "of the error's integral (1/s)", "0"},
+       {"kd", Quantity::kTime, "of the yaw rate", "10 s"},
+       {"integral_limit", Quantity::kAngle, "bound of ki times the integral", "20 deg"},
+       {"outputs", std::nullopt, "the commands it writes", "every rudder's .angle"}},
+      parseAutopilot};
+  return t;
+}
+
+const ControllerType& learningType() {
+  static const ControllerType t{
+      "learning",
+      {{"network", std::nullopt, "the network and its learning (a map, doc/case-file.md)",
+        "defaults"},
+       {"outputs", std::nullopt, "the commands it writes", "every fin's .angle"}},
+      parseLearning};
+  return t;
+}
+
+const ControllerType& pidType() {
+  static const ControllerType t{
+      "pid",
+      {{"setpoint", std::nullopt, "{signal: gain, ...}: the set point as a sum of signals", "0"},
+       {"setpoint_limit", Quantity::kDimensionless, "bound of the set point, its unit (0: none)",
+        "0"},
+       {"measured", std::nullopt, "the signal held at the set point", "required"},
+       {"measured_rate", std::nullopt, "the signal of its rate, for the derivative term", "none"},
+       {"kp", Quantity::kDimensionless, "of the error", "0"},
+       {"ki", Quantity::kDimensionless, "of the error's integral", "0"},
+       {"kd", Quantity::kDimensionless, "of the measured rate", "0"},
+       kOutputsRequired},
+      parsePid};
+  return t;
+}
+
+// A law users bring: an FMU (`file`) or a plug-in (`library`).
+ControllerType externalType(bool fmu) {
+  return {
+      fmu ? "fmu" : "plugin",
+      externalKeys(fmu ? "file" : "library",
+                   fmu ? "the FMI 2.0 co-simulation FMU, against the case folder"
+                       : "the shared library, against the case folder"),
+      [fmu](const YamlReader& r, const Case& c, ControllerSpec& s) { parseExternal(r, fmu, c, s); },
+      false};
+}
+
+const ControllerType& fmuType() {
+  static const ControllerType t = externalType(true);
+  return t;
+}
+
+const ControllerType& pluginType() {
+  static const ControllerType t = externalType(false);
+  return t;
+}
+
 // One entry of the list form.
 ControllerSpec parseLaw(const YamlReader& r, std::size_t index, const Case& c,
                         const std::vector<ControllerSpec>& before) {
   r.requireMap();
   ControllerSpec s = entryAt(r);
-  const int type = r["type"].choice({"feedback", "autopilot", "learning", "pid", "fmu", "plugin"});
-  static const char* kTypes[] = {"feedback", "autopilot", "learning", "pid", "fmu", "plugin"};
+  std::vector<std::string> names;
+  for (const ControllerType* t : controllerTypes())
+    names.push_back(t->type);
+  const ControllerType& type = *controllerTypes()[std::size_t(r["type"].choice(names))];
+  r.allowKeys(type.keyNames());
   // Default name: the type (the first law of a type keeps the columns it always had, e.g.
   // heading_error_deg), then the type and the index.
-  s.name = r.textOr("name", std::string(kTypes[type]));
+  s.name = r.textOr("name", type.type);
   bool taken = false;
   for (const ControllerSpec& other : before)
     taken = taken || other.name == s.name;
   if (taken && !r.has("name"))
     s.name += std::to_string(index);
-  if (r.has("outputs") && type < 4)
-    s.outputs = parseOutputs(r["outputs"]);
-  switch (type) {
-    case 0:
-      r.allowKeys({"type", "name", "outputs", "gains", "offset", "sample"});
-      s.kind = ControllerKind::kFeedback;
-      s.gains = parseGains(r["gains"]);
-      if (r.has("offset"))
-        s.offset = gainValue(r["offset"]);
-      if (r.has("sample"))
-        s.samplePeriod = r["sample"].positive(Quantity::kTime);
-      break;
-    case 4:
-    case 5:
-      parseExternal(r, type == 4, c, s);
-      return s;
-    case 1:
-      r.allowKeys({"type", "name", "outputs", "heading", "kp", "ki", "kd", "integral_limit"});
-      s.kind = ControllerKind::kAutopilot;
-      parseAutopilotKeys(r, s.autopilot);
-      if (s.outputs.empty())
-        s.outputs = roleCommands(c.appendages, SurfaceRole::kRudder);
-      break;
-    case 2:
-      r.allowKeys({"type", "name", "outputs", "network"});
-      s.kind = ControllerKind::kLearning;
-      if (auto nw = r.optional("network"))
-        parseNetwork(*nw, c.folder, s.neural);
-      if (s.outputs.empty())
-        s.outputs = roleCommands(c.appendages, SurfaceRole::kFin);
-      break;
-    default:
-      r.allowKeys({"type", "name", "outputs", "setpoint", "setpoint_limit", "measured",
-                   "measured_rate", "kp", "ki", "kd"});
-      s.kind = ControllerKind::kPid;
-      if (r.has("setpoint"))
-        s.setpoint = parseGains(r["setpoint"]);
-      s.setpointLimit = r.quantityOr("setpoint_limit", Quantity::kDimensionless, 0.0);
-      if (s.setpointLimit < 0.0)
-        throw r["setpoint_limit"].error("must not be negative");
-      s.measured = r["measured"].text();
-      if (r.has("measured_rate"))
-        s.measuredRate = r["measured_rate"].text();
-      s.kp = r.quantityOr("kp", Quantity::kDimensionless, 0.0);
-      s.ki = r.quantityOr("ki", Quantity::kDimensionless, 0.0);
-      s.kd = r.quantityOr("kd", Quantity::kDimensionless, 0.0);
-      break;
+  if (!type.commandOutputs) {
+    type.parse(r, c, s);
+    return s;
   }
+  if (r.has("outputs"))
+    s.outputs = parseOutputs(r["outputs"]);
+  type.parse(r, c, s);
   if (s.outputs.empty())
     throw r.error("controller '" + s.name + "' needs outputs (the commands it writes)");
   return s;
@@ -346,3 +441,29 @@ void parseSensors(const YamlReader& root, Case& c) {
 }
 
 }  // namespace seaway::casefile
+
+namespace seaway {
+
+const std::vector<const ControllerType*>& controllerTypes() {
+  static const std::vector<const ControllerType*> types = {
+      &casefile::feedbackType(), &casefile::autopilotType(), &casefile::learningType(),
+      &casefile::pidType(),      &casefile::fmuType(),       &casefile::pluginType(),
+  };
+  return types;
+}
+
+std::vector<std::string> ControllerType::keyNames() const {
+  return keyNamesOf({"type", "name"}, keys);
+}
+
+const ControllerType* findControllerType(const std::string& type) {
+  return findType(controllerTypes(), type);
+}
+
+std::optional<Quantity> controllerKeyQuantity(const std::string& type, const std::string& key) {
+  if (const ControllerType* t = findControllerType(type))
+    return keyQuantity(t->keys, key);
+  return std::nullopt;
+}
+
+}  // namespace seaway

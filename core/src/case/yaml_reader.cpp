@@ -153,14 +153,16 @@ bool YamlReader::boolean() const {
 }
 
 int YamlReader::choice(std::initializer_list<const char*> words) const {
+  return choice(std::vector<std::string>(words.begin(), words.end()));
+}
+
+int YamlReader::choice(const std::vector<std::string>& words) const {
   const std::string s = text();
-  int i = 0;
   std::string list;
-  for (const char* w : words) {
-    if (s == w)
-      return i;
-    list += std::string(list.empty() ? "" : ", ") + w;
-    ++i;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (s == words[i])
+      return static_cast<int>(i);
+    list += (list.empty() ? "" : ", ") + words[i];
   }
   throw error("'" + s + "' is not one of: " + list);
 }

@@ -52,6 +52,7 @@ class YamlReader {
   bool boolean() const;
   // One of the listed words; returns its index.
   int choice(std::initializer_list<const char*> words) const;
+  int choice(const std::vector<std::string>& words) const;
   // A sequence of n quantities.
   std::vector<double> quantities(Quantity q, std::size_t n) const;
   Vec3 vec3(Quantity q) const;

@@ -20,25 +20,31 @@ const std::vector<const DeviceType*>& deviceTypes() {
   return types;
 }
 
-std::vector<std::string> DeviceType::keyNames() const {
-  std::vector<std::string> names = {"type"};
+std::vector<std::string> keyNamesOf(std::vector<std::string> first,
+                                    const std::vector<ComponentKey>& keys) {
   for (const ComponentKey& k : keys)
-    names.push_back(k.name);
-  return names;
+    first.push_back(k.name);
+  return first;
+}
+
+std::optional<Quantity> keyQuantity(const std::vector<ComponentKey>& keys, const std::string& key) {
+  for (const ComponentKey& k : keys)
+    if (k.name == key)
+      return k.quantity;
+  return std::nullopt;
+}
+
+std::vector<std::string> DeviceType::keyNames() const {
+  return keyNamesOf({"type"}, keys);
 }
 
 const DeviceType* findDeviceType(const std::string& type) {
-  for (const DeviceType* t : deviceTypes())
-    if (t->type == type)
-      return t;
-  return nullptr;
+  return findType(deviceTypes(), type);
 }
 
 std::optional<Quantity> deviceKeyQuantity(const std::string& type, const std::string& key) {
   if (const DeviceType* t = findDeviceType(type))
-    for (const ComponentKey& k : t->keys)
-      if (k.name == key)
-        return k.quantity;
+    return keyQuantity(t->keys, key);
   return std::nullopt;
 }
 

@@ -107,6 +107,20 @@ std::string placedSeconds(double v);
 std::string placedPoint(const Vec3& p);
 std::string placedNumber(double v);
 
+// What the registries of devices and control laws share: the type of a name in a list of types
+// (null when none), the key names an entry may carry (`first` then every key's), and the
+// quantity of a key (none for an unknown key or one that is not a number).
+template <class Type>
+const Type* findType(const std::vector<const Type*>& types, const std::string& type) {
+  for (const Type* t : types)
+    if (t->type == type)
+      return t;
+  return nullptr;
+}
+std::vector<std::string> keyNamesOf(std::vector<std::string> first,
+                                    const std::vector<ComponentKey>& keys);
+std::optional<Quantity> keyQuantity(const std::vector<ComponentKey>& keys, const std::string& key);
+
 // The registered device types, in the order of the explicit list.
 const std::vector<const DeviceType*>& deviceTypes();
 const DeviceType* findDeviceType(const std::string& type);

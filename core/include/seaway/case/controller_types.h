@@ -1,0 +1,40 @@
+#pragma once
+// The registry of the control law types a case's `control` list takes (`type:` of an entry):
+// each declares its case keys with their quantities, defaults and meanings, and parses its
+// entry into the law's ControllerSpec (seaway/control/control_spec.h); one explicit list in
+// core/src/case/case_control.cpp registers the built-ins. The case parser (the types and keys
+// an entry may have, and the messages that list them), the studio's unit hints of a law's keys
+// and the check of doc/case-file.md's control tables read it. The laws themselves are built by
+// control::makeController (the control layer, below the case, which the run's control system
+// calls).
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seaway/case/components.h"
+#include "seaway/control/control_spec.h"
+
+namespace seaway {
+
+struct ControllerType {
+  std::string type;                // the value of `type:`
+  std::vector<ComponentKey> keys;  // besides `type` and `name`
+  // Reads the type's own keys of an entry (name and key already set; `outputs` for the types
+  // whose outputs are commands, not a map of variables, read too).
+  std::function<void(const casefile::YamlReader&, const Case&, ControllerSpec&)> parse;
+  // Whether `outputs` is a command or a list of them (false: a map of the law's variables).
+  bool commandOutputs = true;
+  // The key names an entry may carry: "type", "name" and every key of `keys`.
+  std::vector<std::string> keyNames() const;
+};
+
+// The registered types, in the order of the explicit list.
+const std::vector<const ControllerType*>& controllerTypes();
+const ControllerType* findControllerType(const std::string& type);
+// The quantity of a key of a law type (none for an unknown type or key, or one that is not a
+// number: a map, a list, a signal's name).
+std::optional<Quantity> controllerKeyQuantity(const std::string& type, const std::string& key);
+
+}  // namespace seaway

@@ -1,0 +1,88 @@
+// The registry of control law types (case/controller_types.h): doc/case-file.md documents every
+// registered key of every type, and the parser takes exactly the registered types and keys and
+// names them in its messages.
+
+#include "seaway/case/controller_types.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "seaway/case/case.h"
+#include "seaway/error.h"
+#include "seaway_test.h"
+
+namespace seaway {
+namespace {
+
+// The text of the control section of doc/case-file.md: the row of a type's table entry, or for
+// the laws users bring (no row) the section that describes them.
+std::string docOf(const std::string& doc, const std::string& type) {
+  const std::size_t row = doc.find("| `" + type + "` |");
+  if (row != std::string::npos)
+    return doc.substr(row, doc.find('\n', row) - row);
+  const std::size_t section = doc.find("### Bringing a controller");
+  EXPECT_NE(section, std::string::npos);
+  return doc.substr(section, doc.find("\n### ", section + 1) - section);
+}
+
+TEST(ControllerTypes, TheCaseFileDocDocumentsEveryRegisteredKey) {
+  const std::string doc = test::fileText(test::sourcePath("doc/case-file.md"));
+  ASSERT_FALSE(controllerTypes().empty());
+  EXPECT_NE(doc.find("Every entry also takes `name`"), std::string::npos);
+  for (const ControllerType* t : controllerTypes()) {
+    const std::string text = docOf(doc, t->type);
+    for (const ComponentKey& k : t->keys) {
+      const bool documented = text.find("`" + k.name + "`") != std::string::npos ||
+                              text.find("`" + k.name + ":") != std::string::npos ||
+                              text.find(" " + k.name + ": ") != std::string::npos;
+      EXPECT_TRUE(documented) << t->type << "." << k.name << " is not in doc/case-file.md";
+      EXPECT_FALSE(k.meaning.empty()) << t->type << "." << k.name;
+      EXPECT_FALSE(k.fallback.empty()) << t->type << "." << k.name;
+    }
+  }
+}
+
+// A case with one law of the list form (the S175 with its fins and rudder).
+std::string parseError(const std::string& law) {
+  try {
+    loadCase(test::sourcePath("resources/cases/stabilisers_s175_rrs_and_fins.yaml"),
+             {"control=[" + law + "]"});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for " << law;
+  return {};
+}
+
+TEST(ControllerTypes, TheParserTakesTheRegisteredTypesAndKeysAndNamesThem) {
+  const std::string badType = parseError("{type: bang-bang, outputs: [fin.angle]}");
+  for (const ControllerType* t : controllerTypes())
+    EXPECT_NE(badType.find(t->type), std::string::npos) << t->type << ": " << badType;
+  for (const ControllerType* t : controllerTypes()) {
+    const std::string badKey = parseError("{type: " + t->type + ", colour: red}");
+    EXPECT_NE(badKey.find("control.0.colour"), std::string::npos) << badKey;
+    for (const std::string& k : t->keyNames())
+      EXPECT_NE(badKey.find(k), std::string::npos) << t->type << "." << k << ": " << badKey;
+  }
+  // Every registered key of the built-in laws is taken (values of their quantities).
+  const Case c = loadCase(
+      test::sourcePath("resources/cases/stabilisers_s175_rrs_and_fins.yaml"),
+      {"control=[{type: feedback, name: f, gains: {roll_rate: -4 s}, offset: 0.01, sample: 0.1 s, "
+       "outputs: [fin.angle]}, {type: autopilot, heading: 5 deg, kp: 2, ki: 0.02, kd: 5 s, "
+       "integral_limit: 5 deg, outputs: [rudder.angle]}, {type: pid, name: p, setpoint: {roll: "
+       "0}, setpoint_limit: 0.1, measured: roll, measured_rate: roll_rate, kp: 1, ki: 0.1, kd: "
+       "0.5, outputs: [rudder.angle]}, {type: learning, network: {hidden: [4]}}]"});
+  ASSERT_EQ(c.control.controllers.size(), 4u);
+  EXPECT_DOUBLE_EQ(c.control.controllers[0].samplePeriod, 0.1);
+  EXPECT_DOUBLE_EQ(c.control.controllers[1].autopilot.kd, 5.0);
+  EXPECT_DOUBLE_EQ(c.control.controllers[2].kd, 0.5);
+  EXPECT_EQ(c.control.controllers[3].neural.hidden, std::vector<int>{4});
+  EXPECT_EQ(controllerKeyQuantity("autopilot", "kd"), Quantity::kTime);
+  EXPECT_EQ(controllerKeyQuantity("pid", "kd"), Quantity::kDimensionless);
+  EXPECT_EQ(controllerKeyQuantity("pid", "measured"), std::nullopt);
+  EXPECT_EQ(controllerKeyQuantity("no-such-law", "kd"), std::nullopt);
+}
+
+}  // namespace
+}  // namespace seaway
