@@ -407,7 +407,7 @@ void parseSensors(const YamlReader& root, Case& c) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YamlReader r = list.at(i);
     r.requireMap();
-    r.allowKeys({"name", "signal", "lag", "noise", "noise_period", "bias", "period", "seed"});
+    r.allowKeys({"name", "signal", "lag", "noise", "noise_period", "bias", "period", "seed", "at"});
     SensorSpec s;
     s.name = r["name"].text();
     if (s.name.empty())
@@ -433,6 +433,15 @@ void parseSensors(const YamlReader& root, Case& c) {
       s.period = r["period"].positive(Quantity::kTime);
     if (r.has("seed"))
       s.seed = static_cast<std::uint64_t>(r["seed"].integer(0, 2147483647));
+    if (r.has("at")) {
+      if (s.signal != "surge_acceleration" && s.signal != "sway_acceleration" &&
+          s.signal != "heave_acceleration")
+        throw r["at"].error(
+            "a point is for surge_, sway_ or heave_acceleration (an accelerometer "
+            "on the hull), not for '" +
+            s.signal + "'");
+      s.at = r["at"].vec3(Quantity::kLength);
+    }
     for (const SensorSpec& other : c.control.sensors)
       if (other.name == s.name)
         throw r["name"].error("sensor names must be unique ('" + s.name + "' twice)");

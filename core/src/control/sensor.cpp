@@ -98,6 +98,34 @@ void Sensor::declareSignals(system::SignalBus& bus) {
 
 void Sensor::bindSignals(const system::SignalBus& bus) {
   m_source = bus.subscribe(m_spec.signal);
+  if (!m_spec.at)
+    return;
+  static const char* const kAccelerations[] = {"surge_acceleration", "sway_acceleration",
+                                               "heave_acceleration", "roll_acceleration",
+                                               "pitch_acceleration", "yaw_acceleration"};
+  static const char* const kRates[] = {"roll_rate", "pitch_rate", "yaw_rate"};
+  for (std::size_t i = 0; i < 6; ++i) {
+    m_accelerations[i] = bus.subscribe(kAccelerations[i]);
+    if (m_spec.signal == kAccelerations[i])
+      m_axis = static_cast<int>(i);
+  }
+  for (std::size_t i = 0; i < 3; ++i)
+    m_rates[i] = bus.subscribe(kRates[i]);
+}
+
+double Sensor::measured(const system::SignalBus& bus) const {
+  if (!m_spec.at || m_axis < 0)
+    return bus.value(m_source);
+  // The rigid body's acceleration at the point r: a_O + omega_dot x r + omega x (omega x r).
+  Vec3 a, alpha, omega;
+  for (int i = 0; i < 3; ++i) {
+    a[i] = bus.value(m_accelerations[static_cast<std::size_t>(i)]);
+    alpha[i] = bus.value(m_accelerations[static_cast<std::size_t>(i) + 3]);
+    omega[i] = bus.value(m_rates[static_cast<std::size_t>(i)]);
+  }
+  const Vec3& r = *m_spec.at;
+  const Vec3 point = a + alpha.cross(r) + omega.cross(omega.cross(r));
+  return point[m_axis];
 }
 
 void Sensor::publish(const system::StageContext& ctx) const {
@@ -106,7 +134,7 @@ void Sensor::publish(const system::StageContext& ctx) const {
     return;
   if (!m_started) {
     // The first sample, at the start: settled on the signal.
-    m_lagged = bus->value(m_source);
+    m_lagged = measured(*bus);
     m_held = m_lagged + m_bias + m_noise;
     m_started = true;
   }
@@ -122,7 +150,7 @@ void Sensor::afterStep(const system::StageContext& ctx, double /*dt*/) {
     return;
   if (m_steps % m_noiseSteps == 0)
     m_noise = drawNoise();
-  const double u = bus->value(m_source);
+  const double u = measured(*bus);
   if (m_spec.lag > 0.0) {
     const double h = static_cast<double>(m_sampleSteps) * m_dt;
     m_lagged += -std::expm1(-h / m_spec.lag) * (u - m_lagged);

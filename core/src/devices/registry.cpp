@@ -20,20 +20,6 @@ const std::vector<const DeviceType*>& deviceTypes() {
   return types;
 }
 
-std::vector<std::string> keyNamesOf(std::vector<std::string> first,
-                                    const std::vector<ComponentKey>& keys) {
-  for (const ComponentKey& k : keys)
-    first.push_back(k.name);
-  return first;
-}
-
-std::optional<Quantity> keyQuantity(const std::vector<ComponentKey>& keys, const std::string& key) {
-  for (const ComponentKey& k : keys)
-    if (k.name == key)
-      return k.quantity;
-  return std::nullopt;
-}
-
 std::vector<std::string> DeviceType::keyNames() const {
   return keyNamesOf({"type"}, keys);
 }

@@ -222,6 +222,62 @@ TEST(Sensor, AccelerationSignalsAreTheDerivativesOfTheVelocities) {
   }
 }
 
+// An accelerometer on the hull (`at`) reads the rigid body's acceleration at its point: against
+// central differences of the point's velocity v + omega x r (in B: a = dv_P/dt + omega x v_P)
+// from the recorded velocities, the boat at 8 kn in bow-quartering seas.
+TEST(Sensor, AnAccelerometerOnTheHullReadsItsPointsAcceleration) {
+  std::string text = boat(R"(sensors:
+  - {name: bow_z, signal: heave_acceleration, at: [5 m, 1.5 m, -0.5 m]}
+  - {name: bow_y, signal: sway_acceleration, at: [5 m, 1.5 m, -0.5 m]}
+  - {name: bow_x, signal: surge_acceleration, at: [5 m, 1.5 m, -0.5 m]}
+)");
+  text.replace(text.find("  kg: 1.25 m\n"), 13, "  kg: 1.25 m\n  speed: 8 kn\n");
+  text.replace(text.find("heading: 90 deg"), 15, "heading: 150 deg");
+  const build::MemoryRecorder rec = runCase(text);
+  const double dt = 0.02;
+  const Vec3 at(5.0, 1.5, -0.5);
+  const std::vector<double> t = rec.series("time_s");
+  const std::vector<double> u = rec.series("u_m_s"), v = rec.series("v_m_s");
+  const std::vector<double> w = rec.series("w_m_s");
+  const std::vector<double> p = rec.series("p_deg_s"), q = rec.series("q_deg_s");
+  const std::vector<double> r = rec.series("r_deg_s");
+  const std::array<std::vector<double>, 3> got = {
+      rec.series("bow_x_m_s2"), rec.series("bow_y_m_s2"), rec.series("bow_z_m_s2")};
+  const auto omegaAt = [&](std::size_t k) -> Vec3 {
+    return Vec3(deg2rad(p[k]), deg2rad(q[k]), deg2rad(r[k]));
+  };
+  const auto pointVelocity = [&](std::size_t k) -> Vec3 {
+    return Vec3(u[k], v[k], w[k]) + omegaAt(k).cross(at);
+  };
+  std::array<double, 3> peak{}, err{};
+  for (std::size_t k = 1; k + 1 < t.size(); ++k) {
+    if (t[k] < 6.0)
+      continue;
+    const Vec3 vp = pointVelocity(k);
+    const Vec3 fd =
+        (pointVelocity(k + 1) - pointVelocity(k - 1)) / (2.0 * dt) + omegaAt(k).cross(vp);
+    for (int c = 0; c < 3; ++c) {
+      err[std::size_t(c)] = std::max(err[std::size_t(c)], std::abs(got[std::size_t(c)][k] - fd[c]));
+      peak[std::size_t(c)] = std::max(peak[std::size_t(c)], std::abs(fd[c]));
+    }
+  }
+  std::printf(
+      "accelerometer at [5, 1.5, -0.5] m against central differences: x %.2e of %.3f, y "
+      "%.2e of %.3f, z %.2e of %.3f m/s2\n",
+      err[0], peak[0], err[1], peak[1], err[2], peak[2]);
+  ASSERT_GT(peak[2], 0.5);
+  for (std::size_t c = 0; c < 3; ++c)
+    EXPECT_LT(err[c], 2e-3 * peak[2]) << c;
+  // A point for a signal that is not a linear acceleration is refused, naming the key.
+  try {
+    parseCase(boat("sensors:\n  - {name: g, signal: roll_rate, at: [1 m, 0 m, 0 m]}\n"),
+              "sensors.yaml");
+    ADD_FAILURE() << "a point on roll_rate";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "sensors.0.at");
+  }
+}
+
 // A unit with no quantity of its own (a tank's pump pressure in Pa): the number, bare or with
 // that unit, and nothing else.
 TEST(Sensor, ValuesOfASignalWithoutAQuantity) {

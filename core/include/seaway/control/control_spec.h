@@ -113,6 +113,9 @@ struct SensorSpec {
   double noisePeriod = 0.0;  // s, each noise value held this long (0: the sample period)
   double period = 0.0;       // s, sampling (0: every time step)
   std::uint64_t seed = 1;
+  // For surge_, sway_ or heave_acceleration: the point of the hull (body frame, m) whose
+  // acceleration it reads, a_O + omega_dot x r + omega x (omega x r) (none: the body origin).
+  std::optional<Vec3> at;
 };
 
 struct ControlSpec {

@@ -10,6 +10,7 @@
 // same numbers on every platform). The reading changes at samples only, so a law that reads it
 // sees a sampled, delayed, noisy measurement, as from a real gyro or inclinometer.
 
+#include <array>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -46,6 +47,8 @@ class Sensor : public system::ForceModel {
  private:
   double drawNoise();
   double uniform01();
+  // What it measures now: the signal, or the acceleration at its point.
+  double measured(const system::SignalBus& bus) const;
   // A value of the case in the quantity of m_unit (0 when not written).
   double readValue(const std::string& text, int line, const char* key, bool nonNegative) const;
   SensorSpec m_spec;
@@ -53,6 +56,11 @@ class Sensor : public system::ForceModel {
   double m_dt = 0.0;
   long long m_sampleSteps = 1, m_noiseSteps = 1;  // periods in time steps
   int m_source = -1, m_reading = -1;
+  // With a point: the body origin's accelerations (linear and angular) and the angular rates,
+  // and the axis measured.
+  std::array<int, 6> m_accelerations{-1, -1, -1, -1, -1, -1};
+  std::array<int, 3> m_rates{-1, -1, -1};
+  int m_axis = -1;
   std::string m_unit;
   double m_deviation = 0.0, m_bias = 0.0;  // of the noise, and the bias (SI)
   // The run state: the lag's state, the held noise and reading, the steps taken, whether the
