@@ -9,6 +9,7 @@
 
 #include "case_sections.h"
 #include "seaway/case/controller_types.h"
+#include "seaway/system/ship_signals.h"
 
 namespace seaway::casefile {
 namespace {
@@ -434,8 +435,7 @@ void parseSensors(const YamlReader& root, Case& c) {
     if (r.has("seed"))
       s.seed = static_cast<std::uint64_t>(r["seed"].integer(0, 2147483647));
     if (r.has("at")) {
-      if (s.signal != "surge_acceleration" && s.signal != "sway_acceleration" &&
-          s.signal != "heave_acceleration")
+      if (system::linearAccelerationAxis(s.signal) < 0)
         throw r["at"].error(
             "a point is for surge_, sway_ or heave_acceleration (an accelerometer "
             "on the hull), not for '" +

@@ -4,6 +4,7 @@
 
 #include "../common/text_fields.h"
 #include "seaway/error.h"
+#include "seaway/system/ship_signals.h"
 #include "seaway/units.h"
 
 namespace seaway::control {
@@ -100,17 +101,11 @@ void Sensor::bindSignals(const system::SignalBus& bus) {
   m_source = bus.subscribe(m_spec.signal);
   if (!m_spec.at)
     return;
-  static const char* const kAccelerations[] = {"surge_acceleration", "sway_acceleration",
-                                               "heave_acceleration", "roll_acceleration",
-                                               "pitch_acceleration", "yaw_acceleration"};
-  static const char* const kRates[] = {"roll_rate", "pitch_rate", "yaw_rate"};
-  for (std::size_t i = 0; i < 6; ++i) {
-    m_accelerations[i] = bus.subscribe(kAccelerations[i]);
-    if (m_spec.signal == kAccelerations[i])
-      m_axis = static_cast<int>(i);
-  }
+  for (std::size_t i = 0; i < 6; ++i)
+    m_accelerations[i] = bus.subscribe(system::kAccelerationSignals[i]);
   for (std::size_t i = 0; i < 3; ++i)
-    m_rates[i] = bus.subscribe(kRates[i]);
+    m_rates[i] = bus.subscribe(system::kAngularRateSignals[i]);
+  m_axis = system::linearAccelerationAxis(m_spec.signal);
 }
 
 double Sensor::measured(const system::SignalBus& bus) const {

@@ -5,6 +5,7 @@
 
 #include "seaway/error.h"
 #include "seaway/system/model.h"
+#include "seaway/system/ship_signals.h"
 
 namespace seaway::dynamics {
 
@@ -13,12 +14,18 @@ using system::SignalBus;
 
 namespace {
 // The ship's sensors: time, u v w, phi theta psi, p q r, z (the order of declareSignals).
-const char* const kShipSignals[] = {"time",       "surge_speed", "sway_speed", "heave_speed",
-                                    "roll",       "pitch",       "yaw",        "roll_rate",
-                                    "pitch_rate", "yaw_rate",    "heave"};
-const char* const kAccelerationSignals[] = {"surge_acceleration", "sway_acceleration",
-                                            "heave_acceleration", "roll_acceleration",
-                                            "pitch_acceleration", "yaw_acceleration"};
+const char* const kShipSignals[] = {"time",
+                                    "surge_speed",
+                                    "sway_speed",
+                                    "heave_speed",
+                                    "roll",
+                                    "pitch",
+                                    "yaw",
+                                    system::kAngularRateSignals[0],
+                                    system::kAngularRateSignals[1],
+                                    system::kAngularRateSignals[2],
+                                    "heave"};
+using system::kAccelerationSignals;
 }  // namespace
 
 std::vector<std::string> shipSignals() {

@@ -132,7 +132,7 @@ FiniteDepthGreen::Residues FiniteDepthGreen::residues(double r, double s) const 
     const double a = -2.0 * nu * std::exp(nu * s);  // (2 nu)^2 e^{nu sigma} / Dn(nu)
     out.first = {a * jn0, -a * nu * jn1, a * nu * jn0};
     const double jk0 = besselJ0(k0 * r), jk1 = besselJ1(k0 * r);
-    const double e2 = std::exp(-2.0 * k0 * h);
+    const double e2 = m_e2k0h;
     const double dnPrime = 1.0 - e2 + 2.0 * h * (k0 + nu) * e2;
     const double b = (k0 + nu) * (k0 + nu) * std::exp(k0 * s) * (1.0 + e2) / (2.0 * k0 * dnPrime);
     out.second = {b * jk0, -b * k0 * jk1, b * k0 * jk0};
