@@ -1,63 +1,18 @@
 #include "unit_hints.h"
 
 #include <QCoreApplication>
-#include <QHash>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include "seaway/case/appendage_types.h"
+#include "seaway/case/case_keys.h"
 #include "seaway/case/components.h"
 #include "seaway/case/controller_types.h"
 
 namespace seaway::studio {
 
 namespace {
-
-// Case-file keys with a physical quantity (doc/case-file.md), for values written bare, outside
-// the `devices` list (its types declare their own keys, case/components.h).
-const QHash<QString, Quantity>& keyQuantities() {
-  static const QHash<QString, Quantity> table = {
-      {"draft", Quantity::kLength},
-      {"kg", Quantity::kLength},
-      {"lcg", Quantity::kLength},
-      {"gyradius", Quantity::kLength},
-      {"length", Quantity::kLength},
-      {"breadth", Quantity::kLength},
-      {"height", Quantity::kLength},
-      {"hs", Quantity::kLength},
-      {"span", Quantity::kLength},
-      {"root_chord", Quantity::kLength},
-      {"tip_chord", Quantity::kLength},
-      {"chord", Quantity::kLength},
-      {"diameter", Quantity::kLength},
-      {"position", Quantity::kLength},
-      {"amplitude", Quantity::kLength},
-      {"depth", Quantity::kLength},
-      {"bilge_keel_length", Quantity::kLength},
-      {"bilge_keel_breadth", Quantity::kLength},
-      {"speed", Quantity::kSpeed},
-      {"heading", Quantity::kAngle},
-      {"dihedral", Quantity::kAngle},
-      {"max_angle", Quantity::kAngle},
-      {"stall_angle", Quantity::kAngle},
-      {"roll", Quantity::kAngle},
-      {"pitch", Quantity::kAngle},
-      {"yaw", Quantity::kAngle},
-      {"duration", Quantity::kTime},
-      {"dt", Quantity::kTime},
-      {"every", Quantity::kTime},
-      {"tp", Quantity::kTime},
-      {"period", Quantity::kTime},
-      {"lag", Quantity::kTime},
-      {"noise_period", Quantity::kTime},
-      {"time_constant", Quantity::kTime},
-      {"wave_ramp", Quantity::kTime},
-      {"frequency", Quantity::kAngularRate},
-      {"rate", Quantity::kAngularRate},
-      {"mass", Quantity::kMass},
-      {"rho", Quantity::kDensity},
-  };
-  return table;
-}
 
 // Whether text carries a unit after its number ("10 kn", "5deg", "0.7 %").
 bool hasUnit(const QString& text) {
@@ -70,15 +25,6 @@ bool hasUnit(const QString& text) {
       return true;
   }
   return false;
-}
-
-// Keys whose quantity depends on where they are: the last two parts of the path.
-const QHash<QString, Quantity>& pathQuantities() {
-  static const QHash<QString, Quantity> table = {
-      {"ikeda.amplitude", Quantity::kAngle},  // a roll amplitude, not a wave's
-      {"ikeda.frequency", Quantity::kAngularRate},
-  };
-  return table;
 }
 
 std::optional<Quantity> unitQuantity(const QString& text) {
@@ -125,25 +71,12 @@ std::optional<Quantity> quantityAt(const QStringList& path, const QString& text,
   // gains and setpoints, are signals' names and have none).
   if (path.size() == 3 && path[0] == QStringLiteral("control") && isIndex(path[1]))
     return controllerKeyQuantity(entryType.toStdString(), path[2].toStdString());
-  // An element of a list takes its list's key ("position" for position.1).
-  QStringList keys = path;
-  if (keys.size() >= 2 && isIndex(keys.back()))
-    keys.removeLast();
-  if (keys.size() >= 2) {
-    const auto it = pathQuantities().find(keys[keys.size() - 2] + '.' + keys.back());
-    if (it != pathQuantities().end())
-      return it.value();
-  }
-  return quantityOf(keys.back(), QString());
-}
-
-std::optional<Quantity> quantityOf(const QString& key, const QString& text) {
-  if (const auto q = unitQuantity(text))
-    return q;
-  const auto it = keyQuantities().find(key);
-  if (it != keyQuantities().end())
-    return it.value();
-  return std::nullopt;
+  // Elsewhere the key in its map of the case (case/case_keys.h): `damping.roll.ikeda.amplitude`
+  // an angle, `waves.amplitude` a length, an element of a list by its list's key.
+  std::vector<std::string> parts;
+  for (const QString& part : path)
+    parts.push_back(part.toStdString());
+  return caseKeyQuantity(parts);
 }
 
 QString quantityLabel(Quantity q) {

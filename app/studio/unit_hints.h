@@ -1,6 +1,7 @@
 #pragma once
 // Units of case-file values for the property editor: which quantity a value is (from the unit
-// it is written with, else from its key), and whether a typed text is a value of it.
+// it is written with, else from its key as core's registries declare it), and whether a typed
+// text is a value of it.
 
 #include <QString>
 #include <QStringList>
@@ -10,16 +11,13 @@
 
 namespace seaway::studio {
 
-// The quantity of the value at key holding text: the quantity of the unit in text when it has
-// one ("10 kn" is a speed), else the quantity case files use for that key name, else none.
-std::optional<Quantity> quantityOf(const QString& key, const QString& text);
-
 // The quantity of the value at a path of the case (its parts: keys and list indices) holding
-// text: its unit's quantity when it has one; for a key of a `devices` or `control` entry
-// (entryType that entry's type) the quantity its registered type declares
-// (case/components.h, case/controller_types.h); elsewhere the
-// quantity of the key where it is (`damping.roll.ikeda.amplitude` an angle) or of its name (an
-// element of a list by the list's key).
+// text: its unit's quantity when it has one ("10 kn" a speed); for a key of a `devices` or
+// `control` entry (entryType that entry's type) the quantity its registered type declares
+// (case/components.h, case/controller_types.h), of an appendage or a sensor their registries'
+// (case/appendage_types.h); elsewhere the key's in its map of the case (case/case_keys.h:
+// `damping.roll.ikeda.amplitude` an angle, `waves.amplitude` a length; an element of a list of
+// numbers by its list's key). None where the key is not a number or not known.
 std::optional<Quantity> quantityAt(const QStringList& path, const QString& text,
                                    const QString& entryType = QString());
 

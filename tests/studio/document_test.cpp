@@ -192,21 +192,21 @@ class DocumentTest : public QObject {
   void unitHints() {
     using seaway::Quantity;
     using seaway::studio::checkQuantity;
-    using seaway::studio::quantityOf;
-    QCOMPARE(quantityOf(QStringLiteral("anything"), QStringLiteral("10 kn")), Quantity::kSpeed);
-    QCOMPARE(quantityOf(QStringLiteral("anything"), QStringLiteral("5 deg")), Quantity::kAngle);
-    QCOMPARE(quantityOf(QStringLiteral("draft"), QStringLiteral("9")), Quantity::kLength);
-    QVERIFY(!quantityOf(QStringLiteral("name"), QStringLiteral("s175")).has_value());
+    using seaway::studio::quantityAt;
+    const auto at = [](const QString& dotted, const QString& text, const QString& type = {}) {
+      return quantityAt(dotted.split('.'), text, type);
+    };
+    // A value's unit says its quantity anywhere; else its key where it sits.
+    QCOMPARE(at("anything", "10 kn"), Quantity::kSpeed);
+    QCOMPARE(at("anything", "5 deg"), Quantity::kAngle);
+    QCOMPARE(at("ship.draft", "9"), Quantity::kLength);
+    QVERIFY(!at("name", "s175").has_value());
     QVERIFY(checkQuantity(QStringLiteral("12 kn"), Quantity::kSpeed).isEmpty());
     QVERIFY(checkQuantity(QStringLiteral("12"), Quantity::kSpeed).isEmpty());
     QVERIFY(!checkQuantity(QStringLiteral("12 m"), Quantity::kSpeed).isEmpty());
     QVERIFY(!checkQuantity(QStringLiteral("fast"), Quantity::kSpeed).isEmpty());
     // By where the key is: a device's keys as its registered type declares them
     // (case/components.h), a roll amplitude an angle and a wave's a length.
-    using seaway::studio::quantityAt;
-    const auto at = [](const QString& dotted, const QString& text, const QString& type = {}) {
-      return quantityAt(dotted.split('.'), text, type);
-    };
     QCOMPARE(at("devices.0.centre_distance", "16", "u-tube-tank"), Quantity::kLength);
     QCOMPARE(at("devices.1.position.2", "0.5", "u-tube-tank"), Quantity::kLength);
     QCOMPARE(at("devices.0.initial_angle", "0.1", "u-tube-tank"), Quantity::kAngle);
@@ -239,6 +239,15 @@ class DocumentTest : public QObject {
     QCOMPARE(at("damping.roll.ikeda.amplitude", "0.2"), Quantity::kAngle);
     QCOMPARE(at("waves.amplitude", "1.5"), Quantity::kLength);
     QCOMPARE(at("ship.gyradius.1", "6"), Quantity::kLength);
+    // The other sections' keys as their tables declare them (case/case_keys.h).
+    QCOMPARE(at("ship.initial.p", "0.1"), Quantity::kAngularRate);
+    QCOMPARE(at("waves.frequency", "0.8"), Quantity::kAngularRate);
+    QCOMPARE(at("propulsion.thrust.value", "2e5"), Quantity::kForce);
+    QCOMPARE(at("green_water.freeing_ports.0.area", "0.5"), Quantity::kArea);
+    QCOMPARE(at("loads.mass_items.2.x.1", "12"), Quantity::kLength);
+    QCOMPARE(at("control.autopilot.kd", "10"), Quantity::kTime);
+    QCOMPARE(at("control.0.network.rate_scale", "0.1", "learning"), Quantity::kAngularRate);
+    QVERIFY(!at("loads.weight_curve.points.0.1", "100").has_value());
     // The document finds the entry's type itself.
     CaseDocument doc;
     QVERIFY(doc.load(samplePath(QStringLiteral("s175_beam_seas_tank_passive.yaml"))));

@@ -9,6 +9,7 @@
 #include "../common/text_fields.h"
 #include "case_sections.h"
 #include "case_waves.h"
+#include "seaway/case/case_keys.h"
 #include "yaml_reader.h"
 
 namespace seaway {
@@ -36,6 +37,123 @@ void checkCaseName(const std::string& name, const YamlReader& at) {
   }
 }
 
+const std::optional<Quantity> kNone = std::nullopt;
+constexpr Quantity kLen = Quantity::kLength;
+
+}  // namespace
+
+namespace casefile {
+
+const std::vector<CaseMap>& mainCaseMaps() {
+  static const std::vector<CaseMap> maps = {
+      {"",
+       {{"name", kNone, "names the output folder out/NAME and goes into summary.json",
+         "the file's name"},
+        {"ship", kNone, "the hull, its mass, speed and course (a map)", "required"},
+        {"waves", kNone, "calm or a wave field (a map with a type)", "calm"},
+        {"hydrodynamics", kNone, "the hydrodynamic level, water, radiation (a map)", "LAMP-2"},
+        {"damping", kNone, "viscous roll damping (a map)", "none"},
+        {"simulation", kNone, "duration, time step, integrator (a map)", "100 s, 0.05 s, rk4"},
+        {"output", kNone, "what is recorded (a map)", "every 0.1 s"},
+        {"appendages", kNone, "rudders, fins and bilge keels (a list)", "none"},
+        {"propulsion", kNone, "resistance and thrust (a map)", "none"},
+        {"control", kNone, "the control laws (a list, or the shorthand map)", "none"},
+        {"sensors", kNone, "sensors with lag, noise and sampling (a list)", "none"},
+        {"devices", kNone, "tanks, moving masses and other devices (a list)", "none"},
+        {"green_water", kNone, "water on deck (a map)", "none"},
+        {"loads", kNone, "stations and the mass distribution for the loads (a map)", "none"}}},
+      {"ship",
+       {{"hull", kNone, "a generator spec, or {generate, panels} or {file, scale, axes, origin}",
+         "required"},
+        {"draft", kLen, "at the body origin from the baseline", "the mesh's waterline"},
+        {"mass", Quantity::kMass, "displacement mass", "the displacement at draft"},
+        {"kg", kLen, "centre of gravity above the baseline", "required unless cog"},
+        {"cog", kLen, "centre of gravity [x, y, z] in the body frame", "from kg, lcg"},
+        {"lcg", kLen, "longitudinal centre of gravity from the body origin", "the LCB"},
+        {"gyradius", kLen, "[kxx, kyy, kzz] about the centre of gravity", "required"},
+        {"speed", Quantity::kSpeed, "steady forward speed along the course", "0"},
+        {"heading", Quantity::kAngle, "initial course in the earth frame", "0"},
+        {"initial", kNone, "offsets and velocities at t = 0 (a map)", "all 0"}}},
+      {"ship.hull",
+       {{"file", kNone, "a mesh file, relative to the case file", "file or generate"},
+        {"generate", kNone, "a generator spec (seaway mesh generate --help)", "file or generate"},
+        {"scale", Quantity::kDimensionless, "of the file's coordinates", "1"},
+        {"axes", kNone, "file axes to body axes (\"-x,y,z\")", "x,y,z"},
+        {"origin", kLen, "the point of the scaled file that becomes the body origin", "0, 0, 0"},
+        {"panels", kNone, "panel count of a generated hull (8-2000000)", "the generator's"}}},
+      {"ship.initial",
+       {{"surge", kLen, "offset along x", "0"},
+        {"sway", kLen, "offset along y", "0"},
+        {"heave", kLen, "offset along z", "0"},
+        {"roll", Quantity::kAngle, "offset", "0"},
+        {"pitch", Quantity::kAngle, "offset", "0"},
+        {"yaw", Quantity::kAngle, "offset", "0"},
+        {"u", Quantity::kSpeed, "velocity along x of the body", "0"},
+        {"v", Quantity::kSpeed, "velocity along y of the body", "0"},
+        {"w", Quantity::kSpeed, "velocity along z of the body", "0"},
+        {"p", Quantity::kAngularRate, "roll rate", "0"},
+        {"q", Quantity::kAngularRate, "pitch rate", "0"},
+        {"r", Quantity::kAngularRate, "yaw rate", "0"}}},
+      {"hydrodynamics",
+       {{"level", kNone, "body-nonlinear-fk (LAMP-2) or body-linear (LAMP-1)", "body-nonlinear-fk"},
+        {"rho", Quantity::kDensity, "water density", "1025 kg/m3"},
+        {"g", Quantity::kAcceleration, "gravity", "9.81 m/s2"},
+        {"added_mass", kNone, "constant 6x6 added mass (SI), {diagonal} or 6 rows", "zero"},
+        {"damping", kNone, "constant 6x6 linear damping (SI), same forms", "zero"},
+        {"radiation", kNone, "none, bem, or a map naming the coefficients' source", "none"},
+        {"memory", Quantity::kTime, "truncation of the impulse responses", "automatic"},
+        {"diffraction", kNone, "linear scattering excitation", "true with radiation"}}},
+      {"hydrodynamics.added_mass", {{"diagonal", kNone, "the 6 diagonal values (SI)", "-"}}},
+      {"hydrodynamics.damping", {{"diagonal", kNone, "the 6 diagonal values (SI)", "-"}}},
+      {"hydrodynamics.radiation",
+       {{"bem", kNone, "the panel method (a map of its frequencies, or empty)", "-"},
+        {"wamit", kNone, "the prefix of WAMIT .1 and .3 files", "-"},
+        {"length", kLen, "WAMIT's unit length (with wamit)", "1 m"},
+        {"capytaine", kNone, "a Capytaine NetCDF file", "-"},
+        {"bemio", kNone, "a BEMIO HDF5 file", "-"}}},
+      {"hydrodynamics.radiation.bem",
+       {{"omegas", Quantity::kAngularRate, "the frequencies, ascending", "from count"},
+        {"omega_min", Quantity::kAngularRate, "lowest frequency", "automatic"},
+        {"omega_max", Quantity::kAngularRate, "highest frequency", "six panels a wave"},
+        {"count", kNone, "number of frequencies (3-400)", "40"},
+        {"heading_step", Quantity::kAngle, "between the diffraction headings (<= 45 deg)",
+         "15 deg"},
+        {"lid", kNone, "a lid on the waterplane against irregular frequencies", "true"}}},
+      {"damping", {{"roll", kNone, "viscous roll damping (a map)", "none"}}},
+      {"damping.roll",
+       {{"linear", kNone, "B1 in N m s, or a fraction of critical (0.05 critical)", "0"},
+        {"quadratic", kNone, "B2 in N m s2", "0"},
+        {"cubic", kNone, "B3 in N m s3", "0"},
+        {"ikeda", kNone, "true, or the map of Ikeda's estimate", "false"}}},
+      {"damping.roll.ikeda",
+       {{"method", kNone, "simplified or original", "simplified"},
+        {"amplitude", Quantity::kAngle, "the roll amplitude it is linearised at", "10 deg"},
+        {"frequency", Quantity::kAngularRate, "the roll frequency it is linearised at",
+         "the natural roll frequency"},
+        {"bilge_keel_length", kLen, "of each bilge keel", "0"},
+        {"bilge_keel_breadth", kLen, "of each bilge keel", "0"},
+        {"bilge_radius", kLen, "of the sections (method: original)", "Ikeda's estimate"}}},
+      {"simulation",
+       {{"duration", Quantity::kTime, "simulated time", "100 s"},
+        {"dt", Quantity::kTime, "time step", "0.05 s"},
+        {"integrator", kNone, "rk4 or abm4", "rk4"},
+        {"dofs", kNone, "all, or the list of free degrees of freedom", "all"},
+        {"capsize_angle", Quantity::kAngle, "a roll beyond it ends the run", "170 deg"},
+        {"wave_ramp", Quantity::kTime, "the incident waves grow from calm over it", "0"}}},
+      {"output",
+       {{"every", Quantity::kTime, "between recorded rows", "0.1 s"},
+        {"points", kNone, "points of the ship to record, {name, position}", "none"}}},
+      {"output.points.N",
+       {{"name", kNone, "letters, digits and _ (names its columns)", "required"},
+        {"position", kLen, "in the body frame", "required"}}},
+  };
+  return maps;
+}
+
+}  // namespace casefile
+
+namespace {
+
 const char* kDofWords[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 HullSpec parseHull(const YamlReader& r) {
@@ -44,7 +162,7 @@ HullSpec parseHull(const YamlReader& r) {
     h.generate = r.text();
     return h;
   }
-  r.allowKeys({"file", "generate", "scale", "axes", "origin", "panels"});
+  r.allowKeys(caseMapKeyNames("ship.hull"));
   if (r.has("file") == r.has("generate")) {
     throw r.error("give exactly one of 'file' or 'generate'");
   }
@@ -64,8 +182,7 @@ HullSpec parseHull(const YamlReader& r) {
 }
 
 void parseShip(const YamlReader& r, Case& c) {
-  r.allowKeys(
-      {"hull", "draft", "mass", "kg", "cog", "lcg", "gyradius", "speed", "heading", "initial"});
+  r.allowKeys(caseMapKeyNames("ship"));
   ShipSpec& s = c.ship;
   s.hull = parseHull(r["hull"]);
   if (!s.hull.file.empty())
@@ -93,8 +210,7 @@ void parseShip(const YamlReader& r, Case& c) {
   if (r.has("heading"))
     s.heading = r["heading"].quantity(Quantity::kAngle);
   if (auto init = r.optional("initial")) {
-    init->allowKeys(
-        {"surge", "sway", "heave", "roll", "pitch", "yaw", "u", "v", "w", "p", "q", "r"});
+    init->allowKeys(caseMapKeyNames("ship.initial"));
     const Quantity pos[6] = {Quantity::kLength, Quantity::kLength, Quantity::kLength,
                              Quantity::kAngle,  Quantity::kAngle,  Quantity::kAngle};
     const Quantity vel[6] = {Quantity::kSpeed,       Quantity::kSpeed,
@@ -112,7 +228,7 @@ void parseShip(const YamlReader& r, Case& c) {
 Mat6 parseMatrix6(const YamlReader& r) {
   Mat6 m = Mat6::Zero();
   if (r.isMap()) {
-    r.allowKeys({"diagonal"});
+    r.allowKeys(caseMapKeyNames(r.path()));
     const auto d = r["diagonal"].quantities(Quantity::kDimensionless, 6);
     for (int i = 0; i < 6; ++i)
       m(i, i) = d[static_cast<std::size_t>(i)];
@@ -137,7 +253,7 @@ void parseRadiation(const YamlReader& r, Case& c) {
     return;
   }
   r.requireMap();
-  r.allowKeys({"bem", "wamit", "capytaine", "bemio", "length"});
+  r.allowKeys(caseMapKeyNames("hydrodynamics.radiation"));
   const int sources =
       int(r.has("bem")) + int(r.has("wamit")) + int(r.has("capytaine")) + int(r.has("bemio"));
   if (sources != 1)
@@ -167,7 +283,7 @@ void parseRadiation(const YamlReader& r, Case& c) {
   if (b.isScalar() && b.text().empty())
     return;
   b.requireMap();
-  b.allowKeys({"omegas", "omega_min", "omega_max", "count", "heading_step", "lid"});
+  b.allowKeys(caseMapKeyNames("hydrodynamics.radiation.bem"));
   if (b.has("omegas")) {
     const YamlReader w = b["omegas"];
     if (!w.isSequence() || w.size() < 3)
@@ -198,7 +314,7 @@ void parseRadiation(const YamlReader& r, Case& c) {
 }
 
 void parseHydro(const YamlReader& r, Case& c) {
-  r.allowKeys({"level", "rho", "g", "added_mass", "damping", "radiation", "memory", "diffraction"});
+  r.allowKeys(caseMapKeyNames("hydrodynamics"));
   if (r.has("level")) {
     c.hydro.level = r["level"].choice({"body-linear", "body-nonlinear-fk"}) == 0
                         ? HydroLevel::kBodyLinear
@@ -226,11 +342,11 @@ void parseHydro(const YamlReader& r, Case& c) {
 }
 
 void parseDamping(const YamlReader& r, Case& c) {
-  r.allowKeys({"roll"});
+  r.allowKeys(caseMapKeyNames("damping"));
   if (!r.has("roll"))
     return;
   const YamlReader roll = r["roll"];
-  roll.allowKeys({"linear", "quadratic", "cubic", "ikeda"});
+  roll.allowKeys(caseMapKeyNames("damping.roll"));
   RollDampingSpec& d = c.rollDamping;
   if (roll.has("linear")) {
     const YamlReader lin = roll["linear"];
@@ -253,8 +369,7 @@ void parseDamping(const YamlReader& r, Case& c) {
     if (ik->isScalar()) {
       d.ikeda = ik->boolean();
     } else {
-      ik->allowKeys({"amplitude", "frequency", "bilge_keel_length", "bilge_keel_breadth", "method",
-                     "bilge_radius"});
+      ik->allowKeys(caseMapKeyNames("damping.roll.ikeda"));
       if (ik->has("method"))
         d.ikedaOriginal = (*ik)["method"].choice({"simplified", "original"}) == 1;
       if (ik->has("bilge_radius"))
@@ -273,7 +388,7 @@ void parseDamping(const YamlReader& r, Case& c) {
 }
 
 void parseSimulation(const YamlReader& r, Case& c) {
-  r.allowKeys({"duration", "dt", "integrator", "dofs", "capsize_angle", "wave_ramp"});
+  r.allowKeys(caseMapKeyNames("simulation"));
   SimulationSpec& s = c.simulation;
   if (r.has("duration"))
     s.duration = r["duration"].positive(Quantity::kTime);
@@ -309,7 +424,7 @@ void parseSimulation(const YamlReader& r, Case& c) {
 }
 
 void parseOutput(const YamlReader& r, Case& c) {
-  r.allowKeys({"every", "points"});
+  r.allowKeys(caseMapKeyNames("output"));
   if (r.has("every"))
     c.output.every = r["every"].positive(Quantity::kTime);
   if (auto points = r.optional("points")) {
@@ -318,7 +433,7 @@ void parseOutput(const YamlReader& r, Case& c) {
     for (std::size_t i = 0; i < points->size(); ++i) {
       const YamlReader e = points->at(i);
       e.requireMap();
-      e.allowKeys({"name", "position"});
+      e.allowKeys(caseMapKeyNames("output.points.N"));
       OutputPoint p;
       p.name = e["name"].text();
       const bool plain = !p.name.empty() && std::all_of(p.name.begin(), p.name.end(), [](char ch) {
@@ -347,9 +462,7 @@ Case parseCase(const std::string& yamlText, const std::string& path,
     casefile::applyOverride(root, o, path);
   auto file = std::make_shared<const std::string>(path);
   const YamlReader r(root, "", file);
-  r.allowKeys({"name", "ship", "waves", "hydrodynamics", "damping", "simulation", "output",
-               "appendages", "propulsion", "control", "sensors", "devices", "green_water",
-               "loads"});
+  r.allowKeys(caseMapKeyNames(""));
   Case c;
   c.path = path;
   c.folder = std::filesystem::path(path).parent_path().string();

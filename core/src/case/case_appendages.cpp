@@ -124,10 +124,9 @@ LiftingSurfaceSpec parseSurface(const YamlReader& r) {
 }
 
 void parsePropulsion(const YamlReader& r, AppendagesSpec& a) {
-  r.allowKeys({"resistance", "thrust"});
+  r.allowKeys(caseMapKeyNames("propulsion"));
   if (auto res = r.optional("resistance")) {
-    res->allowKeys({"model", "form_factor", "residual", "wetted_area", "length", "viscosity",
-                    "speeds", "forces"});
+    res->allowKeys(caseMapKeyNames("propulsion.resistance"));
     ResistanceSpec& s = a.resistance;
     s.kind = (*res)["model"].choice({"ittc57", "table"}) == 0 ? ResistanceKind::kIttc57
                                                               : ResistanceKind::kTable;
@@ -155,7 +154,7 @@ void parsePropulsion(const YamlReader& r, AppendagesSpec& a) {
     }
   }
   if (auto th = r.optional("thrust")) {
-    th->allowKeys({"model", "value", "thrust_deduction", "wake", "diameter", "kt", "rate"});
+    th->allowKeys(caseMapKeyNames("propulsion.thrust"));
     ThrustSpec& t = a.thrust;
     t.kind = (*th)["model"].choice({"constant", "open-water"}) == 0 ? ThrustKind::kConstant
                                                                     : ThrustKind::kOpenWater;
@@ -191,6 +190,38 @@ void parsePropulsion(const YamlReader& r, AppendagesSpec& a) {
 }
 
 }  // namespace
+
+const std::vector<CaseMap>& propulsionCaseMaps() {
+  const std::optional<Quantity> none;
+  const Quantity fraction = Quantity::kDimensionless;
+  static const std::vector<CaseMap> maps = {
+      {"propulsion",
+       {{"resistance", none, "the calm-water resistance (a map)", "none"},
+        {"thrust", none, "the propeller's thrust (a map)", "none"}}},
+      {"propulsion.resistance",
+       {{"model", none, "ittc57 or table", "required"},
+        {"form_factor", fraction, "k of (1 + k) C_F (ittc57)", "0"},
+        {"residual", fraction, "C_R, the residual resistance coefficient (ittc57)", "0"},
+        {"wetted_area", Quantity::kArea, "S (ittc57)", "the hull's at equilibrium"},
+        {"length", Quantity::kLength, "of the Reynolds number (ittc57)",
+         "the waterline's at equilibrium"},
+        {"viscosity", none, "kinematic, m2/s (ittc57)", "1.188e-6"},
+        {"speeds", Quantity::kSpeed, "ascending (table)", "required with table"},
+        {"forces", Quantity::kForce, "the resistance at each speed (table)",
+         "required with table"}}},
+      {"propulsion.thrust",
+       {{"model", none, "constant or open-water", "required"},
+        {"value", Quantity::kForce, "the thrust (constant)", "balances the resistance"},
+        {"thrust_deduction", fraction, "t: the hull sees (1 - t) T", "0"},
+        {"wake", fraction, "w: the propeller sees u (1 - w)", "0"},
+        {"diameter", Quantity::kLength, "of the propeller (open-water)", "required"},
+        {"kt", fraction, "K_T(J) polynomial coefficients [k0, k1, ...] (open-water)",
+         "0.45, -0.35, -0.1"},
+        {"rate", Quantity::kAngularRate, "the propeller's revolutions (open-water)",
+         "holds ship.speed"}}},
+  };
+  return maps;
+}
 
 void parseAppendages(const YamlReader& root, Case& c) {
   AppendagesSpec& a = c.appendages;

@@ -56,12 +56,32 @@ std::vector<std::string> parseOutputs(const YamlReader& r) {
   return out;
 }
 
+// The learner's network keys (`network:` of a `learning` law and of the shorthand's
+// roll_stabiliser).
+const std::vector<ComponentKey>& networkKeys() {
+  const std::optional<Quantity> none;
+  const Quantity number = Quantity::kDimensionless;
+  static const std::vector<ComponentKey> keys = {
+      {"hidden", none, "tanh units per hidden layer, 1 to 4 layers", "[6]"},
+      {"learning_rate", number, "per sample, on the normalised gradient", "0.05"},
+      {"angle_weight", number, "of the roll angle against the rate in the cost", "0.2"},
+      {"angle_scale", Quantity::kAngle, "normalisation of the roll angle", "5 deg"},
+      {"rate_scale", Quantity::kAngularRate, "normalisation of the roll rate", "5 deg/s"},
+      {"gradient_clip", number, "largest weight-step length per sample", "1"},
+      {"initial_scale", number, "initial weights in +-scale / sqrt(fan-in)", "0.1"},
+      {"seed", none, "of the initial weights", "1"},
+      {"learn", none, "false: a trained network used as it is", "true"},
+      {"weights_in", none, "a weights file to start from", "none"},
+      {"weights_out", none, "where the weights are written at the end", "none"},
+  };
+  return keys;
+}
+
 // network: {hidden: [6], learning_rate, angle_weight, angle_scale, rate_scale, gradient_clip,
 //           initial_scale, seed, learn, weights_in, weights_out}
 void parseNetwork(const YamlReader& r, const std::string& folder, NeuralControllerSpec& n) {
   r.requireMap();
-  r.allowKeys({"hidden", "learning_rate", "angle_weight", "angle_scale", "rate_scale",
-               "gradient_clip", "initial_scale", "seed", "learn", "weights_in", "weights_out"});
+  r.allowKeys(keyNamesOf({}, networkKeys()));
   if (auto h = r.optional("hidden")) {
     if (!h->isSequence() || h->size() < 1 || h->size() > 4)
       throw h->error("expected a list of 1 to 4 layer sizes");
@@ -409,11 +429,11 @@ ControllerSpec parseLaw(const YamlReader& r, std::size_t index, const Case& c,
 // The shorthand map: autopilot: {...}, roll_stabiliser: {mode, fin_gain, force_gain,
 // rudder_gain, network}.
 void parseShorthand(const YamlReader& r, Case& c) {
-  r.allowKeys({"autopilot", "roll_stabiliser"});
+  r.allowKeys(caseMapKeyNames("control"));
   AppendagesSpec& a = c.appendages;
   bool needsRudder = false;
   if (auto ap = r.optional("autopilot")) {
-    ap->allowKeys({"enabled", "heading", "kp", "ki", "kd", "integral_limit"});
+    ap->allowKeys(caseMapKeyNames("control.autopilot"));
     ControllerSpec s = entryAt(*ap);
     s.type = "autopilot";
     s.name = "autopilot";
@@ -427,7 +447,7 @@ void parseShorthand(const YamlReader& r, Case& c) {
     }
   }
   if (auto st = r.optional("roll_stabiliser")) {
-    st->allowKeys({"mode", "fin_gain", "force_gain", "rudder_gain", "network"});
+    st->allowKeys(caseMapKeyNames("control.roll_stabiliser"));
     enum Mode { kNoFins, kFixedFins, kActiveFins, kForceFins, kRudder, kLearning };
     int mode = kFixedFins;
     if (st->has("mode"))
@@ -565,6 +585,35 @@ void parseSensors(const YamlReader& root, Case& c) {
         throw r["name"].error("sensor names must be unique ('" + s.name + "' twice)");
     c.control.sensors.push_back(s);
   }
+}
+
+// The shorthand map's tables and the learner's network (case/case_keys.h).
+const std::vector<CaseMap>& controlCaseMaps() {
+  static const std::vector<CaseMap> maps = [] {
+    const std::optional<Quantity> none;
+    // The shorthand autopilot takes the autopilot law's keys but its outputs (every rudder).
+    std::vector<ComponentKey> autopilot = {
+        {"enabled", none, "false: the autopilot is off", "true"}};
+    for (const ComponentKey& k : autopilotType().keys)
+      if (k.name != "outputs")
+        autopilot.push_back(k);
+    return std::vector<CaseMap>{
+        {"control",
+         {{"autopilot", none, "the course autopilot on every rudder (a map)", "none"},
+          {"roll_stabiliser", none, "the paper's roll stabilisers (a map)", "none"}}},
+        {"control.autopilot", autopilot},
+        {"control.roll_stabiliser",
+         {{"mode", none, "no_fins, fixed_fins, active_fins, force_fins, rudder or learning",
+           "fixed_fins"},
+          {"fin_gain", Quantity::kTime, "K of the fins' -K p (active_fins)", "0"},
+          {"force_gain", none, "K of each fin's force -K p, N s (force_fins)", "0"},
+          {"rudder_gain", Quantity::kTime, "K of the rudder's -K p (rudder)", "0"},
+          {"network", none, "the learner (learning; a map)", "defaults"}}},
+        {"control.roll_stabiliser.network", networkKeys()},
+        {"control.N.network", networkKeys()},
+    };
+  }();
+  return maps;
 }
 
 }  // namespace seaway::casefile

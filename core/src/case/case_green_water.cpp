@@ -8,7 +8,7 @@ namespace {
 
 FreeingPortSpec parsePort(const YamlReader& r) {
   r.requireMap();
-  r.allowKeys({"side", "x", "area", "discharge_coefficient", "non_return"});
+  r.allowKeys(caseMapKeyNames("green_water.freeing_ports.N"));
   FreeingPortSpec p;
   if (r.has("side")) {
     const int k = r["side"].choice({"port", "starboard", "both"});
@@ -33,13 +33,43 @@ FreeingPortSpec parsePort(const YamlReader& r) {
 
 }  // namespace
 
+const std::vector<CaseMap>& greenWaterCaseMaps() {
+  const std::optional<Quantity> none;
+  const Quantity len = Quantity::kLength, number = Quantity::kDimensionless;
+  static const std::vector<CaseMap> maps = {
+      {"green_water",
+       {{"deck", none, "the deck plane and grid's extent (a map)", "the hull's"},
+        {"grid", none, "[cells along, cells across]", "[100, 20]"},
+        {"bulwark", len, "height above the deck edge", "0"},
+        {"breakwater", len, "x of a transverse wall on deck", "none"},
+        {"freeing_ports", none,
+         "a list of ports {side, x, area, discharge_coefficient, non_return}", "none"},
+        {"inflow_coefficient", number, "c_in of q = c_in sqrt(g) H^1.5", "8/27"},
+        {"outflow_coefficient", number, "c_out of the exit over the edge", "(2/3)^1.5"},
+        {"initial_depth", len, "water on deck at time 0", "0"},
+        {"courant", number, "of the deck flow's substeps (0.05-0.5)", "0.45"}}},
+      {"green_water.deck",
+       {{"height", len, "the deck plane above the body origin", "the hull's top"},
+        {"aft", len, "the grid's aft end along x", "the hull's"},
+        {"fore", len, "the grid's fore end along x", "the hull's"},
+        {"breadth", len, "a rectangular deck of this breadth", "the hull's deck edge"},
+        {"camber", len, "rise of the deck at the centre line", "0"}}},
+      {"green_water.freeing_ports.N",
+       {{"side", none, "port, starboard or both", "both"},
+        {"x", len, "[aft, fore]", "required"},
+        {"area", Quantity::kArea, "on each side", "required"},
+        {"discharge_coefficient", number, "at most 1", "0.6"},
+        {"non_return", none, "true: a flap, water leaves and none comes in", "false"}}},
+  };
+  return maps;
+}
+
 void parseGreenWater(const YamlReader& root, Case& c) {
   if (!root.has("green_water"))
     return;
   const YamlReader r = root["green_water"];
   r.requireMap();
-  r.allowKeys({"deck", "grid", "bulwark", "breakwater", "freeing_ports", "inflow_coefficient",
-               "outflow_coefficient", "initial_depth", "courant"});
+  r.allowKeys(caseMapKeyNames("green_water"));
   GreenWaterSpec& s = c.greenWater;
   s.enabled = true;
   s.key = r.path();
@@ -47,7 +77,7 @@ void parseGreenWater(const YamlReader& root, Case& c) {
   if (r.has("deck")) {
     const YamlReader d = r["deck"];
     d.requireMap();
-    d.allowKeys({"height", "aft", "fore", "breadth", "camber"});
+    d.allowKeys(caseMapKeyNames("green_water.deck"));
     if (d.has("height"))
       s.height = d["height"].quantity(Quantity::kLength);
     if (d.has("aft"))

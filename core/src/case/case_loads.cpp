@@ -13,7 +13,7 @@ namespace {
 // wet}: EI in N m2 (a bare number), kGA a force.
 void parseElastic(const YamlReader& r, ElasticSpec& e) {
   r.requireMap();
-  r.allowKeys({"stiffness", "modes", "damping", "elements", "rotary_radius", "wet"});
+  r.allowKeys(caseMapKeyNames("loads.elastic"));
   e.enabled = true;
   e.key = r.path();
   e.line = r.line();
@@ -53,12 +53,47 @@ void parseElastic(const YamlReader& r, ElasticSpec& e) {
 
 }  // namespace
 
+const std::vector<CaseMap>& loadsCaseMaps() {
+  const std::optional<Quantity> none;
+  const Quantity len = Quantity::kLength;
+  static const std::vector<CaseMap> maps = {
+      {"loads",
+       {{"stations", len, "x (body frame) of the sections whose loads are wanted", "required"},
+        {"neutral_axis", len, "z (body frame) the bending moments are taken about",
+         "midway from the baseline to the top"},
+        {"time_series", none, "true: seaway run records the loads", "false"},
+        {"mass_items", none, "a list of {name, mass, x, y, z, roll_radius}", "-"},
+        {"weight_curve", none, "mass per metre at points along the ship (a map)", "-"},
+        {"elastic", none, "the hull girder as a Timoshenko beam (a map)", "-"}}},
+      {"loads.weight_curve",
+       {{"points", none, "[[x m, kg per metre], ...], forward along the ship", "required"},
+        {"y", len, "of the curve's mass", "0"},
+        {"z", len, "of the curve's mass", "the centre of gravity's"},
+        {"roll_radius", len, "radius of gyration of its sections", "0"}}},
+      {"loads.mass_items.N",
+       {{"name", none, "for messages", "itemN"},
+        {"mass", Quantity::kMass, "of the item", "required"},
+        {"x", len, "[aft, fore] it is spread over, or a point", "required"},
+        {"y", len, "of its centre", "0"},
+        {"z", len, "of its centre", "the centre of gravity's"},
+        {"roll_radius", len, "radius of gyration of its sections", "0"}}},
+      {"loads.elastic",
+       {{"stiffness", none, "rows [x, EI_v, kGA_v, EI_h, kGA_h] (m, N m2, N)", "required"},
+        {"modes", none, "elastic modes per plane (1-6)", "1"},
+        {"damping", Quantity::kDimensionless, "the structure's damping ratio (below 1)", "0.01"},
+        {"elements", none, "beam elements (10-2000)", "120"},
+        {"rotary_radius", len, "sections' radius of gyration (rotary inertia)", "0"},
+        {"wet", none, "the modes' added mass from the panel method", "true"}}},
+  };
+  return maps;
+}
+
 void parseLoads(const YamlReader& root, Case& c) {
   if (!root.has("loads"))
     return;
   const YamlReader r = root["loads"];
   r.requireMap();
-  r.allowKeys({"stations", "neutral_axis", "mass_items", "weight_curve", "time_series", "elastic"});
+  r.allowKeys(caseMapKeyNames("loads"));
   LoadsSpec& s = c.loads;
   s.enabled = true;
   s.key = r.path();
@@ -81,7 +116,7 @@ void parseLoads(const YamlReader& root, Case& c) {
     // {points: [[x, kg per metre], ...], y, z}: linear between the points, one item a segment.
     const YamlReader wc = r["weight_curve"];
     wc.requireMap();
-    wc.allowKeys({"points", "y", "z", "roll_radius"});
+    wc.allowKeys(caseMapKeyNames("loads.weight_curve"));
     const YamlReader pts = wc["points"];
     if (!pts.isSequence() || pts.size() < 2)
       throw pts.error("at least two points [x, kg per metre], in order along the ship");
@@ -127,7 +162,7 @@ void parseLoads(const YamlReader& root, Case& c) {
   for (std::size_t i = 0; i < items.size(); ++i) {
     const YamlReader it = items.at(i);
     it.requireMap();
-    it.allowKeys({"name", "mass", "x", "y", "z", "roll_radius"});
+    it.allowKeys(caseMapKeyNames("loads.mass_items.N"));
     MassItemSpec m;
     m.name = it.textOr("name", "item" + std::to_string(i));
     m.mass = it["mass"].nonNegative(Quantity::kMass);

@@ -2,7 +2,10 @@
 // Parsers of the case sections that belong to the appendage and device models. Each reads its
 // own top-level keys of the case (absent keys leave the defaults).
 
+#include <vector>
+
 #include "seaway/case/case.h"
+#include "seaway/case/case_keys.h"
 #include "yaml_reader.h"
 
 namespace seaway::casefile {
@@ -24,5 +27,16 @@ void parseControl(const YamlReader& root, Case& c);
 void parseGreenWater(const YamlReader& root, Case& c);
 // `loads` (core/src/case/case_loads.cpp).
 void parseLoads(const YamlReader& root, Case& c);
+
+// The tables of the case's maps (case/case_keys.h), each beside the parser that reads its keys:
+// the top level, ship, hydrodynamics, damping, simulation and output (case.cpp), waves
+// (case_waves.cpp), propulsion (case_appendages.cpp), the control shorthand and the learner's
+// network (case_control.cpp), green_water (case_green_water.cpp), loads (case_loads.cpp).
+const std::vector<CaseMap>& mainCaseMaps();
+const std::vector<CaseMap>& waveCaseMaps();
+const std::vector<CaseMap>& propulsionCaseMaps();
+const std::vector<CaseMap>& controlCaseMaps();
+const std::vector<CaseMap>& greenWaterCaseMaps();
+const std::vector<CaseMap>& loadsCaseMaps();
 
 }  // namespace seaway::casefile

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "case_sections.h"
 #include "seaway/waves/dispersion.h"
 
 namespace seaway::casefile {
@@ -45,7 +46,7 @@ void parseSpreading(const YamlReader& r, WaveSpec& w) {
     w.spreading = waves::SpreadingType::kNone;
     return;
   }
-  r.allowKeys({"type", "s", "n", "method", "directions"});
+  r.allowKeys(caseMapKeyNames("waves.spreading"));
   const int type = r["type"].choice({"none", "cos2s", "cosn"});
   w.spreading = type == 0
                     ? waves::SpreadingType::kNone
@@ -117,6 +118,52 @@ void parseMeasured(const YamlReader& r, WaveSpec& w, const Case& c) {
 
 }  // namespace
 
+const std::vector<CaseMap>& waveCaseMaps() {
+  const std::optional<Quantity> none;
+  static const std::vector<CaseMap> maps = {
+      {"waves",
+       {{"type", none, "calm, regular, irregular or measured", "required"},
+        {"heading", Quantity::kAngle, "wave direction from the ship's initial course (180 head)",
+         "180 deg"},
+        {"depth", Quantity::kLength, "water depth, or infinite", "infinite"},
+        {"stretching", none, "wheeler or none", "wheeler"},
+        {"height", Quantity::kLength, "regular: crest to trough", "height or amplitude"},
+        {"amplitude", Quantity::kLength, "regular: half the height", "height or amplitude"},
+        {"period", Quantity::kTime, "regular", "one of period, frequency, length"},
+        {"frequency", Quantity::kAngularRate, "regular", "one of period, frequency, length"},
+        {"length", Quantity::kLength, "regular: the wave length",
+         "one of period, frequency, length"},
+        {"phase", Quantity::kAngle, "regular", "0"},
+        {"spectrum", none, "irregular: jonswap, bretschneider, ittc or pierson-moskowitz",
+         "required"},
+        {"hs", Quantity::kLength, "irregular: significant wave height", "required"},
+        {"tp", Quantity::kTime, "irregular: peak period", "tp or t0"},
+        {"t0", Quantity::kTime, "irregular: modal period", "tp or t0"},
+        {"gamma", Quantity::kDimensionless, "irregular: JONSWAP peak enhancement", "3.3"},
+        {"components", none, "irregular: number of components (1-100000)", "100"},
+        {"seed", none, "irregular: of the random phases", "1"},
+        {"spreading", none, "irregular: none or a map {type, s | n, method, directions}", "none"},
+        {"discretisation", none,
+         "irregular: equal-width-random, equal-energy-random or equal-width-centred",
+         "equal-width-random"},
+        {"tail", Quantity::kDimensionless, "irregular: energy cut from each tail", "1e-4"},
+        {"file", none, "measured: CSV of time_s, elevation_m", "required"},
+        {"reference", Quantity::kLength, "measured: [x, y] where it was measured", "0, 0"},
+        {"detrend", none, "measured: none, mean or linear", "none"},
+        {"taper", Quantity::kDimensionless, "measured: fraction tapered at each end", "0"},
+        {"omega_max", Quantity::kAngularRate, "measured: highest frequency kept", "all"},
+        {"min_relative_amplitude", Quantity::kDimensionless,
+         "measured: components below this part of the largest dropped", "0"}}},
+      {"waves.spreading",
+       {{"type", none, "none, cos2s or cosn", "required"},
+        {"s", Quantity::kDimensionless, "the cos2s exponent", "2"},
+        {"n", Quantity::kDimensionless, "the cosn exponent", "2"},
+        {"method", none, "single or double summation", "single"},
+        {"directions", none, "directions of double summation (1-1000)", "1"}}},
+  };
+  return maps;
+}
+
 WaveSpec parseWaves(const YamlReader& r, const Case& c) {
   WaveSpec w;
   w.gravity = c.hydro.g;
@@ -127,32 +174,7 @@ WaveSpec parseWaves(const YamlReader& r, const Case& c) {
       throw r.error("expected 'calm' or a mapping with a 'type'");
     return w;
   }
-  r.allowKeys({"type",
-               "heading",
-               "depth",
-               "stretching",
-               "height",
-               "amplitude",
-               "period",
-               "frequency",
-               "length",
-               "phase",
-               "spectrum",
-               "hs",
-               "tp",
-               "t0",
-               "gamma",
-               "components",
-               "seed",
-               "spreading",
-               "discretisation",
-               "tail",
-               "file",
-               "reference",
-               "detrend",
-               "taper",
-               "omega_max",
-               "min_relative_amplitude"});
+  r.allowKeys(caseMapKeyNames("waves"));
   const int type = r["type"].choice({"calm", "regular", "irregular", "measured"});
   w.type = type == 0   ? WaveType::kCalm
            : type == 1 ? WaveType::kRegular
