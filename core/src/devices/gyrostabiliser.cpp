@@ -192,8 +192,10 @@ void GyrostabiliserEntry::build(const Case& c, system::Model& m) const {
   }
 }
 
-void GyrostabiliserEntry::draw(const ColumnLookup&, std::vector<DeviceMarker>& out) const {
-  out.push_back({"gyrostabilisers", {0.80, 0.20, 0.75}, 12.0, position});
+void Gyrostabiliser::draw(const system::DrawContext& ctx, scene::Scene& scene) const {
+  if (ctx.devices)
+    scene::addMarker(scene, "gyrostabilisers", {0.80, 0.20, 0.75}, 12.0,
+                     ctx.R_EB * m_seat + ctx.p_EB);
 }
 
 const DeviceType& gyrostabiliserType() {

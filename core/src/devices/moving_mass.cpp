@@ -272,13 +272,12 @@ void MovingMassEntry::build(const Case& c, system::Model& m) const {
   m.add(std::make_unique<MovingMass>(name, p, m.g));
 }
 
-void MovingMassEntry::draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const {
-  // At its track position in the frame shown.
-  const double x = column(name + "_position_m").value_or(0.0);
-  out.push_back({"moving masses",
-                 {0.10, 0.70, 0.30},
-                 10.0,
-                 params.origin + x * params.direction.normalized()});
+void MovingMass::draw(const system::DrawContext& ctx, scene::Scene& scene) const {
+  if (!ctx.devices)
+    return;
+  const double x = ctx.value(m_label + "_position_m").value_or(0.0);
+  const Vec3 at = m_p.origin + x * m_p.direction.normalized();
+  scene::addMarker(scene, "moving masses", {0.10, 0.70, 0.30}, 10.0, ctx.R_EB * at + ctx.p_EB);
 }
 
 const DeviceType& movingMassType() {

@@ -399,9 +399,10 @@ void UTubeTankEntry::build(const Case& c, system::Model& m) const {
   m.add(std::make_unique<UTubeTank>(name, g, losses, pump, m.g, initialAngle));
 }
 
-void UTubeTankEntry::draw(const ColumnLookup&, std::vector<DeviceMarker>& out) const {
-  // At the duct centre.
-  out.push_back({"tanks", {0.10, 0.45, 0.95}, 12.0, geometry.position});
+void UTubeTank::draw(const system::DrawContext& ctx, scene::Scene& scene) const {
+  if (ctx.devices)
+    scene::addMarker(scene, "tanks", {0.10, 0.45, 0.95}, 12.0,
+                     ctx.R_EB * m_geom.position + ctx.p_EB);
 }
 
 const DeviceType& uTubeTankType() {

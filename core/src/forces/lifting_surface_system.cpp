@@ -256,9 +256,56 @@ void AppendageSystem::loadRunState(system::RunStateReader& in) {
   }
 }
 
+scene::Colour appendageColour(SurfaceRole role) {
+  switch (role) {
+    case SurfaceRole::kRudder:
+      return {0.78, 0.12, 0.12};
+    case SurfaceRole::kFin:
+      return {0.92, 0.45, 0.05};
+    case SurfaceRole::kKeel:
+    default:
+      return {0.85, 0.75, 0.15};
+  }
+}
+
 void AppendageSystem::draw(const system::DrawContext& ctx, scene::Scene& scene) const {
   if (!ctx.appendages)
     return;
+  // The surfaces as planform quads at their deflection in the frame shown (the recorded
+  // <name>_deg column), one mesh per role, each in its own colour; then the wakes.
+  scene::SceneMesh parts[3];
+  const char* names[3] = {"rudders", "fins", "keels"};
+  const SurfaceRole roles[3] = {SurfaceRole::kRudder, SurfaceRole::kFin, SurfaceRole::kKeel};
+  for (int k = 0; k < 3; ++k) {
+    parts[k].name = names[k];
+    parts[k].role = scene::MeshRole::kAppendage;
+    parts[k].colour = appendageColour(roles[k]);
+  }
+  for (const LiftingSurfaceSpec& spec : m_spec.surfaces) {
+    scene::SceneMesh& mesh = parts[spec.role == SurfaceRole::kRudder ? 0
+                                   : spec.role == SurfaceRole::kFin  ? 1
+                                                                     : 2];
+    const double delta = deg2rad(ctx.value(spec.name + "_deg").value_or(0.0));
+    for (int side : {1, -1}) {
+      if (side < 0 && !spec.mirrored)
+        continue;
+      const SurfaceGeometry g = surfaceGeometry(spec, side);
+      // The chord turned about -span by the deflection (as the lift model does).
+      const Vec3 chord = Eigen::AngleAxisd(-delta, g.span) * g.chord;
+      const Vec3 tip = g.root + spec.span * g.span;
+      const Vec3 corners[4] = {
+          g.root - 0.25 * spec.rootChord * chord, g.root + 0.75 * spec.rootChord * chord,
+          tip + 0.75 * spec.tipChord * chord, tip - 0.25 * spec.tipChord * chord};
+      const int base = static_cast<int>(mesh.vertices.size());
+      for (const Vec3& c : corners)
+        mesh.vertices.push_back(ctx.R_EB * c + ctx.p_EB);
+      mesh.faces.push_back(geometry::Face{{base, base + 1, base + 2, base + 3}});
+    }
+  }
+  for (scene::SceneMesh& part : parts) {
+    if (!part.faces.empty())
+      scene.meshes.push_back(std::move(part));
+  }
   for (scene::SceneMesh& w : wakeMeshes(ctx.p_EB, ctx.R_EB))
     scene.meshes.push_back(std::move(w));
 }

@@ -61,6 +61,22 @@ CameraPreset parseCameraPreset(std::string_view text) {
                    "' (views: three-quarter, beam, bow, underwater)");
 }
 
+void addMarker(Scene& scene, const std::string& set, const Colour& colour, double size,
+               const Vec3& point) {
+  for (MarkerSet& existing : scene.markers) {
+    if (existing.name == set) {
+      existing.points.push_back(point);
+      return;
+    }
+  }
+  MarkerSet fresh;
+  fresh.name = set;
+  fresh.size = size;
+  fresh.colour = colour;
+  fresh.points.push_back(point);
+  scene.markers.push_back(std::move(fresh));
+}
+
 void validate(const SceneMesh& mesh) {
   const std::string where = mesh.name.empty() ? "scene mesh" : "scene mesh '" + mesh.name + "'";
   const int n = static_cast<int>(mesh.vertices.size());

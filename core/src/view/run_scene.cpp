@@ -28,16 +28,6 @@ using scene::SceneMesh;
 using scene::surroundingRect;
 using scene::waveSurfacePatch;
 
-Colour rudderColour() {
-  return {0.78, 0.12, 0.12};
-}
-Colour finColour() {
-  return {0.92, 0.45, 0.05};
-}
-Colour keelColour() {
-  return {0.85, 0.75, 0.15};
-}
-
 const char* pressurePartName(PressurePart part) {
   switch (part) {
     case PressurePart::kHydrostatic:
@@ -147,90 +137,32 @@ Scene sceneOfRun(build::Run& run, const RunSceneOptions& options) {
     if (options.horizon > 1.0)
       extendToHorizon(scene.meshes.back(), options.waveGrid, options.waveGrid, options.horizon);
   }
-  // Rudders and fins as planform quads at their current deflection (the recorded
-  // <name>_deg column of the appendage model), in the earth frame.
+  // What the models draw of themselves (their drawing hook): the rudders, fins and keels at
+  // their recorded deflection with the shed wakes of vortex-lattice surfaces and their
+  // circulation, the water on deck coloured by its depth with its pressure on the deck, the
+  // devices' markers; their overlay lines come after the time and motions.
   std::vector<double> row;
   const std::vector<std::string> columns = run.columns();
   if (options.showAppendages || options.showDevices)
     run.currentRow(row);
-  auto column = [&](const std::string& name) -> std::optional<double> {
+  system::DrawContext draw;
+  draw.p_EB = kin.eta.head<3>();
+  draw.R_EB = kin.R_EB;
+  draw.rho = m.rho;
+  draw.column = [&](const std::string& name) -> std::optional<double> {
     for (std::size_t i = 0; i < columns.size() && i < row.size(); ++i) {
       if (columns[i] == name)
         return row[i];
     }
     return std::nullopt;
   };
-  const Mat3& R = kin.R_EB;
-  const Vec3 p0 = kin.eta.head<3>();
-  if (options.showAppendages) {
-    // One mesh per kind, each in its own colour.
-    SceneMesh parts[3];
-    const char* names[3] = {"rudders", "fins", "keels"};
-    const Colour colours[3] = {rudderColour(), finColour(), keelColour()};
-    for (int k = 0; k < 3; ++k) {
-      parts[k].name = names[k];
-      parts[k].role = MeshRole::kAppendage;
-      parts[k].colour = colours[k];
-    }
-    for (const LiftingSurfaceSpec& spec : run.spec().appendages.surfaces) {
-      SceneMesh& fins = parts[spec.role == SurfaceRole::kRudder ? 0
-                              : spec.role == SurfaceRole::kFin  ? 1
-                                                                : 2];
-      const double delta = deg2rad(column(spec.name + "_deg").value_or(0.0));
-      for (int side : {1, -1}) {
-        if (side < 0 && !spec.mirrored)
-          continue;
-        const forces::SurfaceGeometry g = forces::surfaceGeometry(spec, side);
-        // The chord turned about -span by the deflection (as the lift model does).
-        const Vec3 chord = Eigen::AngleAxisd(-delta, g.span) * g.chord;
-        const Vec3 tip = g.root + spec.span * g.span;
-        const Vec3 corners[4] = {
-            g.root - 0.25 * spec.rootChord * chord, g.root + 0.75 * spec.rootChord * chord,
-            tip + 0.75 * spec.tipChord * chord, tip - 0.25 * spec.tipChord * chord};
-        const int base = static_cast<int>(fins.vertices.size());
-        for (const Vec3& c : corners)
-          fins.vertices.push_back(R * c + p0);
-        fins.faces.push_back(geometry::Face{{base, base + 1, base + 2, base + 3}});
-      }
-    }
-    for (SceneMesh& part : parts) {
-      if (!part.faces.empty())
-        scene.meshes.push_back(std::move(part));
-    }
-  }
-  // What the models draw of themselves (their drawing hook: the shed wakes of vortex-lattice
-  // fins and rudders with their circulation, the water on deck coloured by its depth with its
-  // pressure on the deck); their overlay lines come after the time and motions.
-  system::DrawContext draw;
-  draw.p_EB = p0;
-  draw.R_EB = R;
-  draw.rho = m.rho;
   draw.appendages = options.showAppendages;
   draw.greenWater = options.showGreenWater;
+  draw.devices = options.showDevices;
   for (const system::ModelSlot& slot : run.built().model->forces)
     slot.model->draw(draw, scene);
   std::vector<std::string> modelLines = std::move(scene.overlay);
   scene.overlay.clear();
-  // Devices: each entry's markers (its drawing hook, case/components.h) at the frame shown,
-  // one marker set per name.
-  if (options.showDevices) {
-    std::vector<DeviceMarker> marks;
-    for (const auto& device : run.spec().devices.entries)
-      device->draw(column, marks);
-    for (const DeviceMarker& mark : marks) {
-      auto set = std::find_if(scene.markers.begin(), scene.markers.end(),
-                              [&](const MarkerSet& existing) { return existing.name == mark.set; });
-      if (set == scene.markers.end()) {
-        MarkerSet fresh;
-        fresh.name = mark.set;
-        fresh.size = mark.size;
-        fresh.colour = {mark.colour[0], mark.colour[1], mark.colour[2]};
-        scene.markers.push_back(std::move(fresh));
-        set = scene.markers.end() - 1;
-      }
-      set->points.push_back(R * mark.position + p0);
-    }
-  }
   if (options.hullOpacity < 1.0)
     scene.meshes.front().opacity = std::clamp(options.hullOpacity, 0.05, 1.0);
   if (options.showAnnotations) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -14,6 +15,8 @@
 #include "seaway/case/case.h"
 #include "seaway/case/components.h"
 #include "seaway/error.h"
+#include "seaway/scene/scene.h"
+#include "seaway/system/force_model.h"
 #include "seaway/view/run_scene.h"
 
 namespace seaway {
@@ -93,32 +96,47 @@ TEST(DeviceRegistry, EveryPlacedEntryParsesBuildsRunsAndIsDrawnWhereItSits) {
     for (const std::string& col : run.columns())
       hasColumn = hasColumn || col.rfind(entry.name + "_", 0) == 0;
     EXPECT_TRUE(hasColumn);
-    // Drawn by its hook at the last recorded frame: a marker at its position carried by the
-    // ship's pose.
+    // Drawn by its force model's hook at the last recorded frame: markers placed in the body
+    // frame (the hook at the identity pose, reading the frame's columns) carried by the ship's
+    // pose into the run's scene.
     std::vector<double> row;
     run.currentRow(row);
     const std::vector<std::string> columns = run.columns();
-    std::vector<DeviceMarker> marks;
-    entry.draw(
-        [&](const std::string& name) -> std::optional<double> {
-          for (std::size_t i = 0; i < columns.size(); ++i)
-            if (columns[i] == name)
-              return row[i];
-          return std::nullopt;
-        },
-        marks);
-    ASSERT_FALSE(marks.empty());
+    system::DrawContext body;
+    const auto draw = [&](const system::DrawContext& ctx) {
+      scene::Scene out;
+      for (const system::ModelSlot& slot : run.built().model->forces)
+        slot.model->draw(ctx, out);
+      return out;
+    };
+    // Where it was placed: without recorded columns (a moving mass at its track origin).
+    const scene::Scene atRest = draw(body);
+    ASSERT_FALSE(atRest.markers.empty()) << entry.name;
+    EXPECT_LT((atRest.markers[0].points.at(0) - placed.position).norm(), 1e-9) << entry.name;
+    body.column = [&](const std::string& name) -> std::optional<double> {
+      for (std::size_t i = 0; i < columns.size(); ++i)
+        if (columns[i] == name)
+          return row[i];
+      return std::nullopt;
+    };
+    const scene::Scene own = draw(body);
     const scene::Scene s = view::sceneOfRun(run, view::RunSceneOptions{});
     const auto kin = run.simulator().kinematics(run.state().t, run.state().x);
-    const Vec3 expected = kin.R_EB * marks[0].position + kin.eta.head<3>();
-    bool drawn = false;
-    for (const auto& set : s.markers) {
-      if (set.name != marks[0].set)
-        continue;
-      for (const Vec3& p : set.points)
-        drawn = drawn || (p - expected).norm() < 1e-6;
+    for (const scene::MarkerSet& set : own.markers) {
+      const auto drawn =
+          std::find_if(s.markers.begin(), s.markers.end(),
+                       [&](const scene::MarkerSet& m) { return m.name == set.name; });
+      ASSERT_NE(drawn, s.markers.end()) << set.name;
+      ASSERT_EQ(drawn->points.size(), set.points.size()) << set.name;
+      for (std::size_t i = 0; i < set.points.size(); ++i) {
+        const Vec3 expected = kin.R_EB * set.points[i] + kin.eta.head<3>();
+        EXPECT_LT((drawn->points[i] - expected).norm(), 1e-6) << set.name;
+      }
     }
-    EXPECT_TRUE(drawn) << marks[0].set;
+    // And none with the devices hidden.
+    view::RunSceneOptions hidden;
+    hidden.showDevices = false;
+    EXPECT_TRUE(view::sceneOfRun(run, hidden).markers.empty()) << entry.name;
   }
 }
 

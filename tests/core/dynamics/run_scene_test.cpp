@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "seaway/case/case.h"
+#include "seaway/forces/lifting_surface_system.h"
 #include "seaway/scene/scene.h"
 #include "seaway/waves/wave_field.h"
 #include "seaway_test.h"
@@ -41,7 +42,7 @@ TEST(RunScene, HullPressureAppendagesAndDevices) {
   ASSERT_NE(rudders, nullptr);
   // Rudders and fins in colours of their own.
   EXPECT_NE(fins->colour.r, rudders->colour.r);
-  EXPECT_EQ(fins->colour.g, view::finColour().g);
+  EXPECT_EQ(fins->colour.g, forces::appendageColour(SurfaceRole::kFin).g);
   // Pressure: zero at the highest vertex (deck), largest near the keel.
   std::size_t top = 0, bottom = 0;
   for (std::size_t i = 0; i < hull->vertices.size(); ++i) {

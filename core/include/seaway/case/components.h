@@ -2,12 +2,11 @@
 // The component registry of the case's `devices` list. Each device type is one file pair in
 // core/include/seaway/devices/ and core/src/devices/ holding its physics (a force model), its
 // case keys with their quantities, defaults and meanings, its parser, its builder, its drawing
-// hook and the entry the studio places; one explicit list in core/src/devices/registry.cpp
-// registers the built-ins. The case parser, the model builder, the signal lists, the scene,
-// the studio's Place menu and unit hints, and the key tables of `seaway devices` (the docs)
-// all read it, so adding a device edits no other file.
+// hook (its force model's draw, system/force_model.h) and the entry the studio places; one explicit
+// list in core/src/devices/registry.cpp registers the built-ins. The case parser, the model
+// builder, the signal lists, the scene, the studio's Place menu and unit hints, and the key tables
+// of `seaway devices` (the docs) all read it, so adding a device edits no other file.
 
-#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -36,17 +35,6 @@ struct ComponentKey {
   std::string fallback;              // its default as the docs show it, or "required"
 };
 
-// A marker the scene draws for a device: a point of the named set, in the body frame.
-struct DeviceMarker {
-  std::string set;                 // the legend entry ("tanks")
-  std::array<double, 3> colour{};  // RGB in [0, 1]
-  double size = 10.0;              // pixels
-  Vec3 position = Vec3::Zero();
-};
-
-// The recorded columns of the frame a scene shows (none where the column is not recorded).
-using ColumnLookup = std::function<std::optional<double>(const std::string&)>;
-
 // One parsed entry of `devices`.
 class DeviceEntry {
  public:
@@ -59,10 +47,9 @@ class DeviceEntry {
   virtual std::vector<std::string> sensors() const { return {}; }
   virtual std::vector<std::string> commands() const { return {}; }
   // Adds its force models to the model being built (the ship's mass, the water and gravity
-  // are set); errors name the case's file, this entry's line and key.
+  // are set); errors name the case's file, this entry's line and key. Those models draw the
+  // device into the scene (system/force_model.h, ForceModel::draw).
   virtual void build(const Case& c, system::Model& m) const = 0;
-  // Its markers at the frame shown.
-  virtual void draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const = 0;
 };
 
 // Where the studio places a new entry: the entry's number, the picked hull point (body frame)

@@ -52,10 +52,12 @@ class Gyrostabiliser : public system::ForceModel {
            "case in the time domain";
   }
   int deviceDofCount() const override { return 1; }
-  // The hull-girder loads take its moment on the hull at its seat's x (setSeat).
+  // The hull-girder loads take its moment on the hull at its seat's x (setSeat); the scene
+  // marks it there.
   system::LoadPlacement loadPlacement() const override { return system::LoadPlacement::kStation; }
-  double loadStation() const override { return m_seatX; }
-  void setSeat(const Vec3& position) { m_seatX = position.x(); }
+  double loadStation() const override { return m_seat.x(); }
+  void setSeat(const Vec3& position) { m_seat = position; }
+  void draw(const system::DrawContext& ctx, scene::Scene& scene) const override;
   void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,
                     Eigen::Ref<Eigen::VectorXd> z) const override;
   void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
@@ -77,7 +79,7 @@ class Gyrostabiliser : public system::ForceModel {
   GyrostabiliserParams m_p;
   double m_stopStiffness = 0.0;
   int m_angleSignal = -1, m_rateSignal = -1, m_torqueCommand = -1;
-  double m_seatX = 0.0;
+  Vec3 m_seat = Vec3::Zero();
 };
 
 // One `type: gyrostabiliser` entry of the case.
@@ -87,7 +89,6 @@ struct GyrostabiliserEntry : DeviceEntry {
   std::vector<std::string> sensors() const override;
   std::vector<std::string> commands() const override;
   void build(const Case& c, system::Model& m) const override;
-  void draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const override;
 };
 const DeviceType& gyrostabiliserType();
 

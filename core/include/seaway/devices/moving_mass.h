@@ -60,6 +60,8 @@ class MovingMass : public system::ForceModel {
   std::vector<std::string> outputNames() const override;
   void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
   double energy(const system::StageContext& ctx) const override;
+  // The scene marks the mass at its track position in the frame shown.
+  void draw(const system::DrawContext& ctx, scene::Scene& scene) const override;
 
   const MovingMassParams& params() const { return m_p; }
   // Sensors <label>.position (m), <label>.velocity (m/s); an active mass's command
@@ -87,7 +89,6 @@ struct MovingMassEntry : DeviceEntry {
   std::vector<std::string> sensors() const override;
   std::vector<std::string> commands() const override;
   void build(const Case& c, system::Model& m) const override;
-  void draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const override;
 };
 const DeviceType& movingMassType();
 

@@ -95,6 +95,8 @@ class UTubeTank : public system::ForceModel {
   std::vector<std::string> outputNames() const override;
   void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
   double energy(const system::StageContext& ctx) const override;
+  // The scene marks the tank at its duct centre.
+  void draw(const system::DrawContext& ctx, scene::Scene& scene) const override;
   // Sensors <label>.angle (rad), <label>.angle_rate (rad/s); an active tank's command
   // <label>.pressure (Pa).
   void declareSignals(system::SignalBus& bus) override;
@@ -146,7 +148,6 @@ struct UTubeTankEntry : DeviceEntry {
   std::vector<std::string> sensors() const override;
   std::vector<std::string> commands() const override;
   void build(const Case& c, system::Model& m) const override;
-  void draw(const ColumnLookup& column, std::vector<DeviceMarker>& out) const override;
 };
 const DeviceType& uTubeTankType();
 

@@ -19,6 +19,10 @@
 
 namespace seaway::forces {
 
+// The colour that tells the appendages of a role apart in the scene (rudders, fins, keels; each
+// device draws itself in its own).
+scene::Colour appendageColour(SurfaceRole role);
+
 class AppendageSystem : public system::ForceModel {
  public:
   // Throws InputError for bad geometry or servo limits.
@@ -43,7 +47,8 @@ class AppendageSystem : public system::ForceModel {
   void saveRunState(std::vector<double>& out) const override;
   void loadRunState(system::RunStateReader& in) override;
   bool drawsRunState() const override;
-  // The wakes of its vortex-lattice surfaces (with appendages shown).
+  // The surfaces at their recorded deflection and the wakes of its vortex-lattice surfaces
+  // (with appendages shown).
   void draw(const system::DrawContext& ctx, scene::Scene& scene) const override;
 
   // Wakes of the vortex-lattice surfaces for the ship at (p_EB, R_EB), as render-neutral

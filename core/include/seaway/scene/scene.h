@@ -129,6 +129,11 @@ struct Scene {
 const char* cameraPresetName(CameraPreset preset);
 CameraPreset parseCameraPreset(std::string_view text);
 
+// Adds a point (E) to the scene's marker set of that name, made with the colour and size when
+// the scene has none of that name yet (one legend entry per set).
+void addMarker(Scene& scene, const std::string& set, const Colour& colour, double size,
+               const Vec3& point);
+
 // Throws InputError if a face index is out of range, a face has fewer than 3 vertices, the
 // scalar has the wrong number of values or a value is not finite, or opacity is outside [0, 1].
 void validate(const SceneMesh& mesh);

@@ -12,6 +12,8 @@
 // angles, filter states, controller integrators) whose derivatives it returns.
 
 #include <Eigen/Dense>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,14 +30,21 @@ namespace seaway::system {
 
 struct Model;
 
-// Where and what a model draws (ForceModel::draw): the ship's pose, the water's density, and
-// the parts the viewer asked for.
+// Where and what a model draws (ForceModel::draw): the ship's pose, the water's density, the
+// recorded values of the frame shown, and the parts the viewer asked for.
 struct DrawContext {
   Vec3 p_EB = Vec3::Zero();
   Mat3 R_EB = Mat3::Identity();
   double rho = kRhoSeaWater;
-  bool appendages = true;  // rudders and fins (their wakes)
+  // A recorded column of the frame shown ("fin_deg"); none where it is not recorded (and
+  // where no function is set).
+  std::function<std::optional<double>(const std::string&)> column;
+  bool appendages = true;  // rudders, fins and keels (with their wakes)
   bool greenWater = true;  // water on deck
+  bool devices = true;     // the devices' markers
+  std::optional<double> value(const std::string& name) const {
+    return column ? column(name) : std::nullopt;
+  }
 };
 
 // The ship's kinematics at one integrator stage, shared by all models.
@@ -194,9 +203,10 @@ class ForceModel {
   // kParts: the parts of the model's force on the ship at a stage, summing to what evaluate
   // adds to the ship's rows (a model with parts adds no inertia).
   virtual void placedForces(const StageContext& /*ctx*/, std::vector<PlacedForce>& /*out*/) const {}
-  // The drawing hook: what the model shows of itself in the scene of a run (a vortex-lattice
-  // fin's wake, the water on deck), in the earth frame, with its lines for the overlay
-  // (view/run_scene.h calls it for every model, in the model's order).
+  // The drawing hook: what the model shows of itself in the scene of a run (the rudders and
+  // fins at their deflection with their vortex-lattice wakes, the water on deck, a device's
+  // marker), in the earth frame, with its lines for the overlay (view/run_scene.h calls it for
+  // every model, in the model's order).
   virtual void draw(const DrawContext& /*ctx*/, scene::Scene& /*scene*/) const {}
 };
 

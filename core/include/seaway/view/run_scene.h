@@ -45,12 +45,6 @@ struct RunSceneOptions {
   bool showAnnotations = true;
 };
 
-// The colours that tell the appendages apart: rudders, fins, keels (each device type draws
-// itself in its own, case/components.h).
-scene::Colour rudderColour();
-scene::Colour finColour();
-scene::Colour keelColour();
-
 // The round length of a scale bar for a ship this long: 1, 2 or 5 times a power of ten, at
 // most half of it.
 double scaleBarLength(double shipLength);
