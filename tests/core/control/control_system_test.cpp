@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "record_run.h"
 #include "seaway/build/run.h"
 #include "seaway/case/case.h"
 #include "seaway/control/controller.h"
@@ -28,14 +29,12 @@ struct Recorded {
 
 Recorded runCase(const std::string& path, std::vector<std::string> overrides) {
   overrides.insert(overrides.begin(), {"simulation.duration=200 s", "ship.hull.panels=600"});
-  const Case c = loadCase(test::sourcePath(path), overrides);
-  build::Run run(c);
-  Recorded r;
-  r.columns = run.columns();
   build::RunOptions options;
   options.statsFrom = 100.0;
-  const build::RunSummary s = run.execute(r.rec, options);
-  EXPECT_EQ(s.reason, dynamics::StopReason::kCompleted) << s.message;
+  build::RunSummary s;
+  Recorded r;
+  r.rec = test::recordRun(loadCase(test::sourcePath(path), overrides), options, &s);
+  r.columns = r.rec.columns();
   r.rmsRoll = s.stats.at("roll_deg").rms();
   return r;
 }

@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "boat45_case.h"
+#include "record_run.h"
 #include "seaway/build/run.h"
 #include "seaway/case/case.h"
 #include "seaway/error.h"
@@ -29,12 +30,7 @@ output: {every: 0.02 s}
 }
 
 build::MemoryRecorder runCase(const std::string& text) {
-  const Case c = parseCase(text, "sensors.yaml");
-  build::Run run(c);
-  build::MemoryRecorder rec;
-  const auto summary = run.execute(rec);
-  EXPECT_EQ(summary.reason, dynamics::StopReason::kCompleted) << summary.message;
-  return rec;
+  return test::recordRun(parseCase(text, "sensors.yaml"));
 }
 
 TEST(Sensor, ReadingIsTheSignalSampledLaggedBiasedAndNoisy) {

@@ -13,6 +13,7 @@
 #include <complex>
 #include <cstdio>
 
+#include "record_run.h"
 #include "seaway/build/run.h"
 #include "seaway/case/case.h"
 #include "seaway/error.h"
@@ -113,12 +114,7 @@ TEST(TransferFunctionLaw, FastestRateIsTheLargestPole) {
 const std::string kBoat = test::sourcePath("resources/cases/boat45_beam_seas_fins.yaml");
 
 build::MemoryRecorder run(const std::string& control) {
-  const Case c = loadCase(kBoat, {"simulation.duration=40 s", "control=" + control});
-  build::Run r(c);
-  build::MemoryRecorder rec;
-  const auto summary = r.execute(rec);
-  EXPECT_EQ(summary.reason, dynamics::StopReason::kCompleted) << summary.message;
-  return rec;
+  return test::recordRun(loadCase(kBoat, {"simulation.duration=40 s", "control=" + control}));
 }
 
 // A static G is the feedback law; a filtered law differs from it and reduces roll too.

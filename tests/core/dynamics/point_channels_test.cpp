@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "record_run.h"
 #include "seaway/build/run.h"
 #include "seaway/case/case.h"
 #include "seaway/error.h"
@@ -41,11 +42,7 @@ output:
 )";
 
 TEST(PointChannels, AreThePoseOfThePointAndItsSecondDifferences) {
-  const Case c = parseCase(kCase, "points.yaml");
-  build::Run run(c);
-  build::MemoryRecorder rec;
-  const build::RunSummary s = run.execute(rec);
-  ASSERT_EQ(s.reason, dynamics::StopReason::kCompleted) << s.message;
+  const build::MemoryRecorder rec = test::recordRun(parseCase(kCase, "points.yaml"));
   const double deg = kPi / 180.0, g = 9.81;
   const auto t = rec.series("time_s");
   const auto y = rec.series("sway_m"), z = rec.series("heave_m");

@@ -67,6 +67,7 @@ class MemoryRecorder : public Recorder {
   int column(const std::string& name) const;
   std::vector<double> series(const std::string& name) const;
   const std::vector<std::vector<double>>& rows() const { return m_rows; }
+  const std::vector<std::string>& columns() const { return m_columns; }
 
  private:
   std::vector<std::string> m_columns;
