@@ -164,16 +164,35 @@ Mat3 calmJacobian(const Model& m, const Vec3& x) {
   return J;
 }
 
-// The calm-water equilibrium of heave, roll and pitch (Newton from the case's draft,
-// upright), the keel's clearance of the sea bottom, and the linearised restoring there
-// (C = -d(tau)/d(eta)) with the displaced volume and the metacentric heights. Returns
-// (z, phi, theta).
+// The calm-water equilibrium of heave, roll and pitch, the keel's clearance of the sea bottom,
+// and the linearised restoring there (C = -d(tau)/d(eta)) with the displaced volume and the
+// metacentric heights. Returns (z, phi, theta). The equilibrium is the hull's free-floating one
+// (geometry::equilibrium: Newton on the mesh's exact volume integrals, with its heel scan for a
+// list or an angle of loll), converged on the pressure force the run integrates (the same
+// hydrostatics by another quadrature), so that the run starts at rest. Where the hull's own
+// solver finds no stable equilibrium, Newton on the pressure force starts upright at the
+// case's draft.
 Vec3 findEquilibrium(const Case& c, BuiltModel& out, double draft) {
   const Model& m = *out.model;
   const geometry::BoundingBox box = m.hull.bounds();
   const double zBase = box.min.z();
   const double size = box.extent().norm();
+  geometry::FloatOptions floating;
+  floating.rho = m.rho;
+  floating.g = m.g;
+  geometry::Equilibrium hydrostatic;
+  try {
+    hydrostatic = geometry::equilibrium(m.hull, m.body.mass, m.body.cog, floating);
+  } catch (const InputError& e) {
+    throw InputError(e.detail(), c.path, 0, "ship");
+  }
   Vec3 x(-zBase - draft, 0.0, 0.0);
+  if (hydrostatic.converged && hydrostatic.stable) {
+    const geometry::FloatingPosition& p = hydrostatic.position;
+    // The free surface through the body point (0, 0, zBase + T): the body origin at
+    // z = -(zBase + T) cos(phi) cos(theta) (geometry/hydrostatics.h).
+    x = Vec3(-(zBase + p.draft) * std::cos(p.heel) * std::cos(p.trim), p.heel, p.trim);
+  }
   const double weight = m.body.mass * m.g;
   bool converged = false;
   for (int it = 0; it < 60; ++it) {
@@ -221,7 +240,7 @@ Vec3 findEquilibrium(const Case& c, BuiltModel& out, double draft) {
   const double rhoG = m.rho * m.g;
   hydro::NonlinearPressureForce pressure(m.hull, m.rho, m.g);
   const Vec6 eqForce = pressure.force(0.0, Vec3(0, 0, x[0]), rotationEB(x[1], x[2], 0.0), nullptr);
-  out.displacedVolume = eqForce[kHeave] / rhoG;  // upright-axis approximation
+  out.displacedVolume = eqForce.head<3>().norm() / rhoG;  // the buoyancy, at any heel and trim
   out.gmt = out.restoring(kRoll, kRoll) / (rhoG * out.displacedVolume);
   out.gml = out.restoring(kPitch, kPitch) / (rhoG * out.displacedVolume);
   if (out.restoring(kRoll, kRoll) <= 0.0) {
