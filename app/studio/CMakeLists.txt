@@ -53,9 +53,8 @@ vtk_module_autoinit(TARGETS seaway_studio_lib MODULES ${VTK_LIBRARIES})
 qt_add_resources(seaway_studio_lib "studio_resources" PREFIX /seaway
   BASE ${CMAKE_SOURCE_DIR}/resources FILES ${CMAKE_SOURCE_DIR}/resources/seaway-studio.svg)
 set(SEAWAY_TS_FILES ${CMAKE_SOURCE_DIR}/translations/seaway_de.ts)
-file(GLOB SEAWAY_COMPONENT_SOURCES ${CMAKE_SOURCE_DIR}/core/src/devices/*.cpp)
-list(APPEND SEAWAY_COMPONENT_SOURCES ${CMAKE_SOURCE_DIR}/core/src/case/case_appendages.cpp
-     ${CMAKE_SOURCE_DIR}/core/src/case/case_control.cpp)
+file(GLOB SEAWAY_COMPONENT_SOURCES ${CMAKE_SOURCE_DIR}/core/src/devices/*.cpp
+     ${CMAKE_SOURCE_DIR}/core/src/case/*.cpp)
 qt_add_translations(seaway_studio_lib TS_FILES ${SEAWAY_TS_FILES}
   # The device types', appendage roles' and law types' menu texts come from core
   # (SEAWAY_TRANSLATABLE, components.h).

@@ -69,7 +69,7 @@ endif()
 # entry.
 add_test(NAME studio_translations
   COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate>
-          "-DSOURCES=${CMAKE_SOURCE_DIR}/app/studio|${CMAKE_SOURCE_DIR}/core/src/devices|${CMAKE_SOURCE_DIR}/core/src/case/case_appendages.cpp|${CMAKE_SOURCE_DIR}/core/src/case/case_control.cpp"
+          "-DSOURCES=${CMAKE_SOURCE_DIR}/app/studio|${CMAKE_SOURCE_DIR}/core/src/devices|${CMAKE_SOURCE_DIR}/core/src/case"
           -DTS_DIR=${CMAKE_SOURCE_DIR}/translations
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/translations-check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.cmake)

@@ -1,21 +1,19 @@
 // The `control` section (doc/case-file.md): a list of control laws, each with its inputs
 // (signals) and outputs (actuator commands), or the shorthand map of the first versions
-// (autopilot, roll_stabiliser: {mode, ...}) that writes the same laws. The shorthands of the
-// devices section (a tank's pump gains, a moving mass's target and PID) are read with the
-// devices (case_devices.cpp) and land in the same list.
+// (autopilot, roll_stabiliser: {mode, ...}) that writes the same laws; the registry of the law
+// types (each type in its own file, law_*.cpp, declared in law_types.h) and the sensors. The
+// shorthands of the devices section (a tank's pump gains, a moving mass's target and PID) are read
+// with the devices (case_devices.cpp) and land in the same list.
 
 #include <algorithm>
 #include <string>
 
-#include "case_sections.h"
+#include "law_types.h"
 #include "seaway/case/controller_types.h"
-#include "seaway/control/external_law.h"
-#include "seaway/control/transfer_function_law.h"
 #include "seaway/error.h"
 #include "seaway/system/ship_signals.h"
 
 namespace seaway::casefile {
-namespace {
 
 // A gain of a weighted sum: a bare SI number, or seconds (a gain on a rate: "4 s").
 double gainValue(const YamlReader& r) {
@@ -56,344 +54,19 @@ std::vector<std::string> parseOutputs(const YamlReader& r) {
   return out;
 }
 
-// The learner's network keys (`network:` of a `learning` law and of the shorthand's
-// roll_stabiliser).
-const std::vector<ComponentKey>& networkKeys() {
-  const std::optional<Quantity> none;
-  const Quantity number = Quantity::kDimensionless;
-  static const std::vector<ComponentKey> keys = {
-      {"hidden", none, "tanh units per hidden layer, 1 to 4 layers", "[6]"},
-      {"learning_rate", number, "per sample, on the normalised gradient", "0.05"},
-      {"angle_weight", number, "of the roll angle against the rate in the cost", "0.2"},
-      {"angle_scale", Quantity::kAngle, "normalisation of the roll angle", "5 deg"},
-      {"rate_scale", Quantity::kAngularRate, "normalisation of the roll rate", "5 deg/s"},
-      {"gradient_clip", number, "largest weight-step length per sample", "1"},
-      {"initial_scale", number, "initial weights in +-scale / sqrt(fan-in)", "0.1"},
-      {"seed", none, "of the initial weights", "1"},
-      {"learn", none, "false: a trained network used as it is", "true"},
-      {"weights_in", none, "a weights file to start from", "none"},
-      {"weights_out", none, "where the weights are written at the end", "none"},
-  };
-  return keys;
+const ComponentKey& outputsRequiredKey() {
+  static const ComponentKey key{"outputs", std::nullopt,
+                                "the command or list of commands it writes", "required"};
+  return key;
 }
 
-// network: {hidden: [6], learning_rate, angle_weight, angle_scale, rate_scale, gradient_clip,
-//           initial_scale, seed, learn, weights_in, weights_out}
-void parseNetwork(const YamlReader& r, const std::string& folder, NeuralControllerSpec& n) {
-  r.requireMap();
-  r.allowKeys(keyNamesOf({}, networkKeys()));
-  if (auto h = r.optional("hidden")) {
-    if (!h->isSequence() || h->size() < 1 || h->size() > 4)
-      throw h->error("expected a list of 1 to 4 layer sizes");
-    n.hidden.clear();
-    for (std::size_t i = 0; i < h->size(); ++i)
-      n.hidden.push_back(h->at(i).integer(1, 256));
-  }
-  if (r.has("learning_rate"))
-    n.learningRate = r["learning_rate"].nonNegative(Quantity::kDimensionless);
-  if (r.has("angle_weight"))
-    n.angleWeight = r["angle_weight"].nonNegative(Quantity::kDimensionless);
-  if (r.has("angle_scale"))
-    n.angleScale = r["angle_scale"].positive(Quantity::kAngle);
-  if (r.has("rate_scale"))
-    n.rateScale = r["rate_scale"].positive(Quantity::kAngularRate);
-  if (r.has("gradient_clip"))
-    n.gradientClip = r["gradient_clip"].positive(Quantity::kDimensionless);
-  if (r.has("initial_scale"))
-    n.initialScale = r["initial_scale"].nonNegative(Quantity::kDimensionless);
-  if (r.has("seed"))
-    n.seed = static_cast<std::uint32_t>(r["seed"].integer(0, 2147483647));
-  if (r.has("learn"))
-    n.learn = r["learn"].boolean();
-  if (r.has("weights_in"))
-    n.weightsIn = resolvePath(folder, r["weights_in"].text());
-  if (r.has("weights_out"))
-    n.weightsOut = resolvePath(folder, r["weights_out"].text());
-}
-
-void parseAutopilotKeys(const YamlReader& r, AutopilotSpec& s) {
-  if (r.has("heading"))
-    s.heading = r["heading"].quantity(Quantity::kAngle);
-  if (r.has("kp"))
-    s.kp = r["kp"].nonNegative(Quantity::kDimensionless);
-  if (r.has("ki"))
-    s.ki = r["ki"].nonNegative(Quantity::kDimensionless);
-  if (r.has("kd"))
-    s.kd = r["kd"].nonNegative(Quantity::kTime);
-  if (r.has("integral_limit"))
-    s.integralLimit = r["integral_limit"].nonNegative(Quantity::kAngle);
-}
+namespace {
 
 ControllerSpec entryAt(const YamlReader& r) {
   ControllerSpec s;
   s.key = r.path();
   s.line = r.line();
   return s;
-}
-
-// A law users bring: fmu {file, step, inputs, outputs, parameters, isolate} or plugin
-// {library, ...}.
-void parseExternal(const YamlReader& r, bool fmu, const Case& c, ControllerSpec& s) {
-  s.type = fmu ? "fmu" : "plugin";
-  auto x = std::make_shared<ExternalLawSettings>();
-  x->file = resolvePath(c.folder, r[fmu ? "file" : "library"].text());
-  s.samplePeriod = r["step"].positive(Quantity::kTime);
-  if (r.has("isolate"))
-    x->isolate = r["isolate"].boolean();
-  if (auto in = r.optional("inputs")) {
-    in->requireMap();
-    for (const std::string& var : in->keys())
-      x->inputMap.emplace_back(var, (*in)[var].text());
-  }
-  const YamlReader out = r["outputs"];
-  out.requireMap();
-  for (const std::string& var : out.keys())
-    s.outputMap.emplace_back(var, parseOutputs(out[var]));
-  if (s.outputMap.empty())
-    throw out.error("map at least one output to a command ({variable: fin.angle})");
-  if (auto p = r.optional("parameters")) {
-    p->requireMap();
-    for (const std::string& name : p->keys()) {
-      const YamlReader v = (*p)[name];
-      const std::string t = v.text();
-      const double value = t == "true" ? 1.0 : (t == "false" ? 0.0 : gainValue(v));
-      x->parameters.emplace_back(name, value);
-    }
-  }
-  s.settings = x;
-}
-
-// ---- the registered law types ----
-
-void parseFeedback(const YamlReader& r, const Case& /*c*/, ControllerSpec& s) {
-  s.type = "feedback";
-  auto f = std::make_shared<FeedbackSettings>();
-  f->gains = parseGains(r["gains"]);
-  if (r.has("offset"))
-    f->offset = gainValue(r["offset"]);
-  s.settings = f;
-  if (r.has("sample"))
-    s.samplePeriod = r["sample"].positive(Quantity::kTime);
-}
-
-void parseAutopilot(const YamlReader& r, const Case& c, ControllerSpec& s) {
-  s.type = "autopilot";
-  auto a = std::make_shared<AutopilotSpec>();
-  parseAutopilotKeys(r, *a);
-  s.settings = a;
-  if (s.outputs.empty())
-    s.outputs = roleCommands(c.appendages, SurfaceRole::kRudder);
-}
-
-void parseLearning(const YamlReader& r, const Case& c, ControllerSpec& s) {
-  s.type = "learning";
-  auto n = std::make_shared<NeuralControllerSpec>();
-  if (auto nw = r.optional("network"))
-    parseNetwork(*nw, c.folder, *n);
-  s.settings = n;
-  if (s.outputs.empty())
-    s.outputs = roleCommands(c.appendages, SurfaceRole::kFin);
-}
-
-void parsePid(const YamlReader& r, const Case& /*c*/, ControllerSpec& s) {
-  s.type = "pid";
-  auto p = std::make_shared<PidSettings>();
-  if (r.has("setpoint"))
-    p->setpoint = parseGains(r["setpoint"]);
-  p->setpointLimit = r.quantityOr("setpoint_limit", Quantity::kDimensionless, 0.0);
-  if (p->setpointLimit < 0.0)
-    throw r["setpoint_limit"].error("must not be negative");
-  p->measured = r["measured"].text();
-  if (r.has("measured_rate"))
-    p->measuredRate = r["measured_rate"].text();
-  p->kp = r.quantityOr("kp", Quantity::kDimensionless, 0.0);
-  p->ki = r.quantityOr("ki", Quantity::kDimensionless, 0.0);
-  p->kd = r.quantityOr("kd", Quantity::kDimensionless, 0.0);
-  s.settings = p;
-}
-
-void parseTransferFunction(const YamlReader& r, const Case& /*c*/, ControllerSpec& s) {
-  s.type = "transfer_function";
-  auto t = std::make_shared<TransferFunctionSettings>();
-  t->input = parseGains(r["input"]);
-  const auto coefficients = [&](const char* key) {
-    const YamlReader list = r[key];
-    if (!list.isSequence() || list.size() < 1)
-      throw list.error("expected a list of coefficients in descending powers of s");
-    std::vector<double> v;
-    for (std::size_t i = 0; i < list.size(); ++i)
-      v.push_back(list.at(i).quantity(Quantity::kDimensionless));
-    return v;
-  };
-  t->numerator = coefficients("numerator");
-  t->denominator = coefficients("denominator");
-  if (t->denominator[0] == 0.0)
-    throw r["denominator"].at(0).error("the leading coefficient must not be zero");
-  if (t->denominator.size() > 21)
-    throw r["denominator"].error("an order of at most 20");
-  if (t->numerator.size() > t->denominator.size())
-    throw r["numerator"].error("its degree must not exceed the denominator's (a proper G(s))");
-  s.settings = t;
-}
-
-const ComponentKey kOutputsRequired{"outputs", std::nullopt,
-                                    "the command or list of commands it writes", "required"};
-
-// The keys of a law users bring (fmu: `file`, plugin: `library`).
-std::vector<ComponentKey> externalKeys(const char* fileKey, const char* what) {
-  return {{fileKey, std::nullopt, what, "required"},
-          {"step", Quantity::kTime,
-           "its communication step: evaluated at 0 and every step (a multiple of dt), held in "
-           "between",
-           "required"},
-          {"inputs", std::nullopt, "map of its input variables to signals", "none"},
-          {"outputs", std::nullopt, "map of its output variables to a command or a list of them",
-           "required"},
-          {"parameters", std::nullopt, "map of parameters set before initialisation (SI)", "none"},
-          {"isolate", std::nullopt, "true: run it in a child process", "false"}};
-}
-
-const ControllerType& feedbackType() {
-  static const ControllerType t{
-      "feedback",
-      {{"gains", std::nullopt,
-        "{signal: gain, ...}: command unit per signal unit (seconds allowed on a rate)",
-        "required"},
-       {"offset", Quantity::kDimensionless, "added to the sum, in the command's unit", "0"},
-       kOutputsRequired,
-       {"sample", Quantity::kTime,
-        "its communication step: evaluated at 0 and every sample (a multiple of dt), held in "
-        "between",
-        "0 (continuous)"}},
-      parseFeedback,
-      [](const ControllerSpec& s, double, const std::string&) {
-        const FeedbackSettings& f = s.settingsAs<FeedbackSettings>();
-        return std::make_unique<control::FeedbackLaw>(s.name, f.gains, f.offset, s.samplePeriod);
-      },
-      true,
-      SEAWAY_TRANSLATABLE("Components", "Add &feedback law"),
-      [](int index, const std::string& command) {
-        return "{type: feedback, name: feedback" + std::to_string(index) +
-               ", gains: {roll_rate: -1 s}, outputs: [" + command + "]}";
-      }};
-  return t;
-}
-
-const ControllerType& autopilotType() {
-  static const ControllerType t{
-      "autopilot",
-      {{"heading", Quantity::kAngle, "the course to keep", "ship.heading"},
-       {"kp", Quantity::kDimensionless, "rudder angle per heading error", "1"},
-       {"ki", Quantity::kDimensionless, "of the error's integral (1/s)", "0"},
-       {"kd", Quantity::kTime, "of the yaw rate", "10 s"},
-       {"integral_limit", Quantity::kAngle, "bound of ki times the integral", "20 deg"},
-       {"outputs", std::nullopt, "the commands it writes", "every rudder's .angle"}},
-      parseAutopilot,
-      [](const ControllerSpec& s, double heading, const std::string&) {
-        return std::make_unique<control::AutopilotLaw>(s.name, s.settingsAs<AutopilotSpec>(),
-                                                       heading);
-      },
-      true,
-      SEAWAY_TRANSLATABLE("Components", "Add &autopilot"),
-      [](int index, const std::string&) {
-        return "{type: autopilot, name: autopilot" + std::to_string(index) + ", kp: 1, kd: 10 s}";
-      }};
-  return t;
-}
-
-const ControllerType& learningType() {
-  static const ControllerType t{
-      "learning",
-      {{"network", std::nullopt, "the network and its learning (a map, doc/case-file.md)",
-        "defaults"},
-       {"outputs", std::nullopt, "the commands it writes", "every fin's .angle"}},
-      parseLearning,
-      [](const ControllerSpec& s, double, const std::string&) {
-        return std::make_unique<control::LearningLaw>(s.name, s.settingsAs<NeuralControllerSpec>());
-      },
-      true,
-      SEAWAY_TRANSLATABLE("Components", "Add &learning fin controller"),
-      [](int index, const std::string&) {
-        return "{type: learning, name: learning" + std::to_string(index) + "}";
-      }};
-  return t;
-}
-
-const ControllerType& pidType() {
-  static const ControllerType t{
-      "pid",
-      {{"setpoint", std::nullopt, "{signal: gain, ...}: the set point as a sum of signals", "0"},
-       {"setpoint_limit", Quantity::kDimensionless, "bound of the set point, its unit (0: none)",
-        "0"},
-       {"measured", std::nullopt, "the signal held at the set point", "required"},
-       {"measured_rate", std::nullopt, "the signal of its rate, for the derivative term", "none"},
-       {"kp", Quantity::kDimensionless, "of the error", "0"},
-       {"ki", Quantity::kDimensionless, "of the error's integral", "0"},
-       {"kd", Quantity::kDimensionless, "of the measured rate", "0"},
-       kOutputsRequired},
-      parsePid,
-      [](const ControllerSpec& s, double, const std::string&) {
-        return std::make_unique<control::PidLaw>(s.name, s.settingsAs<PidSettings>());
-      },
-      true,
-      SEAWAY_TRANSLATABLE("Components", "Add &PID law"),
-      [](int index, const std::string& command) {
-        return "{type: pid, name: pid" + std::to_string(index) +
-               ", setpoint: {roll: 0}, measured: roll, measured_rate: roll_rate, kp: 1, "
-               "outputs: [" +
-               command + "]}";
-      }};
-  return t;
-}
-
-const ControllerType& transferFunctionType() {
-  static const ControllerType t{
-      "transfer_function",
-      {{"input", std::nullopt, "{signal: gain, ...}: u, the sum it filters (SI)", "required"},
-       {"numerator", std::nullopt, "[b_0, ..., b_m]: G's numerator, descending powers of s",
-        "required"},
-       {"denominator", std::nullopt,
-        "[a_0, ..., a_n]: G's denominator, descending powers of s (m <= n, a_0 != 0)", "required"},
-       kOutputsRequired},
-      parseTransferFunction,
-      [](const ControllerSpec& s, double, const std::string&) {
-        return std::make_unique<control::TransferFunctionLaw>(
-            s.name, s.settingsAs<TransferFunctionSettings>());
-      },
-      true,
-      SEAWAY_TRANSLATABLE("Components", "Add &transfer function law"),
-      [](int index, const std::string& command) {
-        return "{type: transfer_function, name: tf" + std::to_string(index) +
-               ", input: {roll_rate: -1 s}, numerator: [1], denominator: [0.1, 1], outputs: [" +
-               command + "]}";
-      }};
-  return t;
-}
-
-// A law users bring: an FMU (`file`) or a plug-in (`library`).
-ControllerType externalType(bool fmu) {
-  return {
-      fmu ? "fmu" : "plugin",
-      externalKeys(fmu ? "file" : "library",
-                   fmu ? "the FMI 2.0 co-simulation FMU, against the case folder"
-                       : "the shared library, against the case folder"),
-      [fmu](const YamlReader& r, const Case& c, ControllerSpec& s) { parseExternal(r, fmu, c, s); },
-      [fmu](const ControllerSpec& s, double, const std::string& casePath) {
-        return control::makeExternalLaw(s, fmu, casePath);
-      },
-      false,
-      {},  // no entry offered: it needs its file
-      {}};
-}
-
-const ControllerType& fmuType() {
-  static const ControllerType t = externalType(true);
-  return t;
-}
-
-const ControllerType& pluginType() {
-  static const ControllerType t = externalType(false);
-  return t;
 }
 
 // One entry of the list form.

@@ -31,7 +31,8 @@ void parseLoads(const YamlReader& root, Case& c);
 // The tables of the case's maps (case/case_keys.h), each beside the parser that reads its keys:
 // the top level, ship, hydrodynamics, damping, simulation and output (case.cpp), waves
 // (case_waves.cpp), propulsion (case_appendages.cpp), the control shorthand and the learner's
-// network (case_control.cpp), green_water (case_green_water.cpp), loads (case_loads.cpp).
+// network (case_control.cpp, law_learning.cpp), green_water (case_green_water.cpp), loads
+// (case_loads.cpp).
 const std::vector<CaseMap>& mainCaseMaps();
 const std::vector<CaseMap>& waveCaseMaps();
 const std::vector<CaseMap>& propulsionCaseMaps();

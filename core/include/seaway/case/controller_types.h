@@ -1,13 +1,15 @@
 #pragma once
 // The registry of the control law types a case's `control` list takes (`type:` of an entry):
 // each declares its case keys with their quantities, defaults and meanings, and parses its
-// entry into the law's ControllerSpec (seaway/control/control_spec.h); one explicit list in
+// entry into the law's ControllerSpec (seaway/control/control_spec.h). Each type is its own file
+// in core/src/case/ (law_feedback.cpp, law_autopilot.cpp, law_learning.cpp, law_pid.cpp,
+// law_transfer_function.cpp, law_external.cpp), and one explicit list in
 // core/src/case/case_control.cpp registers the built-ins. The case parser (the types and keys
 // an entry may have, and the messages that list them), the studio's unit hints of a law's keys
 // and the check of doc/case-file.md's control tables read it, and the model builder builds
 // each law by its type (makeLaw), handing them to the run's control system. A new law type is
-// its law class (a control::Controller), its type here (keys, parse, make) and its line in the
-// list.
+// its law class (a control::Controller), its type's file (keys, parse, make, the studio's
+// entry) and its line in the list.
 
 #include <functional>
 #include <memory>
