@@ -244,8 +244,10 @@ Vec3 findEquilibrium(const Case& c, BuiltModel& out, double draft) {
   out.gmt = out.restoring(kRoll, kRoll) / (rhoG * out.displacedVolume);
   out.gml = out.restoring(kPitch, kPitch) / (rhoG * out.displacedVolume);
   if (out.restoring(kRoll, kRoll) <= 0.0) {
+    // Here the hull's own solver found no stable heel either (else the run starts there).
     throw InputError("the ship is unstable upright (GMt = " + std::to_string(out.gmt) +
-                         " m); lower the centre of gravity",
+                         " m) and has no stable heel (no angle of loll: `seaway hydrostatics "
+                         "--gz` shows its GZ curve); lower the centre of gravity",
                      c.path, 0, "ship.kg");
   }
   return x;

@@ -13,6 +13,7 @@
 #include "record_run.h"
 #include "seaway/build/build.h"
 #include "seaway/case/case.h"
+#include "seaway/error.h"
 #include "seaway/units.h"
 
 namespace seaway {
@@ -48,6 +49,17 @@ TEST(BuiltEquilibrium, ANegativeUprightGmFloatsAtTheAngleOfLoll) {
     for (double r : rec.series("roll_deg"))
       roll = std::max(roll, std::abs(deg2rad(r) - built.equilibrium[kRoll]));
     EXPECT_LT(roll, 1.5e-7);
+  }
+}
+
+TEST(BuiltEquilibrium, AShipStableAtNoHeelIsRefusedNamingItsCentreOfGravity) {
+  // kg 30 m on a 12 m deep box: GZ negative at every heel.
+  try {
+    build::buildModel(parseCase(barge(30.0), "capsizes.yaml"));
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "ship.kg");
+    EXPECT_NE(std::string(e.what()).find("no stable heel"), std::string::npos) << e.what();
   }
 }
 
