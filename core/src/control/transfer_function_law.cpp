@@ -43,7 +43,7 @@ TransferFunctionLaw::TransferFunctionLaw(std::string name, const TransferFunctio
     for (std::size_t k = 1; k <= n; ++k)
       A(static_cast<Eigen::Index>(n - 1), static_cast<Eigen::Index>(n - k)) = -m_a[k - 1];
     const Eigen::VectorXcd poles = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
-    m_fastest = poles.cwiseAbs().maxCoeff();
+    m_poles.assign(poles.data(), poles.data() + poles.size());
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <sstream>
 
 #include "seaway/error.h"
 #include "seaway/system/model.h"
@@ -41,6 +43,46 @@ bool accelerationsRead(const SignalBus& bus) {
   return false;
 }
 
+namespace {
+
+// Whether the integrator is stable for a law's own poles at the time step, with a margin: every
+// pole's lambda dt and lambda dt / 0.9 inside its stability region (system/integrator.h
+// amplification at most 1 + 1e-6 a step, so that a pole at 0, an integrator, passes; on the
+// negative real axis |lambda| dt within 90 % of the reach, RK4 2.79, ABM4 1.28; both points,
+// as the region's edge is not a circle: the PECE scheme's weaves along the imaginary axis).
+bool stableFor(const std::vector<std::complex<double>>& poles, double dt, IntegratorKind kind) {
+  for (const std::complex<double>& p : poles)
+    for (double margin : {1.0, 1.0 / 0.9})
+      if (!(amplification(kind, p * dt * margin) <= 1.0 + 1e-6))
+        return false;
+  return true;
+}
+
+}  // namespace
+
+void ControlSystem::checkPoles(const std::vector<std::complex<double>>& poles, double dt,
+                               IntegratorKind integrator, const ControllerSpec& s) const {
+  if (stableFor(poles, dt, integrator))
+    return;
+  // The pole outside, and the longest step that takes every pole (bisection from below).
+  std::complex<double> worst = poles.front();
+  for (const std::complex<double>& p : poles)
+    if (!stableFor({p}, dt, integrator))
+      worst = p;
+  double lo = 0.0, hi = dt;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (stableFor(poles, mid, integrator) ? lo : hi) = mid;
+  }
+  std::ostringstream msg;
+  msg << "controller '" << s.name << "': its pole " << worst.real()
+      << (worst.imag() < 0.0 ? " - " : " + ") << std::abs(worst.imag())
+      << "i 1/s is too fast for the time step " << dt
+      << " s with this integrator (outside its stability region); a time step of at most " << lo
+      << " s, or a slower pole";
+  throw InputError(msg.str(), m_casePath, s.line, s.key);
+}
+
 ControlSystem::ControlSystem(const std::vector<ControllerSpec>& specs, const LawMaker& make,
                              double dt, IntegratorKind integrator, std::string casePath)
     : m_casePath(std::move(casePath)), m_dt(dt) {
@@ -48,16 +90,7 @@ ControlSystem::ControlSystem(const std::vector<ControllerSpec>& specs, const Law
     Law law;
     law.spec = s;
     law.controller = make(s);
-    // Its own states' fastest dynamics within 90 % of the integrator's reach along the real
-    // axis (system/integrator.h: RK4 2.79, ABM4 1.28).
-    const double rate = law.controller->fastestRate();
-    const double reach = 0.9 * realAxisReach(integrator);
-    if (rate * dt > reach)
-      throw InputError("controller '" + s.name + "': its fastest pole (" + std::to_string(rate) +
-                           " 1/s) is too fast for the time step " + std::to_string(dt) +
-                           " s with this integrator; a time step of at most " +
-                           std::to_string(reach / rate) + " s, or a slower pole",
-                       m_casePath, s.line, s.key);
+    checkPoles(law.controller->poles(), dt, integrator, s);
     law.period = law.controller->samplePeriod();
     if (law.period > 0.0) {
       const double ratio = law.period / dt;

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -99,14 +100,28 @@ TEST(TransferFunctionLaw, SteadyResponseIsGOfIOmega) {
   }
 }
 
-TEST(TransferFunctionLaw, FastestRateIsTheLargestPole) {
+// The poles, sorted by real then imaginary part, against those written down.
+void expectPoles(const TransferFunctionSettings& s, std::vector<std::complex<double>> want) {
+  std::vector<std::complex<double>> got = control::TransferFunctionLaw("tf", s).poles();
+  const auto order = [](const std::complex<double>& a, const std::complex<double>& b) {
+    return a.real() < b.real() - 1e-12 ||
+           (std::abs(a.real() - b.real()) <= 1e-12 && a.imag() < b.imag());
+  };
+  std::sort(got.begin(), got.end(), order);
+  std::sort(want.begin(), want.end(), order);
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < got.size(); ++i)
+    EXPECT_LT(std::abs(got[i] - want[i]), 1e-9) << got[i] << " " << want[i];
+}
+
+TEST(TransferFunctionLaw, PolesAreTheDenominatorsRoots) {
   TransferFunctionSettings s;
   s.input = {{"u", 1.0}};
   s.numerator = {1.0};
   s.denominator = {1.0, 11.0, 10.0};  // poles -1 and -10
-  EXPECT_NEAR(control::TransferFunctionLaw("tf", s).fastestRate(), 10.0, 1e-9);
+  expectPoles(s, {-1.0, -10.0});
   s.denominator = {0.5, 0.0, 2.0};  // s^2 + 4: poles +-2i
-  EXPECT_NEAR(control::TransferFunctionLaw("tf", s).fastestRate(), 2.0, 1e-9);
+  expectPoles(s, {{0.0, 2.0}, {0.0, -2.0}});
   s.numerator = {1.0, 0.0, 0.0, 0.0};
   EXPECT_THROW(control::TransferFunctionLaw("tf", s), std::invalid_argument);  // improper
 }
@@ -161,15 +176,26 @@ TEST(TransferFunctionLaw, BadEntriesNameTheKey) {
   // Adams-Bashforth-Moulton's (1.28).
   const std::string lag = base + "numerator: [1], denominator: [0.01333333, 1]}";
   EXPECT_NO_THROW(build::Run(loadCase(kBoat, {"control=[" + lag + "]"})));
-  const std::string abm = [&]() -> std::string {
+  // The message of building the boat with a law under abm4 (empty when it builds).
+  const auto withAbm4 = [&](const std::string& law) -> std::string {
     try {
-      build::Run r(loadCase(kBoat, {"control=[" + lag + "]", "simulation.integrator=abm4"}));
+      build::Run r(loadCase(kBoat, {"control=[" + law + "]", "simulation.integrator=abm4"}));
     } catch (const InputError& e) {
       return e.key() + ": " + e.what();
     }
     return {};
-  }();
+  };
+  const std::string abm = withAbm4(lag);
   EXPECT_NE(abm.find("too fast for the time step"), std::string::npos) << abm;
+  // A lightly damped resonance, omega 40 rad/s, zeta 0.002 (|lambda| dt = 0.8 with dt 0.02 s,
+  // within both reaches along the real axis): RK4 takes it; the PECE scheme grows by 0.5 % a
+  // step there (Integrators.AmplificationIsTheGrowthOfTheSteppedTestEquation), refused with the
+  // time step that would do (0.0101 s).
+  const std::string ring = base + "numerator: [1], denominator: [0.000625, 0.0001, 1]}";
+  EXPECT_NO_THROW(build::Run(loadCase(kBoat, {"control=[" + ring + "]"})));
+  const std::string rings = withAbm4(ring);
+  EXPECT_NE(rings.find("too fast for the time step"), std::string::npos) << rings;
+  EXPECT_NE(rings.find("at most 0.010"), std::string::npos) << rings;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 // (dynamics/control_system.h) runs them all at every integrator stage.
 
 #include <Eigen/Dense>
+#include <complex>
 #include <memory>
 #include <optional>
 #include <string>
@@ -71,9 +72,9 @@ class Controller {
   virtual void setOutputUnits(const std::vector<std::string>& /*units*/) {}
   virtual int stateCount() const { return 0; }
   virtual void initialState(Eigen::Ref<Eigen::VectorXd> z) const { z.setZero(); }
-  // The largest rate (1/s, the largest |eigenvalue|) of the own states' linear dynamics, for
-  // the check that the run's time step can integrate them; 0 where none is known.
-  virtual double fastestRate() const { return 0.0; }
+  // The poles (1/s, the eigenvalues) of the own states' linear dynamics, for the check that the
+  // run's integrator is stable for them at its time step; none where none is known.
+  virtual std::vector<std::complex<double>> poles() const { return {}; }
   // The outputs at an integrator stage from the inputs and the own states. Must not allocate.
   virtual void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
                        double* out) const = 0;

@@ -33,7 +33,7 @@ class TransferFunctionLaw : public Controller {
   TransferFunctionLaw(std::string name, const TransferFunctionSettings& settings);
   std::vector<std::string> inputNames() const override;
   int stateCount() const override { return static_cast<int>(m_a.size()); }
-  double fastestRate() const override { return m_fastest; }
+  std::vector<std::complex<double>> poles() const override { return m_poles; }
   void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
                double* out) const override;
   void rates(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
@@ -45,7 +45,7 @@ class TransferFunctionLaw : public Controller {
   std::vector<double> m_a;  // a_1 ... a_n over a_0
   std::vector<double> m_c;  // (b_k - a_k d) over a_0, k = 1 ... n
   double m_d = 0.0;
-  double m_fastest = 0.0;  // the largest |pole|, 1/s
+  std::vector<std::complex<double>> m_poles;  // of x' = A x
 };
 
 }  // namespace seaway::control

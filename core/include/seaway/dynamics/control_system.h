@@ -10,6 +10,7 @@
 // (z of the body origin in E, up). The devices add theirs (tank.angle, mass.position, ...).
 
 #include <array>
+#include <complex>
 #include <functional>
 #include <memory>
 #include <string>
@@ -55,6 +56,10 @@ class ControlSystem : public ForceModel {
   int controllerCount() const { return static_cast<int>(m_laws.size()); }
 
  private:
+  // Refuses a law whose own poles the integrator is not stable for at the time step (an
+  // InputError naming its entry, with the longest time step that would do).
+  void checkPoles(const std::vector<std::complex<double>>& poles, double dt,
+                  IntegratorKind integrator, const ControllerSpec& s) const;
   struct Law {
     ControllerSpec spec;
     std::unique_ptr<control::Controller> controller;
