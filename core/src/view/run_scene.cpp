@@ -9,7 +9,6 @@
 
 #include "seaway/build/hull_pressure.h"
 #include "seaway/error.h"
-#include "seaway/forces/lifting_surface.h"
 #include "seaway/hydro/pressure_forces.h"
 #include "seaway/scene/builders.h"
 #include "seaway/waves/wave_field.h"
@@ -19,7 +18,6 @@ namespace seaway::view {
 using scene::Colour;
 using scene::Label;
 using scene::LineSet;
-using scene::MarkerSet;
 using scene::MeshRole;
 using scene::Rect;
 using scene::ScalarLocation;
