@@ -45,16 +45,20 @@ bool accelerationsRead(const SignalBus& bus) {
 
 namespace {
 
-// Whether the integrator is stable for a law's own poles at the time step, with a margin: every
-// pole's lambda dt and lambda dt / 0.9 inside its stability region (system/integrator.h
-// amplification at most 1 + 1e-6 a step, so that a pole at 0, an integrator, passes; on the
-// negative real axis |lambda| dt within 90 % of the reach, RK4 2.79, ABM4 1.28; both points,
-// as the region's edge is not a circle: the PECE scheme's weaves along the imaginary axis).
+// Whether the integrator is stable for a law's own poles at the time step, with a margin: at
+// every pole's z = lambda dt and z / 0.9 a step grows the solution by at most 1 + 1e-6
+// (system/integrator.h amplification), so that a pole at 0, an integrator, passes; on the
+// negative real axis |lambda| dt within 90 % of the reach, RK4 2.79, ABM4 1.28; both points, as
+// the region's edge is not a circle: the PECE scheme's weaves along the imaginary axis. A pole
+// in the right half-plane (a law unstable by design) may grow as its own e^z does.
 bool stableFor(const std::vector<std::complex<double>>& poles, double dt, IntegratorKind kind) {
   for (const std::complex<double>& p : poles)
-    for (double margin : {1.0, 1.0 / 0.9})
-      if (!(amplification(kind, p * dt * margin) <= 1.0 + 1e-6))
+    for (double margin : {1.0, 1.0 / 0.9}) {
+      const std::complex<double> z = p * dt * margin;
+      const double allowed = std::max(1.0, std::exp(z.real())) * (1.0 + 1e-6);
+      if (!(amplification(kind, z) <= allowed))
         return false;
+    }
   return true;
 }
 

@@ -196,6 +196,10 @@ TEST(TransferFunctionLaw, BadEntriesNameTheKey) {
   const std::string rings = withAbm4(ring);
   EXPECT_NE(rings.find("too fast for the time step"), std::string::npos) << rings;
   EXPECT_NE(rings.find("at most 0.010"), std::string::npos) << rings;
+  // A law unstable by design (a pole at +0.5 1/s): the schemes follow its growth, taken by both.
+  const std::string unstable = base + "numerator: [1], denominator: [1, -0.5]}";
+  EXPECT_NO_THROW(build::Run(loadCase(kBoat, {"control=[" + unstable + "]"})));
+  EXPECT_EQ(withAbm4(unstable), "");
 }
 
 }  // namespace
