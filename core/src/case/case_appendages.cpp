@@ -374,11 +374,8 @@ const std::vector<ComponentKey>& appendageServoKeys() {
 std::optional<Quantity> appendageKeyQuantity(const std::vector<std::string>& path) {
   if (path.empty())
     return std::nullopt;
-  const auto isIndex = [](const std::string& part) {
-    return !part.empty() &&
-           std::all_of(part.begin(), part.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
-  };
-  if (path.size() == 1 || (path.size() == 2 && path[0] == "position" && isIndex(path[1])))
+  if (path.size() == 1 ||
+      (path.size() == 2 && path[0] == "position" && casefile::isListIndex(path[1])))
     return keyQuantity(appendageKeys(), path[0]);
   if (path.size() == 2 && path[0] == "lift")
     return keyQuantity(appendageLiftKeys(), path[1]);

@@ -3,7 +3,6 @@
 
 #include "seaway/case/case_keys.h"
 
-#include <algorithm>
 #include <stdexcept>
 
 #include "case_sections.h"
@@ -39,28 +38,19 @@ std::vector<std::string> caseMapKeyNames(const std::string& path) {
 }
 
 std::optional<Quantity> caseKeyQuantity(const std::vector<std::string>& path) {
-  const auto isIndex = [](const std::string& part) {
-    return !part.empty() &&
-           std::all_of(part.begin(), part.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
-  };
   std::vector<std::string> parts;
   for (const std::string& p : path)
-    parts.push_back(isIndex(p) ? "N" : p);
-  // The key in its map; an element of a list that is not a registered map takes its list's key.
-  while (!parts.empty()) {
-    std::string map;
-    for (std::size_t i = 0; i + 1 < parts.size(); ++i)
-      map += (i ? "." : "") + parts[i];
-    if (const CaseMap* m = findCaseMap(map)) {
-      for (const ComponentKey& k : m->keys)
-        if (k.name == parts.back())
-          return k.quantity;
-    }
-    if (parts.back() != "N")
-      return std::nullopt;
+    parts.push_back(casefile::isListIndex(p) ? "N" : p);
+  // An element of a list of numbers takes its list's key: the trailing indices dropped.
+  while (!parts.empty() && parts.back() == "N")
     parts.pop_back();
-  }
-  return std::nullopt;
+  if (parts.empty())
+    return std::nullopt;
+  std::string map;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i)
+    map += (i ? "." : "") + parts[i];
+  const CaseMap* m = findCaseMap(map);
+  return m ? keyQuantity(m->keys, parts.back()) : std::nullopt;
 }
 
 }  // namespace seaway

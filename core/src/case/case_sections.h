@@ -2,6 +2,8 @@
 // Parsers of the case sections that belong to the appendage and device models. Each reads its
 // own top-level keys of the case (absent keys leave the defaults).
 
+#include <algorithm>
+#include <string>
 #include <vector>
 
 #include "seaway/case/case.h"
@@ -9,6 +11,12 @@
 #include "yaml_reader.h"
 
 namespace seaway::casefile {
+
+// Whether a part of a case path is an index into a list ("2" of "loads.mass_items.2.x").
+inline bool isListIndex(const std::string& part) {
+  return !part.empty() &&
+         std::all_of(part.begin(), part.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+}
 
 // `appendages`, `propulsion` and `control` (core/src/case/case_appendages.cpp).
 void parseAppendages(const YamlReader& root, Case& c);
