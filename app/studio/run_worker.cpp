@@ -15,7 +15,8 @@ namespace seaway::studio {
 bool RunResult::restoreFrame(std::size_t frame) const {
   if (!run || frame >= states.size())
     return false;
-  run->state() = states[frame];
+  run->state().t = states[frame].t;
+  run->state().x = states[frame].x;
   if (frame < drawnStates.size())
     run->restoreDrawnState(drawnStates[frame]);
   return true;
@@ -74,7 +75,7 @@ class StreamingRecorder : public build::Recorder {
   }
   void row(const std::vector<double>& values) override {
     m_result->rows.push_back(values);
-    m_result->states.push_back(m_run->state());
+    m_result->states.push_back({m_run->state().t, m_run->state().x});
     std::vector<double> drawn = m_run->drawnState();
     if (!drawn.empty())
       m_result->drawnStates.push_back(std::move(drawn));

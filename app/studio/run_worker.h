@@ -31,8 +31,14 @@ struct RunResult {
   QString casePath;
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
-  std::vector<system::State> states;  // the state at each recorded row (playback)
-  // With each state, what the scene draws of the models' own state (wakes, water on deck;
+  // The integrated state at each recorded row (playback; not the whole State, whose models'
+  // run state would cost every frame the radiation memory's history and the wakes).
+  struct Frame {
+    double t = 0.0;
+    Eigen::VectorXd x;
+  };
+  std::vector<Frame> states;
+  // With each frame, what the scene draws of the models' run state (wakes, water on deck;
   // empty when nothing of it is drawn).
   std::vector<std::vector<double>> drawnStates;
   build::RunSummary summary;

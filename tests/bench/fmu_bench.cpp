@@ -45,10 +45,11 @@ ControllerSpec pdSpec(const char* type, bool isolate) {
 
 void sampleLoop(benchmark::State& state, const ControllerSpec& spec) {
   const auto law = seaway::makeLaw(spec, 0.0);
+  const auto data = law->makeData();
   double in[2] = {0.01, 0.02};
   double t = 0.0;
   for (auto _ : state) {
-    law->sample(t, in, 0.1);
+    law->sample(t, in, 0.1, data.get());
     t += 0.1;
     in[0] = -in[0];
     benchmark::ClobberMemory();

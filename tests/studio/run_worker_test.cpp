@@ -241,7 +241,8 @@ TEST(StudioRunWorker, PlaybackShowsEachFramesOwnWakes) {
   const double wakeB = wakes(b);
   EXPECT_NE(wakeA, wakeB);
   EXPECT_EQ(wakes(a), wakeA);
-  // The rigid-body state alone would leave the last restored wakes in both frames.
-  r->run->state() = r->states[b];
+  // The integrated state alone would leave the last restored wakes in both frames.
+  r->run->state().t = r->states[b].t;
+  r->run->state().x = r->states[b].x;
   EXPECT_EQ(digestOf(seaway::view::sceneOfRun(*r->run)), wakeA);
 }

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "barge60_case.h"
@@ -106,19 +107,21 @@ TEST(PanelPressure, SteadyHeaveGivesEachPanelsFrequencyDomainPressure) {
   const double dt = 0.01, tEnd = 40.0;
   const std::size_t k = 11;  // 2.4 rad/s
   const double om = w[k];
-  hydro::RadiationMemoryForce memory(irf, dt);
+  const hydro::RadiationMemoryForce memory(irf, dt);
   const hydro::RadiationPanelPressure panels(table, irf, dt);
   Eigen::VectorXd empty(0);
+  const std::unique_ptr<system::ModelData> history = memory.makeData();
   system::ShipKinematics kin;
   for (int i = 1; i <= std::lround(tEnd / dt); ++i) {
     kin.t = i * dt;
     kin.nu = Vec6::Zero();
     kin.nu[kHeave] = std::cos(om * kin.t);
-    memory.afterStep(system::StageContext{kin, empty, empty, empty}, dt);
+    memory.afterStep(system::StageContext{kin, empty, empty, empty, history.get()}, dt);
   }
   Vec6 uDot = Vec6::Zero();
   uDot[kHeave] = -om * std::sin(om * tEnd);
-  const Eigen::VectorXd p = panels.pressure(memory, uDot);
+  const Eigen::VectorXd p = panels.pressure(
+      memory, static_cast<const hydro::RadiationMemoryForce::History&>(*history), uDot);
   const Eigen::VectorXcd fd = table.radiation[k].col(kHeave);
   double peak = 0.0, worst = 0.0;
   for (Eigen::Index f = 0; f < p.size(); ++f) {

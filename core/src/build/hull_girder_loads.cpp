@@ -222,12 +222,13 @@ HullGirderLoads::HullGirderLoads(const Case& c, const BuiltModel& built)
   m_zAll = Eigen::VectorXd::Zero(states);
 }
 
-void HullGirderLoads::beginInstant() {
+void HullGirderLoads::beginInstant() const {
   m_placed.clear();
 }
 
-void HullGirderLoads::place(system::ForceModel& model, const system::StageContext& ctx,
-                            int deviceOffset, Eigen::Ref<const Eigen::VectorXd> accelerations) {
+void HullGirderLoads::place(const system::ForceModel& model, const system::StageContext& ctx,
+                            int deviceOffset,
+                            Eigen::Ref<const Eigen::VectorXd> accelerations) const {
   if (std::find(m_placedModels.begin(), m_placedModels.end(), &model) == m_placedModels.end())
     return;
   if (model.loadPlacement() == system::LoadPlacement::kParts) {
@@ -250,34 +251,52 @@ std::unique_ptr<hydro::LinearScatteringForce> HullGirderLoads::takeShipScatterin
   return std::move(m_shipScattering);
 }
 
-Vec6 HullGirderLoads::partForce(system::ForceModel& model, const system::ShipKinematics& ship,
-                                const Vec6& nuDot) {
+Vec6 HullGirderLoads::partForce(const system::ForceModel& model, system::ModelData* data,
+                                const system::ShipKinematics& ship, const Vec6& nuDot) const {
   m_f.setZero();
   m_M.setZero();
-  const system::StageContext ctx{ship, m_empty, m_empty, m_empty};
+  const system::StageContext ctx{ship, m_empty, m_empty, m_empty, data};
   system::StageOutput out{m_f, m_M, m_zDot, 0};
   model.evaluate(ctx, out);
   return m_f.head<6>() - m_M.topLeftCorner<6, 6>() * nuDot;
 }
 
-void HullGirderLoads::afterStep(const system::StageContext& ctx, double dt) {
-  const system::StageContext sub{ctx.ship, m_empty, m_empty, m_empty};
-  for (auto& r : m_radiation)
-    r->afterStep(sub, dt);
+struct HullGirderLoads::RunState : system::ModelDataOf<RunState> {
+  system::RunData radiation;  // per cut
+  std::optional<ModalResponse::State> elastic;
+  void save(std::vector<double>& out) const override;
+  void load(system::RunStateReader& in) override;
+};
+
+std::unique_ptr<system::ModelData> HullGirderLoads::makeData() const {
+  auto r = std::make_unique<RunState>();
+  for (const auto& part : m_radiation)
+    r->radiation.add(part->makeData());
+  if (m_elastic)
+    r->elastic = m_elastic->start();
+  return r;
 }
 
-void HullGirderLoads::saveRunState(std::vector<double>& out) const {
-  for (const auto& r : m_radiation)
-    r->saveRunState(out);
-  if (m_elastic)
-    m_elastic->saveRunState(out);
+void HullGirderLoads::afterStep(const system::StageContext& ctx, double dt) const {
+  RunState& run = ctx.dataAs<RunState>();
+  for (std::size_t i = 0; i < m_radiation.size(); ++i) {
+    const system::StageContext sub{ctx.ship, m_empty, m_empty, m_empty, run.radiation[i]};
+    m_radiation[i]->afterStep(sub, dt);
+  }
 }
 
-void HullGirderLoads::loadRunState(system::RunStateReader& in) {
-  for (auto& r : m_radiation)
-    r->loadRunState(in);
-  if (m_elastic)
-    m_elastic->loadRunState(in);
+void HullGirderLoads::RunState::save(std::vector<double>& out) const {
+  for (std::size_t i = 0; i < radiation.size(); ++i)
+    radiation.save(i, out);
+  if (elastic)
+    elastic->save(out);
+}
+
+void HullGirderLoads::RunState::load(system::RunStateReader& in) {
+  for (std::size_t i = 0; i < radiation.size(); ++i)
+    radiation.load(i, in);
+  if (elastic)
+    elastic->load(in);
 }
 
 std::vector<std::string> HullGirderLoads::columns() const {
@@ -294,14 +313,15 @@ std::vector<std::string> HullGirderLoads::columns() const {
   return out;
 }
 
-void HullGirderLoads::loads(const system::ShipKinematics& ship, const Vec6& nuDot,
-                            std::vector<double>& values) {
+void HullGirderLoads::loads(system::ModelData* data, const system::ShipKinematics& ship,
+                            const Vec6& nuDot, std::vector<double>& values) const {
+  RunState& run = *static_cast<RunState*>(data);
   const Vec3 v = ship.nu.head<3>(), w = ship.nu.tail<3>();
   const Vec3 vDot = nuDot.head<3>(), wDot = nuDot.tail<3>();
   const Vec3 gB = ship.R_EB.transpose() * Vec3(0.0, 0.0, -m_g);
   for (std::size_t k = 0; k < m_slabs.size(); ++k)
-    m_slabForce[k] = partForce(*m_slabs[k], ship, nuDot);
-  const Vec6 roll = m_rollDamping ? partForce(*m_rollDamping, ship, nuDot) : Vec6::Zero();
+    m_slabForce[k] = partForce(*m_slabs[k], nullptr, ship, nuDot);
+  const Vec6 roll = m_rollDamping ? partForce(*m_rollDamping, nullptr, ship, nuDot) : Vec6::Zero();
   const Vec3 a0 = vDot + w.cross(v);
   Vec6 pressureAft = Vec6::Zero();
   for (std::size_t c = 0; c < m_points.size(); ++c) {
@@ -313,9 +333,9 @@ void HullGirderLoads::loads(const system::ShipKinematics& ship, const Vec6& nuDo
       if (c + 1 == m_points.size() || p.x < m_stations[c])
         ext += p.force;
     if (c < m_radiation.size())
-      ext += partForce(*m_radiation[c], ship, nuDot);
+      ext += partForce(*m_radiation[c], run.radiation[c], ship, nuDot);
     if (c < m_scattering.size())
-      ext += partForce(*m_scattering[c], ship, nuDot);
+      ext += partForce(*m_scattering[c], nullptr, ship, nuDot);
     const hydro::Moments& ma = m_massAft[c];
     const Vec3& P = m_points[c];
     const Vec3 S1 = ma.first;
@@ -336,7 +356,7 @@ void HullGirderLoads::loads(const system::ShipKinematics& ship, const Vec6& nuDo
     }
   }
   if (m_elastic)
-    m_elastic->advance(ship.t, m_stationLoads, values);
+    m_elastic->advance(*run.elastic, ship.t, m_stationLoads, values);
 }
 
 void addHullGirderLoads(const Case& c, BuiltModel& built) {

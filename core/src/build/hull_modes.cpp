@@ -318,29 +318,41 @@ ModalResponse::Harmonic ModalResponse::harmonic(
   return h;
 }
 
-void ModalResponse::advance(double t, const std::vector<Vec6>& loads, std::vector<double>& values) {
-  for (Mode& m : m_modes) {
+ModalResponse::State ModalResponse::start() const {
+  State st;
+  st.q.assign(m_modes.size(), 0.0);
+  st.qDot = st.q;
+  st.force = st.q;
+  return st;
+}
+
+void ModalResponse::advance(State& st, double t, const std::vector<Vec6>& loads,
+                            std::vector<double>& values) const {
+  for (std::size_t k = 0; k < m_modes.size(); ++k) {
+    const Mode& m = m_modes[k];
     const double F = sectionWork(m.plane, m_quadX, m_order, m.kappaAt, m.gammaAt, loads);
-    if (!m_started) {
-      m.q = F / m.stiffness;
-      m.qDot = 0.0;
-    } else if (t > m_t) {
-      stepOscillator(m.omega, m_hull.damping, t - m_t, m.force / m.mass, F / m.mass, m.q, m.qDot);
+    if (!st.started) {
+      st.q[k] = F / m.stiffness;
+      st.qDot[k] = 0.0;
+    } else if (t > st.t) {
+      stepOscillator(m.omega, m_hull.damping, t - st.t, st.force[k] / m.mass, F / m.mass, st.q[k],
+                     st.qDot[k]);
     }
-    if (!m_started || t > m_t)
-      m.force = F;
+    if (!st.started || t > st.t)
+      st.force[k] = F;
   }
-  if (!m_started || t > m_t)
-    m_t = t;
-  m_started = true;
-  for (const Mode& m : m_modes) {
-    values.push_back(m.q);
-    values.push_back(m.force / m.stiffness);
+  if (!st.started || t > st.t)
+    st.t = t;
+  st.started = true;
+  for (std::size_t k = 0; k < m_modes.size(); ++k) {
+    values.push_back(st.q[k]);
+    values.push_back(st.force[k] / m_modes[k].stiffness);
   }
   for (std::size_t s = 0; s < m_stations.size(); ++s) {
     double my = loads[s][kPitch], mz = loads[s][kYaw];
-    for (const Mode& m : m_modes) {
-      const double dynamic = (m.q - m.force / m.stiffness) * m.momentAt[s];
+    for (std::size_t k = 0; k < m_modes.size(); ++k) {
+      const Mode& m = m_modes[k];
+      const double dynamic = (st.q[k] - st.force[k] / m.stiffness) * m.momentAt[s];
       (m.plane == 0 ? my : mz) += dynamic;
     }
     values.push_back(my / 1e3);
@@ -348,23 +360,23 @@ void ModalResponse::advance(double t, const std::vector<Vec6>& loads, std::vecto
   }
 }
 
-void ModalResponse::saveRunState(std::vector<double>& out) const {
-  out.push_back(m_started ? 1.0 : 0.0);
-  out.push_back(m_t);
-  for (const Mode& m : m_modes) {
-    out.push_back(m.q);
-    out.push_back(m.qDot);
-    out.push_back(m.force);
+void ModalResponse::State::save(std::vector<double>& out) const {
+  out.push_back(started ? 1.0 : 0.0);
+  out.push_back(t);
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    out.push_back(q[k]);
+    out.push_back(qDot[k]);
+    out.push_back(force[k]);
   }
 }
 
-void ModalResponse::loadRunState(system::RunStateReader& in) {
-  m_started = in.next() != 0.0;
-  m_t = in.next();
-  for (Mode& m : m_modes) {
-    m.q = in.next();
-    m.qDot = in.next();
-    m.force = in.next();
+void ModalResponse::State::load(system::RunStateReader& in) {
+  started = in.next() != 0.0;
+  t = in.next();
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    q[k] = in.next();
+    qDot[k] = in.next();
+    force[k] = in.next();
   }
 }
 

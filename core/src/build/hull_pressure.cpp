@@ -66,9 +66,12 @@ HullPressureParts::HullPressureParts(Run& run,
         "the radiation and diffraction pressure per panel are the zero-speed ones: set "
         "ship.speed to 0",
         c.path, 0, "ship.speed");
-  for (const system::ModelSlot& slot : m.forces) {
-    if (const auto* r = dynamic_cast<const hydro::RadiationMemoryForce*>(slot.model.get()))
+  for (std::size_t i = 0; i < m.forces.size(); ++i) {
+    const system::ModelSlot& slot = m.forces[i];
+    if (const auto* r = dynamic_cast<const hydro::RadiationMemoryForce*>(slot.model.get())) {
       m_memory = r;
+      m_memorySlot = i;
+    }
     if (const auto* s = dynamic_cast<const hydro::LinearScatteringForce*>(slot.model.get()))
       m_scatteringModel = s;
   }
@@ -183,7 +186,9 @@ Eigen::Index HullPressureParts::panelAt(const Vec3& x) const {
 HullPressureParts::Instant HullPressureParts::at(Run& run) const {
   const system::State& s = run.state();
   const system::Model& m = run.simulator().model();
-  if (std::abs(s.t - m_memory->lastTime()) > 1e-9 * std::max(1.0, std::abs(s.t)))
+  const auto& history =
+      static_cast<const hydro::RadiationMemoryForce::History&>(*s.data[m_memorySlot]);
+  if (std::abs(s.t - history.tLast) > 1e-9 * std::max(1.0, std::abs(s.t)))
     throw Error("HullPressureParts::at: the run is not at an accepted step");
   Instant out;
   out.t = s.t;
@@ -191,10 +196,10 @@ HullPressureParts::Instant HullPressureParts::at(Run& run) const {
   const Vec6 nuDot = run.accelerations();
   const system::RadiationFrame rf = system::radiationFrame(kin);
   const Vec6 uDot = rf.Q * nuDot + rf.qDotNu;
-  out.radiation = m_radiation->pressure(*m_memory, uDot);
+  out.radiation = m_radiation->pressure(*m_memory, history, uDot);
   out.radiationIntegral = -(m_normals * out.radiation);
   out.radiationForce = -m_memory->addedMassInfinite() * uDot +
-                       m_memory->memoryForce(s.t, rf.Q * kin.nuPerturbation());
+                       m_memory->memoryForce(history, s.t, rf.Q * kin.nuPerturbation());
   out.diffraction = Eigen::VectorXd::Zero(out.radiation.size());
   if (m_scattering) {
     const double ramp = m.rampFactor(s.t);

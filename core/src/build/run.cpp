@@ -22,6 +22,7 @@ namespace seaway::build {
 
 using dynamics::StepStatus;
 using dynamics::stopReasonName;
+using system::ForceModel;
 using system::ModelSlot;
 using system::RunStateReader;
 using system::ShipKinematics;
@@ -98,9 +99,12 @@ Run::Run(const Case& c) : Run(c, buildModel(c)) {}
 
 Run::Run(const Case& c, BuiltModel built) : m_case(c), m_built(std::move(built)) {
   m_sim = std::make_unique<Simulator>(*m_built.model, c.simulation.integrator);
-  for (const ModelSlot& s : m_built.model->forces)
-    if (auto* loads = dynamic_cast<HullGirderLoads*>(s.model.get()))
+  for (std::size_t i = 0; i < m_built.model->forces.size(); ++i)
+    if (const auto* loads =
+            dynamic_cast<const HullGirderLoads*>(m_built.model->forces[i].model.get())) {
       m_loads = loads;
+      m_loadsSlot = i;
+    }
   Vec6 eta0 = m_built.equilibrium + c.ship.initialOffset;
   m_state = m_sim->initialState(eta0, c.ship.initialVelocity);
 }
@@ -130,7 +134,7 @@ const Vec6& Run::accelerations() {
     return m_nuDot;
   if (m_xDot.size() != m_state.x.size())
     m_xDot.resize(m_state.x.size());
-  m_sim->derivative(m_state.t, m_state.x, m_xDot);
+  m_sim->derivative(m_state, m_xDot);
   m_xAtDerivative = m_state.x;
   m_tAtDerivative = m_state.t;
   m_nuDot = m_xDot.segment<6>(m_state.nq);
@@ -158,7 +162,7 @@ void Run::pointValues(const ShipKinematics& kin, std::vector<double>& values) {
 
 void Run::currentRow(std::vector<double>& values) {
   const Model& m = *m_built.model;
-  const ShipKinematics kin = m_sim->kinematics(m_state.t, m_state.x);
+  const ShipKinematics kin = m_sim->kinematics(m_state);
   const double t = m_state.t;
   const double c = std::cos(m.course), s = std::sin(m.course);
   // Position relative to the steadily moving reference on the course.
@@ -178,10 +182,11 @@ void Run::currentRow(std::vector<double>& values) {
   for (int i = 3; i < 6; ++i)
     values.push_back(rad2deg(kin.nu[i]));
   // The commands of this instant (the bus holds those of the last integrator stage).
-  m_sim->updateSignals(kin, m_state.x);
-  m_sim->forEachModel(kin, m_state.x, [&](const ModelSlot& slot, const StageContext& ctx) {
-    slot.model->outputs(ctx, values);
-  });
+  m_sim->updateSignals(m_state, kin, m_state.x);
+  m_sim->forEachModel(kin, m_state,
+                      [&](const ModelSlot&, const ForceModel& fm, const StageContext& ctx) {
+                        fm.outputs(ctx, values);
+                      });
   // The accelerations of this instant (one more evaluation of the model per recorded row) for
   // the points and the loads.
   if (!m_case.output.points.empty() || m_loads)
@@ -190,10 +195,11 @@ void Run::currentRow(std::vector<double>& values) {
     pointValues(kin, values);
   if (m_loads) {
     m_loads->beginInstant();
-    m_sim->forEachModel(kin, m_state.x, [&](const ModelSlot& slot, const StageContext& ctx) {
-      m_loads->place(*slot.model, ctx, slot.deviceOffset, m_xDot.segment(m_state.nq, m_state.nq));
-    });
-    m_loads->loads(kin, m_nuDot, values);
+    m_sim->forEachModel(
+        kin, m_state, [&](const ModelSlot& slot, const ForceModel& fm, const StageContext& ctx) {
+          m_loads->place(fm, ctx, slot.deviceOffset, m_xDot.segment(m_state.nq, m_state.nq));
+        });
+    m_loads->loads(m_state.data[m_loadsSlot], kin, m_nuDot, values);
   }
 }
 
@@ -371,11 +377,12 @@ class CheckpointReader {
 
 std::vector<double> Run::drawnState() const {
   std::vector<double> out, blob;
-  for (const ModelSlot& slot : m_built.model->forces) {
-    if (!slot.model->drawsRunState())
+  const auto& forces = m_built.model->forces;
+  for (std::size_t i = 0; i < forces.size(); ++i) {
+    if (!forces[i].model->drawsRunState())
       continue;
     blob.clear();
-    slot.model->saveRunState(blob);
+    m_state.data.save(i, blob);
     out.push_back(static_cast<double>(blob.size()));
     out.insert(out.end(), blob.begin(), blob.end());
   }
@@ -384,14 +391,15 @@ std::vector<double> Run::drawnState() const {
 
 void Run::restoreDrawnState(const std::vector<double>& numbers) {
   std::size_t at = 0;
-  for (ModelSlot& slot : m_built.model->forces) {
-    if (!slot.model->drawsRunState() || at >= numbers.size())
+  const auto& forces = m_built.model->forces;
+  for (std::size_t i = 0; i < forces.size(); ++i) {
+    if (!forces[i].model->drawsRunState() || at >= numbers.size())
       continue;
     const auto n = static_cast<std::size_t>(numbers[at++]);
     if (n > numbers.size() - at)
       throw InputError("a drawn state of another run");
     RunStateReader in(numbers.data() + at, n);
-    slot.model->loadRunState(in);
+    m_state.data.load(i, in);
     at += n;
   }
 }
@@ -422,13 +430,14 @@ void Run::saveCheckpoint(const std::string& path, const std::string& fingerprint
   putNumbers(out, &t, 1);
   putNumbers(out, m_state.x.data(), static_cast<std::size_t>(m_state.x.size()));
   std::vector<double> blob;
-  m_sim->saveRunState(blob);
+  m_sim->saveIntegrator(m_state, blob);
   putNumbers(out, blob.data(), blob.size());
-  putCount(out, m_built.model->forces.size());
-  for (const ModelSlot& slot : m_built.model->forces) {
+  const auto& forces = m_built.model->forces;
+  putCount(out, forces.size());
+  for (std::size_t i = 0; i < forces.size(); ++i) {
     blob.clear();
-    slot.model->saveRunState(blob);
-    putString(out, slot.model->name());
+    m_state.data.save(i, blob);
+    putString(out, forces[i].model->name());
     putNumbers(out, blob.data(), blob.size());
   }
   putNumbers(out, rows.data(), rows.size());
@@ -477,17 +486,19 @@ long Run::loadCheckpoint(const std::string& path, const std::string& fingerprint
   rows = in.numbers();
   if (!in.atEnd() || rows.size() % columns.size() != 0)
     in.fail("damaged (its record does not fill whole rows)");
-  // Everything read: restore.
-  m_state.t = t[0];
-  m_state.x = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+  // Everything read: restore into a copy of the state, taken only when all of it is read.
+  State restored = m_state;
+  restored.t = t[0];
+  restored.x = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
   RunStateReader simIn(simBlob.data(), simBlob.size());
-  m_sim->loadRunState(simIn);
+  m_sim->loadIntegrator(restored, simIn);
   for (std::size_t i = 0; i < blobs.size(); ++i) {
     RunStateReader r(blobs[i].data(), blobs[i].size());
-    m_built.model->forces[i].model->loadRunState(r);
+    restored.data.load(i, r);
     if (!r.done())
       in.fail("it holds more of '" + m_built.model->forces[i].model->name() + "' than it keeps");
   }
+  m_state = std::move(restored);
   return static_cast<long>(done);
 }
 

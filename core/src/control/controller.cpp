@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 
 #include "seaway/control/external_law.h"
 #include "seaway/error.h"
@@ -39,14 +41,44 @@ std::vector<std::string> FeedbackLaw::inputNames() const {
   return gainSignals(m_gains);
 }
 
-void FeedbackLaw::compute(double /*t*/, const double* in, Eigen::Ref<const Eigen::VectorXd> /*z*/,
-                          double* out) const {
-  out[0] = m_period > 0.0 ? m_held : weightedSum(m_gains, in, m_offset);
+namespace {
+// A sampled feedback law's output, held between communication points.
+struct HeldOutput : system::ModelDataOf<HeldOutput> {
+  double held = 0.0;
+  void save(std::vector<double>& out) const override { out.push_back(held); }
+  void load(system::RunStateReader& in) override { held = in.next(); }
+};
+
+// The learner's network as this run has trained it and the command it holds.
+struct Learner : system::ModelDataOf<Learner> {
+  explicit Learner(const NeuralController& start) : net(start) {}
+  NeuralController net;
+  double command = 0.0;
+  void save(std::vector<double>& out) const override {
+    out.push_back(command);
+    net.saveRunState(out);
+  }
+  void load(system::RunStateReader& in) override {
+    command = in.next();
+    net.loadRunState(in);
+  }
+};
+}  // namespace
+
+std::unique_ptr<system::ModelData> FeedbackLaw::makeData() const {
+  return m_period > 0.0 ? std::make_unique<HeldOutput>() : nullptr;
 }
 
-void FeedbackLaw::sample(double /*t*/, const double* in, double /*dt*/) {
+void FeedbackLaw::compute(double /*t*/, const double* in, Eigen::Ref<const Eigen::VectorXd> /*z*/,
+                          const system::ModelData* data, double* out) const {
+  out[0] = m_period > 0.0 ? static_cast<const HeldOutput*>(data)->held
+                          : weightedSum(m_gains, in, m_offset);
+}
+
+void FeedbackLaw::sample(double /*t*/, const double* in, double /*dt*/,
+                         system::ModelData* data) const {
   if (m_period > 0.0)
-    m_held = weightedSum(m_gains, in, m_offset);
+    static_cast<HeldOutput*>(data)->held = weightedSum(m_gains, in, m_offset);
 }
 
 // ---- autopilot ----
@@ -61,7 +93,7 @@ void AutopilotLaw::setOutputLimit(double limit) {
 }
 
 void AutopilotLaw::compute(double /*t*/, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
-                           double* out) const {
+                           const system::ModelData* /*data*/, double* out) const {
   out[0] = m_pid->command(in[0], in[1], z[0]);
 }
 
@@ -76,7 +108,7 @@ std::vector<std::string> AutopilotLaw::columnNames() const {
 }
 
 void AutopilotLaw::columns(double /*t*/, const double* in, Eigen::Ref<const Eigen::VectorXd> /*z*/,
-                           std::vector<double>& values) const {
+                           const system::ModelData* /*data*/, std::vector<double>& values) const {
   values.push_back(rad2deg(m_pid->headingError(in[0])));
 }
 
@@ -91,29 +123,27 @@ void LearningLaw::setOutputLimit(double limit) {
   m_net.emplace(m_spec, limit);
 }
 
+std::unique_ptr<system::ModelData> LearningLaw::makeData() const {
+  if (!m_net)
+    throw std::logic_error("the learning law's outputs are not bound");
+  return std::make_unique<Learner>(*m_net);
+}
+
 void LearningLaw::compute(double /*t*/, const double* /*in*/,
-                          Eigen::Ref<const Eigen::VectorXd> /*z*/, double* out) const {
-  out[0] = m_command;
+                          Eigen::Ref<const Eigen::VectorXd> /*z*/, const system::ModelData* data,
+                          double* out) const {
+  out[0] = static_cast<const Learner*>(data)->command;
 }
 
-void LearningLaw::sample(double /*t*/, const double* in, double dt) {
-  m_net->learn(in[0], in[1], dt);
-  m_command = m_net->command(in[0], in[1]);
+void LearningLaw::sample(double /*t*/, const double* in, double dt, system::ModelData* data) const {
+  Learner& l = *static_cast<Learner*>(data);
+  l.net.learn(in[0], in[1], dt);
+  l.command = l.net.command(in[0], in[1]);
 }
 
-void LearningLaw::finish() {
-  if (m_net && !m_spec.weightsOut.empty())
-    m_net->save(m_spec.weightsOut);
-}
-
-void LearningLaw::saveRunState(std::vector<double>& out) const {
-  out.push_back(m_command);
-  m_net->saveRunState(out);
-}
-
-void LearningLaw::loadRunState(system::RunStateReader& in) {
-  m_command = in.next();
-  m_net->loadRunState(in);
+void LearningLaw::finish(const system::ModelData* data) const {
+  if (data && !m_spec.weightsOut.empty())
+    static_cast<const Learner*>(data)->net.save(m_spec.weightsOut);
 }
 
 std::vector<std::string> LearningLaw::columnNames() const {
@@ -122,10 +152,11 @@ std::vector<std::string> LearningLaw::columnNames() const {
 }
 
 void LearningLaw::columns(double /*t*/, const double* /*in*/,
-                          Eigen::Ref<const Eigen::VectorXd> /*z*/,
+                          Eigen::Ref<const Eigen::VectorXd> /*z*/, const system::ModelData* data,
                           std::vector<double>& values) const {
-  values.push_back(rad2deg(m_command));
-  values.push_back(m_net->lastCost());
+  const auto* l = static_cast<const Learner*>(data);
+  values.push_back(l ? rad2deg(l->command) : 0.0);
+  values.push_back(l ? l->net.lastCost() : 0.0);
 }
 
 // ---- PID ----
@@ -165,7 +196,7 @@ double PidLaw::raw(const double* in, double integral) const {
 }
 
 void PidLaw::compute(double /*t*/, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
-                     double* out) const {
+                     const system::ModelData* /*data*/, double* out) const {
   const double f = raw(in, z[0]);
   out[0] = m_limit > 0.0 ? std::clamp(f, -m_limit, m_limit) : f;
 }
@@ -186,7 +217,7 @@ std::vector<std::string> PidLaw::columnNames() const {
 }
 
 void PidLaw::columns(double /*t*/, const double* in, Eigen::Ref<const Eigen::VectorXd> /*z*/,
-                     std::vector<double>& values) const {
+                     const system::ModelData* /*data*/, std::vector<double>& values) const {
   values.push_back(target(in));
 }
 

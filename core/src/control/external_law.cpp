@@ -759,7 +759,6 @@ class ExternalLaw : public Controller {
       m_signals.push_back(signal);
     for (const auto& [var, commands] : spec.outputMap)
       m_outputs.push_back(var);
-    m_held.assign(m_outputs.size(), 0.0);
   }
   std::vector<std::string> inputNames() const override { return m_signals; }
   int outputCount() const override { return static_cast<int>(m_outputs.size()); }
@@ -771,13 +770,28 @@ class ExternalLaw : public Controller {
   void setOutputUnits(const std::vector<std::string>& units) override {
     checkUnits(units, m_fmuOutputs, "output", {});
   }
-  void compute(double /*t*/, const double* /*in*/, Eigen::Ref<const Eigen::VectorXd> /*z*/,
-               double* out) const override {
-    for (std::size_t k = 0; k < m_held.size(); ++k)
-      out[k] = m_held[k];
+  // The outputs held from the last communication point (the run's); the binary's own state is
+  // inside it (one instance per law: a model with an external law runs one run at a time).
+  struct Held : system::ModelDataOf<Held> {
+    std::vector<double> values;
+    void save(std::vector<double>& out) const override {
+      out.insert(out.end(), values.begin(), values.end());
+    }
+    void load(system::RunStateReader& in) override { in.next(values.data(), values.size()); }
+  };
+  std::unique_ptr<system::ModelData> makeData() const override {
+    auto h = std::make_unique<Held>();
+    h->values.assign(m_outputs.size(), 0.0);
+    return h;
   }
-  void sample(double t, const double* in, double dt) override {
-    m_stepper->step(t, dt, in, m_held.data());
+  void compute(double /*t*/, const double* /*in*/, Eigen::Ref<const Eigen::VectorXd> /*z*/,
+               const system::ModelData* data, double* out) const override {
+    const std::vector<double>& held = static_cast<const Held*>(data)->values;
+    for (std::size_t k = 0; k < held.size(); ++k)
+      out[k] = held[k];
+  }
+  void sample(double t, const double* in, double dt, system::ModelData* data) const override {
+    m_stepper->step(t, dt, in, static_cast<Held*>(data)->values.data());
   }
   std::string checkpointObstacle() const override {
     return kindName() + " '" + name() +
@@ -790,8 +804,9 @@ class ExternalLaw : public Controller {
     return n;
   }
   void columns(double /*t*/, const double* /*in*/, Eigen::Ref<const Eigen::VectorXd> /*z*/,
-               std::vector<double>& values) const override {
-    values.insert(values.end(), m_held.begin(), m_held.end());
+               const system::ModelData* data, std::vector<double>& values) const override {
+    const std::vector<double>& held = static_cast<const Held*>(data)->values;
+    values.insert(values.end(), held.begin(), held.end());
   }
 
   // Loading (called once by makeExternalLaw).
@@ -825,7 +840,6 @@ class ExternalLaw : public Controller {
   bool m_fmu = true;  // an FMU, else a plug-in
   std::string m_casePath;
   std::vector<std::string> m_signals, m_outputs;
-  std::vector<double> m_held;
   std::unique_ptr<TempFolder> m_folder;  // before the stepper: removed after it
   FmuDescription m_description;
   std::vector<const FmuVariable*> m_fmuInputs, m_fmuOutputs;

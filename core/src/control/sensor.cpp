@@ -23,7 +23,7 @@ long long stepsOf(double period, double dt) {
 }  // namespace
 
 Sensor::Sensor(const SensorSpec& spec, double dt, double g, const std::string& casePath)
-    : m_spec(spec), m_casePath(casePath), m_dt(dt), m_g(g), m_rng(spec.seed) {
+    : m_spec(spec), m_casePath(casePath), m_dt(dt), m_g(g) {
   const auto fail = [&](const std::string& what) {
     throw InputError("sensor '" + m_spec.name + "': " + what, m_casePath, m_spec.line, m_spec.key);
   };
@@ -62,17 +62,17 @@ double Sensor::readValue(const std::string& text, int line, const char* key,
   return v;
 }
 
-double Sensor::uniform01() {
-  ++m_drawn;
-  return static_cast<double>(m_rng() >> 11) * 0x1.0p-53;
+double Sensor::uniform01(Reading& r) {
+  ++r.drawn;
+  return static_cast<double>(r.rng() >> 11) * 0x1.0p-53;
 }
 
-double Sensor::drawNoise() {
+double Sensor::drawNoise(Reading& r) const {
   if (!(m_deviation > 0.0))
     return 0.0;
   // Box-Muller: u1 in (0, 1], u2 in [0, 1).
-  const double u1 = 1.0 - uniform01();
-  const double u2 = uniform01();
+  const double u1 = 1.0 - uniform01(r);
+  const double u2 = uniform01(r);
   return m_deviation * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
 }
 
@@ -84,13 +84,9 @@ void Sensor::declareSignals(system::SignalBus& bus) {
                      m_casePath, m_spec.line, m_spec.key + ".signal");
   }
   m_unit = bus.channel(source).unit;
-  // The noise and the bias in the quantity of the signal's unit, then the first noise value
-  // (the generator from its seed).
+  // The noise and the bias in the quantity of the signal's unit.
   m_deviation = readValue(m_spec.noise, m_spec.noiseLine, "noise", true);
   m_bias = readValue(m_spec.bias, m_spec.biasLine, "bias", false);
-  m_rng.seed(m_spec.seed);
-  m_drawn = 0;
-  m_noise = drawNoise();
   m_reading = bus.declare(m_spec.name, m_unit, system::ChannelKind::kSensor);
   if (m_reading < 0 || m_reading == source)
     throw InputError("sensor '" + m_spec.name + "': its name is taken by another channel",
@@ -138,36 +134,47 @@ double Sensor::measured(const system::SignalBus& bus) const {
   return m_spec.earthAxes ? inEarth[m_axis] : (R_EB.transpose() * inEarth)[m_axis];
 }
 
+std::unique_ptr<system::ModelData> Sensor::makeData() const {
+  // The generator from its seed and the first noise value.
+  auto r = std::make_unique<Reading>();
+  r->seed = m_spec.seed;
+  r->rng.seed(m_spec.seed);
+  r->noise = drawNoise(*r);
+  return r;
+}
+
 void Sensor::publish(const system::StageContext& ctx) const {
   system::SignalBus* bus = ctx.ship.bus;
   if (!bus || m_reading < 0)
     return;
-  if (!m_started) {
+  Reading& r = ctx.dataAs<Reading>();
+  if (!r.started) {
     // The first sample, at the start: settled on the signal.
-    m_lagged = measured(*bus);
-    m_held = m_lagged + m_bias + m_noise;
-    m_started = true;
+    r.lagged = measured(*bus);
+    r.held = r.lagged + m_bias + r.noise;
+    r.started = true;
   }
-  bus->set(m_reading, m_held);
+  bus->set(m_reading, r.held);
 }
 
-void Sensor::afterStep(const system::StageContext& ctx, double /*dt*/) {
+void Sensor::afterStep(const system::StageContext& ctx, double /*dt*/) const {
   system::SignalBus* bus = ctx.ship.bus;
   if (!bus || m_source < 0)
     return;
-  ++m_steps;
-  if (m_steps % m_sampleSteps != 0)
+  Reading& r = ctx.dataAs<Reading>();
+  ++r.steps;
+  if (r.steps % m_sampleSteps != 0)
     return;
-  if (m_steps % m_noiseSteps == 0)
-    m_noise = drawNoise();
+  if (r.steps % m_noiseSteps == 0)
+    r.noise = drawNoise(r);
   const double u = measured(*bus);
   if (m_spec.lag > 0.0) {
     const double h = static_cast<double>(m_sampleSteps) * m_dt;
-    m_lagged += -std::expm1(-h / m_spec.lag) * (u - m_lagged);
+    r.lagged += -std::expm1(-h / m_spec.lag) * (u - r.lagged);
   } else {
-    m_lagged = u;
+    r.lagged = u;
   }
-  m_held = m_lagged + m_bias + m_noise;
+  r.held = r.lagged + m_bias + r.noise;
 }
 
 std::vector<std::string> Sensor::outputNames() const {
@@ -183,29 +190,32 @@ std::vector<std::string> Sensor::outputNames() const {
 }
 
 void Sensor::outputs(const system::StageContext& ctx, std::vector<double>& values) const {
-  const double y = ctx.ship.bus && m_reading >= 0 ? ctx.ship.bus->value(m_reading) : m_held;
+  double y = 0.0;
+  if (ctx.ship.bus && m_reading >= 0)
+    y = ctx.ship.bus->value(m_reading);
+  else if (ctx.data)
+    y = ctx.dataAs<Reading>().held;
   values.push_back(m_unit == "rad" || m_unit == "rad/s" ? rad2deg(y) : y);
 }
 
-void Sensor::saveRunState(std::vector<double>& out) const {
-  out.push_back(m_started ? 1.0 : 0.0);
-  out.push_back(m_lagged);
-  out.push_back(m_held);
-  out.push_back(m_noise);
-  out.push_back(static_cast<double>(m_steps));
-  out.push_back(static_cast<double>(m_drawn));
+void Sensor::Reading::save(std::vector<double>& out) const {
+  out.push_back(started ? 1.0 : 0.0);
+  out.push_back(lagged);
+  out.push_back(held);
+  out.push_back(noise);
+  out.push_back(static_cast<double>(steps));
+  out.push_back(static_cast<double>(drawn));
 }
 
-void Sensor::loadRunState(system::RunStateReader& in) {
-  m_started = in.next() != 0.0;
-  m_lagged = in.next();
-  m_held = in.next();
-  m_noise = in.next();
-  m_steps = static_cast<long long>(in.next());
-  const auto drawn = static_cast<std::uint64_t>(in.next());
-  m_rng.seed(m_spec.seed);
-  m_rng.discard(drawn);
-  m_drawn = drawn;
+void Sensor::Reading::load(system::RunStateReader& in) {
+  started = in.next() != 0.0;
+  lagged = in.next();
+  held = in.next();
+  noise = in.next();
+  steps = static_cast<long long>(in.next());
+  drawn = static_cast<std::uint64_t>(in.next());
+  rng.seed(seed);
+  rng.discard(drawn);
 }
 
 }  // namespace seaway::control

@@ -62,7 +62,8 @@ double TransferFunctionLaw::input(const double* in) const {
 }
 
 void TransferFunctionLaw::compute(double /*t*/, const double* in,
-                                  Eigen::Ref<const Eigen::VectorXd> z, double* out) const {
+                                  Eigen::Ref<const Eigen::VectorXd> z,
+                                  const system::ModelData* /*data*/, double* out) const {
   // y = d u + sum_k c_k x_(n+1-k), x_j = z[j - 1].
   const std::size_t n = m_a.size();
   double y = m_d * input(in);

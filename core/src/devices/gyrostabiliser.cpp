@@ -52,7 +52,7 @@ double Gyrostabiliser::gimbalTorque(const system::StageContext& ctx) const {
   return tau;
 }
 
-void Gyrostabiliser::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
+void Gyrostabiliser::evaluate(const system::StageContext& ctx, system::StageOutput& out) const {
   const int d = out.deviceOffset;
   const double a = ctx.xi[0], aDot = ctx.xiDot[0];
   const Vec3 w = ctx.ship.nu.tail<3>();

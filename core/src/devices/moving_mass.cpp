@@ -65,7 +65,7 @@ double MovingMass::actuatorCommand(const system::StageContext& ctx) const {
   return m_p.maxForce > 0.0 ? std::clamp(f, -m_p.maxForce, m_p.maxForce) : f;
 }
 
-void MovingMass::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
+void MovingMass::evaluate(const system::StageContext& ctx, system::StageOutput& out) const {
   const double x = ctx.xi[0];
   const double xDot = ctx.xiDot[0];
   const int d = out.deviceOffset;

@@ -196,7 +196,7 @@ double UTubeTank::pumpCommand(const system::ShipKinematics& ship) const {
   return cmd;
 }
 
-void UTubeTank::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
+void UTubeTank::evaluate(const system::StageContext& ctx, system::StageOutput& out) const {
   const double tau = ctx.xi[0];
   const double tauDot = ctx.xiDot[0];
   const int d = out.deviceOffset;

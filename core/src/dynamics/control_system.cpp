@@ -216,45 +216,75 @@ void ControlSystem::publish(const StageContext& ctx) const {
     bus->set(m_acceleration[i], k.acceleration[static_cast<int>(i)]);
 }
 
-void ControlSystem::gather(Law& law, const SignalBus& bus) {
+std::unique_ptr<system::ModelData> ControlSystem::makeData() const {
+  auto r = std::make_unique<RunState>();
+  r->clocks.assign(m_laws.size(), Clock{});
+  for (const Law& law : m_laws)
+    r->laws.add(law.controller->makeData());
+  return r;
+}
+
+void ControlSystem::RunState::save(std::vector<double>& out) const {
+  for (std::size_t i = 0; i < clocks.size(); ++i) {
+    out.push_back(clocks[i].started ? 1.0 : 0.0);
+    out.push_back(static_cast<double>(clocks[i].samples));
+    out.push_back(clocks[i].t0);
+    laws.save(i, out);
+  }
+}
+
+void ControlSystem::RunState::load(RunStateReader& in) {
+  for (std::size_t i = 0; i < clocks.size(); ++i) {
+    clocks[i].started = in.next() != 0.0;
+    clocks[i].samples = static_cast<long>(in.next());
+    clocks[i].t0 = in.next();
+    laws.load(i, in);
+  }
+}
+
+void ControlSystem::gather(const Law& law, const SignalBus& bus) {
   for (std::size_t i = 0; i < law.inputs.size(); ++i)
     law.in[i] = bus.value(law.inputs[i]);
 }
 
-void ControlSystem::sampleAt(Law& law, const SignalBus& bus, double t) {
+void ControlSystem::sampleAt(const Law& law, Clock& clock, system::ModelData* data,
+                             const SignalBus& bus, double t) {
   gather(law, bus);
-  law.controller->sample(t, law.in.data(), law.period);
-  ++law.samples;
+  law.controller->sample(t, law.in.data(), law.period, data);
+  ++clock.samples;
 }
 
-void ControlSystem::control(const StageContext& ctx) {
+void ControlSystem::control(const StageContext& ctx) const {
   SignalBus* bus = ctx.ship.bus;
   if (!bus)
     return;
+  RunState& run = ctx.dataAs<RunState>();
   bus->clearCommands();
-  for (Law& law : m_laws) {
+  for (std::size_t i = 0; i < m_laws.size(); ++i) {
+    const Law& law = m_laws[i];
+    Clock& clock = run.clocks[i];
     // A sampled law's first communication point: the start of the run.
-    if (law.period > 0.0 && !law.started) {
-      law.started = true;
-      law.t0 = ctx.ship.t;
-      sampleAt(law, *bus, ctx.ship.t);
+    if (law.period > 0.0 && !clock.started) {
+      clock.started = true;
+      clock.t0 = ctx.ship.t;
+      sampleAt(law, clock, run.laws[i], *bus, ctx.ship.t);
     }
     gather(law, *bus);
     const int ns = law.controller->stateCount();
     law.controller->compute(ctx.ship.t, law.in.data(), ctx.z.segment(law.stateOffset, ns),
-                            law.out.data());
+                            run.laws[i], law.out.data());
     for (const auto& [output, channel] : law.routes)
       bus->add(channel, law.out[static_cast<std::size_t>(output)]);
   }
 }
 
-void ControlSystem::evaluate(const StageContext& ctx, StageOutput& out) {
+void ControlSystem::evaluate(const StageContext& ctx, StageOutput& out) const {
   const SignalBus* bus = ctx.ship.bus;
   if (!bus) {
     out.zDot.setZero();
     return;
   }
-  for (Law& law : m_laws) {
+  for (const Law& law : m_laws) {
     const int ns = law.controller->stateCount();
     if (ns == 0)
       continue;
@@ -264,46 +294,32 @@ void ControlSystem::evaluate(const StageContext& ctx, StageOutput& out) {
   }
 }
 
-void ControlSystem::afterStep(const StageContext& ctx, double dt) {
+void ControlSystem::afterStep(const StageContext& ctx, double dt) const {
   const SignalBus* bus = ctx.ship.bus;
   if (!bus)
     return;
-  for (Law& law : m_laws) {
+  RunState& run = ctx.dataAs<RunState>();
+  for (std::size_t i = 0; i < m_laws.size(); ++i) {
+    const Law& law = m_laws[i];
+    Clock& clock = run.clocks[i];
     if (law.period <= 0.0) {
       gather(law, *bus);
-      law.controller->sample(ctx.ship.t, law.in.data(), dt);
-    } else if (law.started) {
+      law.controller->sample(ctx.ship.t, law.in.data(), dt, run.laws[i]);
+    } else if (clock.started) {
       // On the law's grid t0 + k period (counted, not summed, so no drift).
-      const double next = law.t0 + static_cast<double>(law.samples) * law.period;
+      const double next = clock.t0 + static_cast<double>(clock.samples) * law.period;
       if (ctx.ship.t >= next - 1e-9 * law.period)
-        sampleAt(law, *bus, ctx.ship.t);
+        sampleAt(law, clock, run.laws[i], *bus, ctx.ship.t);
     }
   }
   // The sampled laws' new outputs, for the actuators that advance after this model.
   control(ctx);
 }
 
-void ControlSystem::finish(const StageContext& /*ctx*/) {
-  for (Law& law : m_laws)
-    law.controller->finish();
-}
-
-void ControlSystem::saveRunState(std::vector<double>& out) const {
-  for (const Law& law : m_laws) {
-    out.push_back(law.started ? 1.0 : 0.0);
-    out.push_back(static_cast<double>(law.samples));
-    out.push_back(law.t0);
-    law.controller->saveRunState(out);
-  }
-}
-
-void ControlSystem::loadRunState(RunStateReader& in) {
-  for (Law& law : m_laws) {
-    law.started = in.next() != 0.0;
-    law.samples = static_cast<long>(in.next());
-    law.t0 = in.next();
-    law.controller->loadRunState(in);
-  }
+void ControlSystem::finish(const StageContext& ctx) const {
+  const RunState& run = ctx.dataAs<RunState>();
+  for (std::size_t i = 0; i < m_laws.size(); ++i)
+    m_laws[i].controller->finish(run.laws[i]);
 }
 
 std::string ControlSystem::checkpointObstacle() const {
@@ -325,13 +341,16 @@ std::vector<std::string> ControlSystem::outputNames() const {
 
 void ControlSystem::outputs(const StageContext& ctx, std::vector<double>& values) const {
   const SignalBus* bus = ctx.ship.bus;
+  const auto* run = static_cast<const RunState*>(ctx.data);
   std::vector<double> in;
-  for (const Law& law : m_laws) {
+  for (std::size_t k = 0; k < m_laws.size(); ++k) {
+    const Law& law = m_laws[k];
     in.assign(law.inputs.size(), 0.0);
     for (std::size_t i = 0; i < law.inputs.size(); ++i)
       in[i] = bus ? bus->value(law.inputs[i]) : 0.0;
     const int ns = law.controller->stateCount();
-    law.controller->columns(ctx.ship.t, in.data(), ctx.z.segment(law.stateOffset, ns), values);
+    law.controller->columns(ctx.ship.t, in.data(), ctx.z.segment(law.stateOffset, ns),
+                            run ? run->laws[k] : nullptr, values);
   }
 }
 

@@ -32,7 +32,7 @@ const char* stopReasonName(StopReason r) {
   return "?";
 }
 
-Simulator::Simulator(Model& model, IntegratorKind kind)
+Simulator::Simulator(const Model& model, IntegratorKind kind)
     : m_model(model), m_kind(kind), m_nq(model.dofCount()) {
   m_massRigid = model.body.massMatrix();
   m_inertiaOrigin = model.body.inertiaOrigin();
@@ -52,7 +52,6 @@ Simulator::Simulator(Model& model, IntegratorKind kind)
   m_kktLu = Eigen::PartialPivLU<Eigen::MatrixXd>(nk);
   for (Eigen::VectorXd* k : {&m_k1, &m_k2, &m_k3, &m_k4, &m_tmp, &m_saved, &m_kEnd})
     k->setZero(n);
-  m_history.assign(4, Eigen::VectorXd::Zero(n));
   m_accelerationsRead = accelerationsRead(model.bus);
 }
 
@@ -65,14 +64,18 @@ State Simulator::initialState(const Vec6& eta0, const Vec6& nuPerturbation0) con
   nu[kSurge] += m_model.speed;
   s.x.segment<6>(m_nq) = nu;
   for (const ModelSlot& slot : m_model.forces) {
-    const int nd = slot.model->deviceDofCount();
-    const int ns = slot.model->stateCount();
+    const ForceModel& m = *slot.model;
+    const int nd = m.deviceDofCount();
+    const int ns = m.stateCount();
     Eigen::VectorXd xi(nd), xiDot(nd), z(ns);
-    slot.model->initialState(xi, xiDot, z);
+    m.initialState(xi, xiDot, z);
     s.x.segment(6 + slot.deviceOffset, nd) = xi;
     s.x.segment(m_nq + 6 + slot.deviceOffset, nd) = xiDot;
     s.x.segment(2 * m_nq + slot.stateOffset, ns) = z;
+    s.data.add(m.makeData());
   }
+  s.integrator.f.assign(4, Eigen::VectorXd::Zero(s.x.size()));
+  s.bus = m_model.bus;
   return s;
 }
 
@@ -81,14 +84,23 @@ ShipKinematics Simulator::kinematics(double t, const Eigen::VectorXd& x) const {
   k.t = t;
   k.model = &m_model;
   k.waves = m_model.waves.get();
-  k.bus = &m_model.bus;
   k.eta = x.head<6>();
   k.nu = x.segment<6>(m_nq);
   k.R_EB = rotationEB(k.eta[kRoll], k.eta[kPitch], k.eta[kYaw]);
   k.nuSteady.setZero();
   k.nuSteady[kSurge] = m_model.speed;
-  k.acceleration = m_acceleration;
   return k;
+}
+
+ShipKinematics Simulator::kinematics(State& s, double t, const Eigen::VectorXd& x) const {
+  ShipKinematics k = kinematics(t, x);
+  k.bus = &s.bus;
+  k.acceleration = s.integrator.acceleration;
+  return k;
+}
+
+ShipKinematics Simulator::kinematics(State& s) const {
+  return kinematics(s, s.t, s.x);
 }
 
 Vec6 Simulator::rigidBodyCoriolis(const ShipKinematics& kin) const {
@@ -103,8 +115,8 @@ Vec6 Simulator::rigidBodyCoriolis(const ShipKinematics& kin) const {
   return f;
 }
 
-void Simulator::assemble(double t, const Eigen::VectorXd& x, Eigen::VectorXd* zDot) {
-  const ShipKinematics kin = kinematics(t, x);
+void Simulator::assemble(State& s, double t, const Eigen::VectorXd& x, Eigen::VectorXd* zDot) {
+  const ShipKinematics kin = kinematics(s, t, x);
   // Rigid-body inertia and Coriolis-centripetal terms about the body origin.
   m_M.setZero();
   m_M.topLeftCorner<6, 6>() = m_massRigid;
@@ -114,17 +126,20 @@ void Simulator::assemble(double t, const Eigen::VectorXd& x, Eigen::VectorXd* zD
   if (zDot)
     zDot->setZero();
   Eigen::VectorXd& zd = zDot ? *zDot : m_zDot;
-  updateSignals(kin, x);
-  forEachModel(kin, x, [&](ModelSlot& slot, const StageContext& ctx) {
-    StageOutput out{m_f, m_M, zd.segment(slot.stateOffset, slot.model->stateCount()),
-                    6 + slot.deviceOffset};
-    slot.model->evaluate(ctx, out);
+  updateSignals(s, kin, x);
+  forEachModel(kin, s, x, [&](const ModelSlot& slot, const ForceModel& m, const StageContext& ctx) {
+    StageOutput out{m_f, m_M, zd.segment(slot.stateOffset, m.stateCount()), 6 + slot.deviceOffset};
+    m.evaluate(ctx, out);
   });
 }
 
-void Simulator::derivative(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xDot) {
+void Simulator::derivative(State& s, Eigen::VectorXd& xDot) {
+  derivative(s, s.t, s.x, xDot);
+}
+
+void Simulator::derivative(State& s, double t, const Eigen::VectorXd& x, Eigen::VectorXd& xDot) {
   m_zDot.setZero();
-  assemble(t, x, &m_zDot);
+  assemble(s, t, x, &m_zDot);
   const Vec6 eta = x.head<6>();
   const Vec6 nu = x.segment<6>(m_nq);
   const Mat3 R = rotationEB(eta[kRoll], eta[kPitch], eta[kYaw]);
@@ -172,14 +187,14 @@ void Simulator::derivative(double t, const Eigen::VectorXd& x, Eigen::VectorXd& 
   xDot.tail(m_model.ownStates) = m_zDot;
 }
 
-void Simulator::rk4(double t, Eigen::VectorXd& x, double dt) {
-  derivative(t, x, m_k1);
+void Simulator::rk4(State& s, double t, Eigen::VectorXd& x, double dt) {
+  derivative(s, t, x, m_k1);
   m_tmp = x + 0.5 * dt * m_k1;
-  derivative(t + 0.5 * dt, m_tmp, m_k2);
+  derivative(s, t + 0.5 * dt, m_tmp, m_k2);
   m_tmp = x + 0.5 * dt * m_k2;
-  derivative(t + 0.5 * dt, m_tmp, m_k3);
+  derivative(s, t + 0.5 * dt, m_tmp, m_k3);
   m_tmp = x + dt * m_k3;
-  derivative(t + dt, m_tmp, m_k4);
+  derivative(s, t + dt, m_tmp, m_k4);
   x += (dt / 6.0) * (m_k1 + 2.0 * m_k2 + 2.0 * m_k3 + m_k4);
 }
 
@@ -231,10 +246,10 @@ StepStatus Simulator::step(State& s, double dt) {
     if (m_accelerationsRead) {
       // The accelerations reached at the step's end under the commands held over it, for the
       // sensors and laws that sample there (and hold them over the next step).
-      derivative(s.t, s.x, m_kEnd);
+      derivative(s, s.t, s.x, m_kEnd);
       const Vec3 v = s.x.segment<3>(m_nq), w = s.x.segment<3>(m_nq + 3);
-      m_acceleration.head<3>() = m_vdot.head<3>() + w.cross(v);
-      m_acceleration.tail<3>() = m_vdot.segment<3>(3);
+      s.integrator.acceleration.head<3>() = m_vdot.head<3>() + w.cross(v);
+      s.integrator.acceleration.tail<3>() = m_vdot.segment<3>(3);
     }
     afterStep(s, dt);
   } catch (const ModelFailure& e) {
@@ -245,83 +260,91 @@ StepStatus Simulator::step(State& s, double dt) {
 
 void Simulator::integrate(State& s, double dt) {
   if (m_kind == IntegratorKind::kRk4) {
-    rk4(s.t, s.x, dt);
+    rk4(s, s.t, s.x, dt);
   } else {
     // Adams-Bashforth-Moulton, 4th order, PECE; restarted with RK4 when dt changes.
-    if (dt != m_lastDt)
-      m_historyCount = 0;
-    m_lastDt = dt;
-    std::rotate(m_history.rbegin(), m_history.rbegin() + 1, m_history.rend());
-    derivative(s.t, s.x, m_history[0]);
-    m_historyCount = std::min(m_historyCount + 1, 4);
-    if (m_historyCount < 4) {
-      rk4(s.t, s.x, dt);
+    system::IntegratorHistory& h = s.integrator;
+    if (dt != h.lastDt)
+      h.count = 0;
+    h.lastDt = dt;
+    std::rotate(h.f.rbegin(), h.f.rbegin() + 1, h.f.rend());
+    derivative(s, s.t, s.x, h.f[0]);
+    h.count = std::min(h.count + 1, 4);
+    if (h.count < 4) {
+      rk4(s, s.t, s.x, dt);
     } else {
-      const auto& f = m_history;
+      const auto& f = h.f;
       m_tmp = s.x + (dt / 24.0) * (55.0 * f[0] - 59.0 * f[1] + 37.0 * f[2] - 9.0 * f[3]);
-      derivative(s.t + dt, m_tmp, m_k1);
+      derivative(s, s.t + dt, m_tmp, m_k1);
       s.x += (dt / 24.0) * (9.0 * m_k1 + 19.0 * f[0] - 5.0 * f[1] + f[2]);
     }
   }
 }
 
-void Simulator::saveRunState(std::vector<double>& out) const {
-  out.push_back(static_cast<double>(m_historyCount));
-  out.push_back(m_lastDt);
-  for (const Eigen::VectorXd& h : m_history)
-    out.insert(out.end(), h.data(), h.data() + h.size());
+void Simulator::saveIntegrator(const State& s, std::vector<double>& out) const {
+  const system::IntegratorHistory& h = s.integrator;
+  out.push_back(static_cast<double>(h.count));
+  out.push_back(h.lastDt);
+  for (const Eigen::VectorXd& f : h.f)
+    out.insert(out.end(), f.data(), f.data() + f.size());
   if (m_accelerationsRead)
-    out.insert(out.end(), m_acceleration.data(), m_acceleration.data() + 6);
+    out.insert(out.end(), h.acceleration.data(), h.acceleration.data() + 6);
 }
 
-void Simulator::loadRunState(RunStateReader& in) {
-  m_historyCount = static_cast<int>(in.next());
-  m_lastDt = in.next();
-  for (Eigen::VectorXd& h : m_history)
-    in.next(h.data(), static_cast<std::size_t>(h.size()));
+void Simulator::loadIntegrator(State& s, RunStateReader& in) const {
+  system::IntegratorHistory& h = s.integrator;
+  h.count = static_cast<int>(in.next());
+  h.lastDt = in.next();
+  for (Eigen::VectorXd& f : h.f)
+    in.next(f.data(), static_cast<std::size_t>(f.size()));
   if (m_accelerationsRead)
-    in.next(m_acceleration.data(), 6);
+    in.next(h.acceleration.data(), 6);
 }
 
-void Simulator::updateSignals(const ShipKinematics& kin, const Eigen::VectorXd& x) {
-  forEachModel(kin, x,
-               [](const ModelSlot& slot, const StageContext& ctx) { slot.model->publish(ctx); });
-  forEachModel(kin, x, [](ModelSlot& slot, const StageContext& ctx) { slot.model->control(ctx); });
+void Simulator::updateSignals(State& s, const ShipKinematics& kin, const Eigen::VectorXd& x) const {
+  forEachModel(kin, s, x, [](const ModelSlot&, const ForceModel& m, const StageContext& ctx) {
+    m.publish(ctx);
+  });
+  forEachModel(kin, s, x, [](const ModelSlot&, const ForceModel& m, const StageContext& ctx) {
+    m.control(ctx);
+  });
 }
 
-void Simulator::afterStep(const State& s, double dt) {
+void Simulator::afterStep(State& s, double dt) {
   // The models see the signals of the step's end (a sampled law updates what it holds and
   // writes its commands again before the actuators that follow it advance).
-  const ShipKinematics kin = kinematics(s.t, s.x);
-  updateSignals(kin, s.x);
-  forEachModel(kin, s.x,
-               [&](ModelSlot& slot, const StageContext& ctx) { slot.model->afterStep(ctx, dt); });
+  const ShipKinematics kin = kinematics(s);
+  updateSignals(s, kin, s.x);
+  forEachModel(kin, s, [&](const ModelSlot&, const ForceModel& m, const StageContext& ctx) {
+    m.afterStep(ctx, dt);
+  });
 }
 
-void Simulator::finish(const State& s) {
-  forEachModel(kinematics(s.t, s.x), s.x,
-               [&](ModelSlot& slot, const StageContext& ctx) { slot.model->finish(ctx); });
+void Simulator::finish(State& s) {
+  forEachModel(
+      kinematics(s), s,
+      [&](const ModelSlot&, const ForceModel& m, const StageContext& ctx) { m.finish(ctx); });
 }
 
-Vec6 Simulator::modelForces(const State& s) {
-  assemble(s.t, s.x, nullptr);
+Vec6 Simulator::modelForces(State& s) {
+  assemble(s, s.t, s.x, nullptr);
   // Remove the rigid-body Coriolis terms that assemble() put in first.
   Vec6 f = m_f.head<6>();
   f -= rigidBodyCoriolis(kinematics(s.t, s.x));
   return f;
 }
 
-double Simulator::kineticEnergy(const State& s) {
-  assemble(s.t, s.x, nullptr);
+double Simulator::kineticEnergy(State& s) {
+  assemble(s, s.t, s.x, nullptr);
   const Eigen::VectorXd v = s.x.segment(m_nq, m_nq);
   return 0.5 * v.dot(m_M * v);
 }
 
-double Simulator::totalEnergy(const State& s) {
+double Simulator::totalEnergy(State& s) {
   double e = kineticEnergy(s);
-  forEachModel(kinematics(s.t, s.x), s.x, [&](const ModelSlot& slot, const StageContext& ctx) {
-    e += slot.model->energy(ctx);
-  });
+  forEachModel(
+      kinematics(s), s,
+      [&](const ModelSlot&, const ForceModel& m, const StageContext& ctx) { e += m.energy(ctx); });
   return e;
 }
 

@@ -113,19 +113,20 @@ GreenWaterDeck deckFromHull(const geometry::Mesh& hull, int nx, int ny, double h
 }
 
 GreenWaterForce::GreenWaterForce(GreenWaterDeck deck, double rho, double g)
-    : m_deck(std::move(deck)), m_rho(rho), m_g(g), m_sw(m_deck.grid, m_deck.open, m_deck.bed) {
+    : m_deck(std::move(deck)), m_rho(rho), m_g(g), m_start(m_deck.grid, m_deck.open, m_deck.bed) {
+  Water& st = m_start;
   const ShallowWaterGrid& gr = m_deck.grid;
   if (m_deck.breakwaterFace > 0 && m_deck.breakwaterFace < gr.nx)
     for (int j = 0; j < gr.ny; ++j)
-      m_sw.setWallX(m_deck.breakwaterFace, j);
+      st.sw.setWallX(m_deck.breakwaterFace, j);
   // The deck's edge: every face of an open cell towards a closed cell or out of the grid.
   for (int j = 0; j < gr.ny; ++j)
     for (int i = 0; i < gr.nx; ++i) {
       const int k = gr.index(i, j);
-      if (!m_sw.open(k))
+      if (!st.sw.open(k))
         continue;
       auto closed = [&](int ii, int jj) {
-        return ii < 0 || jj < 0 || ii >= gr.nx || jj >= gr.ny || !m_sw.open(gr.index(ii, jj));
+        return ii < 0 || jj < 0 || ii >= gr.nx || jj >= gr.ny || !st.sw.open(gr.index(ii, jj));
       };
       const double x = gr.cellX(i), y = gr.cellY(j);
       if (closed(i - 1, j))
@@ -161,80 +162,87 @@ GreenWaterForce::GreenWaterForce(GreenWaterDeck deck, double rho, double g)
     }
   }
   for (int k = 0; k < gr.cells(); ++k)
-    if (m_sw.open(k))
-      m_sw.h()[static_cast<std::size_t>(k)] =
+    if (st.sw.open(k))
+      st.sw.h()[static_cast<std::size_t>(k)] =
           std::max(0.0, m_deck.initialDepth - m_deck.bed[static_cast<std::size_t>(k)]);
-  m_hu0.assign(static_cast<std::size_t>(gr.cells()), 0.0);
-  m_hv0 = m_hu0;
-  m_outRequest = m_hu0;
-  m_gn = m_g;
-  updateDistribution();
+  st.hu0.assign(static_cast<std::size_t>(gr.cells()), 0.0);
+  st.hv0 = st.hu0;
+  st.outRequest = st.hu0;
+  st.gn = m_g;
+  st.edges = m_edges.size();
+  updateDistribution(st);
 }
 
-Vec3 GreenWaterForce::cellPosition(int k) const {
+std::unique_ptr<system::ModelData> GreenWaterForce::makeData() const {
+  return std::make_unique<Water>(m_start);
+}
+
+Vec3 GreenWaterForce::cellPosition(const Water& st, int k) const {
   const ShallowWaterGrid& gr = m_deck.grid;
   const int i = k % gr.nx, j = k / gr.nx;
   const auto kk = static_cast<std::size_t>(k);
-  return {gr.cellX(i), gr.cellY(j), m_deck.height + m_deck.bed[kk] + 0.5 * m_sw.h()[kk]};
+  return {gr.cellX(i), gr.cellY(j), m_deck.height + m_deck.bed[kk] + 0.5 * st.sw.h()[kk]};
 }
 
-void GreenWaterForce::updateDistribution() {
+void GreenWaterForce::updateDistribution(Water& st) const {
   const ShallowWaterGrid& gr = m_deck.grid;
   const double area = gr.dx * gr.dy;
-  m_mass = 0.0;
-  m_first.setZero();
-  m_second.setZero();
+  st.mass = 0.0;
+  st.first.setZero();
+  st.second.setZero();
   double load = 0.0;
   for (int k = 0; k < gr.cells(); ++k) {
-    const double h = m_sw.h()[static_cast<std::size_t>(k)];
+    const double h = st.sw.h()[static_cast<std::size_t>(k)];
     if (h <= 0.0)
       continue;
     const double mk = m_rho * area * h;
-    const Vec3 r = cellPosition(k);
-    m_mass += mk;
-    m_first += mk * r;
-    m_second += mk * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
-    load += mk * m_gn;
+    const Vec3 r = cellPosition(st, k);
+    st.mass += mk;
+    st.first += mk * r;
+    st.second += mk * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+    load += mk * st.gn;
   }
-  m_deckLoad = load;
+  st.deckLoad = load;
   double bw = 0.0;
   const int i = m_deck.breakwaterFace;
   if (i > 0 && i < gr.nx)
     for (int j = 0; j < gr.ny; ++j) {
-      const double ha = m_sw.h()[static_cast<std::size_t>(gr.index(i - 1, j))];
-      const double hf = m_sw.h()[static_cast<std::size_t>(gr.index(i, j))];
-      bw += 0.5 * m_rho * m_gn * (ha * ha - hf * hf) * gr.dy;
+      const double ha = st.sw.h()[static_cast<std::size_t>(gr.index(i - 1, j))];
+      const double hf = st.sw.h()[static_cast<std::size_t>(gr.index(i, j))];
+      bw += 0.5 * m_rho * st.gn * (ha * ha - hf * hf) * gr.dy;
     }
-  m_breakwaterLoad = bw;
+  st.breakwaterLoad = bw;
 }
 
-void GreenWaterForce::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
-  if (m_mass <= 0.0)
+void GreenWaterForce::evaluate(const system::StageContext& ctx, system::StageOutput& out) const {
+  const Water& st = ctx.dataAs<Water>();
+  if (st.mass <= 0.0)
     return;
   const Vec3 v = ctx.ship.nu.head<3>();
   const Vec3 w = ctx.ship.nu.tail<3>();
   const Vec3 gB = ctx.ship.R_EB.transpose() * Vec3(0.0, 0.0, -m_g);
   // The water as point masses moving with the deck (Fossen 2011, eqs. 3.44 and 3.63).
   auto M = out.M;
-  M.block<3, 3>(0, 0) += m_mass * Mat3::Identity();
-  M.block<3, 3>(0, 3) -= skew(m_first);
-  M.block<3, 3>(3, 0) += skew(m_first);
-  M.block<3, 3>(3, 3) += m_second;
+  M.block<3, 3>(0, 0) += st.mass * Mat3::Identity();
+  M.block<3, 3>(0, 3) -= skew(st.first);
+  M.block<3, 3>(3, 0) += skew(st.first);
+  M.block<3, 3>(3, 3) += st.second;
   const Vec3 wv = w.cross(v);
-  out.f.head<3>() += m_mass * (gB - wv) - w.cross(w.cross(m_first)) - m_relForce;
+  out.f.head<3>() += st.mass * (gB - wv) - w.cross(w.cross(st.first)) - st.relForce;
   out.f.segment<3>(3) +=
-      m_first.cross(gB) - m_first.cross(wv) - w.cross(m_second * w) - m_relMoment;
+      st.first.cross(gB) - st.first.cross(wv) - w.cross(st.second * w) - st.relMoment;
 }
 
-Vec6 GreenWaterForce::restingLoad(const system::ShipKinematics& ship) const {
+Vec6 GreenWaterForce::restingLoad(const Water& st, const system::ShipKinematics& ship) const {
   const Vec3 gB = ship.R_EB.transpose() * Vec3(0.0, 0.0, -m_g);
   Vec6 f;
-  f.head<3>() = m_mass * gB - m_relForce;
-  f.tail<3>() = m_first.cross(gB) - m_relMoment;
+  f.head<3>() = st.mass * gB - st.relForce;
+  f.tail<3>() = st.first.cross(gB) - st.relMoment;
   return f;
 }
 
-void GreenWaterForce::exchange(const system::StageContext& ctx, double dt, double gn) {
+void GreenWaterForce::exchange(Water& st, const system::StageContext& ctx, double dt,
+                               double gn) const {
   const ShallowWaterGrid& gr = m_deck.grid;
   const double area = gr.dx * gr.dy;
   const system::ShipKinematics& s = ctx.ship;
@@ -242,13 +250,13 @@ void GreenWaterForce::exchange(const system::StageContext& ctx, double dt, doubl
   const Vec3 v = s.nu.head<3>();
   const Vec3 w = s.nu.tail<3>();
   const double ramp = s.model ? s.model->rampFactor(s.t) : 1.0;
-  std::fill(m_outRequest.begin(), m_outRequest.end(), 0.0);
-  std::vector<Flow>& flows = m_flows;
+  std::fill(st.outRequest.begin(), st.outRequest.end(), 0.0);
+  std::vector<Water::Flow>& flows = st.flows;
   flows.assign(m_edges.size(), {0.0, Eigen::Vector2d::Zero()});
   for (std::size_t e = 0; e < m_edges.size(); ++e) {
     const Edge& ed = m_edges[e];
     const auto k = static_cast<std::size_t>(ed.cell);
-    const double h = m_sw.h()[k];
+    const double h = st.sw.h()[k];
     const double bed = m_deck.bed[k];
     const Vec3 rDeck(ed.x, ed.y, m_deck.height + bed);
     const Vec3 rCrest = rDeck + Vec3(0.0, 0.0, m_deck.bulwark);
@@ -288,50 +296,51 @@ void GreenWaterForce::exchange(const system::StageContext& ctx, double dt, doubl
       const double ritter = (2.0 / 3.0) * std::sqrt(m_g * std::max(hOut, 0.0));
       u = r2 + (std::max(un, ritter) - un) * nIn;
     } else if (volume < 0.0) {
-      m_outRequest[k] += -volume;
+      st.outRequest[k] += -volume;
       if (h > ShallowWater::kDryDepth)
-        u = Eigen::Vector2d(m_sw.hu()[k], m_sw.hv()[k]) / h;
+        u = Eigen::Vector2d(st.sw.hu()[k], st.sw.hv()[k]) / h;
     }
     flows[e] = {volume, u};
   }
   // No cell gives more than it holds.
   for (std::size_t e = 0; e < m_edges.size(); ++e) {
-    Flow& f = flows[e];
+    Water::Flow& f = flows[e];
     const auto k = static_cast<std::size_t>(m_edges[e].cell);
     if (f.volume < 0.0) {
-      const double have = m_sw.h()[k] * area;
-      if (m_outRequest[k] > have)
-        f.volume *= have / m_outRequest[k];
+      const double have = st.sw.h()[k] * area;
+      if (st.outRequest[k] > have)
+        f.volume *= have / st.outRequest[k];
     }
   }
   for (std::size_t e = 0; e < m_edges.size(); ++e) {
-    const Flow& f = flows[e];
+    const Water::Flow& f = flows[e];
     if (f.volume == 0.0)
       continue;
     const auto k = static_cast<std::size_t>(m_edges[e].cell);
-    m_sw.h()[k] = std::max(0.0, m_sw.h()[k] + f.volume / area);
-    m_sw.hu()[k] += f.volume * f.u.x() / area;
-    m_sw.hv()[k] += f.volume * f.u.y() / area;
+    st.sw.h()[k] = std::max(0.0, st.sw.h()[k] + f.volume / area);
+    st.sw.hu()[k] += f.volume * f.u.x() / area;
+    st.sw.hv()[k] += f.volume * f.u.y() / area;
     if (f.volume > 0.0)
-      m_in += f.volume;
+      st.inflow += f.volume;
     else
-      m_out -= f.volume;
-    if (m_sw.h()[k] <= ShallowWater::kDryDepth) {
-      m_sw.hu()[k] = 0.0;
-      m_sw.hv()[k] = 0.0;
+      st.outflow -= f.volume;
+    if (st.sw.h()[k] <= ShallowWater::kDryDepth) {
+      st.sw.hu()[k] = 0.0;
+      st.sw.hv()[k] = 0.0;
     }
   }
 }
 
-void GreenWaterForce::afterStep(const system::StageContext& ctx, double dt) {
+void GreenWaterForce::afterStep(const system::StageContext& ctx, double dt) const {
   if (!(dt > 0.0))
     return;
+  Water& st = ctx.dataAs<Water>();
   const system::ShipKinematics& s = ctx.ship;
   const Vec3 v = s.nu.head<3>();
   const Vec3 w = s.nu.tail<3>();
-  const Vec6 nuDot = m_havePrev ? Vec6((s.nu - m_nuPrev) / dt) : Vec6::Zero();
-  m_nuPrev = s.nu;
-  m_havePrev = true;
+  const Vec6 nuDot = st.havePrev ? Vec6((s.nu - st.nuPrev) / dt) : Vec6::Zero();
+  st.nuPrev = s.nu;
+  st.havePrev = true;
   const Vec3 alpha = nuDot.tail<3>();
   const Vec3 aO = nuDot.head<3>() + w.cross(v);
   const ShallowWaterGrid& gr = m_deck.grid;
@@ -345,27 +354,27 @@ void GreenWaterForce::afterStep(const system::StageContext& ctx, double dt) {
   const Mat3 grad = -(skew(alpha) + skew(w) * skew(w));
   f.gradient = grad.topLeftCorner<2, 2>();
   f.omegaNormal = w.z();
-  m_gn = f.gn;
+  st.gn = f.gn;
 
-  exchange(ctx, dt, f.gn);
-  m_hu0 = m_sw.hu();
-  m_hv0 = m_sw.hv();
-  m_sw.advance(dt, f, m_deck.cfl);
+  exchange(st, ctx, dt, f.gn);
+  st.hu0 = st.sw.hu();
+  st.hv0 = st.sw.hv();
+  st.sw.advance(dt, f, m_deck.cfl);
   // The relative momentum rate of each cell and the Coriolis force of its relative motion.
   const double area = gr.dx * gr.dy;
-  m_relForce.setZero();
-  m_relMoment.setZero();
+  st.relForce.setZero();
+  st.relMoment.setZero();
   for (int k = 0; k < gr.cells(); ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    const Vec3 rate(m_sw.hu()[kk] - m_hu0[kk], m_sw.hv()[kk] - m_hv0[kk], 0.0);
-    const Vec3 q(m_sw.hu()[kk], m_sw.hv()[kk], 0.0);
+    const Vec3 rate(st.sw.hu()[kk] - st.hu0[kk], st.sw.hv()[kk] - st.hv0[kk], 0.0);
+    const Vec3 q(st.sw.hu()[kk], st.sw.hv()[kk], 0.0);
     if (rate.isZero() && q.isZero())
       continue;
     const Vec3 fk = m_rho * area * (rate / dt + 2.0 * w.cross(q));
-    m_relForce += fk;
-    m_relMoment += cellPosition(k).cross(fk);
+    st.relForce += fk;
+    st.relMoment += cellPosition(st, k).cross(fk);
   }
-  updateDistribution();
+  updateDistribution(st);
 }
 
 std::vector<std::string> GreenWaterForce::outputNames() const {
@@ -373,85 +382,88 @@ std::vector<std::string> GreenWaterForce::outputNames() const {
           "breakwater_load_kN"};
 }
 
-void GreenWaterForce::outputs(const system::StageContext& /*ctx*/,
-                              std::vector<double>& values) const {
-  values.push_back(m_sw.volume());
-  values.push_back(m_in);
-  values.push_back(m_out);
-  values.push_back(m_deckLoad / 1000.0);
-  values.push_back(m_breakwaterLoad / 1000.0);
+void GreenWaterForce::outputs(const system::StageContext& ctx, std::vector<double>& values) const {
+  const Water& st = ctx.dataAs<Water>();
+  values.push_back(st.sw.volume());
+  values.push_back(st.inflow);
+  values.push_back(st.outflow);
+  values.push_back(st.deckLoad / 1000.0);
+  values.push_back(st.breakwaterLoad / 1000.0);
 }
 
-void GreenWaterForce::saveRunState(std::vector<double>& out) const {
+void GreenWaterForce::Water::save(std::vector<double>& out) const {
   // Each list with its length (some are sized at the first step).
   const auto put = [&](const double* p, std::size_t n) { out.insert(out.end(), p, p + n); };
-  for (const std::vector<double>* v :
-       {&m_sw.h(), &m_sw.hu(), &m_sw.hv(), &m_hu0, &m_hv0, &m_outRequest}) {
+  for (const std::vector<double>* v : {&sw.h(), &sw.hu(), &sw.hv(), &hu0, &hv0, &outRequest}) {
     out.push_back(static_cast<double>(v->size()));
     put(v->data(), v->size());
   }
-  out.push_back(static_cast<double>(m_flows.size()));
-  for (const Flow& f : m_flows) {
+  out.push_back(static_cast<double>(flows.size()));
+  for (const Flow& f : flows) {
     out.push_back(f.volume);
     put(f.u.data(), 2);
   }
-  out.push_back(m_mass);
-  put(m_first.data(), 3);
-  put(m_second.data(), 9);
-  put(m_relForce.data(), 3);
-  put(m_relMoment.data(), 3);
-  put(m_nuPrev.data(), 6);
-  out.insert(out.end(), {m_havePrev ? 1.0 : 0.0, m_in, m_out, m_deckLoad, m_breakwaterLoad, m_gn});
+  out.push_back(mass);
+  put(first.data(), 3);
+  put(second.data(), 9);
+  put(relForce.data(), 3);
+  put(relMoment.data(), 3);
+  put(nuPrev.data(), 6);
+  out.insert(out.end(), {havePrev ? 1.0 : 0.0, inflow, outflow, deckLoad, breakwaterLoad, gn});
 }
 
-void GreenWaterForce::loadRunState(system::RunStateReader& in) {
-  const std::size_t cells = m_sw.h().size();
+void GreenWaterForce::Water::load(system::RunStateReader& in) {
+  const std::size_t cells = sw.h().size();
   const auto length = [&](std::size_t most) {
     const double n = in.next();
     if (!(n >= 0.0) || n > static_cast<double>(most))
       throw InputError("the checkpoint's deck has another size (another case?)");
     return static_cast<std::size_t>(n);
   };
-  for (std::vector<double>* v : {&m_sw.h(), &m_sw.hu(), &m_sw.hv()}) {
+  for (std::vector<double>* v : {&sw.h(), &sw.hu(), &sw.hv()}) {
     if (length(cells) != cells)
       throw InputError("the checkpoint's deck has another size (another case?)");
     in.next(v->data(), v->size());
   }
-  for (std::vector<double>* v : {&m_hu0, &m_hv0, &m_outRequest}) {
-    v->resize(length(std::max<std::size_t>(cells, m_edges.size()) * 4));
+  for (std::vector<double>* v : {&hu0, &hv0, &outRequest}) {
+    v->resize(length(std::max<std::size_t>(cells, edges) * 4));
     in.next(v->data(), v->size());
   }
-  m_flows.resize(length(m_edges.size() * 4 + 4));
-  for (Flow& f : m_flows) {
+  flows.resize(length(edges * 4 + 4));
+  for (Flow& f : flows) {
     f.volume = in.next();
     in.next(f.u.data(), 2);
   }
-  m_mass = in.next();
-  in.next(m_first.data(), 3);
-  in.next(m_second.data(), 9);
-  in.next(m_relForce.data(), 3);
-  in.next(m_relMoment.data(), 3);
-  in.next(m_nuPrev.data(), 6);
-  m_havePrev = in.next() != 0.0;
-  m_in = in.next();
-  m_out = in.next();
-  m_deckLoad = in.next();
-  m_breakwaterLoad = in.next();
-  m_gn = in.next();
+  mass = in.next();
+  in.next(first.data(), 3);
+  in.next(second.data(), 9);
+  in.next(relForce.data(), 3);
+  in.next(relMoment.data(), 3);
+  in.next(nuPrev.data(), 6);
+  havePrev = in.next() != 0.0;
+  inflow = in.next();
+  outflow = in.next();
+  deckLoad = in.next();
+  breakwaterLoad = in.next();
+  gn = in.next();
 }
 
 void GreenWaterForce::draw(const system::DrawContext& ctx, scene::Scene& scene) const {
   if (!ctx.greenWater)
     return;
-  for (scene::SceneMesh& water : greenWaterMeshes(*this, ctx.R_EB, ctx.p_EB, ctx.rho))
+  const Water* st = ctx.dataAs<Water>();
+  if (!st)
+    st = &m_start;
+  for (scene::SceneMesh& water : greenWaterMeshes(*this, *st, ctx.R_EB, ctx.p_EB, ctx.rho))
     scene.meshes.push_back(std::move(water));
   char line[96];
-  std::snprintf(line, sizeof line, "water on deck %.1f m3  deck load %.0f kN", volume(),
-                deckLoad() / 1000.0);
+  std::snprintf(line, sizeof line, "water on deck %.1f m3  deck load %.0f kN", st->volume(),
+                st->deckLoad / 1000.0);
   scene.overlay.emplace_back(line);
 }
 
-std::vector<scene::SceneMesh> greenWaterMeshes(const GreenWaterForce& gw, const Mat3& R_EB,
+std::vector<scene::SceneMesh> greenWaterMeshes(const GreenWaterForce& gw,
+                                               const GreenWaterForce::Water& st, const Mat3& R_EB,
                                                const Vec3& p_E, double rho, double thinnest) {
   // Depth bands, from light to deep blue.
   struct Band {
@@ -482,7 +494,7 @@ std::vector<scene::SceneMesh> greenWaterMeshes(const GreenWaterForce& gw, const 
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       const auto k = static_cast<std::size_t>(g.index(i, j));
-      const double h = gw.water().h()[k];
+      const double h = st.sw.h()[k];
       if (!(h >= thinnest))
         continue;
       std::size_t b = 0;
@@ -496,7 +508,7 @@ std::vector<scene::SceneMesh> greenWaterMeshes(const GreenWaterForce& gw, const 
       for (const Vec3& c : {Vec3(x0, y0, z), Vec3(x1, y0, z), Vec3(x1, y1, z), Vec3(x0, y1, z)})
         water.vertices.push_back(R_EB * c + p_E);
       water.faces.push_back(geometry::Face{{base, base + 1, base + 2, base + 3}});
-      water.scalar.values.push_back(rho * gw.normalGravity() * h / 1000.0);
+      water.scalar.values.push_back(rho * st.gn * h / 1000.0);
     }
   meshes.erase(std::remove_if(meshes.begin(), meshes.end(),
                               [](const scene::SceneMesh& m) { return m.faces.empty(); }),

@@ -118,10 +118,22 @@ void AppendageSystem::inflow(const Surface& s, const system::StageContext& ctx, 
   }
 }
 
-SurfaceLoad AppendageSystem::load(const Surface& s, const system::StageContext& ctx) const {
+std::unique_ptr<system::ModelData> AppendageSystem::makeData() const {
+  if (!drawsRunState())
+    return nullptr;
+  auto w = std::make_unique<Wakes>();
+  w->surfaces.resize(m_surfaces.size());
+  for (std::size_t i = 0; i < m_surfaces.size(); ++i)
+    if (m_surfaces[i].lattice)
+      w->surfaces[i].surface = &*m_surfaces[i].lattice;
+  return w;
+}
+
+SurfaceLoad AppendageSystem::load(std::size_t i, const system::StageContext& ctx) const {
+  const Surface& s = m_surfaces[i];
   // Vortex-lattice surfaces: the load of the last accepted step (a one-step lag).
   if (s.lattice)
-    return s.lattice->load;
+    return ctx.dataAs<Wakes>().surfaces[i].load;
   const Entry& e = m_entries[static_cast<std::size_t>(s.entry)];
   Vec3 vSurface, vWater;
   inflow(s, ctx, vSurface, vWater);
@@ -133,8 +145,9 @@ SurfaceLoad AppendageSystem::load(const Surface& s, const system::StageContext& 
 // velocity there, uniform over the fin), the hull's rotation rate, and the servo's deflection
 // and rate. The first step (or a change of step) builds the lattice and starts it from the
 // steady solution, so a run does not begin with an impulsive start.
-void AppendageSystem::advanceLattice(Surface& s, const system::StageContext& ctx, double dt) {
-  LatticeSurface& lat = *s.lattice;
+void AppendageSystem::advanceLattice(const Surface& s, Lattice& run,
+                                     const system::StageContext& ctx, double dt) const {
+  const LatticeSurface& lat = *s.lattice;
   const Entry& e = m_entries[static_cast<std::size_t>(s.entry)];
   const system::ShipKinematics& k = ctx.ship;
   Vec3 vSurface, vWater;
@@ -146,7 +159,7 @@ void AppendageSystem::advanceLattice(Surface& s, const system::StageContext& ctx
   kin.angularVelocity = rBF.transpose() * k.nu.tail<3>();
   kin.deflection = deflection(e, ctx);
   kin.deflectionRate = e.servo ? e.servo->rate(command(e, ctx), ctx.z[e.state]) : 0.0;
-  if (!lat.fin || std::abs(lat.fin->dt() - dt) > 1e-9 * dt) {
+  if (!run.fin || std::abs(run.fin->dt() - dt) > 1e-9 * dt) {
     // U_ref: the given speed, else the steady frame's speed at the surface (the case speed),
     // else the inflow now; at least 0.1 m/s.
     double uRef = lat.referenceSpeed;
@@ -161,13 +174,13 @@ void AppendageSystem::advanceLattice(Surface& s, const system::StageContext& ctx
       }
       uRef = std::max(uRef, 0.1);
     }
-    lat.fin.emplace(lat.planform, lat.options, uRef, dt, lat.zeroLiftDrag, lat.rootWall);
-    lat.fin->solveSteady(kin);
+    run.fin.emplace(lat.planform, lat.options, uRef, dt, lat.zeroLiftDrag, lat.rootWall);
+    run.fin->solveSteady(kin);
   } else {
-    lat.fin->step(kin);
+    run.fin->step(kin);
   }
-  const FinLoads& l = lat.fin->loads();
-  SurfaceLoad& out = lat.load;
+  const FinLoads& l = run.fin->loads();
+  SurfaceLoad& out = run.load;
   const Vec3 f = rBF * l.force;
   out.tau.head<3>() = f;
   out.tau.tail<3>() = rBF * l.moment + lat.mount.origin.cross(f);
@@ -178,15 +191,15 @@ void AppendageSystem::advanceLattice(Surface& s, const system::StageContext& ctx
   out.alpha = surfaceLoad(s.geometry, s.curve, kin.deflection, vSurface, vWater, m_rho).alpha;
 }
 
-void AppendageSystem::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
+void AppendageSystem::evaluate(const system::StageContext& ctx, system::StageOutput& out) const {
   // Servo rates toward the commands (own states).
   for (const Entry& e : m_entries) {
     if (e.servo)
       out.zDot[e.state] = e.servo->rate(command(e, ctx), ctx.z[e.state]);
   }
   // Quasi-steady lift and drag of every surface, about the body origin.
-  for (const Surface& s : m_surfaces)
-    out.f.head<6>() += load(s, ctx).tau;
+  for (std::size_t i = 0; i < m_surfaces.size(); ++i)
+    out.f.head<6>() += load(i, ctx).tau;
   // Force-specified fins (the paper's section 3.3): the commanded force, no lag, no drag.
   for (const IdealFin& f : m_idealFins)
     out.f[kRoll] += idealForce(f, ctx) * f.lever;
@@ -194,8 +207,8 @@ void AppendageSystem::evaluate(const system::StageContext& ctx, system::StageOut
 
 void AppendageSystem::placedForces(const system::StageContext& ctx,
                                    std::vector<system::PlacedForce>& out) const {
-  for (const Surface& s : m_surfaces)
-    out.push_back({s.geometry.centre.x(), load(s, ctx).tau});
+  for (std::size_t i = 0; i < m_surfaces.size(); ++i)
+    out.push_back({m_surfaces[i].geometry.centre.x(), load(i, ctx).tau});
   for (const IdealFin& f : m_idealFins) {
     system::PlacedForce p{f.x, Vec6::Zero()};
     p.force[kRoll] = idealForce(f, ctx) * f.lever;
@@ -203,19 +216,18 @@ void AppendageSystem::placedForces(const system::StageContext& ctx,
   }
 }
 
-void AppendageSystem::afterStep(const system::StageContext& ctx, double dt) {
+void AppendageSystem::afterStep(const system::StageContext& ctx, double dt) const {
   // Vortex-lattice surfaces advance with the accepted step.
-  for (Surface& s : m_surfaces) {
-    if (s.lattice)
-      advanceLattice(s, ctx, dt);
+  for (std::size_t i = 0; i < m_surfaces.size(); ++i) {
+    if (m_surfaces[i].lattice)
+      advanceLattice(m_surfaces[i], ctx.dataAs<Wakes>().surfaces[i], ctx, dt);
   }
 }
 
-void AppendageSystem::saveRunState(std::vector<double>& out) const {
-  for (const Surface& s : m_surfaces) {
-    if (!s.lattice)
+void AppendageSystem::Wakes::save(std::vector<double>& out) const {
+  for (const Lattice& lat : surfaces) {
+    if (!lat.surface)
       continue;
-    const LatticeSurface& lat = *s.lattice;
     out.push_back(lat.fin ? 1.0 : 0.0);
     if (lat.fin) {
       // Built at the first step: its reference speed and step, then its state.
@@ -228,22 +240,15 @@ void AppendageSystem::saveRunState(std::vector<double>& out) const {
   }
 }
 
-bool AppendageSystem::drawsRunState() const {
-  for (const Surface& s : m_surfaces)
-    if (s.lattice)
-      return true;
-  return false;
-}
-
-void AppendageSystem::loadRunState(system::RunStateReader& in) {
-  for (Surface& s : m_surfaces) {
-    if (!s.lattice)
+void AppendageSystem::Wakes::load(system::RunStateReader& in) {
+  for (Lattice& lat : surfaces) {
+    if (!lat.surface)
       continue;
-    LatticeSurface& lat = *s.lattice;
+    const LatticeSurface& s = *lat.surface;
     if (in.next() != 0.0) {
       const double uRef = in.next();
       const double dt = in.next();
-      lat.fin.emplace(lat.planform, lat.options, uRef, dt, lat.zeroLiftDrag, lat.rootWall);
+      lat.fin.emplace(s.planform, s.options, uRef, dt, s.zeroLiftDrag, s.rootWall);
       lat.fin->loadState(in);
     } else {
       lat.fin.reset();
@@ -254,6 +259,13 @@ void AppendageSystem::loadRunState(system::RunStateReader& in) {
     lat.load.drag = in.next();
     lat.load.speed = in.next();
   }
+}
+
+bool AppendageSystem::drawsRunState() const {
+  for (const Surface& s : m_surfaces)
+    if (s.lattice)
+      return true;
+  return false;
 }
 
 scene::Colour appendageColour(SurfaceRole role) {
@@ -306,18 +318,24 @@ void AppendageSystem::draw(const system::DrawContext& ctx, scene::Scene& scene) 
     if (!part.faces.empty())
       scene.meshes.push_back(std::move(part));
   }
-  for (scene::SceneMesh& w : wakeMeshes(ctx.p_EB, ctx.R_EB))
+  for (scene::SceneMesh& w : wakeMeshes(ctx.data, ctx.p_EB, ctx.R_EB))
     scene.meshes.push_back(std::move(w));
 }
 
-std::vector<scene::SceneMesh> AppendageSystem::wakeMeshes(const Vec3& p_EB,
+std::vector<scene::SceneMesh> AppendageSystem::wakeMeshes(const system::ModelData* data,
+                                                          const Vec3& p_EB,
                                                           const Mat3& R_EB) const {
   std::vector<scene::SceneMesh> out;
-  for (const Surface& s : m_surfaces) {
-    if (!s.lattice || !s.lattice->fin)
+  const auto* wakes = static_cast<const Wakes*>(data);
+  if (!wakes)
+    return out;
+  for (std::size_t i = 0; i < m_surfaces.size(); ++i) {
+    const Surface& s = m_surfaces[i];
+    const Lattice& run = wakes->surfaces[i];
+    if (!s.lattice || !run.fin)
       continue;
     const FinMount& mount = s.lattice->mount;
-    out.push_back(wakeSceneMesh(*s.lattice->fin, p_EB + R_EB * mount.origin, R_EB * mount.rotation,
+    out.push_back(wakeSceneMesh(*run.fin, p_EB + R_EB * mount.origin, R_EB * mount.rotation,
                                 s.name + "_wake"));
   }
   return out;
@@ -348,8 +366,8 @@ void AppendageSystem::outputs(const system::StageContext& ctx, std::vector<doubl
       values.push_back(rad2deg(std::clamp(c, -e.servo->spec().maxAngle, e.servo->spec().maxAngle)));
     }
   }
-  for (const Surface& s : m_surfaces) {
-    const SurfaceLoad l = load(s, ctx);
+  for (std::size_t i = 0; i < m_surfaces.size(); ++i) {
+    const SurfaceLoad l = load(i, ctx);
     values.push_back(rad2deg(l.alpha));
     values.push_back(l.lift / 1e3);
     values.push_back(l.drag / 1e3);

@@ -104,7 +104,7 @@ double PropulsionForce::thrust(double u) const {
   return 0.0;
 }
 
-void PropulsionForce::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
+void PropulsionForce::evaluate(const system::StageContext& ctx, system::StageOutput& out) const {
   const double u = ctx.ship.nu[kSurge];
   out.f[kSurge] += (1.0 - m_thrust.thrustDeduction) * thrust(u) - m_resistance.at(u);
 }

@@ -155,7 +155,8 @@ Eigen::VectorXd RadiationPanelPressure::inertiaPressure(const Vec6& uDot) const 
   return m_ainf * uDot;
 }
 
-Eigen::VectorXd RadiationPanelPressure::memoryPressure(const RadiationMemoryForce& memory) const {
+Eigen::VectorXd RadiationPanelPressure::memoryPressure(
+    const RadiationMemoryForce& memory, const RadiationMemoryForce::History& history) const {
   if (memory.step() != m_dt || memory.historySteps() != m_steps)
     throw Error("RadiationPanelPressure: another memory than the one it was built for");
   if (m_steps == 0)
@@ -163,7 +164,7 @@ Eigen::VectorXd RadiationPanelPressure::memoryPressure(const RadiationMemoryForc
   const Eigen::Index nw = m_damping.cols() / 6;
   Eigen::MatrixXd u(Eigen::Index(m_steps + 1), 6);
   for (std::size_t m = 0; m <= m_steps; ++m)
-    u.row(Eigen::Index(m)) = memory.historyAt(m).transpose();
+    u.row(Eigen::Index(m)) = history.at(m).transpose();
   Eigen::VectorXd c(6 * nw);
   for (int j = 0; j < 6; ++j)
     c.segment(j * nw, nw) = m_steps6[std::size_t(j)].transpose() * u.col(j);
@@ -171,8 +172,9 @@ Eigen::VectorXd RadiationPanelPressure::memoryPressure(const RadiationMemoryForc
 }
 
 Eigen::VectorXd RadiationPanelPressure::pressure(const RadiationMemoryForce& memory,
+                                                 const RadiationMemoryForce::History& history,
                                                  const Vec6& uDot) const {
-  return inertiaPressure(uDot) + memoryPressure(memory);
+  return inertiaPressure(uDot) + memoryPressure(memory, history);
 }
 
 ScatteringPanelPressure::ScatteringPanelPressure(const PanelPressureTable& table,

@@ -112,7 +112,7 @@ Eigen::Matrix3Xd NonlinearPressureForce::vertexPositions() const {
 }
 
 Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_EB,
-                                   const waves::WaveField* waves, double ramp) {
+                                   const waves::WaveField* waves, double ramp) const {
   // Hull vertices in E, the incident wave at them, the wetted indicator and the pressure.
   m_vE.noalias() = R_EB * m_vB;
   m_vE.colwise() += p_EB_E;
@@ -220,7 +220,7 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
   return tau;
 }
 
-void NonlinearPressureForce::evaluate(const StageContext& ctx, StageOutput& out) {
+void NonlinearPressureForce::evaluate(const StageContext& ctx, StageOutput& out) const {
   const auto& s = ctx.ship;
   out.f.head<6>() += force(s.t, s.eta.head<3>(), s.R_EB, s.waves, s.model->rampFactor(s.t));
 }
@@ -237,7 +237,7 @@ Vec6 LinearRestoringForce::delta(const system::ShipKinematics& ship) const {
   return d;
 }
 
-void LinearRestoringForce::evaluate(const StageContext& ctx, StageOutput& out) {
+void LinearRestoringForce::evaluate(const StageContext& ctx, StageOutput& out) const {
   // The restoring forces derive from the potential V = 1/2 d^T C d - tau0^T d in the pose
   // coordinates; their body-frame generalized forces are tau = -J(eta)^T dV/d(eta), with
   // J = diag(R_EB, T(phi, theta)) the kinematic transform (eta_dot = J nu). For small angles
@@ -275,11 +275,11 @@ Vec6 LinearFroudeKrylovForce::force(double t) const {
   return harmonicSum(m_components, t);
 }
 
-void LinearFroudeKrylovForce::evaluate(const StageContext& ctx, StageOutput& out) {
+void LinearFroudeKrylovForce::evaluate(const StageContext& ctx, StageOutput& out) const {
   system::addPoseForce(ctx.ship, ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t), out.f);
 }
 
-void GravityForce::evaluate(const StageContext& ctx, StageOutput& out) {
+void GravityForce::evaluate(const StageContext& ctx, StageOutput& out) const {
   const Vec3 w = ctx.ship.R_EB.transpose() * Vec3(0.0, 0.0, -m_mass * m_g);
   out.f.head<3>() += w;
   out.f.segment<3>(3) += m_cog.cross(w);
@@ -289,7 +289,7 @@ double GravityForce::energy(const StageContext& ctx) const {
   return m_mass * m_g * (ctx.ship.eta[kHeave] + (ctx.ship.R_EB * m_cog).z());
 }
 
-void ConstantRadiationForce::evaluate(const StageContext& ctx, StageOutput& out) {
+void ConstantRadiationForce::evaluate(const StageContext& ctx, StageOutput& out) const {
   // In the radiation frame (system::radiationFrame): F = -A nu_u' - B nu_u,perturbation.
   const system::RadiationFrame rf = system::radiationFrame(ctx.ship);
   out.M.topLeftCorner<6, 6>() += rf.Q.transpose() * m_A * rf.Q;

@@ -1,5 +1,6 @@
 #include "seaway/hydro/radiation_forces.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "seaway/error.h"
@@ -30,7 +31,13 @@ RadiationMemoryForce::RadiationMemoryForce(const ImpulseResponse& irf, double dt
       m_lHalf[j].row(1) = -tail[j].row(kSway);
     }
   }
-  m_history.assign(m_steps + 2, Vec6::Zero());
+  m_ringSize = m_steps + 2;
+}
+
+std::unique_ptr<system::ModelData> RadiationMemoryForce::makeData() const {
+  auto h = std::make_unique<History>();
+  h->ring.assign(m_ringSize, Vec6::Zero());
+  return h;
 }
 
 namespace {
@@ -67,16 +74,22 @@ auto convolution(const std::vector<Kernel>& kHalf, std::size_t steps, double dt,
 
 }  // namespace
 
-Vec6 RadiationMemoryForce::memoryForce(double t, const Vec6& nu) const {
+Vec6 RadiationMemoryForce::History::at(std::size_t j) const {
+  if (j >= count)
+    return Vec6::Zero();
+  return ring[(head + ring.size() - j) % ring.size()];
+}
+
+Vec6 RadiationMemoryForce::memoryForce(const History& h, double t, const Vec6& nu) const {
   if (m_steps == 0)
     return Vec6::Zero();
   // Stage offset from the newest stored sample, in steps (RK4: 0, 1/2, 1).
-  const double c = std::clamp((t - m_tLast) / m_dt, 0.0, 1.0);
+  const double c = std::clamp((t - h.tLast) / m_dt, 0.0, 1.0);
   auto hist = [&](std::size_t j) -> const Vec6& {
     static const Vec6 zero = Vec6::Zero();
-    if (j >= m_count)
+    if (j >= h.count)
       return zero;
-    return m_history[(m_head + m_history.size() - j) % m_history.size()];
+    return h.ring[(h.head + h.ring.size() - j) % h.ring.size()];
   };
   Vec6 f = -convolution(m_kHalf, m_steps, m_dt, c, nu, hist);
   if (m_speed != 0.0) {
@@ -88,45 +101,42 @@ Vec6 RadiationMemoryForce::memoryForce(double t, const Vec6& nu) const {
   return f;
 }
 
-Vec6 RadiationMemoryForce::historyAt(std::size_t j) const {
-  if (j >= m_count)
-    return Vec6::Zero();
-  return m_history[(m_head + m_history.size() - j) % m_history.size()];
-}
-
-void RadiationMemoryForce::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
+void RadiationMemoryForce::evaluate(const system::StageContext& ctx,
+                                    system::StageOutput& out) const {
   // In the radiation frame (system::radiationFrame): the memory acts on the perturbation
   // velocities there, A_inf on their rate.
   const system::RadiationFrame rf = system::radiationFrame(ctx.ship);
   out.M.topLeftCorner<6, 6>() += rf.Q.transpose() * m_Ainf * rf.Q;
-  out.f.head<6>() += rf.Q.transpose() * (memoryForce(ctx.ship.t, rf.Q * ctx.ship.nuPerturbation()) -
+  out.f.head<6>() += rf.Q.transpose() * (memoryForce(ctx.dataAs<History>(), ctx.ship.t,
+                                                     rf.Q * ctx.ship.nuPerturbation()) -
                                          m_Ainf * rf.qDotNu);
 }
 
-void RadiationMemoryForce::afterStep(const system::StageContext& ctx, double /*dt*/) {
-  m_head = (m_head + 1) % m_history.size();
-  m_history[m_head] = system::radiationFrame(ctx.ship).Q * ctx.ship.nuPerturbation();
-  m_count = std::min(m_count + 1, m_history.size());
-  m_tLast = ctx.ship.t;
+void RadiationMemoryForce::afterStep(const system::StageContext& ctx, double /*dt*/) const {
+  History& h = ctx.dataAs<History>();
+  h.head = (h.head + 1) % h.ring.size();
+  h.ring[h.head] = system::radiationFrame(ctx.ship).Q * ctx.ship.nuPerturbation();
+  h.count = std::min(h.count + 1, h.ring.size());
+  h.tLast = ctx.ship.t;
 }
 
-void RadiationMemoryForce::saveRunState(std::vector<double>& out) const {
+void RadiationMemoryForce::History::save(std::vector<double>& out) const {
   // The velocity history ring, where it stands and how full it is, and the last time.
-  out.push_back(static_cast<double>(m_history.size()));
-  out.push_back(static_cast<double>(m_head));
-  out.push_back(static_cast<double>(m_count));
-  out.push_back(m_tLast);
-  for (const Vec6& v : m_history)
+  out.push_back(static_cast<double>(ring.size()));
+  out.push_back(static_cast<double>(head));
+  out.push_back(static_cast<double>(count));
+  out.push_back(tLast);
+  for (const Vec6& v : ring)
     out.insert(out.end(), v.data(), v.data() + 6);
 }
 
-void RadiationMemoryForce::loadRunState(system::RunStateReader& in) {
-  if (static_cast<std::size_t>(in.next()) != m_history.size())
+void RadiationMemoryForce::History::load(system::RunStateReader& in) {
+  if (static_cast<std::size_t>(in.next()) != ring.size())
     throw InputError("the checkpoint's radiation memory has another length (another case?)");
-  m_head = static_cast<std::size_t>(in.next());
-  m_count = static_cast<std::size_t>(in.next());
-  m_tLast = in.next();
-  for (Vec6& v : m_history)
+  head = static_cast<std::size_t>(in.next());
+  count = static_cast<std::size_t>(in.next());
+  tLast = in.next();
+  for (Vec6& v : ring)
     in.next(v.data(), 6);
 }
 
@@ -136,7 +146,7 @@ std::vector<std::string> RadiationMemoryForce::outputNames() const {
 
 void RadiationMemoryForce::outputs(const system::StageContext& ctx,
                                    std::vector<double>& values) const {
-  const Vec6 f = memoryForce(ctx.ship.t, ctx.ship.nuPerturbation());
+  const Vec6 f = memoryForce(ctx.dataAs<History>(), ctx.ship.t, ctx.ship.nuPerturbation());
   values.push_back(f[kHeave]);
   values.push_back(f[kRoll]);
   values.push_back(f[kPitch]);
@@ -197,7 +207,8 @@ Vec6 LinearScatteringForce::force(double t) const {
   return harmonicSum(m_components, t);
 }
 
-void LinearScatteringForce::evaluate(const system::StageContext& ctx, system::StageOutput& out) {
+void LinearScatteringForce::evaluate(const system::StageContext& ctx,
+                                     system::StageOutput& out) const {
   system::addPoseForce(ctx.ship, ctx.ship.model->rampFactor(ctx.ship.t) * force(ctx.ship.t), out.f);
 }
 

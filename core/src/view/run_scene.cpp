@@ -157,8 +157,12 @@ Scene sceneOfRun(build::Run& run, const RunSceneOptions& options) {
   draw.appendages = options.showAppendages;
   draw.greenWater = options.showGreenWater;
   draw.devices = options.showDevices;
-  for (const system::ModelSlot& slot : run.built().model->forces)
-    slot.model->draw(draw, scene);
+  // Each model with its run state at this instant (the wakes and the water of this frame).
+  const auto& forces = run.built().model->forces;
+  for (std::size_t i = 0; i < forces.size(); ++i) {
+    draw.data = s.data[i];
+    forces[i].model->draw(draw, scene);
+  }
   std::vector<std::string> modelLines = std::move(scene.overlay);
   scene.overlay.clear();
   if (options.hullOpacity < 1.0)

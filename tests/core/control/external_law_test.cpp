@@ -163,9 +163,10 @@ TEST(ExternalLaw, IntegerAndRealOutputsAreHeldAfterEachStep) {
   const double in[2] = {0.02, -0.01};
   double out[2] = {0.0, 0.0};
   const Eigen::VectorXd z;
+  const auto data = law->makeData();
   for (int k = 0; k < 3; ++k)
-    law->sample(0.1 * k, in, 0.1);
-  law->compute(0.3, in, z, out);
+    law->sample(0.1 * k, in, 0.1, data.get());
+  law->compute(0.3, in, z, data.get(), out);
   EXPECT_EQ(out[0], -(0.5 * 0.02) + -(4.0 * -0.01));
   EXPECT_EQ(out[1], 3.0);
   EXPECT_EQ(law->columnNames(), (std::vector<std::string>{"pd_delta", "pd_steps"}));

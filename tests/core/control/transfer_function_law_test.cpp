@@ -47,7 +47,7 @@ std::complex<double> measuredResponse(const control::TransferFunctionLaw& law, d
       // Rectangle rule over whole periods: exact for the harmonics of a periodic signal.
       double y = 0.0;
       const double u = in(t);
-      law.compute(t, &u, z, &y);
+      law.compute(t, &u, z, nullptr, &y);
       a += y * std::sin(omega * t);
       b += y * std::cos(omega * t);
     }

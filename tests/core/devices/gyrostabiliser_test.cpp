@@ -34,7 +34,7 @@ class HarmonicRollMoment : public system::ForceModel {
  public:
   HarmonicRollMoment(double amplitude, double omega) : m_a(amplitude), m_w(omega) {}
   std::string name() const override { return "harmonic roll moment"; }
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override {
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override {
     out.f[kRoll] += m_a * std::cos(m_w * ctx.ship.t);
   }
 

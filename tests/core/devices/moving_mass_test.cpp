@@ -129,10 +129,10 @@ TEST(MovingMass, ActiveTargetIsClampedToStroke) {
   Eigen::VectorXd z = Eigen::VectorXd::Zero(1);
   double out = 0.0;
   const double small[3] = {0.01, 0.02, 0.2};
-  law->compute(0.0, small, z, &out);
+  law->compute(0.0, small, z, nullptr, &out);
   EXPECT_NEAR(out, 2.0 * (1.2 - 0.2), 1e-12);
   const double large[3] = {0.2, 0.02, 0.0};
-  law->compute(0.0, large, z, &out);
+  law->compute(0.0, large, z, nullptr, &out);
   EXPECT_NEAR(out, 2.0 * 5.0, 1e-12);
 }
 

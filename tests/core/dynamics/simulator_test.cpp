@@ -72,7 +72,7 @@ class ParametricRestoring : public ForceModel {
  public:
   ParametricRestoring(double c44, double h, double we) : m_c(c44), m_h(h), m_we(we) {}
   std::string name() const override { return "parametric restoring"; }
-  void evaluate(const StageContext& ctx, StageOutput& out) override {
+  void evaluate(const StageContext& ctx, StageOutput& out) const override {
     out.f[kRoll] -= m_c * (1.0 + m_h * std::cos(m_we * ctx.ship.t)) * ctx.ship.eta[kRoll];
   }
 

@@ -325,37 +325,43 @@ TEST(FinLattice, AppendageSystemHoldsTheLatticeLoadOfTheLastStep) {
   ship.nuSteady = ship.nu;
   Eigen::VectorXd xi(0), xiDot(0), z(qs.stateCount());
   qs.initialState(xi, xiDot, z);
-  const system::StageContext ctx{ship, xi, xiDot, z};
-  const auto force = [&](forces::AppendageSystem& a) {
+  // Each model with its own run state (the lattice surfaces' wakes; none for the quasi-steady).
+  const auto ctx = [&](system::ModelData* data) {
+    return system::StageContext{ship, xi, xiDot, z, data};
+  };
+  const auto force = [&](const forces::AppendageSystem& a, system::ModelData* data) {
     Eigen::VectorXd f = Eigen::VectorXd::Zero(6), zDot = Eigen::VectorXd::Zero(z.size());
     Eigen::MatrixXd m = Eigen::MatrixXd::Zero(6, 6);
     system::StageOutput out{f, m, zDot, 6};
-    a.evaluate(ctx, out);
+    a.evaluate(ctx(data), out);
     return Vec6(f.head<6>());
   };
-  const Vec6 fQs = force(qs);
+  EXPECT_EQ(qs.makeData(), nullptr);
+  const auto vlmData = vlm.makeData();
+  const Vec6 fQs = force(qs, nullptr);
   EXPECT_GT(fQs[kRoll], 0.0);
-  EXPECT_EQ(force(vlm).norm(), 0.0);
-  vlm.afterStep(ctx, 0.05);
-  const Vec6 f1 = force(vlm);
+  EXPECT_EQ(force(vlm, vlmData.get()).norm(), 0.0);
+  vlm.afterStep(ctx(vlmData.get()), 0.05);
+  const Vec6 f1 = force(vlm, vlmData.get());
   EXPECT_REL_NEAR(f1[kRoll], fQs[kRoll], 0.35);
   EXPECT_NEAR(f1[kSway], 0.0, 1e-9 * std::abs(f1[kHeave]) + 1e-9);
   EXPECT_LT(f1[kSurge], 0.0);
   // Steps at the same state hold the steady load it started from.
   for (int n = 0; n < 20; ++n)
-    vlm.afterStep(ctx, 0.05);
-  EXPECT_REL_NEAR(force(vlm)[kRoll], f1[kRoll], 1e-9);
+    vlm.afterStep(ctx(vlmData.get()), 0.05);
+  EXPECT_REL_NEAR(force(vlm, vlmData.get())[kRoll], f1[kRoll], 1e-9);
   // The root against the hull (the default): like the quasi-steady fin given the effective
   // aspect ratio 2 span^2 / area of a root closed by the hull.
   AppendagesSpec qsWall = qsSpec, vlmWall = vlmSpec;
   qsWall.surfaces[0].aspectRatio = 2.0 * fin.span * fin.span / (0.5 * fin.span * 1.4);
   vlmWall.surfaces[0].latticeRootWall = true;
   forces::AppendageSystem qs2(qsWall, kRhoSeaWater), vlm2(vlmWall, kRhoSeaWater);
-  vlm2.afterStep(ctx, 0.05);
-  EXPECT_GT(force(vlm2)[kRoll], 1.2 * f1[kRoll]);
-  EXPECT_REL_NEAR(force(vlm2)[kRoll], force(qs2)[kRoll], 0.35);
+  const auto vlm2Data = vlm2.makeData();
+  vlm2.afterStep(ctx(vlm2Data.get()), 0.05);
+  EXPECT_GT(force(vlm2, vlm2Data.get())[kRoll], 1.2 * f1[kRoll]);
+  EXPECT_REL_NEAR(force(vlm2, vlm2Data.get())[kRoll], force(qs2, nullptr)[kRoll], 0.35);
   std::vector<double> values;
-  vlm.outputs(ctx, values);
+  vlm.outputs(ctx(vlmData.get()), values);
   ASSERT_EQ(values.size(), vlm.outputNames().size());
   // fin_deg, fin_command_deg, then fin_a_alpha_deg, fin_a_lift_kN, fin_a_drag_kN, ...
   EXPECT_NEAR(values[2], 4.0, 1e-9);

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "seaway/forces/green_water.h"
 #include "seaway/system/model.h"
@@ -20,10 +21,13 @@ namespace {
 
 constexpr double rho = 1025.0, g = 9.81;
 
+// The ship's kinematics and the deck's run state (the water on it).
 struct Ship {
   system::ShipKinematics kin;
   Eigen::VectorXd none = Eigen::VectorXd::Zero(0);
-  system::StageContext ctx() const { return {kin, none, none, none}; }
+  std::unique_ptr<system::ModelData> data;
+  system::StageContext ctx() const { return {kin, none, none, none, data.get()}; }
+  GreenWaterForce::Water& water() const { return static_cast<GreenWaterForce::Water&>(*data); }
 };
 
 Ship heeled(double phi) {
@@ -41,9 +45,10 @@ TEST(GreenWater, TrappedWaterHeelsTheShipAsTheFreeSurfaceRelationSays) {
   GreenWaterForce gw(std::move(deck), rho, g);
   const double phi = 3.0 * kPi / 180.0;
   Ship s = heeled(phi);
+  s.data = gw.makeData();
   // The lake at rest on the heeled deck (the flow has no friction to settle a slosh by): the
   // surface level, h = h0 - tan(phi) y; then 10 s with it.
-  ShallowWater& w = gw.water();
+  ShallowWater& w = s.water().sw;
   for (int j = 0; j < w.grid().ny; ++j)
     for (int i = 0; i < w.grid().nx; ++i)
       w.h()[static_cast<std::size_t>(w.grid().index(i, j))] =
@@ -53,8 +58,8 @@ TEST(GreenWater, TrappedWaterHeelsTheShipAsTheFreeSurfaceRelationSays) {
     gw.afterStep(s.ctx(), 0.05);
   }
   const double V = L * B * h0;
-  EXPECT_NEAR(gw.volume(), V, 1e-9 * V);
-  const Vec6 f = gw.restingLoad(s.kin);
+  EXPECT_NEAR(s.water().volume(), V, 1e-9 * V);
+  const Vec6 f = gw.restingLoad(s.water(), s.kin);
   const double it = L * B * B * B / 12.0;
   const double expected = rho * g * V * std::sin(phi) * (zd + 0.5 * h0 + it / V);
   std::printf(
@@ -76,6 +81,8 @@ TEST(GreenWater, ADeckDrainsThroughFreeingPortsAsTorricelliSays) {
   deck.ports.push_back({0, -10.0, 10.0, A, cd, false});  // A on each side
   GreenWaterForce gw(std::move(deck), rho, g);
   Ship s = heeled(0.0);
+  s.data = gw.makeData();
+  const GreenWaterForce::Water& w = s.water();
   const double S = L * B, t = 20.0;
   for (int n = 0; n < 400; ++n) {
     s.kin.t = 0.05 * n;
@@ -84,10 +91,10 @@ TEST(GreenWater, ADeckDrainsThroughFreeingPortsAsTorricelliSays) {
   const double root = std::sqrt(h0) - cd * 2.0 * A * std::sqrt(2.0 * g) * t / (2.0 * S);
   const double expected = S * root * root;
   std::printf("draining: %.3f m3 left after %.0f s against Torricelli's %.3f m3 (%.2f %%)\n",
-              gw.volume(), t, expected, 100.0 * (gw.volume() / expected - 1.0));
-  EXPECT_NEAR(gw.volume(), expected, 0.03 * expected);
-  EXPECT_NEAR(gw.volume() + gw.outflowVolume(), S * h0, 1e-9 * S * h0);
-  EXPECT_EQ(gw.inflowVolume(), 0.0);
+              w.volume(), t, expected, 100.0 * (w.volume() / expected - 1.0));
+  EXPECT_NEAR(w.volume(), expected, 0.03 * expected);
+  EXPECT_NEAR(w.volume() + w.outflow, S * h0, 1e-9 * S * h0);
+  EXPECT_EQ(w.inflow, 0.0);
 }
 
 TEST(GreenWater, InflowAndExitBalanceTheWaterOnDeckAtEveryStep) {
@@ -101,22 +108,24 @@ TEST(GreenWater, InflowAndExitBalanceTheWaterOnDeckAtEveryStep) {
   deck.ports.push_back({-1, -5.0, 5.0, 0.5, 0.6, true});
   GreenWaterForce gw(std::move(deck), rho, g);
   Ship s = heeled(0.0);
+  s.data = gw.makeData();
+  const GreenWaterForce::Water& w = s.water();
   s.kin.waves = &field;
   double worst = 0.0, peak = 0.0;
   for (int n = 0; n < 1200; ++n) {
     s.kin.t = 0.05 * n;
     gw.afterStep(s.ctx(), 0.05);
-    const double balance = gw.inflowVolume() - gw.outflowVolume();
-    worst = std::max(worst, std::abs(gw.volume() - balance));
-    peak = std::max(peak, gw.volume());
+    const double balance = w.inflow - w.outflow;
+    worst = std::max(worst, std::abs(w.volume() - balance));
+    peak = std::max(peak, w.volume());
   }
   std::printf(
       "waves: in %.2f m3, out %.2f m3, on deck at most %.2f m3; worst imbalance %.3g "
       "m3\n",
-      gw.inflowVolume(), gw.outflowVolume(), peak, worst);
-  EXPECT_GT(gw.inflowVolume(), 10.0);
-  EXPECT_GT(gw.outflowVolume(), 5.0);
-  EXPECT_LT(worst, 1e-9 * gw.inflowVolume());
+      w.inflow, w.outflow, peak, worst);
+  EXPECT_GT(w.inflow, 10.0);
+  EXPECT_GT(w.outflow, 5.0);
+  EXPECT_LT(worst, 1e-9 * w.inflow);
 }
 
 TEST(GreenWater, ADeckFromAHullFollowsItsEdge) {

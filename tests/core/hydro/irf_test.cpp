@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 
 #include "seaway/geometry/generators.h"
@@ -94,10 +95,13 @@ TEST(ImpulseResponse, RoundTripReproducesTheCoefficients) {
   EXPECT_GT(irf.kernel[0](2, 2), 0.0);
 }
 
-// nu = cos(w t) in the given modes at the accepted steps dt, 2 dt, ... up to tEnd.
-void driveHarmonically(RadiationMemoryForce& f, double dt, double tEnd, double w,
-                       std::initializer_list<int> modes) {
+// nu = cos(w t) in the given modes at the accepted steps dt, 2 dt, ... up to tEnd: the history
+// of f's run state then.
+RadiationMemoryForce::History driveHarmonically(const RadiationMemoryForce& f, double dt,
+                                                double tEnd, double w,
+                                                std::initializer_list<int> modes) {
   Eigen::VectorXd empty(0);
+  const std::unique_ptr<system::ModelData> data = f.makeData();
   system::ShipKinematics k;
   const int n = static_cast<int>(std::lround(tEnd / dt));
   for (int i = 1; i <= n; ++i) {
@@ -105,9 +109,10 @@ void driveHarmonically(RadiationMemoryForce& f, double dt, double tEnd, double w
     k.nu = Vec6::Zero();
     for (int m : modes)
       k.nu[m] = std::cos(w * k.t);
-    const system::StageContext ctx{k, empty, empty, empty};
+    const system::StageContext ctx{k, empty, empty, empty, data.get()};
     f.afterStep(ctx, dt);
   }
+  return static_cast<const RadiationMemoryForce::History&>(*data);
 }
 
 // In steady oscillation nu = cos(w t) the memory integral is B(w) cos(w t) + w (A_inf - A(w))
@@ -116,15 +121,15 @@ TEST(RadiationMemoryForce, SteadyOscillationGivesTheFrequencyDomainForce) {
   const CoefficientDatabase& db = hemisphere();
   const ImpulseResponse irf = impulseResponse(db);
   const double dt = 0.01, w = 2.4, tEnd = 40.0;
-  RadiationMemoryForce f(irf, dt);
-  driveHarmonically(f, dt, tEnd, w, {kHeave});
+  const RadiationMemoryForce f(irf, dt);
+  const RadiationMemoryForce::History h = driveHarmonically(f, dt, tEnd, w, {kHeave});
   const Mat6 B = dampingFromKernel(irf, w);
   const Mat6 A = addedMassFromKernel(irf, w);
   for (double c : {0.0, 0.5, 1.0}) {
     const double t = tEnd + c * dt;
     Vec6 nu = Vec6::Zero();
     nu[kHeave] = std::cos(w * t);
-    const Vec6 F = f.memoryForce(t, nu);
+    const Vec6 F = f.memoryForce(h, t, nu);
     const double expect = -(B(2, 2) * std::cos(w * t) +
                             w * (irf.addedMassInfinite(2, 2) - A(2, 2)) * std::sin(w * t));
     EXPECT_NEAR(F[kHeave], expect, 0.01 * B(2, 2)) << "stage " << c;
@@ -140,9 +145,10 @@ TEST(RadiationMemoryForce, ForwardSpeedTermsGiveTheFrequencyDomainMoments) {
   const CoefficientDatabase& db = hemisphere();
   const ImpulseResponse irf = impulseResponse(db);
   const double dt = 0.01, w = 1.6, speed = 3.0, tEnd = 40.0;
-  RadiationMemoryForce f(irf, dt, speed), still(irf, dt);
-  driveHarmonically(f, dt, tEnd, w, {kHeave, kSway});
-  driveHarmonically(still, dt, tEnd, w, {kHeave, kSway});
+  const RadiationMemoryForce f(irf, dt, speed), still(irf, dt);
+  const RadiationMemoryForce::History h = driveHarmonically(f, dt, tEnd, w, {kHeave, kSway});
+  const RadiationMemoryForce::History hStill =
+      driveHarmonically(still, dt, tEnd, w, {kHeave, kSway});
   const double a33 = addedMassFromKernel(irf, w)(2, 2), b33 = dampingFromKernel(irf, w)(2, 2);
   const double a22 = addedMassFromKernel(irf, w)(1, 1), b22 = dampingFromKernel(irf, w)(1, 1);
   const double scale = speed * std::hypot(a33, b33 / w);
@@ -151,13 +157,13 @@ TEST(RadiationMemoryForce, ForwardSpeedTermsGiveTheFrequencyDomainMoments) {
     const double t = tEnd + c * dt;
     Vec6 nu = Vec6::Zero();
     nu[kHeave] = nu[kSway] = std::cos(w * t);
-    const Vec6 F = f.memoryForce(t, nu);
+    const Vec6 F = f.memoryForce(h, t, nu);
     const double expect = speed * (a33 * std::cos(w * t) + b33 / w * std::sin(w * t));
     const double expectYaw = -speed * (a22 * std::cos(w * t) + b22 / w * std::sin(w * t));
     EXPECT_NEAR(F[kPitch], expect, 0.005 * scale) << "stage " << c;  // measured 0.05 %
     EXPECT_NEAR(F[kYaw], expectYaw, 0.005 * scaleYaw) << "stage " << c;
     // At zero speed nothing of it.
-    const Vec6 F0 = still.memoryForce(t, nu);
+    const Vec6 F0 = still.memoryForce(hStill, t, nu);
     EXPECT_NEAR(F0[kPitch], 0.0, 1e-3 * scale);
     EXPECT_NEAR(F0[kYaw], 0.0, 1e-3 * scaleYaw);
   }

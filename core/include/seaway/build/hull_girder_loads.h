@@ -93,10 +93,10 @@ class HullGirderLoads : public system::ForceModel {
   system::FrequencyDomainRole frequencyDomainRole() const override {
     return system::FrequencyDomainRole::kRepresented;
   }
-  void evaluate(const system::StageContext& /*ctx*/, system::StageOutput& /*out*/) override {}
-  void afterStep(const system::StageContext& ctx, double dt) override;
-  void saveRunState(std::vector<double>& out) const override;
-  void loadRunState(system::RunStateReader& in) override;
+  void evaluate(const system::StageContext& /*ctx*/, system::StageOutput& /*out*/) const override {}
+  // Its run state: the parts' radiation histories and, with loads.elastic, the modes.
+  std::unique_ptr<system::ModelData> makeData() const override;
+  void afterStep(const system::StageContext& ctx, double dt) const override;
 
   // Time-series columns: per station load_<x>m_{N_kN, Qy_kN, Qz_kN, T_kNm, My_kNm, Mz_kNm},
   // then the same for load_bow (past the bow); with loads.elastic then the modes' columns
@@ -105,11 +105,14 @@ class HullGirderLoads : public system::ForceModel {
   // The loads at a recorded instant: beginInstant, then place for every model of the ship with
   // its stage context and its first device DOF (ModelSlot::deviceOffset), accelerations the
   // derivative of the augmented velocities (6 + device DOF) there; then loads appends the loads
-  // (kN, kN m), nuDot the body accelerations (the head of accelerations).
-  void beginInstant();
-  void place(system::ForceModel& model, const system::StageContext& ctx, int deviceOffset,
-             Eigen::Ref<const Eigen::VectorXd> accelerations);
-  void loads(const system::ShipKinematics& ship, const Vec6& nuDot, std::vector<double>& values);
+  // (kN, kN m), nuDot the body accelerations (the head of accelerations), data this model's
+  // run state (the modes advance to the instant). The instant's parts are scratch: one
+  // instant at a time.
+  void beginInstant() const;
+  void place(const system::ForceModel& model, const system::StageContext& ctx, int deviceOffset,
+             Eigen::Ref<const Eigen::VectorXd> accelerations) const;
+  void loads(system::ModelData* data, const system::ShipKinematics& ship, const Vec6& nuDot,
+             std::vector<double>& values) const;
   const std::vector<double>& stations() const { return m_stations; }
   // The hull cut at the stations (the slabs joined; empty without the body-nonlinear
   // pressure): addHullGirderLoads gives the ship's pressure model this mesh, so that the
@@ -123,7 +126,10 @@ class HullGirderLoads : public system::ForceModel {
   std::unique_ptr<hydro::LinearScatteringForce> takeShipScattering();
 
  private:
-  Vec6 partForce(system::ForceModel& model, const system::ShipKinematics& ship, const Vec6& nuDot);
+  // The parts' radiation histories (per cut) and the modes' state (hull_girder_loads.cpp).
+  struct RunState;
+  Vec6 partForce(const system::ForceModel& model, system::ModelData* data,
+                 const system::ShipKinematics& ship, const Vec6& nuDot) const;
 
   std::vector<double> m_stations;
   std::vector<Vec3> m_points;             // P per cut (the last past the bow), body axes
@@ -139,18 +145,19 @@ class HullGirderLoads : public system::ForceModel {
   system::ForceModel* m_rollDamping = nullptr;  // the ship's, not owned
   // The ship's appendages and devices, whose forces act where they say (not owned), and their
   // parts at the instant.
-  std::vector<system::ForceModel*> m_placedModels;
-  std::vector<system::PlacedForce> m_placed;
-  Eigen::VectorXd m_fAll, m_zAll;
-  Eigen::MatrixXd m_MAll;
-  // Workspace.
-  Eigen::VectorXd m_f, m_zDot, m_empty;
-  Eigen::MatrixXd m_M;
-  std::vector<Vec6> m_slabForce;
+  std::vector<const system::ForceModel*> m_placedModels;
+  // Scratch (one instant's parts, sized once).
+  mutable std::vector<system::PlacedForce> m_placed;
+  mutable Eigen::VectorXd m_fAll, m_zAll;
+  mutable Eigen::MatrixXd m_MAll;
+  mutable Eigen::VectorXd m_f, m_zDot;
+  Eigen::VectorXd m_empty;
+  mutable Eigen::MatrixXd m_M;
+  mutable std::vector<Vec6> m_slabForce;
   // With loads.elastic: the hull girder's modes driven by the loads (build/hull_modes.h), and
   // the loads at the stations of the instant (N, N m).
   std::unique_ptr<ModalResponse> m_elastic;
-  std::vector<Vec6> m_stationLoads;
+  mutable std::vector<Vec6> m_stationLoads;
 };
 
 // Adds HullGirderLoads to the model when the case asks for loads in its time series.

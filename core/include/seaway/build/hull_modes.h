@@ -74,10 +74,21 @@ class ModalResponse {
   // elastic_<plane>_<n>node_static_m (F_k / K_k, the quasi-static deflection), then per station
   // load_<x>m_My_total_kNm and load_<x>m_Mz_total_kNm.
   std::vector<std::string> columns() const;
+  // The modes in a run (part of the hull-girder loads' run state): the last instant, whether
+  // there was one, and per mode its coordinate, rate and force there.
+  struct State {
+    double t = 0.0;
+    bool started = false;
+    std::vector<double> q, qDot, force;
+    void save(std::vector<double>& out) const;
+    void load(system::RunStateReader& in);
+  };
+  State start() const;
   // The rigid ship's loads at the stations at time t, per station (N, Q_y, Q_z, T, M_y, M_z)
-  // in N and N m (hydro/section_loads.h). Advances the modes from the last instant (an
+  // in N and N m (hydro/section_loads.h). Advances the modes of st from the last instant (an
   // instant at or before it: no advance) and appends the columns' values.
-  void advance(double t, const std::vector<Vec6>& loads, std::vector<double>& values);
+  void advance(State& st, double t, const std::vector<Vec6>& loads,
+               std::vector<double>& values) const;
   // The frequency domain (e^{+i omega t}, the load RAOs'): the modes' response to the rigid
   // ship's loads at the stations oscillating at omega, q_k = F_k / (K_k - omega^2 M_k +
   // 2 i zeta omega_k omega M_k), and per station the vertical and horizontal bending with them.
@@ -89,8 +100,6 @@ class ModalResponse {
                     const std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>& loads) const;
   // elastic_<plane>_<n>node for each mode.
   std::vector<std::string> modeNames() const;
-  void saveRunState(std::vector<double>& out) const;
-  void loadRunState(system::RunStateReader& in);
   // The shortest period of the modes (s).
   double shortestPeriod() const;
   const HullModes& hullModes() const { return m_hull; }
@@ -101,15 +110,12 @@ class ModalResponse {
     double omega = 0.0, mass = 0.0, stiffness = 0.0;
     std::vector<double> kappaAt, gammaAt;  // at the quadrature points
     std::vector<double> momentAt;          // EI kappa at the stations (N m per m)
-    double q = 0.0, qDot = 0.0, force = 0.0;
   };
   HullModes m_hull;
   std::vector<double> m_stations;
   std::vector<int> m_order;     // the stations by x
   std::vector<double> m_quadX;  // the beam's aft end, the stations by x, its fore end
   std::vector<Mode> m_modes;
-  double m_t = 0.0;
-  bool m_started = false;
 };
 
 // One step h of x'' + 2 zeta omega x' + omega^2 x = f(t) with f linear from f0 to f1: exact.

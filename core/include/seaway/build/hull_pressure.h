@@ -72,7 +72,8 @@ class HullPressureParts {
   double m_tolerance = 0.0;  // of positions, 1e-6 of the hull's size
   std::unique_ptr<hydro::RadiationPanelPressure> m_radiation;
   std::unique_ptr<hydro::ScatteringPanelPressure> m_scattering;
-  const hydro::RadiationMemoryForce* m_memory = nullptr;            // the ship's
+  const hydro::RadiationMemoryForce* m_memory = nullptr;  // the ship's
+  std::size_t m_memorySlot = 0;  // its place in the model (its history in the run's State)
   const hydro::LinearScatteringForce* m_scatteringModel = nullptr;  // the ship's
   Eigen::Matrix<double, 6, Eigen::Dynamic> m_normals;
   std::vector<std::vector<std::pair<Eigen::Index, double>>> m_vertexFaces;  // weights

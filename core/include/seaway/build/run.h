@@ -153,7 +153,8 @@ class Run {
   Vec6 m_nuDot = Vec6::Zero();
   Eigen::VectorXd m_xAtDerivative;  // the state m_xDot was taken at, and its time
   double m_tAtDerivative = 0.0;
-  HullGirderLoads* m_loads = nullptr;  // the model's, when the case records loads
+  const HullGirderLoads* m_loads = nullptr;  // the model's, when the case records loads
+  std::size_t m_loadsSlot = 0;               // its place (its run state in m_state)
 };
 
 // Writes the summary JSON (keys documented in doc/cli.md).

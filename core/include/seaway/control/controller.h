@@ -75,27 +75,32 @@ class Controller {
   // The poles (1/s, the eigenvalues) of the own states' linear dynamics, for the check that the
   // run's integrator is stable for them at its time step; none where none is known.
   virtual std::vector<std::complex<double>> poles() const { return {}; }
-  // The outputs at an integrator stage from the inputs and the own states. Must not allocate.
+  // What the law keeps from one call to the next beyond its states z (a held output, learned
+  // weights), at the start of a run: it lives in the run's State (the control system's run
+  // state holds one for each law) and is given to the calls below; null: it keeps none.
+  virtual std::unique_ptr<system::ModelData> makeData() const { return nullptr; }
+  // The outputs at an integrator stage from the inputs, the own states and the run state.
+  // Must not allocate.
   virtual void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
-                       double* out) const = 0;
+                       const system::ModelData* data, double* out) const = 0;
   // Rates of the own states at that stage.
   virtual void rates(double /*t*/, const double* /*in*/, Eigen::Ref<const Eigen::VectorXd> /*z*/,
                      Eigen::Ref<Eigen::VectorXd> zDot) const {
     zDot.setZero();
   }
-  // Once per accepted step with the inputs at its end (sampled laws update what they hold).
-  virtual void sample(double /*t*/, const double* /*in*/, double /*dt*/) {}
+  // Once per accepted step with the inputs at its end (sampled laws update what they hold in
+  // their run state).
+  virtual void sample(double /*t*/, const double* /*in*/, double /*dt*/,
+                      system::ModelData* /*data*/) const {}
   // The end of a run (save what was learned).
-  virtual void finish() {}
-  // Checkpoints: what the law keeps between steps beyond its states z (a held output, learned
-  // weights), and why it cannot be saved (empty: it can).
-  virtual void saveRunState(std::vector<double>& /*out*/) const {}
-  virtual void loadRunState(system::RunStateReader& /*in*/) {}
+  virtual void finish(const system::ModelData* /*data*/) const {}
+  // Checkpoints: why the law's state cannot be saved (empty: it can; its run state saves
+  // itself).
   virtual std::string checkpointObstacle() const { return {}; }
   // Time-series columns (names with units) and their values at a recorded instant.
   virtual std::vector<std::string> columnNames() const { return {}; }
   virtual void columns(double /*t*/, const double* /*in*/, Eigen::Ref<const Eigen::VectorXd> /*z*/,
-                       std::vector<double>& /*values*/) const {}
+                       const system::ModelData* /*data*/, std::vector<double>& /*values*/) const {}
 
  private:
   std::string m_name;
@@ -109,17 +114,16 @@ class FeedbackLaw : public Controller {
   FeedbackLaw(std::string name, SignalGains gains, double offset, double samplePeriod = 0.0);
   std::vector<std::string> inputNames() const override;
   double samplePeriod() const override { return m_period; }
+  // A sampled law holds its output between communication points.
+  std::unique_ptr<system::ModelData> makeData() const override;
   void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
-               double* out) const override;
-  void sample(double t, const double* in, double dt) override;
-  void saveRunState(std::vector<double>& out) const override { out.push_back(m_held); }
-  void loadRunState(system::RunStateReader& in) override { m_held = in.next(); }
+               const system::ModelData* data, double* out) const override;
+  void sample(double t, const double* in, double dt, system::ModelData* data) const override;
 
  private:
   SignalGains m_gains;
   double m_offset;
   double m_period;
-  double m_held = 0.0;
 };
 
 // PID course keeping (control/autopilot.h) on yaw and yaw_rate, saturating at the rudders'
@@ -131,12 +135,12 @@ class AutopilotLaw : public Controller {
   void setOutputLimit(double limit) override;
   int stateCount() const override { return 1; }
   void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
-               double* out) const override;
+               const system::ModelData* data, double* out) const override;
   void rates(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
              Eigen::Ref<Eigen::VectorXd> zDot) const override;
   std::vector<std::string> columnNames() const override;
   void columns(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
-               std::vector<double>& values) const override;
+               const system::ModelData* data, std::vector<double>& values) const override;
 
  private:
   AutopilotSpec m_spec;
@@ -151,20 +155,19 @@ class LearningLaw : public Controller {
   LearningLaw(std::string name, const NeuralControllerSpec& spec);
   std::vector<std::string> inputNames() const override { return {"roll", "roll_rate"}; }
   void setOutputLimit(double limit) override;
+  // The network as it starts (its initial weights) and the command it holds.
+  std::unique_ptr<system::ModelData> makeData() const override;
   void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
-               double* out) const override;
-  void sample(double t, const double* in, double dt) override;
-  void finish() override;
+               const system::ModelData* data, double* out) const override;
+  void sample(double t, const double* in, double dt, system::ModelData* data) const override;
+  void finish(const system::ModelData* data) const override;
   std::vector<std::string> columnNames() const override;
   void columns(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
-               std::vector<double>& values) const override;
-  void saveRunState(std::vector<double>& out) const override;
-  void loadRunState(system::RunStateReader& in) override;
+               const system::ModelData* data, std::vector<double>& values) const override;
 
  private:
   NeuralControllerSpec m_spec;
-  std::optional<NeuralController> m_net;
-  double m_command = 0.0;
+  std::optional<NeuralController> m_net;  // as it starts (each run learns in its own copy)
 };
 
 // PID on a measured signal toward a set point made of signals (a moving mass's drive force
@@ -179,12 +182,12 @@ class PidLaw : public Controller {
   void setOutputLimit(double limit) override { m_limit = limit; }
   int stateCount() const override { return 1; }
   void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
-               double* out) const override;
+               const system::ModelData* data, double* out) const override;
   void rates(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
              Eigen::Ref<Eigen::VectorXd> zDot) const override;
   std::vector<std::string> columnNames() const override;
   void columns(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
-               std::vector<double>& values) const override;
+               const system::ModelData* data, std::vector<double>& values) const override;
 
  private:
   double target(const double* in) const;

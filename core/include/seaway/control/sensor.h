@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -31,23 +32,35 @@ class Sensor : public system::ForceModel {
   system::FrequencyDomainRole frequencyDomainRole() const override {
     return system::FrequencyDomainRole::kRepresented;
   }
-  void evaluate(const system::StageContext&, system::StageOutput&) override {}
+  void evaluate(const system::StageContext&, system::StageOutput&) const override {}
   // Declares the reading with the unit of the signal it measures (which must be declared
   // before, by a model built earlier), and reads the noise and the bias in that unit's
   // quantity (InputError naming the key and line otherwise).
   void declareSignals(system::SignalBus& bus) override;
   void bindSignals(const system::SignalBus& bus) override;
+  std::unique_ptr<system::ModelData> makeData() const override;
   void publish(const system::StageContext& ctx) const override;
-  void afterStep(const system::StageContext& ctx, double dt) override;
+  void afterStep(const system::StageContext& ctx, double dt) const override;
   // The reading in degrees for an angle or a rate of one, else in its SI unit.
   std::vector<std::string> outputNames() const override;
   void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
-  void saveRunState(std::vector<double>& out) const override;
-  void loadRunState(system::RunStateReader& in) override;
 
  private:
-  double drawNoise();
-  double uniform01();
+  // The run state: the lag's state, the held noise and reading, the steps taken, whether the
+  // first sample was taken, the generator and how many uniform numbers it has given (a
+  // checkpoint keeps the count and seeds the generator again).
+  struct Reading : system::ModelDataOf<Reading> {
+    std::uint64_t seed = 0;
+    bool started = false;
+    double lagged = 0.0, held = 0.0, noise = 0.0;
+    long long steps = 0;
+    std::uint64_t drawn = 0;
+    std::mt19937_64 rng;
+    void save(std::vector<double>& out) const override;
+    void load(system::RunStateReader& in) override;
+  };
+  double drawNoise(Reading& r) const;
+  static double uniform01(Reading& r);
   // What it measures now: the signal, or the acceleration at its point.
   double measured(const system::SignalBus& bus) const;
   // A value of the case in the quantity of m_unit (0 when not written).
@@ -65,14 +78,6 @@ class Sensor : public system::ForceModel {
   double m_g = 0.0;
   std::string m_unit;
   double m_deviation = 0.0, m_bias = 0.0;  // of the noise, and the bias (SI)
-  // The run state: the lag's state, the held noise and reading, the steps taken, whether the
-  // first sample was taken, and how many uniform numbers the generator has given.
-  mutable bool m_started = false;
-  mutable double m_lagged = 0.0, m_held = 0.0;
-  double m_noise = 0.0;
-  long long m_steps = 0;
-  std::uint64_t m_drawn = 0;
-  std::mt19937_64 m_rng;
 };
 
 }  // namespace seaway::control

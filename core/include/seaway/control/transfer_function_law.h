@@ -35,7 +35,7 @@ class TransferFunctionLaw : public Controller {
   int stateCount() const override { return static_cast<int>(m_a.size()); }
   std::vector<std::complex<double>> poles() const override { return m_poles; }
   void compute(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
-               double* out) const override;
+               const system::ModelData* data, double* out) const override;
   void rates(double t, const double* in, Eigen::Ref<const Eigen::VectorXd> z,
              Eigen::Ref<Eigen::VectorXd> zDot) const override;
 

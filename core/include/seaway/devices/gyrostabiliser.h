@@ -60,7 +60,7 @@ class Gyrostabiliser : public system::ForceModel {
   void draw(const system::DrawContext& ctx, scene::Scene& scene) const override;
   void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,
                     Eigen::Ref<Eigen::VectorXd> z) const override;
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override;
   // Sensors <label>.precession (rad), <label>.precession_rate (rad/s); with a command, the
   // command <label>.torque (N m).
   void declareSignals(system::SignalBus& bus) override;

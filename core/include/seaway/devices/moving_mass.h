@@ -56,7 +56,7 @@ class MovingMass : public system::ForceModel {
   int stateCount() const override { return m_p.mode == MovingMassParams::Mode::kActive ? 1 : 0; }
   void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,
                     Eigen::Ref<Eigen::VectorXd> z) const override;
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override;
   std::vector<std::string> outputNames() const override;
   void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
   double energy(const system::StageContext& ctx) const override;

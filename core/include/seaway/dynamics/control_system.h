@@ -42,15 +42,16 @@ class ControlSystem : public ForceModel {
                     Eigen::Ref<Eigen::VectorXd> z) const override;
   void declareSignals(system::SignalBus& bus) override;
   void bindSignals(const system::SignalBus& bus) override;
+  // Its run state: each law's clock (a sampled law's communication points) and the law's own
+  // (control::Controller::makeData).
+  std::unique_ptr<system::ModelData> makeData() const override;
   void publish(const StageContext& ctx) const override;
-  void control(const StageContext& ctx) override;
-  void evaluate(const StageContext& ctx, StageOutput& out) override;
-  void afterStep(const StageContext& ctx, double dt) override;
-  void finish(const StageContext& ctx) override;
+  void control(const StageContext& ctx) const override;
+  void evaluate(const StageContext& ctx, StageOutput& out) const override;
+  void afterStep(const StageContext& ctx, double dt) const override;
+  void finish(const StageContext& ctx) const override;
   std::vector<std::string> outputNames() const override;
   void outputs(const StageContext& ctx, std::vector<double>& values) const override;
-  void saveRunState(std::vector<double>& out) const override;
-  void loadRunState(RunStateReader& in) override;
   std::string checkpointObstacle() const override;
 
   int controllerCount() const { return static_cast<int>(m_laws.size()); }
@@ -66,16 +67,27 @@ class ControlSystem : public ForceModel {
     int stateOffset = 0;
     std::vector<int> inputs;                  // bus channels, in the law's input order
     std::vector<std::pair<int, int>> routes;  // (output index, command channel)
-    std::vector<double> in, out;              // workspace
+    mutable std::vector<double> in, out;      // scratch
     double period = 0.0;                      // sampled law: its communication step
-    bool started = false;                     // sampled at t = 0
-    long samples = 0;                         // communication points so far
+  };
+  // A law's communication points in the run: whether the first (at the start) is taken, how
+  // many so far, and the first's time.
+  struct Clock {
+    bool started = false;
+    long samples = 0;
     double t0 = 0.0;
   };
+  struct RunState : system::ModelDataOf<RunState> {
+    std::vector<Clock> clocks;
+    system::RunData laws;
+    void save(std::vector<double>& out) const override;
+    void load(system::RunStateReader& in) override;
+  };
   // Samples a law at a communication point.
-  void sampleAt(Law& law, const system::SignalBus& bus, double t);
-  // Reads a law's inputs from the bus into its workspace.
-  static void gather(Law& law, const system::SignalBus& bus);
+  static void sampleAt(const Law& law, Clock& clock, system::ModelData* data,
+                       const system::SignalBus& bus, double t);
+  // Reads a law's inputs from the bus into its scratch.
+  static void gather(const Law& law, const system::SignalBus& bus);
 
   std::vector<Law> m_laws;
   std::string m_casePath;

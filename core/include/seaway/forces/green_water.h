@@ -67,39 +67,62 @@ GreenWaterDeck deckFromHull(const geometry::Mesh& hull, int nx, int ny, double h
 
 class GreenWaterForce : public system::ForceModel {
  public:
+  // The run state: the water on deck (depths, discharges), what is held over a step (its
+  // mass, first and second moments about the origin, the relative force and moment it puts on
+  // the ship, B), the totals in and out, and the last step's loads.
+  struct Water : system::ModelDataOf<Water> {
+    Water(const ShallowWaterGrid& grid, const std::vector<std::uint8_t>& open,
+          const std::vector<double>& bed)
+        : sw(grid, open, bed) {}
+    ShallowWater sw;
+    double mass = 0.0;
+    Vec3 first = Vec3::Zero();
+    Mat3 second = Mat3::Zero();
+    Vec3 relForce = Vec3::Zero();
+    Vec3 relMoment = Vec3::Zero();
+    std::vector<double> hu0, hv0;
+    std::vector<double> outRequest;
+    struct Flow {
+      double volume = 0.0;                          // m3 over a step: + in, - out
+      Eigen::Vector2d u = Eigen::Vector2d::Zero();  // velocity it carries, relative to the deck
+    };
+    std::vector<Flow> flows;  // per edge face
+    std::size_t edges = 0;    // of the deck (the checkpoint's sizes are checked against it)
+    Vec6 nuPrev = Vec6::Zero();
+    bool havePrev = false;
+    double inflow = 0.0, outflow = 0.0;  // m3 since the start
+    // Force of the deck water normal to the deck (N, positive down on the deck), the
+    // breakwater's (N, positive pushing forward) and the deck flow's normal gravity (m/s2), at
+    // the last step.
+    double deckLoad = 0.0, breakwaterLoad = 0.0, gn = 0.0;
+    double volume() const { return sw.volume(); }
+    void save(std::vector<double>& out) const override;
+    void load(system::RunStateReader& in) override;
+  };
+
   GreenWaterForce(GreenWaterDeck deck, double rho, double g);
   std::string name() const override { return "green water"; }
   std::string frequencyDomainObstacle() const override {
     return "water on deck is a nonlinear effect the frequency domain cannot see; run the case in "
            "the time domain";
   }
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
-  // Checkpoints: the water on deck (depths, discharges), what is held over a step, the
-  // totals in and out.
-  void saveRunState(std::vector<double>& out) const override;
-  void loadRunState(system::RunStateReader& in) override;
+  // The water on deck as the run starts (the deck's initial depth).
+  std::unique_ptr<system::ModelData> makeData() const override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override;
   bool drawsRunState() const override { return true; }
   // The water's surface (greenWaterMeshes) and its volume and deck load in the overlay (with
   // green water shown).
   void draw(const system::DrawContext& ctx, scene::Scene& scene) const override;
-  void afterStep(const system::StageContext& ctx, double dt) override;
+  void afterStep(const system::StageContext& ctx, double dt) const override;
   std::vector<std::string> outputNames() const override;
   void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
 
-  const ShallowWater& water() const { return m_sw; }
-  ShallowWater& water() { return m_sw; }
   const GreenWaterDeck& deck() const { return m_deck; }
-  double volume() const { return m_sw.volume(); }
-  double inflowVolume() const { return m_in; }    // m3 since the start
-  double outflowVolume() const { return m_out; }  // m3 since the start
+  // The start's water (what makeData copies).
+  const Water& start() const { return m_start; }
   // The water's resultant on the ship (B, about the origin) at a stage, as evaluate adds it
   // less its mass-matrix part: for a ship at rest, all of it.
-  Vec6 restingLoad(const system::ShipKinematics& ship) const;
-  // Force of the deck water normal to the deck (N, positive down on the deck) at the last step.
-  double deckLoad() const { return m_deckLoad; }
-  double breakwaterLoad() const { return m_breakwaterLoad; }  // N, positive pushing forward
-  // The deck flow's normal gravity at the last step, m/s2.
-  double normalGravity() const { return m_gn; }
+  Vec6 restingLoad(const Water& st, const system::ShipKinematics& ship) const;
 
  private:
   struct Edge {
@@ -110,39 +133,22 @@ class GreenWaterForce : public system::ForceModel {
     int port = -1;              // index of a freeing port here
     double portArea = 0.0;      // its share of the port's area, m2
   };
-  void exchange(const system::StageContext& ctx, double dt, double gn);
-  void updateDistribution();
-  Vec3 cellPosition(int k) const;
+  void exchange(Water& st, const system::StageContext& ctx, double dt, double gn) const;
+  void updateDistribution(Water& st) const;
+  Vec3 cellPosition(const Water& st, int k) const;
 
   GreenWaterDeck m_deck;
   double m_rho, m_g;
-  ShallowWater m_sw;
   std::vector<Edge> m_edges;
-  // Held over a step: mass, first and second moments of the deck water about the origin, and
-  // the relative force and moment it puts on the ship (B).
-  double m_mass = 0.0;
-  Vec3 m_first = Vec3::Zero();
-  Mat3 m_second = Mat3::Zero();
-  Vec3 m_relForce = Vec3::Zero();
-  Vec3 m_relMoment = Vec3::Zero();
-  std::vector<double> m_hu0, m_hv0;
-  std::vector<double> m_outRequest;
-  struct Flow {
-    double volume = 0.0;                          // m3 over a step: + in, - out
-    Eigen::Vector2d u = Eigen::Vector2d::Zero();  // velocity it carries, relative to the deck
-  };
-  std::vector<Flow> m_flows;  // per edge face
-  Vec6 m_nuPrev = Vec6::Zero();
-  bool m_havePrev = false;
-  double m_in = 0.0, m_out = 0.0;
-  double m_deckLoad = 0.0, m_breakwaterLoad = 0.0, m_gn = 0.0;
+  Water m_start;
 };
 
 // The water on a deck in the earth frame: a quad at the surface of each cell at least
 // `thinnest` deep, one mesh per depth band ("green water < 0.25 m", "0.25-0.5 m", "0.5-1 m",
 // "1-2 m", "> 2 m", light to deep blue; empty bands left out), with its pressure on the deck
 // rho g_n h (kPa) per face as the scalar "deck pressure".
-std::vector<scene::SceneMesh> greenWaterMeshes(const GreenWaterForce& gw, const Mat3& R_EB,
+std::vector<scene::SceneMesh> greenWaterMeshes(const GreenWaterForce& gw,
+                                               const GreenWaterForce::Water& st, const Mat3& R_EB,
                                                const Vec3& p_E, double rho, double thinnest = 0.01);
 
 }  // namespace seaway::forces

@@ -35,25 +35,26 @@ class AppendageSystem : public system::ForceModel {
   int stateCount() const override { return m_stateCount; }
   void initialState(Eigen::Ref<Eigen::VectorXd> xi, Eigen::Ref<Eigen::VectorXd> xiDot,
                     Eigen::Ref<Eigen::VectorXd> z) const override;
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  // Its run state: the vortex-lattice surfaces' lattices with their wakes and held loads (the
+  // quasi-steady ones keep nothing between steps); none without such a surface.
+  std::unique_ptr<system::ModelData> makeData() const override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override;
   std::vector<std::string> outputNames() const override;
   void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
   // The command channels of the rudders and fins.
   void declareSignals(system::SignalBus& bus) override;
   // Vortex-lattice surfaces advance with the accepted step.
-  void afterStep(const system::StageContext& ctx, double dt) override;
-  // Checkpoints: the vortex-lattice surfaces' wakes and held loads (the quasi-steady ones keep
-  // nothing between steps).
-  void saveRunState(std::vector<double>& out) const override;
-  void loadRunState(system::RunStateReader& in) override;
+  void afterStep(const system::StageContext& ctx, double dt) const override;
   bool drawsRunState() const override;
   // The surfaces at their recorded deflection and the wakes of its vortex-lattice surfaces
   // (with appendages shown).
   void draw(const system::DrawContext& ctx, scene::Scene& scene) const override;
 
-  // Wakes of the vortex-lattice surfaces for the ship at (p_EB, R_EB), as render-neutral
-  // meshes in E with their circulation (none before the first accepted step).
-  std::vector<scene::SceneMesh> wakeMeshes(const Vec3& p_EB, const Mat3& R_EB) const;
+  // Wakes of the vortex-lattice surfaces of a run state (this model's makeData) for the ship at
+  // (p_EB, R_EB), as render-neutral meshes in E with their circulation (none before the first
+  // accepted step, or without a run state).
+  std::vector<scene::SceneMesh> wakeMeshes(const system::ModelData* data, const Vec3& p_EB,
+                                           const Mat3& R_EB) const;
 
   // Each surface's lift and drag at its centre's x, an ideal fin's roll moment at its own.
   system::LoadPlacement loadPlacement() const override { return system::LoadPlacement::kParts; }
@@ -73,10 +74,8 @@ class AppendageSystem : public system::ForceModel {
     double fixedAngle = 0.0;
     int channel = -1;  // its command channel on the bus
   };
-  // A surface with lift model vortex-lattice: its frozen-wake lattice (built at the first
-  // accepted step, which gives the time step, and advanced in afterStep), where its frame F
-  // sits in B, and its load, held from the last accepted step for the stages of the next one
-  // (a one-step lag).
+  // A surface with lift model vortex-lattice: its planform and lattice settings, and where its
+  // frame F sits in B. Its lattice and load are the run's (Lattice below).
   struct LatticeSurface {
     Planform planform;
     LatticeOptions options;
@@ -84,8 +83,20 @@ class AppendageSystem : public system::ForceModel {
     double referenceSpeed = 0.0;  // m/s; 0: the steady speed at the surface at the first step
     double zeroLiftDrag = 0.0;
     bool rootWall = true;
+  };
+  // A vortex-lattice surface in a run: its frozen-wake lattice (built at the first accepted
+  // step, which gives the time step, and advanced in afterStep) and its load, held from the
+  // last accepted step for the stages of the next one (a one-step lag).
+  struct Lattice {
+    const LatticeSurface* surface = nullptr;  // the model's
     std::optional<FinLattice> fin;
     SurfaceLoad load;
+  };
+  // The run state: one Lattice per surface (unused for the quasi-steady ones).
+  struct Wakes : system::ModelDataOf<Wakes> {
+    std::vector<Lattice> surfaces;
+    void save(std::vector<double>& out) const override;
+    void load(system::RunStateReader& in) override;
   };
   struct Surface {
     std::string name;
@@ -106,11 +117,12 @@ class AppendageSystem : public system::ForceModel {
   double idealForce(const IdealFin& f, const system::StageContext& ctx) const;
   double command(const Entry& e, const system::StageContext& ctx) const;
   double deflection(const Entry& e, const system::StageContext& ctx) const;
-  SurfaceLoad load(const Surface& s, const system::StageContext& ctx) const;
+  SurfaceLoad load(std::size_t i, const system::StageContext& ctx) const;
   // Velocity of the surface centre through space and the wave orbital velocity there, in B.
   void inflow(const Surface& s, const system::StageContext& ctx, Vec3& vSurface,
               Vec3& vWater) const;
-  void advanceLattice(Surface& s, const system::StageContext& ctx, double dt);
+  void advanceLattice(const Surface& s, Lattice& lat, const system::StageContext& ctx,
+                      double dt) const;
 
   AppendagesSpec m_spec;
   double m_rho;

@@ -43,7 +43,7 @@ class PropulsionForce : public system::ForceModel {
   system::FrequencyDomainRole frequencyDomainRole() const override {
     return system::FrequencyDomainRole::kRepresented;
   }
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override;
   std::vector<std::string> outputNames() const override;
   void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
   // Propeller thrust (N) at surge speed u.

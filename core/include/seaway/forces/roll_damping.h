@@ -15,7 +15,7 @@ class RollDampingForce : public system::ForceModel {
   system::FrequencyDomainRole frequencyDomainRole() const override {
     return system::FrequencyDomainRole::kRepresented;
   }
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override {
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override {
     const double p = ctx.ship.nu[kRoll];
     out.f[kRoll] -= m_b1 * p + m_b2 * p * std::abs(p) + m_b3 * p * p * p;
   }

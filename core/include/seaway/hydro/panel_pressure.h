@@ -41,14 +41,13 @@
 #include "seaway/geometry/mesh.h"
 #include "seaway/hydro/bem.h"
 #include "seaway/hydro/irf.h"
+#include "seaway/hydro/radiation_forces.h"
 
 namespace seaway::waves {
 class WaveField;
 }
 
 namespace seaway::hydro {
-
-class RadiationMemoryForce;
 
 using Normals = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
@@ -83,12 +82,14 @@ class RadiationPanelPressure {
   // was built from, with Ogilvie's A_inf); dt the run's step. InputError where the table and
   // the response's frequencies differ, or where the body's A_inf is the direct one.
   RadiationPanelPressure(const PanelPressureTable& table, const ImpulseResponse& whole, double dt);
-  // At an accepted step of `memory` (time memory.lastTime()), uDot the rate of the radiation
-  // frame's perturbation velocity there: the pressure per face (Pa), its A_inf part and its
-  // memory part apart.
-  Eigen::VectorXd pressure(const RadiationMemoryForce& memory, const Vec6& uDot) const;
+  // At an accepted step of `memory` with its run's history (time history.tLast), uDot the rate
+  // of the radiation frame's perturbation velocity there: the pressure per face (Pa), its A_inf
+  // part and its memory part apart.
+  Eigen::VectorXd pressure(const RadiationMemoryForce& memory,
+                           const RadiationMemoryForce::History& history, const Vec6& uDot) const;
   Eigen::VectorXd inertiaPressure(const Vec6& uDot) const;
-  Eigen::VectorXd memoryPressure(const RadiationMemoryForce& memory) const;
+  Eigen::VectorXd memoryPressure(const RadiationMemoryForce& memory,
+                                 const RadiationMemoryForce::History& history) const;
   const Eigen::MatrixXd& addedMassInfinite() const { return m_ainf; }  // faces x 6
   // The kernel of face f at step m (m = 0..N), per mode.
   Eigen::Matrix<double, 1, 6> kernel(Eigen::Index face, std::size_t m) const;

@@ -27,12 +27,12 @@ class NonlinearPressureForce : public system::ForceModel {
   system::FrequencyDomainRole frequencyDomainRole() const override {
     return system::FrequencyDomainRole::kRepresented;
   }
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override;
 
   // Force and moment (about the body origin, in B) at a pose and time; calm water if waves is
   // null. The wetted volume and waterplane are by-products.
   Vec6 force(double t, const Vec3& p_EB_E, const Mat3& R_EB, const waves::WaveField* waves,
-             double ramp = 1.0);
+             double ramp = 1.0) const;
   // Total pressure at each hull vertex (0 where dry) for the last evaluated pose, for scenes;
   // in the order of the mesh's vertices.
   Eigen::VectorXd vertexPressure() const;
@@ -48,20 +48,21 @@ class NonlinearPressureForce : public system::ForceModel {
   Eigen::Matrix3Xd m_vB;
   std::vector<int> m_meshIndex;
   std::vector<std::array<int, 3>> m_triangles;
-  // Vertices whose pressure the wave evaluation skipped (in blocks above the wave), and those
-  // of them that a wetted triangle needs, gathered for a second evaluation.
-  std::vector<unsigned char> m_skipped;
-  std::vector<int> m_needed;
-  Eigen::Matrix3Xd m_neededE;
-  Eigen::VectorXd m_neededEta, m_neededP;
-  // Workspace.
-  Eigen::Matrix3Xd m_vE;
-  Eigen::VectorXd m_eta, m_pdyn, m_pressure, m_height;
+  // Scratch, sized once (mutable: force() fills it at every call and nothing in it carries to
+  // the next; the readouts above show what the last call left). Vertices whose pressure the
+  // wave evaluation skipped (in blocks above the wave), and those of them that a wetted
+  // triangle needs, gathered for a second evaluation.
+  mutable std::vector<unsigned char> m_skipped;
+  mutable std::vector<int> m_needed;
+  mutable Eigen::Matrix3Xd m_neededE;
+  mutable Eigen::VectorXd m_neededEta, m_neededP;
+  mutable Eigen::Matrix3Xd m_vE;
+  mutable Eigen::VectorXd m_eta, m_pdyn, m_pressure, m_height;
   // Per chunk of kChunk triangles: force (0-2), moment (3-5) and wetted area (6), summed in
   // chunk order so the result is the same on any number of threads.
   static constexpr std::size_t kChunk = 256;
-  std::vector<std::array<double, 7>> m_chunkSums;
-  double m_wettedArea = 0.0;
+  mutable std::vector<std::array<double, 7>> m_chunkSums;
+  mutable double m_wettedArea = 0.0;
 };
 
 // Linear restoring about the equilibrium pose: tau = tau0 - C (eta - eta0) for heave, roll
@@ -73,7 +74,7 @@ class LinearRestoringForce : public system::ForceModel {
   system::FrequencyDomainRole frequencyDomainRole() const override {
     return system::FrequencyDomainRole::kRepresented;
   }
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override;
   double energy(const system::StageContext& ctx) const override;
   const Mat6& restoring() const { return m_C; }
 
@@ -107,7 +108,7 @@ class LinearFroudeKrylovForce : public system::ForceModel {
   system::FrequencyDomainRole frequencyDomainRole() const override {
     return system::FrequencyDomainRole::kRepresented;
   }
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override;
   Vec6 force(double t) const;
 
  private:
@@ -123,7 +124,7 @@ class GravityForce : public system::ForceModel {
   system::FrequencyDomainRole frequencyDomainRole() const override {
     return system::FrequencyDomainRole::kRepresented;
   }
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override;
   double energy(const system::StageContext& ctx) const override;
 
  private:
@@ -142,7 +143,7 @@ class ConstantRadiationForce : public system::ForceModel {
   system::FrequencyDomainRole frequencyDomainRole() const override {
     return system::FrequencyDomainRole::kRepresented;
   }
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override;
 
  private:
   Mat6 m_A, m_B;

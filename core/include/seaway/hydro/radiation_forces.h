@@ -22,6 +22,7 @@
 // with its forward-speed pressure and speed term (hydro::scatteringAtSpeed), as the RAOs.
 
 #include <complex>
+#include <memory>
 #include <vector>
 
 #include "seaway/hydro/irf.h"
@@ -36,6 +37,19 @@ namespace seaway::hydro {
 
 class RadiationMemoryForce : public system::ForceModel {
  public:
+  // Its run state: the perturbation velocities in the radiation frame at the accepted steps, in
+  // a ring buffer (the newest at head), how many are stored and the newest one's time.
+  struct History : system::ModelDataOf<History> {
+    std::vector<Vec6> ring;
+    std::size_t head = 0;
+    std::size_t count = 0;
+    double tLast = 0.0;
+    // The velocity j steps before the newest (zero before the run began).
+    Vec6 at(std::size_t j) const;
+    void save(std::vector<double>& out) const override;
+    void load(system::RunStateReader& in) override;
+  };
+
   // dt: the simulation's fixed step (the history is kept on it); speed: the steady forward
   // speed U of the reference frame (m/s).
   RadiationMemoryForce(const ImpulseResponse& irf, double dt, double speed = 0.0);
@@ -43,23 +57,19 @@ class RadiationMemoryForce : public system::ForceModel {
   system::FrequencyDomainRole frequencyDomainRole() const override {
     return system::FrequencyDomainRole::kRepresented;
   }
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
-  void afterStep(const system::StageContext& ctx, double dt) override;
-  void saveRunState(std::vector<double>& out) const override;
-  void loadRunState(system::RunStateReader& in) override;
+  std::unique_ptr<system::ModelData> makeData() const override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override;
+  void afterStep(const system::StageContext& ctx, double dt) const override;
   std::vector<std::string> outputNames() const override;
   void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
 
-  // The memory force at time t for the current velocity nu (perturbation), from the history.
-  Vec6 memoryForce(double t, const Vec6& nu) const;
+  // The memory force at time t for the current velocity nu (perturbation), from a history.
+  Vec6 memoryForce(const History& h, double t, const Vec6& nu) const;
   const Mat6& addedMassInfinite() const { return m_Ainf; }
-  // Its record, for the pressure per panel (hydro/panel_pressure.h): the step, the history
-  // steps N inside the truncation, the time of the newest sample, and the perturbation
-  // velocity in the radiation frame j steps before it (zero before the run began).
+  // For the pressure per panel (hydro/panel_pressure.h): the step and the history steps N
+  // inside the truncation (the history itself is the run's: History::at, tLast).
   double step() const { return m_dt; }
   std::size_t historySteps() const { return m_steps; }
-  double lastTime() const { return m_tLast; }
-  Vec6 historyAt(std::size_t j) const;
   double speed() const { return m_speed; }
 
  private:
@@ -68,10 +78,7 @@ class RadiationMemoryForce : public system::ForceModel {
   double m_speed;
   std::vector<Mat6> m_kHalf;                         // K(j dt / 2), j = 0..2N+1
   std::vector<Eigen::Matrix<double, 2, 6>> m_lHalf;  // heave and sway rows of L(j dt / 2)
-  std::vector<Vec6> m_history;                       // ring buffer of nu at accepted steps
-  std::size_t m_head = 0;                            // index of the newest sample
-  std::size_t m_count = 0;                           // samples stored
-  double m_tLast = 0.0;                              // time of the newest sample
+  std::size_t m_ringSize = 0;                        // samples the history keeps
   std::size_t m_steps = 0;                           // N: history steps inside the truncation
 };
 
@@ -102,7 +109,7 @@ class LinearScatteringForce : public system::ForceModel {
   system::FrequencyDomainRole frequencyDomainRole() const override {
     return system::FrequencyDomainRole::kRepresented;
   }
-  void evaluate(const system::StageContext& ctx, system::StageOutput& out) override;
+  void evaluate(const system::StageContext& ctx, system::StageOutput& out) const override;
   Vec6 force(double t) const;
 
  private:

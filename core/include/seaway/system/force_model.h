@@ -14,6 +14,7 @@
 #include <Eigen/Dense>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,15 @@ struct DrawContext {
   bool appendages = true;  // rudders, fins and keels (with their wakes)
   bool greenWater = true;  // water on deck
   bool devices = true;     // the devices' markers
+  // The run state of the model drawn, at the frame shown (the caller sets it for each model;
+  // null for one that keeps none).
+  const ModelData* data = nullptr;
   std::optional<double> value(const std::string& name) const {
     return column ? column(name) : std::nullopt;
+  }
+  template <class T>
+  const T* dataAs() const {
+    return static_cast<const T*>(data);
   }
 };
 
@@ -69,13 +77,22 @@ struct ShipKinematics {
   Vec6 acceleration = Vec6::Zero();
 };
 
-// What a model sees at one stage: the ship and this model's own slices of the device
-// coordinates, device velocities and first-order states.
+// What a model sees at one stage: the ship, this model's own slices of the device
+// coordinates, device velocities and first-order states, and its run state in the run's
+// State (what ForceModel::makeData made; null for a model that keeps none).
 struct StageContext {
   const ShipKinematics& ship;
   Eigen::Ref<const Eigen::VectorXd> xi;
   Eigen::Ref<const Eigen::VectorXd> xiDot;
   Eigen::Ref<const Eigen::VectorXd> z;
+  ModelData* data = nullptr;
+  // The run state as the model's own type (a logic_error where none was given).
+  template <class T>
+  T& dataAs() const {
+    if (!data)
+      throw std::logic_error("a model with run state was called without it");
+    return static_cast<T&>(*data);
+  }
 };
 
 // What a model contributes at one stage. f and M are the whole augmented system (ship DOF
@@ -163,32 +180,34 @@ class ForceModel {
   // control system binds its laws' inputs and outputs). Throws InputError for a name the bus
   // does not have.
   virtual void bindSignals(const system::SignalBus& /*bus*/) {}
+  // The run state this model keeps beyond the integrated state (histories, wakes, held
+  // commands, learned weights), at the start of a run: it lives in the run's State, and the
+  // calls below change it through StageContext::data; the model itself is const during a run.
+  // Null: it keeps none. Its save/load are the model's part of a checkpoint.
+  virtual std::unique_ptr<ModelData> makeData() const { return nullptr; }
   // Writes this model's sensor channels for a stage (device coordinates), before any control.
   virtual void publish(const StageContext& /*ctx*/) const {}
   // Writes command channels from the sensors (the control system), after every model has
   // published and before any model evaluates.
-  virtual void control(const StageContext& /*ctx*/) {}
+  virtual void control(const StageContext& /*ctx*/) const {}
   // Adds this model's contribution at one stage. Must not allocate.
-  virtual void evaluate(const StageContext& ctx, StageOutput& out) = 0;
+  virtual void evaluate(const StageContext& ctx, StageOutput& out) const = 0;
   // Called once per accepted step with the state at its end (discrete updates: controller
   // sampling, learning, history for memory integrals).
-  virtual void afterStep(const StageContext& /*ctx*/, double /*dt*/) {}
+  virtual void afterStep(const StageContext& /*ctx*/, double /*dt*/) const {}
   // Called once when a run ends, for whatever reason, with the final state (save what was
   // learned, close files).
-  virtual void finish(const StageContext& /*ctx*/) {}
+  virtual void finish(const StageContext& /*ctx*/) const {}
   // Column names (with units, e.g. "rudder_deg") and values for the time series, evaluated
   // at a recorded instant.
   virtual std::vector<std::string> outputNames() const { return {}; }
   virtual void outputs(const StageContext& /*ctx*/, std::vector<double>& /*values*/) const {}
   // Energy stored in this model (kinetic + potential of device DOF), for conservation checks.
   virtual double energy(const StageContext& /*ctx*/) const { return 0.0; }
-  // Checkpoints (seaway run --checkpoint-every, --resume): the run state this model keeps
-  // beyond the integrated state (histories, held commands, learned weights), as numbers, and
-  // read back in the same order. checkpointObstacle: why it cannot be saved (empty: it can).
-  virtual void saveRunState(std::vector<double>& /*out*/) const {}
-  virtual void loadRunState(RunStateReader& /*in*/) {}
+  // Checkpoints (seaway run --checkpoint-every, --resume): why the model's run state cannot be
+  // saved (empty: it can; an FMU keeps its own inside its binary).
   virtual std::string checkpointObstacle() const { return {}; }
-  // Whether the scene draws some of that run state (wakes, water on deck): a playback then
+  // Whether the scene draws some of its run state (wakes, water on deck): a playback then
   // keeps it with each frame's state.
   virtual bool drawsRunState() const { return false; }
   virtual FrequencyDomainRole frequencyDomainRole() const { return FrequencyDomainRole::kAbsent; }

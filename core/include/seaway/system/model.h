@@ -1,7 +1,9 @@
 #pragma once
-// Model (built once from a case, then only read by the integrator) and State (everything that
-// changes during a run), after MuJoCo's mjModel/mjData split. Force models keep their own
-// preallocated workspace, so a stage allocates nothing.
+// Model (built once from a case, then const while a run reads it) and State (everything that
+// changes during a run: the integrated state, each model's run state, the integrator's history
+// and the signal bus's values), after MuJoCo's mjModel/mjData split. Force models keep
+// preallocated scratch (mutable: it holds nothing from one call to the next), so a stage
+// allocates nothing.
 
 #include <array>
 #include <cmath>
@@ -70,11 +72,27 @@ struct Model {
   int dofCount() const { return 6 + deviceDofs; }
 };
 
-// The augmented state x = [q (6 + device DOF), v (6 + device DOF), z (own states)].
+// The multistep integrator's past derivatives f_n, f_n-1, f_n-2, f_n-3 (count of them valid,
+// taken at time step lastDt), and the body accelerations at the last step's end
+// (ShipKinematics::acceleration, where a model reads them).
+struct IntegratorHistory {
+  std::vector<Eigen::VectorXd> f;
+  int count = 0;
+  double lastDt = 0.0;
+  Vec6 acceleration = Vec6::Zero();
+};
+
+// Everything that changes during a run (Simulator::initialState makes it for its model): the
+// augmented state x = [q (6 + device DOF), v (6 + device DOF), z (own states)] at time t, the
+// models' run states (one entry per Model::forces slot), the integrator's history and the
+// signal bus with the values of the last stage. A copy is a whole snapshot of the run.
 struct State {
   double t = 0.0;
   int nq = 6;  // size of q and of v
   Eigen::VectorXd x;
+  RunData data;
+  IntegratorHistory integrator;
+  SignalBus bus;
   auto q() { return x.head(nq); }
   auto v() { return x.segment(nq, nq); }
   auto z() { return x.tail(x.size() - 2 * nq); }
