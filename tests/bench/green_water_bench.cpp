@@ -20,7 +20,9 @@ class NullRecorder : public seaway::build::Recorder {
 void runSample(benchmark::State& state, bool greenWater) {
   seaway::Case c =
       seaway::loadCase(SEAWAY_SOURCE_DIR "/resources/cases/s175_green_water_head_seas.yaml");
-  c.greenWater.enabled = greenWater;
+  // Off: the case without its green_water section (case/sections.h).
+  if (!greenWater)
+    std::erase_if(c.sections, [](const auto& s) { return s->key == "green_water"; });
   double simulated = 0.0, wall = 0.0;
   for (auto _ : state) {
     state.PauseTiming();

@@ -445,7 +445,9 @@ BuiltModel buildModel(const Case& c) {
   // Internal devices: each entry builds its own models (case/components.h).
   for (const auto& device : c.devices.entries)
     device->build(c, *out.model);
-  addGreenWaterModel(c, out);
+  // The force-model sections (case/sections.h): each builds its own models.
+  for (const auto& section : c.sections)
+    section->build(c, *out.model);
   // Sensors last: each reads a signal that a model built before it publishes.
   for (const SensorSpec& sensor : c.control.sensors)
     out.model->add(std::make_unique<control::Sensor>(sensor, c.simulation.dt, c.hydro.g, c.path));

@@ -22,7 +22,5 @@ void addRadiationModels(const Case& c, BuiltModel& built);
 
 // Appendages, propulsion and controllers (core/src/build/appendage_build.cpp).
 void addAppendageModels(const Case& c, BuiltModel& built);
-// Water on deck (core/src/build/green_water_build.cpp).
-void addGreenWaterModel(const Case& c, BuiltModel& built);
 
 }  // namespace seaway::build

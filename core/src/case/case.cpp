@@ -60,7 +60,6 @@ const std::vector<CaseMap>& mainCaseMaps() {
         {"control", kNone, "the control laws (a list, or the shorthand map)", "none"},
         {"sensors", kNone, "sensors with lag, noise and sampling (a list)", "none"},
         {"devices", kNone, "tanks, moving masses and other devices (a list)", "none"},
-        {"green_water", kNone, "water on deck (a map)", "none"},
         {"loads", kNone, "stations and the mass distribution for the loads (a map)", "none"}}},
       {"ship",
        {{"hull", kNone, "a generator spec, or {generate, panels} or {file, scale, axes, origin}",
@@ -485,7 +484,10 @@ Case parseCase(const std::string& yamlText, const std::string& path,
   casefile::parseControl(r, c);
   casefile::parseSensors(r, c);
   casefile::parseDevices(r, c);
-  casefile::parseGreenWater(r, c);
+  // The force-model sections, each parsed by its registered type (case/sections.h).
+  for (const SectionType* t : sectionTypes())
+    if (r.has(t->key))
+      c.sections.push_back(t->parse(r[t->key]));
   casefile::parseLoads(r, c);
   if (c.output.every < c.simulation.dt)
     c.output.every = c.simulation.dt;

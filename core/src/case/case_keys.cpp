@@ -6,17 +6,36 @@
 #include <stdexcept>
 
 #include "case_sections.h"
+#include "seaway/case/sections.h"
 
 namespace seaway {
 
+namespace {
+
+// The top level: the parser's own keys, then each registered force-model section's.
+const CaseMap& topLevelMap() {
+  static const CaseMap top = [] {
+    CaseMap m = casefile::mainCaseMaps().front();
+    for (const SectionType* t : sectionTypes())
+      m.keys.push_back({t->key, std::nullopt, t->meaning, "none"});
+    return m;
+  }();
+  return top;
+}
+
+}  // namespace
+
 const std::vector<const CaseMap*>& caseMaps() {
   static const std::vector<const CaseMap*> maps = [] {
-    std::vector<const CaseMap*> all;
+    std::vector<const CaseMap*> all = {&topLevelMap()};
     for (const std::vector<CaseMap>* section :
          {&casefile::mainCaseMaps(), &casefile::waveCaseMaps(), &casefile::propulsionCaseMaps(),
-          &casefile::controlCaseMaps(), &casefile::greenWaterCaseMaps(),
-          &casefile::loadsCaseMaps()})
+          &casefile::controlCaseMaps(), &casefile::loadsCaseMaps()})
       for (const CaseMap& m : *section)
+        if (!m.path.empty())
+          all.push_back(&m);
+    for (const SectionType* t : sectionTypes())
+      for (const CaseMap& m : t->maps)
         all.push_back(&m);
     return all;
   }();

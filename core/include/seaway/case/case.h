@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "seaway/case/devices_spec.h"
-#include "seaway/case/green_water_spec.h"
 #include "seaway/case/loads_spec.h"
+#include "seaway/case/sections.h"
 #include "seaway/control/control_spec.h"
 #include "seaway/forces/appendages_spec.h"
 #include "seaway/frames.h"
@@ -133,8 +133,9 @@ struct Case {
   AppendagesSpec appendages;  // appendages and propulsion
   DevicesSpec devices;        // internal devices (tanks, moving masses)
   ControlSpec control;        // the control laws on the appendages and devices
-  GreenWaterSpec greenWater;  // water on deck
-  LoadsSpec loads;            // hull-girder load stations and the mass distribution
+  // The force-model sections given (case/sections.h: green_water), in the registry's order.
+  std::vector<std::shared_ptr<const SectionEntry>> sections;
+  LoadsSpec loads;  // hull-girder load stations and the mass distribution
 };
 
 // Parses a case file. `overrides` are "dotted.key=value" strings applied to the YAML tree

@@ -2,11 +2,12 @@
 // The keys of the case file's maps outside its typed lists (the entries of `devices`,
 // `appendages`, `sensors` and the `control` list have their types' registries): the top level,
 // `ship`, `waves`, `hydrodynamics`, `damping`, `simulation`, `output`, `propulsion`, the
-// `control` shorthand, `green_water` and `loads`, each map with its keys' quantities, meanings
-// and defaults. A map is named by its dotted path, an entry of a list by N
-// ("loads.mass_items.N"); the top level is "". Each section's tables sit beside its parser in
-// core/src/case/, which takes the key names it allows from them; one explicit list in
-// core/src/case/case_keys.cpp gathers them. The studio's unit hints read them, and a test checks
+// `control` shorthand, `loads` and the force-model sections (`green_water`: case/sections.h),
+// each map with its keys' quantities, meanings and defaults. A map is named by its dotted path,
+// an entry of a list by N ("loads.mass_items.N"); the top level is "". Each section's tables
+// sit beside its parser (in core/src/case/, or in its section type's file pair), which takes
+// the key names it allows from them; one explicit list in core/src/case/case_keys.cpp gathers
+// them with the section types'. The studio's unit hints read them, and a test checks
 // that doc/case-file.md documents every key in its section.
 
 #include <optional>
