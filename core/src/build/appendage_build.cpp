@@ -5,8 +5,6 @@
 #include "seaway/case/controller_types.h"
 #include "seaway/dynamics/control_system.h"
 #include "seaway/forces/lifting_surface_system.h"
-#include "seaway/forces/propulsion.h"
-#include "seaway/geometry/hydrostatics.h"
 
 namespace seaway::build {
 
@@ -28,22 +26,6 @@ void addAppendageModels(const Case& c, BuiltModel& built) {
   }
   if (!a.surfaces.empty())
     m.add(std::make_unique<forces::AppendageSystem>(a, m.rho));
-  // Resistance and thrust: the wetted area and length of the hull at equilibrium by default.
-  if (a.resistance.kind != ResistanceKind::kNone || a.thrust.kind != ThrustKind::kNone) {
-    double area = 0.0, length = 0.0;
-    if (!a.resistance.wettedArea || !a.resistance.length) {
-      geometry::HydrostaticsOptions opt;
-      opt.rho = m.rho;
-      opt.g = m.g;
-      const Vec6& eq = built.equilibrium;
-      const double draft = geometry::designDraft(m.hull) - eq[kHeave];
-      const auto h = geometry::hydrostatics(m.hull, {draft, eq[kRoll], eq[kPitch]}, opt);
-      area = h.wettedArea;
-      length = h.wettedLength;
-    }
-    m.add(std::make_unique<forces::PropulsionForce>(a.resistance, a.thrust, m.rho, area, length,
-                                                    m.speed));
-  }
 }
 
 }  // namespace seaway::build

@@ -440,14 +440,14 @@ BuiltModel buildModel(const Case& c) {
   addWaveAndPressureModels(c, out, x);
   // Radiation memory (impulse responses) and linear scattering.
   addRadiationModels(c, out);
-  // Appendages, propulsion and their controllers.
+  // Appendages and their controllers.
   addAppendageModels(c, out);
   // Internal devices: each entry builds its own models (case/components.h).
   for (const auto& device : c.devices.entries)
     device->build(c, *out.model);
   // The force-model sections (case/sections.h): each builds its own models.
   for (const auto& section : c.sections)
-    section->build(c, *out.model);
+    section->build(c, out.equilibrium, *out.model);
   // Sensors last: each reads a signal that a model built before it publishes.
   for (const SensorSpec& sensor : c.control.sensors)
     out.model->add(std::make_unique<control::Sensor>(sensor, c.simulation.dt, c.hydro.g, c.path));

@@ -20,7 +20,7 @@ void loadRadiationCoefficients(const Case& c, BuiltModel& built);
 // The impulse-response memory and, with waves, the linear scattering force.
 void addRadiationModels(const Case& c, BuiltModel& built);
 
-// Appendages, propulsion and controllers (core/src/build/appendage_build.cpp).
+// Appendages and controllers (core/src/build/appendage_build.cpp).
 void addAppendageModels(const Case& c, BuiltModel& built);
 
 }  // namespace seaway::build

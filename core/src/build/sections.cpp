@@ -4,11 +4,13 @@
 #include "seaway/case/sections.h"
 
 #include "seaway/build/green_water_section.h"
+#include "seaway/build/propulsion_section.h"
 
 namespace seaway {
 
 const std::vector<const SectionType*>& sectionTypes() {
   static const std::vector<const SectionType*> types = {
+      &build::propulsionSection(),
       &build::greenWaterSection(),
   };
   return types;

@@ -56,7 +56,6 @@ const std::vector<CaseMap>& mainCaseMaps() {
         {"simulation", kNone, "duration, time step, integrator (a map)", "100 s, 0.05 s, rk4"},
         {"output", kNone, "what is recorded (a map)", "every 0.1 s"},
         {"appendages", kNone, "rudders, fins and bilge keels (a list)", "none"},
-        {"propulsion", kNone, "resistance and thrust (a map)", "none"},
         {"control", kNone, "the control laws (a list, or the shorthand map)", "none"},
         {"sensors", kNone, "sensors with lag, noise and sampling (a list)", "none"},
         {"devices", kNone, "tanks, moving masses and other devices (a list)", "none"},

@@ -1,4 +1,4 @@
-// The `appendages` and `propulsion` sections (doc/case-file.md), and the registry of the
+// The `appendages` section (doc/case-file.md), and the registry of the
 // appendages' roles and keys (case/appendage_types.h) the parser reads them by.
 
 #include <algorithm>
@@ -123,105 +123,7 @@ LiftingSurfaceSpec parseSurface(const YamlReader& r) {
   return s;
 }
 
-void parsePropulsion(const YamlReader& r, AppendagesSpec& a) {
-  r.allowKeys(caseMapKeyNames("propulsion"));
-  if (auto res = r.optional("resistance")) {
-    res->allowKeys(caseMapKeyNames("propulsion.resistance"));
-    ResistanceSpec& s = a.resistance;
-    s.kind = (*res)["model"].choice({"ittc57", "table"}) == 0 ? ResistanceKind::kIttc57
-                                                              : ResistanceKind::kTable;
-    if (res->has("form_factor"))
-      s.formFactor = (*res)["form_factor"].nonNegative(Quantity::kDimensionless);
-    if (res->has("residual"))
-      s.residualCoefficient = (*res)["residual"].nonNegative(Quantity::kDimensionless);
-    if (res->has("wetted_area"))
-      s.wettedArea = (*res)["wetted_area"].positive(Quantity::kArea);
-    if (res->has("length"))
-      s.length = (*res)["length"].positive(Quantity::kLength);
-    if (res->has("viscosity"))
-      s.viscosity = (*res)["viscosity"].positive(Quantity::kDimensionless);
-    if (s.kind == ResistanceKind::kTable) {
-      const YamlReader sp = (*res)["speeds"];
-      const YamlReader fo = (*res)["forces"];
-      if (!sp.isSequence() || sp.size() < 2 || !fo.isSequence() || fo.size() != sp.size())
-        throw res->error("a resistance table needs speeds and forces lists of equal length >= 2");
-      for (std::size_t i = 0; i < sp.size(); ++i) {
-        s.speeds.push_back(sp.at(i).nonNegative(Quantity::kSpeed));
-        s.forces.push_back(fo.at(i).nonNegative(Quantity::kForce));
-        if (i > 0 && !(s.speeds[i] > s.speeds[i - 1]))
-          throw sp.at(i).error("speeds must be ascending");
-      }
-    }
-  }
-  if (auto th = r.optional("thrust")) {
-    th->allowKeys(caseMapKeyNames("propulsion.thrust"));
-    ThrustSpec& t = a.thrust;
-    t.kind = (*th)["model"].choice({"constant", "open-water"}) == 0 ? ThrustKind::kConstant
-                                                                    : ThrustKind::kOpenWater;
-    if (th->has("value"))
-      t.thrust = (*th)["value"].nonNegative(Quantity::kForce);
-    for (const char* key : {"thrust_deduction", "wake"}) {
-      if (!th->has(key))
-        continue;
-      const double v = (*th)[key].nonNegative(Quantity::kDimensionless);
-      if (v >= 1.0)
-        throw(*th)[key].error("a fraction below 1 is needed");
-      (std::string(key) == "wake" ? t.wake : t.thrustDeduction) = v;
-    }
-    if (t.kind == ThrustKind::kOpenWater) {
-      t.diameter = (*th)["diameter"].positive(Quantity::kLength);
-      if (th->has("kt")) {
-        const YamlReader k = (*th)["kt"];
-        if (!k.isSequence() || k.size() < 1)
-          throw k.error("expected a list of K_T polynomial coefficients [k0, k1, ...]");
-        t.ktCoefficients.clear();
-        for (std::size_t i = 0; i < k.size(); ++i)
-          t.ktCoefficients.push_back(k.at(i).quantity(Quantity::kDimensionless));
-      }
-      if (th->has("rate"))
-        t.rate = (*th)["rate"].positive(Quantity::kAngularRate);
-    } else {
-      for (const char* key : {"diameter", "kt", "rate"}) {
-        if (th->has(key))
-          throw(*th)[key].error("read only with model: open-water");
-      }
-    }
-  }
-}
-
 }  // namespace
-
-const std::vector<CaseMap>& propulsionCaseMaps() {
-  const std::optional<Quantity> none;
-  const Quantity fraction = Quantity::kDimensionless;
-  static const std::vector<CaseMap> maps = {
-      {"propulsion",
-       {{"resistance", none, "the calm-water resistance (a map)", "none"},
-        {"thrust", none, "the propeller's thrust (a map)", "none"}}},
-      {"propulsion.resistance",
-       {{"model", none, "ittc57 or table", "required"},
-        {"form_factor", fraction, "k of (1 + k) C_F (ittc57)", "0"},
-        {"residual", fraction, "C_R, the residual resistance coefficient (ittc57)", "0"},
-        {"wetted_area", Quantity::kArea, "S (ittc57)", "the hull's at equilibrium"},
-        {"length", Quantity::kLength, "of the Reynolds number (ittc57)",
-         "the waterline's at equilibrium"},
-        {"viscosity", none, "kinematic, m2/s (ittc57)", "1.188e-6"},
-        {"speeds", Quantity::kSpeed, "ascending (table)", "required with table"},
-        {"forces", Quantity::kForce, "the resistance at each speed (table)",
-         "required with table"}}},
-      {"propulsion.thrust",
-       {{"model", none, "constant or open-water", "required"},
-        {"value", Quantity::kForce, "the thrust (constant)", "balances the resistance"},
-        {"thrust_deduction", fraction, "t: the hull sees (1 - t) T", "0"},
-        {"wake", fraction, "w: the propeller sees u (1 - w)", "0"},
-        {"diameter", Quantity::kLength, "of the propeller (open-water)", "required"},
-        {"kt", fraction, "K_T(J) polynomial coefficients [k0, k1, ...] (open-water)",
-         "0.45, -0.35, -0.1"},
-        {"rate", Quantity::kAngularRate, "the propeller's revolutions (open-water)",
-         "holds ship.speed"}}},
-  };
-  return maps;
-}
 
 void parseAppendages(const YamlReader& root, Case& c) {
   AppendagesSpec& a = c.appendages;
@@ -237,8 +139,6 @@ void parseAppendages(const YamlReader& root, Case& c) {
       }
     }
   }
-  if (root.has("propulsion"))
-    parsePropulsion(root["propulsion"], a);
 }
 
 }  // namespace seaway::casefile

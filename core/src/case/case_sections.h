@@ -18,7 +18,7 @@ inline bool isListIndex(const std::string& part) {
          std::all_of(part.begin(), part.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
 }
 
-// `appendages`, `propulsion` and `control` (core/src/case/case_appendages.cpp).
+// `appendages` (core/src/case/case_appendages.cpp).
 void parseAppendages(const YamlReader& root, Case& c);
 // `sensors` (core/src/case/case_control.cpp).
 void parseSensors(const YamlReader& root, Case& c);
@@ -36,12 +36,11 @@ void parseLoads(const YamlReader& root, Case& c);
 
 // The tables of the case's maps (case/case_keys.h), each beside the parser that reads its keys:
 // the top level, ship, hydrodynamics, damping, simulation and output (case.cpp), waves
-// (case_waves.cpp), propulsion (case_appendages.cpp), the control shorthand and the learner's
+// (case_waves.cpp), the control shorthand and the learner's
 // network (case_control.cpp, law_learning.cpp), loads (case_loads.cpp); the force-model
 // sections' tables are their types' (case/sections.h).
 const std::vector<CaseMap>& mainCaseMaps();
 const std::vector<CaseMap>& waveCaseMaps();
-const std::vector<CaseMap>& propulsionCaseMaps();
 const std::vector<CaseMap>& controlCaseMaps();
 const std::vector<CaseMap>& loadsCaseMaps();
 

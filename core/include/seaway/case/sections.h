@@ -1,10 +1,10 @@
 #pragma once
 // The registry of the case's force-model sections: a top-level map of the case that adds force
-// models to the ship (`green_water`: the water on deck). Each section type is one file pair
-// (core/include/seaway/build/, core/src/build/) holding its case keys with their quantities,
-// meanings and defaults, its parser and its builder; the force models it builds draw themselves
-// into the scene (system/force_model.h, ForceModel::draw). One explicit list in
-// core/src/build/sections.cpp registers the built-ins. The case parser, the model builder and
+// models to the ship (`propulsion`: resistance and thrust; `green_water`: the water on deck). Each
+// section type is one file pair (core/include/seaway/build/, core/src/build/) holding its case keys
+// with their quantities, meanings and defaults, its parser and its builder; the force models it
+// builds draw themselves into the scene (system/force_model.h, ForceModel::draw). One explicit list
+// in core/src/build/sections.cpp registers the built-ins. The case parser, the model builder and
 // the case's key tables (case/case_keys.h: the parser's check of unknown keys, the studio's unit
 // hints, the test that doc/case-file.md documents every key) read it, so adding a section edits
 // no other file.
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "seaway/case/case_keys.h"
+#include "seaway/frames.h"
 
 namespace seaway {
 
@@ -33,8 +34,9 @@ class SectionEntry {
   std::string key;  // the section's key ("green_water"), for messages
   int line = 0;
   // Adds its force models to the model being built (the hull, the ship's mass, the water and
-  // gravity are set); errors name the case's file, this section's line and key.
-  virtual void build(const Case& c, system::Model& m) const = 0;
+  // gravity are set), the ship floating at `equilibrium` (the calm-water pose, x y z phi theta
+  // psi); errors name the case's file, this section's line and key.
+  virtual void build(const Case& c, const Vec6& equilibrium, system::Model& m) const = 0;
 };
 
 struct SectionType {

@@ -1,7 +1,9 @@
 #pragma once
-// The `appendages` and `propulsion` sections of a case (see doc/case-file.md), parsed by
+// The `appendages` section of a case (see doc/case-file.md), parsed by
 // core/src/case/case_appendages.cpp and turned into force models by the model builder
-// (core/src/build/appendage_build.cpp); their control laws are in case/control_spec.h.
+// (core/src/build/appendage_build.cpp); their control laws are in case/control_spec.h. The
+// `propulsion` section's resistance and thrust (ResistanceSpec, ThrustSpec below) are parsed
+// and built by its section type (build/propulsion_section.h).
 // Values are SI and radians.
 
 #include <optional>
@@ -111,8 +113,6 @@ struct ThrustSpec {
 
 struct AppendagesSpec {
   std::vector<LiftingSurfaceSpec> surfaces;
-  ResistanceSpec resistance;
-  ThrustSpec thrust;
 };
 
 }  // namespace seaway
