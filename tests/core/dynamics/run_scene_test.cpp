@@ -234,5 +234,39 @@ TEST(RunScene, GreenWaterOnDeckWithItsPressure) {
     EXPECT_NE(m.name.rfind("green water", 0), 0u);
 }
 
+// Playback (Run::drawnState, restoreDrawnState): the water on deck drawn at a frame is that
+// frame's, from the run's State, not the water at the end of the run: the trapped water of the
+// heeled barge sloshes, two frames show different depths, and a frame restored shows its own
+// again.
+TEST(RunScene, EachFrameShowsItsOwnWaterOnDeck) {
+  const Case c = loadCase(test::sourcePath("resources/cases/box_barge_trapped_water.yaml"));
+  build::Run run(c);
+  const auto depths = [&] {
+    double digest = 0.0, k = 1.0;
+    for (const auto& m : view::sceneOfRun(run).meshes)
+      if (m.name.rfind("green water", 0) == 0)
+        for (const double v : m.scalar.values)
+          digest += (k += 1.0) * v;
+    return digest;
+  };
+  const auto stepTo = [&](double t) {
+    while (run.state().t < t - 1e-9)
+      ASSERT_TRUE(run.simulator().step(run.state(), c.simulation.dt).ok);
+  };
+  stepTo(3.0);
+  const double tA = run.state().t;
+  const Eigen::VectorXd xA = run.state().x;
+  const std::vector<double> drawnA = run.drawnState();
+  ASSERT_FALSE(drawnA.empty());
+  const double waterA = depths();
+  stepTo(6.0);
+  const double waterB = depths();
+  EXPECT_NE(waterA, waterB);
+  run.state().t = tA;
+  run.state().x = xA;
+  run.restoreDrawnState(drawnA);
+  EXPECT_EQ(depths(), waterA);
+}
+
 }  // namespace
 }  // namespace seaway
