@@ -118,8 +118,6 @@ class GreenWaterForce : public system::ForceModel {
   void outputs(const system::StageContext& ctx, std::vector<double>& values) const override;
 
   const GreenWaterDeck& deck() const { return m_deck; }
-  // The start's water (what makeData copies).
-  const Water& start() const { return m_start; }
   // The water's resultant on the ship (B, about the origin) at a stage, as evaluate adds it
   // less its mass-matrix part: for a ship at rest, all of it.
   Vec6 restingLoad(const Water& st, const system::ShipKinematics& ship) const;
@@ -140,7 +138,7 @@ class GreenWaterForce : public system::ForceModel {
   GreenWaterDeck m_deck;
   double m_rho, m_g;
   std::vector<Edge> m_edges;
-  Water m_start;
+  Water m_start;  // the water as a run starts (what makeData copies)
 };
 
 // The water on a deck in the earth frame: a quad at the surface of each cell at least
