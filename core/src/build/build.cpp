@@ -145,21 +145,20 @@ double startModel(const Case& c, BuiltModel& out) {
   return mass.draft;
 }
 
-// Heave, roll and pitch of pressure plus gravity in calm water at (z, phi, theta), and its
-// finite-difference Jacobian.
-Vec3 calmResidual(const Model& m, const Vec3& x) {
-  return heaveRollPitch(
-      calmWaterForce(m.hull, m.rho, m.g, m.body.mass, m.body.cog, poseOf(x, 0.0)));
-}
-
+// The finite-difference Jacobian of heave, roll and pitch of pressure plus gravity in calm
+// water at (z, phi, theta).
 Mat3 calmJacobian(const Model& m, const Vec3& x) {
+  auto residual = [&](const Vec3& at) {
+    return heaveRollPitch(
+        calmWaterForce(m.hull, m.rho, m.g, m.body.mass, m.body.cog, poseOf(at, 0.0)));
+  };
   const Vec3 steps(1e-3, 1e-4, 1e-4);
   Mat3 J;
   for (int j = 0; j < 3; ++j) {
     Vec3 a = x, b = x;
     a[j] += steps[j];
     b[j] -= steps[j];
-    J.col(j) = (calmResidual(m, a) - calmResidual(m, b)) / (2.0 * steps[j]);
+    J.col(j) = (residual(a) - residual(b)) / (2.0 * steps[j]);
   }
   return J;
 }
@@ -167,16 +166,12 @@ Mat3 calmJacobian(const Model& m, const Vec3& x) {
 // The calm-water equilibrium of heave, roll and pitch, the keel's clearance of the sea bottom,
 // and the linearised restoring there (C = -d(tau)/d(eta)) with the displaced volume and the
 // metacentric heights. Returns (z, phi, theta). The equilibrium is the hull's free-floating one
-// (geometry::equilibrium: Newton on the mesh's exact volume integrals, with its heel scan for a
-// list or an angle of loll), converged on the pressure force the run integrates (the same
-// hydrostatics by another quadrature), so that the run starts at rest. Where the hull's own
-// solver finds no stable equilibrium, Newton on the pressure force starts upright at the
-// case's draft.
-Vec3 findEquilibrium(const Case& c, BuiltModel& out, double draft) {
+// (geometry::equilibrium: Newton on the mesh's exact integrals of the pressure on its wetted
+// faces, the force the run integrates, with its heel scan for a list or an angle of loll), so
+// that the run starts at rest. A hull with no stable equilibrium is refused.
+Vec3 findEquilibrium(const Case& c, BuiltModel& out) {
   const Model& m = *out.model;
-  const geometry::BoundingBox box = m.hull.bounds();
-  const double zBase = box.min.z();
-  const double size = box.extent().norm();
+  const double zBase = m.hull.bounds().min.z();
   geometry::FloatOptions floating;
   floating.rho = m.rho;
   floating.g = m.g;
@@ -186,38 +181,16 @@ Vec3 findEquilibrium(const Case& c, BuiltModel& out, double draft) {
   } catch (const InputError& e) {
     throw InputError(e.detail(), c.path, 0, "ship");
   }
-  Vec3 x(-zBase - draft, 0.0, 0.0);
-  if (hydrostatic.converged && hydrostatic.stable) {
-    const geometry::FloatingPosition& p = hydrostatic.position;
-    // The free surface through the body point (0, 0, zBase + T): the body origin at
-    // z = -(zBase + T) cos(phi) cos(theta) (geometry/hydrostatics.h).
-    x = Vec3(-(zBase + p.draft) * std::cos(p.heel) * std::cos(p.trim), p.heel, p.trim);
-  }
-  const double weight = m.body.mass * m.g;
-  bool converged = false;
-  for (int it = 0; it < 60; ++it) {
-    const Vec3 r = calmResidual(m, x);
-    if (std::abs(r[0]) < 1e-9 * weight && std::abs(r[1]) < 1e-9 * weight * size &&
-        std::abs(r[2]) < 1e-9 * weight * size) {
-      converged = true;
-      break;
-    }
-    const Mat3 J = calmJacobian(m, x);
-    Vec3 dx = -J.fullPivLu().solve(r);
-    // Limit the step: 10 % of the hull size in heave, 0.1 rad in the angles.
-    const double scale = std::max(
-        {1.0, std::abs(dx[0]) / (0.1 * size), std::abs(dx[1]) / 0.1, std::abs(dx[2]) / 0.1});
-    dx /= scale;
-    if (!dx.allFinite())
-      break;
-    x += dx;
-  }
-  if (!converged) {
+  if (!hydrostatic.converged) {
     throw InputError(
         "no calm-water equilibrium found for this mass and centre of gravity "
         "(the hull sinks, or is unstable upright)",
         c.path, 0, "ship");
   }
+  const geometry::FloatingPosition& p = hydrostatic.position;
+  // The free surface through the body point (0, 0, zBase + T): the body origin at
+  // z = -(zBase + T) cos(phi) cos(theta) (geometry/hydrostatics.h).
+  const Vec3 x(-(zBase + p.draft) * std::cos(p.heel) * std::cos(p.trim), p.heel, p.trim);
   out.equilibrium = poseOf(x, m.course);
   // The keel above the sea bottom at equilibrium (finite depth).
   if (!waves::isDeepWater(c.waves.depth)) {
@@ -244,10 +217,16 @@ Vec3 findEquilibrium(const Case& c, BuiltModel& out, double draft) {
   out.gmt = out.restoring(kRoll, kRoll) / (rhoG * out.displacedVolume);
   out.gml = out.restoring(kPitch, kPitch) / (rhoG * out.displacedVolume);
   if (out.restoring(kRoll, kRoll) <= 0.0) {
-    // Here the hull's own solver found no stable heel either (else the run starts there).
+    // The hull's solver found no stable heel either (else it would have returned it).
     throw InputError("the ship is unstable upright (GMt = " + std::to_string(out.gmt) +
                          " m) and has no stable heel (no angle of loll: `seaway hydrostatics "
                          "--gz` shows its GZ curve); lower the centre of gravity",
+                     c.path, 0, "ship.kg");
+  }
+  if (!hydrostatic.stable) {
+    throw InputError("the ship has no stable calm-water equilibrium (GMt = " +
+                         std::to_string(out.gmt) + " m, GMl = " + std::to_string(out.gml) +
+                         " m at its equilibrium); move the centre of gravity",
                      c.path, 0, "ship.kg");
   }
   return x;
@@ -432,7 +411,7 @@ void addRollDamping(const Case& c, BuiltModel& out, double draft, const Vec3& x,
 BuiltModel buildModel(const Case& c) {
   BuiltModel out;
   const double draft = startModel(c, out);
-  const Vec3 x = findEquilibrium(c, out, draft);
+  const Vec3 x = findEquilibrium(c, out);
   // Frequency-dependent coefficients (panel method or WAMIT files) when asked for.
   loadRadiationCoefficients(c, out);
   const Mat6 Mtot = findNaturalPeriods(c, out);

@@ -203,7 +203,11 @@ class FloatingProblem {
   double targetVolume() const { return m_mass / m_opt.rho; }
 
   // Residual (net vertical force, moments about earth x and y) and its Jacobian with respect to
-  // (draft, heel, trim).
+  // (draft, heel, trim). The moments are the pressure's on the wetted faces, rho g int d (q x n)
+  // dS, the integral the time domain's pressure force takes: on a closed hull they are the
+  // buoyancy's at the centre of the displaced volume (rho g (V yB, -V xB)); on a mesh with an
+  // opening (an imported shell with a gap at the transom or the keel) the two differ, and the
+  // pressure's is the one the ship feels, so that a run starts at rest.
   FloatingResidual evaluate(const FloatingPosition& pos) const {
     const Pose pose = makePose(m_zBase, pos);
     const WetIntegrals w = integrate(m_mesh, pose);
@@ -212,8 +216,8 @@ class FloatingProblem {
     const Vec3 gq = pose.r * m_cog;
     FloatingResidual out;
     out.residual(0) = rg * w.volume - mg;
-    out.residual(1) = rg * w.vy - mg * gq.y();
-    out.residual(2) = -(rg * w.vx - mg * gq.x());
+    out.residual(1) = rg * w.moment.x() - mg * gq.y();
+    out.residual(2) = rg * w.moment.y() + mg * gq.x();
     const Mat6 c = restoringMatrix(w, pose.zw, m_opt.rho, m_opt.g, m_mass, gq, true);
     // Small motions (heave, roll, pitch, yaw about the body origin, earth axes) caused by
     // (dT, dphi, dtheta). R = Ry(theta) Rx(phi): dtheta turns about earth y, dphi about the

@@ -1,9 +1,10 @@
 // The model builder's calm-water equilibrium (build/build.cpp findEquilibrium): the hull's
-// free-floating equilibrium (geometry::equilibrium) converged on the pressure force the run
-// integrates. Checked against the wall-sided formula for a box barge, which the builder does
-// not use: GZ = sin(phi) (GM + BM tan^2(phi) / 2) (e.g. Biran & Lopez-Pulido, Ship Hydrostatics
-// and Stability, the wall-sided formula), so with GM < 0 upright the ship lolls to
-// tan(phi) = sqrt(-2 GM / BM), where its metacentric height is -2 GM / cos(phi).
+// free-floating equilibrium (geometry::equilibrium, balancing the pressure on the wetted faces
+// the run integrates, with no second solver). Checked against the wall-sided formula for a box
+// barge, which the builder does not use: GZ = sin(phi) (GM + BM tan^2(phi) / 2) (e.g. Biran &
+// Lopez-Pulido, Ship Hydrostatics and Stability, the wall-sided formula), so with GM < 0
+// upright the ship lolls to tan(phi) = sqrt(-2 GM / BM), where its metacentric height is
+// -2 GM / cos(phi).
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,9 @@
 #include "seaway/build/build.h"
 #include "seaway/case/case.h"
 #include "seaway/error.h"
+#include "seaway/geometry/hydrostatics.h"
 #include "seaway/units.h"
+#include "seaway_test.h"
 
 namespace seaway {
 namespace {
@@ -68,6 +71,56 @@ TEST(BuiltEquilibrium, APositiveGmFloatsUpright) {
   EXPECT_NEAR(built.equilibrium[kRoll], 0.0, 1e-9);
   EXPECT_NEAR(built.equilibrium[kHeave], 0.0, 1e-6);
   EXPECT_NEAR(built.gmt, 2.5 + 20.0 * 20.0 / 60.0 - 6.0, 1e-3);
+}
+
+// An imported shell that is not closed under water (the KCS model STL of resources/hulls, SIMMAN
+// 2008; its transom is open) floats where the pressure on its faces balances its weight, the
+// force the run integrates (hydro::NonlinearPressureForce, a code path of its own), so that a
+// calm run starts at rest. The centre of the volume the divergence theorem gives is not that
+// point on an open shell: a balance of moments about it would leave a pitch moment of about
+// 2e-6 of the weight times the hull's size (measured), which the builder used to remove with
+// its own Newton on the pressure force.
+TEST(BuiltEquilibrium, AnOpenShellFloatsWhereThePressureOnItsFacesBalancesItsWeight) {
+  const std::string text =
+      "name: kcs\nship:\n  hull: {file: \"" + test::sourcePath("resources/hulls/kcs_model_mm.stl") +
+      "\", scale: 0.03789, origin: [115 m, 0 m, 0 m]}\n  draft: 10.8 m\n  kg: 7.28 m\n"
+      "  gyradius: [9 m, 57 m, 57 m]\n"
+      "simulation: {duration: 20 s, dt: 0.05 s, dofs: [heave, roll, pitch]}\n";
+  const Case c = parseCase(text, "kcs.yaml");
+  const build::BuiltModel built = build::buildModel(c);
+  const system::Model& m = *built.model;
+  const double weight = m.body.mass * m.g;
+  const double size = m.hull.bounds().extent().norm();
+  const Vec6 tau =
+      build::calmWaterForce(m.hull, m.rho, m.g, m.body.mass, m.body.cog, built.equilibrium);
+  EXPECT_LT(std::abs(tau[kHeave]), 1e-9 * weight);
+  EXPECT_LT(std::abs(tau[kRoll]), 1e-9 * weight * size);
+  EXPECT_LT(std::abs(tau[kPitch]), 1e-9 * weight * size);
+  // The shell is open under water there, and the volume's centre is off the pressure's line.
+  geometry::HydrostaticsOptions opt;
+  opt.rho = m.rho;
+  opt.g = m.g;
+  opt.cog = m.body.cog;
+  const double zBase = m.hull.bounds().min.z();
+  const double heel = built.equilibrium[kRoll], trim = built.equilibrium[kPitch];
+  const double draft = -built.equilibrium[kHeave] / (std::cos(heel) * std::cos(trim)) - zBase;
+  const geometry::Hydrostatics h = geometry::hydrostatics(m.hull, {draft, heel, trim}, opt);
+  EXPECT_GT(h.closureError, 1e-5 * h.waterplaneArea);
+  const Mat3 R = rotationEB(heel, trim, 0.0);
+  const double volumePitch =
+      -(m.rho * m.g * h.volume * (R * h.centreOfBuoyancy).x() - weight * (R * m.body.cog).x());
+  EXPECT_GT(std::abs(volumePitch), 1e-7 * weight * size);
+  // A calm run stays at rest: within 1e-7 rad of its trim and heel. Heave, roll and pitch only:
+  // the opening leaves a net horizontal force of the pressure, which would set the shell
+  // moving ahead (0.03 m in 10 s).
+  const build::MemoryRecorder rec = test::recordRun(c);
+  double angle = 0.0;
+  const std::vector<double> roll = rec.series("roll_deg"), pitch = rec.series("pitch_deg");
+  for (std::size_t i = 0; i < roll.size(); ++i) {
+    angle = std::max(angle, std::abs(deg2rad(roll[i]) - heel));
+    angle = std::max(angle, std::abs(deg2rad(pitch[i]) - trim));
+  }
+  EXPECT_LT(angle, 1e-7);
 }
 
 }  // namespace

@@ -142,13 +142,16 @@ struct GzPoint {
 
 // GZ curve at constant displacement and free trim: for each heel, the draft and trim that give
 // rho V = mass and no trimming moment, then GZ = y_G - y_B in earth-aligned axes (the righting
-// lever about the earth longitudinal axis). cog is in the body frame. Throws InputError for a
+// lever about the earth longitudinal axis: the pressure's heeling moment on the wetted faces
+// over the weight, which on a mesh with an opening under water is not the volume centre's).
+// cog is in the body frame. Throws InputError for a
 // non-positive mass or one the hull cannot float.
 std::vector<GzPoint> gzCurve(const Mesh& mesh, double mass, const Vec3& cog,
                              const std::vector<double>& heels, const FloatOptions& options = {});
 
 // Net vertical force (buoyancy minus weight, N) and net moments about the earth x and y axes
-// through the body origin (N m) on a free-floating hull of given mass and centre of gravity,
+// through the body origin (N m: the hydrostatic pressure's on the wetted faces, rho g int d
+// (q x n) dS, and the weight's) on a free-floating hull of given mass and centre of gravity,
 // with their derivatives with respect to (draft, heel, trim) from the restoring matrix (the
 // Jacobian of the equilibrium iterations).
 struct FloatingResidual {
@@ -168,13 +171,15 @@ struct Equilibrium {
   Vec3 residual = Vec3::Zero();  // net vertical force (N) and moments about earth x, y (N m)
 };
 
-// Solves draft, heel and trim so that buoyancy balances the weight and B lies on the vertical
-// through G: Newton iterations on the 3x3 system with the analytic Jacobian from the
-// hydrostatic stiffness, started from the upright position at the draft of the right volume.
-// When Newton fails or lands on an unstable equilibrium (negative GM), a scan of the free-trim
-// heeling moment over heel brackets the stable equilibrium nearest to upright (angle of loll,
-// or the list from an off-centre G), which is then refined. Throws InputError for a
-// non-positive mass or one the hull cannot float.
+// Solves draft, heel and trim so that buoyancy balances the weight and the pressure's moment
+// the weight's (on a closed hull: B on the vertical through G; on an open one the balance the
+// time domain's pressure force finds, so that a run starts at rest): Newton iterations on the
+// 3x3 system with the analytic Jacobian from the hydrostatic stiffness, started from the
+// upright position at the draft of the right volume. When Newton fails or lands on an unstable
+// equilibrium (negative GM), a scan of the free-trim heeling moment over heel brackets the
+// stable equilibrium nearest to upright (angle of loll, or the list from an off-centre G),
+// which is then refined. Throws InputError for a non-positive mass or one the hull cannot
+// float.
 Equilibrium equilibrium(const Mesh& mesh, double mass, const Vec3& cog,
                         const FloatOptions& options = {});
 
