@@ -11,6 +11,7 @@
 
 #include "command.h"
 #include "seaway/build/build.h"
+#include "seaway/build/roll_damping_section.h"
 #include "seaway/case/case.h"
 #include "seaway/error.h"
 #include "seaway/hydro/rao.h"
@@ -51,7 +52,7 @@ int runIkeda(Args& args) {
   const std::vector<std::string> sets = args.values("set");
   args.finish();
   Case c = loadCase(path, sets);
-  RollDampingSpec& rd = c.rollDamping;
+  build::RollDampingSpec rd = build::rollDampingSpec(c);
   rd.ikeda = true;
   if (method) {
     if (*method != "simplified" && *method != "original")
@@ -75,8 +76,14 @@ int runIkeda(Args& args) {
   } else {
     amplitudes.push_back(rd.ikedaRollAmplitude);
   }
+  build::setRollDampingSpec(c, rd);
   const build::BuiltModel built = build::buildModel(c);
-  const double w = omega.value_or(built.ikeda->input.ship.omega);
+  const build::CaseRollDamping* damping = build::rollDamping(*built.model);
+  if (!damping || !damping->ikeda)
+    throw InputError("Ikeda's estimate gave no roll damping for this ship", path, 0,
+                     "damping.roll.ikeda");
+  const build::IkedaSetup& setup = *damping->ikeda;
+  const double w = omega.value_or(setup.input.ship.omega);
   const Mat6 mass = built.model->body.massMatrix() + c.hydro.addedMass;
   double i44 = mass(kRoll, kRoll);
   if (built.coefficients)
@@ -87,13 +94,13 @@ int runIkeda(Args& args) {
     results.push_back(build::ikedaEstimate(built, a, w));
   for (const std::string& warning : results.front().warnings)
     std::cerr << "seaway ikeda: warning: " << warning << "\n";
-  const char* name = built.ikeda->original ? "original" : "simplified";
+  const char* name = setup.original ? "original" : "simplified";
   std::ostringstream out;
   if (json) {
     out << "{\"case\": " << jsonString(c.name) << ", \"method\": " << jsonString(name)
         << ", \"omega_rad_s\": " << jsonNumber(w) << ", \"speed_m_s\": " << jsonNumber(c.ship.speed)
         << ", \"critical_nms\": " << jsonNumber(critical)
-        << ", \"wave_from_radiation\": " << (built.ikeda->waveFromRadiation ? "true" : "false")
+        << ", \"wave_from_radiation\": " << (setup.waveFromRadiation ? "true" : "false")
         << ",\n \"estimates\": [";
     for (std::size_t i = 0; i < results.size(); ++i) {
       const forces::IkedaResult& r = results[i];
@@ -126,7 +133,7 @@ int runIkeda(Args& args) {
           r.lift * r.scale, r.bilgeKeel * r.scale, r.b44, r.b44 / critical);
       out << buf;
     }
-    if (built.ikeda->waveFromRadiation)
+    if (setup.waveFromRadiation)
       out << "(the wave component is the radiation model's; a run counts it there)\n";
   }
   std::cout << out.str();

@@ -22,6 +22,7 @@
 #include <sstream>
 
 #include "seaway/build/build.h"
+#include "seaway/build/roll_damping_section.h"
 #include "seaway/case/case.h"
 #include "seaway/hydro/rao.h"
 #include "seaway_test.h"

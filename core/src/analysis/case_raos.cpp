@@ -7,6 +7,7 @@
 
 #include "seaway/build/build.h"
 #include "seaway/build/linear_devices.h"
+#include "seaway/build/roll_damping_section.h"
 #include "seaway/error.h"
 #include "seaway/frames.h"
 

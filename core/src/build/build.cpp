@@ -13,8 +13,6 @@
 #include "seaway/control/sensor.h"
 #include "seaway/dynamics/control_system.h"
 #include "seaway/error.h"
-#include "seaway/forces/ikeda.h"
-#include "seaway/forces/roll_damping.h"
 #include "seaway/geometry/hull_spec.h"
 #include "seaway/geometry/hydrostatics.h"
 #include "seaway/hydro/bem.h"
@@ -121,9 +119,8 @@ namespace {
 // The steps of buildModel, in their order. Each reads what the steps before it filled in.
 
 // The model's settings from the case, the hull, and the rigid body: mass (the displacement by
-// default), centre of gravity (the LCB and kg by default) and gyradii. Returns the case's draft
-// (the design draft by default).
-double startModel(const Case& c, BuiltModel& out) {
+// default), centre of gravity (the LCB and kg by default) and gyradii.
+void startModel(const Case& c, BuiltModel& out) {
   out.model = std::make_unique<Model>();
   Model& m = *out.model;
   m.name = c.name;
@@ -142,7 +139,6 @@ double startModel(const Case& c, BuiltModel& out) {
   body.cog = mass.cog;
   const Vec3 k = c.ship.gyradius;
   body.inertiaCog = body.mass * Vec3(k.x() * k.x(), k.y() * k.y(), k.z() * k.z()).asDiagonal();
-  return mass.draft;
 }
 
 // The finite-difference Jacobian of heave, roll and pitch of pressure plus gravity in calm
@@ -331,86 +327,11 @@ void addWaveAndPressureModels(const Case& c, BuiltModel& out, const Vec3& x) {
   }
 }
 
-// Viscous roll damping: the case's linear (or fraction of critical, with the mass matrix
-// Mtot), quadratic and cubic terms, plus Ikeda's estimate from the form at the equilibrium x,
-// split by component into B1 and B2 at the case's amplitude and frequency
-// (forces::componentSplit).
-void addRollDamping(const Case& c, BuiltModel& out, double draft, const Vec3& x, const Mat6& Mtot) {
-  Model& m = *out.model;
-  const RollDampingSpec& rd = c.rollDamping;
-  double b1 = rd.linear;
-  if (rd.linearCriticalFraction) {
-    const double i44 = Mtot(kRoll, kRoll);
-    b1 += 2.0 * *rd.linearCriticalFraction * std::sqrt(i44 * out.restoring(kRoll, kRoll));
-  }
-  double b2 = rd.quadratic;
-  out.caseRollB1 = b1;
-  out.caseRollB2 = b2;
-  if (rd.ikeda) {
-    const double zBase = m.hull.bounds().min.z();
-    geometry::HydrostaticsOptions hopt;
-    hopt.rho = m.rho;
-    hopt.g = m.g;
-    const auto h = geometry::hydrostatics(m.hull, {draft, x[1], x[2]}, hopt);
-    IkedaSetup setup;
-    forces::IkedaInput& in = setup.input.ship;
-    in.lpp = h.wettedLength;
-    in.beam = h.wettedBeam;
-    in.draft = h.wettedDepth;
-    in.cb = h.cb;
-    in.cm = h.cm;
-    in.og = in.draft - (m.body.cog.z() - zBase);
-    in.omega = rd.ikedaFrequency > 0.0 ? rd.ikedaFrequency
-                                       : 2.0 * kPi / std::max(out.naturalPeriods[1], 1e-6);
-    in.speed = m.speed;
-    in.bilgeKeelLength = rd.bilgeKeelLength;
-    in.bilgeKeelBreadth = rd.bilgeKeelBreadth;
-    in.rho = m.rho;
-    in.g = m.g;
-    in.volume = h.volume;
-    in.rollAmplitude = rd.ikedaRollAmplitude;
-    setup.original = rd.ikedaOriginal;
-    setup.waveFromRadiation = out.coefficients != nullptr;
-    setup.input.wettedArea = h.wettedArea;
-    setup.input.bilgeRadius = rd.bilgeRadius;
-    setup.input.bilgeKeelX = h.lcb;
-    if (setup.original) {
-      // Sections of the wetted hull at the equilibrium, in earth-aligned axes (z = 0 the
-      // waterline), at 41 stations between the ends.
-      geometry::Mesh wet =
-          hydro::clipBelowWaterplane(m.hull, Vec3(0, 0, x[0]), rotationEB(x[1], x[2], 0.0));
-      wet.transform(rotationEB(x[1], x[2], 0.0), Vec3(0, 0, x[0]));
-      const geometry::BoundingBox wb = wet.bounds();
-      constexpr int kStations = 41;
-      for (int i = 0; i < kStations; ++i) {
-        const double xs = wb.min.x() + (wb.max.x() - wb.min.x()) * (i + 0.5) / kStations;
-        const geometry::SectionShape sh = geometry::sectionShape(wet, xs);
-        setup.input.sections.push_back({sh.x, sh.beam, sh.draft, sh.area});
-      }
-    }
-    out.ikeda = setup;
-    const forces::IkedaResult est = ikedaEstimate(out, in.rollAmplitude, in.omega);
-    out.warnings.insert(out.warnings.end(), est.warnings.begin(), est.warnings.end());
-    const auto lq =
-        forces::componentSplit(est, in.omega, in.rollAmplitude, !setup.waveFromRadiation);
-    b1 += lq.b1;
-    b2 += lq.b2;
-    out.ikedaB44 = ikedaCountedDamping(out, est);
-    out.ikedaEstimate = est;
-  }
-  out.rollDampingB1 = b1;
-  out.rollDampingB2 = b2;
-  out.rollDampingB3 = rd.cubic;
-  if (b1 != 0.0 || b2 != 0.0 || rd.cubic != 0.0) {
-    m.add(std::make_unique<forces::RollDampingForce>(b1, b2, rd.cubic));
-  }
-}
-
 }  // namespace
 
 BuiltModel buildModel(const Case& c) {
   BuiltModel out;
-  const double draft = startModel(c, out);
+  startModel(c, out);
   const Vec3 x = findEquilibrium(c, out);
   // Frequency-dependent coefficients (panel method or WAMIT files) when asked for.
   loadRadiationCoefficients(c, out);
@@ -425,45 +346,24 @@ BuiltModel buildModel(const Case& c) {
   for (const auto& device : c.devices.entries)
     device->build(c, *out.model);
   // The force-model sections (case/sections.h): each builds its own models.
+  SectionBuild at;
+  at.equilibrium = out.equilibrium;
+  at.restoring = out.restoring;
+  at.massMatrix = Mtot;
+  at.naturalPeriods = out.naturalPeriods;
+  at.coefficients = out.coefficients;
+  at.warnings = &out.warnings;
   for (const auto& section : c.sections)
-    section->build(c, out.equilibrium, *out.model);
+    section->build(c, at, *out.model);
   // Sensors last: each reads a signal that a model built before it publishes.
   for (const SensorSpec& sensor : c.control.sensors)
     out.model->add(std::make_unique<control::Sensor>(sensor, c.simulation.dt, c.hydro.g, c.path));
-  addRollDamping(c, out, draft, x, Mtot);
   // The hull-girder loads in the time series (after every model whose forces they place).
   addHullGirderLoads(c, out);
   // The signal bus: sensors and commands declared by their models, then the control laws bound
   // to them (an unknown signal or command is an InputError naming the law's case entry).
   connectSignals(*out.model);
   return out;
-}
-
-forces::IkedaResult ikedaEstimate(const BuiltModel& built, double amplitude, double omega) {
-  if (!built.ikeda)
-    throw InputError("the case has no Ikeda estimate (damping.roll.ikeda)", "", 0,
-                     "damping.roll.ikeda");
-  forces::IkedaOriginalInput in = built.ikeda->input;
-  in.ship.rollAmplitude = amplitude;
-  in.ship.omega = omega;
-  if (!built.ikeda->original)
-    return forces::ikedaRollDamping(in.ship);
-  if (built.coefficients)
-    in.waveDamping = hydro::interpolateDamping(*built.coefficients, omega)(kRoll, kRoll);
-  return forces::ikedaOriginal(in);
-}
-
-double equivalentRollDamping(const BuiltModel& built, double omega, double amplitude) {
-  double b = built.caseRollB1 + 8.0 / (3.0 * kPi) * omega * amplitude * built.caseRollB2 +
-             0.75 * omega * omega * amplitude * amplitude * built.rollDampingB3;
-  if (built.ikeda)
-    b += ikedaCountedDamping(built, ikedaEstimate(built, std::max(amplitude, 1e-6), omega));
-  return b;
-}
-
-double ikedaCountedDamping(const BuiltModel& built, const forces::IkedaResult& r) {
-  const bool wave = built.ikeda && built.ikeda->waveFromRadiation;
-  return (r.total - (wave ? r.wave : 0.0)) * r.scale;
 }
 
 }  // namespace seaway::build

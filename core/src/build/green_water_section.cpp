@@ -49,7 +49,7 @@ class GreenWaterSection : public SectionEntry {
   double initialDepth = 0.0;  // m of water on deck at time 0 (a lake at rest on the deck)
   double cfl = 0.45;
 
-  void build(const Case& c, const Vec6& equilibrium, system::Model& m) const override;
+  void build(const Case& c, const SectionBuild& at, system::Model& m) const override;
 };
 
 FreeingPort parsePort(const casefile::YamlReader& r) {
@@ -219,7 +219,7 @@ void buildGreenWater(const GreenWaterSection& s, const Case& c, system::Model& m
   }
 }
 
-void GreenWaterSection::build(const Case& c, const Vec6& /*equilibrium*/, system::Model& m) const {
+void GreenWaterSection::build(const Case& c, const SectionBuild& /*at*/, system::Model& m) const {
   buildGreenWater(*this, c, m);
 }
 

@@ -22,7 +22,7 @@ class PropulsionSection : public SectionEntry {
  public:
   ResistanceSpec resistance;
   ThrustSpec thrust;
-  void build(const Case& c, const Vec6& equilibrium, system::Model& m) const override;
+  void build(const Case& c, const SectionBuild& at, system::Model& m) const override;
 };
 
 std::vector<CaseMap> propulsionMaps() {
@@ -128,7 +128,8 @@ std::shared_ptr<const SectionEntry> parsePropulsion(const casefile::YamlReader& 
   return section;
 }
 
-void PropulsionSection::build(const Case& /*c*/, const Vec6& equilibrium, system::Model& m) const {
+void PropulsionSection::build(const Case& /*c*/, const SectionBuild& at, system::Model& m) const {
+  const Vec6& equilibrium = at.equilibrium;
   if (resistance.kind == ResistanceKind::kNone && thrust.kind == ThrustKind::kNone)
     return;
   // The wetted area and length of the hull at equilibrium by default.

@@ -13,6 +13,7 @@
 #include "../common/fnv.h"
 #include "seaway/atomic_file.h"
 #include "seaway/build/hull_girder_loads.h"
+#include "seaway/build/roll_damping_section.h"
 #include "seaway/error.h"
 #include "seaway/frames.h"
 #include "seaway/json.h"
@@ -571,16 +572,17 @@ void writeSummaryJson(std::ostream& o, const Case& c, const BuiltModel& built,
   field("natural_period_heave_s", built.naturalPeriods[0]);
   field("natural_period_roll_s", built.naturalPeriods[1]);
   field("natural_period_pitch_s", built.naturalPeriods[2]);
-  field("roll_damping_b1_nms", built.rollDampingB1);
+  const CaseRollDamping* damping = rollDamping(*built.model);
+  field("roll_damping_b1_nms", damping ? damping->b1() : 0.0);
   // Viscous roll damping as built: K = -(B1 p + B2 p|p| + B3 p^3), and Ikeda's estimate.
-  o << "  \"roll_damping\": {\"b1_nms\": " << jsonNumber(built.rollDampingB1)
-    << ", \"b2_nms2\": " << jsonNumber(built.rollDampingB2)
-    << ", \"b3_nms3\": " << jsonNumber(built.rollDampingB3);
-  if (built.ikeda) {
-    const forces::IkedaResult& r = built.ikedaEstimate;
-    const forces::IkedaInput& in = built.ikeda->input.ship;
+  o << "  \"roll_damping\": {\"b1_nms\": " << jsonNumber(damping ? damping->b1() : 0.0)
+    << ", \"b2_nms2\": " << jsonNumber(damping ? damping->b2() : 0.0)
+    << ", \"b3_nms3\": " << jsonNumber(damping ? damping->b3() : 0.0);
+  if (damping && damping->ikeda) {
+    const forces::IkedaResult& r = damping->ikedaEstimate;
+    const forces::IkedaInput& in = damping->ikeda->input.ship;
     o << ",\n    \"ikeda\": {\"method\": "
-      << jsonString(built.ikeda->original ? "original" : "simplified")
+      << jsonString(damping->ikeda->original ? "original" : "simplified")
       << ", \"amplitude_deg\": " << jsonNumber(rad2deg(in.rollAmplitude))
       << ", \"omega_rad_s\": " << jsonNumber(in.omega)
       << ", \"speed_m_s\": " << jsonNumber(in.speed)
@@ -590,8 +592,8 @@ void writeSummaryJson(std::ostream& o, const Case& c, const BuiltModel& built,
       << ", \"lift\": " << jsonNumber(r.lift * r.scale)
       << ", \"bilge_keel\": " << jsonNumber(r.bilgeKeel * r.scale)
       << "},\n      \"total_nms\": " << jsonNumber(r.b44)
-      << ", \"wave_from_radiation\": " << (built.ikeda->waveFromRadiation ? "true" : "false")
-      << ", \"counted_nms\": " << jsonNumber(built.ikedaB44) << "}";
+      << ", \"wave_from_radiation\": " << (damping->ikeda->waveFromRadiation ? "true" : "false")
+      << ", \"counted_nms\": " << jsonNumber(damping->ikedaB44) << "}";
   }
   o << "},\n";
   o << "  \"warnings\": [";

@@ -5,6 +5,7 @@
 
 #include "seaway/build/green_water_section.h"
 #include "seaway/build/propulsion_section.h"
+#include "seaway/build/roll_damping_section.h"
 
 namespace seaway {
 
@@ -12,6 +13,7 @@ const std::vector<const SectionType*>& sectionTypes() {
   static const std::vector<const SectionType*> types = {
       &build::propulsionSection(),
       &build::greenWaterSection(),
+      &build::rollDampingSection(),
   };
   return types;
 }

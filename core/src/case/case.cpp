@@ -52,7 +52,6 @@ const std::vector<CaseMap>& mainCaseMaps() {
         {"ship", kNone, "the hull, its mass, speed and course (a map)", "required"},
         {"waves", kNone, "calm or a wave field (a map with a type)", "calm"},
         {"hydrodynamics", kNone, "the hydrodynamic level, water, radiation (a map)", "LAMP-2"},
-        {"damping", kNone, "viscous roll damping (a map)", "none"},
         {"simulation", kNone, "duration, time step, integrator (a map)", "100 s, 0.05 s, rk4"},
         {"output", kNone, "what is recorded (a map)", "every 0.1 s"},
         {"appendages", kNone, "rudders, fins and bilge keels (a list)", "none"},
@@ -117,20 +116,6 @@ const std::vector<CaseMap>& mainCaseMaps() {
         {"heading_step", Quantity::kAngle, "between the diffraction headings (<= 45 deg)",
          "15 deg"},
         {"lid", kNone, "a lid on the waterplane against irregular frequencies", "true"}}},
-      {"damping", {{"roll", kNone, "viscous roll damping (a map)", "none"}}},
-      {"damping.roll",
-       {{"linear", kNone, "B1 in N m s, or a fraction of critical (0.05 critical)", "0"},
-        {"quadratic", kNone, "B2 in N m s2", "0"},
-        {"cubic", kNone, "B3 in N m s3", "0"},
-        {"ikeda", kNone, "true, or the map of Ikeda's estimate", "false"}}},
-      {"damping.roll.ikeda",
-       {{"method", kNone, "simplified or original", "simplified"},
-        {"amplitude", Quantity::kAngle, "the roll amplitude it is linearised at", "10 deg"},
-        {"frequency", Quantity::kAngularRate, "the roll frequency it is linearised at",
-         "the natural roll frequency"},
-        {"bilge_keel_length", kLen, "of each bilge keel", "0"},
-        {"bilge_keel_breadth", kLen, "of each bilge keel", "0"},
-        {"bilge_radius", kLen, "of the sections (method: original)", "Ikeda's estimate"}}},
       {"simulation",
        {{"duration", Quantity::kTime, "simulated time", "100 s"},
         {"dt", Quantity::kTime, "time step", "0.05 s"},
@@ -339,52 +324,6 @@ void parseHydro(const YamlReader& r, Case& c) {
         "bemio: ...}'");
 }
 
-void parseDamping(const YamlReader& r, Case& c) {
-  r.allowKeys(caseMapKeyNames("damping"));
-  if (!r.has("roll"))
-    return;
-  const YamlReader roll = r["roll"];
-  roll.allowKeys(caseMapKeyNames("damping.roll"));
-  RollDampingSpec& d = c.rollDamping;
-  if (roll.has("linear")) {
-    const YamlReader lin = roll["linear"];
-    const std::string t = lin.text();
-    const auto pos = t.find("critical");
-    if (pos != std::string::npos) {
-      d.linearCriticalFraction = YamlReader(YAML::Node(t.substr(0, pos)), lin.path(),
-                                            std::make_shared<const std::string>(lin.file()))
-                                     .nonNegative(Quantity::kDimensionless);
-    } else {
-      d.linear = lin.nonNegative(Quantity::kDimensionless);
-    }
-  }
-  if (roll.has("quadratic"))
-    d.quadratic = roll["quadratic"].nonNegative(Quantity::kDimensionless);
-  if (roll.has("cubic"))
-    d.cubic = roll["cubic"].nonNegative(Quantity::kDimensionless);
-  if (auto ik = roll.optional("ikeda")) {
-    d.ikeda = true;
-    if (ik->isScalar()) {
-      d.ikeda = ik->boolean();
-    } else {
-      ik->allowKeys(caseMapKeyNames("damping.roll.ikeda"));
-      if (ik->has("method"))
-        d.ikedaOriginal = (*ik)["method"].choice({"simplified", "original"}) == 1;
-      if (ik->has("bilge_radius"))
-        d.bilgeRadius = (*ik)["bilge_radius"].nonNegative(Quantity::kLength);
-      d.ikedaRollAmplitude = ik->quantityOr("amplitude", Quantity::kAngle, d.ikedaRollAmplitude);
-      if (ik->has("frequency"))
-        d.ikedaFrequency = (*ik)["frequency"].positive(Quantity::kAngularRate);
-      if (ik->has("bilge_keel_length")) {
-        d.bilgeKeelLength = (*ik)["bilge_keel_length"].nonNegative(Quantity::kLength);
-      }
-      if (ik->has("bilge_keel_breadth")) {
-        d.bilgeKeelBreadth = (*ik)["bilge_keel_breadth"].nonNegative(Quantity::kLength);
-      }
-    }
-  }
-}
-
 void parseSimulation(const YamlReader& r, Case& c) {
   r.allowKeys(caseMapKeyNames("simulation"));
   SimulationSpec& s = c.simulation;
@@ -471,8 +410,6 @@ Case parseCase(const std::string& yamlText, const std::string& path,
   parseShip(r["ship"], c);
   if (r.has("hydrodynamics"))
     parseHydro(r["hydrodynamics"], c);
-  if (r.has("damping"))
-    parseDamping(r["damping"], c);
   if (r.has("simulation"))
     parseSimulation(r["simulation"], c);
   if (r.has("output"))

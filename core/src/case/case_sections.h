@@ -35,7 +35,7 @@ void parseControl(const YamlReader& root, Case& c);
 void parseLoads(const YamlReader& root, Case& c);
 
 // The tables of the case's maps (case/case_keys.h), each beside the parser that reads its keys:
-// the top level, ship, hydrodynamics, damping, simulation and output (case.cpp), waves
+// the top level, ship, hydrodynamics, simulation and output (case.cpp), waves
 // (case_waves.cpp), the control shorthand and the learner's
 // network (case_control.cpp, law_learning.cpp), loads (case_loads.cpp); the force-model
 // sections' tables are their types' (case/sections.h).

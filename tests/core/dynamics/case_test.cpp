@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "seaway/build/build.h"
+#include "seaway/build/roll_damping_section.h"
 
 #include "seaway/error.h"
 #include "seaway/units.h"
@@ -45,7 +46,7 @@ simulation: {duration: 10 min, dt: 0.05 s, integrator: abm4, dofs: [heave, roll,
   EXPECT_DOUBLE_EQ(c.waves.amplitude, 2.0);
   EXPECT_DOUBLE_EQ(c.waves.period, 10.0);
   EXPECT_DOUBLE_EQ(c.waves.heading, deg2rad(150));
-  EXPECT_DOUBLE_EQ(*c.rollDamping.linearCriticalFraction, 0.05);
+  EXPECT_DOUBLE_EQ(*build::rollDampingSpec(c).linearCriticalFraction, 0.05);
   EXPECT_DOUBLE_EQ(c.simulation.duration, 600.0);
   EXPECT_EQ(c.simulation.integrator, IntegratorKind::kAbm4);
   EXPECT_FALSE(c.simulation.freeDofs[kSurge]);
@@ -116,12 +117,46 @@ hydrodynamics: {added_mass: {diagonal: [0, 0, 2.5e7, 3.4e8, 3.5e10, 0]}}
   const auto keels = build::buildModel(parseCase(
       base + "damping: {roll: {ikeda: {bilge_keel_length: 43.75 m, bilge_keel_breadth: 0.45 m}}}\n",
       "b.yaml"));
-  EXPECT_GT(bare.rollDampingB1, 0.0);
-  EXPECT_GT(keels.rollDampingB1 + keels.rollDampingB2, bare.rollDampingB1 + bare.rollDampingB2);
+  const build::CaseRollDamping* b = build::rollDamping(*bare.model);
+  const build::CaseRollDamping* k = build::rollDamping(*keels.model);
+  ASSERT_TRUE(b && k);
+  EXPECT_GT(b->b1(), 0.0);
+  EXPECT_GT(k->b1() + k->b2(), b->b1() + b->b2());
   const double i44 = keels.model->body.massMatrix()(kRoll, kRoll) + 3.4e8;
-  const double zeta = keels.ikedaB44 / (2.0 * std::sqrt(i44 * keels.restoring(kRoll, kRoll)));
+  const double zeta = k->ikedaB44 / (2.0 * std::sqrt(i44 * keels.restoring(kRoll, kRoll)));
   EXPECT_GT(zeta, 0.01);
   EXPECT_LT(zeta, 0.10);
+}
+
+// The `damping` section is a registered force-model section (build/roll_damping_section.h):
+// without it a case has the defaults and its model no roll damping; its fraction of critical
+// is resolved against (I44 + A44) and C44 at the equilibrium; setting it on a case places it in
+// the registry's order (after green_water), and the frequency domain's equivalent damping is
+// the built model's.
+TEST(CaseFile, RollDampingIsARegisteredSection) {
+  const Case bare = parseCase(kMinimal, "bare.yaml");
+  EXPECT_FALSE(build::rollDampingSpec(bare).ikeda);
+  EXPECT_FALSE(build::rollDampingSpec(bare).linearCriticalFraction);
+  const build::BuiltModel none = build::buildModel(bare);
+  EXPECT_EQ(build::rollDamping(*none.model), nullptr);
+  EXPECT_EQ(build::equivalentRollDamping(none, 0.5, 0.1), 0.0);
+
+  Case c = parseCase(std::string(kMinimal) + "green_water: {}\n", "c.yaml");
+  build::RollDampingSpec spec;
+  spec.linearCriticalFraction = 0.05;
+  spec.quadratic = 2e7;
+  build::setRollDampingSpec(c, spec);
+  ASSERT_EQ(c.sections.size(), 2u);
+  EXPECT_EQ(c.sections[0]->key, "green_water");
+  EXPECT_EQ(c.sections[1]->key, "damping");
+  const build::BuiltModel built = build::buildModel(c);
+  const build::CaseRollDamping* d = build::rollDamping(*built.model);
+  ASSERT_NE(d, nullptr);
+  const double i44 = built.model->body.massMatrix()(kRoll, kRoll);
+  EXPECT_NEAR(d->b1(), 0.1 * std::sqrt(i44 * built.restoring(kRoll, kRoll)), 1e-9 * d->b1());
+  EXPECT_EQ(d->b2(), 2e7);
+  const double w = 0.6, a = 0.2;
+  EXPECT_DOUBLE_EQ(build::equivalentRollDamping(built, w, a), d->equivalentLinear(a, w));
 }
 
 }  // namespace

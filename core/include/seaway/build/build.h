@@ -18,32 +18,16 @@ namespace seaway::build {
 
 using system::Model;
 
-// What an Ikeda roll-damping estimate of the case needs at any amplitude and frequency: the
-// particulars and sections of the hull at its equilibrium, the method, and whether the wave
-// component comes from the radiation model instead (then it is not added again).
-struct IkedaSetup {
-  forces::IkedaOriginalInput input;  // input.ship's amplitude and frequency: the case's
-  bool original = false;             // Ikeda's original method, else the simplified formula
-  bool waveFromRadiation = false;    // a panel method (or WAMIT files) gives the wave damping
-};
-
 struct BuiltModel {
   std::unique_ptr<Model> model;
   Vec6 equilibrium = Vec6::Zero();  // calm-water pose (x y z phi theta psi) at rest
   Mat6 restoring = Mat6::Zero();    // linearised hydrostatic + gravity stiffness at equilibrium
   double displacedVolume = 0.0;     // m3 at equilibrium
   Vec3 centreOfBuoyancy = Vec3::Zero();
-  double gmt = 0.0;            // C44 / (rho g V)
-  double gml = 0.0;            // C55 / (rho g V)
-  double rollDampingB1 = 0.0;  // resolved linear roll damping, N m s (Ikeda's part included)
-  double rollDampingB2 = 0.0;
-  double rollDampingB3 = 0.0;
-  // The case's own linear and quadratic roll damping, without Ikeda's estimate (N m s, N m s2).
-  double caseRollB1 = 0.0;
-  double caseRollB2 = 0.0;
-  double ikedaB44 = 0.0;              // Ikeda's equivalent linear estimate, when asked for
-  std::optional<IkedaSetup> ikeda;    // when the case asks for Ikeda's estimate
-  forces::IkedaResult ikedaEstimate;  // at the case's amplitude and frequency
+  double gmt = 0.0;  // C44 / (rho g V)
+  double gml = 0.0;  // C55 / (rho g V)
+  // The viscous roll damping the model was built with, its terms and Ikeda's estimate: the
+  // `damping` section's (build/roll_damping_section.h: rollDamping, equivalentRollDamping).
   std::vector<std::string> warnings;  // e.g. an Ikeda estimate outside its validity range
   // Undamped natural periods of heave, roll and pitch from (M_RB + A, C) (generalized
   // eigenproblem of the heave-roll-pitch block), s; 0 when that mode has no stiffness.
@@ -95,21 +79,6 @@ struct CaseMass {
   Vec3 centreOfBuoyancy = Vec3::Zero();
 };
 CaseMass caseMass(const Case& c, const geometry::Mesh& hull);
-
-// The case's Ikeda estimate at roll amplitude phi_a (rad) and frequency omega (rad/s), by its
-// method; the wave component is the radiation model's B44(omega) when it has one (reported,
-// not counted again: see IkedaSetup). Throws InputError when the case has no Ikeda estimate.
-forces::IkedaResult ikedaEstimate(const BuiltModel& built, double amplitude, double omega);
-
-// Ikeda's estimate as roll damping counted in the equations of motion: the total, less the
-// wave component where the radiation model gives it (N m s / rad).
-double ikedaCountedDamping(const BuiltModel& built, const forces::IkedaResult& r);
-
-// The viscous roll damping of the case linearised at roll amplitude phi_a and frequency
-// omega (energy equivalence, PHYSICS.md section 5): B1 + (8 / 3 pi) omega phi_a B2 +
-// (3 / 4) omega^2 phi_a^2 B3 of the case's own terms, plus Ikeda's estimate at (phi_a, omega)
-// where the case asks for it (ikedaCountedDamping). N m s / rad.
-double equivalentRollDamping(const BuiltModel& built, double omega, double amplitude);
 
 // Generalized forces of calm-water pressure and gravity on the hull at a pose (for
 // equilibrium and linearisation).

@@ -66,22 +66,6 @@ struct HydroSpec {
   Mat6 damping = Mat6::Zero();
 };
 
-// Viscous roll damping K = -(B1 p + B2 p|p| + B3 p^3); B1 may come as a fraction of critical.
-struct RollDampingSpec {
-  std::optional<double> linearCriticalFraction;  // zeta of (I44 + A44, C44)
-  double linear = 0.0;                           // B1, N m s
-  double quadratic = 0.0;                        // B2, N m s2
-  double cubic = 0.0;                            // B3, N m s3
-  // Ikeda estimate from hull form and bilge keels (added to the terms above).
-  bool ikeda = false;
-  double ikedaRollAmplitude = deg2rad(10.0);  // amplitude for the equivalent linearisation
-  double ikedaFrequency = 0.0;                // rad/s; 0: the natural roll frequency
-  double bilgeKeelLength = 0.0;               // m (0: none)
-  double bilgeKeelBreadth = 0.0;              // m
-  bool ikedaOriginal = false;                 // Ikeda's original method, else the simplified
-  double bilgeRadius = 0.0;                   // m, for the original method (0: estimated)
-};
-
 // The ship: hull, loading, speed and initial conditions.
 struct ShipSpec {
   HullSpec hull;
@@ -127,13 +111,13 @@ struct Case {
   ShipSpec ship;
   waves::WaveSpec waves;
   HydroSpec hydro;
-  RollDampingSpec rollDamping;
   SimulationSpec simulation;
   OutputSpec output;
   AppendagesSpec appendages;  // appendages and propulsion
   DevicesSpec devices;        // internal devices (tanks, moving masses)
   ControlSpec control;        // the control laws on the appendages and devices
-  // The force-model sections given (case/sections.h: green_water), in the registry's order.
+  // The force-model sections given (case/sections.h: propulsion, green_water, damping), in the
+  // registry's order.
   std::vector<std::shared_ptr<const SectionEntry>> sections;
   LoadsSpec loads;  // hull-girder load stations and the mass distribution
 };

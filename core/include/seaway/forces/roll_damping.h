@@ -25,6 +25,9 @@ class RollDampingForce : public system::ForceModel {
     return m_b1 + 8.0 / (3.0 * kPi) * omega * phiA * m_b2 +
            0.75 * omega * omega * phiA * phiA * m_b3;
   }
+  double b1() const { return m_b1; }  // N m s
+  double b2() const { return m_b2; }  // N m s2
+  double b3() const { return m_b3; }  // N m s3
 
  private:
   double m_b1, m_b2, m_b3;
