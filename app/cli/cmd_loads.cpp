@@ -212,7 +212,7 @@ int runLoads(Args& args) {
   if (waveText)
     wave = parseStaticWave(*waveText, "--wave");
   const Case c = loadCase(path, sets);
-  const LoadsSpec& spec = c.loads;
+  const LoadsSpec& spec = build::loadsSpec(c);
   if (!spec.enabled)
     throw InputError("the case has no `loads` section (stations and mass items)", c.path, 0,
                      "loads");

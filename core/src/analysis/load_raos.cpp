@@ -11,6 +11,7 @@
 
 #include "seaway/build/build.h"
 #include "seaway/build/hull_modes.h"
+#include "seaway/build/loads_section.h"
 #include "seaway/error.h"
 #include "seaway/hydro/bem.h"
 #include "seaway/hydro/rao.h"
@@ -25,7 +26,7 @@ using Complex = std::complex<double>;
 
 CaseLoadRaos caseLoadRaos(const Case& c, const std::vector<double>& headingsIn,
                           std::optional<double> waveAmplitude) {
-  if (!c.loads.enabled)
+  if (!build::loadsSpec(c).enabled)
     throw InputError("load RAOs need the case's `loads` section (stations and mass items)", c.path,
                      0, "loads");
   if (c.hydro.radiation.source != RadiationSource::kBem)
@@ -90,7 +91,7 @@ CaseLoadRaos caseLoadRaos(const Case& c, const std::vector<double>& headingsIn,
 
   // The cuts and the mass aft of each, in the panel method's axes.
   const Vec3 origin = problem.options.referencePoint;
-  out.stations = c.loads.stations;
+  out.stations = build::loadsSpec(c).stations;
   out.neutralAxis = dist.neutralAxis;
   const hydro::SectionCuts cuts(problem.wetted, problem.bodyAxes, origin, out.stations,
                                 dist.neutralAxis);
@@ -107,7 +108,7 @@ CaseLoadRaos caseLoadRaos(const Case& c, const std::vector<double>& headingsIn,
   const std::vector<Vec3> centroids = hydro::panelCentroids(problem.wetted);
   // The hull girder's modes driven by the loads, with loads.elastic.
   std::optional<build::ModalResponse> elastic;
-  if (c.loads.elastic.enabled) {
+  if (build::loadsSpec(c).elastic.enabled) {
     elastic.emplace(build::caseHullModes(c, built), out.stations);
     out.modeNames = elastic->modeNames();
   }

@@ -1,5 +1,5 @@
 #include "seaway/build/build.h"
-#include "seaway/build/hull_girder_loads.h"
+#include "seaway/build/section_builders.h"
 
 #include "seaway/dynamics/control_system.h"
 
@@ -335,7 +335,7 @@ BuiltModel buildModel(const Case& c) {
   const Vec3 x = findEquilibrium(c, out);
   // Frequency-dependent coefficients (panel method or WAMIT files) when asked for.
   loadRadiationCoefficients(c, out);
-  const Mat6 Mtot = findNaturalPeriods(c, out);
+  out.massMatrix = findNaturalPeriods(c, out);
   checkTimeStep(c, out);
   addWaveAndPressureModels(c, out, x);
   // Radiation memory (impulse responses) and linear scattering.
@@ -345,21 +345,18 @@ BuiltModel buildModel(const Case& c) {
   // Internal devices: each entry builds its own models (case/components.h).
   for (const auto& device : c.devices.entries)
     device->build(c, *out.model);
-  // The force-model sections (case/sections.h): each builds its own models.
-  SectionBuild at;
-  at.equilibrium = out.equilibrium;
-  at.restoring = out.restoring;
-  at.massMatrix = Mtot;
-  at.naturalPeriods = out.naturalPeriods;
-  at.coefficients = out.coefficients;
-  at.warnings = &out.warnings;
-  for (const auto& section : c.sections)
-    section->build(c, at, *out.model);
+  // The force-model sections (case/sections.h), each by its registered builder
+  // (build/section_builders.h); the hull-girder loads last, after every model whose forces
+  // they place.
+  for (const auto& section : c.sections) {
+    const SectionBuilder* builder = findSectionBuilder(section->key);
+    if (!builder)
+      throw std::logic_error("no builder for the case's section '" + section->key + "'");
+    builder->build(*section, c, out);
+  }
   // Sensors last: each reads a signal that a model built before it publishes.
   for (const SensorSpec& sensor : c.control.sensors)
     out.model->add(std::make_unique<control::Sensor>(sensor, c.simulation.dt, c.hydro.g, c.path));
-  // The hull-girder loads in the time series (after every model whose forces they place).
-  addHullGirderLoads(c, out);
   // The signal bus: sensors and commands declared by their models, then the control laws bound
   // to them (an unknown signal or command is an InputError naming the law's case entry).
   connectSignals(*out.model);

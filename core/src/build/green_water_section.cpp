@@ -48,8 +48,6 @@ class GreenWaterSection : public SectionEntry {
   double outflowCoefficient = 0.5443310539518174;
   double initialDepth = 0.0;  // m of water on deck at time 0 (a lake at rest on the deck)
   double cfl = 0.45;
-
-  void build(const Case& c, const SectionBuild& at, system::Model& m) const override;
 };
 
 FreeingPort parsePort(const casefile::YamlReader& r) {
@@ -219,16 +217,16 @@ void buildGreenWater(const GreenWaterSection& s, const Case& c, system::Model& m
   }
 }
 
-void GreenWaterSection::build(const Case& c, const SectionBuild& /*at*/, system::Model& m) const {
-  buildGreenWater(*this, c, m);
-}
-
 }  // namespace
 
-const SectionType& greenWaterSection() {
+const SectionBuilder& greenWaterSection() {
   static const SectionType type{"green_water", "water on deck (a map)", greenWaterMaps(),
                                 parseGreenWater};
-  return type;
+  static const SectionBuilder builder{
+      &type, [](const SectionEntry& entry, const Case& c, BuiltModel& built) {
+        buildGreenWater(static_cast<const GreenWaterSection&>(entry), c, *built.model);
+      }};
+  return builder;
 }
 
 }  // namespace seaway::build

@@ -20,7 +20,7 @@
 namespace seaway::build {
 
 CaseMassDistribution caseMassDistribution(const Case& c, const geometry::Mesh& hull) {
-  const LoadsSpec& spec = c.loads;
+  const LoadsSpec& spec = loadsSpec(c);
   if (!spec.enabled)
     throw InputError("the case has no `loads` section (stations and mass items)", c.path, 0,
                      "loads");
@@ -80,14 +80,14 @@ HullGirderLoads::HullGirderLoads(const Case& c, const BuiltModel& built)
       m_M(Eigen::MatrixXd::Zero(6, 6)) {
   const Model& m = *built.model;
   const std::string key = "loads.time_series";
-  const int line = c.loads.line;
+  const int line = loadsSpec(c).line;
   if (m.speed != 0.0)
     throw InputError(
         "the time-domain loads are for zero speed (the panel method's pressures are "
         "the zero-speed ones): set ship.speed to 0",
         c.path, line, key);
   const CaseMassDistribution dist = caseMassDistribution(c, m.hull);
-  m_stations = c.loads.stations;
+  m_stations = loadsSpec(c).stations;
   m_g = m.g;
   const geometry::BoundingBox box = m.hull.bounds();
   const std::size_t nc = m_stations.size() + 1;
@@ -198,7 +198,7 @@ HullGirderLoads::HullGirderLoads(const Case& c, const BuiltModel& built)
   }
   m_slabForce.assign(slabs.size(), Vec6::Zero());
   m_stationLoads.assign(m_stations.size(), Vec6::Zero());
-  if (c.loads.elastic.enabled) {
+  if (loadsSpec(c).elastic.enabled) {
     m_elastic = std::make_unique<ModalResponse>(caseHullModes(c, built), m_stations);
     // The loads drive the modes at the recorded instants: ten of them per period at least.
     const double dt = c.simulation.dt;
@@ -210,7 +210,7 @@ HullGirderLoads::HullGirderLoads(const Case& c, const BuiltModel& built)
            "highest mode at least (its period "
         << period << " s): set output.every to " << 0.1 * period
         << " s or less, or ask for fewer modes (loads.elastic.modes)";
-      throw InputError(o.str(), c.path, c.loads.elastic.line, "output.every");
+      throw InputError(o.str(), c.path, loadsSpec(c).elastic.line, "output.every");
     }
   }
   const int n = m.dofCount();
@@ -360,7 +360,7 @@ void HullGirderLoads::loads(system::ModelData* data, const system::ShipKinematic
 }
 
 void addHullGirderLoads(const Case& c, BuiltModel& built) {
-  if (!c.loads.enabled || !c.loads.timeSeries)
+  if (!loadsSpec(c).enabled || !loadsSpec(c).timeSeries)
     return;
   auto loads = std::make_unique<HullGirderLoads>(c, built);
   const Model& m = *built.model;

@@ -39,10 +39,10 @@ Eigen::MatrixXd waterplaneRestoring(const geometry::Mesh& wetted, const geometry
 }  // namespace
 
 HullModes caseHullModes(const Case& c, const BuiltModel& built) {
-  const ElasticSpec& e = c.loads.elastic;
-  if (!c.loads.enabled || !e.enabled)
+  const ElasticSpec& e = loadsSpec(c).elastic;
+  if (!loadsSpec(c).enabled || !e.enabled)
     throw InputError("the case has no `loads: elastic:` section (the hull girder's stiffness)",
-                     c.path, c.loads.line, "loads.elastic");
+                     c.path, loadsSpec(c).line, "loads.elastic");
   const geometry::Mesh& hull = built.model->hull;
   const CaseMassDistribution dist = caseMassDistribution(c, hull);
   // The beam carries the mass distribution: it spans the items (the hull beyond them, a
@@ -126,7 +126,9 @@ namespace seaway::build {
 
 HullModes caseHullModes(const Case& c) {
   Case ship = c;
-  ship.loads.timeSeries = false;
+  LoadsSpec loads = loadsSpec(c);
+  loads.timeSeries = false;
+  setLoadsSpec(ship, loads);
   const BuiltModel built = buildModel(ship);
   return caseHullModes(ship, built);
 }

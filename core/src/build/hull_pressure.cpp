@@ -24,7 +24,7 @@ namespace {
 std::vector<hydro::ScatteringGroup> loadSlabGroups(const Case& c, const system::Model& m,
                                                    const CaseBemProblem& problem) {
   const CaseMassDistribution dist = caseMassDistribution(c, m.hull);
-  const std::vector<double>& stations = c.loads.stations;
+  const std::vector<double>& stations = loadsSpec(c).stations;
   const hydro::SectionCuts cuts(problem.wetted, problem.bodyAxes, problem.options.referencePoint,
                                 stations, dist.neutralAxis);
   const Eigen::Index nf = Eigen::Index(problem.wetted.faceCount());
@@ -117,7 +117,7 @@ HullPressureParts::HullPressureParts(Run& run,
   m_radiation = std::make_unique<hydro::RadiationPanelPressure>(table, irf, c.simulation.dt);
   if (m_scatteringModel && m.waves) {
     std::vector<hydro::ScatteringGroup> groups;
-    if (c.loads.enabled && c.loads.timeSeries)
+    if (loadsSpec(c).enabled && loadsSpec(c).timeSeries)
       groups = loadSlabGroups(c, m, problem);
     try {
       m_scattering = std::make_unique<hydro::ScatteringPanelPressure>(table, *m.waves, m.course,

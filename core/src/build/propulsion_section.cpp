@@ -22,7 +22,7 @@ class PropulsionSection : public SectionEntry {
  public:
   ResistanceSpec resistance;
   ThrustSpec thrust;
-  void build(const Case& c, const SectionBuild& at, system::Model& m) const override;
+  void build(system::Model& m, const Vec6& equilibrium) const;
 };
 
 std::vector<CaseMap> propulsionMaps() {
@@ -128,8 +128,7 @@ std::shared_ptr<const SectionEntry> parsePropulsion(const casefile::YamlReader& 
   return section;
 }
 
-void PropulsionSection::build(const Case& /*c*/, const SectionBuild& at, system::Model& m) const {
-  const Vec6& equilibrium = at.equilibrium;
+void PropulsionSection::build(system::Model& m, const Vec6& equilibrium) const {
   if (resistance.kind == ResistanceKind::kNone && thrust.kind == ThrustKind::kNone)
     return;
   // The wetted area and length of the hull at equilibrium by default.
@@ -150,10 +149,14 @@ void PropulsionSection::build(const Case& /*c*/, const SectionBuild& at, system:
 
 }  // namespace
 
-const SectionType& propulsionSection() {
+const SectionBuilder& propulsionSection() {
   static const SectionType type{"propulsion", "resistance and thrust (a map)", propulsionMaps(),
                                 parsePropulsion};
-  return type;
+  static const SectionBuilder builder{
+      &type, [](const SectionEntry& entry, const Case& /*c*/, BuiltModel& built) {
+        static_cast<const PropulsionSection&>(entry).build(*built.model, built.equilibrium);
+      }};
+  return builder;
 }
 
 }  // namespace seaway::build

@@ -25,7 +25,6 @@ namespace {
 class RollDampingSection : public SectionEntry {
  public:
   RollDampingSpec spec;
-  void build(const Case& c, const SectionBuild& at, system::Model& m) const override;
 };
 
 std::vector<CaseMap> rollDampingMaps() {
@@ -121,11 +120,11 @@ double counted(const IkedaSetup& setup, const forces::IkedaResult& r) {
 
 // The particulars and sections Ikeda's estimate takes, of the hull at the case's draft with the
 // equilibrium's heel and trim.
-IkedaSetup ikedaSetup(const Case& c, const RollDampingSpec& rd, const SectionBuild& at,
-                      const system::Model& m) {
+IkedaSetup ikedaSetup(const Case& c, const RollDampingSpec& rd, const BuiltModel& built) {
+  const system::Model& m = *built.model;
   const double zBase = m.hull.bounds().min.z();
   const double draft = caseMass(c, m.hull).draft;
-  const Vec6& x = at.equilibrium;
+  const Vec6& x = built.equilibrium;
   geometry::HydrostaticsOptions hopt;
   hopt.rho = m.rho;
   hopt.g = m.g;
@@ -139,7 +138,7 @@ IkedaSetup ikedaSetup(const Case& c, const RollDampingSpec& rd, const SectionBui
   in.cm = h.cm;
   in.og = in.draft - (m.body.cog.z() - zBase);
   in.omega = rd.ikedaFrequency > 0.0 ? rd.ikedaFrequency
-                                     : 2.0 * kPi / std::max(at.naturalPeriods[1], 1e-6);
+                                     : 2.0 * kPi / std::max(built.naturalPeriods[1], 1e-6);
   in.speed = m.speed;
   in.bilgeKeelLength = rd.bilgeKeelLength;
   in.bilgeKeelBreadth = rd.bilgeKeelBreadth;
@@ -148,7 +147,7 @@ IkedaSetup ikedaSetup(const Case& c, const RollDampingSpec& rd, const SectionBui
   in.volume = h.volume;
   in.rollAmplitude = rd.ikedaRollAmplitude;
   setup.original = rd.ikedaOriginal;
-  setup.waveFromRadiation = at.coefficients != nullptr;
+  setup.waveFromRadiation = built.coefficients != nullptr;
   setup.input.wettedArea = h.wettedArea;
   setup.input.bilgeRadius = rd.bilgeRadius;
   setup.input.bilgeKeelX = h.lcb;
@@ -172,12 +171,11 @@ IkedaSetup ikedaSetup(const Case& c, const RollDampingSpec& rd, const SectionBui
 // The case's linear (or fraction of critical, with the mass matrix), quadratic and cubic terms,
 // plus Ikeda's estimate from the form at the equilibrium, split by component into B1 and B2 at
 // the case's amplitude and frequency (forces::componentSplit).
-void RollDampingSection::build(const Case& c, const SectionBuild& at, system::Model& m) const {
-  const RollDampingSpec& rd = spec;
+void buildRollDamping(const RollDampingSpec& rd, const Case& c, BuiltModel& built) {
   double b1 = rd.linear;
   if (rd.linearCriticalFraction) {
-    const double i44 = at.massMatrix(kRoll, kRoll);
-    b1 += 2.0 * *rd.linearCriticalFraction * std::sqrt(i44 * at.restoring(kRoll, kRoll));
+    const double i44 = built.massMatrix(kRoll, kRoll);
+    b1 += 2.0 * *rd.linearCriticalFraction * std::sqrt(i44 * built.restoring(kRoll, kRoll));
   }
   double b2 = rd.quadratic;
   const double caseB1 = b1, caseB2 = b2;
@@ -185,11 +183,10 @@ void RollDampingSection::build(const Case& c, const SectionBuild& at, system::Mo
   forces::IkedaResult est;
   double ikedaB44 = 0.0;
   if (rd.ikeda) {
-    setup = ikedaSetup(c, rd, at, m);
+    setup = ikedaSetup(c, rd, built);
     const forces::IkedaInput& in = setup->input.ship;
-    est = estimate(*setup, at.coefficients.get(), in.rollAmplitude, in.omega);
-    if (at.warnings)
-      at.warnings->insert(at.warnings->end(), est.warnings.begin(), est.warnings.end());
+    est = estimate(*setup, built.coefficients.get(), in.rollAmplitude, in.omega);
+    built.warnings.insert(built.warnings.end(), est.warnings.begin(), est.warnings.end());
     const auto lq =
         forces::componentSplit(est, in.omega, in.rollAmplitude, !setup->waveFromRadiation);
     b1 += lq.b1;
@@ -204,15 +201,19 @@ void RollDampingSection::build(const Case& c, const SectionBuild& at, system::Mo
   model->ikeda = setup;
   model->ikedaB44 = ikedaB44;
   model->ikedaEstimate = est;
-  m.add(std::move(model));
+  built.model->add(std::move(model));
 }
 
 }  // namespace
 
-const SectionType& rollDampingSection() {
+const SectionBuilder& rollDampingSection() {
   static const SectionType type{"damping", "viscous roll damping (a map)", rollDampingMaps(),
                                 parseRollDamping};
-  return type;
+  static const SectionBuilder builder{
+      &type, [](const SectionEntry& entry, const Case& c, BuiltModel& built) {
+        buildRollDamping(static_cast<const RollDampingSection&>(entry).spec, c, built);
+      }};
+  return builder;
 }
 
 RollDampingSpec rollDampingSpec(const Case& c) {
@@ -224,26 +225,12 @@ RollDampingSpec rollDampingSpec(const Case& c) {
 
 void setRollDampingSpec(Case& c, const RollDampingSpec& spec) {
   auto section = std::make_shared<RollDampingSection>();
-  section->key = rollDampingSection().key;
+  section->key = rollDampingSection().type->key;
   section->spec = spec;
-  for (auto& entry : c.sections) {
-    if (dynamic_cast<const RollDampingSection*>(entry.get())) {
+  for (const auto& entry : c.sections)
+    if (dynamic_cast<const RollDampingSection*>(entry.get()))
       section->line = entry->line;
-      entry = section;
-      return;
-    }
-  }
-  // Where the registry's order puts it: before the first section registered after it.
-  const std::vector<const SectionType*>& types = sectionTypes();
-  auto rank = [&](const std::string& key) {
-    return std::find_if(types.begin(), types.end(),
-                        [&](const SectionType* t) { return t->key == key; }) -
-           types.begin();
-  };
-  const auto mine = rank(section->key);
-  auto at = std::find_if(c.sections.begin(), c.sections.end(),
-                         [&](const auto& entry) { return rank(entry->key) > mine; });
-  c.sections.insert(at, section);
+  placeSection(c, section);
 }
 
 const CaseRollDamping* rollDamping(const system::Model& m) {

@@ -57,8 +57,7 @@ const std::vector<CaseMap>& mainCaseMaps() {
         {"appendages", kNone, "rudders, fins and bilge keels (a list)", "none"},
         {"control", kNone, "the control laws (a list, or the shorthand map)", "none"},
         {"sensors", kNone, "sensors with lag, noise and sampling (a list)", "none"},
-        {"devices", kNone, "tanks, moving masses and other devices (a list)", "none"},
-        {"loads", kNone, "stations and the mass distribution for the loads (a map)", "none"}}},
+        {"devices", kNone, "tanks, moving masses and other devices (a list)", "none"}}},
       {"ship",
        {{"hull", kNone, "a generator spec, or {generate, panels} or {file, scale, axes, origin}",
          "required"},
@@ -424,7 +423,6 @@ Case parseCase(const std::string& yamlText, const std::string& path,
   for (const SectionType* t : sectionTypes())
     if (r.has(t->key))
       c.sections.push_back(t->parse(r[t->key]));
-  casefile::parseLoads(r, c);
   if (c.output.every < c.simulation.dt)
     c.output.every = c.simulation.dt;
   // A step count the run can take: dt 1e-300 s (or a duration of 1e30 s) was "completed" in

@@ -29,8 +29,7 @@ const std::vector<const CaseMap*>& caseMaps() {
   static const std::vector<const CaseMap*> maps = [] {
     std::vector<const CaseMap*> all = {&topLevelMap()};
     for (const std::vector<CaseMap>* section :
-         {&casefile::mainCaseMaps(), &casefile::waveCaseMaps(), &casefile::controlCaseMaps(),
-          &casefile::loadsCaseMaps()})
+         {&casefile::mainCaseMaps(), &casefile::waveCaseMaps(), &casefile::controlCaseMaps()})
       for (const CaseMap& m : *section)
         if (!m.path.empty())
           all.push_back(&m);

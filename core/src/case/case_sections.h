@@ -31,17 +31,14 @@ SignalGains rollFeedback(const YamlReader& r);
 ControllerSpec shorthandLaw(const YamlReader& r, const std::string& name, const char* type);
 // After the appendages (the default outputs of a law are the rudders or the fins).
 void parseControl(const YamlReader& root, Case& c);
-// `loads` (core/src/case/case_loads.cpp).
-void parseLoads(const YamlReader& root, Case& c);
 
 // The tables of the case's maps (case/case_keys.h), each beside the parser that reads its keys:
 // the top level, ship, hydrodynamics, simulation and output (case.cpp), waves
-// (case_waves.cpp), the control shorthand and the learner's
-// network (case_control.cpp, law_learning.cpp), loads (case_loads.cpp); the force-model
-// sections' tables are their types' (case/sections.h).
+// (case_waves.cpp), the control shorthand and the learner's network (case_control.cpp,
+// law_learning.cpp); the force-model sections' tables (propulsion, green_water, damping, loads)
+// are their types' (case/sections.h).
 const std::vector<CaseMap>& mainCaseMaps();
 const std::vector<CaseMap>& waveCaseMaps();
 const std::vector<CaseMap>& controlCaseMaps();
-const std::vector<CaseMap>& loadsCaseMaps();
 
 }  // namespace seaway::casefile

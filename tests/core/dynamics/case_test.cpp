@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "seaway/build/build.h"
+#include "seaway/build/loads_section.h"
 #include "seaway/build/roll_damping_section.h"
 
 #include "seaway/error.h"
@@ -157,6 +158,39 @@ TEST(CaseFile, RollDampingIsARegisteredSection) {
   EXPECT_EQ(d->b2(), 2e7);
   const double w = 0.6, a = 0.2;
   EXPECT_DOUBLE_EQ(build::equivalentRollDamping(built, w, a), d->equivalentLinear(a, w));
+}
+
+// The `loads` section too: the registry lists the four sections in the order their models are
+// built (the loads last, after every model whose forces they place); without it the settings
+// are off, with it they are the section's, and a program's settings take the section's place.
+TEST(CaseFile, LoadsIsARegisteredSection) {
+  std::vector<std::string> keys;
+  for (const SectionType* t : sectionTypes())
+    keys.push_back(t->key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"propulsion", "green_water", "damping", "loads"}));
+  const Case bare = parseCase(kMinimal, "bare.yaml");
+  EXPECT_FALSE(build::loadsSpec(bare).enabled);
+  Case c = parseCase(std::string(kMinimal) +
+                         "loads: {stations: [-20 m, 0 m, 20 m], time_series: true,\n"
+                         "        mass_items: [{mass: 1000 t, x: [-50 m, 50 m]}]}\n"
+                         "damping: {roll: {linear: 1e7}}\n",
+                     "c.yaml");
+  ASSERT_EQ(c.sections.size(), 2u);
+  EXPECT_EQ(c.sections[0]->key, "damping");
+  EXPECT_EQ(c.sections[1]->key, "loads");
+  LoadsSpec spec = build::loadsSpec(c);
+  ASSERT_TRUE(spec.enabled);
+  EXPECT_EQ(spec.stations, (std::vector<double>{-20.0, 0.0, 20.0}));
+  EXPECT_EQ(spec.line, 5);
+  spec.timeSeries = false;
+  build::setLoadsSpec(c, spec);
+  ASSERT_EQ(c.sections.size(), 2u);
+  EXPECT_EQ(c.sections[1]->key, "loads");
+  EXPECT_FALSE(build::loadsSpec(c).timeSeries);
+  Case d = parseCase(std::string(kMinimal) + "damping: {roll: {linear: 1e7}}\n", "d.yaml");
+  build::setLoadsSpec(d, spec);
+  ASSERT_EQ(d.sections.size(), 2u);
+  EXPECT_EQ(d.sections[1]->key, "loads");
 }
 
 }  // namespace

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "seaway/case/case.h"
-#include "seaway/forces/ikeda.h"
 #include "seaway/hydro/bem.h"
 #include "seaway/hydro/wamit.h"
 #include "seaway/system/model.h"
@@ -22,7 +21,11 @@ struct BuiltModel {
   std::unique_ptr<Model> model;
   Vec6 equilibrium = Vec6::Zero();  // calm-water pose (x y z phi theta psi) at rest
   Mat6 restoring = Mat6::Zero();    // linearised hydrostatic + gravity stiffness at equilibrium
-  double displacedVolume = 0.0;     // m3 at equilibrium
+  // M_RB plus the added mass about the body origin: the case's constant, and with
+  // frequency-dependent coefficients A_inf off the diagonal and A_ii at each mode's natural
+  // frequency (the mass matrix of the natural periods and of a fraction of critical damping).
+  Mat6 massMatrix = Mat6::Zero();
+  double displacedVolume = 0.0;  // m3 at equilibrium
   Vec3 centreOfBuoyancy = Vec3::Zero();
   double gmt = 0.0;  // C44 / (rho g V)
   double gml = 0.0;  // C55 / (rho g V)

@@ -5,10 +5,10 @@
 // (forces/green_water.h), which draws the water on deck. Absent: no water on deck is modelled.
 // Registered in core/src/build/sections.cpp (case/sections.h).
 
-#include "seaway/case/sections.h"
+#include "seaway/build/section_builders.h"
 
 namespace seaway::build {
 
-const SectionType& greenWaterSection();
+const SectionBuilder& greenWaterSection();
 
 }  // namespace seaway::build

@@ -46,6 +46,7 @@
 #include <vector>
 
 #include "seaway/build/build.h"
+#include "seaway/build/loads_section.h"
 #include "seaway/geometry/girder_loads.h"
 #include "seaway/hydro/section_loads.h"
 #include "seaway/system/force_model.h"

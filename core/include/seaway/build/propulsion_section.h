@@ -4,10 +4,10 @@
 // thrust force model (forces/propulsion.h). Registered in core/src/build/sections.cpp
 // (case/sections.h).
 
-#include "seaway/case/sections.h"
+#include "seaway/build/section_builders.h"
 
 namespace seaway::build {
 
-const SectionType& propulsionSection();
+const SectionBuilder& propulsionSection();
 
 }  // namespace seaway::build

@@ -10,7 +10,7 @@
 #include <optional>
 
 #include "seaway/build/build.h"
-#include "seaway/case/sections.h"
+#include "seaway/build/section_builders.h"
 #include "seaway/forces/ikeda.h"
 #include "seaway/forces/roll_damping.h"
 #include "seaway/units.h"
@@ -54,7 +54,7 @@ class CaseRollDamping : public forces::RollDampingForce {
   forces::IkedaResult ikedaEstimate;  // at the case's amplitude and frequency
 };
 
-const SectionType& rollDampingSection();
+const SectionBuilder& rollDampingSection();
 
 // The case's roll damping settings (the defaults when it has no `damping` section), and the
 // case with them set (its section replaced, or added).

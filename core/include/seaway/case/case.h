@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "seaway/case/devices_spec.h"
-#include "seaway/case/loads_spec.h"
 #include "seaway/case/sections.h"
 #include "seaway/control/control_spec.h"
 #include "seaway/forces/appendages_spec.h"
@@ -116,10 +115,9 @@ struct Case {
   AppendagesSpec appendages;  // appendages and propulsion
   DevicesSpec devices;        // internal devices (tanks, moving masses)
   ControlSpec control;        // the control laws on the appendages and devices
-  // The force-model sections given (case/sections.h: propulsion, green_water, damping), in the
-  // registry's order.
+  // The force-model sections given (case/sections.h: propulsion, green_water, damping, loads),
+  // in the registry's order.
   std::vector<std::shared_ptr<const SectionEntry>> sections;
-  LoadsSpec loads;  // hull-girder load stations and the mass distribution
 };
 
 // Parses a case file. `overrides` are "dotted.key=value" strings applied to the YAML tree

@@ -1,8 +1,8 @@
 #pragma once
 // The keys of the case file's maps outside its typed lists (the entries of `devices`,
 // `appendages`, `sensors` and the `control` list have their types' registries): the top level,
-// `ship`, `waves`, `hydrodynamics`, `simulation`, `output`, the `control` shorthand, `loads`
-// and the force-model sections (`propulsion`, `green_water`, `damping`: case/sections.h),
+// `ship`, `waves`, `hydrodynamics`, `simulation`, `output`, the `control` shorthand and the
+// force-model sections (`propulsion`, `green_water`, `damping`, `loads`: case/sections.h),
 // each map with its keys' quantities, meanings and defaults. A map is named by its dotted path,
 // an entry of a list by N ("loads.mass_items.N"); the top level is "". Each section's tables
 // sit beside its parser (in core/src/case/, or in its section type's file pair), which takes

@@ -1,13 +1,18 @@
 #pragma once
-// The `loads` section of a case (doc/case-file.md, doc/loads.md): the stations where the
-// hull-girder loads are wanted, the height of the neutral axis, and the ship's mass
-// distribution as mass items (each spread evenly over a span along the ship) and a weight
-// curve (mass per metre at points along the ship, linear between them). Parsed by
-// core/src/case/case_loads.cpp; used by `seaway loads`.
+// The case's `loads` section (doc/case-file.md, doc/loads.md): the stations where the
+// hull-girder loads are wanted, the height of the neutral axis, the ship's mass distribution as
+// mass items (each spread evenly over a span along the ship) and a weight curve (mass per metre
+// at points along the ship, linear between them), and the elastic hull girder. Its keys, parser
+// and builder (the time-domain loads of build/hull_girder_loads.h, with `time_series: true`) are
+// in core/src/build/loads_section.cpp, registered in core/src/build/sections.cpp
+// (case/sections.h). `seaway loads`, `seaway modes`, the load RAOs and the pressure field read
+// the settings through loadsSpec.
 
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "seaway/build/section_builders.h"
 
 namespace seaway {
 
@@ -55,3 +60,14 @@ struct LoadsSpec {
 };
 
 }  // namespace seaway
+
+namespace seaway::build {
+
+const SectionBuilder& loadsSection();
+
+// The case's loads settings (enabled false when it has no `loads` section), and the case with
+// them set (its section replaced, or added).
+const LoadsSpec& loadsSpec(const Case& c);
+void setLoadsSpec(Case& c, const LoadsSpec& spec);
+
+}  // namespace seaway::build

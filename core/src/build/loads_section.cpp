@@ -1,13 +1,29 @@
+// The case's `loads` section (build/loads_section.h): its keys, its parser and its builder, in
+// one place.
+
+#include "seaway/build/loads_section.h"
+
+#include <algorithm>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "case_sections.h"
+#include "../case/case_sections.h"
+#include "seaway/build/hull_girder_loads.h"
+#include "seaway/case/case.h"
 
-namespace seaway::casefile {
+namespace seaway::build {
+
+using casefile::YamlReader;
 
 namespace {
+
+class LoadsSection : public SectionEntry {
+ public:
+  LoadsSpec spec;
+};
 
 // {stiffness: [[x, EI_v, kGA_v, EI_h, kGA_h], ...], modes, damping, elements, rotary_radius,
 // wet}: EI in N m2 (a bare number), kGA a force.
@@ -51,12 +67,10 @@ void parseElastic(const YamlReader& r, ElasticSpec& e) {
     e.wet = r["wet"].boolean();
 }
 
-}  // namespace
-
-const std::vector<CaseMap>& loadsCaseMaps() {
+std::vector<CaseMap> loadsMaps() {
   const std::optional<Quantity> none;
   const Quantity len = Quantity::kLength;
-  static const std::vector<CaseMap> maps = {
+  return {
       {"loads",
        {{"stations", len, "x (body frame) of the sections whose loads are wanted", "required"},
         {"neutral_axis", len, "z (body frame) the bending moments are taken about",
@@ -85,16 +99,15 @@ const std::vector<CaseMap>& loadsCaseMaps() {
         {"rotary_radius", len, "sections' radius of gyration (rotary inertia)", "0"},
         {"wet", none, "the modes' added mass from the panel method", "true"}}},
   };
-  return maps;
 }
 
-void parseLoads(const YamlReader& root, Case& c) {
-  if (!root.has("loads"))
-    return;
-  const YamlReader r = root["loads"];
+std::shared_ptr<const SectionEntry> parseLoads(const YamlReader& r) {
   r.requireMap();
   r.allowKeys(caseMapKeyNames("loads"));
-  LoadsSpec& s = c.loads;
+  auto section = std::make_shared<LoadsSection>();
+  section->key = r.path();
+  section->line = r.line();
+  LoadsSpec& s = section->spec;
   s.enabled = true;
   s.key = r.path();
   s.line = r.line();
@@ -154,7 +167,7 @@ void parseLoads(const YamlReader& root, Case& c) {
     }
   }
   if (!r.has("mass_items"))
-    return;
+    return section;
   const YamlReader items = r["mass_items"];
   if (!items.isSequence() || items.size() == 0)
     throw items.error("a list of mass items: {name, mass, x: [aft, fore], y, z}");
@@ -183,6 +196,37 @@ void parseLoads(const YamlReader& root, Case& c) {
       m.rollRadius = it["roll_radius"].nonNegative(Quantity::kLength);
     s.items.push_back(m);
   }
+  return section;
 }
 
-}  // namespace seaway::casefile
+}  // namespace
+
+const SectionBuilder& loadsSection() {
+  static const SectionType type{"loads", "stations and the mass distribution for the loads (a map)",
+                                loadsMaps(), [](const YamlReader& r) { return parseLoads(r); }};
+  static const SectionBuilder builder{
+      &type, [](const SectionEntry& /*entry*/, const Case& c, BuiltModel& built) {
+        // The time-domain loads, with `time_series: true` (the static and frequency-domain
+        // analyses read the settings themselves, through loadsSpec).
+        addHullGirderLoads(c, built);
+      }};
+  return builder;
+}
+
+const LoadsSpec& loadsSpec(const Case& c) {
+  for (const auto& entry : c.sections)
+    if (const auto* s = dynamic_cast<const LoadsSection*>(entry.get()))
+      return s->spec;
+  static const LoadsSpec none;
+  return none;
+}
+
+void setLoadsSpec(Case& c, const LoadsSpec& spec) {
+  auto section = std::make_shared<LoadsSection>();
+  section->key = loadsSection().type->key;
+  section->line = spec.line;
+  section->spec = spec;
+  placeSection(c, section);
+}
+
+}  // namespace seaway::build
