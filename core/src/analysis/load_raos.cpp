@@ -26,7 +26,8 @@ using Complex = std::complex<double>;
 
 CaseLoadRaos caseLoadRaos(const Case& c, const std::vector<double>& headingsIn,
                           std::optional<double> waveAmplitude) {
-  if (!build::loadsSpec(c).enabled)
+  const LoadsSpec& settings = build::loadsSpec(c);
+  if (!settings.enabled)
     throw InputError("load RAOs need the case's `loads` section (stations and mass items)", c.path,
                      0, "loads");
   if (c.hydro.radiation.source != RadiationSource::kBem)
@@ -91,7 +92,7 @@ CaseLoadRaos caseLoadRaos(const Case& c, const std::vector<double>& headingsIn,
 
   // The cuts and the mass aft of each, in the panel method's axes.
   const Vec3 origin = problem.options.referencePoint;
-  out.stations = build::loadsSpec(c).stations;
+  out.stations = settings.stations;
   out.neutralAxis = dist.neutralAxis;
   const hydro::SectionCuts cuts(problem.wetted, problem.bodyAxes, origin, out.stations,
                                 dist.neutralAxis);
@@ -108,7 +109,7 @@ CaseLoadRaos caseLoadRaos(const Case& c, const std::vector<double>& headingsIn,
   const std::vector<Vec3> centroids = hydro::panelCentroids(problem.wetted);
   // The hull girder's modes driven by the loads, with loads.elastic.
   std::optional<build::ModalResponse> elastic;
-  if (build::loadsSpec(c).elastic.enabled) {
+  if (settings.elastic.enabled) {
     elastic.emplace(build::caseHullModes(c, built), out.stations);
     out.modeNames = elastic->modeNames();
   }

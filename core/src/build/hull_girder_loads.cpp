@@ -79,15 +79,16 @@ HullGirderLoads::HullGirderLoads(const Case& c, const BuiltModel& built)
       m_empty(Eigen::VectorXd::Zero(0)),
       m_M(Eigen::MatrixXd::Zero(6, 6)) {
   const Model& m = *built.model;
+  const LoadsSpec& spec = loadsSpec(c);
   const std::string key = "loads.time_series";
-  const int line = loadsSpec(c).line;
+  const int line = spec.line;
   if (m.speed != 0.0)
     throw InputError(
         "the time-domain loads are for zero speed (the panel method's pressures are "
         "the zero-speed ones): set ship.speed to 0",
         c.path, line, key);
   const CaseMassDistribution dist = caseMassDistribution(c, m.hull);
-  m_stations = loadsSpec(c).stations;
+  m_stations = spec.stations;
   m_g = m.g;
   const geometry::BoundingBox box = m.hull.bounds();
   const std::size_t nc = m_stations.size() + 1;
@@ -198,7 +199,7 @@ HullGirderLoads::HullGirderLoads(const Case& c, const BuiltModel& built)
   }
   m_slabForce.assign(slabs.size(), Vec6::Zero());
   m_stationLoads.assign(m_stations.size(), Vec6::Zero());
-  if (loadsSpec(c).elastic.enabled) {
+  if (spec.elastic.enabled) {
     m_elastic = std::make_unique<ModalResponse>(caseHullModes(c, built), m_stations);
     // The loads drive the modes at the recorded instants: ten of them per period at least.
     const double dt = c.simulation.dt;
@@ -210,7 +211,7 @@ HullGirderLoads::HullGirderLoads(const Case& c, const BuiltModel& built)
            "highest mode at least (its period "
         << period << " s): set output.every to " << 0.1 * period
         << " s or less, or ask for fewer modes (loads.elastic.modes)";
-      throw InputError(o.str(), c.path, loadsSpec(c).elastic.line, "output.every");
+      throw InputError(o.str(), c.path, spec.elastic.line, "output.every");
     }
   }
   const int n = m.dofCount();
@@ -360,7 +361,8 @@ void HullGirderLoads::loads(system::ModelData* data, const system::ShipKinematic
 }
 
 void addHullGirderLoads(const Case& c, BuiltModel& built) {
-  if (!loadsSpec(c).enabled || !loadsSpec(c).timeSeries)
+  const LoadsSpec& spec = loadsSpec(c);
+  if (!spec.enabled || !spec.timeSeries)
     return;
   auto loads = std::make_unique<HullGirderLoads>(c, built);
   const Model& m = *built.model;

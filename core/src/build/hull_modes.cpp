@@ -39,10 +39,11 @@ Eigen::MatrixXd waterplaneRestoring(const geometry::Mesh& wetted, const geometry
 }  // namespace
 
 HullModes caseHullModes(const Case& c, const BuiltModel& built) {
-  const ElasticSpec& e = loadsSpec(c).elastic;
-  if (!loadsSpec(c).enabled || !e.enabled)
+  const LoadsSpec& loads = loadsSpec(c);
+  const ElasticSpec& e = loads.elastic;
+  if (!loads.enabled || !e.enabled)
     throw InputError("the case has no `loads: elastic:` section (the hull girder's stiffness)",
-                     c.path, loadsSpec(c).line, "loads.elastic");
+                     c.path, loads.line, "loads.elastic");
   const geometry::Mesh& hull = built.model->hull;
   const CaseMassDistribution dist = caseMassDistribution(c, hull);
   // The beam carries the mass distribution: it spans the items (the hull beyond them, a

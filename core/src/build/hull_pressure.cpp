@@ -117,7 +117,8 @@ HullPressureParts::HullPressureParts(Run& run,
   m_radiation = std::make_unique<hydro::RadiationPanelPressure>(table, irf, c.simulation.dt);
   if (m_scatteringModel && m.waves) {
     std::vector<hydro::ScatteringGroup> groups;
-    if (loadsSpec(c).enabled && loadsSpec(c).timeSeries)
+    const LoadsSpec& loads = loadsSpec(c);
+    if (loads.enabled && loads.timeSeries)
       groups = loadSlabGroups(c, m, problem);
     try {
       m_scattering = std::make_unique<hydro::ScatteringPanelPressure>(table, *m.waves, m.course,

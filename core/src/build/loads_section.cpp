@@ -3,7 +3,6 @@
 
 #include "seaway/build/loads_section.h"
 
-#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
@@ -214,11 +213,9 @@ const SectionBuilder& loadsSection() {
 }
 
 const LoadsSpec& loadsSpec(const Case& c) {
-  for (const auto& entry : c.sections)
-    if (const auto* s = dynamic_cast<const LoadsSection*>(entry.get()))
-      return s->spec;
   static const LoadsSpec none;
-  return none;
+  const auto* s = findSection<LoadsSection>(c);
+  return s ? s->spec : none;
 }
 
 void setLoadsSpec(Case& c, const LoadsSpec& spec) {

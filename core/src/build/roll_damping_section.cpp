@@ -217,19 +217,16 @@ const SectionBuilder& rollDampingSection() {
 }
 
 RollDampingSpec rollDampingSpec(const Case& c) {
-  for (const auto& entry : c.sections)
-    if (const auto* s = dynamic_cast<const RollDampingSection*>(entry.get()))
-      return s->spec;
-  return {};
+  const auto* s = findSection<RollDampingSection>(c);
+  return s ? s->spec : RollDampingSpec{};
 }
 
 void setRollDampingSpec(Case& c, const RollDampingSpec& spec) {
   auto section = std::make_shared<RollDampingSection>();
   section->key = rollDampingSection().type->key;
   section->spec = spec;
-  for (const auto& entry : c.sections)
-    if (dynamic_cast<const RollDampingSection*>(entry.get()))
-      section->line = entry->line;
+  if (const auto* old = findSection<RollDampingSection>(c))
+    section->line = old->line;
   placeSection(c, section);
 }
 
@@ -248,18 +245,12 @@ forces::IkedaResult ikedaEstimate(const BuiltModel& built, double amplitude, dou
   return estimate(*rd->ikeda, built.coefficients.get(), amplitude, omega);
 }
 
-double ikedaCountedDamping(const BuiltModel& built, const forces::IkedaResult& r) {
-  const CaseRollDamping* rd = rollDamping(*built.model);
-  const bool wave = rd && rd->ikeda && rd->ikeda->waveFromRadiation;
-  return (r.total - (wave ? r.wave : 0.0)) * r.scale;
-}
-
 double equivalentRollDamping(const BuiltModel& built, double omega, double amplitude) {
   const CaseRollDamping* rd = rollDamping(*built.model);
   if (!rd)
     return 0.0;
-  double b = rd->caseB1 + 8.0 / (3.0 * kPi) * omega * amplitude * rd->caseB2 +
-             0.75 * omega * omega * amplitude * amplitude * rd->b3();
+  double b =
+      forces::equivalentLinearRollDamping(rd->caseB1, rd->caseB2, rd->b3(), amplitude, omega);
   if (rd->ikeda) {
     b += counted(*rd->ikeda,
                  estimate(*rd->ikeda, built.coefficients.get(), std::max(amplitude, 1e-6), omega));

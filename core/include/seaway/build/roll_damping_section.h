@@ -69,14 +69,11 @@ const CaseRollDamping* rollDamping(const system::Model& m);
 // not counted again: see IkedaSetup). Throws InputError when the case has no Ikeda estimate.
 forces::IkedaResult ikedaEstimate(const BuiltModel& built, double amplitude, double omega);
 
-// Ikeda's estimate as roll damping counted in the equations of motion: the total, less the
-// wave component where the radiation model gives it (N m s / rad).
-double ikedaCountedDamping(const BuiltModel& built, const forces::IkedaResult& r);
-
 // The viscous roll damping of the model linearised at roll amplitude phi_a and frequency
 // omega (energy equivalence, PHYSICS.md section 5): B1 + (8 / 3 pi) omega phi_a B2 +
 // (3 / 4) omega^2 phi_a^2 B3 of the case's own terms, plus Ikeda's estimate at (phi_a, omega)
-// where the case asks for it (ikedaCountedDamping). N m s / rad; 0 without roll damping.
+// where the case asks for it (its total, less the wave component where the radiation model
+// gives it). N m s / rad; 0 without roll damping.
 double equivalentRollDamping(const BuiltModel& built, double omega, double amplitude);
 
 }  // namespace seaway::build

@@ -22,6 +22,15 @@ struct SectionBuilder {
   std::function<void(const SectionEntry& entry, const Case& c, BuiltModel& built)> build;
 };
 
+// The case's entry of section type T (its SectionEntry subclass), or null.
+template <class T>
+const T* findSection(const Case& c) {
+  for (const auto& entry : c.sections)
+    if (const auto* s = dynamic_cast<const T*>(entry.get()))
+      return s;
+  return nullptr;
+}
+
 // Puts a section entry into the case: in place of the case's entry of the same key, else where
 // the registry's order puts it (for a program that sets a section's settings itself).
 void placeSection(Case& c, std::shared_ptr<const SectionEntry> entry);
