@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "seaway/geometry/clip.h"
 #include "seaway/parallel.h"
@@ -120,13 +121,20 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
     // Pressure where a wetted triangle needs it: first every block of vertices that is not
     // wholly above the (ramped) wave, then the vertices of the skipped blocks that are
     // corners of a wetted triangle (the same kernel on the same values gives the same bits).
+    // Blocks that a partial sum of the wave proves dry (the deck, the upper topsides) are left
+    // with their elevation unfinished (skipped 3): above the wave, height +infinity, until a
+    // wetted triangle needs them.
     thread_local waves::WaveWorkspace workspace;
     const double r = std::min(ramp, 1.0);
     waves->evaluate(t, m_vE, m_eta, m_pdyn, workspace,
-                    waves::WaveField::PressureSkip{m_skipped.data(), r});
+                    waves::WaveField::PressureSkip{m_skipped.data(), r, true});
     if (ramp < 1.0)
       m_eta *= ramp;
     m_height = m_vE.row(2).transpose() - m_eta;
+    for (Eigen::Index i = 0; i < m_height.size(); ++i) {
+      if (m_skipped[static_cast<std::size_t>(i)] == 3)
+        m_height[i] = std::numeric_limits<double>::infinity();
+    }
     m_needed.clear();
     for (const auto& tri : m_triangles) {
       const auto a = static_cast<std::size_t>(tri[0]), b = static_cast<std::size_t>(tri[1]),
@@ -135,7 +143,7 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
           (m_height[tri[0]] > 0.0 && m_height[tri[1]] > 0.0 && m_height[tri[2]] > 0.0))
         continue;
       for (const std::size_t v : {a, b, c}) {
-        if (m_skipped[v] == 1) {
+        if (m_skipped[v] == 1 || m_skipped[v] == 3) {
           m_skipped[v] = 2;
           m_needed.push_back(static_cast<int>(v));
         }
@@ -146,8 +154,14 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
       for (Eigen::Index i = 0; i < m; ++i)
         m_neededE.col(i) = m_vE.col(m_needed[static_cast<std::size_t>(i)]);
       waves->evaluate(t, m_neededE.leftCols(m), m_neededEta.head(m), m_neededP.head(m), workspace);
-      for (Eigen::Index i = 0; i < m; ++i)
-        m_pdyn[m_needed[static_cast<std::size_t>(i)]] = m_neededP[i];
+      for (Eigen::Index i = 0; i < m; ++i) {
+        const auto v = m_needed[static_cast<std::size_t>(i)];
+        m_pdyn[v] = m_neededP[i];
+        // The whole elevation (the same bits for a vertex whose first pass completed it).
+        const double e = ramp < 1.0 ? m_neededEta[i] * ramp : m_neededEta[i];
+        m_eta[v] = e;
+        m_height[v] = m_vE(2, v) - e;
+      }
     }
     if (ramp < 1.0)
       m_pdyn *= ramp;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #if defined(_OPENMP)
@@ -69,6 +70,18 @@ WaveField::WaveField(std::vector<WaveComponent> components, WaveFieldOptions opt
       m_twoKh[j] = 2.0 * kh;
       m_finiteScale[j] = 1.0 / (1.0 + std::exp(-2.0 * kh));
     }
+  }
+  // Suffix sums of the amplitudes, and the leading components after which at most a fifth of
+  // their sum is left: the partial elevation that proves dry blocks (PressureSkip).
+  m_amplitudeTail.assign(n + 1, 0.0);
+  for (std::size_t j = n; j-- > 0;) {
+    m_amplitudeTail[j] = m_amplitudeTail[j + 1] + m_amplitude[j];
+  }
+  while (m_boundCount < n && m_amplitudeTail[m_boundCount] > 0.2 * m_amplitudeTail[0]) {
+    ++m_boundCount;
+  }
+  if (2 * m_boundCount > n) {
+    m_boundCount = 0;
   }
   // Clamps of z_s: the sea bed below; the surface above with Wheeler stretching, or where
   // e^{k z} would overflow in plain linear theory.
@@ -232,6 +245,7 @@ void WaveField::evaluate(double t, const Eigen::Ref<const Eigen::Matrix3Xd>& poi
       m_amplitude.data(),   m_kx.data(),    m_ky.data(),     m_k.data(), workspace.m_phase.data(),
       m_finiteScale.data(), m_twoKh.data(), m_finite.data(), nc};
   const double rhoG = m_options.density * m_options.gravity;
+  const bool bound = withPressure && skip.skipped != nullptr && skip.boundElevation;
   // Blocks of kBlock points; a partial last block is padded with its last point. Each block
   // is independent of the others, so the result does not depend on how many threads share
   // them; each thread has its own cosine scratch.
@@ -248,8 +262,37 @@ void WaveField::evaluate(double t, const Eigen::Ref<const Eigen::Matrix3Xd>& poi
         const Eigen::Index col = start + std::min<Eigen::Index>(i, count - 1);
         x[i] = points_E(0, col);
         y[i] = points_E(1, col);
+        e[i] = 0.0;
       }
-      detail::elevationBlock(data, x, y, e, scratch);
+      std::size_t done = 0;
+      if (bound) {
+        // Above the wave whatever the components left: z - s (eta_K + rest) > 0 at every
+        // point, with a margin far above the partial sum's rounding.
+        auto provenDry = [&](double rest) {
+          const double s = skip.etaScale;
+          for (Eigen::Index i = 0; i < count; ++i) {
+            if (!(points_E(2, start + i) - s * e[i] > s * rest * (1.0 + 1e-12) + 1e-12)) {
+              return false;
+            }
+          }
+          return true;
+        };
+        bool dry = provenDry(m_amplitudeTail[0]);
+        if (!dry && m_boundCount > 0) {
+          detail::elevationBlock(data, 0, m_boundCount, x, y, e, scratch);
+          done = m_boundCount;
+          dry = provenDry(m_amplitudeTail[m_boundCount]);
+        }
+        if (dry) {
+          for (Eigen::Index i = 0; i < count; ++i) {
+            skip.skipped[start + i] = 3;
+            eta(start + i) = std::numeric_limits<double>::quiet_NaN();
+            pressureDyn(start + i) = 0.0;
+          }
+          continue;
+        }
+      }
+      detail::elevationBlock(data, done, nc, x, y, e, scratch);
       for (Eigen::Index i = 0; i < count; ++i) {
         eta(start + i) = e[i];
       }

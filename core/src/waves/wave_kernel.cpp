@@ -91,10 +91,14 @@ constexpr double kRoundMagic = 6755399441055744.0;
 }  // namespace
 
 SEAWAY_WAVE_CLONES
-void elevationBlock(const KernelData& d, const double* __restrict x, const double* __restrict y,
-                    double* __restrict eta, double* __restrict scratch) {
-  double acc[kBlock] = {};
-  for (std::size_t j = 0; j < d.count; ++j) {
+void elevationBlock(const KernelData& d, std::size_t first, std::size_t last,
+                    const double* __restrict x, const double* __restrict y, double* __restrict eta,
+                    double* __restrict scratch) {
+  double acc[kBlock];
+  for (int i = 0; i < kBlock; ++i) {
+    acc[i] = eta[i];
+  }
+  for (std::size_t j = first; j < last; ++j) {
     const double a = d.amplitude[j];
     const double kx = d.kx[j];
     const double ky = d.ky[j];

@@ -21,10 +21,12 @@ struct KernelData {
   std::size_t count;
 };
 
-// eta[i] = sum_j a_j cos(theta_ij) for the kBlock points (x[i], y[i]); when scratch is not
-// null it receives cos(theta_ij) at scratch[j * kBlock + i].
-void elevationBlock(const KernelData& d, const double* x, const double* y, double* eta,
-                    double* scratch);
+// eta[i] += sum_j a_j cos(theta_ij) over the components first <= j < last, in order, for the
+// kBlock points (x[i], y[i]); when scratch is not null it receives cos(theta_ij) at
+// scratch[j * kBlock + i]. One call over [0, n) from eta = 0 and two calls over [0, m) and
+// [m, n) give the same bits (the same multiply-adds in the same order).
+void elevationBlock(const KernelData& d, std::size_t first, std::size_t last, const double* x,
+                    const double* y, double* eta, double* scratch);
 
 // p[i] = sum_j a_j F_j(zs[i]) cos(theta_ij) from the cosines left in scratch by
 // elevationBlock; zs already stretched and clamped so that k_j zs stays below 600.

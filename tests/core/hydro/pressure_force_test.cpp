@@ -7,6 +7,7 @@
 // sums and threads.
 
 #include <cmath>
+#include <vector>
 
 #include "seaway/geometry/clip.h"
 #include "seaway/geometry/generators.h"
@@ -158,6 +159,67 @@ TEST(WaveFieldSkip, SkipsOnlyWholeBlocksAboveTheWaveAndLeavesTheRestUnchanged) {
   // The upper third or so is above every crest of this sea; the lower half never is.
   EXPECT_GT(nSkipped, n / 4);
   EXPECT_LT(nSkipped, n / 2 + 20);
+}
+
+TEST(WaveFieldSkip, TheAmplitudeBoundLeavesOnlyBlocksProvenAboveTheWaveUnfinished) {
+  // Points from 10 m below to 14 m above still water in a sea whose amplitudes sum to more
+  // than 7 m: the blocks a partial sum proves dry keep no elevation (skipped 3); every other
+  // point has the bits of the evaluation without the bound, and the unfinished ones evaluated
+  // again have the full evaluation's bits.
+  const waves::WaveField sea = steepSea(3);
+  double amplitudeSum = 0.0;
+  for (const waves::WaveComponent& c : sea.components())
+    amplitudeSum += c.amplitude;
+  ASSERT_GT(amplitudeSum, 7.0);
+  const int n = 900;
+  Eigen::Matrix3Xd pts(3, n);
+  for (int i = 0; i < n; ++i)
+    pts.col(i) = Vec3(40.0 * std::sin(0.37 * i), 9.0 * std::cos(0.11 * i), -10.0 + 24.0 * i / n);
+  for (const double scale : {1.0, 0.6}) {
+    Eigen::VectorXd eta(n), p(n), etaB(n), pB(n);
+    std::vector<unsigned char> skipped(static_cast<std::size_t>(n), 9);
+    waves::WaveWorkspace ws;
+    sea.evaluate(7.0, pts, eta, p, ws);
+    sea.evaluate(7.0, pts, etaB, pB, ws,
+                 waves::WaveField::PressureSkip{skipped.data(), scale, true});
+    std::vector<int> unfinished;
+    int dry = 0;
+    for (int i = 0; i < n; ++i) {
+      const unsigned char s = skipped[static_cast<std::size_t>(i)];
+      ASSERT_TRUE(s == 0 || s == 1 || s == 3) << i;
+      if (s == 3) {
+        unfinished.push_back(i);
+        EXPECT_TRUE(std::isnan(etaB[i]));
+        EXPECT_EQ(pB[i], 0.0);
+        // Proven dry: above the wave by the whole elevation.
+        EXPECT_GT(pts(2, i) - scale * eta[i], 0.0) << i;
+        continue;
+      }
+      EXPECT_EQ(etaB[i], eta[i]) << i;
+      if (s == 0) {
+        EXPECT_EQ(pB[i], p[i]) << i;
+      } else {
+        ++dry;
+        EXPECT_GT(pts(2, i) - scale * eta[i], 0.0) << i;
+      }
+    }
+    // The bound proves a good share dry, yet not all the dry points (near the crests it
+    // cannot), and nothing below the lowest trough.
+    EXPECT_GT(unfinished.size(), static_cast<std::size_t>(n / 8)) << scale;
+    EXPECT_GT(dry, 0) << scale;
+    for (const int i : unfinished)
+      EXPECT_GT(pts(2, i), -scale * amplitudeSum);
+    const auto m = static_cast<Eigen::Index>(unfinished.size());
+    Eigen::Matrix3Xd again(3, m);
+    for (Eigen::Index i = 0; i < m; ++i)
+      again.col(i) = pts.col(unfinished[static_cast<std::size_t>(i)]);
+    Eigen::VectorXd etaA(m), pA(m);
+    sea.evaluate(7.0, again, etaA, pA, ws);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      EXPECT_EQ(etaA[i], eta[unfinished[static_cast<std::size_t>(i)]]);
+      EXPECT_EQ(pA[i], p[unfinished[static_cast<std::size_t>(i)]]);
+    }
+  }
 }
 
 }  // namespace

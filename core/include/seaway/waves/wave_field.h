@@ -116,9 +116,16 @@ class WaveField {
   // z_i - etaScale eta_i > 0; skipped[i] is 0 for the others. The elevation is evaluated at
   // every point. The body-nonlinear level skips its dry hull this way (its vertices sorted by
   // height keep such runs together) and then evaluates the few skipped points it needs.
+  // With boundElevation, a block is also left before its elevation is complete when a bound
+  // proves it above the wave: |eta - eta_K| <= sum_{j >= K} a_j for the partial sum eta_K of
+  // the first K components (K = 0, then the first components holding 80 % of sum_j a_j), so
+  // z_i - etaScale (eta_K,i + sum_{j >= K} a_j) > 0 at every point of the block means dry.
+  // Those points get skipped[i] = 3, eta(i) NaN (not computed) and pressure 0; evaluating
+  // them again without the skip gives the bits a full evaluation gives.
   struct PressureSkip {
     unsigned char* skipped = nullptr;  // one entry per point
     double etaScale = 1.0;
+    bool boundElevation = false;
   };
   void evaluate(double t, const Eigen::Ref<const Eigen::Matrix3Xd>& points_E,
                 Eigen::Ref<Eigen::VectorXd> eta, Eigen::Ref<Eigen::VectorXd> pressureDyn,
@@ -142,6 +149,11 @@ class WaveField {
   std::vector<double> m_finiteScale;
   std::vector<double> m_twoKh;
   std::vector<unsigned char> m_finite;
+  // sum_{j' >= j} a_j' for j = 0..n, and the count K of leading components whose remainder
+  // m_amplitudeTail[K] bounds the rest of the elevation (PressureSkip); 0 where it does not
+  // pay (K above half the components).
+  std::vector<double> m_amplitudeTail;
+  std::size_t m_boundCount = 0;
   double m_zsMin = -1e300;  // lower clamp of z_s (sea bed, or where e^{k z} underflows)
   double m_zsMax = 0.0;     // upper clamp of z_s
 };
