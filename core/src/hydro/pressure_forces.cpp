@@ -85,6 +85,18 @@ NonlinearPressureForce::NonlinearPressureForce(const geometry::Mesh& hullBody, d
     if (f.isQuad())
       m_triangles.push_back({a, c, sortedIndex[static_cast<std::size_t>(f.v[3])]});
   }
+  m_wet.reserve(m_triangles.size());
+  for (const auto& tri : m_triangles) {
+    const Vec3 r0 = m_vB.col(tri[0]), r1 = m_vB.col(tri[1]), r2 = m_vB.col(tri[2]);
+    WetTriangle w;
+    w.area = 0.5 * (r1 - r0).cross(r2 - r0);
+    w.areaSize = w.area.norm();
+    const Vec3 sum = r0 + r1 + r2;
+    w.momentWeight[0] = ((sum + r0) / 12.0).cross(w.area);
+    w.momentWeight[1] = ((sum + r1) / 12.0).cross(w.area);
+    w.momentWeight[2] = ((sum + r2) / 12.0).cross(w.area);
+    m_wet.push_back(w);
+  }
   m_skipped.assign(nv, 0);
   m_needed.reserve(nv);
   m_neededE.resize(3, static_cast<Eigen::Index>(nv));
@@ -171,13 +183,15 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
     m_height = m_vE.row(2).transpose();
   }
   m_pressure = (-m_rho * m_g) * m_vE.row(2).transpose() + m_pdyn;
-  // Integrate over the wetted part of each triangle, in E about the body origin: chunks of
-  // triangles, each summed on its own, then the chunk sums in order.
+  // Integrate over the wetted part of each triangle, in B about the body origin (the
+  // corners' body coordinates; the pressure is a scalar, so no frame turns): chunks of
+  // triangles, each summed on its own, then the chunk sums in order. A wholly wetted triangle
+  // takes its precomputed geometry; a triangle cut by the wave is clipped.
   const std::size_t nTri = m_triangles.size();
   const std::size_t nChunks = m_chunkSums.size();
   auto chunk = [&](std::size_t c) {
-    Vec3 forceE = Vec3::Zero();
-    Vec3 momentE = Vec3::Zero();
+    Vec3 forceB = Vec3::Zero();
+    Vec3 momentB = Vec3::Zero();
     double area = 0.0;
     const std::size_t last = std::min(nTri, (c + 1) * kChunk);
     for (std::size_t k = c * kChunk; k < last; ++k) {
@@ -185,20 +199,25 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
       const double h0 = m_height[tri[0]], h1 = m_height[tri[1]], h2 = m_height[tri[2]];
       if (h0 > 0.0 && h1 > 0.0 && h2 > 0.0)
         continue;
-      const Vec3 r0 = m_vE.col(tri[0]) - p_EB_E;
-      const Vec3 r1 = m_vE.col(tri[1]) - p_EB_E;
-      const Vec3 r2 = m_vE.col(tri[2]) - p_EB_E;
-      const Vec3 pc(m_pressure[tri[0]], m_pressure[tri[1]], m_pressure[tri[2]]);
-      geometry::clipTriangle(r0, r1, r2, h0, h1, h2,
+      const double p0 = m_pressure[tri[0]], p1 = m_pressure[tri[1]], p2 = m_pressure[tri[2]];
+      if (h0 <= 0.0 && h1 <= 0.0 && h2 <= 0.0) {
+        const WetTriangle& w = m_wet[k];
+        forceB -= ((p0 + p1 + p2) / 3.0) * w.area;
+        momentB -= p0 * w.momentWeight[0] + p1 * w.momentWeight[1] + p2 * w.momentWeight[2];
+        area += w.areaSize;
+        continue;
+      }
+      const Vec3 pc(p0, p1, p2);
+      geometry::clipTriangle(m_vB.col(tri[0]), m_vB.col(tri[1]), m_vB.col(tri[2]), h0, h1, h2,
                              [&](const geometry::ClipVertex& a, const geometry::ClipVertex& b,
                                  const geometry::ClipVertex& cv) {
                                addTriangle(a.p, b.p, cv.p, a.w.dot(pc), b.w.dot(pc), cv.w.dot(pc),
-                                           forceE, momentE);
+                                           forceB, momentB);
                                area += 0.5 * (b.p - a.p).cross(cv.p - a.p).norm();
                              });
     }
-    m_chunkSums[c] = {forceE.x(),  forceE.y(),  forceE.z(), momentE.x(),
-                      momentE.y(), momentE.z(), area};
+    m_chunkSums[c] = {forceB.x(),  forceB.y(),  forceB.z(), momentB.x(),
+                      momentB.y(), momentB.z(), area};
   };
   // Threads where there are at least two chunks each.
   const int threads = static_cast<int>(std::max<std::size_t>(
@@ -215,12 +234,11 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
     for (std::size_t c = 0; c < nChunks; ++c)
       chunk(c);
   }
-  Vec3 forceE = Vec3::Zero();
-  Vec3 momentE = Vec3::Zero();
+  Vec6 tau = Vec6::Zero();
   double area = 0.0;
   for (const auto& s : m_chunkSums) {
-    forceE += Vec3(s[0], s[1], s[2]);
-    momentE += Vec3(s[3], s[4], s[5]);
+    for (int d = 0; d < 6; ++d)
+      tau[d] += s[static_cast<std::size_t>(d)];
     area += s[6];
   }
   for (Eigen::Index i = 0; i < m_pressure.size(); ++i) {
@@ -228,9 +246,6 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
       m_pressure[i] = 0.0;
   }
   m_wettedArea = area;
-  Vec6 tau;
-  tau.head<3>() = R_EB.transpose() * forceE;
-  tau.tail<3>() = R_EB.transpose() * momentE;
   return tau;
 }
 

@@ -48,6 +48,16 @@ class NonlinearPressureForce : public system::ForceModel {
   Eigen::Matrix3Xd m_vB;
   std::vector<int> m_meshIndex;
   std::vector<std::array<int, 3>> m_triangles;
+  // Per triangle, in B: its area vector A = (r1 - r0) x (r2 - r0) / 2, its area, and the
+  // moment weights w_i = (r0 + r1 + r2 + r_i) x A / 12, so that a wholly wetted triangle with
+  // corner pressures p_i adds F = -(p0 + p1 + p2) A / 3 and M = -sum_i p_i w_i (the linear
+  // pressure's exact integral, addTriangle's formula with the geometry taken out).
+  struct WetTriangle {
+    Vec3 area;
+    std::array<Vec3, 3> momentWeight;
+    double areaSize = 0.0;
+  };
+  std::vector<WetTriangle> m_wet;
   // Scratch, sized once (mutable: force() fills it at every call and nothing in it carries to
   // the next; the readouts above show what the last call left). Vertices whose pressure the
   // wave evaluation skipped (in blocks above the wave), and those of them that a wetted
