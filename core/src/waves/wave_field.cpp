@@ -91,6 +91,7 @@ WaveField::WaveField(std::vector<WaveComponent> components, WaveFieldOptions opt
   } else {
     m_zsMax = kMax > 0.0 ? 600.0 / kMax : 1e300;
   }
+  m_kMax = kMax;
 }
 
 double WaveField::variance() const {
@@ -243,7 +244,7 @@ void WaveField::evaluate(double t, const Eigen::Ref<const Eigen::Matrix3Xd>& poi
   }
   const detail::KernelData data{
       m_amplitude.data(),   m_kx.data(),    m_ky.data(),     m_k.data(), workspace.m_phase.data(),
-      m_finiteScale.data(), m_twoKh.data(), m_finite.data(), nc};
+      m_finiteScale.data(), m_twoKh.data(), m_finite.data(), nc,         m_kMax};
   const double rhoG = m_options.density * m_options.gravity;
   const bool bound = withPressure && skip.skipped != nullptr && skip.boundElevation;
   // Blocks of kBlock points; a partial last block is padded with its last point. Each block

@@ -6,6 +6,7 @@
 
 #include "wave_kernel.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -64,10 +65,14 @@ constexpr double kRoundMagic = 6755399441055744.0;
 // e^x for x <= 700 (smaller x are clamped to -700, where e^x ~ 1e-304): x = n ln2 + r with
 // |r| <= ln2 / 2 (ln2 split in two, Cephes exp.c), e^r a degree-10 polynomial (Chebyshev
 // interpolant, maximum relative error 2.5e-15), 2^n built in the exponent bits.
+// Clamped is false where the caller knows x > -700 (the clamp would leave x as it is).
+template <bool Clamped = true>
 [[gnu::always_inline]] inline double polyExp(double x) {
-  // max(x, -700) without a compare, which keeps the loop vectorisable: exact when x > -700.
-  const double y = x + 700.0;
-  x = x - 0.5 * (y - std::fabs(y));
+  if constexpr (Clamped) {
+    // max(x, -700) without a compare, which keeps the loop vectorisable: exact when x > -700.
+    const double y = x + 700.0;
+    x = x - 0.5 * (y - std::fabs(y));
+  }
   constexpr double kMagicBiased = kRoundMagic + 1023.0;
   const double v = x * 1.44269504088896340735992468100 + kMagicBiased;
   const double n = v - kMagicBiased;
@@ -126,14 +131,26 @@ SEAWAY_WAVE_CLONES
 void pressureBlock(const KernelData& d, const double* __restrict zs,
                    const double* __restrict scratch, double* __restrict p) {
   double acc[kBlock] = {};
+  // e^{k zs} needs its clamp only where k_max zs reaches -700 (deep points in short waves).
+  double zsMin = zs[0];
+  for (int i = 1; i < kBlock; ++i) {
+    zsMin = std::min(zsMin, zs[i]);
+  }
+  const bool unclamped = d.kMax * zsMin > -700.0;
   for (std::size_t j = 0; j < d.count; ++j) {
     const double a = d.amplitude[j];
     const double k = d.k[j];
     const double* __restrict c = scratch + j * kBlock;
     if (d.finite[j] == 0) {
-      // Deep water (or kh > 36): F = e^{k zs}.
-      for (int i = 0; i < kBlock; ++i) {
-        acc[i] += a * polyExp(k * zs[i]) * c[i];
+      // Deep water (or kh > 36): F = e^{k zs}; no clamp where every k zs > -700.
+      if (unclamped) {
+        for (int i = 0; i < kBlock; ++i) {
+          acc[i] += a * polyExp<false>(k * zs[i]) * c[i];
+        }
+      } else {
+        for (int i = 0; i < kBlock; ++i) {
+          acc[i] += a * polyExp(k * zs[i]) * c[i];
+        }
       }
     } else {
       // F = cosh(k(zs + h)) / cosh(kh) = (e^{k zs} + e^{-k zs - 2kh}) / (1 + e^{-2kh}), both

@@ -19,6 +19,7 @@ struct KernelData {
   const double* twoKh;          // 2 k_j h for finite-depth components
   const unsigned char* finite;  // 1 where the finite-depth factor differs from e^{kz}
   std::size_t count;
+  double kMax = 0.0;  // the largest k_j
 };
 
 // eta[i] += sum_j a_j cos(theta_ij) over the components first <= j < last, in order, for the

@@ -154,6 +154,7 @@ class WaveField {
   // pay (K above half the components).
   std::vector<double> m_amplitudeTail;
   std::size_t m_boundCount = 0;
+  double m_kMax = 0.0;      // the largest wave number
   double m_zsMin = -1e300;  // lower clamp of z_s (sea bed, or where e^{k z} underflows)
   double m_zsMax = 0.0;     // upper clamp of z_s
 };
