@@ -108,6 +108,9 @@ NonlinearPressureForce::NonlinearPressureForce(const geometry::Mesh& hullBody, d
   m_pressure.setZero(m_vB.cols());
   m_height.setZero(m_vB.cols());
   m_chunkSums.resize((m_triangles.size() + kChunk - 1) / kChunk);
+  m_waiting.resize(m_chunkSums.size());
+  for (auto& w : m_waiting)
+    w.reserve(kChunk);
 }
 
 Eigen::VectorXd NonlinearPressureForce::vertexPressure() const {
@@ -129,54 +132,26 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
   // Hull vertices in E, the incident wave at them, the wetted indicator and the pressure.
   m_vE.noalias() = R_EB * m_vB;
   m_vE.colwise() += p_EB_E;
-  if (waves && ramp > 0.0) {
-    // Pressure where a wetted triangle needs it: first every block of vertices that is not
-    // wholly above the (ramped) wave, then the vertices of the skipped blocks that are
-    // corners of a wetted triangle (the same kernel on the same values gives the same bits).
-    // Blocks that a partial sum of the wave proves dry (the deck, the upper topsides) are left
-    // with their elevation unfinished (skipped 3): above the wave, height +infinity, until a
-    // wetted triangle needs them.
-    thread_local waves::WaveWorkspace workspace;
+  const bool withWaves = waves && ramp > 0.0;
+  thread_local waves::WaveWorkspace workspace;
+  if (withWaves) {
+    // The wave where a wetted triangle may need it: every block of vertices that is not wholly
+    // above the (ramped) wave gets its elevation and pressure; blocks above it keep skipped 1
+    // (elevation only) or, where a partial sum of the wave proves them dry (the deck, the
+    // upper topsides), skipped 3 (no elevation: height +infinity). The triangles that need a
+    // skipped corner are integrated after those corners are evaluated (below).
     const double r = std::min(ramp, 1.0);
     waves->evaluate(t, m_vE, m_eta, m_pdyn, workspace,
                     waves::WaveField::PressureSkip{m_skipped.data(), r, true});
-    if (ramp < 1.0)
+    if (ramp < 1.0) {
       m_eta *= ramp;
+      m_pdyn *= ramp;
+    }
     m_height = m_vE.row(2).transpose() - m_eta;
     for (Eigen::Index i = 0; i < m_height.size(); ++i) {
       if (m_skipped[static_cast<std::size_t>(i)] == 3)
         m_height[i] = std::numeric_limits<double>::infinity();
     }
-    m_needed.clear();
-    for (const auto& tri : m_triangles) {
-      const auto a = static_cast<std::size_t>(tri[0]), b = static_cast<std::size_t>(tri[1]),
-                 c = static_cast<std::size_t>(tri[2]);
-      if (m_skipped[a] + m_skipped[b] + m_skipped[c] == 0 ||
-          (m_height[tri[0]] > 0.0 && m_height[tri[1]] > 0.0 && m_height[tri[2]] > 0.0))
-        continue;
-      for (const std::size_t v : {a, b, c}) {
-        if (m_skipped[v] == 1 || m_skipped[v] == 3) {
-          m_skipped[v] = 2;
-          m_needed.push_back(static_cast<int>(v));
-        }
-      }
-    }
-    if (!m_needed.empty()) {
-      const auto m = static_cast<Eigen::Index>(m_needed.size());
-      for (Eigen::Index i = 0; i < m; ++i)
-        m_neededE.col(i) = m_vE.col(m_needed[static_cast<std::size_t>(i)]);
-      waves->evaluate(t, m_neededE.leftCols(m), m_neededEta.head(m), m_neededP.head(m), workspace);
-      for (Eigen::Index i = 0; i < m; ++i) {
-        const auto v = m_needed[static_cast<std::size_t>(i)];
-        m_pdyn[v] = m_neededP[i];
-        // The whole elevation (the same bits for a vertex whose first pass completed it).
-        const double e = ramp < 1.0 ? m_neededEta[i] * ramp : m_neededEta[i];
-        m_eta[v] = e;
-        m_height[v] = m_vE(2, v) - e;
-      }
-    }
-    if (ramp < 1.0)
-      m_pdyn *= ramp;
   } else {
     m_eta.setZero();
     m_pdyn.setZero();
@@ -186,35 +161,52 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
   // Integrate over the wetted part of each triangle, in B about the body origin (the
   // corners' body coordinates; the pressure is a scalar, so no frame turns): chunks of
   // triangles, each summed on its own, then the chunk sums in order. A wholly wetted triangle
-  // takes its precomputed geometry; a triangle cut by the wave is clipped.
+  // takes its precomputed geometry; a triangle cut by the wave is clipped. A triangle not
+  // wholly dry with a corner whose pressure was skipped waits in its chunk's list; its corners
+  // are evaluated together after the chunks, and it is added to its chunk's sum then, so the
+  // result does not depend on the number of threads.
   const std::size_t nTri = m_triangles.size();
   const std::size_t nChunks = m_chunkSums.size();
+  // Adds triangle k's wetted part (its corners' heights h and pressures).
+  auto integrate = [&](std::size_t k, double h0, double h1, double h2, Vec3& forceB, Vec3& momentB,
+                       double& area) {
+    const auto& tri = m_triangles[k];
+    const double p0 = m_pressure[tri[0]], p1 = m_pressure[tri[1]], p2 = m_pressure[tri[2]];
+    if (h0 <= 0.0 && h1 <= 0.0 && h2 <= 0.0) {
+      const WetTriangle& w = m_wet[k];
+      forceB -= ((p0 + p1 + p2) / 3.0) * w.area;
+      momentB -= p0 * w.momentWeight[0] + p1 * w.momentWeight[1] + p2 * w.momentWeight[2];
+      area += w.areaSize;
+      return;
+    }
+    const Vec3 pc(p0, p1, p2);
+    geometry::clipTriangle(m_vB.col(tri[0]), m_vB.col(tri[1]), m_vB.col(tri[2]), h0, h1, h2,
+                           [&](const geometry::ClipVertex& a, const geometry::ClipVertex& b,
+                               const geometry::ClipVertex& cv) {
+                             addTriangle(a.p, b.p, cv.p, a.w.dot(pc), b.w.dot(pc), cv.w.dot(pc),
+                                         forceB, momentB);
+                             area += 0.5 * (b.p - a.p).cross(cv.p - a.p).norm();
+                           });
+  };
   auto chunk = [&](std::size_t c) {
     Vec3 forceB = Vec3::Zero();
     Vec3 momentB = Vec3::Zero();
     double area = 0.0;
+    std::vector<int>& waiting = m_waiting[c];
+    waiting.clear();
     const std::size_t last = std::min(nTri, (c + 1) * kChunk);
     for (std::size_t k = c * kChunk; k < last; ++k) {
       const auto& tri = m_triangles[k];
       const double h0 = m_height[tri[0]], h1 = m_height[tri[1]], h2 = m_height[tri[2]];
       if (h0 > 0.0 && h1 > 0.0 && h2 > 0.0)
         continue;
-      const double p0 = m_pressure[tri[0]], p1 = m_pressure[tri[1]], p2 = m_pressure[tri[2]];
-      if (h0 <= 0.0 && h1 <= 0.0 && h2 <= 0.0) {
-        const WetTriangle& w = m_wet[k];
-        forceB -= ((p0 + p1 + p2) / 3.0) * w.area;
-        momentB -= p0 * w.momentWeight[0] + p1 * w.momentWeight[1] + p2 * w.momentWeight[2];
-        area += w.areaSize;
+      if (withWaves && (m_skipped[static_cast<std::size_t>(tri[0])] |
+                        m_skipped[static_cast<std::size_t>(tri[1])] |
+                        m_skipped[static_cast<std::size_t>(tri[2])]) != 0) {
+        waiting.push_back(static_cast<int>(k));
         continue;
       }
-      const Vec3 pc(p0, p1, p2);
-      geometry::clipTriangle(m_vB.col(tri[0]), m_vB.col(tri[1]), m_vB.col(tri[2]), h0, h1, h2,
-                             [&](const geometry::ClipVertex& a, const geometry::ClipVertex& b,
-                                 const geometry::ClipVertex& cv) {
-                               addTriangle(a.p, b.p, cv.p, a.w.dot(pc), b.w.dot(pc), cv.w.dot(pc),
-                                           forceB, momentB);
-                               area += 0.5 * (b.p - a.p).cross(cv.p - a.p).norm();
-                             });
+      integrate(k, h0, h1, h2, forceB, momentB, area);
     }
     m_chunkSums[c] = {forceB.x(),  forceB.y(),  forceB.z(), momentB.x(),
                       momentB.y(), momentB.z(), area};
@@ -233,6 +225,55 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
   } else {
     for (std::size_t c = 0; c < nChunks; ++c)
       chunk(c);
+  }
+  if (withWaves) {
+    // The skipped corners of the waiting triangles, each once, in chunk order: their whole
+    // elevation and pressure (the same kernel on the same values gives the bits a first-pass
+    // evaluation gives), then the waiting triangles into their chunks' sums.
+    m_needed.clear();
+    for (std::size_t c = 0; c < nChunks; ++c) {
+      for (const int k : m_waiting[c]) {
+        for (const int v : m_triangles[static_cast<std::size_t>(k)]) {
+          unsigned char& s = m_skipped[static_cast<std::size_t>(v)];
+          if (s == 1 || s == 3) {
+            s = 2;
+            m_needed.push_back(v);
+          }
+        }
+      }
+    }
+    if (!m_needed.empty()) {
+      const auto m = static_cast<Eigen::Index>(m_needed.size());
+      for (Eigen::Index i = 0; i < m; ++i)
+        m_neededE.col(i) = m_vE.col(m_needed[static_cast<std::size_t>(i)]);
+      waves->evaluate(t, m_neededE.leftCols(m), m_neededEta.head(m), m_neededP.head(m), workspace);
+      for (Eigen::Index i = 0; i < m; ++i) {
+        const auto v = m_needed[static_cast<std::size_t>(i)];
+        const double e = ramp < 1.0 ? m_neededEta[i] * ramp : m_neededEta[i];
+        const double pd = ramp < 1.0 ? m_neededP[i] * ramp : m_neededP[i];
+        m_eta[v] = e;
+        m_pdyn[v] = pd;
+        m_height[v] = m_vE(2, v) - e;
+        m_pressure[v] = (-m_rho * m_g) * m_vE(2, v) + pd;
+      }
+    }
+    for (std::size_t c = 0; c < nChunks; ++c) {
+      if (m_waiting[c].empty())
+        continue;
+      Vec3 forceB = Vec3::Zero();
+      Vec3 momentB = Vec3::Zero();
+      double area = 0.0;
+      for (const int k : m_waiting[c]) {
+        const auto& tri = m_triangles[static_cast<std::size_t>(k)];
+        integrate(static_cast<std::size_t>(k), m_height[tri[0]], m_height[tri[1]], m_height[tri[2]],
+                  forceB, momentB, area);
+      }
+      auto& sum = m_chunkSums[c];
+      const double add[7] = {forceB.x(),  forceB.y(),  forceB.z(), momentB.x(),
+                             momentB.y(), momentB.z(), area};
+      for (std::size_t d = 0; d < 7; ++d)
+        sum[d] += add[d];
+    }
   }
   Vec6 tau = Vec6::Zero();
   double area = 0.0;

@@ -72,6 +72,8 @@ class NonlinearPressureForce : public system::ForceModel {
   // chunk order so the result is the same on any number of threads.
   static constexpr std::size_t kChunk = 256;
   mutable std::vector<std::array<double, 7>> m_chunkSums;
+  // Per chunk: its triangles that wait for skipped corners (capacity kChunk each, reserved).
+  mutable std::vector<std::vector<int>> m_waiting;
   mutable double m_wettedArea = 0.0;
 };
 
