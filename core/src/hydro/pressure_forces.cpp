@@ -115,8 +115,9 @@ NonlinearPressureForce::NonlinearPressureForce(const geometry::Mesh& hullBody, d
 
 Eigen::VectorXd NonlinearPressureForce::vertexPressure() const {
   Eigen::VectorXd out(m_pressure.size());
+  // Zero where dry (the integration does not read those corners' values).
   for (Eigen::Index i = 0; i < m_pressure.size(); ++i)
-    out[m_meshIndex[static_cast<std::size_t>(i)]] = m_pressure[i];
+    out[m_meshIndex[static_cast<std::size_t>(i)]] = m_height[i] > 0.0 ? 0.0 : m_pressure[i];
   return out;
 }
 
@@ -147,10 +148,10 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
       m_eta *= ramp;
       m_pdyn *= ramp;
     }
-    m_height = m_vE.row(2).transpose() - m_eta;
     for (Eigen::Index i = 0; i < m_height.size(); ++i) {
-      if (m_skipped[static_cast<std::size_t>(i)] == 3)
-        m_height[i] = std::numeric_limits<double>::infinity();
+      m_height[i] = m_skipped[static_cast<std::size_t>(i)] == 3
+                        ? std::numeric_limits<double>::infinity()
+                        : m_vE(2, i) - m_eta[i];
     }
   } else {
     m_eta.setZero();
@@ -257,9 +258,9 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
         m_pressure[v] = (-m_rho * m_g) * m_vE(2, v) + pd;
       }
     }
-    for (std::size_t c = 0; c < nChunks; ++c) {
+    auto waitingChunk = [&](std::size_t c) {
       if (m_waiting[c].empty())
-        continue;
+        return;
       Vec3 forceB = Vec3::Zero();
       Vec3 momentB = Vec3::Zero();
       double area = 0.0;
@@ -273,6 +274,16 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
                              momentB.y(), momentB.z(), area};
       for (std::size_t d = 0; d < 7; ++d)
         sum[d] += add[d];
+    };
+    if (threads > 1) {
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(threads) schedule(static)
+#endif
+      for (std::size_t c = 0; c < nChunks; ++c)
+        waitingChunk(c);
+    } else {
+      for (std::size_t c = 0; c < nChunks; ++c)
+        waitingChunk(c);
     }
   }
   Vec6 tau = Vec6::Zero();
@@ -281,10 +292,6 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
     for (int d = 0; d < 6; ++d)
       tau[d] += s[static_cast<std::size_t>(d)];
     area += s[6];
-  }
-  for (Eigen::Index i = 0; i < m_pressure.size(); ++i) {
-    if (m_height[i] > 0.0)
-      m_pressure[i] = 0.0;
   }
   m_wettedArea = area;
   return tau;

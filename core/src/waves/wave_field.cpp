@@ -22,7 +22,7 @@ namespace {
 constexpr double kDeepKh = 36.0;
 
 // Points times components below which WaveField::evaluate stays on the calling thread.
-constexpr Eigen::Index kParallelWork = 20000;
+constexpr Eigen::Index kParallelWork = 8000;
 
 // Throws InputError unless value > 0 (infinity allowed only where allowInfinite).
 void requirePositive(double value, const char* what, bool allowInfinite = false) {
