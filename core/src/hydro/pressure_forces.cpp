@@ -215,18 +215,22 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
   // Threads where there are at least two chunks each.
   const int threads = static_cast<int>(std::max<std::size_t>(
       1, std::min<std::size_t>(static_cast<std::size_t>(stageThreads()), nChunks / 2)));
-  // One thread: no parallel region at all (libgomp allocates a team for one even when its
-  // `if` clause is false, and the step allocates nothing; StepAllocation checks it).
-  if (threads > 1) {
+  // Every chunk through fn, on the threads. One thread: no parallel region at all (libgomp
+  // allocates a team for one even when its `if` clause is false, and the step allocates
+  // nothing; StepAllocation checks it).
+  auto forEachChunk = [&](const auto& fn) {
+    if (threads > 1) {
 #if defined(_OPENMP)
 #pragma omp parallel for num_threads(threads) schedule(static)
 #endif
-    for (std::size_t c = 0; c < nChunks; ++c)
-      chunk(c);
-  } else {
-    for (std::size_t c = 0; c < nChunks; ++c)
-      chunk(c);
-  }
+      for (std::size_t c = 0; c < nChunks; ++c)
+        fn(c);
+    } else {
+      for (std::size_t c = 0; c < nChunks; ++c)
+        fn(c);
+    }
+  };
+  forEachChunk(chunk);
   if (withWaves) {
     // The skipped corners of the waiting triangles, each once, in chunk order: their whole
     // elevation and pressure (the same kernel on the same values gives the bits a first-pass
@@ -275,16 +279,7 @@ Vec6 NonlinearPressureForce::force(double t, const Vec3& p_EB_E, const Mat3& R_E
       for (std::size_t d = 0; d < 7; ++d)
         sum[d] += add[d];
     };
-    if (threads > 1) {
-#if defined(_OPENMP)
-#pragma omp parallel for num_threads(threads) schedule(static)
-#endif
-      for (std::size_t c = 0; c < nChunks; ++c)
-        waitingChunk(c);
-    } else {
-      for (std::size_t c = 0; c < nChunks; ++c)
-        waitingChunk(c);
-    }
+    forEachChunk(waitingChunk);
   }
   Vec6 tau = Vec6::Zero();
   double area = 0.0;
